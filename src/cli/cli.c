@@ -1,0 +1,161 @@
+/* cli.c: see cli.h. */
+#include "cli.h"
+
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../util.h"
+
+tg_interrupt_flag cli_interrupted = 0;
+static double g_start = -1;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    cli_interrupted = 1;
+}
+
+void cli_install_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    g_start = tg_now();
+}
+
+void cli_error(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("tensegrity: error: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+}
+
+void cli_warn(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("tensegrity: warning: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+}
+
+void cli_progress(int quiet, const char *fmt, ...)
+{
+    if (quiet)
+        return;
+    if (g_start < 0)
+        g_start = tg_now();
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "[%7.2fs] ", tg_now() - g_start);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+}
+
+int cli_fail(const tg_error *err)
+{
+    if (err->status == TG_ERR_INTERRUPTED) {
+        cli_error("interrupted: %s; no output was written", err->msg);
+        return EXIT_INTERRUPTED;
+    }
+    cli_error("%s", err->msg);
+    return EXIT_BAD;
+}
+
+int cli_flag(char **argv, int *i, const char *name, int *out)
+{
+    if (strcmp(argv[*i], name) != 0)
+        return 0;
+    *out = 1;
+    return 1;
+}
+
+static const char *value_of(int argc, char **argv, int *i, const char *name)
+{
+    if (strcmp(argv[*i], name) != 0)
+        return NULL;
+    if (*i + 1 >= argc) {
+        cli_error("option %s needs a value", name);
+        return (const char *)-1;
+    }
+    (*i)++;
+    return argv[*i];
+}
+
+int cli_string(int argc, char **argv, int *i, const char *name, const char **out)
+{
+    const char *v = value_of(argc, argv, i, name);
+    if (!v)
+        return 0;
+    if (v == (const char *)-1)
+        return -1;
+    *out = v;
+    return 1;
+}
+
+int cli_double(int argc, char **argv, int *i, const char *name, double *out)
+{
+    const char *v = value_of(argc, argv, i, name);
+    if (!v)
+        return 0;
+    if (v == (const char *)-1)
+        return -1;
+    char *end = NULL;
+    errno = 0;
+    double d = strtod(v, &end);
+    if (end == v || *end || errno || !isfinite(d)) {
+        cli_error("option %s: '%s' is not a finite number", name, v);
+        return -1;
+    }
+    *out = d;
+    return 1;
+}
+
+int cli_int(int argc, char **argv, int *i, const char *name, int *out)
+{
+    const char *v = value_of(argc, argv, i, name);
+    if (!v)
+        return 0;
+    if (v == (const char *)-1)
+        return -1;
+    char *end = NULL;
+    errno = 0;
+    long d = strtol(v, &end, 10);
+    if (end == v || *end || errno || d < -2147483647L || d > 2147483647L) {
+        cli_error("option %s: '%s' is not an integer", name, v);
+        return -1;
+    }
+    *out = (int)d;
+    return 1;
+}
+
+int cli_u64(int argc, char **argv, int *i, const char *name, uint64_t *out)
+{
+    const char *v = value_of(argc, argv, i, name);
+    if (!v)
+        return 0;
+    if (v == (const char *)-1)
+        return -1;
+    char *end = NULL;
+    errno = 0;
+    unsigned long long d = strtoull(v, &end, 10);
+    if (end == v || *end || errno || v[0] == '-') {
+        cli_error("option %s: '%s' is not a non-negative integer", name, v);
+        return -1;
+    }
+    *out = (uint64_t)d;
+    return 1;
+}

@@ -1,0 +1,39 @@
+/* cli.h: shared helpers of the command-line front end (option parsing, messages).
+ * The CLI is a thin layer: it parses options, calls the library, prints, and maps
+ * outcomes to exit codes: 0 success, 1 "the answer is no", 2 invalid input or usage,
+ * 130 interrupted. */
+#ifndef TG_CLI_H
+#define TG_CLI_H
+
+#include <stdint.h>
+#include "../tg_status.h"
+
+enum { EXIT_NO = 1, EXIT_BAD = 2, EXIT_INTERRUPTED = 130 };
+
+typedef struct cli_cmd {
+    const char *name;
+    const char *summary;
+    int (*run)(int argc, char **argv);
+    void (*usage)(void);
+} cli_cmd;
+
+extern tg_interrupt_flag cli_interrupted;
+void cli_install_signals(void);
+
+void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+void cli_warn(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* Progress on stderr with elapsed seconds since start; silenced by quiet. */
+void cli_progress(int quiet, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Exit code for a failed library call (2 for input, 130 interrupted, ...), after
+ * printing its message. */
+int cli_fail(const tg_error *err);
+
+/* Option helpers: *i indexes argv; on a match they advance *i past the value. They
+ * print the problem and return -1 on a bad value, 1 on a match, 0 when not this option. */
+int cli_flag(char **argv, int *i, const char *name, int *out);
+int cli_double(int argc, char **argv, int *i, const char *name, double *out);
+int cli_int(int argc, char **argv, int *i, const char *name, int *out);
+int cli_u64(int argc, char **argv, int *i, const char *name, uint64_t *out);
+int cli_string(int argc, char **argv, int *i, const char *name, const char **out);
+
+#endif

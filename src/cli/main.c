@@ -1,0 +1,57 @@
+/* main.c: `tensegrity COMMAND ...` - the command table. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+int cmd_check(int argc, char **argv);
+void cmd_check_usage(void);
+int cmd_gen(int argc, char **argv);
+void cmd_gen_usage(void);
+
+static const cli_cmd commands[] = {
+    {"check", "test stability (first-order LP, Roth-Whiteley, prestress, super)", cmd_check,
+     cmd_check_usage},
+    {"gen", "generate a classic structure (prism, icosahedron) or a random test one", cmd_gen,
+     cmd_gen_usage},
+};
+
+static void usage(void)
+{
+    puts("usage: tensegrity COMMAND [options]\n\ncommands:");
+    for (size_t k = 0; k < sizeof commands / sizeof commands[0]; k++)
+        printf("  %-10s %s\n", commands[k].name, commands[k].summary);
+    puts("\n`tensegrity help COMMAND` shows a command's options.\n"
+         "Exit codes: 0 success, 1 the answer is no (unstable, hazards, ...), 2 invalid input,\n"
+         "130 interrupted.");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
+        usage();
+        return argc < 2 ? EXIT_BAD : 0;
+    }
+    if (!strcmp(argv[1], "help")) {
+        for (size_t k = 0; argc > 2 && k < sizeof commands / sizeof commands[0]; k++)
+            if (!strcmp(argv[2], commands[k].name)) {
+                commands[k].usage();
+                return 0;
+            }
+        usage();
+        return 0;
+    }
+    cli_install_signals();
+    for (size_t k = 0; k < sizeof commands / sizeof commands[0]; k++) {
+        if (!strcmp(argv[1], commands[k].name)) {
+            for (int i = 2; i < argc; i++)
+                if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+                    commands[k].usage();
+                    return 0;
+                }
+            return commands[k].run(argc - 1, argv + 1);
+        }
+    }
+    cli_error("unknown command '%s' (try tensegrity --help)", argv[1]);
+    return EXIT_BAD;
+}

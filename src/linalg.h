@@ -1,0 +1,32 @@
+/* linalg.h: the dense linear algebra the stages need, on LAPACKE/OpenBLAS. linalg.c is the
+ * only file that includes <lapacke.h>.
+ *
+ * Matrices are column-major, n x n (or m x k) double arrays owned by the caller; a routine
+ * that says "overwrites" destroys its input. Errors from LAPACK (info != 0) become
+ * TG_ERR_SOLVER with the routine's name.
+ */
+#ifndef TG_LINALG_H
+#define TG_LINALG_H
+
+#include "tg_status.h"
+
+/* All eigenvalues w[0..n-1] (ascending) of the symmetric matrix a (overwrites a; with
+ * want_vectors the columns of a become the orthonormal eigenvectors). dsyevd. */
+tg_status tg_la_sym_eig(int n, double *a, int want_vectors, double *w, tg_error *err);
+
+/* The eigenpairs of symmetric a with eigenvalue <= vu (overwrites a). On return
+ * *count pairs: w[0..count-1] ascending and z (n x count, column-major; the caller gives
+ * room for n*n). dsyevr with RANGE='V'. */
+tg_status tg_la_sym_eig_below(int n, double *a, double vu, int *count, double *w, double *z,
+                              tg_error *err);
+
+/* Orthonormal basis of the column space of a (m x k, overwrites a): the first *rank
+ * columns of a become the left singular vectors whose singular value exceeds
+ * tol * (largest). dgesdd. */
+tg_status tg_la_orthonormal_basis(int m, int k, double *a, double tol, int *rank, tg_error *err);
+
+/* Solve a x = b for n x n a and nrhs right-hand sides (overwrites a; b becomes x). dgesv.
+ * A singular a is TG_ERR_INVALID. */
+tg_status tg_la_solve(int n, int nrhs, double *a, double *b, tg_error *err);
+
+#endif

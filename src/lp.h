@@ -1,0 +1,116 @@
+/* lp.h: a small linear-programming interface; lp_glpk.c implements it with GLPK and is the
+ * only file that includes <glpk.h>.
+ *
+ *   maximise or minimise  c^T x   subject to  lo_r <= A x <= hi_r,  lo_c <= x <= hi_c
+ *
+ * Indices are 0-based here and checked on every call (GLPK aborts the process on a bad
+ * index; this wrapper returns TG_ERR_INVALID instead and turns them 1-based). The problem
+ * object keeps its simplex basis, so a re-solve after changing the objective, a bound or
+ * a coefficient starts warm. "The call failed" (status) is kept apart from "the answer"
+ * (tg_lp_result.outcome: optimal, infeasible, unbounded, limit).
+ * Memory: tg_lp_new allocates; tg_lp_free releases. Arrays passed in are copied.
+ */
+#ifndef TG_LP_H
+#define TG_LP_H
+
+#include "tg_status.h"
+
+typedef struct tg_lp tg_lp;
+
+typedef enum tg_lp_bound {
+    TG_LP_FREE, /* -inf < x < +inf */
+    TG_LP_LOWER, /* lo <= x */
+    TG_LP_UPPER, /* x <= hi */
+    TG_LP_BOTH,  /* lo <= x <= hi */
+    TG_LP_FIXED  /* x = lo */
+} tg_lp_bound;
+
+typedef enum tg_lp_outcome {
+    TG_LP_OPTIMAL,
+    TG_LP_INFEASIBLE,
+    TG_LP_UNBOUNDED,
+    TG_LP_HIT_LIMIT /* time or iteration limit: no verdict */
+} tg_lp_outcome;
+
+typedef struct tg_lp_params {
+    double time_limit; /* seconds, 0 = none */
+    int iteration_limit; /* 0 = none */
+    int use_dual;        /* 1: dual simplex (falls back to primal when needed) */
+    int presolve;        /* 1: GLPK's LP presolver (drops the warm basis) */
+    double feas_tol;     /* 0 = TG_TOL_LP_FEAS */
+} tg_lp_params;
+
+typedef struct tg_lp_result {
+    tg_lp_outcome outcome;
+    double objective;
+    int iterations; /* simplex iterations of this solve */
+    double seconds;
+} tg_lp_result;
+
+tg_status tg_lp_new(tg_lp **out, int n_rows, int n_cols, int maximise, tg_error *err);
+void tg_lp_free(tg_lp *lp);
+
+int tg_lp_rows(const tg_lp *lp);
+int tg_lp_cols(const tg_lp *lp);
+
+/* Append rows / columns (bounds free, coefficients zero); returns the first new index
+ * in *first. */
+tg_status tg_lp_add_rows(tg_lp *lp, int count, int *first, tg_error *err);
+tg_status tg_lp_add_cols(tg_lp *lp, int count, int *first, tg_error *err);
+
+tg_status tg_lp_set_row_bounds(tg_lp *lp, int row, tg_lp_bound type, double lo, double hi,
+                               tg_error *err);
+tg_status tg_lp_set_col_bounds(tg_lp *lp, int col, tg_lp_bound type, double lo, double hi,
+                               tg_error *err);
+tg_status tg_lp_set_obj(tg_lp *lp, int col, double coef, tg_error *err);
+/* Replace the objective with c[0..cols-1]. */
+tg_status tg_lp_set_obj_all(tg_lp *lp, const double *c, tg_error *err);
+tg_status tg_lp_set_direction(tg_lp *lp, int maximise, tg_error *err);
+
+/* Replace row `row` by the sparse row (cols[k], vals[k]), k < len. Columns must be
+ * distinct. */
+tg_status tg_lp_set_row(tg_lp *lp, int row, int len, const int *cols, const double *vals,
+                        tg_error *err);
+/* Load a whole matrix in triplet form (replaces every coefficient). Duplicates are an
+ * error. */
+tg_status tg_lp_load_matrix(tg_lp *lp, int nnz, const int *rows, const int *cols,
+                            const double *vals, tg_error *err);
+
+/* Solve. A NULL params means defaults. On TG_OK, res says what the answer is. */
+tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, tg_error *err);
+/* Forget the basis: the next solve starts from the standard (slack) basis. */
+void tg_lp_reset_basis(tg_lp *lp);
+
+/* Primal values of the last solve (x has tg_lp_cols entries) and row activities. */
+void tg_lp_get_primal(const tg_lp *lp, double *x);
+double tg_lp_get_col(const tg_lp *lp, int col);
+double tg_lp_get_row_activity(const tg_lp *lp, int row);
+/* Row duals of the last solve (y has tg_lp_rows entries). */
+void tg_lp_get_row_duals(const tg_lp *lp, double *y);
+
+/* ---- mixed-integer extension (used by the strut ILP) -------------------------------- */
+
+tg_status tg_lp_set_binary(tg_lp *lp, int col, tg_error *err);
+
+typedef struct tg_mip_params {
+    double time_limit;       /* seconds, 0 = none */
+    double mip_gap;          /* relative gap at which to stop, 0 = prove optimal */
+    const double *incumbent; /* a feasible 0/1 start (tg_lp_cols entries) or NULL */
+    tg_interrupt_flag *interrupt;
+} tg_mip_params;
+
+typedef struct tg_mip_result {
+    tg_lp_outcome outcome; /* OPTIMAL, INFEASIBLE, HIT_LIMIT (with or without a solution) */
+    int has_solution;
+    double objective;
+    double bound; /* best bound on the optimum (for the gap) */
+    double gap;   /* relative gap |bound - objective| / max(1, |objective|) */
+    double seconds;
+} tg_mip_result;
+
+tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result *res,
+                          tg_error *err);
+/* Values of the best integer solution found. */
+void tg_lp_get_mip(const tg_lp *lp, double *x);
+
+#endif

@@ -1,0 +1,915 @@
+/* stability.c: see stability.h. Paper Sec. 5.2 (items 1), Roth & Whiteley 1981 (item 2),
+ * Connelly 1982 / Connelly & Whiteley 1996 (item 3). */
+#include "stability.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "linalg.h"
+#include "lp.h"
+#include "tg_tol.h"
+#include "util.h"
+
+const char *tg_stability_class_name(tg_stability_class c)
+{
+    switch (c) {
+    case TG_CLASS_RIGID: return "rigid";
+    case TG_CLASS_SUPER_STABLE: return "super-stable";
+    case TG_CLASS_PRESTRESS_STABLE: return "prestress-stable";
+    case TG_CLASS_NOT_CERTIFIED: return "not-certified";
+    case TG_CLASS_UNSTABLE: return "unstable";
+    }
+    return "unknown";
+}
+
+void tg_stability_free(tg_stability *r)
+{
+    if (!r)
+        return;
+    free(r->flex);
+    free(r->stress);
+    memset(r, 0, sizeof *r);
+}
+
+void tg_random_objective(uint64_t *seed, int n3, double *g)
+{
+    tg_rng r;
+    tg_rng_seed(&r, *seed);
+    double nrm = 0.0;
+    for (int k = 0; k < n3; k++) {
+        g[k] = tg_rng_normal(&r);
+        nrm += g[k] * g[k];
+    }
+    nrm = sqrt(nrm);
+    for (int k = 0; k < n3; k++)
+        g[k] = nrm > 0 ? g[k] / nrm : 1.0;
+    *seed = tg_rng_next(&r);
+}
+
+/* Normalised coordinates q = (p - b) / l and unit member directions e_k = (q_a - q_b)/|.|. */
+typedef struct geom {
+    int n, m, n_struts;
+    double *q; /* 3n */
+    double *e; /* 3m */
+    double *len; /* m, normalised lengths */
+    tg_pair *mem;
+    double b[3], l;
+} geom;
+
+static void geom_free(geom *g)
+{
+    free(g->q);
+    free(g->e);
+    free(g->len);
+    free(g->mem);
+    memset(g, 0, sizeof *g);
+}
+
+static tg_status geom_build(geom *g, const tg_structure *s, const double *pos, tg_error *err)
+{
+    memset(g, 0, sizeof *g);
+    g->n = s->n_nodes;
+    g->m = tg_structure_n_members(s);
+    g->n_struts = s->n_struts;
+    g->q = malloc(sizeof(double) * 3 * (size_t)(g->n + 1));
+    g->e = malloc(sizeof(double) * 3 * (size_t)(g->m + 1));
+    g->len = malloc(sizeof(double) * (size_t)(g->m + 1));
+    g->mem = malloc(sizeof(tg_pair) * (size_t)(g->m + 1));
+    if (!g->q || !g->e || !g->len || !g->mem) {
+        geom_free(g);
+        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    }
+    tg_structure tmp = *s;
+    if (pos)
+        tmp.nodes = (double *)pos;
+    tg_structure_centroid(&tmp, g->b);
+    g->l = tg_structure_diagonal(&tmp);
+    if (!(g->l > 0) || !isfinite(g->l)) {
+        geom_free(g);
+        return tg_error_set(err, TG_ERR_INVALID, "the nodes span no volume (bounding box diagonal %g)",
+                            g->l);
+    }
+    for (int i = 0; i < g->n; i++)
+        for (int c = 0; c < 3; c++)
+            g->q[3 * i + c] = (tmp.nodes[3 * i + c] - g->b[c]) / g->l;
+    for (int k = 0; k < g->m; k++) {
+        tg_pair p = tg_structure_member(s, k);
+        g->mem[k] = p;
+        double d[3], nn = 0;
+        for (int c = 0; c < 3; c++) {
+            d[c] = g->q[3 * p.a + c] - g->q[3 * p.b + c];
+            nn += d[c] * d[c];
+        }
+        nn = sqrt(nn);
+        if (!(nn > TG_TOL_ZERO_LENGTH)) {
+            geom_free(g);
+            return tg_error_set(err, TG_ERR_INVALID, "member %d (nodes %d, %d) has zero length", k,
+                                p.a, p.b);
+        }
+        g->len[k] = nn;
+        for (int c = 0; c < 3; c++)
+            g->e[3 * k + c] = d[c] / nn;
+    }
+    return TG_OK;
+}
+
+/* ---- item 1: the first-order LP --------------------------------------------------- */
+
+struct tg_flex_lp {
+    tg_lp *lp;
+    const tg_structure *s;
+    geom g;
+    int solves;
+    double seconds;
+    int *cols;
+    double *vals;
+    char *active;
+};
+
+/* Row k (member): e_k.(d_a - d_b); rows m..m+2 translations; m+3..m+5 rotations. */
+static tg_status flex_fill_rows(tg_flex_lp *f, tg_error *err)
+{
+    geom *g = &f->g;
+    tg_status st;
+    for (int k = 0; k < g->m; k++) {
+        tg_pair p = g->mem[k];
+        for (int c = 0; c < 3; c++) {
+            f->cols[c] = 3 * p.a + c;
+            f->vals[c] = g->e[3 * k + c];
+            f->cols[3 + c] = 3 * p.b + c;
+            f->vals[3 + c] = -g->e[3 * k + c];
+        }
+        if ((st = tg_lp_set_row(f->lp, k, 6, f->cols, f->vals, err)))
+            return st;
+    }
+    /* Eq. 4, rotation part: sum_i q_i x d_i = 0, component c. */
+    for (int c = 0; c < 3; c++) {
+        int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+        int len = 0;
+        for (int i = 0; i < g->n; i++) {
+            /* (q x d)_c = q_c1 d_c2 - q_c2 d_c1 */
+            f->cols[len] = 3 * i + c2;
+            f->vals[len++] = g->q[3 * i + c1];
+            f->cols[len] = 3 * i + c1;
+            f->vals[len++] = -g->q[3 * i + c2];
+        }
+        if ((st = tg_lp_set_row(f->lp, g->m + 3 + c, len, f->cols, f->vals, err)))
+            return st;
+    }
+    return TG_OK;
+}
+
+tg_status tg_flex_lp_new(tg_flex_lp **out, const tg_structure *s, tg_error *err)
+{
+    *out = NULL;
+    tg_flex_lp *f = calloc(1, sizeof *f);
+    if (!f)
+        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    tg_status st = geom_build(&f->g, s, NULL, err);
+    if (st) {
+        free(f);
+        return st;
+    }
+    f->s = s;
+    int n = f->g.n, m = f->g.m;
+    f->cols = malloc(sizeof(int) * (size_t)(6 * n + 6));
+    f->vals = malloc(sizeof(double) * (size_t)(6 * n + 6));
+    f->active = malloc((size_t)m + 1);
+    if (!f->cols || !f->vals || !f->active) {
+        tg_flex_lp_free(f);
+        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    }
+    memset(f->active, 1, (size_t)m + 1);
+    if ((st = tg_lp_new(&f->lp, m + 6, 3 * n, 1, err)))
+        goto fail;
+    for (int j = 0; j < 3 * n; j++)
+        if ((st = tg_lp_set_col_bounds(f->lp, j, TG_LP_BOTH, -1.0, 1.0, err)))
+            goto fail;
+    for (int k = 0; k < m; k++) {
+        int strut = k < f->g.n_struts;
+        if ((st = tg_lp_set_row_bounds(f->lp, k, strut ? TG_LP_LOWER : TG_LP_UPPER, 0.0, 0.0, err)))
+            goto fail;
+    }
+    for (int r = 0; r < 6; r++)
+        if ((st = tg_lp_set_row_bounds(f->lp, m + r, TG_LP_FIXED, 0.0, 0.0, err)))
+            goto fail;
+    /* Eq. 4, translation part: these rows never change. */
+    for (int c = 0; c < 3; c++) {
+        for (int i = 0; i < n; i++) {
+            f->cols[i] = 3 * i + c;
+            f->vals[i] = 1.0;
+        }
+        if ((st = tg_lp_set_row(f->lp, m + c, n, f->cols, f->vals, err)))
+            goto fail;
+    }
+    if ((st = flex_fill_rows(f, err)))
+        goto fail;
+    *out = f;
+    return TG_OK;
+fail:
+    tg_flex_lp_free(f);
+    return st;
+}
+
+void tg_flex_lp_free(tg_flex_lp *f)
+{
+    if (!f)
+        return;
+    tg_lp_free(f->lp);
+    geom_free(&f->g);
+    free(f->cols);
+    free(f->vals);
+    free(f->active);
+    free(f);
+}
+
+tg_status tg_flex_lp_set_positions(tg_flex_lp *f, const double *positions, tg_error *err)
+{
+    geom ng;
+    tg_status st = geom_build(&ng, f->s, positions, err);
+    if (st)
+        return st;
+    geom_free(&f->g);
+    f->g = ng;
+    return flex_fill_rows(f, err);
+}
+
+tg_status tg_flex_lp_set_member_active(tg_flex_lp *f, int member, int active, tg_error *err)
+{
+    if (member < 0 || member >= f->g.m)
+        return tg_error_set(err, TG_ERR_INTERNAL, "member %d out of range", member);
+    f->active[member] = (char)(active != 0);
+    int strut = member < f->g.n_struts;
+    /* Freeing the row (instead of deleting it) keeps the simplex basis valid. */
+    tg_lp_bound b = !active ? TG_LP_FREE : strut ? TG_LP_LOWER : TG_LP_UPPER;
+    return tg_lp_set_row_bounds(f->lp, member, b, 0.0, 0.0, err);
+}
+
+tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit, double *value,
+                              double *d, tg_error *err)
+{
+    tg_status st = tg_lp_set_obj_all(f->lp, g, err);
+    if (st)
+        return st;
+    tg_lp_params prm = {0};
+    prm.time_limit = time_limit;
+    /* Box-bounded columns make every basis dual feasible after a bound flip, so the dual
+     * simplex suits a cold start; a warm start after an objective change stays primal
+     * feasible, so the primal simplex suits it. */
+    prm.use_dual = f->solves == 0;
+    tg_lp_result res;
+    st = tg_lp_solve(f->lp, &prm, &res, err);
+    f->solves++;
+    f->seconds += res.seconds;
+    if (st)
+        return st;
+    if (res.outcome == TG_LP_HIT_LIMIT)
+        return tg_error_set(err, TG_ERR_LIMIT, "first-order LP: time or iteration limit reached");
+    if (res.outcome != TG_LP_OPTIMAL)
+        /* d = 0 is always feasible and the box bounds the objective. */
+        return tg_error_set(err, TG_ERR_SOLVER,
+                            "first-order LP: solver reports %s for a feasible bounded problem",
+                            res.outcome == TG_LP_INFEASIBLE ? "infeasibility" : "unboundedness");
+    *value = res.objective;
+    if (d)
+        tg_lp_get_primal(f->lp, d);
+    return TG_OK;
+}
+
+void tg_flex_lp_normalisation(const tg_flex_lp *f, double centroid[3], double *scale)
+{
+    memcpy(centroid, f->g.b, sizeof(double) * 3);
+    *scale = f->g.l;
+}
+
+int tg_flex_lp_solves(const tg_flex_lp *f) { return f->solves; }
+double tg_flex_lp_seconds(const tg_flex_lp *f) { return f->seconds; }
+
+static tg_status first_order(const tg_structure *s, const tg_stability_options *opt,
+                             tg_stability *r, tg_error *err)
+{
+    tg_flex_lp *f = NULL;
+    tg_status st = tg_flex_lp_new(&f, s, err);
+    if (st)
+        return st;
+    int n3 = 3 * s->n_nodes;
+    double *g = malloc(sizeof(double) * (size_t)n3);
+    double *d = malloc(sizeof(double) * (size_t)n3);
+    if (!g || !d) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    uint64_t seed = opt->seed;
+    tg_random_objective(&seed, n3, g);
+    double best = -INFINITY;
+    for (int pass = 0; pass < 2; pass++) {
+        double v;
+        if ((st = tg_flex_lp_maximise(f, g, opt->lp_time_limit, &v, d, err)))
+            goto done;
+        if (v > best) {
+            best = v;
+            if (v > TG_TOL_FLEX) {
+                if (!r->flex && !(r->flex = malloc(sizeof(double) * (size_t)n3))) {
+                    st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+                    goto done;
+                }
+                memcpy(r->flex, d, sizeof(double) * (size_t)n3);
+            }
+        }
+        if (opt->interrupt && *opt->interrupt) {
+            st = tg_error_set(err, TG_ERR_INTERRUPTED, "interrupted");
+            goto done;
+        }
+        for (int k = 0; k < n3; k++)
+            g[k] = -g[k];
+    }
+    r->lp_value = best;
+    r->rigid = !(best > TG_TOL_FLEX);
+    r->flex_norm = 0.0;
+    if (r->flex) {
+        for (int i = 0; i < s->n_nodes; i++) {
+            double a = sqrt(r->flex[3 * i] * r->flex[3 * i] + r->flex[3 * i + 1] * r->flex[3 * i + 1] +
+                            r->flex[3 * i + 2] * r->flex[3 * i + 2]);
+            if (a > r->flex_norm)
+                r->flex_norm = a;
+        }
+    }
+done:
+    r->lp_solves += tg_flex_lp_solves(f);
+    r->lp_seconds += tg_flex_lp_seconds(f);
+    tg_flex_lp_free(f);
+    free(g);
+    free(d);
+    return st;
+}
+
+/* ---- item 2: rank and self-stress --------------------------------------------------- */
+
+/* R^T R restricted to members with use[k] != 0 (all when use is NULL), dense 3n x 3n. */
+static double *gram_matrix(const geom *g, const char *use, double *gersh)
+{
+    size_t N = 3 * (size_t)g->n;
+    double *a = calloc(N * N, sizeof(double));
+    if (!a)
+        return NULL;
+    for (int k = 0; k < g->m; k++) {
+        if (use && !use[k])
+            continue;
+        const double *e = g->e + 3 * k;
+        int ends[2] = {g->mem[k].a, g->mem[k].b};
+        for (int x = 0; x < 2; x++)
+            for (int y = 0; y < 2; y++) {
+                double sg = x == y ? 1.0 : -1.0;
+                for (int c = 0; c < 3; c++)
+                    for (int c2 = 0; c2 < 3; c2++)
+                        a[(size_t)(3 * ends[y] + c2) * N + (size_t)(3 * ends[x] + c)] +=
+                            sg * e[c] * e[c2];
+            }
+    }
+    double gb = 0.0;
+    for (size_t j = 0; j < N; j++) {
+        double sum = 0;
+        for (size_t i = 0; i < N; i++)
+            sum += fabs(a[j * N + i]);
+        if (sum > gb)
+            gb = sum;
+    }
+    *gersh = gb;
+    return a;
+}
+
+/* Null space of the bars `use`: *dim vectors in z (3n x dim); rank = 3n - dim. */
+static tg_status bar_null_space(const geom *g, const char *use, double **z, int *dim,
+                                tg_error *err)
+{
+    *z = NULL;
+    *dim = 0;
+    size_t N = 3 * (size_t)g->n;
+    double gb = 0;
+    double *a = gram_matrix(g, use, &gb);
+    double *w = malloc(sizeof(double) * N);
+    double *zz = malloc(sizeof(double) * N * N);
+    tg_status st = TG_OK;
+    if (!a || !w || !zz) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory (rigidity matrix of %zu columns)", N);
+        goto done;
+    }
+    double vu = TG_TOL_RANK * TG_TOL_RANK * (gb > 0 ? gb : 1.0);
+    int count = 0;
+    if ((st = tg_la_sym_eig_below((int)N, a, vu, &count, w, zz, err)))
+        goto done;
+    *dim = count;
+    *z = zz;
+    zz = NULL;
+done:
+    free(a);
+    free(w);
+    free(zz);
+    return st;
+}
+
+/* Strict-properness LP: maximise t, R^T w = 0, cables w - t >= 0, struts -w - t >= 0,
+ * sum |w| = m (signs fixed by bounds), 0 <= t. Forces w live on the unit-direction rows.
+ * outcome INFEASIBLE: no non-zero proper stress. `use` restricts members (NULL = all). */
+static tg_status stress_lp(const geom *g, const double *obj, int maximise_t, double time_limit,
+                           double *w, double *t, int *feasible, tg_stability *r, tg_error *err)
+{
+    int n = g->n, m = g->m;
+    tg_lp *lp = NULL;
+    /* rows: 3n equilibrium, m margin rows, 1 normalisation; cols: m forces + t */
+    tg_status st = tg_lp_new(&lp, 3 * n + m + 1, m + 1, 1, err);
+    if (st)
+        return st;
+    size_t nnz_max = (size_t)6 * m + 2 * (size_t)m + (size_t)m + 1;
+    int *ri = malloc(sizeof(int) * nnz_max), *ci = malloc(sizeof(int) * nnz_max);
+    double *v = malloc(sizeof(double) * nnz_max);
+    if (!ri || !ci || !v) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    int nz = 0;
+    for (int k = 0; k < m; k++) {
+        int strut = k < g->n_struts;
+        for (int c = 0; c < 3; c++) {
+            /* force w_k along e_k pulls node a towards b for a cable (w > 0) */
+            ri[nz] = 3 * g->mem[k].a + c, ci[nz] = k, v[nz++] = -g->e[3 * k + c];
+            ri[nz] = 3 * g->mem[k].b + c, ci[nz] = k, v[nz++] = g->e[3 * k + c];
+        }
+        ri[nz] = 3 * n + k, ci[nz] = k, v[nz++] = strut ? -1.0 : 1.0;
+        ri[nz] = 3 * n + k, ci[nz] = m, v[nz++] = -1.0;
+        ri[nz] = 3 * n + m, ci[nz] = k, v[nz++] = strut ? -1.0 : 1.0;
+        if ((st = tg_lp_set_col_bounds(lp, k, strut ? TG_LP_UPPER : TG_LP_LOWER, 0.0, 0.0, err)))
+            goto done;
+        if ((st = tg_lp_set_row_bounds(lp, 3 * n + k, TG_LP_LOWER, 0.0, 0.0, err)))
+            goto done;
+        if ((st = tg_lp_set_obj(lp, k, obj ? obj[k] : 0.0, err)))
+            goto done;
+    }
+    for (int i = 0; i < 3 * n; i++)
+        if ((st = tg_lp_set_row_bounds(lp, i, TG_LP_FIXED, 0.0, 0.0, err)))
+            goto done;
+    if ((st = tg_lp_set_row_bounds(lp, 3 * n + m, TG_LP_FIXED, (double)m, (double)m, err)))
+        goto done;
+    if ((st = tg_lp_set_col_bounds(lp, m, maximise_t ? TG_LP_BOTH : TG_LP_FIXED, 0.0,
+                                   maximise_t ? 1.0 : 0.0, err)))
+        goto done;
+    if ((st = tg_lp_set_obj(lp, m, maximise_t ? 1.0 : 0.0, err)))
+        goto done;
+    if ((st = tg_lp_load_matrix(lp, nz, ri, ci, v, err)))
+        goto done;
+    tg_lp_params prm = {0};
+    prm.time_limit = time_limit;
+    prm.use_dual = 0;
+    prm.presolve = 1;
+    tg_lp_result res;
+    st = tg_lp_solve(lp, &prm, &res, err);
+    r->lp_solves++;
+    r->lp_seconds += res.seconds;
+    if (st)
+        goto done;
+    if (res.outcome == TG_LP_HIT_LIMIT) {
+        st = tg_error_set(err, TG_ERR_LIMIT, "self-stress LP: time or iteration limit reached");
+        goto done;
+    }
+    *feasible = res.outcome == TG_LP_OPTIMAL;
+    if (*feasible) {
+        for (int k = 0; k < m; k++)
+            w[k] = tg_lp_get_col(lp, k);
+        *t = tg_lp_get_col(lp, m);
+    } else {
+        *t = 0.0;
+    }
+done:
+    free(ri);
+    free(ci);
+    free(v);
+    tg_lp_free(lp);
+    return st;
+}
+
+/* Fabrication's stress: maximise the smallest cable tension with every cable tension in
+ * [t, 1] and struts compressed (<= 0). Tensions are forces, on the unit-direction rows. */
+static tg_status tension_lp(const geom *g, double time_limit, double *w, int *feasible,
+                            tg_stability *r, tg_error *err)
+{
+    int n = g->n, m = g->m;
+    int nc = m - g->n_struts;
+    tg_lp *lp = NULL;
+    tg_status st = tg_lp_new(&lp, 3 * n + nc, m + 1, 1, err);
+    if (st)
+        return st;
+    size_t nnz_max = (size_t)6 * m + 2 * (size_t)nc + 1;
+    int *ri = malloc(sizeof(int) * nnz_max), *ci = malloc(sizeof(int) * nnz_max);
+    double *v = malloc(sizeof(double) * nnz_max);
+    if (!ri || !ci || !v) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    int nz = 0, row = 3 * n;
+    for (int k = 0; k < m; k++) {
+        int strut = k < g->n_struts;
+        for (int c = 0; c < 3; c++) {
+            ri[nz] = 3 * g->mem[k].a + c, ci[nz] = k, v[nz++] = -g->e[3 * k + c];
+            ri[nz] = 3 * g->mem[k].b + c, ci[nz] = k, v[nz++] = g->e[3 * k + c];
+        }
+        if (strut) {
+            if ((st = tg_lp_set_col_bounds(lp, k, TG_LP_UPPER, 0.0, 0.0, err)))
+                goto done;
+        } else {
+            if ((st = tg_lp_set_col_bounds(lp, k, TG_LP_BOTH, 0.0, 1.0, err)))
+                goto done;
+            ri[nz] = row, ci[nz] = k, v[nz++] = 1.0;
+            ri[nz] = row, ci[nz] = m, v[nz++] = -1.0;
+            if ((st = tg_lp_set_row_bounds(lp, row, TG_LP_LOWER, 0.0, 0.0, err)))
+                goto done;
+            row++;
+        }
+    }
+    for (int i = 0; i < 3 * n; i++)
+        if ((st = tg_lp_set_row_bounds(lp, i, TG_LP_FIXED, 0.0, 0.0, err)))
+            goto done;
+    if ((st = tg_lp_set_col_bounds(lp, m, TG_LP_BOTH, 0.0, 1.0, err)) ||
+        (st = tg_lp_set_obj(lp, m, 1.0, err)) || (st = tg_lp_load_matrix(lp, nz, ri, ci, v, err)))
+        goto done;
+    tg_lp_params prm = {0};
+    prm.time_limit = time_limit;
+    prm.presolve = 1;
+    tg_lp_result res;
+    st = tg_lp_solve(lp, &prm, &res, err);
+    r->lp_solves++;
+    r->lp_seconds += res.seconds;
+    if (st)
+        goto done;
+    if (res.outcome == TG_LP_HIT_LIMIT) {
+        st = tg_error_set(err, TG_ERR_LIMIT, "tension LP: time or iteration limit reached");
+        goto done;
+    }
+    *feasible = res.outcome == TG_LP_OPTIMAL && res.objective > TG_TOL_STRESS_MARGIN;
+    if (*feasible)
+        for (int k = 0; k < m; k++)
+            w[k] = tg_lp_get_col(lp, k);
+done:
+    free(ri);
+    free(ci);
+    free(v);
+    tg_lp_free(lp);
+    return st;
+}
+
+/* ---- item 3: certificates of one stress ------------------------------------------ */
+
+/* Force density of member k from force w_k on the unit-direction row: w / length. */
+static void trivial_basis(const geom *g, double *t /* 3n x 6 */)
+{
+    size_t N = 3 * (size_t)g->n;
+    memset(t, 0, sizeof(double) * N * 6);
+    for (int i = 0; i < g->n; i++) {
+        const double *q = g->q + 3 * i;
+        for (int c = 0; c < 3; c++)
+            t[(size_t)c * N + 3 * (size_t)i + c] = 1.0;
+        /* rotation about axis a: a x q */
+        for (int a = 0; a < 3; a++) {
+            double ax[3] = {0, 0, 0};
+            ax[a] = 1.0;
+            double rq[3] = {ax[1] * q[2] - ax[2] * q[1], ax[2] * q[0] - ax[0] * q[2],
+                            ax[0] * q[1] - ax[1] * q[0]};
+            for (int c = 0; c < 3; c++)
+                t[(size_t)(3 + a) * N + 3 * (size_t)i + c] = rq[c];
+        }
+    }
+}
+
+typedef struct cert {
+    int super_stable, prestress_stable, conic_ok, nullity, flex_dim;
+    double omega_min, pre_min;
+} cert;
+
+static tg_status certify(const geom *g, const double *w, cert *c, tg_stability *r, tg_error *err)
+{
+    memset(c, 0, sizeof *c);
+    int n = g->n, m = g->m;
+    size_t N = 3 * (size_t)n;
+    tg_status st = TG_OK;
+    double t0 = tg_now();
+    double wmax = 0;
+    for (int k = 0; k < m; k++)
+        if (fabs(w[k]) > wmax)
+            wmax = fabs(w[k]);
+    char *use = calloc((size_t)m + 1, 1);
+    double *omega = calloc((size_t)n * (size_t)n, sizeof(double));
+    double *ev = malloc(sizeof(double) * (size_t)(n + 1));
+    double *z = NULL, *tb = NULL, *wy = NULL, *h = NULL;
+    if (!use || !omega || !ev) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    /* Stress matrix from force densities w_k / len_k (normalised units). */
+    double *fd = malloc(sizeof(double) * (size_t)(m + 1));
+    if (!fd) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int k = 0; k < m; k++) {
+        use[k] = fabs(w[k]) > TG_TOL_STRESS_ZERO * wmax;
+        fd[k] = use[k] ? w[k] / g->len[k] : 0.0;
+        int a = g->mem[k].a, b = g->mem[k].b;
+        omega[(size_t)a * n + a] += fd[k];
+        omega[(size_t)b * n + b] += fd[k];
+        omega[(size_t)a * n + b] -= fd[k];
+        omega[(size_t)b * n + a] -= fd[k];
+    }
+    if ((st = tg_la_sym_eig(n, omega, 0, ev, err))) {
+        free(fd);
+        goto done;
+    }
+    double emax = fmax(fabs(ev[0]), fabs(ev[n - 1]));
+    int nul = 0;
+    for (int i = 0; i < n; i++)
+        if (fabs(ev[i]) <= TG_TOL_EIG * emax)
+            nul++;
+    c->nullity = nul;
+    c->omega_min = emax > 0 ? ev[0] / emax : 0.0;
+    int psd = ev[0] >= -TG_TOL_EIG * emax;
+    /* Conic at infinity: no symmetric Q != 0 with e^T Q e = 0 for every stressed member. */
+    {
+        int ns = 0;
+        for (int k = 0; k < m; k++)
+            ns += use[k];
+        double *cm = malloc(sizeof(double) * (size_t)(ns > 0 ? ns : 1) * 6);
+        if (!cm) {
+            free(fd);
+            st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+            goto done;
+        }
+        int row = 0;
+        for (int k = 0; k < m; k++) {
+            if (!use[k])
+                continue;
+            const double *e = g->e + 3 * k;
+            double v6[6] = {e[0] * e[0], e[1] * e[1], e[2] * e[2], 2 * e[0] * e[1], 2 * e[0] * e[2],
+                            2 * e[1] * e[2]};
+            for (int j = 0; j < 6; j++)
+                cm[(size_t)j * ns + row] = v6[j];
+            row++;
+        }
+        int rk = 0;
+        st = ns >= 6 ? tg_la_orthonormal_basis(ns, 6, cm, 1e-9, &rk, err) : TG_OK;
+        free(cm);
+        if (st) {
+            free(fd);
+            goto done;
+        }
+        c->conic_ok = rk == 6;
+    }
+    c->super_stable = psd && nul == 4 && c->conic_ok && n >= 5;
+    /* Prestress: the form sum_k fd_k |y_a - y_b|^2 on flexes of the stressed bars that are
+     * orthogonal to the trivial motions. */
+    int dim = 0;
+    if ((st = bar_null_space(g, use, &z, &dim, err))) {
+        free(fd);
+        goto done;
+    }
+    tb = malloc(sizeof(double) * N * 6);
+    if (!tb) {
+        free(fd);
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    trivial_basis(g, tb);
+    int trank = 0;
+    if ((st = tg_la_orthonormal_basis((int)N, 6, tb, 1e-9, &trank, err))) {
+        free(fd);
+        goto done;
+    }
+    for (int j = 0; j < dim; j++) {
+        double *zj = z + (size_t)j * N;
+        for (int t = 0; t < trank; t++) {
+            const double *tt = tb + (size_t)t * N;
+            double dot = 0;
+            for (size_t i = 0; i < N; i++)
+                dot += tt[i] * zj[i];
+            for (size_t i = 0; i < N; i++)
+                zj[i] -= dot * tt[i];
+        }
+    }
+    int k2 = 0;
+    if (dim > 0 && (st = tg_la_orthonormal_basis((int)N, dim, z, 1e-6, &k2, err))) {
+        free(fd);
+        goto done;
+    }
+    c->flex_dim = k2;
+    if (k2 == 0) {
+        c->prestress_stable = 1;
+        c->pre_min = 1.0;
+    } else {
+        /* wy[k][j] = y_j(a) - y_j(b) projected... form H_ij = sum_k fd_k (dy_i . dy_j). */
+        h = calloc((size_t)k2 * (size_t)k2, sizeof(double));
+        wy = malloc(sizeof(double) * 3 * (size_t)k2);
+        if (!h || !wy) {
+            free(fd);
+            st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+            goto done;
+        }
+        for (int k = 0; k < m; k++) {
+            if (!use[k])
+                continue;
+            int a = g->mem[k].a, b = g->mem[k].b;
+            for (int j = 0; j < k2; j++)
+                for (int cc = 0; cc < 3; cc++)
+                    wy[3 * j + cc] = z[(size_t)j * N + 3 * (size_t)a + cc] -
+                                     z[(size_t)j * N + 3 * (size_t)b + cc];
+            for (int i = 0; i < k2; i++)
+                for (int j = i; j < k2; j++) {
+                    double dot = wy[3 * i] * wy[3 * j] + wy[3 * i + 1] * wy[3 * j + 1] +
+                                 wy[3 * i + 2] * wy[3 * j + 2];
+                    h[(size_t)j * k2 + i] += fd[k] * dot;
+                }
+        }
+        double *hv = malloc(sizeof(double) * (size_t)k2);
+        if (!hv) {
+            free(fd);
+            st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+            goto done;
+        }
+        st = tg_la_sym_eig(k2, h, 0, hv, err);
+        if (!st) {
+            /* Relative to the largest stiffness the stress gives any unit motion. */
+            double scale = emax > 0 ? emax : 1.0;
+            c->pre_min = hv[0] / scale;
+            c->prestress_stable = hv[0] > TG_TOL_EIG * scale;
+        }
+        free(hv);
+    }
+    free(fd);
+done:
+    r->la_seconds += tg_now() - t0;
+    free(use);
+    free(omega);
+    free(ev);
+    free(z);
+    free(tb);
+    free(wy);
+    free(h);
+    return st;
+}
+
+static int cert_better(const cert *a, const cert *b)
+{
+    int ra = a->super_stable ? 2 : a->prestress_stable ? 1 : 0;
+    int rb = b->super_stable ? 2 : b->prestress_stable ? 1 : 0;
+    if (ra != rb)
+        return ra > rb;
+    return a->pre_min > b->pre_min;
+}
+
+tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *opt,
+                             tg_stability *r, tg_error *err)
+{
+    tg_stability_options def = {0};
+    if (!opt)
+        opt = &def;
+    memset(r, 0, sizeof *r);
+    r->n_nodes = s->n_nodes;
+    r->n_members = tg_structure_n_members(s);
+    r->expected_rank = s->n_nodes >= 3 ? 3 * s->n_nodes - 6 : (s->n_nodes == 2 ? 1 : 0);
+    geom g = {0};
+    double *w = NULL, *best_w = NULL, *obj = NULL, *z = NULL;
+    tg_status st = first_order(s, opt, r, err);
+    if (st)
+        goto fail;
+    if (opt->first_order_only) {
+        r->cls = r->rigid ? TG_CLASS_RIGID : TG_CLASS_NOT_CERTIFIED;
+        return TG_OK;
+    }
+    if ((st = geom_build(&g, s, NULL, err)))
+        goto fail;
+    int m = g.m;
+    w = malloc(sizeof(double) * (size_t)(m + 1));
+    best_w = malloc(sizeof(double) * (size_t)(m + 1));
+    obj = malloc(sizeof(double) * (size_t)(m + 1));
+    if (!w || !best_w || !obj) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto fail;
+    }
+    /* Rank of R (all members). */
+    double t0 = tg_now();
+    int dim = 0;
+    if ((st = bar_null_space(&g, NULL, &z, &dim, err)))
+        goto fail;
+    free(z);
+    z = NULL;
+    r->la_seconds += tg_now() - t0;
+    r->rigidity_rank = 3 * g.n - dim;
+    r->stress_dim = m - r->rigidity_rank;
+    int feasible = 0;
+    double t = 0;
+    if ((st = stress_lp(&g, NULL, 1, opt->lp_time_limit, w, &t, &feasible, r, err)))
+        goto fail;
+    r->any_proper_stress = feasible;
+    r->stress_margin = feasible ? t : 0.0;
+    r->proper_stress = feasible && t > TG_TOL_STRESS_MARGIN;
+    r->rigid_rw = r->rigidity_rank == r->expected_rank && r->proper_stress;
+    r->disagree = r->rigid != r->rigid_rw;
+    if (opt->interrupt && *opt->interrupt) {
+        st = tg_error_set(err, TG_ERR_INTERRUPTED, "interrupted");
+        goto fail;
+    }
+    if (feasible) {
+        cert best, c;
+        if ((st = certify(&g, w, &best, r, err)))
+            goto fail;
+        memcpy(best_w, w, sizeof(double) * (size_t)m);
+        r->stresses_tried = 1;
+        /* Several independent stresses: try vertices for random objectives, and the mean
+         * of each with the max-min stress (an interior point of the proper cone). */
+        int extra = opt->extra_stresses > 0 ? opt->extra_stresses : 4;
+        if (r->stress_dim > 1 && !best.super_stable) {
+            uint64_t seed = opt->seed ^ 0x5eed5eedULL;
+            double *mean = malloc(sizeof(double) * (size_t)(m + 1));
+            if (!mean) {
+                st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+                goto fail;
+            }
+            memcpy(mean, w, sizeof(double) * (size_t)m);
+            for (int e = 0; e < extra && !best.super_stable; e++) {
+                tg_random_objective(&seed, m, obj);
+                int f2 = 0;
+                double t2 = 0;
+                st = stress_lp(&g, obj, 0, opt->lp_time_limit, w, &t2, &f2, r, err);
+                if (st) {
+                    free(mean);
+                    goto fail;
+                }
+                if (!f2)
+                    continue;
+                for (int k = 0; k < m; k++)
+                    mean[k] += w[k];
+                for (int pass = 0; pass < 2; pass++) {
+                    const double *cand = pass == 0 ? w : mean;
+                    if ((st = certify(&g, cand, &c, r, err))) {
+                        free(mean);
+                        goto fail;
+                    }
+                    r->stresses_tried++;
+                    if (cert_better(&c, &best)) {
+                        best = c;
+                        memcpy(best_w, cand, sizeof(double) * (size_t)m);
+                    }
+                }
+            }
+            free(mean);
+        }
+        r->super_stable = best.super_stable;
+        r->prestress_stable = best.prestress_stable || best.super_stable;
+        r->conic_ok = best.conic_ok;
+        r->omega_nullity = best.nullity;
+        r->omega_min_eig = best.omega_min;
+        r->prestress_min_eig = best.pre_min;
+        r->flex_dim = best.flex_dim;
+        /* Item 4: fabrication's stress when cables can all be kept taut. */
+        int f3 = 0;
+        if ((st = tension_lp(&g, opt->lp_time_limit, w, &f3, r, err)))
+            goto fail;
+        const double *src = f3 ? w : best_w;
+        r->stress = malloc(sizeof(double) * (size_t)(m + 1));
+        if (!r->stress) {
+            st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+            goto fail;
+        }
+        double cmax = 0;
+        for (int k = 0; k < m; k++) {
+            r->stress[k] = src[k] / g.len[k];
+            if (k >= g.n_struts && r->stress[k] > cmax)
+                cmax = r->stress[k];
+        }
+        if (cmax <= 0)
+            for (int k = 0; k < m; k++)
+                cmax = fmax(cmax, fabs(r->stress[k]));
+        for (int k = 0; k < m; k++)
+            r->stress[k] = cmax > 0 ? r->stress[k] / cmax : 0.0;
+    }
+    if (r->rigid)
+        r->cls = TG_CLASS_RIGID;
+    else if (r->super_stable)
+        r->cls = TG_CLASS_SUPER_STABLE;
+    else if (r->prestress_stable)
+        r->cls = TG_CLASS_PRESTRESS_STABLE;
+    else if (!r->any_proper_stress)
+        r->cls = TG_CLASS_UNSTABLE;
+    else
+        r->cls = TG_CLASS_NOT_CERTIFIED;
+    geom_free(&g);
+    free(w);
+    free(best_w);
+    free(obj);
+    return TG_OK;
+fail:
+    geom_free(&g);
+    free(w);
+    free(best_w);
+    free(obj);
+    free(z);
+    tg_stability_free(r);
+    return st;
+}

@@ -1,0 +1,117 @@
+/* stability.h: is a tensegrity stable? Paper Sec. 4.2 and 5.2, with the classical
+ * certificates beside it.
+ *
+ * In:  a validated tg_structure (pure or not).
+ * Out: tg_stability, the verdicts and numbers below. Arrays inside it (flex, stress) are
+ *      owned by the result; tg_stability_free releases them.
+ *
+ * 1. First-order (infinitesimal) rigidity, the paper's criterion (Sec. 5.2): variables d
+ *    in R^{3n}; Eq. 5 per member, cable e_ij.(d_i - d_j) <= 0, strut >= 0 (e_ij the unit
+ *    direction, which scales each row and changes no sign); Eq. 4 (sum d_i = 0,
+ *    sum q_i x d_i = 0 about the centroid); the box |d_k| <= 1; maximise g.d and -g.d for
+ *    a seeded random unit g. Unstable iff an LP value exceeds TG_TOL_FLEX; the flex d is
+ *    returned. Coordinates are q = (p - centroid) / l, l the bounding-box diagonal.
+ * 2. Roth-Whiteley: rank R = 3n - 6 (R the rigidity matrix) and a strictly proper
+ *    self-stress exists (LP: R^T w = 0, cables w >= t, struts -w >= t, sum |w| = m,
+ *    maximise t). If no non-zero sign-correct stress exists at all, Gordan's theorem gives
+ *    a motion that strictly shortens every cable and lengthens every strut: "unstable" is
+ *    then certified.
+ * 3. Connelly's certificates from a proper stress w: the stress matrix Omega (n x n) PSD
+ *    with nullity 4 and member directions on no conic at infinity -> super stable;
+ *    Omega (x) I_3 positive definite on the non-trivial flexes of the stressed bars ->
+ *    prestress stable. When the stress space has several dimensions, a few stresses are
+ *    tried (the max-min one, random vertices of the proper-stress polytope, their mean);
+ *    none certifying means "not certified", never "unstable".
+ * 4. The self-stress as force densities (force / length), struts then cables, scaled so
+ *    the largest cable is 1: the stress that maximises the smallest cable tension relative
+ *    to the largest (fabrication uses it: no cable near slack).
+ */
+#ifndef TG_STABILITY_H
+#define TG_STABILITY_H
+
+#include <stdint.h>
+#include "structure.h"
+
+typedef enum tg_stability_class {
+    TG_CLASS_RIGID,            /* first-order rigid (item 1) */
+    TG_CLASS_SUPER_STABLE,     /* item 3, Omega PSD, nullity 4, no conic at infinity */
+    TG_CLASS_PRESTRESS_STABLE, /* item 3, second-order form positive on flexes */
+    TG_CLASS_NOT_CERTIFIED,    /* a proper stress exists, no certificate found */
+    TG_CLASS_UNSTABLE          /* first-order flexible and no proper self-stress (certified) */
+} tg_stability_class;
+
+const char *tg_stability_class_name(tg_stability_class c);
+
+typedef struct tg_stability_options {
+    uint64_t seed;            /* objective g of the first-order LP */
+    int first_order_only;     /* skip items 2-4 */
+    int extra_stresses;       /* random stresses tried for item 3 (0 = default 4) */
+    double lp_time_limit;     /* seconds per LP solve, 0 = none */
+    tg_interrupt_flag *interrupt;
+} tg_stability_options;
+
+typedef struct tg_stability {
+    int n_nodes, n_members;
+    /* 1 */
+    int rigid;
+    double lp_value;  /* the larger of max g.d and max -g.d */
+    double flex_norm; /* max over nodes of |d_i| (normalised units), 0 when rigid */
+    double *flex;     /* 3n: the flex, in normalised coordinates; NULL when rigid */
+    /* 2 */
+    int rigidity_rank, expected_rank, stress_dim;
+    int any_proper_stress; /* a non-zero sign-correct self-stress exists */
+    int proper_stress;     /* a strictly proper self-stress exists */
+    double stress_margin;  /* max-min |w| with sum |w| = m: > 0 iff strictly proper */
+    int rigid_rw;
+    int disagree; /* items 1 and 2 disagree */
+    /* 3 */
+    int super_stable, prestress_stable, conic_ok;
+    int omega_nullity;
+    double omega_min_eig;     /* smallest eigenvalue of Omega / largest |eigenvalue| */
+    double prestress_min_eig; /* smallest eigenvalue of the form on flexes (relative) */
+    int flex_dim;             /* non-trivial flexes of the stressed bars */
+    int stresses_tried;
+    /* 4 */
+    double *stress; /* n_members force densities, largest cable = 1; NULL if none */
+    tg_stability_class cls;
+    /* cost */
+    int lp_solves;
+    double lp_seconds, la_seconds;
+} tg_stability;
+
+/* Run items 1-4 (or 1 only). TG_OK whatever the verdict; a status only when a call fails.
+ * `out` is overwritten (free it with tg_stability_free). */
+tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *opt,
+                             tg_stability *out, tg_error *err);
+void tg_stability_free(tg_stability *r);
+
+/* ---- the first-order LP as a reusable object (form-finding, simplification) ---------- */
+
+typedef struct tg_flex_lp tg_flex_lp;
+
+/* Build the LP of item 1 for s (normalised coordinates, box |d| <= 1). */
+tg_status tg_flex_lp_new(tg_flex_lp **out, const tg_structure *s, tg_error *err);
+void tg_flex_lp_free(tg_flex_lp *lp);
+
+/* Move the nodes (same connectivity): only coefficients change, the basis is kept.
+ * positions has 3n entries in the structure's own units. */
+tg_status tg_flex_lp_set_positions(tg_flex_lp *lp, const double *positions, tg_error *err);
+
+/* Switch member k's constraint off (its row becomes free) or on again. */
+tg_status tg_flex_lp_set_member_active(tg_flex_lp *lp, int member, int active, tg_error *err);
+
+/* Maximise g.d (g has 3n entries, any scale) subject to the LP; *value = g.d at the
+ * optimum, d (3n, may be NULL) the solution in normalised coordinates. A limit reached
+ * is TG_ERR_LIMIT. */
+tg_status tg_flex_lp_maximise(tg_flex_lp *lp, const double *g, double time_limit, double *value,
+                              double *d, tg_error *err);
+
+/* The normalisation used: q = (p - centroid) / scale. */
+void tg_flex_lp_normalisation(const tg_flex_lp *lp, double centroid[3], double *scale);
+int tg_flex_lp_solves(const tg_flex_lp *lp);
+double tg_flex_lp_seconds(const tg_flex_lp *lp);
+
+/* Unit random objective of length 3n from rng state *seed (advanced). */
+void tg_random_objective(uint64_t *seed, int n3, double *g);
+
+#endif

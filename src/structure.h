@@ -1,0 +1,77 @@
+/* structure.h: a tensegrity (P, T, C) as flat arrays, its validation and its design file.
+ *
+ * In:  a design file (JSON, format "tensegrity-design", version 1) or arrays built by code.
+ * Out: tg_structure with nodes[3*n] (x,y,z per node), struts[] and cables[] as 0-based
+ *      node pairs, the units string and the "meta" object kept as raw JSON text.
+ * Memory: a tg_structure owns its arrays; tg_structure_free releases them. Zero-initialise
+ *      a tg_structure before first use ({0}). Functions that fill one free what it held.
+ * Paper Sec. 4.1: a pure tensegrity has every node in exactly one strut and at most one
+ * member per node pair; tg_structure_validate checks this unless allow_impure is set
+ * (the truss variant of Sec. 6.2 needs nodes shared by struts).
+ */
+#ifndef TG_STRUCTURE_H
+#define TG_STRUCTURE_H
+
+#include "tg_status.h"
+
+typedef struct tg_pair {
+    int a, b;
+} tg_pair;
+
+typedef struct tg_structure {
+    int n_nodes;
+    double *nodes; /* 3 * n_nodes */
+    int n_struts;
+    tg_pair *struts;
+    int n_cables;
+    tg_pair *cables;
+    char units[16]; /* "" when the file has none */
+    char *meta;     /* JSON text of the meta object, or NULL */
+} tg_structure;
+
+typedef struct tg_validate_options {
+    int allow_impure; /* accept nodes in zero or several struts */
+} tg_validate_options;
+
+/* Members are numbered struts first, then cables: member k < n_struts is struts[k],
+ * otherwise cables[k - n_struts]. Stability results use this numbering. */
+static inline int tg_structure_n_members(const tg_structure *s) { return s->n_struts + s->n_cables; }
+tg_pair tg_structure_member(const tg_structure *s, int k);
+
+/* Allocate arrays for the given counts (contents zeroed); frees what s held. */
+tg_status tg_structure_alloc(tg_structure *s, int n_nodes, int n_struts, int n_cables,
+                             tg_error *err);
+void tg_structure_free(tg_structure *s);
+tg_status tg_structure_copy(tg_structure *dst, const tg_structure *src, tg_error *err);
+
+/* Strict checks of Sec. 4.1 plus sanity: finite coordinates, indices in range, no
+ * self-loop, no zero-length member (TG_TOL_ZERO_LENGTH of the bbox diagonal), no pair
+ * twice, no pair both strut and cable, each node in exactly one strut (unless impure). */
+tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options *opt,
+                                tg_error *err);
+
+/* 1 when every node is in exactly one strut. */
+int tg_structure_is_pure(const tg_structure *s);
+
+/* Bounding-box diagonal l and node centroid b. */
+double tg_structure_diagonal(const tg_structure *s);
+void tg_structure_centroid(const tg_structure *s, double b[3]);
+
+/* Parse and validate a design file from memory / from a path. `name` is used in messages. */
+tg_status tg_structure_parse(tg_structure *s, const char *text, size_t len, const char *name,
+                             const tg_validate_options *opt, tg_error *err);
+tg_status tg_structure_read(tg_structure *s, const char *path, const tg_validate_options *opt,
+                            tg_error *err);
+
+/* Serialise (round-trip exact doubles, one node per line). *out is malloc'd, caller frees. */
+tg_status tg_structure_to_json(const tg_structure *s, char **out, size_t *len, tg_error *err);
+/* Write atomically: a temporary file in the same folder, renamed over path. */
+tg_status tg_structure_write(const tg_structure *s, const char *path, tg_error *err);
+
+/* Set meta[key] = value_json (any JSON value as text), replacing an existing key. */
+tg_status tg_structure_meta_set(tg_structure *s, const char *key, const char *value_json,
+                                tg_error *err);
+/* The JSON text of meta[key] (malloc'd, caller frees) or NULL when absent. */
+char *tg_structure_meta_get(const tg_structure *s, const char *key);
+
+#endif

@@ -1,0 +1,52 @@
+/* util.h: small shared services: seeded random numbers, whole-file read, atomic write,
+ * growable text buffer, monotonic clock.
+ *
+ * Hand-written because each is a few lines and no Debian library offers exactly this:
+ * the generator is splitmix64 (public-domain algorithm by S. Vigna), chosen because its
+ * output is fully specified, so the same --seed gives the same bytes on every platform.
+ * Memory: tg_read_file returns a malloc'd, NUL-terminated buffer the caller frees;
+ * tg_buf owns its data until tg_buf_free.
+ */
+#ifndef TG_UTIL_H
+#define TG_UTIL_H
+
+#include <stdint.h>
+#include <stddef.h>
+#include "tg_status.h"
+
+typedef struct tg_rng {
+    uint64_t state;
+} tg_rng;
+
+void tg_rng_seed(tg_rng *r, uint64_t seed);
+uint64_t tg_rng_next(tg_rng *r);
+double tg_rng_uniform(tg_rng *r);            /* [0, 1) with 53 random bits */
+double tg_rng_range(tg_rng *r, double lo, double hi);
+double tg_rng_normal(tg_rng *r);             /* standard normal (Box-Muller) */
+uint64_t tg_rng_below(tg_rng *r, uint64_t n); /* uniform in [0, n), n > 0 */
+
+/* Read a whole file; refuses files above max_bytes (0 = 1 GiB). */
+tg_status tg_read_file(const char *path, size_t max_bytes, char **data, size_t *len,
+                       tg_error *err);
+/* Write data to a temporary file beside path, fsync, rename over path. On failure the old
+ * file at path (if any) is untouched and no temporary remains. */
+tg_status tg_write_file_atomic(const char *path, const void *data, size_t len, tg_error *err);
+
+typedef struct tg_buf {
+    char *data;
+    size_t len, cap;
+    int failed; /* an allocation failed: contents are incomplete */
+} tg_buf;
+
+void tg_buf_printf(tg_buf *b, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+void tg_buf_append(tg_buf *b, const char *s, size_t n);
+void tg_buf_free(tg_buf *b);
+
+/* Seconds from an arbitrary origin (CLOCK_MONOTONIC). */
+double tg_now(void);
+
+#endif
