@@ -344,6 +344,8 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
     glp_init_smcp(&parm);
     parm.msg_lev = GLP_MSG_OFF;
     parm.meth = params->use_dual ? GLP_DUALP : GLP_PRIMAL;
+    if (params->use_dual)
+        parm.r_test = GLP_RT_FLIP;
     parm.presolve = params->presolve ? GLP_ON : GLP_OFF;
     double tol = params->feas_tol > 0 ? params->feas_tol : TG_TOL_LP_FEAS;
     parm.tol_bnd = tol;

@@ -321,6 +321,10 @@ static tg_status first_order(const tg_structure *s, const tg_stability_options *
             st = tg_error_set(err, TG_ERR_INTERRUPTED, "interrupted");
             goto done;
         }
+        /* A flex settles the verdict: the second LP (for -g) is needed only to prove
+         * rigidity (Sec. 5.2: a flex s has g.s > 0 or -g.s > 0). */
+        if (best > TG_TOL_FLEX)
+            break;
         for (int k = 0; k < n3; k++)
             g[k] = -g[k];
     }
@@ -336,6 +340,7 @@ static tg_status first_order(const tg_structure *s, const tg_stability_options *
         }
     }
 done:
+    r->first_order_seconds = tg_flex_lp_seconds(f);
     r->lp_solves += tg_flex_lp_solves(f);
     r->lp_seconds += tg_flex_lp_seconds(f);
     tg_flex_lp_free(f);

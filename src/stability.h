@@ -75,6 +75,7 @@ typedef struct tg_stability {
     double *stress; /* n_members force densities, largest cable = 1; NULL if none */
     tg_stability_class cls;
     /* cost */
+    double first_order_seconds; /* item 1 alone (the paper's test) */
     int lp_solves;
     double lp_seconds, la_seconds;
 } tg_stability;

@@ -108,6 +108,7 @@ int cmd_check(int argc, char **argv)
         cJSON_AddBoolToObject(o, "disagree", r.disagree);
         cJSON_AddNumberToObject(o, "seed", (double)seed);
         cJSON_AddNumberToObject(o, "lp_solves", r.lp_solves);
+        cJSON_AddNumberToObject(o, "first_order_seconds", r.first_order_seconds);
         cJSON_AddNumberToObject(o, "lp_seconds", r.lp_seconds);
         cJSON_AddNumberToObject(o, "la_seconds", r.la_seconds);
         if (r.stress) {
