@@ -12,11 +12,12 @@
 void cmd_check_usage(void)
 {
     puts("usage: tensegrity check FILE.json [--criterion rigid|prestress|super] [--seed N]\n"
-         "                        [--allow-impure] [--json] [-q]\n"
+         "                        [--allow-impure] [--first-order-only] [--json] [-q]\n"
          "Tests stability: first-order rigidity by the LP of the paper (Sec. 5.2), the\n"
          "Roth-Whiteley cross-check, super and prestress stability from a self-stress.\n"
          "Exit 0 stable by the criterion (default prestress: first-order rigid or\n"
-         "prestress stable), 1 not stable, 2 invalid input.");
+         "prestress stable), 1 not stable, 2 invalid input.\n"
+         "--first-order-only runs the paper's LP alone (with --criterion rigid).");
 }
 
 static const char *yesno(int v) { return v ? "yes" : "no"; }
@@ -24,14 +25,15 @@ static const char *yesno(int v) { return v ? "yes" : "no"; }
 int cmd_check(int argc, char **argv)
 {
     const char *path = NULL, *criterion = "prestress";
-    int json = 0, quiet = 0, impure = 0;
+    int json = 0, quiet = 0, impure = 0, fo_only = 0;
     uint64_t seed = 1;
     for (int i = 1; i < argc; i++) {
         int r;
         if ((r = cli_string(argc, argv, &i, "--criterion", &criterion)) ||
             (r = cli_u64(argc, argv, &i, "--seed", &seed)) || (r = cli_flag(argv, &i, "--json", &json)) ||
             (r = cli_flag(argv, &i, "-q", &quiet)) ||
-            (r = cli_flag(argv, &i, "--allow-impure", &impure))) {
+            (r = cli_flag(argv, &i, "--allow-impure", &impure)) ||
+            (r = cli_flag(argv, &i, "--first-order-only", &fo_only))) {
             if (r < 0)
                 return EXIT_BAD;
             continue;
@@ -63,6 +65,12 @@ int cmd_check(int argc, char **argv)
     tg_stability_options so = {0};
     so.seed = seed;
     so.interrupt = &cli_interrupted;
+    so.first_order_only = fo_only;
+    if (fo_only && strcmp(criterion, "rigid") != 0) {
+        cli_error("check: --first-order-only decides only --criterion rigid");
+        tg_structure_free(&s);
+        return EXIT_BAD;
+    }
     cli_progress(quiet, "check: %d nodes, %d struts, %d cables", s.n_nodes, s.n_struts, s.n_cables);
     if (tg_stability_check(&s, &so, &r, &err)) {
         tg_structure_free(&s);
