@@ -136,6 +136,8 @@ int cmd_check(int argc, char **argv)
                tg_structure_is_pure(&s) ? " (pure tensegrity)" : " (not pure)");
         printf("  first-order rigid (paper, Sec. 5.2): %s   LP value %.3g (threshold %g)%s\n",
                yesno(r.rigid), r.lp_value, TG_TOL_FLEX, r.rigid ? "" : ", a flex exists");
+        if (fo_only)
+            goto summary;
         printf("  Roth-Whiteley: rank %d of %d, self-stresses %d, strictly proper stress %s -> %s\n",
                r.rigidity_rank, r.expected_rank, r.stress_dim, yesno(r.proper_stress),
                r.rigid_rw ? "rigid" : "not rigid");
@@ -150,7 +152,9 @@ int cmd_check(int argc, char **argv)
             printf("  no sign-correct self-stress exists: a motion shortens every cable and "
                    "lengthens every strut\n");
         }
-        printf("  stability class: %s\n", tg_stability_class_name(r.cls));
+    summary:
+        printf("  stability class: %s%s\n", tg_stability_class_name(r.cls),
+               fo_only && !r.rigid ? " (only the first-order test was run)" : "");
         printf("  stable by criterion '%s': %s\n", criterion, yesno(stable));
     }
     tg_stability_free(&r);
