@@ -39,6 +39,7 @@ typedef struct tg_lp_params {
                             long-step ratio test, which measured 20-40% faster here */
     int presolve;        /* 1: GLPK's LP presolver (drops the warm basis) */
     double feas_tol;     /* 0 = TG_TOL_LP_FEAS */
+    tg_interrupt_flag *interrupt; /* polled about every 0.25 s; raised -> TG_ERR_INTERRUPTED */
 } tg_lp_params;
 
 typedef struct tg_lp_result {

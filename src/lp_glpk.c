@@ -357,9 +357,27 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
     int it0 = glp_get_it_cnt(lp->p);
     double t0 = tg_now();
     int ret = 0;
-    tg_status st = guarded_simplex(lp, &parm, &ret, err);
-    if (st)
-        return st;
+    tg_status st;
+    /* With an interrupt flag, solve in slices of a quarter second: GLPK resumes from the
+     * basis it stopped at, so a slice costs one refactorisation and nothing else. */
+    for (;;) {
+        if (params->interrupt) {
+            double left = params->time_limit > 0 ? params->time_limit - (tg_now() - t0) : 1e9;
+            if (left <= 0) {
+                ret = GLP_ETMLIM;
+                break;
+            }
+            parm.tm_lim = left < 0.25 ? (int)(left * 1000.0) + 1 : 250;
+        }
+        if ((st = guarded_simplex(lp, &parm, &ret, err)))
+            return st;
+        if (!params->interrupt || ret != GLP_ETMLIM)
+            break;
+        if (*params->interrupt)
+            return tg_error_set(err, TG_ERR_INTERRUPTED, "interrupted during an LP solve");
+        /* later slices continue from the current basis, never from a presolved copy */
+        parm.presolve = GLP_OFF;
+    }
     if (ret == GLP_EBADB || ret == GLP_ESING || ret == GLP_ECOND) {
         /* The warm basis is unusable (a row was changed under it): restart cold. */
         glp_adv_basis(lp->p, 0);

@@ -118,6 +118,7 @@ static tg_status geom_build(geom *g, const tg_structure *s, const double *pos, t
 
 struct tg_flex_lp {
     tg_lp *lp;
+    tg_interrupt_flag *interrupt;
     const tg_structure *s;
     geom g;
     int solves;
@@ -254,6 +255,7 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
         return st;
     tg_lp_params prm = {0};
     prm.time_limit = time_limit;
+    prm.interrupt = f->interrupt;
     /* Box-bounded columns make every basis dual feasible after a bound flip, so the dual
      * simplex suits a cold start; a warm start after an objective change stays primal
      * feasible, so the primal simplex suits it. */
@@ -283,6 +285,8 @@ void tg_flex_lp_normalisation(const tg_flex_lp *f, double centroid[3], double *s
     *scale = f->g.l;
 }
 
+void tg_flex_lp_set_interrupt(tg_flex_lp *f, tg_interrupt_flag *flag) { f->interrupt = flag; }
+
 int tg_flex_lp_solves(const tg_flex_lp *f) { return f->solves; }
 double tg_flex_lp_seconds(const tg_flex_lp *f) { return f->seconds; }
 
@@ -293,6 +297,7 @@ static tg_status first_order(const tg_structure *s, const tg_stability_options *
     tg_status st = tg_flex_lp_new(&f, s, err);
     if (st)
         return st;
+    tg_flex_lp_set_interrupt(f, opt->interrupt);
     int n3 = 3 * s->n_nodes;
     double *g = malloc(sizeof(double) * (size_t)n3);
     double *d = malloc(sizeof(double) * (size_t)n3);
@@ -418,7 +423,8 @@ done:
  * sum |w| = m (signs fixed by bounds), 0 <= t. Forces w live on the unit-direction rows.
  * outcome INFEASIBLE: no non-zero proper stress. `use` restricts members (NULL = all). */
 static tg_status stress_lp(const geom *g, const double *obj, int maximise_t, double time_limit,
-                           double *w, double *t, int *feasible, tg_stability *r, tg_error *err)
+                           tg_interrupt_flag *intr, double *w, double *t, int *feasible,
+                           tg_stability *r, tg_error *err)
 {
     int n = g->n, m = g->m;
     tg_lp *lp = NULL;
@@ -467,6 +473,7 @@ static tg_status stress_lp(const geom *g, const double *obj, int maximise_t, dou
     prm.time_limit = time_limit;
     prm.use_dual = 0;
     prm.presolve = 1;
+    prm.interrupt = intr;
     tg_lp_result res;
     st = tg_lp_solve(lp, &prm, &res, err);
     r->lp_solves++;
@@ -495,8 +502,8 @@ done:
 
 /* Fabrication's stress: maximise the smallest cable tension with every cable tension in
  * [t, 1] and struts compressed (<= 0). Tensions are forces, on the unit-direction rows. */
-static tg_status tension_lp(const geom *g, double time_limit, double *w, int *feasible,
-                            tg_stability *r, tg_error *err)
+static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag *intr, double *w,
+                            int *feasible, tg_stability *r, tg_error *err)
 {
     int n = g->n, m = g->m;
     int nc = m - g->n_struts;
@@ -540,6 +547,7 @@ static tg_status tension_lp(const geom *g, double time_limit, double *w, int *fe
     tg_lp_params prm = {0};
     prm.time_limit = time_limit;
     prm.presolve = 1;
+    prm.interrupt = intr;
     tg_lp_result res;
     st = tg_lp_solve(lp, &prm, &res, err);
     r->lp_solves++;
@@ -809,7 +817,7 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
     r->stress_dim = m - r->rigidity_rank;
     int feasible = 0;
     double t = 0;
-    if ((st = stress_lp(&g, NULL, 1, opt->lp_time_limit, w, &t, &feasible, r, err)))
+    if ((st = stress_lp(&g, NULL, 1, opt->lp_time_limit, opt->interrupt, w, &t, &feasible, r, err)))
         goto fail;
     r->any_proper_stress = feasible;
     r->stress_margin = feasible ? t : 0.0;
@@ -841,7 +849,7 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
                 tg_random_objective(&seed, m, obj);
                 int f2 = 0;
                 double t2 = 0;
-                st = stress_lp(&g, obj, 0, opt->lp_time_limit, w, &t2, &f2, r, err);
+                st = stress_lp(&g, obj, 0, opt->lp_time_limit, opt->interrupt, w, &t2, &f2, r, err);
                 if (st) {
                     free(mean);
                     goto fail;
@@ -874,7 +882,7 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
         r->flex_dim = best.flex_dim;
         /* Item 4: fabrication's stress when cables can all be kept taut. */
         int f3 = 0;
-        if ((st = tension_lp(&g, opt->lp_time_limit, w, &f3, r, err)))
+        if ((st = tension_lp(&g, opt->lp_time_limit, opt->interrupt, w, &f3, r, err)))
             goto fail;
         const double *src = f3 ? w : best_w;
         r->stress = malloc(sizeof(double) * (size_t)(m + 1));

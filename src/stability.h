@@ -107,6 +107,9 @@ tg_status tg_flex_lp_set_member_active(tg_flex_lp *lp, int member, int active, t
 tg_status tg_flex_lp_maximise(tg_flex_lp *lp, const double *g, double time_limit, double *value,
                               double *d, tg_error *err);
 
+/* Poll `flag` during solves (NULL: never interrupted). */
+void tg_flex_lp_set_interrupt(tg_flex_lp *lp, tg_interrupt_flag *flag);
+
 /* The normalisation used: q = (p - centroid) / scale. */
 void tg_flex_lp_normalisation(const tg_flex_lp *lp, double centroid[3], double *scale);
 int tg_flex_lp_solves(const tg_flex_lp *lp);

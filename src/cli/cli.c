@@ -68,7 +68,7 @@ void cli_progress(int quiet, const char *fmt, ...)
 int cli_fail(const tg_error *err)
 {
     if (err->status == TG_ERR_INTERRUPTED) {
-        cli_error("interrupted: %s; no output was written", err->msg);
+        cli_error("stopped by a signal (%s); no output was written", err->msg);
         return EXIT_INTERRUPTED;
     }
     cli_error("%s", err->msg);
