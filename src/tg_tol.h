@@ -42,4 +42,15 @@
  * unstressed (they do not count as bars in the prestress test). */
 #define TG_TOL_STRESS_ZERO 1e-9
 
+/* ---- fabrication (fabrication/fab.h): physical lengths in metres, angles in radians -- */
+
+/* A tube's reference line is the design's +z projected on the plane normal to the axis;
+ * when that projection is shorter than this (axis within ~5.7 degrees of z) the design's
+ * +x is projected instead, so the reference direction is never ill-conditioned. */
+#define TG_FAB_REF_MIN_SIN 0.1
+
+/* sin(theta) of a cable almost along its tube's axis is clamped to this so the hole
+ * offset r/tan(theta) stays finite; such a hole is reported as an insertion hazard. */
+#define TG_FAB_MIN_SIN 1e-6
+
 #endif

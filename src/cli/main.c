@@ -6,12 +6,16 @@
 
 int cmd_check(int argc, char **argv);
 void cmd_check_usage(void);
+int cmd_fab(int argc, char **argv);
+void cmd_fab_usage(void);
 int cmd_gen(int argc, char **argv);
 void cmd_gen_usage(void);
 
 static const cli_cmd commands[] = {
     {"check", "test stability (first-order LP, Roth-Whiteley, prestress, super)", cmd_check,
      cmd_check_usage},
+    {"fab", "fabrication plan: holes, angles, cut lengths, labels, hazards, BOM", cmd_fab,
+     cmd_fab_usage},
     {"gen", "generate a classic structure (prism, icosahedron) or a random test one", cmd_gen,
      cmd_gen_usage},
 };

@@ -1,0 +1,269 @@
+/* cmd_fab.c: `tensegrity fab DESIGN.json -o DIR` - the fabrication plan of fab.h:
+ * stability verdict, plan and checks, output folder, summary. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../stability.h"
+#include "../tg_json.h"
+#include "../util.h"
+#include "cli.h"
+#include "fab.h"
+
+void cmd_fab_usage(void)
+{
+    tg_fab_parts d;
+    tg_fab_parts_default(&d);
+    printf("usage: tensegrity fab DESIGN.json -o DIR [parts options] [--force] [--json] [-q]\n"
+           "Computes holes, insertion angles, tube and cable cut lengths, tensions, labels and\n"
+           "length groups for a stable design, checks the hazards, and writes DIR/\n"
+           "fabrication.json, struts.csv, cables.csv, holes.csv, bom.csv, report.txt (all at\n"
+           "once: DIR is replaced only on success, and only if empty or a previous output).\n"
+           "Lengths take units (60mm, 2.3m, 0.5in, 6cm, 2ft; a plain number is metres);\n"
+           "other values are SI numbers. Defaults: a build like the paper's (Sec. 6.1).\n"
+           "  --scale L            length of one design unit (default: the design's \"units\")\n"
+           "  --height H           scale so the design's z extent is H (instead of --scale)\n"
+           "  --tube-od L          tube outer diameter (%gmm)\n"
+           "  --tube-wall L        tube wall thickness, for the mass (%gmm)\n"
+           "  --tube-density X     kg/m^3 (%g, stainless steel)\n"
+           "  --cable-d L          cable diameter (%gmm)\n"
+           "  --cable-modulus X    effective modulus of the cable, Pa (%g)\n"
+           "  --cable-area X       metallic area, m^2 (default %.2f x pi d^2/4, 7x19 rope)\n"
+           "  --hole-d L           hole diameter (%gmm)\n"
+           "  --terminal-allowance L  per end, hole point to the start of the wire (%gmm)\n"
+           "  --loop-allowance L   per end, wire consumed by a crimped loop (%gmm)\n"
+           "  --edge-distance L    material between a hole's edge and the tube end (%gmm)\n"
+           "  --min-ligament L     material between two holes of one end (%gmm)\n"
+           "  --min-insertion DEG  smallest insertion angle to the tube axis (%g)\n"
+           "  --clearance L        margin for cable-tube and tube-tube contact (%gmm)\n"
+           "  --pretension N       tension of the most loaded cable, newtons (%g)\n"
+           "  --length-bin L       cut lengths within L form one length group (%gmm)\n"
+           "  --force              fabricate a design that is not certified stable\n"
+           "  --seed N             seed of the stability check (1)\n"
+           "Exit 0 no hazard, 1 hazards (outputs written, hazards listed first), 2 invalid\n"
+           "input or a design not certified stable without --force (nothing written).\n",
+           d.tube_od * 1e3, d.tube_wall * 1e3, d.tube_density, d.cable_d * 1e3, d.cable_modulus,
+           TG_FAB_FILL_FACTOR, d.hole_d * 1e3, d.terminal_allowance * 1e3,
+           d.loop_allowance * 1e3, d.edge_distance * 1e3, d.min_ligament * 1e3,
+           d.min_insertion_deg, d.clearance * 1e3, d.pretension, d.length_bin * 1e3);
+}
+
+/* A length option: 1 on a match, -1 on a bad value (printed), 0 otherwise. */
+static int opt_length(int argc, char **argv, int *i, const char *name, double *out, int *seen)
+{
+    const char *v = NULL;
+    int r = cli_string(argc, argv, i, name, &v);
+    if (r <= 0)
+        return r;
+    tg_error err = {0};
+    if (tg_fab_parse_length(v, out, &err)) {
+        cli_error("option %s: %s", name, err.msg);
+        return -1;
+    }
+    if (seen)
+        *seen = 1;
+    return 1;
+}
+
+/* The design's name: meta.name when it is a string, else the file name without folder
+ * and extension. Caller frees. */
+static char *design_name(const tg_structure *s, const char *path)
+{
+    char *m = tg_structure_meta_get(s, "name");
+    if (m) {
+        cJSON *v = cJSON_Parse(m);
+        free(m);
+        char *r = v && cJSON_IsString(v) ? strdup(v->valuestring) : NULL;
+        cJSON_Delete(v);
+        if (r)
+            return r;
+    }
+    const char *b = strrchr(path, '/');
+    b = b ? b + 1 : path;
+    char *r = strdup(b);
+    char *dot = r ? strrchr(r, '.') : NULL;
+    if (dot && dot != r)
+        *dot = 0;
+    return r;
+}
+
+int cmd_fab(int argc, char **argv)
+{
+    const char *path = NULL, *outdir = NULL;
+    int json = 0, quiet = 0, force = 0, have_scale = 0, have_height = 0;
+    double height = 0;
+    uint64_t seed = 1;
+    tg_fab_parts parts;
+    tg_fab_parts_default(&parts);
+    for (int i = 1; i < argc; i++) {
+        int r;
+        if ((r = cli_string(argc, argv, &i, "-o", &outdir)) ||
+            (r = opt_length(argc, argv, &i, "--scale", &parts.scale, &have_scale)) ||
+            (r = opt_length(argc, argv, &i, "--height", &height, &have_height)) ||
+            (r = opt_length(argc, argv, &i, "--tube-od", &parts.tube_od, NULL)) ||
+            (r = opt_length(argc, argv, &i, "--tube-wall", &parts.tube_wall, NULL)) ||
+            (r = cli_double(argc, argv, &i, "--tube-density", &parts.tube_density)) ||
+            (r = opt_length(argc, argv, &i, "--cable-d", &parts.cable_d, NULL)) ||
+            (r = cli_double(argc, argv, &i, "--cable-modulus", &parts.cable_modulus)) ||
+            (r = cli_double(argc, argv, &i, "--cable-area", &parts.cable_area)) ||
+            (r = opt_length(argc, argv, &i, "--hole-d", &parts.hole_d, NULL)) ||
+            (r = opt_length(argc, argv, &i, "--terminal-allowance", &parts.terminal_allowance,
+                            NULL)) ||
+            (r = opt_length(argc, argv, &i, "--loop-allowance", &parts.loop_allowance, NULL)) ||
+            (r = opt_length(argc, argv, &i, "--edge-distance", &parts.edge_distance, NULL)) ||
+            (r = opt_length(argc, argv, &i, "--min-ligament", &parts.min_ligament, NULL)) ||
+            (r = cli_double(argc, argv, &i, "--min-insertion", &parts.min_insertion_deg)) ||
+            (r = opt_length(argc, argv, &i, "--clearance", &parts.clearance, NULL)) ||
+            (r = cli_double(argc, argv, &i, "--pretension", &parts.pretension)) ||
+            (r = opt_length(argc, argv, &i, "--length-bin", &parts.length_bin, NULL)) ||
+            (r = cli_u64(argc, argv, &i, "--seed", &seed)) ||
+            (r = cli_flag(argv, &i, "--force", &force)) ||
+            (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
+            if (r < 0)
+                return EXIT_BAD;
+            continue;
+        }
+        if (argv[i][0] == '-' && argv[i][1]) {
+            cli_error("fab: unknown option %s (see tensegrity help fab)", argv[i]);
+            return EXIT_BAD;
+        }
+        if (path) {
+            cli_error("fab: one design file expected, got '%s' and '%s'", path, argv[i]);
+            return EXIT_BAD;
+        }
+        path = argv[i];
+    }
+    if (!path) {
+        cli_error("fab: no design file given");
+        return EXIT_BAD;
+    }
+    if (!outdir || !*outdir) {
+        cli_error("fab: no output folder given (-o DIR)");
+        return EXIT_BAD;
+    }
+    if (have_scale && have_height) {
+        cli_error("fab: give --scale or --height, not both");
+        return EXIT_BAD;
+    }
+    tg_error err = {0};
+    tg_structure s = {0};
+    if (tg_structure_read(&s, path, NULL, &err))
+        return cli_fail(&err);
+    int rc = EXIT_BAD;
+    char *name = NULL;
+    tg_stability r = {0};
+    tg_fab_plan plan = {0};
+    if (have_height) {
+        double zmin = INFINITY, zmax = -INFINITY;
+        for (int i = 0; i < s.n_nodes; i++) {
+            zmin = fmin(zmin, s.nodes[3 * i + 2]);
+            zmax = fmax(zmax, s.nodes[3 * i + 2]);
+        }
+        if (!(zmax - zmin > 0) || !(height > 0)) {
+            cli_error("fab: --height needs a positive height and a design with a z extent "
+                      "(z spans %g design units)",
+                      zmax - zmin);
+            goto out;
+        }
+        parts.scale = height / (zmax - zmin);
+    } else if (!have_scale) {
+        parts.scale = tg_fab_unit_metres(s.units);
+        if (parts.scale <= 0) {
+            cli_error("fab: %s: design units '%s' are not a length unit (mm, cm, m, in, ft); "
+                      "give --scale or --height",
+                      path, s.units);
+            goto out;
+        }
+    }
+    if (tg_fab_parts_validate(&parts, &err)) {
+        cli_error("fab: %s", err.msg);
+        goto out;
+    }
+    name = design_name(&s, path);
+    cli_progress(quiet, "fab: %s: %d nodes, %d struts, %d cables; checking stability", path,
+                 s.n_nodes, s.n_struts, s.n_cables);
+    tg_stability_options so = {0};
+    so.seed = seed;
+    so.interrupt = &cli_interrupted;
+    double t0 = tg_now();
+    if (tg_stability_check(&s, &so, &r, &err)) {
+        rc = cli_fail(&err);
+        goto out;
+    }
+    double t_stab = tg_now() - t0;
+    int certified = r.cls == TG_CLASS_RIGID || r.cls == TG_CLASS_SUPER_STABLE ||
+                    r.cls == TG_CLASS_PRESTRESS_STABLE;
+    if (!certified && !force) {
+        cli_error("fab: %s is not certified stable (class %s): refusing to fabricate it; "
+                  "nothing written (--force to fabricate anyway)",
+                  path, tg_stability_class_name(r.cls));
+        goto out;
+    }
+    cli_progress(quiet, "fab: %s (%.2fs); planning holes and lengths",
+                 tg_stability_class_name(r.cls), t_stab);
+    t0 = tg_now();
+    if (tg_fab_plan_build(&s, r.stress, certified, &parts, &plan, &err)) {
+        rc = cli_fail(&err);
+        goto out;
+    }
+    double t_plan = tg_now() - t0;
+    tg_fab_source src = {path, name, tg_stability_class_name(r.cls), force};
+    t0 = tg_now();
+    if (tg_fab_write_dir(&plan, &src, outdir, &err)) {
+        rc = cli_fail(&err);
+        goto out;
+    }
+    double t_write = tg_now() - t0;
+    cli_progress(quiet, "fab: plan %.3fs, write %.3fs; %d hazards; wrote %s", t_plan, t_write,
+                 plan.n_hazards, outdir);
+    rc = plan.n_hazards ? EXIT_NO : 0;
+    if (json) {
+        cJSON *o = cJSON_CreateObject();
+        cJSON_AddStringToObject(o, "design", path);
+        cJSON_AddStringToObject(o, "output", outdir);
+        cJSON_AddStringToObject(o, "stability_class", tg_stability_class_name(r.cls));
+        cJSON_AddBoolToObject(o, "certified", certified);
+        cJSON_AddBoolToObject(o, "forced", force);
+        cJSON_AddNumberToObject(o, "n_struts", plan.n_struts);
+        cJSON_AddNumberToObject(o, "n_cables", plan.n_cables);
+        cJSON_AddNumberToObject(o, "n_holes", plan.n_holes);
+        cJSON_AddNumberToObject(o, "n_groups", plan.n_groups);
+        cJSON_AddNumberToObject(o, "n_hazards", plan.n_hazards);
+        cJSON *hz = cJSON_AddArrayToObject(o, "hazards");
+        for (int k = 0; k < plan.n_hazards; k++) {
+            cJSON *x = cJSON_CreateObject();
+            cJSON_AddStringToObject(x, "kind", tg_fab_hazard_name(plan.hazards[k].kind));
+            cJSON_AddStringToObject(x, "severity",
+                                    tg_fab_severity_name(plan.hazards[k].severity));
+            cJSON_AddStringToObject(x, "message", plan.hazards[k].message);
+            cJSON_AddItemToArray(hz, x);
+        }
+        cJSON_AddNumberToObject(o, "tube_total_mm", plan.bom.tube_m * 1e3);
+        cJSON_AddNumberToObject(o, "tube_mass_kg", plan.bom.tube_kg);
+        cJSON_AddNumberToObject(o, "cable_total_mm", plan.bom.cable_m * 1e3);
+        cJSON_AddNumberToObject(o, "stability_seconds", t_stab);
+        cJSON_AddNumberToObject(o, "plan_seconds", t_plan);
+        cJSON_AddNumberToObject(o, "write_seconds", t_write);
+        cJSON_AddNumberToObject(o, "exit", rc);
+        char *t = cJSON_Print(o);
+        if (t)
+            puts(t);
+        free(t);
+        cJSON_Delete(o);
+    } else {
+        for (int k = 0; k < plan.n_hazards; k++)
+            printf("%s %s: %s\n", tg_fab_severity_name(plan.hazards[k].severity),
+                   tg_fab_hazard_name(plan.hazards[k].kind), plan.hazards[k].message);
+        printf("%s: %d tubes (%.3f m, %.2f kg), %d cables (%.3f m cut, %d length groups), %d "
+               "holes; %d hazard(s)\nwrote %s (read %s/report.txt first)\n",
+               path, plan.n_struts, plan.bom.tube_m, plan.bom.tube_kg, plan.n_cables,
+               plan.bom.cable_m, plan.n_groups, plan.n_holes, plan.n_hazards, outdir, outdir);
+    }
+out:
+    tg_fab_plan_free(&plan);
+    tg_stability_free(&r);
+    tg_structure_free(&s);
+    free(name);
+    return rc;
+}
