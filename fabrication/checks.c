@@ -3,8 +3,8 @@
  *  - not_certified (error): the caller's stability verdict is "not certified".
  *  - slack_cable (error): force density <= TG_TOL_STRESS_ZERO (largest cable = 1).
  *  - cable_too_short (error): in-situ length minus the two terminal allowances <= 0.
- *  - hole_beyond_end (warning): the hole centre lies beyond the node (theta > 90
- *    degrees); the tube is extended to keep the edge distance.
+ *  - hole_beyond_end (warning): the hole centre lies beyond the node by more than
+ *    TG_FAB_LENGTH_EPS (theta > 90 degrees); the tube is extended to keep the edge distance.
  *  - hole_clash (error): two holes of one tube end closer than min_ligament, outline to
  *    outline. Measured on the unrolled surface (axial x circumferential arc), each hole
  *    an ellipse of semi-axes elongated/2 (axial) and hole_d/2, the ligament the centre
@@ -198,7 +198,7 @@ tg_status tg_fab_run_checks(tg_fab_plan *p, tg_error *err)
         for (int a = h0; a < h1; a++) {
             const tg_fab_hole *x = &p->holes[a];
             const char *cl = p->cables[x->cable].label, end = x->end ? 'B' : 'A';
-            if (x->from_node < 0 &&
+            if (x->from_node < -TG_FAB_LENGTH_EPS &&
                 (st = push(&L, TG_FAB_HOLE_BEYOND_END, TG_FAB_WARNING, k, -1, x->cable, -1, a, -1,
                            x->from_node, 0, err,
                            "%s-%c: the hole of %s lies %.1f mm beyond the node (cable at %.1f deg "

@@ -100,7 +100,9 @@ tg_status tg_fab_parts_validate(const tg_fab_parts *p, tg_error *err);
 tg_status tg_fab_parse_length(const char *text, double *metres, tg_error *err);
 
 /* Format metres in unit ("mm", "cm", "m", "in" or "ft") as the shortest text that parses
- * back to the same double (e.g. "60mm"). buf holds at least 48 bytes. */
+ * back to the same double (e.g. "60mm"); when no text can (a unit conversion maps a
+ * coarser grid of doubles onto a finer one), the text that parses back closest, within
+ * an ulp or two. buf holds at least 48 bytes. */
 tg_status tg_fab_format_length(double metres, const char *unit, char *buf, size_t size,
                                tg_error *err);
 

@@ -85,16 +85,27 @@ tg_status tg_fab_format_length(double metres, const char *unit, char *buf, size_
         cands[2 * k - 1] = up;
         cands[2 * k] = down;
     }
+    double best = cands[0], best_err = INFINITY;
     for (int prec = 1; prec <= 17; prec++)
         for (int c = 0; c < 9; c++) {
             char t[40];
             snprintf(t, sizeof t, "%.*g", prec, cands[c]);
-            if (to_metres(u, strtod(t, NULL)) == metres) {
+            /* plain decimals for workshop-sized numbers: "60mm", not "6e+01mm" */
+            if (strchr(t, 'e') && fabs(cands[c]) >= 1e-4 && fabs(cands[c]) < 1e15)
+                continue;
+            double e = fabs(to_metres(u, strtod(t, NULL)) - metres);
+            if (e == 0) {
                 snprintf(buf, size, "%s%s", t, u->name);
                 return TG_OK;
             }
+            if (prec == 17 && e < best_err) {
+                best_err = e;
+                best = cands[c];
+            }
         }
-    snprintf(buf, size, "%.17g%s", v0, u->name);
+    /* No text reaches `metres` exactly (the conversion maps a coarser grid of doubles
+     * onto a finer one): the closest, within an ulp or two. */
+    snprintf(buf, size, "%.17g%s", best, u->name);
     return TG_OK;
 }
 

@@ -49,6 +49,11 @@
  * +x is projected instead, so the reference direction is never ill-conditioned. */
 #define TG_FAB_REF_MIN_SIN 0.1
 
+/* Physical lengths (metres) below this count as zero: a hole centre within it of the
+ * node is not "beyond the node". A nanometre is far below any machining and far above
+ * the rounding of metre-scale coordinates (~1e-16 m). */
+#define TG_FAB_LENGTH_EPS 1e-9
+
 /* sin(theta) of a cable almost along its tube's axis is clamped to this so the hole
  * offset r/tan(theta) stays finite; such a hole is reported as an insertion hazard. */
 #define TG_FAB_MIN_SIN 1e-6
