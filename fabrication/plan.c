@@ -292,8 +292,10 @@ tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int cer
             const tg_fab_hole *hl = &out->holes[c->hole[e]];
             /* Distance from the node to its hole along the cable: r / sin(theta). */
             off += v3_dist(hl->pos, &P[3 * c->node[e]]);
-            snprintf(c->end_label[e], sizeof c->end_label[e], "%s \xe2\x86\x92 %s-%c", c->label,
+            char lab[sizeof c->end_label[e]];
+            snprintf(lab, sizeof lab, "%s \xe2\x86\x92 %s-%c", out->cables[k].label,
                      out->struts[c->strut[e]].label, c->end[e] ? 'B' : 'A');
+            memcpy(c->end_label[e], lab, sizeof lab);
         }
         /* Signed: holes that would pass each other give a negative length (a hazard). */
         c->in_situ = c->length - off;
