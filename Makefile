@@ -24,7 +24,7 @@ endif
 CFLAGS_ALL += $(CFLAGS)
 CXXFLAGS_ALL += $(CXXFLAGS)
 
-LIBS := -lglpk -lcjson -llapacke -llapack -lblas -lm
+LIBS := -lhpdf -lglpk -lcjson -llapacke -llapack -lblas -lm
 EXTRA_LIBS ?=
 LDLIBS_ALL = $(EXTRA_LIBS) $(LIBS) -lstdc++ -lpthread
 

@@ -244,13 +244,16 @@ tg_status tg_fab_render_bom_csv(const tg_fab_plan *p, char **out, tg_error *err)
 tg_status tg_fab_render_report(const tg_fab_plan *p, const tg_fab_source *src, char **out,
                                tg_error *err);
 
-/* Write fabrication.json, struts.csv, cables.csv, holes.csv, bom.csv and report.txt into
- * a fresh temporary folder beside dir, then rename it to dir. An existing dir is replaced
+struct tg_fab_print_options; /* print.h */
+
+/* Write fabrication.json, struts.csv, cables.csv, holes.csv, bom.csv and report.txt (and,
+ * when print is not NULL and enabled, cut-sheets.pdf, labels.pdf and preview.glb of
+ * print.h) into a fresh temporary folder beside dir, then rename it to dir. An existing dir is replaced
  * only on success, and only when it is empty or a previous output (it holds
  * fabrication.json and no sub-folder); anything else is TG_ERR_INVALID, so a mistyped
  * -o never deletes a user's files. On failure nothing at dir changes and no temporary
  * remains. */
 tg_status tg_fab_write_dir(const tg_fab_plan *p, const tg_fab_source *src, const char *dir,
-                           tg_error *err);
+                           const struct tg_fab_print_options *print, tg_error *err);
 
 #endif

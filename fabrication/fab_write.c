@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "fab.h"
+#include "print.h"
 #include "tg_json.h"
 #include "util.h"
 
@@ -374,7 +375,9 @@ tg_status tg_fab_render_report(const tg_fab_plan *p, const tg_fab_source *src, c
 /* ---- the atomic folder ------------------------------------------------------------- */
 
 static const char *const OUTPUTS[] = {"fabrication.json", "struts.csv", "cables.csv",
-                                      "holes.csv", "bom.csv", "report.txt"};
+                                      "holes.csv",        "bom.csv",    "report.txt",
+                                      "cut-sheets.pdf",   "labels.pdf", "preview.glb"};
+#define N_PLAN_OUTPUTS 6
 #define N_OUTPUTS (sizeof OUTPUTS / sizeof OUTPUTS[0])
 
 /* Remove a folder holding only regular files (ours); best effort on cleanup paths. */
@@ -454,7 +457,7 @@ static int check_target(const char *dir, tg_error *err)
 }
 
 tg_status tg_fab_write_dir(const tg_fab_plan *p, const tg_fab_source *src, const char *dir,
-                           tg_error *err)
+                           const tg_fab_print_options *print, tg_error *err)
 {
     if (!dir || !*dir)
         return tg_error_set(err, TG_ERR_INVALID, "no output folder given");
@@ -464,6 +467,8 @@ tg_status tg_fab_write_dir(const tg_fab_plan *p, const tg_fab_source *src, const
     char *target = malloc(dl + 1), *tmp = malloc(dl + 32), *old = malloc(dl + 32);
     char *path = malloc(dl + 64);
     char *texts[N_OUTPUTS] = {0};
+    size_t lens[N_OUTPUTS] = {0};
+    const size_t n_out = print && print->enabled ? N_OUTPUTS : N_PLAN_OUTPUTS;
     tg_status st = TG_OK;
     if (!target || !tmp || !old || !path) {
         st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
@@ -484,6 +489,15 @@ tg_status tg_fab_write_dir(const tg_fab_plan *p, const tg_fab_source *src, const
         (st = tg_fab_render_bom_csv(p, &texts[4], err)) ||
         (st = tg_fab_render_report(p, src, &texts[5], err)))
         goto out;
+    for (size_t k = 0; k < N_PLAN_OUTPUTS; k++)
+        lens[k] = strlen(texts[k]);
+    if (n_out > N_PLAN_OUTPUTS &&
+        ((st = tg_fab_render_cut_sheets(p, src, print->paper, (unsigned char **)&texts[6],
+                                        &lens[6], err)) ||
+         (st = tg_fab_render_labels(p, &print->labels, (unsigned char **)&texts[7], &lens[7],
+                                    err)) ||
+         (st = tg_fab_render_glb(p, (unsigned char **)&texts[8], &lens[8], err))))
+        goto out;
     sprintf(tmp, "%s.tmp.XXXXXX", target);
     if (!mkdtemp(tmp)) {
         st = tg_error_set(err, TG_ERR_IO, "%s: cannot create a temporary folder beside it: %s",
@@ -494,9 +508,9 @@ tg_status tg_fab_write_dir(const tg_fab_plan *p, const tg_fab_source *src, const
     mode_t um = umask(0);
     umask(um);
     chmod(tmp, 0777 & ~um);
-    for (size_t k = 0; k < N_OUTPUTS; k++) {
+    for (size_t k = 0; k < n_out; k++) {
         sprintf(path, "%s/%s", tmp, OUTPUTS[k]);
-        if ((st = tg_write_file_atomic(path, texts[k], strlen(texts[k]), err))) {
+        if ((st = tg_write_file_atomic(path, texts[k], lens[k], err))) {
             remove_flat_dir(tmp);
             goto out;
         }

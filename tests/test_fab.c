@@ -585,7 +585,7 @@ static void test_write_dir(void **state)
     tg_fab_plan p = plan_of(&s, w, 1, &parts);
     tg_fab_source src = {"ladder.json", "ladder", "super-stable", 0};
     tg_error err = {0};
-    assert_int_equal(tg_fab_write_dir(&p, &src, dir, &err), TG_OK);
+    assert_int_equal(tg_fab_write_dir(&p, &src, dir, NULL, &err), TG_OK);
     const char *files[6] = {"fabrication.json", "struts.csv", "cables.csv",
                             "holes.csv",        "bom.csv",    "report.txt"};
     for (int k = 0; k < 6; k++) {
@@ -593,7 +593,7 @@ static void test_write_dir(void **state)
         assert_int_equal(access(path, R_OK), 0);
     }
     /* replacing a previous output works and leaves no temporary beside it */
-    assert_int_equal(tg_fab_write_dir(&p, &src, dir, &err), TG_OK);
+    assert_int_equal(tg_fab_write_dir(&p, &src, dir, NULL, &err), TG_OK);
     assert_int_equal(count_entries(base, "out"), 1);
     /* a folder that is not ours is never replaced */
     char other[300];
@@ -603,7 +603,7 @@ static void test_write_dir(void **state)
     FILE *f = fopen(path, "w");
     fputs("precious", f);
     fclose(f);
-    assert_int_equal(tg_fab_write_dir(&p, &src, other, &err), TG_ERR_INVALID);
+    assert_int_equal(tg_fab_write_dir(&p, &src, other, NULL, &err), TG_ERR_INVALID);
     assert_non_null(strstr(err.msg, "not replacing"));
     assert_int_equal(access(path, R_OK), 0);
     assert_int_equal(count_entries(base, "mine"), 1);

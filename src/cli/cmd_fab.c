@@ -4,22 +4,26 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "../stability.h"
 #include "../tg_json.h"
 #include "../util.h"
 #include "cli.h"
 #include "fab.h"
+#include "print.h"
 
 void cmd_fab_usage(void)
 {
     tg_fab_parts d;
     tg_fab_parts_default(&d);
-    printf("usage: tensegrity fab DESIGN.json -o DIR [parts options] [--force] [--json] [-q]\n"
+    printf("usage: tensegrity fab DESIGN.json -o DIR [parts options] [--paper a4|letter]\n"
+           "                      [--label-template FILE|NAME] [--plan-only] [--force] [--json] [-q]\n"
            "Computes holes, insertion angles, tube and cable cut lengths, tensions, labels and\n"
            "length groups for a stable design, checks the hazards, and writes DIR/\n"
-           "fabrication.json, struts.csv, cables.csv, holes.csv, bom.csv, report.txt (all at\n"
-           "once: DIR is replaced only on success, and only if empty or a previous output).\n"
+           "fabrication.json, struts.csv, cables.csv, holes.csv, bom.csv, report.txt and\n"
+           "(unless --plan-only) cut-sheets.pdf, labels.pdf, preview.glb, all at once: DIR is\n"
+           "replaced only on success, and only if empty or a previous output.\n"
            "Lengths take units (60mm, 2.3m, 0.5in, 6cm, 2ft; a plain number is metres);\n"
            "other values are SI numbers. Defaults: a build like the paper's (Sec. 6.1).\n"
            "  --scale L            length of one design unit (default: the design's \"units\")\n"
@@ -39,6 +43,10 @@ void cmd_fab_usage(void)
            "  --clearance L        margin for cable-tube and tube-tube contact (%gmm)\n"
            "  --pretension N       tension of the most loaded cable, newtons (%g)\n"
            "  --length-bin L       cut lengths within L form one length group (%gmm)\n"
+           "  --paper P            a4 (default) or letter, for cut-sheets.pdf\n"
+           "  --label-template T   sticker sheet: a JSON file, or a shipped name a4-3x8 (default\n"
+           "                       with a4) or letter-3x10 (default with letter)\n"
+           "  --plan-only          skip the PDFs and the glTF preview\n"
            "  --force              fabricate a design that is not certified stable\n"
            "  --seed N             seed of the stability check (1)\n"
            "Exit 0 no hazard, 1 hazards (outputs written, hazards listed first), 2 invalid\n"
@@ -88,10 +96,58 @@ static char *design_name(const tg_structure *s, const char *path)
     return r;
 }
 
+/* Shipped templates live in templates/labels/ of the source tree; the CLI looks beside
+ * its own executable (build/, build/asan/) and then in the current folder. */
+static int find_template(const char *name, char *out, size_t n)
+{
+    char exe[4096];
+    ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    const char *rel[] = {"/../templates/labels/", "/../../templates/labels/",
+                         "/../share/tensegrity/templates/labels/"};
+    if (k > 0) {
+        exe[k] = 0;
+        char *slash = strrchr(exe, '/');
+        if (slash)
+            *slash = 0;
+        for (size_t i = 0; i < sizeof rel / sizeof rel[0]; i++) {
+            snprintf(out, n, "%s%s%s.json", exe, rel[i], name);
+            if (access(out, R_OK) == 0)
+                return 1;
+        }
+    }
+    snprintf(out, n, "templates/labels/%s.json", name);
+    return access(out, R_OK) == 0;
+}
+
+static int load_template(const char *arg, tg_label_template *t)
+{
+    char path[8192];
+    if (strchr(arg, '/') || strstr(arg, ".json"))
+        snprintf(path, sizeof path, "%s", arg);
+    else if (!find_template(arg, path, sizeof path)) {
+        cli_error("fab: label template '%s' not found (a JSON file, or a shipped name: a4-3x8, "
+                  "letter-3x10)",
+                  arg);
+        return -1;
+    }
+    char *text = NULL;
+    size_t len = 0;
+    tg_error err = {0};
+    if (tg_read_file(path, 1 << 20, &text, &len, &err) ||
+        tg_label_template_parse(text, len, path, t, &err)) {
+        free(text);
+        cli_error("fab: %s", err.msg);
+        return -1;
+    }
+    free(text);
+    return 0;
+}
+
 int cmd_fab(int argc, char **argv)
 {
     const char *path = NULL, *outdir = NULL;
-    int json = 0, quiet = 0, force = 0, have_scale = 0, have_height = 0;
+    int json = 0, quiet = 0, force = 0, have_scale = 0, have_height = 0, plan_only = 0;
+    const char *paper_name = "a4", *label_arg = NULL;
     double height = 0;
     uint64_t seed = 1;
     tg_fab_parts parts;
@@ -119,6 +175,9 @@ int cmd_fab(int argc, char **argv)
             (r = opt_length(argc, argv, &i, "--length-bin", &parts.length_bin, NULL)) ||
             (r = cli_u64(argc, argv, &i, "--seed", &seed)) ||
             (r = cli_flag(argv, &i, "--force", &force)) ||
+            (r = cli_flag(argv, &i, "--plan-only", &plan_only)) ||
+            (r = cli_string(argc, argv, &i, "--paper", &paper_name)) ||
+            (r = cli_string(argc, argv, &i, "--label-template", &label_arg)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
             if (r < 0)
                 return EXIT_BAD;
@@ -146,6 +205,21 @@ int cmd_fab(int argc, char **argv)
         cli_error("fab: give --scale or --height, not both");
         return EXIT_BAD;
     }
+    tg_fab_print_options print = {0};
+    print.enabled = !plan_only;
+    if (!strcmp(paper_name, "a4") || !strcmp(paper_name, "A4")) {
+        print.paper = TG_PAPER_A4;
+    } else if (!strcmp(paper_name, "letter") || !strcmp(paper_name, "Letter")) {
+        print.paper = TG_PAPER_LETTER;
+    } else {
+        cli_error("fab: --paper must be a4 or letter (got '%s')", paper_name);
+        return EXIT_BAD;
+    }
+    if (print.enabled &&
+        load_template(label_arg ? label_arg
+                                : print.paper == TG_PAPER_LETTER ? "letter-3x10" : "a4-3x8",
+                      &print.labels))
+        return EXIT_BAD;
     tg_error err = {0};
     tg_structure s = {0};
     if (tg_structure_read(&s, path, NULL, &err))
@@ -210,7 +284,9 @@ int cmd_fab(int argc, char **argv)
     double t_plan = tg_now() - t0;
     tg_fab_source src = {path, name, tg_stability_class_name(r.cls), force};
     t0 = tg_now();
-    if (tg_fab_write_dir(&plan, &src, outdir, &err)) {
+    tg_fab_page_plan pages;
+    tg_fab_page_plan_of(&plan, print.paper, &pages);
+    if (tg_fab_write_dir(&plan, &src, outdir, &print, &err)) {
         rc = cli_fail(&err);
         goto out;
     }
@@ -230,6 +306,14 @@ int cmd_fab(int argc, char **argv)
         cJSON_AddNumberToObject(o, "n_holes", plan.n_holes);
         cJSON_AddNumberToObject(o, "n_groups", plan.n_groups);
         cJSON_AddNumberToObject(o, "n_hazards", plan.n_hazards);
+        if (print.enabled) {
+            cJSON_AddNumberToObject(o, "cut_sheet_pages", pages.total);
+            cJSON_AddNumberToObject(o, "template_pieces", pages.template_pieces);
+            int per = print.labels.rows * print.labels.columns, nl = tg_fab_label_count(&plan);
+            cJSON_AddNumberToObject(o, "labels", nl);
+            cJSON_AddNumberToObject(o, "label_pages", (nl + per - 1) / per);
+            cJSON_AddNumberToObject(o, "preview_nodes", plan.n_struts + plan.n_cables + plan.n_holes);
+        }
         cJSON *hz = cJSON_AddArrayToObject(o, "hazards");
         for (int k = 0; k < plan.n_hazards; k++) {
             cJSON *x = cJSON_CreateObject();
