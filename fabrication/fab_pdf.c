@@ -141,8 +141,10 @@ static void structure_view(pdfctx *c, const tg_fab_plan *p, int drop, double bx,
     box(c, bx, by, bw, bh, 0.3, 0);
     rgb_fill(c, 0, 0, 0);
     text_at(c, bx + 1.5, by + 4, 7, 0, "%s", title);
+    /* the small "where it goes" views show the struts only: cables would hide the
+     * highlighted strut and cost most of the file on large designs */
     rgb_stroke(c, 0.2, 0.4, 0.8);
-    for (int k = 0; k < p->n_cables; k++) {
+    for (int k = 0; k < p->n_cables && hi < 0; k++) {
         const double *q0 = p->holes[p->cables[k].hole[0]].pos, *q1 = p->holes[p->cables[k].hole[1]].pos;
         line(c, PX(q0), PY(q0), PX(q1), PY(q1), 0.3);
     }

@@ -1,6 +1,7 @@
 #!/bin/sh
 # bench_fab.sh BUILD: `tensegrity fab` on 120-strut designs; prints seconds per stage.
-# Target (issue 6): plan and checks <= 0.2 s for 120 struts.
+# Targets: plan and checks <= 0.2 s (issue 6); the full package with PDFs and the glTF
+# preview <= 1 s (issue 7), both for 120 struts. "write" is rendering plus writing files.
 B=${1:-build}
 TG="$B/tensegrity"
 W=$(mktemp -d)
@@ -17,6 +18,7 @@ run() {
         "$(awk "BEGIN{print $t1 - $t0}")" "$(field n_holes)" "$(field n_hazards)"
 }
 "$TG" gen prism --struts 120 --radius 10 -o "$W/prism120.json" 2>/dev/null
-run "prism --struts 120 (r 10 m)" "$W/prism120.json"
+run "prism 120, plan files only" "$W/prism120.json" --plan-only
+run "prism 120, full package" "$W/prism120.json"
 "$TG" gen random --nodes 240 --seed 1 -o "$W/random120.json" 2>/dev/null
-run "random --nodes 240 (--force)" "$W/random120.json" --force
+run "random 240 nodes, full (--force)" "$W/random120.json" --force

@@ -66,4 +66,6 @@ if [ "$left" = 0 ]; then pass fab_no_temporaries; else fail fab_no_temporaries "
 # Same input, same bytes.
 "$TG" fab "$W/p3.json" -o "$W/again" -q 2>/dev/null >/dev/null
 "$TG" fab "$W/p3.json" -o "$W/fab" -q 2>/dev/null >/dev/null
-if cmp -s "$W/again/fabrication.json" "$W/fab/fabrication.json"; then pass fab_deterministic; else fail fab_deterministic "differs"; fi
+differ=""
+for f in "$W"/fab/*; do cmp -s "$f" "$W/again/$(basename "$f")" || differ="$differ $(basename "$f")"; done
+if [ -z "$differ" ]; then pass fab_deterministic; else fail fab_deterministic "differs:$differ"; fi
