@@ -28,19 +28,30 @@
 const char *tg_fab_hazard_name(tg_fab_hazard_kind k)
 {
     switch (k) {
-    case TG_FAB_NOT_CERTIFIED: return "not_certified";
-    case TG_FAB_SLACK_CABLE: return "slack_cable";
-    case TG_FAB_CABLE_TOO_SHORT: return "cable_too_short";
-    case TG_FAB_HOLE_BEYOND_END: return "hole_beyond_end";
-    case TG_FAB_HOLE_CLASH: return "hole_clash";
-    case TG_FAB_LOW_INSERTION: return "low_insertion";
-    case TG_FAB_CABLE_TUBE: return "cable_tube";
-    case TG_FAB_TUBE_TUBE: return "tube_tube";
+    case TG_FAB_NOT_CERTIFIED:
+        return "not_certified";
+    case TG_FAB_SLACK_CABLE:
+        return "slack_cable";
+    case TG_FAB_CABLE_TOO_SHORT:
+        return "cable_too_short";
+    case TG_FAB_HOLE_BEYOND_END:
+        return "hole_beyond_end";
+    case TG_FAB_HOLE_CLASH:
+        return "hole_clash";
+    case TG_FAB_LOW_INSERTION:
+        return "low_insertion";
+    case TG_FAB_CABLE_TUBE:
+        return "cable_tube";
+    case TG_FAB_TUBE_TUBE:
+        return "tube_tube";
     }
     return "unknown";
 }
 
-const char *tg_fab_severity_name(tg_fab_severity s) { return s == TG_FAB_ERROR ? "error" : "warning"; }
+const char *tg_fab_severity_name(tg_fab_severity s)
+{
+    return s == TG_FAB_ERROR ? "error" : "warning";
+}
 
 /* Closest points of two segments (Ericson, Real-Time Collision Detection, 5.1.9). */
 double tg_fab_segment_distance(const double p0[3], const double p1[3], const double q0[3],
@@ -52,8 +63,7 @@ double tg_fab_segment_distance(const double p0[3], const double p1[3], const dou
     v3_sub(rr, p0, q0);
     double a = v3_dot(d1, d1), e = v3_dot(d2, d2), f = v3_dot(d2, rr);
     double s, t;
-    if (a <= 0 && e <= 0)
-        return v3_norm(rr);
+    if (a <= 0 && e <= 0) return v3_norm(rr);
     if (a <= 0) {
         s = 0;
         t = fmin(fmax(f / e, 0), 1);
@@ -88,19 +98,18 @@ typedef struct hz_list {
 } hz_list;
 
 static tg_status push(hz_list *L, tg_fab_hazard_kind kind, tg_fab_severity sev, int s0, int s1,
-                      int c0, int c1, int h0, int h1, double value, double limit,
-                      tg_error *err, const char *fmt, ...) __attribute__((format(printf, 13, 14)));
+                      int c0, int c1, int h0, int h1, double value, double limit, tg_error *err,
+                      const char *fmt, ...) __attribute__((format(printf, 13, 14)));
 
 static tg_status push(hz_list *L, tg_fab_hazard_kind kind, tg_fab_severity sev, int s0, int s1,
-                      int c0, int c1, int h0, int h1, double value, double limit,
-                      tg_error *err, const char *fmt, ...)
+                      int c0, int c1, int h0, int h1, double value, double limit, tg_error *err,
+                      const char *fmt, ...)
 {
     tg_fab_plan *p = L->p;
     if (p->n_hazards == L->cap) {
         int nc = L->cap ? 2 * L->cap : 16;
         tg_fab_hazard *nh = realloc(p->hazards, sizeof *nh * (size_t)nc);
-        if (!nh)
-            return tg_error_set(err, TG_ERR_NOMEM, "out of memory (hazard list)");
+        if (!nh) return tg_error_set(err, TG_ERR_NOMEM, "out of memory (hazard list)");
         p->hazards = nh;
         L->cap = nc;
     }
@@ -126,17 +135,12 @@ static tg_status push(hz_list *L, tg_fab_hazard_kind kind, tg_fab_severity sev, 
 static int cmp_hazard(const void *a, const void *b)
 {
     const tg_fab_hazard *x = a, *y = b;
-    if (x->severity != y->severity)
-        return x->severity == TG_FAB_ERROR ? -1 : 1;
-    if (x->kind != y->kind)
-        return (int)x->kind - (int)y->kind;
+    if (x->severity != y->severity) return x->severity == TG_FAB_ERROR ? -1 : 1;
+    if (x->kind != y->kind) return (int)x->kind - (int)y->kind;
     for (int i = 0; i < 2; i++) {
-        if (x->struts[i] != y->struts[i])
-            return x->struts[i] - y->struts[i];
-        if (x->cables[i] != y->cables[i])
-            return x->cables[i] - y->cables[i];
-        if (x->holes[i] != y->holes[i])
-            return x->holes[i] - y->holes[i];
+        if (x->struts[i] != y->struts[i]) return x->struts[i] - y->struts[i];
+        if (x->cables[i] != y->cables[i]) return x->cables[i] - y->cables[i];
+        if (x->holes[i] != y->holes[i]) return x->holes[i] - y->holes[i];
     }
     return 0;
 }
@@ -152,17 +156,16 @@ static double hole_ligament(const tg_fab_plan *p, const tg_fab_hole *x, const tg
 {
     const double r = p->parts.tube_od / 2;
     double dphi = fabs(x->angle_deg - y->angle_deg) / FAB_DEG;
-    if (dphi > M_PI)
-        dphi = 2 * M_PI - dphi;
+    if (dphi > M_PI) dphi = 2 * M_PI - dphi;
     double darc = r * dphi, dax = fabs(x->from_tube_end - y->from_tube_end);
     double D = hypot(darc, dax);
-    if (D <= 0)
-        return -(x->elongated + y->elongated) / 2;
+    if (D <= 0) return -(x->elongated + y->elongated) / 2;
     double c = dax / D, s = darc / D, b = p->parts.hole_d / 2;
-    return D - ellipse_radius(x->elongated / 2, b, c, s) - ellipse_radius(y->elongated / 2, b, c, s);
+    return D - ellipse_radius(x->elongated / 2, b, c, s) -
+           ellipse_radius(y->elongated / 2, b, c, s);
 }
 
-#define MM(x) ((x) * 1000.0)
+#define MM(x) ((x)*1000.0)
 
 tg_status tg_fab_run_checks(tg_fab_plan *p, tg_error *err)
 {
@@ -215,8 +218,7 @@ tg_status tg_fab_run_checks(tg_fab_plan *p, tg_error *err)
                 return st;
             for (int b = a + 1; b < h1; b++) {
                 const tg_fab_hole *y = &p->holes[b];
-                if (y->end != x->end)
-                    continue;
+                if (y->end != x->end) continue;
                 double lig = hole_ligament(p, x, y);
                 if (lig < q->min_ligament &&
                     (st = push(&L, TG_FAB_HOLE_CLASH, TG_FAB_ERROR, k, -1, x->cable, y->cable, a, b,
@@ -234,8 +236,7 @@ tg_status tg_fab_run_checks(tg_fab_plan *p, tg_error *err)
         const tg_fab_cable *c = &p->cables[k];
         const double *a0 = p->holes[c->hole[0]].pos, *a1 = p->holes[c->hole[1]].pos;
         for (int j = 0; j < p->n_struts; j++) {
-            if (j == c->strut[0] || j == c->strut[1])
-                continue;
+            if (j == c->strut[0] || j == c->strut[1]) continue;
             const tg_fab_strut *t = &p->struts[j];
             double d = tg_fab_segment_distance(a0, a1, t->end_pos[0], t->end_pos[1]);
             if (d < ct &&
@@ -250,8 +251,8 @@ tg_status tg_fab_run_checks(tg_fab_plan *p, tg_error *err)
     for (int i = 0; i < p->n_struts; i++)
         for (int j = i + 1; j < p->n_struts; j++) {
             const tg_fab_strut *a = &p->struts[i], *b = &p->struts[j];
-            double d = tg_fab_segment_distance(a->end_pos[0], a->end_pos[1], b->end_pos[0],
-                                               b->end_pos[1]);
+            double d =
+                tg_fab_segment_distance(a->end_pos[0], a->end_pos[1], b->end_pos[0], b->end_pos[1]);
             if (d < tt &&
                 (st = push(&L, TG_FAB_TUBE_TUBE, TG_FAB_ERROR, i, j, -1, -1, -1, -1, d, tt, err,
                            "tubes %s and %s come within %.1f mm axis to axis, closer than 2r + "
@@ -259,7 +260,6 @@ tg_status tg_fab_run_checks(tg_fab_plan *p, tg_error *err)
                            a->label, b->label, MM(d), MM(tt))))
                 return st;
         }
-    if (p->n_hazards > 1)
-        qsort(p->hazards, (size_t)p->n_hazards, sizeof *p->hazards, cmp_hazard);
+    if (p->n_hazards > 1) qsort(p->hazards, (size_t)p->n_hazards, sizeof *p->hazards, cmp_hazard);
     return TG_OK;
 }

@@ -112,7 +112,7 @@ double tg_fab_unit_metres(const char *unit);
 /* ---- the plan ---------------------------------------------------------------------- */
 
 typedef struct tg_fab_hole {
-    int strut, end;      /* end 0 = A (struts[strut].a), 1 = B */
+    int strut, end; /* end 0 = A (struts[strut].a), 1 = B */
     int node, cable, far_node;
     double theta_deg;     /* angle between cable and axis into the tube, 0..180 */
     double insertion_deg; /* min(theta, 180 - theta) */
@@ -128,11 +128,11 @@ typedef struct tg_fab_hole {
 typedef struct tg_fab_strut {
     char label[16];
     int node[2];
-    double axis_len;  /* m, node to node */
-    double ext[2];    /* m, extension beyond each node */
-    double cut;       /* m */
-    double force;     /* N, compression (> 0 when compressed) */
-    double ref[3];    /* unit reference-line direction (normal to the axis) */
+    double axis_len;      /* m, node to node */
+    double ext[2];        /* m, extension beyond each node */
+    double cut;           /* m */
+    double force;         /* N, compression (> 0 when compressed) */
+    double ref[3];        /* unit reference-line direction (normal to the axis) */
     double end_pos[2][3]; /* physical tube ends, m */
     int n_holes[2];
 } tg_fab_strut;
@@ -141,12 +141,12 @@ typedef struct tg_fab_cable {
     char label[16];
     char end_label[2][48]; /* "C017 → S03-A" for the ends at node[0], node[1] */
     int node[2], strut[2], end[2], hole[2];
-    double length;  /* m, node to node */
-    double in_situ; /* m, hole to hole: L */
-    double wire;    /* m, L - 2a */
-    double rest;    /* m, (L - 2a) / (1 + T/(EA)) */
-    double cut;     /* m, rest + 2 loop allowance */
-    double tension; /* N */
+    double length;        /* m, node to node */
+    double in_situ;       /* m, hole to hole: L */
+    double wire;          /* m, L - 2a */
+    double rest;          /* m, (L - 2a) / (1 + T/(EA)) */
+    double cut;           /* m, rest + 2 loop allowance */
+    double tension;       /* N */
     double force_density; /* the self-stress value (largest cable 1) */
     int group;
 } tg_fab_cable;
@@ -159,14 +159,14 @@ typedef struct tg_fab_group {
 } tg_fab_group;
 
 typedef enum tg_fab_hazard_kind {
-    TG_FAB_NOT_CERTIFIED,  /* the design is not certified stable (only with force) */
-    TG_FAB_SLACK_CABLE,    /* no tension in the self-stress */
+    TG_FAB_NOT_CERTIFIED,   /* the design is not certified stable (only with force) */
+    TG_FAB_SLACK_CABLE,     /* no tension in the self-stress */
     TG_FAB_CABLE_TOO_SHORT, /* in-situ length does not exceed the two terminals */
     TG_FAB_HOLE_BEYOND_END, /* hole centre beyond the node: the tube is extended */
-    TG_FAB_HOLE_CLASH,     /* ligament between two holes of one end below the minimum */
-    TG_FAB_LOW_INSERTION,  /* insertion angle below the minimum */
-    TG_FAB_CABLE_TUBE,     /* a cable too close to a tube it does not attach to */
-    TG_FAB_TUBE_TUBE       /* two tubes closer than 2r + clearance */
+    TG_FAB_HOLE_CLASH,      /* ligament between two holes of one end below the minimum */
+    TG_FAB_LOW_INSERTION,   /* insertion angle below the minimum */
+    TG_FAB_CABLE_TUBE,      /* a cable too close to a tube it does not attach to */
+    TG_FAB_TUBE_TUBE        /* two tubes closer than 2r + clearance */
 } tg_fab_hazard_kind;
 #define TG_FAB_N_HAZARD_KINDS 8
 
@@ -196,7 +196,7 @@ typedef struct tg_fab_plan {
     int n_struts, n_cables, n_holes, n_groups, n_hazards;
     tg_fab_strut *struts;
     tg_fab_cable *cables;
-    tg_fab_hole *holes;  /* grouped by strut, end A then B, cables in index order */
+    tg_fab_hole *holes;    /* grouped by strut, end A then B, cables in index order */
     int *strut_first_hole; /* n_struts + 1 offsets into holes[] */
     tg_fab_group *groups;
     tg_fab_hazard *hazards; /* sorted: errors first, then by kind, then by index */
@@ -248,8 +248,8 @@ struct tg_fab_print_options; /* print.h */
 
 /* Write fabrication.json, struts.csv, cables.csv, holes.csv, bom.csv and report.txt (and,
  * when print is not NULL and enabled, cut-sheets.pdf, labels.pdf and preview.glb of
- * print.h) into a fresh temporary folder beside dir, then rename it to dir. An existing dir is replaced
- * only on success, and only when it is empty or a previous output (it holds
+ * print.h) into a fresh temporary folder beside dir, then rename it to dir. An existing dir is
+ * replaced only on success, and only when it is empty or a previous output (it holds
  * fabrication.json and no sub-folder); anything else is TG_ERR_INVALID, so a mistyped
  * -o never deletes a user's files. On failure nothing at dir changes and no temporary
  * remains. */

@@ -18,11 +18,13 @@ static inline void v3_axpy(double out[3], const double a[3], double t, const dou
     for (int i = 0; i < 3; i++)
         out[i] = a[i] + t * d[i];
 }
-static inline double v3_norm(const double a[3]) { return sqrt(v3_dot(a, a)); }
+static inline double v3_norm(const double a[3])
+{
+    return sqrt(v3_dot(a, a));
+}
 static inline void v3_cross(double out[3], const double a[3], const double b[3])
 {
-    double c[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                   a[0] * b[1] - a[1] * b[0]};
+    double c[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
     out[0] = c[0];
     out[1] = c[1];
     out[2] = c[2];

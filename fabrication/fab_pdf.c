@@ -35,8 +35,14 @@ static void on_error(HPDF_STATUS code, HPDF_STATUS detail, void *user)
 }
 
 #define K TG_MM_TO_PT
-static HPDF_REAL X(double mm) { return (HPDF_REAL)(mm * K); }
-static HPDF_REAL Y(const pdfctx *c, double mm) { return (HPDF_REAL)((c->ph - mm) * K); }
+static HPDF_REAL X(double mm)
+{
+    return (HPDF_REAL)(mm * K);
+}
+static HPDF_REAL Y(const pdfctx *c, double mm)
+{
+    return (HPDF_REAL)((c->ph - mm) * K);
+}
 
 static void new_page(pdfctx *c, double w_mm, double h_mm)
 {
@@ -74,8 +80,7 @@ static void rgb_fill(pdfctx *c, double r, double g, double b)
 static void hex_colour(const char *hex, double rgb[3])
 {
     unsigned v = 0;
-    if (hex && hex[0] == '#')
-        sscanf(hex + 1, "%6x", &v);
+    if (hex && hex[0] == '#') sscanf(hex + 1, "%6x", &v);
     rgb[0] = ((v >> 16) & 255) / 255.0;
     rgb[1] = ((v >> 8) & 255) / 255.0;
     rgb[2] = (v & 255) / 255.0;
@@ -112,7 +117,10 @@ static void ellipse(pdfctx *c, double x, double y, double rx, double ry, double 
     HPDF_Page_Stroke(c->page);
 }
 
-static const char *end_name(int e) { return e ? "B" : "A"; }
+static const char *end_name(int e)
+{
+    return e ? "B" : "A";
+}
 
 /* ---- views of the whole structure ---------------------------------------------------- */
 
@@ -145,13 +153,13 @@ static void structure_view(pdfctx *c, const tg_fab_plan *p, int drop, double bx,
      * highlighted strut and cost most of the file on large designs */
     rgb_stroke(c, 0.2, 0.4, 0.8);
     for (int k = 0; k < p->n_cables && hi < 0; k++) {
-        const double *q0 = p->holes[p->cables[k].hole[0]].pos, *q1 = p->holes[p->cables[k].hole[1]].pos;
+        const double *q0 = p->holes[p->cables[k].hole[0]].pos,
+                     *q1 = p->holes[p->cables[k].hole[1]].pos;
         line(c, PX(q0), PY(q0), PX(q1), PY(q1), 0.3);
     }
     for (int k = 0; k < p->n_struts; k++) {
         const double *q0 = p->struts[k].end_pos[0], *q1 = p->struts[k].end_pos[1];
-        if (k == hi)
-            continue;
+        if (k == hi) continue;
         rgb_stroke(c, hi >= 0 ? 0.55 : 0.1, hi >= 0 ? 0.55 : 0.1, hi >= 0 ? 0.55 : 0.1);
         line(c, PX(q0), PY(q0), PX(q1), PY(q1), hi >= 0 ? 1.2 : 2.0);
     }
@@ -171,8 +179,7 @@ static void structure_view(pdfctx *c, const tg_fab_plan *p, int drop, double bx,
 
 /* ---- pages --------------------------------------------------------------------------- */
 
-static void cover(pdfctx *c, const tg_fab_plan *p, const tg_fab_source *src, double pw,
-                  double ph)
+static void cover(pdfctx *c, const tg_fab_plan *p, const tg_fab_source *src, double pw, double ph)
 {
     new_page(c, pw, ph);
     const tg_fab_bom *b = &p->bom;
@@ -189,17 +196,20 @@ static void cover(pdfctx *c, const tg_fab_plan *p, const tg_fab_source *src, dou
     double y = 32 + vw + 10;
     text_at(c, 12, y, 12, 1, "Totals");
     y += 6;
-    text_at(c, 14, y, 9, 0, "Tubes: %d, %.3f m in total, %.2f kg, longest %.1f mm (OD %.1f mm, wall %.1f mm)",
+    text_at(c, 14, y, 9, 0,
+            "Tubes: %d, %.3f m in total, %.2f kg, longest %.1f mm (OD %.1f mm, wall %.1f mm)",
             b->tubes, b->tube_m, b->tube_kg, b->longest_tube_m * 1000, q->tube_od * 1000,
             q->tube_wall * 1000);
     y += 5;
-    text_at(c, 14, y, 9, 0, "Cables: %d, %.3f m of wire to cut, longest cut %.1f mm, %d length groups (d %.1f mm)",
+    text_at(c, 14, y, 9, 0,
+            "Cables: %d, %.3f m of wire to cut, longest cut %.1f mm, %d length groups (d %.1f mm)",
             b->cables, b->cable_m, b->longest_cable_m * 1000, p->n_groups, q->cable_d * 1000);
     y += 5;
     text_at(c, 14, y, 9, 0, "Holes: %d of %.1f mm (one bent bolt each); cable terminals: %d",
             b->holes, q->hole_d * 1000, b->terminals);
     y += 5;
-    text_at(c, 14, y, 9, 0, "Pretension %.1f N on the most loaded cable; max strut compression %.1f N",
+    text_at(c, 14, y, 9, 0,
+            "Pretension %.1f N on the most loaded cable; max strut compression %.1f N",
             q->pretension, b->max_compression_n);
     y += 9;
     int ne = tg_fab_plan_errors(p);
@@ -241,7 +251,8 @@ static void unrolled_panel(pdfctx *c, const tg_fab_plan *p, int k, int e, double
     dmax *= 1.15;
     double top = by + 10, hh = bh - 14;
     text_at(c, bx, by + 4, 8, 1, "%s end %s: unrolled surface", t->label, end_name(e));
-    text_at(c, bx, by + 7.5, 6, 0, "angle across (deg), distance from the tube end down; not to scale");
+    text_at(c, bx, by + 7.5, 6, 0,
+            "angle across (deg), distance from the tube end down; not to scale");
     rgb_stroke(c, 0, 0, 0);
     box(c, bx, top, bw, hh, 0.4, 0);
     line(c, bx, top, bx + bw, top, 1.2); /* the tube end */
@@ -256,8 +267,7 @@ static void unrolled_panel(pdfctx *c, const tg_fab_plan *p, int k, int e, double
     dashed(c, 0);
     for (int h = p->strut_first_hole[k]; h < p->strut_first_hole[k + 1]; h++) {
         const tg_fab_hole *o = &p->holes[h];
-        if (o->end != e)
-            continue;
+        if (o->end != e) continue;
         double x = bx + bw * o->angle_deg / 360.0, y = top + hh * o->from_tube_end * 1000 / dmax;
         rgb_fill(c, 0.85, 0.1, 0.1);
         HPDF_Page_Circle(c->page, X(x), Y(c, y), X(0.9));
@@ -308,8 +318,8 @@ static void strut_page(pdfctx *c, const tg_fab_plan *p, int k, double pw, double
     unrolled_panel(c, p, k, 1, x0 + pwid + 6, 84, pwid, 62);
     /* hole table */
     double y = 160;
-    const char *hdr[9] = {"end", "cable", "from end", "from node", "angle", "insertion",
-                          "drill tilt", "hole length", "goes to"};
+    const char *hdr[9] = {"end",       "cable",      "from end",    "from node", "angle",
+                          "insertion", "drill tilt", "hole length", "goes to"};
     const double col[9] = {12, 22, 38, 60, 82, 102, 124, 146, 170};
     for (int i = 0; i < 9; i++)
         text_at(c, col[i], y, 7.5, 1, "%s", hdr[i]);
@@ -370,8 +380,7 @@ static void template_page(pdfctx *c, const tg_fab_plan *p, int k, int e, int pie
     /* reference line(s): arc 0 (and W, the same line after wrapping) */
     for (int rep = 0; rep < 2; rep++) {
         double arc = rep ? W : 0;
-        if (arc < a0 - 1e-9 || arc > a1 + 1e-9)
-            continue;
+        if (arc < a0 - 1e-9 || arc > a1 + 1e-9) continue;
         double x = x0 + arc - a0;
         dashed(c, 1);
         rgb_stroke(c, 0.1, 0.3, 0.8);
@@ -383,26 +392,20 @@ static void template_page(pdfctx *c, const tg_fab_plan *p, int k, int e, int pie
     /* angle ticks every 15 deg along the end line */
     for (int a = 0; a <= 360; a += 15) {
         double arc = e ? W * (360 - a) / 360.0 : W * a / 360.0;
-        if (arc < a0 - 1e-9 || arc > a1 + 1e-9)
-            continue;
+        if (arc < a0 - 1e-9 || arc > a1 + 1e-9) continue;
         double x = x0 + arc - a0;
         line(c, x, yend, x, yend - (a % 45 ? 2 : 4), 0.3);
-        if (a % 45 == 0 && a < 360)
-            text_at(c, x - 2, yend - 5, 6, 0, "%d", a);
+        if (a % 45 == 0 && a < 360) text_at(c, x - 2, yend - 5, 6, 0, "%d", a);
     }
     /* holes */
     const double hd = p->parts.hole_d * 1000;
     for (int h = p->strut_first_hole[k]; h < p->strut_first_hole[k + 1]; h++) {
         const tg_fab_hole *o = &p->holes[h];
-        if (o->end != e)
-            continue;
+        if (o->end != e) continue;
         double arc = r * o->angle_deg * M_PI / 180;
-        if (e)
-            arc = W - arc;
-        if (arc >= W)
-            arc -= W;
-        if (arc < a0 || arc >= a1)
-            continue;
+        if (e) arc = W - arc;
+        if (arc >= W) arc -= W;
+        if (arc < a0 || arc >= a1) continue;
         double x = x0 + arc - a0, d = o->from_tube_end * 1000, y = yend - d;
         if (y < ytop + 6) {
             text_at(c, x - 8, ytop + 9, 6.5, 1, "^ %s at %.1f mm: beyond the template, measure",
@@ -446,14 +449,14 @@ static void cable_pages(pdfctx *c, const tg_fab_plan *p, double pw, double ph)
     const double col[9] = {12, 18, 32, 44, 64, 84, 104, 124, 152};
     for (int g = 0; g < p->n_groups; g++) {
         for (int k = -1; k < p->n_cables; k++) {
-            if (k >= 0 && p->cables[k].group != g)
-                continue;
+            if (k >= 0 && p->cables[k].group != g) continue;
             if (row == TG_FAB_CABLE_ROWS) {
                 new_page(c, pw, ph);
                 text_at(c, 12, 18, 14, 1, "Cables by length group");
-                text_at(c, 12, 24, 8, 0, "Cut the CUT length (wire rest length + loops), never the in-situ length.");
-                const char *hdr[9] = {"", "cable", "group", "cut", "rest", "wire in situ", "in situ",
-                                      "end 1", "end 2"};
+                text_at(c, 12, 24, 8, 0,
+                        "Cut the CUT length (wire rest length + loops), never the in-situ length.");
+                const char *hdr[9] = {"",        "cable", "group", "cut", "rest", "wire in situ",
+                                      "in situ", "end 1", "end 2"};
                 for (int i = 0; i < 9; i++)
                     text_at(c, col[i], 31, 7.5, 1, "%s", hdr[i]);
                 line(c, 12, 32.5, pw - 12, 32.5, 0.4);
@@ -478,10 +481,10 @@ static void cable_pages(pdfctx *c, const tg_fab_plan *p, double pw, double ph)
                 text_at(c, col[4], y, 7.5, 0, "%.1f mm", cb->rest * 1000);
                 text_at(c, col[5], y, 7.5, 0, "%.1f mm", cb->wire * 1000);
                 text_at(c, col[6], y, 7.5, 0, "%.1f mm", cb->in_situ * 1000);
-                text_at(c, col[7], y, 7.5, 0, "%s -> %s-%s", cb->label, p->struts[cb->strut[0]].label,
-                        end_name(cb->end[0]));
-                text_at(c, col[8], y, 7.5, 0, "%s -> %s-%s", cb->label, p->struts[cb->strut[1]].label,
-                        end_name(cb->end[1]));
+                text_at(c, col[7], y, 7.5, 0, "%s -> %s-%s", cb->label,
+                        p->struts[cb->strut[0]].label, end_name(cb->end[0]));
+                text_at(c, col[8], y, 7.5, 0, "%s -> %s-%s", cb->label,
+                        p->struts[cb->strut[1]].label, end_name(cb->end[1]));
             }
             y += 6.8;
             row++;
@@ -493,8 +496,7 @@ static tg_status open_doc(pdfctx *c, const char *title, tg_error *err)
 {
     memset(c, 0, sizeof *c);
     c->pdf = HPDF_New(on_error, c);
-    if (!c->pdf)
-        return tg_error_set(err, TG_ERR_NOMEM, "libharu: cannot create a PDF document");
+    if (!c->pdf) return tg_error_set(err, TG_ERR_NOMEM, "libharu: cannot create a PDF document");
     HPDF_SetCompressionMode(c->pdf, HPDF_COMP_ALL);
     c->font = HPDF_GetFont(c->pdf, "Helvetica", "WinAnsiEncoding");
     c->bold = HPDF_GetFont(c->pdf, "Helvetica-Bold", "WinAnsiEncoding");
@@ -507,8 +509,7 @@ static tg_status close_doc(pdfctx *c, const char *what, unsigned char **out, siz
                            tg_error *err)
 {
     tg_status st = TG_OK;
-    if (!c->failed)
-        HPDF_SaveToStream(c->pdf);
+    if (!c->failed) HPDF_SaveToStream(c->pdf);
     HPDF_UINT32 n = c->failed ? 0 : HPDF_GetStreamSize(c->pdf);
     unsigned char *buf = NULL;
     if (!c->failed) {
@@ -543,8 +544,7 @@ tg_status tg_fab_render_cut_sheets(const tg_fab_plan *p, const tg_fab_source *sr
 {
     pdfctx c;
     tg_status st = open_doc(&c, "Tensegrity cut sheets", err);
-    if (st)
-        return st;
+    if (st) return st;
     double pw, ph;
     tg_fab_paper_size(paper, &pw, &ph);
     cover(&c, p, src, pw, ph);
@@ -572,17 +572,14 @@ tg_status tg_fab_render_labels(const tg_fab_plan *p, const tg_label_template *t,
                                unsigned char **out, size_t *len, tg_error *err)
 {
     tg_status st = tg_label_template_check(t, err);
-    if (st)
-        return st;
+    if (st) return st;
     pdfctx c;
-    if ((st = open_doc(&c, "Tensegrity labels", err)))
-        return st;
+    if ((st = open_doc(&c, "Tensegrity labels", err))) return st;
     const int per = t->rows * t->columns, n = tg_fab_label_count(p);
     /* Type sizes follow the label height (a 25.4 mm label gets 11 pt). */
     const double big = fmin(14, t->label_h * 0.43), small = fmin(8, t->label_h * 0.27);
     for (int i = 0; i < n && !c.failed; i++) {
-        if (i % per == 0)
-            new_page(&c, t->page_w, t->page_h);
+        if (i % per == 0) new_page(&c, t->page_w, t->page_h);
         double x, y;
         tg_label_slot(t, i % per, &x, &y);
         label_box(&c, t, i);
@@ -596,8 +593,8 @@ tg_status tg_fab_render_labels(const tg_fab_plan *p, const tg_label_template *t,
             size_t used = 0;
             for (int h = p->strut_first_hole[i / 2]; h < p->strut_first_hole[i / 2 + 1]; h++)
                 if (p->holes[h].end == e && used + 8 < sizeof list)
-                    used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", used ? " " : "",
-                                             p->cables[p->holes[h].cable].label);
+                    used += (size_t)snprintf(list + used, sizeof list - used, "%s%s",
+                                             used ? " " : "", p->cables[p->holes[h].cable].label);
             text_at(&c, x + pad, l1 + small * 0.9, small, 0, "holes: %s", list);
         } else {
             int j = i - 2 * p->n_struts, k = j / 2, e = j % 2;

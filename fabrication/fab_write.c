@@ -16,7 +16,7 @@
 #include "tg_json.h"
 #include "util.h"
 
-#define MM(x) ((x) * 1000.0)
+#define MM(x) ((x)*1000.0)
 
 static tg_status buf_done(tg_buf *b, char **out, tg_error *err, const char *what)
 {
@@ -56,12 +56,14 @@ static cJSON *index_list(const int *ix, int n)
 {
     cJSON *x = cJSON_CreateArray();
     for (int i = 0; i < n; i++)
-        if (ix[i] >= 0)
-            cJSON_AddItemToArray(x, cJSON_CreateNumber(ix[i]));
+        if (ix[i] >= 0) cJSON_AddItemToArray(x, cJSON_CreateNumber(ix[i]));
     return x;
 }
 
-static const char *end_name(int e) { return e ? "B" : "A"; }
+static const char *end_name(int e)
+{
+    return e ? "B" : "A";
+}
 
 tg_status tg_fab_render_json(const tg_fab_plan *p, const tg_fab_source *src, char **out,
                              tg_error *err)
@@ -71,8 +73,7 @@ tg_status tg_fab_render_json(const tg_fab_plan *p, const tg_fab_source *src, cha
     cJSON_AddStringToObject(o, "format", "tensegrity-fabrication");
     cJSON_AddNumberToObject(o, "version", 1);
     cJSON_AddStringToObject(o, "design", src && src->design_path ? src->design_path : "");
-    if (src && src->design_name)
-        cJSON_AddStringToObject(o, "name", src->design_name);
+    if (src && src->design_name) cJSON_AddStringToObject(o, "name", src->design_name);
     cJSON *u = cJSON_AddObjectToObject(o, "units");
     cJSON_AddStringToObject(u, "length", "mm");
     cJSON_AddStringToObject(u, "angle", "deg");
@@ -196,8 +197,7 @@ tg_status tg_fab_render_json(const tg_fab_plan *p, const tg_fab_source *src, cha
         cJSON_AddNumberToObject(x, "nominal_cut_mm", MM(G->nominal_cut));
         cJSON *m = cJSON_AddArrayToObject(x, "cables");
         for (int k = 0; k < p->n_cables; k++)
-            if (p->cables[k].group == g)
-                cJSON_AddItemToArray(m, cJSON_CreateNumber(k));
+            if (p->cables[k].group == g) cJSON_AddItemToArray(m, cJSON_CreateNumber(k));
         cJSON_AddItemToArray(gs, x);
     }
 
@@ -219,8 +219,7 @@ tg_status tg_fab_render_json(const tg_fab_plan *p, const tg_fab_source *src, cha
 
     char *t = cJSON_Print(o);
     cJSON_Delete(o);
-    if (!t)
-        return tg_error_set(err, TG_ERR_NOMEM, "out of memory (fabrication.json)");
+    if (!t) return tg_error_set(err, TG_ERR_NOMEM, "out of memory (fabrication.json)");
     size_t n = strlen(t);
     char *w = realloc(t, n + 2);
     if (!w) {
@@ -307,8 +306,7 @@ tg_status tg_fab_render_report(const tg_fab_plan *p, const tg_fab_source *src, c
     const tg_fab_bom *m = &p->bom;
     tg_buf b = {0};
     tg_buf_printf(&b, "Fabrication report: %s\n", src && src->design_path ? src->design_path : "");
-    if (src && src->design_name)
-        tg_buf_printf(&b, "Design: %s\n", src->design_name);
+    if (src && src->design_name) tg_buf_printf(&b, "Design: %s\n", src->design_name);
     tg_buf_printf(&b, "Stability: %s%s\n\n",
                   src && src->stability_class ? src->stability_class : "unknown",
                   p->certified ? " (certified)" : " (NOT certified)");
@@ -326,23 +324,26 @@ tg_status tg_fab_render_report(const tg_fab_plan *p, const tg_fab_source *src, c
     tg_buf_printf(&b, "Totals\n");
     tg_buf_printf(&b, "  tubes:     %d, %.3f m in total, %.2f kg, longest %.1f mm\n", m->tubes,
                   m->tube_m, m->tube_kg, MM(m->longest_tube_m));
-    tg_buf_printf(&b, "  cables:    %d, %.3f m of wire cut in total, longest cut %.1f mm, %d "
-                      "length groups\n",
+    tg_buf_printf(&b,
+                  "  cables:    %d, %.3f m of wire cut in total, longest cut %.1f mm, %d "
+                  "length groups\n",
                   m->cables, m->cable_m, MM(m->longest_cable_m), p->n_groups);
     tg_buf_printf(&b, "  holes:     %d (one bent bolt each), terminals: %d\n", m->holes,
                   m->terminals);
     tg_buf_printf(&b, "  forces:    max cable tension %.1f N, max strut compression %.1f N\n\n",
                   m->max_tension_n, m->max_compression_n);
-    tg_buf_printf(&b, "Parts: tube OD %.1f mm wall %.1f mm; cable d %.1f mm, E %.3g Pa, metallic "
-                      "area %.3g m^2;\n  hole %.1f mm; terminal %.1f mm and loop %.1f mm per end; "
-                      "edge distance %.1f mm;\n  ligament %.1f mm; min insertion %.1f deg; "
-                      "clearance %.1f mm; pretension %.1f N;\n  scale %.6g mm per design unit\n\n",
+    tg_buf_printf(&b,
+                  "Parts: tube OD %.1f mm wall %.1f mm; cable d %.1f mm, E %.3g Pa, metallic "
+                  "area %.3g m^2;\n  hole %.1f mm; terminal %.1f mm and loop %.1f mm per end; "
+                  "edge distance %.1f mm;\n  ligament %.1f mm; min insertion %.1f deg; "
+                  "clearance %.1f mm; pretension %.1f N;\n  scale %.6g mm per design unit\n\n",
                   MM(q->tube_od), MM(q->tube_wall), MM(q->cable_d), q->cable_modulus,
                   tg_fab_cable_area(q), MM(q->hole_d), MM(q->terminal_allowance),
                   MM(q->loop_allowance), MM(q->edge_distance), MM(q->min_ligament),
                   q->min_insertion_deg, MM(q->clearance), q->pretension, MM(q->scale));
-    tg_buf_printf(&b, "Cut the CUT length, never the in-situ length: the wire stretches under "
-                      "tension\nand the terminals take %.1f mm at each end.\n\n",
+    tg_buf_printf(&b,
+                  "Cut the CUT length, never the in-situ length: the wire stretches under "
+                  "tension\nand the terminals take %.1f mm at each end.\n\n",
                   MM(q->terminal_allowance));
     tg_buf_printf(&b, "Length groups (cut within %.1f mm of the group's shortest)\n",
                   MM(q->length_bin));
@@ -354,8 +355,7 @@ tg_status tg_fab_render_report(const tg_fab_plan *p, const tg_fab_source *src, c
     for (int k = 0; k < p->n_struts; k++) {
         const tg_fab_strut *t = &p->struts[k];
         tg_buf_printf(&b, "  %-6s %-9.1f %-13.1f %-7.1f %-7.1f %d+%d\n", t->label, MM(t->cut),
-                      MM(t->axis_len), MM(t->ext[0]), MM(t->ext[1]), t->n_holes[0],
-                      t->n_holes[1]);
+                      MM(t->axis_len), MM(t->ext[0]), MM(t->ext[1]), t->n_holes[0], t->n_holes[1]);
     }
     tg_buf_printf(&b, "\nCables (mm, N)\n  label  group  cut       wire in situ  in situ   "
                       "tension  ends\n");
@@ -384,27 +384,23 @@ static const char *const OUTPUTS[] = {"fabrication.json", "struts.csv", "cables.
 static int remove_flat_dir(const char *dir)
 {
     DIR *d = opendir(dir);
-    if (!d)
-        return -1;
+    if (!d) return -1;
     struct dirent *e;
     int rc = 0;
     size_t dl = strlen(dir);
     while ((e = readdir(d))) {
-        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
-            continue;
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
         char *path = malloc(dl + strlen(e->d_name) + 2);
         if (!path) {
             rc = -1;
             continue;
         }
         sprintf(path, "%s/%s", dir, e->d_name);
-        if (unlink(path) != 0)
-            rc = -1;
+        if (unlink(path) != 0) rc = -1;
         free(path);
     }
     closedir(d);
-    if (rmdir(dir) != 0)
-        rc = -1;
+    if (rmdir(dir) != 0) rc = -1;
     return rc;
 }
 
@@ -414,8 +410,7 @@ static int check_target(const char *dir, tg_error *err)
 {
     struct stat sb;
     if (lstat(dir, &sb) != 0) {
-        if (errno == ENOENT)
-            return 0;
+        if (errno == ENOENT) return 0;
         tg_error_set(err, TG_ERR_IO, "%s: %s", dir, strerror(errno));
         return -1;
     }
@@ -432,23 +427,18 @@ static int check_target(const char *dir, tg_error *err)
     struct dirent *e;
     size_t dl = strlen(dir);
     while ((e = readdir(d))) {
-        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
-            continue;
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
         entries++;
-        if (!strcmp(e->d_name, "fabrication.json"))
-            ours = 1;
+        if (!strcmp(e->d_name, "fabrication.json")) ours = 1;
         char *path = malloc(dl + strlen(e->d_name) + 2);
-        if (!path)
-            continue;
+        if (!path) continue;
         sprintf(path, "%s/%s", dir, e->d_name);
         struct stat eb;
-        if (lstat(path, &eb) != 0 || !S_ISREG(eb.st_mode))
-            subdir = 1;
+        if (lstat(path, &eb) != 0 || !S_ISREG(eb.st_mode)) subdir = 1;
         free(path);
     }
     closedir(d);
-    if (entries == 0 || (ours && !subdir))
-        return 1;
+    if (entries == 0 || (ours && !subdir)) return 1;
     tg_error_set(err, TG_ERR_INVALID,
                  "%s is a folder that is not a previous fabrication output (%s); not "
                  "replacing it: choose a new -o folder",
@@ -459,8 +449,7 @@ static int check_target(const char *dir, tg_error *err)
 tg_status tg_fab_write_dir(const tg_fab_plan *p, const tg_fab_source *src, const char *dir,
                            const tg_fab_print_options *print, tg_error *err)
 {
-    if (!dir || !*dir)
-        return tg_error_set(err, TG_ERR_INVALID, "no output folder given");
+    if (!dir || !*dir) return tg_error_set(err, TG_ERR_INVALID, "no output folder given");
     size_t dl = strlen(dir);
     while (dl > 1 && dir[dl - 1] == '/')
         dl--;
@@ -492,8 +481,8 @@ tg_status tg_fab_write_dir(const tg_fab_plan *p, const tg_fab_source *src, const
     for (size_t k = 0; k < N_PLAN_OUTPUTS; k++)
         lens[k] = strlen(texts[k]);
     if (n_out > N_PLAN_OUTPUTS &&
-        ((st = tg_fab_render_cut_sheets(p, src, print->paper, (unsigned char **)&texts[6],
-                                        &lens[6], err)) ||
+        ((st = tg_fab_render_cut_sheets(p, src, print->paper, (unsigned char **)&texts[6], &lens[6],
+                                        err)) ||
          (st = tg_fab_render_labels(p, &print->labels, (unsigned char **)&texts[7], &lens[7],
                                     err)) ||
          (st = tg_fab_render_glb(p, (unsigned char **)&texts[8], &lens[8], err))))
@@ -525,15 +514,13 @@ tg_status tg_fab_write_dir(const tg_fab_plan *p, const tg_fab_source *src, const
         }
     }
     if (rename(tmp, target) != 0) {
-        st = tg_error_set(err, TG_ERR_IO, "%s: cannot rename the new output into place: %s",
-                          target, strerror(errno));
-        if (exists)
-            rename(old, target);
+        st = tg_error_set(err, TG_ERR_IO, "%s: cannot rename the new output into place: %s", target,
+                          strerror(errno));
+        if (exists) rename(old, target);
         remove_flat_dir(tmp);
         goto out;
     }
-    if (exists)
-        remove_flat_dir(old);
+    if (exists) remove_flat_dir(old);
 out:
     for (size_t k = 0; k < N_OUTPUTS; k++)
         free(texts[k]);

@@ -24,7 +24,8 @@
 #include <tiny_gltf.h>
 #pragma GCC diagnostic pop
 
-namespace {
+namespace
+{
 
 // Append raw bytes to the buffer, 4-byte aligned, and return a new buffer view.
 int add_view(tinygltf::Model &m, const void *data, size_t bytes, int target)
@@ -46,7 +47,8 @@ int add_view(tinygltf::Model &m, const void *data, size_t bytes, int target)
 int add_vec3_accessor(tinygltf::Model &m, const float *v, int n, bool minmax)
 {
     tinygltf::Accessor a;
-    a.bufferView = add_view(m, v, sizeof(float) * 3 * static_cast<size_t>(n), TINYGLTF_TARGET_ARRAY_BUFFER);
+    a.bufferView =
+        add_view(m, v, sizeof(float) * 3 * static_cast<size_t>(n), TINYGLTF_TARGET_ARRAY_BUFFER);
     a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
     a.count = static_cast<size_t>(n);
     a.type = TINYGLTF_TYPE_VEC3;
@@ -73,7 +75,8 @@ void build(const tg_gltf_scene *s, tinygltf::Model &m)
         const tg_gltf_material &src = s->materials[k];
         tinygltf::Material mat;
         mat.name = src.name ? src.name : "";
-        mat.pbrMetallicRoughness.baseColorFactor = {src.rgba[0], src.rgba[1], src.rgba[2], src.rgba[3]};
+        mat.pbrMetallicRoughness.baseColorFactor = {src.rgba[0], src.rgba[1], src.rgba[2],
+                                                    src.rgba[3]};
         mat.pbrMetallicRoughness.metallicFactor = src.metallic;
         mat.pbrMetallicRoughness.roughnessFactor = src.roughness;
         m.materials.push_back(mat);
@@ -89,8 +92,9 @@ void build(const tg_gltf_scene *s, tinygltf::Model &m)
             nrm_acc[src.normals] = add_vec3_accessor(m, src.normals, src.n_vertices, false);
         if (!idx_acc.count(src.indices)) {
             tinygltf::Accessor a;
-            a.bufferView = add_view(m, src.indices, sizeof(uint32_t) * static_cast<size_t>(src.n_indices),
-                                    TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+            a.bufferView =
+                add_view(m, src.indices, sizeof(uint32_t) * static_cast<size_t>(src.n_indices),
+                         TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
             a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
             a.count = static_cast<size_t>(src.n_indices);
             a.type = TINYGLTF_TYPE_SCALAR;
@@ -123,8 +127,7 @@ void build(const tg_gltf_scene *s, tinygltf::Model &m)
             const tg_gltf_extra &x = src.extras[e];
             ex[x.key] = x.str ? tinygltf::Value(std::string(x.str)) : tinygltf::Value(x.num);
         }
-        if (!ex.empty())
-            n.extras = tinygltf::Value(ex);
+        if (!ex.empty()) n.extras = tinygltf::Value(ex);
         m.nodes.push_back(n);
         scene.nodes.push_back(k);
     }
@@ -145,9 +148,9 @@ extern "C" tg_status tg_gltf_write_glb(const tg_gltf_scene *scene, unsigned char
         if (!io.WriteGltfSceneToStream(&m, os, false, true))
             return tg_error_set(err, TG_ERR_INTERNAL, "tinygltf: cannot write the glTF binary");
         std::string bytes = os.str();
-        unsigned char *b = static_cast<unsigned char *>(std::malloc(bytes.size() ? bytes.size() : 1));
-        if (!b)
-            return tg_error_set(err, TG_ERR_NOMEM, "out of memory (preview.glb)");
+        unsigned char *b =
+            static_cast<unsigned char *>(std::malloc(bytes.size() ? bytes.size() : 1));
+        if (!b) return tg_error_set(err, TG_ERR_NOMEM, "out of memory (preview.glb)");
         std::memcpy(b, bytes.data(), bytes.size());
         *out = b;
         *len = bytes.size();

@@ -92,8 +92,8 @@ tg_status tg_label_template_check(const tg_label_template *t, tg_error *err)
             if (x < x2 + t->label_w - LABEL_EPS && x2 < x + t->label_w - LABEL_EPS &&
                 y < y2 + t->label_h - LABEL_EPS && y2 < y + t->label_h - LABEL_EPS)
                 return tg_error_set(err, TG_ERR_INVALID,
-                                    "label template %s: labels %d and %d overlap", t->name,
-                                    j + 1, k + 1);
+                                    "label template %s: labels %d and %d overlap", t->name, j + 1,
+                                    k + 1);
         }
     }
     return TG_OK;
@@ -121,8 +121,8 @@ static tg_status get_len(const cJSON *o, const char *key, int required, double *
                             name, key);
     }
     if (!cJSON_IsNumber(v) || !isfinite(v->valuedouble))
-        return tg_error_set(err, TG_ERR_INVALID, "label template %s: \"%s\" must be a number",
-                            name, k);
+        return tg_error_set(err, TG_ERR_INVALID, "label template %s: \"%s\" must be a number", name,
+                            k);
     *out = v->valuedouble * f;
     return TG_OK;
 }
@@ -133,8 +133,7 @@ tg_status tg_label_template_parse(const char *text, size_t len, const char *name
     memset(t, 0, sizeof *t);
     cJSON *o = NULL;
     tg_status st = tg_json_parse(text, len, name, &o, err);
-    if (st)
-        return st;
+    if (st) return st;
     if (!cJSON_IsObject(o)) {
         cJSON_Delete(o);
         return tg_error_set(err, TG_ERR_INVALID, "label template %s: not a JSON object", name);
@@ -160,8 +159,8 @@ tg_status tg_label_template_parse(const char *text, size_t len, const char *name
             v->valuedouble > 1000) {
             cJSON_Delete(o);
             return tg_error_set(err, TG_ERR_INVALID,
-                                "label template %s: \"%s\" must be an integer from 1 to 1000",
-                                name, ik[i]);
+                                "label template %s: \"%s\" must be an integer from 1 to 1000", name,
+                                ik[i]);
         }
         *iv[i] = (int)v->valuedouble;
     }

@@ -24,13 +24,18 @@ static const unit_def UNITS[] = {
 static const unit_def *find_unit(const char *name)
 {
     for (size_t k = 0; k < N_UNITS; k++)
-        if (!strcmp(UNITS[k].name, name))
-            return &UNITS[k];
+        if (!strcmp(UNITS[k].name, name)) return &UNITS[k];
     return NULL;
 }
 
-static double to_metres(const unit_def *u, double v) { return v * u->mul / u->div; }
-static double from_metres(const unit_def *u, double m) { return m * u->div / u->mul; }
+static double to_metres(const unit_def *u, double v)
+{
+    return v * u->mul / u->div;
+}
+static double from_metres(const unit_def *u, double m)
+{
+    return m * u->div / u->mul;
+}
 
 double tg_fab_unit_metres(const char *unit)
 {
@@ -60,8 +65,7 @@ tg_status tg_fab_parse_length(const char *text, double *metres, tg_error *err)
         return tg_error_set(err, TG_ERR_INVALID,
                             "'%s': unknown length unit '%s' (use mm, cm, m, in or ft)", text, end);
     *metres = to_metres(u, v);
-    if (!isfinite(*metres))
-        return tg_error_set(err, TG_ERR_INVALID, "'%s' is out of range", text);
+    if (!isfinite(*metres)) return tg_error_set(err, TG_ERR_INVALID, "'%s' is out of range", text);
     return TG_OK;
 }
 
@@ -69,8 +73,7 @@ tg_status tg_fab_format_length(double metres, const char *unit, char *buf, size_
                                tg_error *err)
 {
     const unit_def *u = unit ? find_unit(unit) : NULL;
-    if (!u)
-        return tg_error_set(err, TG_ERR_INVALID, "unknown length unit '%s'", unit ? unit : "");
+    if (!u) return tg_error_set(err, TG_ERR_INVALID, "unknown length unit '%s'", unit ? unit : "");
     if (!isfinite(metres) || size < 48)
         return tg_error_set(err, TG_ERR_INVALID, "cannot format length %g", metres);
     double v0 = from_metres(u, metres);
@@ -91,8 +94,7 @@ tg_status tg_fab_format_length(double metres, const char *unit, char *buf, size_
             char t[40];
             snprintf(t, sizeof t, "%.*g", prec, cands[c]);
             /* plain decimals for workshop-sized numbers: "60mm", not "6e+01mm" */
-            if (strchr(t, 'e') && fabs(cands[c]) >= 1e-4 && fabs(cands[c]) < 1e15)
-                continue;
+            if (strchr(t, 'e') && fabs(cands[c]) >= 1e-4 && fabs(cands[c]) < 1e15) continue;
             double e = fabs(to_metres(u, strtod(t, NULL)) - metres);
             if (e == 0) {
                 snprintf(buf, size, "%s%s", t, u->name);
@@ -132,24 +134,21 @@ void tg_fab_parts_default(tg_fab_parts *p)
 
 double tg_fab_cable_area(const tg_fab_parts *p)
 {
-    if (p->cable_area > 0)
-        return p->cable_area;
+    if (p->cable_area > 0) return p->cable_area;
     return TG_FAB_FILL_FACTOR * M_PI * p->cable_d * p->cable_d / 4;
 }
 
 static tg_status need(int ok, tg_error *err, const char *what, double v)
 {
-    if (ok)
-        return TG_OK;
+    if (ok) return TG_OK;
     return tg_error_set(err, TG_ERR_INVALID, "%s (got %g)", what, v);
 }
 
 tg_status tg_fab_parts_validate(const tg_fab_parts *p, tg_error *err)
 {
     tg_status st;
-#define NEED(cond, what, v)                                                                      \
-    if ((st = need(isfinite(v) && (cond), err, what, v)))                                        \
-        return st;
+#define NEED(cond, what, v)                                                                        \
+    if ((st = need(isfinite(v) && (cond), err, what, v))) return st;
     NEED(p->scale > 0, "scale must be a positive length per design unit", p->scale);
     NEED(p->tube_od > 0, "--tube-od must be positive", p->tube_od);
     NEED(p->tube_wall > 0 && p->tube_wall <= p->tube_od / 2,

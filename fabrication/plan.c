@@ -12,8 +12,7 @@
 
 void tg_fab_plan_free(tg_fab_plan *p)
 {
-    if (!p)
-        return;
+    if (!p) return;
     free(p->struts);
     free(p->cables);
     free(p->holes);
@@ -59,9 +58,8 @@ static void group_letter(int g, char out[8])
 
 /* Twelve colours that stay distinct on paper and stickers (a qualitative palette,
  * ColorBrewer "Paired"); group g takes colour g mod 12. */
-static const char *PALETTE[12] = {"#1f78b4", "#e31a1c", "#33a02c", "#ff7f00",
-                                  "#6a3d9a", "#b15928", "#a6cee3", "#fb9a99",
-                                  "#b2df8a", "#fdbf6f", "#cab2d6", "#ffff99"};
+static const char *PALETTE[12] = {"#1f78b4", "#e31a1c", "#33a02c", "#ff7f00", "#6a3d9a", "#b15928",
+                                  "#a6cee3", "#fb9a99", "#b2df8a", "#fdbf6f", "#cab2d6", "#ffff99"};
 
 typedef struct cut_key {
     double cut;
@@ -71,15 +69,13 @@ typedef struct cut_key {
 static int by_cut(const void *a, const void *b)
 {
     const cut_key *x = a, *y = b;
-    if (x->cut != y->cut)
-        return x->cut < y->cut ? -1 : 1;
+    if (x->cut != y->cut) return x->cut < y->cut ? -1 : 1;
     return (x->index > y->index) - (x->index < y->index);
 }
 
 static tg_status make_groups(tg_fab_plan *p, tg_error *err)
 {
-    if (p->n_cables == 0)
-        return TG_OK;
+    if (p->n_cables == 0) return TG_OK;
     cut_key *order = malloc(sizeof *order * (size_t)p->n_cables);
     p->groups = calloc((size_t)p->n_cables, sizeof *p->groups);
     if (!order || !p->groups) {
@@ -116,8 +112,7 @@ static void reference_line(const double u[3], double ref[3])
 {
     const double z[3] = {0, 0, 1}, x[3] = {1, 0, 0};
     v3_axpy(ref, z, -v3_dot(z, u), u);
-    if (v3_norm(ref) < TG_FAB_REF_MIN_SIN)
-        v3_axpy(ref, x, -v3_dot(x, u), u);
+    if (v3_norm(ref) < TG_FAB_REF_MIN_SIN) v3_axpy(ref, x, -v3_dot(x, u), u);
     v3_unit(ref);
 }
 
@@ -126,8 +121,7 @@ tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int cer
 {
     memset(out, 0, sizeof *out);
     tg_status st = tg_fab_parts_validate(parts, err);
-    if (st)
-        return st;
+    if (st) return st;
     if (s->n_struts < 1)
         return tg_error_set(err, TG_ERR_INVALID, "the design has no strut: nothing to fabricate");
     if (!tg_structure_is_pure(s))
@@ -189,8 +183,7 @@ tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int cer
     for (int k = 0; k < nc && stress; k++) {
         double len = v3_dist(&P[3 * s->cables[k].a], &P[3 * s->cables[k].b]);
         double t = stress[ns + k] * len;
-        if (t > tmax)
-            tmax = t;
+        if (t > tmax) tmax = t;
     }
     out->tension_scale = tmax > 0 ? parts->pretension / tmax : 0;
 
@@ -235,10 +228,8 @@ tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int cer
                 v3_unit(d);
                 memcpy(hl->dir, d, sizeof hl->dir);
                 double cth = v3_dot(d, ax);
-                if (cth > 1)
-                    cth = 1;
-                if (cth < -1)
-                    cth = -1;
+                if (cth > 1) cth = 1;
+                if (cth < -1) cth = -1;
                 v3_axpy(perp, d, -cth, ax);
                 double sth = v3_unit(perp);
                 if (sth < TG_FAB_MIN_SIN) {
@@ -252,15 +243,12 @@ tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int cer
                 hl->from_node = r * cth / sth;
                 v3_axpy(hl->pos, pn, r / sth, d);
                 double az = atan2(v3_dot(perp, w), v3_dot(perp, t->ref)) * FAB_DEG;
-                if (az < 0)
-                    az += 360;
-                if (az >= 360)
-                    az -= 360;
+                if (az < 0) az += 360;
+                if (az >= 360) az -= 360;
                 hl->angle_deg = az;
                 hl->elongated = parts->hole_d / sth;
                 double ext = parts->edge_distance + hl->elongated / 2 - hl->from_node;
-                if (ext > need_ext)
-                    need_ext = ext;
+                if (ext > need_ext) need_ext = ext;
                 out->cables[c].hole[s->cables[c].a == node ? 0 : 1] = h;
                 h++;
             }
@@ -305,8 +293,7 @@ tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int cer
         c->rest = c->wire / (1 + c->tension / EA);
         c->cut = c->rest + 2 * parts->loop_allowance;
     }
-    if ((st = make_groups(out, err)))
-        goto done;
+    if ((st = make_groups(out, err))) goto done;
 
     tg_fab_bom *b = &out->bom;
     b->tubes = ns;
@@ -317,18 +304,15 @@ tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int cer
     const double ro = r, ri = r - parts->tube_wall;
     for (int k = 0; k < ns; k++) {
         b->tube_m += out->struts[k].cut;
-        if (out->struts[k].cut > b->longest_tube_m)
-            b->longest_tube_m = out->struts[k].cut;
+        if (out->struts[k].cut > b->longest_tube_m) b->longest_tube_m = out->struts[k].cut;
         if (out->struts[k].force > b->max_compression_n)
             b->max_compression_n = out->struts[k].force;
     }
     b->tube_kg = b->tube_m * M_PI * (ro * ro - ri * ri) * parts->tube_density;
     for (int k = 0; k < nc; k++) {
         b->cable_m += out->cables[k].cut;
-        if (out->cables[k].cut > b->longest_cable_m)
-            b->longest_cable_m = out->cables[k].cut;
-        if (out->cables[k].tension > b->max_tension_n)
-            b->max_tension_n = out->cables[k].tension;
+        if (out->cables[k].cut > b->longest_cable_m) b->longest_cable_m = out->cables[k].cut;
+        if (out->cables[k].tension > b->max_tension_n) b->max_tension_n = out->cables[k].tension;
     }
     st = tg_fab_run_checks(out, err);
 done:

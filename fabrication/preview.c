@@ -48,8 +48,7 @@ static void place(tg_gltf_node *n, const double a[3], const double b[3], double 
 enum { MAT_STRUT, MAT_CABLE, MAT_HAZARD, MAT_HOLE };
 enum { N_EXTRAS = 10 };
 
-tg_status tg_fab_render_glb(const tg_fab_plan *p, unsigned char **out, size_t *len,
-                            tg_error *err)
+tg_status tg_fab_render_glb(const tg_fab_plan *p, unsigned char **out, size_t *len, tg_error *err)
 {
     /* unit cylinder: side (2 rings) + two caps (centre + ring) */
     enum { NV = 4 * SEG + 2, NI = 12 * SEG };
@@ -66,7 +65,8 @@ tg_status tg_fab_render_glb(const tg_fab_plan *p, unsigned char **out, size_t *l
         }
     }
     for (int i = 0; i < SEG; i++) { /* side quads, outward (counter-clockwise seen outside) */
-        uint32_t b0 = (uint32_t)(2 * i), t0 = b0 + 1, b1 = (uint32_t)(2 * ((i + 1) % SEG)), t1 = b1 + 1;
+        uint32_t b0 = (uint32_t)(2 * i), t0 = b0 + 1, b1 = (uint32_t)(2 * ((i + 1) % SEG)),
+                 t1 = b1 + 1;
         idx[t++] = b0, idx[t++] = t0, idx[t++] = b1;
         idx[t++] = b1, idx[t++] = t0, idx[t++] = t1;
     }
@@ -101,7 +101,7 @@ tg_status tg_fab_render_glb(const tg_fab_plan *p, unsigned char **out, size_t *l
     const int nn = p->n_struts + p->n_cables + p->n_holes;
     tg_gltf_node *nodes = calloc((size_t)nn + 1, sizeof *nodes);
     tg_gltf_extra *ex = calloc(((size_t)nn + 1) * N_EXTRAS, sizeof *ex);
-    char (*names)[48] = calloc((size_t)nn + 1, sizeof *names);
+    char(*names)[48] = calloc((size_t)nn + 1, sizeof *names);
     char *bad_s = calloc((size_t)p->n_struts + 1, 1), *bad_c = calloc((size_t)p->n_cables + 1, 1);
     if (!nodes || !ex || !names || !bad_s || !bad_c) {
         free(nodes), free(ex), free(names), free(bad_s), free(bad_c);
@@ -109,13 +109,10 @@ tg_status tg_fab_render_glb(const tg_fab_plan *p, unsigned char **out, size_t *l
     }
     for (int h = 0; h < p->n_hazards; h++) {
         const tg_fab_hazard *z = &p->hazards[h];
-        if (z->severity != TG_FAB_ERROR)
-            continue;
+        if (z->severity != TG_FAB_ERROR) continue;
         for (int i = 0; i < 2; i++) {
-            if (z->struts[i] >= 0)
-                bad_s[z->struts[i]] = 1;
-            if (z->cables[i] >= 0)
-                bad_c[z->cables[i]] = 1;
+            if (z->struts[i] >= 0) bad_s[z->struts[i]] = 1;
+            if (z->cables[i] >= 0) bad_c[z->cables[i]] = 1;
         }
     }
     int q = 0;
@@ -175,8 +172,8 @@ tg_status tg_fab_render_glb(const tg_fab_plan *p, unsigned char **out, size_t *l
         to_gltf(in, a);
         to_gltf(tip, b);
         place(&nodes[q], a, b, p->parts.hole_d / 2);
-        snprintf(names[q], sizeof names[q], "%s-%s %s", p->struts[o->strut].label, o->end ? "B" : "A",
-                 p->cables[o->cable].label);
+        snprintf(names[q], sizeof names[q], "%s-%s %s", p->struts[o->strut].label,
+                 o->end ? "B" : "A", p->cables[o->cable].label);
         nodes[q].name = names[q];
         nodes[q].mesh = MAT_HOLE;
         tg_gltf_extra *e = &ex[(size_t)q * N_EXTRAS];

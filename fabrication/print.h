@@ -57,15 +57,18 @@ void tg_label_slot(const tg_label_template *t, int k, double *x, double *y);
 tg_status tg_label_template_check(const tg_label_template *t, tg_error *err);
 
 /* Labels of a plan: one per strut end, then one per cable end. */
-static inline int tg_fab_label_count(const tg_fab_plan *p) { return 2 * p->n_struts + 2 * p->n_cables; }
+static inline int tg_fab_label_count(const tg_fab_plan *p)
+{
+    return 2 * p->n_struts + 2 * p->n_cables;
+}
 
 /* ---- cut sheets -------------------------------------------------------------------- */
 
 typedef struct tg_fab_page_plan {
-    int cover;            /* 1, plus hazard continuation pages */
-    int strut_pages;      /* one per strut */
-    int template_pieces;  /* pages per tube-end template */
-    int template_pages;   /* 2 * n_struts * template_pieces */
+    int cover;           /* 1, plus hazard continuation pages */
+    int strut_pages;     /* one per strut */
+    int template_pieces; /* pages per tube-end template */
+    int template_pages;  /* 2 * n_struts * template_pieces */
     int cable_pages;
     int total;
 } tg_fab_page_plan;
@@ -102,8 +105,7 @@ tg_status tg_fab_render_labels(const tg_fab_plan *p, const tg_label_template *t,
  * ("C001") and hole ("S01-A C001"), in that order, each with extras (role, index,
  * lengths in mm, tension, group); materials "strut", "cable", "hazard" (any part named
  * by an error hazard), "hole". */
-tg_status tg_fab_render_glb(const tg_fab_plan *p, unsigned char **out, size_t *len,
-                            tg_error *err);
+tg_status tg_fab_render_glb(const tg_fab_plan *p, unsigned char **out, size_t *len, tg_error *err);
 
 /* ---- what tg_fab_write_dir writes besides the plan files ---------------------------- */
 

@@ -15,8 +15,7 @@
 
 /* A structure of n_struts struts with the given node coordinates (2 per strut, strut k
  * is nodes 2k, 2k+1) and cables. */
-static void build(tg_structure *s, int n_struts, const double *xyz, int n_cables,
-                  const int *cables)
+static void build(tg_structure *s, int n_struts, const double *xyz, int n_cables, const int *cables)
 {
     tg_error err = {0};
     assert_int_equal(tg_structure_alloc(s, 2 * n_struts, n_struts, n_cables, &err), TG_OK);
@@ -26,8 +25,7 @@ static void build(tg_structure *s, int n_struts, const double *xyz, int n_cables
     for (int k = 0; k < n_cables; k++)
         s->cables[k] = (tg_pair){cables[2 * k], cables[2 * k + 1]};
     snprintf(s->units, sizeof s->units, "m");
-    if (tg_structure_validate(s, NULL, &err))
-        fail_msg("test structure invalid: %s", err.msg);
+    if (tg_structure_validate(s, NULL, &err)) fail_msg("test structure invalid: %s", err.msg);
 }
 
 /* Unit stress: struts -1, cables 1 (all cables equally loaded in force density). */
@@ -50,8 +48,7 @@ static int count_kind(const tg_fab_plan *p, tg_fab_hazard_kind k)
 static const tg_fab_hazard *find_kind(const tg_fab_plan *p, tg_fab_hazard_kind k)
 {
     for (int i = 0; i < p->n_hazards; i++)
-        if (p->hazards[i].kind == k)
-            return &p->hazards[i];
+        if (p->hazards[i].kind == k) return &p->hazards[i];
     return NULL;
 }
 
@@ -121,8 +118,8 @@ static void test_hand_holes(void **state)
      * the hole outline + r/sqrt(3), and that hole is a hazard. */
     double ext = parts.edge_distance + parts.hole_d / (2 * sin(60 * DEG)) + R / sqrt(3);
     assert_true(fabs(p.struts[0].ext[0] - ext) < 1e-12);
-    assert_true(fabs(h[3].from_tube_end - parts.edge_distance - parts.hole_d / (2 * sin(60 * DEG))) <
-                1e-12);
+    assert_true(fabs(h[3].from_tube_end - parts.edge_distance -
+                     parts.hole_d / (2 * sin(60 * DEG))) < 1e-12);
     assert_true(fabs(h[0].from_tube_end - ext) < 1e-12);
     assert_true(fabs(p.struts[0].cut - (1 + ext + p.struts[0].ext[1])) < 1e-12);
     assert_int_equal(count_kind(&p, TG_FAB_HOLE_BEYOND_END), 1);
@@ -153,8 +150,8 @@ static void test_rotation_invariance(void **state)
     for (int i = 0; i < 3; i++)
         ax[i] /= n;
     double c = cos(a), si = sin(a), C = 1 - c, x = ax[0], y = ax[1], z = ax[2];
-    const double rot[9] = {c + x * x * C,     x * y * C - z * si, x * z * C + y * si,
-                           y * x * C + z * si, c + y * y * C,     y * z * C - x * si,
+    const double rot[9] = {c + x * x * C,      x * y * C - z * si, x * z * C + y * si,
+                           y * x * C + z * si, c + y * y * C,      y * z * C - x * si,
                            z * x * C - y * si, z * y * C + x * si, c + z * z * C};
     const double t[3] = {3, -2, 7};
     tg_structure s = {0};
@@ -229,8 +226,7 @@ static tg_fab_plan plan_of(const tg_structure *s, const double *w, int certified
 {
     tg_fab_plan p;
     tg_error err = {0};
-    if (tg_fab_plan_build(s, w, certified, parts, &p, &err))
-        fail_msg("plan failed: %s", err.msg);
+    if (tg_fab_plan_build(s, w, certified, parts, &p, &err)) fail_msg("plan failed: %s", err.msg);
     return p;
 }
 
@@ -382,8 +378,7 @@ static void check_classic(tg_structure *s, int expect_clean)
     tg_fab_parts parts;
     tg_fab_parts_default(&parts);
     tg_fab_plan p = plan_of(s, r.stress, 1, &parts);
-    if (expect_clean && p.n_hazards)
-        fail_msg("unexpected hazard: %s", p.hazards[0].message);
+    if (expect_clean && p.n_hazards) fail_msg("unexpected hazard: %s", p.hazards[0].message);
     /* tensions: the largest equals the pretension, all positive */
     double tmax = 0;
     for (int k = 0; k < p.n_cables; k++) {
@@ -559,13 +554,11 @@ static void test_segment_distance(void **state)
 static int count_entries(const char *dir, const char *prefix)
 {
     DIR *d = opendir(dir);
-    if (!d)
-        return -1;
+    if (!d) return -1;
     int n = 0;
     struct dirent *e;
     while ((e = readdir(d)))
-        if (!strncmp(e->d_name, prefix, strlen(prefix)))
-            n++;
+        if (!strncmp(e->d_name, prefix, strlen(prefix))) n++;
     closedir(d);
     return n;
 }
@@ -610,13 +603,13 @@ static void test_write_dir(void **state)
     /* the JSON holds the promised fields */
     char *text = NULL;
     assert_int_equal(tg_fab_render_json(&p, &src, &text, &err), TG_OK);
-    const char *keys[] = {"\"holes\"", "\"strut_index\"", "\"cable_index\"", "\"from_node_mm\"",
-                          "\"from_tube_end_mm\"", "\"angle_deg\"", "\"insertion_deg\"",
-                          "\"in_situ_mm\"", "\"wire_in_situ_mm\"", "\"cut_mm\"", "\"tension_n\"",
-                          "\"group\"", "\"extension_mm\"", "\"hazards\"", "\"bom\""};
+    const char *keys[] = {"\"holes\"",         "\"strut_index\"",      "\"cable_index\"",
+                          "\"from_node_mm\"",  "\"from_tube_end_mm\"", "\"angle_deg\"",
+                          "\"insertion_deg\"", "\"in_situ_mm\"",       "\"wire_in_situ_mm\"",
+                          "\"cut_mm\"",        "\"tension_n\"",        "\"group\"",
+                          "\"extension_mm\"",  "\"hazards\"",          "\"bom\""};
     for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++)
-        if (!strstr(text, keys[k]))
-            fail_msg("fabrication.json lacks %s", keys[k]);
+        if (!strstr(text, keys[k])) fail_msg("fabrication.json lacks %s", keys[k]);
     free(text);
     /* CSV: header with units, one row per hole */
     assert_int_equal(tg_fab_render_holes_csv(&p, &text, &err), TG_OK);
@@ -634,11 +627,16 @@ static void test_write_dir(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_hand_holes),      cmocka_unit_test(test_rotation_invariance),
-        cmocka_unit_test(test_cut_length),      cmocka_unit_test(test_hazards),
-        cmocka_unit_test(test_classics),        cmocka_unit_test(test_labels_width),
-        cmocka_unit_test(test_units),           cmocka_unit_test(test_parts_invalid),
-        cmocka_unit_test(test_segment_distance), cmocka_unit_test(test_write_dir),
+        cmocka_unit_test(test_hand_holes),
+        cmocka_unit_test(test_rotation_invariance),
+        cmocka_unit_test(test_cut_length),
+        cmocka_unit_test(test_hazards),
+        cmocka_unit_test(test_classics),
+        cmocka_unit_test(test_labels_width),
+        cmocka_unit_test(test_units),
+        cmocka_unit_test(test_parts_invalid),
+        cmocka_unit_test(test_segment_distance),
+        cmocka_unit_test(test_write_dir),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

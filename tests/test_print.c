@@ -25,8 +25,7 @@ static tg_fab_plan make_plan(int n_struts, double od)
     tg_fab_parts_default(&parts);
     parts.tube_od = od;
     tg_fab_plan p;
-    if (tg_fab_plan_build(&s, r.stress, 1, &parts, &p, &err))
-        fail_msg("plan: %s", err.msg);
+    if (tg_fab_plan_build(&s, r.stress, 1, &parts, &p, &err)) fail_msg("plan: %s", err.msg);
     tg_stability_free(&r);
     tg_structure_free(&s);
     return p;
@@ -124,8 +123,7 @@ static char *read_all(const char *path)
     char *t = NULL;
     size_t n = 0;
     tg_error err = {0};
-    if (tg_read_file(path, 0, &t, &n, &err))
-        fail_msg("%s", err.msg);
+    if (tg_read_file(path, 0, &t, &n, &err)) fail_msg("%s", err.msg);
     return t;
 }
 
@@ -135,8 +133,7 @@ static int count_pages(const unsigned char *pdf, size_t len)
     const char *key = "/Type /Page";
     size_t kl = strlen(key);
     for (size_t i = 0; i + kl < len; i++)
-        if (!memcmp(pdf + i, key, kl) && pdf[i + kl] != 's')
-            n++;
+        if (!memcmp(pdf + i, key, kl) && pdf[i + kl] != 's') n++;
     return n;
 }
 
@@ -166,8 +163,8 @@ static void check_cut_sheets(const tg_fab_plan *p, tg_fab_paper paper, const cha
     tg_fab_page_plan pages;
     tg_fab_page_plan_of(p, paper, &pages);
     assert_int_equal(count_pages(pdf, len), pages.total);
-    assert_int_equal(pages.total, pages.cover + p->n_struts + 2 * p->n_struts * pages.template_pieces +
-                                      pages.cable_pages);
+    assert_int_equal(pages.total, pages.cover + p->n_struts +
+                                      2 * p->n_struts * pages.template_pieces + pages.cable_pages);
     char path[512];
     snprintf(path, sizeof path, "%s/cut-%d.pdf", dir, (int)paper);
     write_bytes(path, pdf, len);
@@ -177,14 +174,11 @@ static void check_cut_sheets(const tg_fab_plan *p, tg_fab_paper paper, const cha
     char want[64];
     for (int k = 0; k < p->n_struts; k++) {
         snprintf(want, sizeof want, "Strut %s", p->struts[k].label);
-        if (!strstr(text, want))
-            fail_msg("'%s' not in the cut sheets", want);
+        if (!strstr(text, want)) fail_msg("'%s' not in the cut sheets", want);
         snprintf(want, sizeof want, "Cut length %.1f mm", p->struts[k].cut * 1000);
-        if (!strstr(text, want))
-            fail_msg("'%s' not in the cut sheets", want);
+        if (!strstr(text, want)) fail_msg("'%s' not in the cut sheets", want);
         snprintf(want, sizeof want, "Drilling template %s end B", p->struts[k].label);
-        if (!strstr(text, want))
-            fail_msg("'%s' not in the cut sheets", want);
+        if (!strstr(text, want)) fail_msg("'%s' not in the cut sheets", want);
     }
     for (int k = 0; k < p->n_cables; k++) {
         if (!strstr(text, p->cables[k].label))
@@ -261,15 +255,13 @@ static void test_labels_pdf(void **state)
         for (int k = 0; k < p.n_struts; k++)
             for (int e = 0; e < 2; e++) {
                 snprintf(want, sizeof want, "%s-%c", p.struts[k].label, e ? 'B' : 'A');
-                if (!strstr(text, want))
-                    fail_msg("label %s missing", want);
+                if (!strstr(text, want)) fail_msg("label %s missing", want);
             }
         for (int k = 0; k < p.n_cables; k++)
             for (int e = 0; e < 2; e++) {
                 snprintf(want, sizeof want, "%s -> %s-%c", p.cables[k].label,
                          p.struts[p.cables[k].strut[e]].label, p.cables[k].end[e] ? 'B' : 'A');
-                if (!strstr(text, want))
-                    fail_msg("label '%s' missing", want);
+                if (!strstr(text, want)) fail_msg("label '%s' missing", want);
             }
         free(text);
     }
@@ -309,15 +301,18 @@ static void test_glb(void **state)
         assert_string_equal(cJSON_GetObjectItem(n, "name")->valuestring, p.struts[k].label);
         const cJSON *ex = cJSON_GetObjectItem(n, "extras");
         assert_string_equal(cJSON_GetObjectItem(ex, "role")->valuestring, "strut");
-        assert_true(fabs(cJSON_GetObjectItem(ex, "cut_mm")->valuedouble - p.struts[k].cut * 1000) < 1e-6);
+        assert_true(fabs(cJSON_GetObjectItem(ex, "cut_mm")->valuedouble - p.struts[k].cut * 1000) <
+                    1e-6);
         /* a tube's scale: outer radius across, cut length along */
         const cJSON *sc = cJSON_GetObjectItem(n, "scale");
         assert_true(fabs(cJSON_GetArrayItem(sc, 0)->valuedouble - 0.03) < 1e-12);
         assert_true(fabs(cJSON_GetArrayItem(sc, 1)->valuedouble - p.struts[k].cut) < 1e-9);
         /* +Y up: the tube's translation is its end A with (x, z, -y) */
         const cJSON *tr = cJSON_GetObjectItem(n, "translation");
-        assert_true(fabs(cJSON_GetArrayItem(tr, 1)->valuedouble - p.struts[k].end_pos[0][2]) < 1e-12);
-        assert_true(fabs(cJSON_GetArrayItem(tr, 2)->valuedouble + p.struts[k].end_pos[0][1]) < 1e-12);
+        assert_true(fabs(cJSON_GetArrayItem(tr, 1)->valuedouble - p.struts[k].end_pos[0][2]) <
+                    1e-12);
+        assert_true(fabs(cJSON_GetArrayItem(tr, 2)->valuedouble + p.struts[k].end_pos[0][1]) <
+                    1e-12);
     }
     for (int k = 0; k < p.n_cables; k++) {
         const cJSON *n = cJSON_GetArrayItem(nodes, p.n_struts + k);
@@ -325,11 +320,13 @@ static void test_glb(void **state)
         const cJSON *ex = cJSON_GetObjectItem(n, "extras");
         assert_string_equal(cJSON_GetObjectItem(ex, "group")->valuestring,
                             p.groups[p.cables[k].group].letter);
-        assert_true(fabs(cJSON_GetObjectItem(ex, "tension_n")->valuedouble - p.cables[k].tension) < 1e-6);
+        assert_true(fabs(cJSON_GetObjectItem(ex, "tension_n")->valuedouble - p.cables[k].tension) <
+                    1e-6);
     }
     const cJSON *mats = cJSON_GetObjectItem(o, "materials");
     assert_int_equal(cJSON_GetArraySize(mats), 4);
-    assert_string_equal(cJSON_GetObjectItem(cJSON_GetArrayItem(mats, 2), "name")->valuestring, "hazard");
+    assert_string_equal(cJSON_GetObjectItem(cJSON_GetArrayItem(mats, 2), "name")->valuestring,
+                        "hazard");
     cJSON_Delete(o);
     free(json);
     free(glb);
@@ -339,8 +336,10 @@ static void test_glb(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_label_templates), cmocka_unit_test(test_scale_bar_and_pieces),
-        cmocka_unit_test(test_cut_sheets),      cmocka_unit_test(test_labels_pdf),
+        cmocka_unit_test(test_label_templates),
+        cmocka_unit_test(test_scale_bar_and_pieces),
+        cmocka_unit_test(test_cut_sheets),
+        cmocka_unit_test(test_labels_pdf),
         cmocka_unit_test(test_glb),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

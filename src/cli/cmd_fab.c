@@ -17,44 +17,45 @@ void cmd_fab_usage(void)
 {
     tg_fab_parts d;
     tg_fab_parts_default(&d);
-    printf("usage: tensegrity fab DESIGN.json -o DIR [parts options] [--paper a4|letter]\n"
-           "                      [--label-template FILE|NAME] [--plan-only] [--force] [--json] [-q]\n"
-           "Computes holes, insertion angles, tube and cable cut lengths, tensions, labels and\n"
-           "length groups for a stable design, checks the hazards, and writes DIR/\n"
-           "fabrication.json, struts.csv, cables.csv, holes.csv, bom.csv, report.txt and\n"
-           "(unless --plan-only) cut-sheets.pdf, labels.pdf, preview.glb, all at once: DIR is\n"
-           "replaced only on success, and only if empty or a previous output.\n"
-           "Lengths take units (60mm, 2.3m, 0.5in, 6cm, 2ft; a plain number is metres);\n"
-           "other values are SI numbers. Defaults: a build like the paper's (Sec. 6.1).\n"
-           "  --scale L            length of one design unit (default: the design's \"units\")\n"
-           "  --height H           scale so the design's z extent is H (instead of --scale)\n"
-           "  --tube-od L          tube outer diameter (%gmm)\n"
-           "  --tube-wall L        tube wall thickness, for the mass (%gmm)\n"
-           "  --tube-density X     kg/m^3 (%g, stainless steel)\n"
-           "  --cable-d L          cable diameter (%gmm)\n"
-           "  --cable-modulus X    effective modulus of the cable, Pa (%g)\n"
-           "  --cable-area X       metallic area, m^2 (default %.2f x pi d^2/4, 7x19 rope)\n"
-           "  --hole-d L           hole diameter (%gmm)\n"
-           "  --terminal-allowance L  per end, hole point to the start of the wire (%gmm)\n"
-           "  --loop-allowance L   per end, wire consumed by a crimped loop (%gmm)\n"
-           "  --edge-distance L    material between a hole's edge and the tube end (%gmm)\n"
-           "  --min-ligament L     material between two holes of one end (%gmm)\n"
-           "  --min-insertion DEG  smallest insertion angle to the tube axis (%g)\n"
-           "  --clearance L        margin for cable-tube and tube-tube contact (%gmm)\n"
-           "  --pretension N       tension of the most loaded cable, newtons (%g)\n"
-           "  --length-bin L       cut lengths within L form one length group (%gmm)\n"
-           "  --paper P            a4 (default) or letter, for cut-sheets.pdf\n"
-           "  --label-template T   sticker sheet: a JSON file, or a shipped name a4-3x8 (default\n"
-           "                       with a4) or letter-3x10 (default with letter)\n"
-           "  --plan-only          skip the PDFs and the glTF preview\n"
-           "  --force              fabricate a design that is not certified stable\n"
-           "  --seed N             seed of the stability check (1)\n"
-           "Exit 0 no hazard, 1 hazards (outputs written, hazards listed first), 2 invalid\n"
-           "input or a design not certified stable without --force (nothing written).\n",
-           d.tube_od * 1e3, d.tube_wall * 1e3, d.tube_density, d.cable_d * 1e3, d.cable_modulus,
-           TG_FAB_FILL_FACTOR, d.hole_d * 1e3, d.terminal_allowance * 1e3,
-           d.loop_allowance * 1e3, d.edge_distance * 1e3, d.min_ligament * 1e3,
-           d.min_insertion_deg, d.clearance * 1e3, d.pretension, d.length_bin * 1e3);
+    printf(
+        "usage: tensegrity fab DESIGN.json -o DIR [parts options] [--paper a4|letter]\n"
+        "                      [--label-template FILE|NAME] [--plan-only] [--force] [--json] [-q]\n"
+        "Computes holes, insertion angles, tube and cable cut lengths, tensions, labels and\n"
+        "length groups for a stable design, checks the hazards, and writes DIR/\n"
+        "fabrication.json, struts.csv, cables.csv, holes.csv, bom.csv, report.txt and\n"
+        "(unless --plan-only) cut-sheets.pdf, labels.pdf, preview.glb, all at once: DIR is\n"
+        "replaced only on success, and only if empty or a previous output.\n"
+        "Lengths take units (60mm, 2.3m, 0.5in, 6cm, 2ft; a plain number is metres);\n"
+        "other values are SI numbers. Defaults: a build like the paper's (Sec. 6.1).\n"
+        "  --scale L            length of one design unit (default: the design's \"units\")\n"
+        "  --height H           scale so the design's z extent is H (instead of --scale)\n"
+        "  --tube-od L          tube outer diameter (%gmm)\n"
+        "  --tube-wall L        tube wall thickness, for the mass (%gmm)\n"
+        "  --tube-density X     kg/m^3 (%g, stainless steel)\n"
+        "  --cable-d L          cable diameter (%gmm)\n"
+        "  --cable-modulus X    effective modulus of the cable, Pa (%g)\n"
+        "  --cable-area X       metallic area, m^2 (default %.2f x pi d^2/4, 7x19 rope)\n"
+        "  --hole-d L           hole diameter (%gmm)\n"
+        "  --terminal-allowance L  per end, hole point to the start of the wire (%gmm)\n"
+        "  --loop-allowance L   per end, wire consumed by a crimped loop (%gmm)\n"
+        "  --edge-distance L    material between a hole's edge and the tube end (%gmm)\n"
+        "  --min-ligament L     material between two holes of one end (%gmm)\n"
+        "  --min-insertion DEG  smallest insertion angle to the tube axis (%g)\n"
+        "  --clearance L        margin for cable-tube and tube-tube contact (%gmm)\n"
+        "  --pretension N       tension of the most loaded cable, newtons (%g)\n"
+        "  --length-bin L       cut lengths within L form one length group (%gmm)\n"
+        "  --paper P            a4 (default) or letter, for cut-sheets.pdf\n"
+        "  --label-template T   sticker sheet: a JSON file, or a shipped name a4-3x8 (default\n"
+        "                       with a4) or letter-3x10 (default with letter)\n"
+        "  --plan-only          skip the PDFs and the glTF preview\n"
+        "  --force              fabricate a design that is not certified stable\n"
+        "  --seed N             seed of the stability check (1)\n"
+        "Exit 0 no hazard, 1 hazards (outputs written, hazards listed first), 2 invalid\n"
+        "input or a design not certified stable without --force (nothing written).\n",
+        d.tube_od * 1e3, d.tube_wall * 1e3, d.tube_density, d.cable_d * 1e3, d.cable_modulus,
+        TG_FAB_FILL_FACTOR, d.hole_d * 1e3, d.terminal_allowance * 1e3, d.loop_allowance * 1e3,
+        d.edge_distance * 1e3, d.min_ligament * 1e3, d.min_insertion_deg, d.clearance * 1e3,
+        d.pretension, d.length_bin * 1e3);
 }
 
 /* A length option: 1 on a match, -1 on a bad value (printed), 0 otherwise. */
@@ -62,15 +63,13 @@ static int opt_length(int argc, char **argv, int *i, const char *name, double *o
 {
     const char *v = NULL;
     int r = cli_string(argc, argv, i, name, &v);
-    if (r <= 0)
-        return r;
+    if (r <= 0) return r;
     tg_error err = {0};
     if (tg_fab_parse_length(v, out, &err)) {
         cli_error("option %s: %s", name, err.msg);
         return -1;
     }
-    if (seen)
-        *seen = 1;
+    if (seen) *seen = 1;
     return 1;
 }
 
@@ -84,15 +83,13 @@ static char *design_name(const tg_structure *s, const char *path)
         free(m);
         char *r = v && cJSON_IsString(v) ? strdup(v->valuestring) : NULL;
         cJSON_Delete(v);
-        if (r)
-            return r;
+        if (r) return r;
     }
     const char *b = strrchr(path, '/');
     b = b ? b + 1 : path;
     char *r = strdup(b);
     char *dot = r ? strrchr(r, '.') : NULL;
-    if (dot && dot != r)
-        *dot = 0;
+    if (dot && dot != r) *dot = 0;
     return r;
 }
 
@@ -107,12 +104,10 @@ static int find_template(const char *name, char *out, size_t n)
     if (k > 0) {
         exe[k] = 0;
         char *slash = strrchr(exe, '/');
-        if (slash)
-            *slash = 0;
+        if (slash) *slash = 0;
         for (size_t i = 0; i < sizeof rel / sizeof rel[0]; i++) {
             snprintf(out, n, "%s%s%s.json", exe, rel[i], name);
-            if (access(out, R_OK) == 0)
-                return 1;
+            if (access(out, R_OK) == 0) return 1;
         }
     }
     snprintf(out, n, "templates/labels/%s.json", name);
@@ -179,8 +174,7 @@ int cmd_fab(int argc, char **argv)
             (r = cli_string(argc, argv, &i, "--paper", &paper_name)) ||
             (r = cli_string(argc, argv, &i, "--label-template", &label_arg)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
-            if (r < 0)
-                return EXIT_BAD;
+            if (r < 0) return EXIT_BAD;
             continue;
         }
         if (argv[i][0] == '-' && argv[i][1]) {
@@ -215,15 +209,14 @@ int cmd_fab(int argc, char **argv)
         cli_error("fab: --paper must be a4 or letter (got '%s')", paper_name);
         return EXIT_BAD;
     }
-    if (print.enabled &&
-        load_template(label_arg ? label_arg
-                                : print.paper == TG_PAPER_LETTER ? "letter-3x10" : "a4-3x8",
-                      &print.labels))
+    if (print.enabled && load_template(label_arg                        ? label_arg
+                                       : print.paper == TG_PAPER_LETTER ? "letter-3x10"
+                                                                        : "a4-3x8",
+                                       &print.labels))
         return EXIT_BAD;
     tg_error err = {0};
     tg_structure s = {0};
-    if (tg_structure_read(&s, path, NULL, &err))
-        return cli_fail(&err);
+    if (tg_structure_read(&s, path, NULL, &err)) return cli_fail(&err);
     int rc = EXIT_BAD;
     char *name = NULL;
     tg_stability r = {0};
@@ -312,14 +305,14 @@ int cmd_fab(int argc, char **argv)
             int per = print.labels.rows * print.labels.columns, nl = tg_fab_label_count(&plan);
             cJSON_AddNumberToObject(o, "labels", nl);
             cJSON_AddNumberToObject(o, "label_pages", (nl + per - 1) / per);
-            cJSON_AddNumberToObject(o, "preview_nodes", plan.n_struts + plan.n_cables + plan.n_holes);
+            cJSON_AddNumberToObject(o, "preview_nodes",
+                                    plan.n_struts + plan.n_cables + plan.n_holes);
         }
         cJSON *hz = cJSON_AddArrayToObject(o, "hazards");
         for (int k = 0; k < plan.n_hazards; k++) {
             cJSON *x = cJSON_CreateObject();
             cJSON_AddStringToObject(x, "kind", tg_fab_hazard_name(plan.hazards[k].kind));
-            cJSON_AddStringToObject(x, "severity",
-                                    tg_fab_severity_name(plan.hazards[k].severity));
+            cJSON_AddStringToObject(x, "severity", tg_fab_severity_name(plan.hazards[k].severity));
             cJSON_AddStringToObject(x, "message", plan.hazards[k].message);
             cJSON_AddItemToArray(hz, x);
         }
@@ -331,8 +324,7 @@ int cmd_fab(int argc, char **argv)
         cJSON_AddNumberToObject(o, "write_seconds", t_write);
         cJSON_AddNumberToObject(o, "exit", rc);
         char *t = cJSON_Print(o);
-        if (t)
-            puts(t);
+        if (t) puts(t);
         free(t);
         cJSON_Delete(o);
     } else {
