@@ -42,4 +42,20 @@
  * unstressed (they do not count as bars in the prestress test). */
 #define TG_TOL_STRESS_ZERO 1e-9
 
+/* ---- fabrication (fabrication/fab.h): physical lengths in metres, angles in radians -- */
+
+/* A tube's reference line is the design's +z projected on the plane normal to the axis;
+ * when that projection is shorter than this (axis within ~5.7 degrees of z) the design's
+ * +x is projected instead, so the reference direction is never ill-conditioned. */
+#define TG_FAB_REF_MIN_SIN 0.1
+
+/* Physical lengths (metres) below this count as zero: a hole centre within it of the
+ * node is not "beyond the node". A nanometre is far below any machining and far above
+ * the rounding of metre-scale coordinates (~1e-16 m). */
+#define TG_FAB_LENGTH_EPS 1e-9
+
+/* sin(theta) of a cable almost along its tube's axis is clamped to this so the hole
+ * offset r/tan(theta) stays finite; such a hole is reported as an insertion hazard. */
+#define TG_FAB_MIN_SIN 1e-6
+
 #endif
