@@ -1,16 +1,18 @@
 #!/bin/sh
-# demo.sh BUILD: the main job on shipped examples. Writes into out/demo/ and says where.
+# demo.sh BUILD: the main job on a shipped example, ending with the fabrication package.
+# Writes into out/demo/ and says where.
 set -eu
 B=${1:-build}
 TG="$B/tensegrity"
 OUT=out/demo
 mkdir -p "$OUT"
-echo "== a classic: the 3-strut twisted prism at its stable twist"
-"$TG" gen prism --struts 3 --height 1.2 --radius 0.8 -o "$OUT/prism3.json"
-"$TG" check "$OUT/prism3.json" -q || true
+echo "== a classic: the 6-strut icosahedron tensegrity, 1.5 m struts"
+"$TG" gen icosahedron --strut-length 1.5 -o "$OUT/icosahedron.json"
+"$TG" check "$OUT/icosahedron.json" -q
 echo
-echo "== an over-braced random structure (60 nodes): first-order flexible, no certificate"
-"$TG" gen random --nodes 60 --knn 10 --seed 7 -o "$OUT/random60.json"
-"$TG" check "$OUT/random60.json" -q || true
+echo "== its fabrication package (60 mm steel tubes, 4 mm steel cable)"
+rc=0
+"$TG" fab "$OUT/icosahedron.json" -o "$OUT/icosahedron-fab" -q || rc=$?
+[ $rc -le 1 ] || exit $rc
 echo
-echo "demo outputs are in $OUT/"
+echo "demo outputs are in $OUT/ (fabrication package: $OUT/icosahedron-fab/, read report.txt first)"
