@@ -8,12 +8,16 @@ int cmd_check(int argc, char **argv);
 void cmd_check_usage(void);
 int cmd_gen(int argc, char **argv);
 void cmd_gen_usage(void);
+int cmd_formfind(int argc, char **argv);
+void cmd_formfind_usage(void);
 
 static const cli_cmd commands[] = {
     {"check", "test stability (first-order LP, Roth-Whiteley, prestress, super)", cmd_check,
      cmd_check_usage},
     {"gen", "generate a classic structure (prism, icosahedron) or a random test one", cmd_gen,
      cmd_gen_usage},
+    {"formfind", "move the nodes until the structure is first-order rigid (Sec. 5.3)",
+     cmd_formfind, cmd_formfind_usage},
 };
 
 static void usage(void)

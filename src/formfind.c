@@ -1,0 +1,389 @@
+/* formfind.c: see formfind.h. Paper Sec. 5.3 (iteration, Eq. 8), Sec. 5.2 (the LP). */
+#include "formfind.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "linalg.h"
+#include "stability.h"
+#include "tg_json.h"
+#include "tg_tol.h"
+#include "util.h"
+
+const char *tg_formfind_reason_name(tg_formfind_reason r)
+{
+    switch (r) {
+    case TG_FF_STABLE: return "stable";
+    case TG_FF_TOLERANCE: return "tolerance";
+    case TG_FF_MAX_ITERATIONS: return "max-iterations";
+    case TG_FF_TOO_FEW_MEMBERS: return "too-few-members";
+    case TG_FF_LOW_DEGREE: return "low-degree";
+    }
+    return "unknown";
+}
+
+void tg_formfind_result_free(tg_formfind_result *r)
+{
+    if (!r)
+        return;
+    tg_structure_free(&r->shape);
+    memset(r, 0, sizeof *r);
+}
+
+/* delta and Delta of p against p0, per node Euclidean distance over l0. */
+static void displacement(int n, const double *p, const double *p0, double l0, double *mean,
+                         double *max)
+{
+    double sum = 0, mx = 0;
+    for (int i = 0; i < n; i++) {
+        double dx = p[3 * i] - p0[3 * i], dy = p[3 * i + 1] - p0[3 * i + 1],
+               dz = p[3 * i + 2] - p0[3 * i + 2];
+        double a = sqrt(dx * dx + dy * dy + dz * dz);
+        sum += a;
+        if (a > mx)
+            mx = a;
+    }
+    *mean = n > 0 ? sum / n / l0 : 0.0;
+    *max = mx / l0;
+}
+
+static void centroid(int n, const double *p, double b[3])
+{
+    b[0] = b[1] = b[2] = 0;
+    for (int i = 0; i < n; i++)
+        for (int c = 0; c < 3; c++)
+            b[c] += p[3 * i + c];
+    for (int c = 0; c < 3; c++)
+        b[c] /= n;
+}
+
+/* Eq. 8: A minimising sum |(p0 - b0) - A (p - b)|^2; writes b0 + A (p - b) into q and A
+ * (row-major) into a. *ok = 0 when the normal matrix is singular (a flat shape). */
+static tg_status affine_fit(int n, const double *p, const double *p0, double *q, double a[9],
+                            int *ok, tg_error *err)
+{
+    double b[3], b0[3], m[9] = {0}, z[9] = {0};
+    centroid(n, p, b);
+    centroid(n, p0, b0);
+    for (int i = 0; i < n; i++) {
+        double x[3], y[3];
+        for (int c = 0; c < 3; c++) {
+            x[c] = p[3 * i + c] - b[c];
+            y[c] = p0[3 * i + c] - b0[c];
+        }
+        /* column-major: m = X^T X, z = X^T Y */
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++) {
+                m[r + 3 * c] += x[r] * x[c];
+                z[r + 3 * c] += x[r] * y[c];
+            }
+    }
+    tg_error e2 = {0};
+    tg_status st = tg_la_solve(3, 3, m, z, &e2);
+    if (st == TG_ERR_INVALID) {
+        *ok = 0;
+        return TG_OK;
+    }
+    if (st)
+        return tg_error_set(err, st, "affine correction: %s", e2.msg);
+    /* z = A^T column-major, i.e. A row-major: A[c][r] = z[r + 3c]. */
+    memcpy(a, z, sizeof z);
+    for (int i = 0; i < n; i++) {
+        double x[3];
+        for (int c = 0; c < 3; c++)
+            x[c] = p[3 * i + c] - b[c];
+        for (int c = 0; c < 3; c++)
+            q[3 * i + c] = b0[c] + a[3 * c] * x[0] + a[3 * c + 1] * x[1] + a[3 * c + 2] * x[2];
+    }
+    *ok = 1;
+    return TG_OK;
+}
+
+/* The test of Sec. 5.2 for one objective: maximise g.d, and -g.d when that is not above
+ * the threshold. *v gets the larger value; d the solution of the flex (when *v > TOL). */
+static tg_status test_pair(tg_flex_lp *f, double *g, int n3, double time_limit, double *v,
+                           double *d, tg_error *err)
+{
+    tg_status st = tg_flex_lp_maximise(f, g, time_limit, v, d, err);
+    if (st || *v > TG_TOL_FLEX)
+        return st;
+    for (int k = 0; k < n3; k++)
+        g[k] = -g[k];
+    double v2;
+    if ((st = tg_flex_lp_maximise(f, g, time_limit, &v2, d, err)))
+        return st;
+    if (v2 > *v)
+        *v = v2;
+    return TG_OK;
+}
+
+static int interrupted(const tg_formfind_options *o)
+{
+    return o->interrupt && *o->interrupt;
+}
+
+tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
+                      tg_formfind_result *r, tg_error *err)
+{
+    memset(r, 0, sizeof *r);
+    r->low_degree_node = -1;
+    for (int c = 0; c < 3; c++)
+        r->affine[4 * c] = 1.0;
+    r->affine_reason = "not needed (no step taken)";
+    tg_formfind_options o = {0};
+    if (opt_in)
+        o = *opt_in;
+    if (o.tolerance == 0)
+        o.tolerance = 0.2;
+    if (o.step == 0)
+        o.step = 0.002;
+    if (o.samples == 0)
+        o.samples = 4;
+    if (!(o.tolerance > 0) || !isfinite(o.tolerance))
+        return tg_error_set(err, TG_ERR_INVALID, "form-finding: tolerance must be > 0 (got %g)",
+                            o.tolerance);
+    if (!(o.step > 0) || !isfinite(o.step))
+        return tg_error_set(err, TG_ERR_INVALID, "form-finding: step must be > 0 (got %g)", o.step);
+    if (o.samples < 1 || o.samples > 1000)
+        return tg_error_set(err, TG_ERR_INVALID, "form-finding: samples must be in 1..1000 (got %d)",
+                            o.samples);
+    if (o.max_iterations < 0)
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "form-finding: max-iterations must be >= 0 (got %d)", o.max_iterations);
+    double t0 = tg_now();
+    int n = s->n_nodes, m = tg_structure_n_members(s), n3 = 3 * n;
+    tg_status st = tg_structure_copy(&r->shape, s, err);
+    if (st)
+        return st;
+    r->n_members = m;
+    r->min_members = 3 * n - 5;
+    /* Count check (formfind.h): no LP can help these. */
+    if (m < 3 * n - 5) {
+        r->reason = TG_FF_TOO_FEW_MEMBERS;
+        r->seconds = tg_now() - t0;
+        return TG_OK;
+    }
+    {
+        int *deg = calloc((size_t)n + 1, sizeof(int));
+        if (!deg) {
+            tg_formfind_result_free(r);
+            return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        }
+        for (int k = 0; k < m; k++) {
+            tg_pair p = tg_structure_member(s, k);
+            deg[p.a]++;
+            deg[p.b]++;
+        }
+        for (int i = 0; i < n; i++)
+            if (deg[i] < 4) {
+                r->reason = TG_FF_LOW_DEGREE;
+                r->low_degree_node = i;
+                r->low_degree = deg[i];
+                break;
+            }
+        free(deg);
+        if (r->reason == TG_FF_LOW_DEGREE) {
+            r->seconds = tg_now() - t0;
+            return TG_OK;
+        }
+    }
+    double l0 = tg_structure_diagonal(s);
+    const double *p0 = s->nodes;
+    double *g = malloc(sizeof(double) * (size_t)n3);
+    double *d = malloc(sizeof(double) * (size_t)n3);
+    double *sum = malloc(sizeof(double) * (size_t)n3);
+    double *cand = malloc(sizeof(double) * (size_t)n3);
+    tg_flex_lp *f = NULL;
+    if (!g || !d || !sum || !cand) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    if ((st = tg_flex_lp_new(&f, &r->shape, err)))
+        goto done;
+    uint64_t seed = o.seed;
+    int solves0 = 0;
+    double secs0 = 0;
+    for (int it = 0;; it++) {
+        if (interrupted(&o)) {
+            st = tg_error_set(err, TG_ERR_INTERRUPTED, "form-finding interrupted at iteration %d",
+                              it);
+            goto done;
+        }
+        if (it > 0) {
+            if (o.rebuild_lp) {
+                r->lp_solves += tg_flex_lp_solves(f);
+                r->lp_seconds += tg_flex_lp_seconds(f);
+                tg_flex_lp_free(f);
+                f = NULL;
+                solves0 = 0;
+                secs0 = 0;
+                if ((st = tg_flex_lp_new(&f, &r->shape, err)))
+                    goto done;
+            } else if ((st = tg_flex_lp_set_positions(f, r->shape.nodes, err))) {
+                goto done;
+            }
+        }
+        memset(sum, 0, sizeof(double) * (size_t)n3);
+        int nsol = 0, rigid = 0;
+        double test_value = 0;
+        for (int j = 0; j < o.samples; j++) {
+            tg_random_objective(&seed, n3, g);
+            double v;
+            if ((st = test_pair(f, g, n3, o.lp_time_limit, &v, d, err)))
+                goto done;
+            if (j == 0)
+                test_value = v;
+            if (!(v > TG_TOL_FLEX)) {
+                if (j == 0) {
+                    rigid = 1;
+                    break;
+                }
+                continue; /* a vanishing solution adds nothing to the mean */
+            }
+            for (int k = 0; k < n3; k++)
+                sum[k] += d[k];
+            nsol++;
+            if (interrupted(&o))
+                break;
+        }
+        if (it == 0)
+            r->lp_value_first = test_value;
+        r->lp_value_last = test_value;
+        if (o.progress) {
+            tg_formfind_progress pr = {it, 0, o.tolerance, test_value, 0, 0};
+            displacement(n, r->shape.nodes, p0, l0, &(double){0}, &pr.displacement);
+            pr.lp_solves = tg_flex_lp_solves(f) - solves0;
+            pr.lp_seconds = tg_flex_lp_seconds(f) - secs0;
+            o.progress(o.progress_ctx, &pr);
+        }
+        solves0 = tg_flex_lp_solves(f);
+        secs0 = tg_flex_lp_seconds(f);
+        r->iterations = it;
+        if (rigid) {
+            r->stable = 1;
+            r->reason = TG_FF_STABLE;
+            break;
+        }
+        if (o.max_iterations && it >= o.max_iterations) {
+            r->reason = TG_FF_MAX_ITERATIONS;
+            break;
+        }
+        /* Step 3 of formfind.h: the mean flex, scaled so its largest node moves s l0. */
+        double mx = 0;
+        for (int i = 0; i < n; i++) {
+            double a = sqrt(sum[3 * i] * sum[3 * i] + sum[3 * i + 1] * sum[3 * i + 1] +
+                            sum[3 * i + 2] * sum[3 * i + 2]);
+            if (a > mx)
+                mx = a;
+        }
+        if (!(mx > 0) || !isfinite(mx)) {
+            st = tg_error_set(err, TG_ERR_SOLVER,
+                              "form-finding: the LP reported a flex of value %g with no motion",
+                              test_value);
+            goto done;
+        }
+        double scale = o.step * l0 / mx;
+        for (int k = 0; k < n3; k++)
+            cand[k] = r->shape.nodes[k] + scale * sum[k];
+        double dm, dM;
+        displacement(n, cand, p0, l0, &dm, &dM);
+        if (dM > o.tolerance) {
+            r->reason = TG_FF_TOLERANCE;
+            break;
+        }
+        memcpy(r->shape.nodes, cand, sizeof(double) * (size_t)n3);
+    }
+    displacement(n, r->shape.nodes, p0, l0, &r->delta_raw, &r->Delta_raw);
+    r->delta = r->delta_raw;
+    r->Delta = r->Delta_raw;
+    if (r->stable && r->iterations > 0) {
+        if (o.no_affine) {
+            r->affine_reason = "disabled (--no-affine)";
+        } else {
+            int ok = 0;
+            double a[9];
+            if ((st = affine_fit(n, r->shape.nodes, p0, cand, a, &ok, err)))
+                goto done;
+            if (!ok) {
+                r->affine_reason = "not applied: the shape is flat (singular normal equations)";
+            } else {
+                double dm, dM;
+                displacement(n, cand, p0, l0, &dm, &dM);
+                /* Re-test: affine invariance holds exactly, the LP's tolerances do not. */
+                if ((st = tg_flex_lp_set_positions(f, cand, err)))
+                    goto done;
+                tg_random_objective(&seed, n3, g);
+                double v;
+                if ((st = test_pair(f, g, n3, o.lp_time_limit, &v, d, err)))
+                    goto done;
+                if (v > TG_TOL_FLEX)
+                    r->affine_reason = "not applied: the corrected shape failed the re-test";
+                else if (dm > r->delta_raw)
+                    r->affine_reason = "not applied: it would increase delta";
+                else if (dM > o.tolerance)
+                    r->affine_reason = "not applied: it would leave the tolerance";
+                else {
+                    memcpy(r->shape.nodes, cand, sizeof(double) * (size_t)n3);
+                    memcpy(r->affine, a, sizeof a);
+                    r->affine_applied = 1;
+                    r->affine_reason = "applied";
+                    r->delta = dm;
+                    r->Delta = dM;
+                }
+            }
+        }
+    } else if (!r->stable) {
+        r->affine_reason = "not applied: no stable shape";
+    }
+done:
+    if (f) {
+        r->lp_solves += tg_flex_lp_solves(f);
+        r->lp_seconds += tg_flex_lp_seconds(f);
+    }
+    tg_flex_lp_free(f);
+    free(g);
+    free(d);
+    free(sum);
+    free(cand);
+    r->seconds = tg_now() - t0;
+    if (st)
+        tg_formfind_result_free(r);
+    return st;
+}
+
+char *tg_formfind_meta_json(const tg_formfind_result *r, const tg_formfind_options *opt_in)
+{
+    tg_formfind_options o = {0};
+    if (opt_in)
+        o = *opt_in;
+    cJSON *j = cJSON_CreateObject();
+    if (!j)
+        return NULL;
+    cJSON_AddBoolToObject(j, "stable", r->stable);
+    cJSON_AddStringToObject(j, "reason", tg_formfind_reason_name(r->reason));
+    cJSON_AddNumberToObject(j, "iterations", r->iterations);
+    cJSON_AddNumberToObject(j, "lp_solves", r->lp_solves);
+    cJSON_AddNumberToObject(j, "tolerance", o.tolerance > 0 ? o.tolerance : 0.2);
+    cJSON_AddNumberToObject(j, "step", o.step > 0 ? o.step : 0.002);
+    cJSON_AddNumberToObject(j, "samples", o.samples > 0 ? o.samples : 4);
+    cJSON_AddNumberToObject(j, "max_iterations", o.max_iterations);
+    cJSON_AddNumberToObject(j, "seed", (double)o.seed);
+    cJSON_AddStringToObject(j, "displacement_norm", "max over nodes of |p - p0|_2 / l0");
+    cJSON_AddNumberToObject(j, "delta_before_affine", r->delta_raw);
+    cJSON_AddNumberToObject(j, "Delta_before_affine", r->Delta_raw);
+    cJSON_AddNumberToObject(j, "delta", r->delta);
+    cJSON_AddNumberToObject(j, "Delta", r->Delta);
+    cJSON_AddBoolToObject(j, "affine_applied", r->affine_applied);
+    cJSON_AddStringToObject(j, "affine_reason", r->affine_reason ? r->affine_reason : "");
+    cJSON *a = cJSON_AddArrayToObject(j, "affine");
+    for (int k = 0; a && k < 9; k++)
+        cJSON_AddItemToArray(a, cJSON_CreateNumber(r->affine[k]));
+    cJSON_AddNumberToObject(j, "lp_value_first", r->lp_value_first);
+    cJSON_AddNumberToObject(j, "lp_value_last", r->lp_value_last);
+    cJSON_AddNumberToObject(j, "seconds", r->seconds);
+    cJSON_AddNumberToObject(j, "lp_seconds", r->lp_seconds);
+    char *t = tg_json_print(j);
+    cJSON_Delete(j);
+    return t;
+}
