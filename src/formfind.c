@@ -100,18 +100,18 @@ static tg_status affine_fit(int n, const double *p, const double *p0, double *q,
     return TG_OK;
 }
 
-/* The test of Sec. 5.2 for one objective: maximise g.d, and -g.d when that is not above
+/* The test of Sec. 5.2 for one objective (with the solver fallbacks of stability.h): maximise g.d, and -g.d when that is not above
  * the threshold. *v gets the larger value; d the solution of the flex (when *v > TOL). */
 static tg_status test_pair(tg_flex_lp *f, double *g, int n3, double time_limit, double *v,
                            double *d, tg_error *err)
 {
-    tg_status st = tg_flex_lp_maximise(f, g, time_limit, v, d, err);
+    tg_status st = tg_flex_lp_maximise_retry(f, g, time_limit, v, d, NULL, NULL, err);
     if (st || *v > TG_TOL_FLEX)
         return st;
     for (int k = 0; k < n3; k++)
         g[k] = -g[k];
     double v2;
-    if ((st = tg_flex_lp_maximise(f, g, time_limit, &v2, d, err)))
+    if ((st = tg_flex_lp_maximise_retry(f, g, time_limit, &v2, d, NULL, NULL, err)))
         return st;
     if (v2 > *v)
         *v = v2;

@@ -122,6 +122,7 @@ struct tg_flex_lp {
     geom g;
     int solves;
     double seconds;
+    double feas_tol; /* 0 = TG_TOL_LP_FEAS */
     int *cols;
     double *vals;
     char *active;
@@ -254,6 +255,7 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
         return st;
     tg_lp_params prm = {0};
     prm.time_limit = time_limit;
+    prm.feas_tol = f->feas_tol;
     /* Box-bounded columns make every basis dual feasible after a bound flip, so the dual
      * simplex suits a cold start; a warm start after an objective change stays primal
      * feasible, so the primal simplex suits it. */
@@ -275,6 +277,32 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
     if (d)
         tg_lp_get_primal(f->lp, d);
     return TG_OK;
+}
+
+void tg_flex_lp_reset_basis(tg_flex_lp *f) { tg_lp_reset_basis(f->lp); }
+void tg_flex_lp_set_feas_tol(tg_flex_lp *f, double tol) { f->feas_tol = tol > 0 ? tol : 0.0; }
+
+tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_limit,
+                                    double *value, double *d, int *cold, int *loose,
+                                    tg_error *err)
+{
+    tg_status st = tg_flex_lp_maximise(f, g, time_limit, value, d, err);
+    if (st != TG_ERR_LIMIT && st != TG_ERR_SOLVER)
+        return st;
+    if (cold)
+        (*cold)++;
+    tg_flex_lp_reset_basis(f);
+    st = tg_flex_lp_maximise(f, g, 0.0, value, d, err);
+    if (st != TG_ERR_SOLVER)
+        return st;
+    if (loose)
+        (*loose)++;
+    double keep = f->feas_tol;
+    tg_flex_lp_reset_basis(f);
+    f->feas_tol = TG_TOL_LP_FEAS_RETRY;
+    st = tg_flex_lp_maximise(f, g, 0.0, value, d, err);
+    f->feas_tol = keep;
+    return st;
 }
 
 void tg_flex_lp_normalisation(const tg_flex_lp *f, double centroid[3], double *scale)

@@ -106,6 +106,24 @@ tg_status tg_flex_lp_set_member_active(tg_flex_lp *lp, int member, int active, t
 tg_status tg_flex_lp_maximise(tg_flex_lp *lp, const double *g, double time_limit, double *value,
                               double *d, tg_error *err);
 
+/* tg_flex_lp_maximise with fallbacks, for stages that must not stop on a solver hiccup:
+ * a solve that reaches time_limit or fails (when the structure is rigid the feasible set
+ * is the single point d = 0 and GLPK, warm or cold, now and then calls it infeasible) is
+ * solved again cold without a limit (slack basis, primal simplex), then cold at
+ * TG_TOL_LP_FEAS_RETRY. *cold and *loose (may be NULL) count the retries of each kind.
+ * The basis is kept after a successful first try, replaced by the cold one otherwise. */
+tg_status tg_flex_lp_maximise_retry(tg_flex_lp *lp, const double *g, double time_limit,
+                                    double *value, double *d, int *cold, int *loose,
+                                    tg_error *err);
+
+/* GLPK feasibility tolerance of the following solves (0 = TG_TOL_LP_FEAS). The retry
+ * value TG_TOL_LP_FEAS_RETRY is for problems GLPK wrongly calls infeasible. */
+void tg_flex_lp_set_feas_tol(tg_flex_lp *lp, double tol);
+
+/* Forget the simplex basis: the next solve starts cold (the fallback when a warm solve
+ * hits its time limit). */
+void tg_flex_lp_reset_basis(tg_flex_lp *lp);
+
 /* The normalisation used: q = (p - centroid) / scale. */
 void tg_flex_lp_normalisation(const tg_flex_lp *lp, double centroid[3], double *scale);
 int tg_flex_lp_solves(const tg_flex_lp *lp);

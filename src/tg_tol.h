@@ -23,6 +23,15 @@
  * TG_TOL_FLEX has room. */
 #define TG_TOL_LP_FEAS 1e-9
 
+/* When the structure is first-order rigid the LP's feasible set is the single point d = 0,
+ * and at TG_TOL_LP_FEAS GLPK's simplex (warm, or cold dual) sometimes reports that
+ * infeasible, e.g. on minimally rigid structures after simplification (measured: half of
+ * the random objectives on an 84-node structure with 4 self-stresses). The retry with
+ * GLPK's default tolerance solved every such case measured; spurious LP values then stay
+ * near 1e-7 * O(1), two decades under TG_TOL_FLEX. Used by form-finding and simplification
+ * as a fallback only. */
+#define TG_TOL_LP_FEAS_RETRY 1e-7
+
 /* Numerical rank of the rigidity matrix R (m x 3n): a singular value counts as zero when
  * below this fraction of the largest one. Eigenvalues of R^T R are squares of singular
  * values, so the eigenvalue threshold is the square of this one. Generic rank drops of

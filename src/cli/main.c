@@ -10,6 +10,8 @@ int cmd_gen(int argc, char **argv);
 void cmd_gen_usage(void);
 int cmd_formfind(int argc, char **argv);
 void cmd_formfind_usage(void);
+int cmd_simplify(int argc, char **argv);
+void cmd_simplify_usage(void);
 
 static const cli_cmd commands[] = {
     {"check", "test stability (first-order LP, Roth-Whiteley, prestress, super)", cmd_check,
@@ -18,6 +20,8 @@ static const cli_cmd commands[] = {
      cmd_gen_usage},
     {"formfind", "move the nodes until the structure is first-order rigid (Sec. 5.3)",
      cmd_formfind, cmd_formfind_usage},
+    {"simplify", "remove redundant cables, keeping the structure stable (Sec. 5.5)",
+     cmd_simplify, cmd_simplify_usage},
 };
 
 static void usage(void)

@@ -54,12 +54,12 @@ if cmp -s "$W/s1.json" "$W/s2.json"; then fail "another seed, another path" "ide
 else pass "another seed, another path"; fi
 
 # The affine correction never increases delta (compare with --no-affine).
-"$TG" formfind "$W/r84.json" -o "$W/na.json" -q --no-affine >/dev/null 2>&1
-if jq -n --slurpfile a "$W/f84.json" --slurpfile b "$W/na.json" -e \
+"$TG" formfind "$W/r30.json" -o "$W/na.json" -q --no-affine >/dev/null 2>&1
+if jq -n --slurpfile a "$W/f30.json" --slurpfile b "$W/na.json" -e \
     '$a[0].meta.formfind.delta <= $b[0].meta.formfind.delta and
      ($b[0].meta.formfind.affine_applied | not)' >/dev/null
 then pass "affine correction does not increase delta"
-else fail "affine correction does not increase delta" "$(jq -c '.meta.formfind.delta' "$W/f84.json" "$W/na.json")"; fi
+else fail "affine correction does not increase delta" "$(jq -c '.meta.formfind.delta' "$W/f30.json" "$W/na.json")"; fi
 
 # Too few members: refused at once by the count check.
 "$TG" gen prism --struts 3 --twist 110 -o "$W/prism.json"

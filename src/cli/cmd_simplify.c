@@ -1,0 +1,143 @@
+/* cmd_simplify.c: `tensegrity simplify IN.json -o OUT.json` - remove redundant cables
+ * (simplify.h). */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../simplify.h"
+#include "../tg_json.h"
+#include "cli.h"
+
+void cmd_simplify_usage(void)
+{
+    puts("usage: tensegrity simplify IN.json -o OUT.json [--criterion rigid|prestress]\n"
+         "         [--no-batch] [--seed N] [--lp-time-limit S] [--json] [-q]\n"
+         "Removes every redundant cable of a stable structure, keeping it stable (paper\n"
+         "Sec. 5.5): cables are tried in order of most surviving adjacent cables (ties: the\n"
+         "longer), a cable found indispensable is never tried again. Removals are tested in\n"
+         "adaptive batches (k = 1, x4 after a success, /4 after a failure; --no-batch keeps\n"
+         "k = 1), a single cable by one LP (can the others still pull its ends apart?).\n"
+         "--criterion rigid (default) keeps first-order rigidity; prestress then also\n"
+         "removes cables while `check` still certifies prestress stability (slower).\n"
+         "--lp-time-limit: seconds per warm LP solve before a cold re-solve (default 5).\n"
+         "Nodes and struts are copied unchanged. Exit 0 written, 2 invalid input (including\n"
+         "an input that is not stable by the criterion).");
+}
+
+typedef struct pctx {
+    int quiet, last;
+} pctx;
+
+static void on_progress(void *ctx, const tg_simplify_progress *p)
+{
+    pctx *c = ctx;
+    /* One line per 25 verdicts keeps the log readable at thousands of cables. */
+    if (p->tested / 25 == c->last / 25 && p->untested > 0)
+        return;
+    c->last = p->tested;
+    cli_progress(c->quiet, "simplify: %d cables tried, %d removed, %d indispensable, %d left (batch %d), %d LP solves",
+                 p->tested, p->removed, p->indispensable, p->untested, p->batch, p->lp_solves);
+}
+
+int cmd_simplify(int argc, char **argv)
+{
+    const char *in = NULL, *out = NULL, *criterion = "rigid";
+    int json = 0, quiet = 0, no_batch = 0;
+    tg_simplify_options o = {0};
+    o.seed = 1;
+    for (int i = 1; i < argc; i++) {
+        int r;
+        if ((r = cli_string(argc, argv, &i, "-o", &out)) ||
+            (r = cli_string(argc, argv, &i, "--criterion", &criterion)) ||
+            (r = cli_u64(argc, argv, &i, "--seed", &o.seed)) ||
+            (r = cli_double(argc, argv, &i, "--lp-time-limit", &o.lp_time_limit)) ||
+            (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
+            (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
+            if (r < 0)
+                return EXIT_BAD;
+            continue;
+        }
+        if (argv[i][0] == '-' && argv[i][1]) {
+            cli_error("simplify: unknown option %s (see tensegrity help simplify)", argv[i]);
+            return EXIT_BAD;
+        }
+        if (in) {
+            cli_error("simplify: one input file expected, got '%s' and '%s'", in, argv[i]);
+            return EXIT_BAD;
+        }
+        in = argv[i];
+    }
+    if (!in || !out) {
+        cli_error("simplify: %s", !in ? "no input file given" : "no output file given (-o OUT.json)");
+        return EXIT_BAD;
+    }
+    if (!strcmp(criterion, "rigid"))
+        o.criterion = TG_SIMPLIFY_RIGID;
+    else if (!strcmp(criterion, "prestress"))
+        o.criterion = TG_SIMPLIFY_PRESTRESS;
+    else {
+        cli_error("simplify: --criterion must be rigid or prestress (got '%s')", criterion);
+        return EXIT_BAD;
+    }
+    if (o.lp_time_limit < 0) {
+        cli_error("simplify: --lp-time-limit must be >= 0 (got %g)", o.lp_time_limit);
+        return EXIT_BAD;
+    }
+    o.no_batch = no_batch;
+    o.interrupt = &cli_interrupted;
+    pctx pc = {quiet, -1};
+    o.progress = on_progress;
+    o.progress_ctx = &pc;
+    tg_error err = {0};
+    tg_structure s = {0};
+    if (tg_structure_read(&s, in, NULL, &err))
+        return cli_fail(&err);
+    cli_progress(quiet, "simplify: %d nodes, %d struts, %d cables, criterion %s%s", s.n_nodes,
+                 s.n_struts, s.n_cables, criterion, no_batch ? ", no batch" : "");
+    tg_simplify_result r;
+    if (tg_simplify(&s, &o, &r, &err)) {
+        tg_structure_free(&s);
+        return cli_fail(&err);
+    }
+    int rc = 0;
+    char *meta = tg_simplify_meta_json(&r, &o);
+    if (!meta) {
+        cli_error("simplify: out of memory");
+        rc = EXIT_BAD;
+    } else if (tg_structure_meta_set(&r.shape, "simplify", meta, &err) ||
+               tg_structure_write(&r.shape, out, &err)) {
+        rc = cli_fail(&err);
+    }
+    if (json && meta) {
+        cJSON *j = cJSON_Parse(meta);
+        if (j) {
+            cJSON_AddStringToObject(j, "input", in);
+            if (rc == 0)
+                cJSON_AddStringToObject(j, "output", out);
+            else
+                cJSON_AddNullToObject(j, "output");
+            char *t = cJSON_Print(j);
+            if (t)
+                puts(t);
+            free(t);
+            cJSON_Delete(j);
+        }
+    } else if (meta) {
+        printf("%s: %d nodes, %d struts\n", in, s.n_nodes, s.n_struts);
+        printf("  cables %d -> %d (criterion %s)\n", r.cables_before, r.cables_after, criterion);
+        printf("  indispensable: %d by LP, %d by the 4-members-per-node rule\n",
+               r.indispensable_lp, r.indispensable_degree);
+        if (o.criterion == TG_SIMPLIFY_PRESTRESS)
+            printf("  removed by the prestress pass: %d\n", r.prestress_removed);
+        printf("  %d tests (%d single-cable, %d batches, %d batches rejected), %d LP solves "
+               "(%.3fs, %d cold fallbacks, %d fast tests decided by the plain one), %.3fs in all\n",
+               r.tests, r.single_tests, r.batch_tests, r.batch_failures, r.lp_solves,
+               r.lp_seconds, r.cold_fallbacks, r.plain_fallbacks, r.seconds);
+        if (rc == 0)
+            printf("  written: %s\n", out);
+    }
+    free(meta);
+    tg_simplify_result_free(&r);
+    tg_structure_free(&s);
+    return rc;
+}

@@ -1,0 +1,507 @@
+/* simplify.c: see simplify.h. Paper Sec. 5.5 (order, delayed check, single-cable test). */
+#include "simplify.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "stability.h"
+#include "tg_json.h"
+#include "tg_tol.h"
+#include "util.h"
+
+enum { UNTESTED, TENTATIVE, REMOVED, INDISPENSABLE };
+
+void tg_simplify_result_free(tg_simplify_result *r)
+{
+    if (!r)
+        return;
+    tg_structure_free(&r->shape);
+    memset(r, 0, sizeof *r);
+}
+
+typedef struct ctx {
+    const tg_structure *s;
+    tg_flex_lp *f;
+    int n3;
+    double *g;
+    double time_limit;
+    int cold;
+    uint64_t seed;
+    int loose;       /* solves decided at TG_TOL_LP_FEAS_RETRY */
+    int plain_fallbacks; /* fast tests decided by the plain test instead */
+} ctx;
+
+/* One warm solve with the fallbacks of tg_flex_lp_maximise_retry (stability.h). */
+static tg_status solve(ctx *c, double *value, tg_error *err)
+{
+    return tg_flex_lp_maximise_retry(c->f, c->g, c->time_limit, value, NULL, &c->cold, &c->loose,
+                                     err);
+}
+
+/* Switch cable j's row off (on = 0) or on again. */
+static tg_status set_on(ctx *c, int j, int on, tg_error *err)
+{
+    return tg_flex_lp_set_member_active(c->f, c->s->n_struts + j, on, err);
+}
+
+/* g = the elongation of cable `cable`: e.(d_a - d_b), e its unit direction (the same in
+ * the LP's normalised coordinates, which only shift and scale). */
+static void elongation(const tg_structure *s, int cable, double *g)
+{
+    memset(g, 0, sizeof(double) * 3 * (size_t)s->n_nodes);
+    tg_pair p = s->cables[cable];
+    double e[3], nn = 0;
+    for (int x = 0; x < 3; x++) {
+        e[x] = s->nodes[3 * p.a + x] - s->nodes[3 * p.b + x];
+        nn += e[x] * e[x];
+    }
+    nn = sqrt(nn);
+    for (int x = 0; x < 3; x++) {
+        g[3 * p.a + x] = e[x] / nn;
+        g[3 * p.b + x] = -e[x] / nn;
+    }
+}
+
+/* Sec. 5.2: rigid iff max g.d and max -g.d are both <= TG_TOL_FLEX. */
+static tg_status pair_test(ctx *c, int *rigid, double *value, tg_error *err)
+{
+    tg_random_objective(&c->seed, c->n3, c->g);
+    double v1, v2 = -INFINITY;
+    tg_status st = solve(c, &v1, err);
+    if (st)
+        return st;
+    if (!(v1 > TG_TOL_FLEX)) {
+        for (int k = 0; k < c->n3; k++)
+            c->g[k] = -c->g[k];
+        if ((st = solve(c, &v2, err)))
+            return st;
+    }
+    *value = fmax(v1, v2);
+    *rigid = !(*value > TG_TOL_FLEX);
+    return TG_OK;
+}
+
+/* The fast test. When the structure without the cable is rigid, the LP's feasible set is
+ * the single point d = 0, and GLPK (warm or cold) occasionally reports it infeasible; the
+ * two LPs of the plain test, with random objectives, then decide instead (the same
+ * question: any flex of the structure without the cable lengthens it). */
+static tg_status single_test(ctx *c, int cable, int *redundant, double *value, tg_error *err)
+{
+    elongation(c->s, cable, c->g);
+    tg_status st = solve(c, value, err);
+    if (st == TG_ERR_SOLVER) {
+        c->plain_fallbacks++;
+        return pair_test(c, redundant, value, err);
+    }
+    if (!st)
+        *redundant = !(*value > TG_TOL_FLEX);
+    return st;
+}
+
+tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_test how,
+                             uint64_t seed, int *redundant, double *value, tg_error *err)
+{
+    if (cable < 0 || cable >= s->n_cables)
+        return tg_error_set(err, TG_ERR_INVALID, "cable %d out of range (0..%d)", cable,
+                            s->n_cables - 1);
+    ctx c = {0};
+    c.s = s;
+    c.n3 = 3 * s->n_nodes;
+    c.seed = seed;
+    c.g = malloc(sizeof(double) * (size_t)c.n3);
+    if (!c.g)
+        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    tg_status st = tg_flex_lp_new(&c.f, s, err);
+    if (!st)
+        st = tg_flex_lp_set_member_active(c.f, s->n_struts + cable, 0, err);
+    if (!st) {
+        if (how == TG_REDUNDANT_FAST) {
+            st = single_test(&c, cable, redundant, value, err);
+        } else {
+            int rigid = 0;
+            st = pair_test(&c, &rigid, value, err);
+            *redundant = rigid;
+        }
+    }
+    tg_flex_lp_free(c.f);
+    free(c.g);
+    return st;
+}
+
+/* Sec. 5.2 on a fresh LP with the fallbacks of solve() (tg_stability_check has none). */
+static tg_status fresh_rigid(const tg_structure *s, uint64_t *seed, double time_limit, int *rigid,
+                             double *value, tg_simplify_result *r, tg_error *err)
+{
+    ctx c = {0};
+    c.s = s;
+    c.n3 = 3 * s->n_nodes;
+    c.seed = *seed;
+    c.time_limit = time_limit;
+    c.g = malloc(sizeof(double) * (size_t)c.n3);
+    if (!c.g)
+        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    tg_status st = tg_flex_lp_new(&c.f, s, err);
+    if (!st)
+        st = pair_test(&c, rigid, value, err);
+    if (c.f) {
+        r->lp_solves += tg_flex_lp_solves(c.f);
+        r->lp_seconds += tg_flex_lp_seconds(c.f);
+    }
+    r->cold_fallbacks += c.cold;
+    r->loose_solves += c.loose;
+    *seed = c.seed;
+    tg_flex_lp_free(c.f);
+    free(c.g);
+    return st;
+}
+
+/* s without the cables whose state is REMOVED (nodes, struts, meta copied). */
+static tg_status build_shape(const tg_structure *s, const char *state, tg_structure *out,
+                             tg_error *err)
+{
+    int kept = 0;
+    for (int j = 0; j < s->n_cables; j++)
+        kept += state[j] != REMOVED;
+    tg_structure t = {0};
+    tg_status st = tg_structure_alloc(&t, s->n_nodes, s->n_struts, kept, err);
+    if (st)
+        return st;
+    memcpy(t.nodes, s->nodes, sizeof(double) * 3 * (size_t)s->n_nodes);
+    memcpy(t.struts, s->struts, sizeof(tg_pair) * (size_t)s->n_struts);
+    for (int j = 0, w = 0; j < s->n_cables; j++)
+        if (state[j] != REMOVED)
+            t.cables[w++] = s->cables[j];
+    memcpy(t.units, s->units, sizeof t.units);
+    if (s->meta && !(t.meta = strdup(s->meta))) {
+        tg_structure_free(&t);
+        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    }
+    tg_structure_free(out);
+    *out = t;
+    return TG_OK;
+}
+
+/* The paper's order: most surviving adjacent cables, then longer, then lower index.
+ * need_degree: skip cables whose removal would leave a node with fewer than 4 members. */
+static int pick(const tg_structure *s, const char *state, int want, const int *ncab,
+                const int *deg, const double *len, int need_degree)
+{
+    int best = -1, bs = 0;
+    for (int j = 0; j < s->n_cables; j++) {
+        if (state[j] != want)
+            continue;
+        int a = s->cables[j].a, b = s->cables[j].b;
+        if (need_degree && (deg[a] <= 4 || deg[b] <= 4))
+            continue;
+        int score = ncab[a] + ncab[b] - 2;
+        if (best < 0 || score > bs || (score == bs && len[j] > len[best])) {
+            best = j;
+            bs = score;
+        }
+    }
+    return best;
+}
+
+static void drop(const tg_structure *s, int j, int *ncab, int *deg, int dir)
+{
+    int a = s->cables[j].a, b = s->cables[j].b;
+    ncab[a] += dir;
+    ncab[b] += dir;
+    deg[a] += dir;
+    deg[b] += dir;
+}
+
+static int stop(const tg_simplify_options *o) { return o->interrupt && *o->interrupt; }
+
+tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
+                      tg_simplify_result *r, tg_error *err)
+{
+    memset(r, 0, sizeof *r);
+    tg_simplify_options o = {0};
+    if (opt_in)
+        o = *opt_in;
+    if (o.lp_time_limit < 0)
+        return tg_error_set(err, TG_ERR_INVALID, "simplify: LP time limit must be >= 0");
+    double t0 = tg_now();
+    int n = s->n_nodes, nc = s->n_cables;
+    r->cables_before = nc;
+    ctx c = {0};
+    c.s = s;
+    c.n3 = 3 * n;
+    c.seed = o.seed;
+    c.time_limit = o.lp_time_limit > 0 ? o.lp_time_limit : 5.0;
+    char *state = calloc((size_t)nc + 1, 1);
+    char *ptested = calloc((size_t)nc + 1, 1);
+    int *ncab = calloc((size_t)n + 1, sizeof(int));
+    int *deg = calloc((size_t)n + 1, sizeof(int));
+    double *len = malloc(sizeof(double) * ((size_t)nc + 1));
+    int *batch = malloc(sizeof(int) * ((size_t)nc + 1));
+    c.g = malloc(sizeof(double) * (size_t)c.n3);
+    tg_stability chk = {0};
+    tg_structure tmp = {0};
+    tg_status st = TG_OK;
+    if (!state || !ptested || !ncab || !deg || !len || !batch || !c.g) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int k = 0; k < tg_structure_n_members(s); k++) {
+        tg_pair p = tg_structure_member(s, k);
+        deg[p.a]++;
+        deg[p.b]++;
+        if (k >= s->n_struts) {
+            ncab[p.a]++;
+            ncab[p.b]++;
+        }
+    }
+    for (int j = 0; j < nc; j++) {
+        double d2 = 0;
+        for (int x = 0; x < 3; x++) {
+            double d = s->nodes[3 * s->cables[j].a + x] - s->nodes[3 * s->cables[j].b + x];
+            d2 += d * d;
+        }
+        len[j] = sqrt(d2);
+    }
+    /* Is the input stable by the criterion? */
+    tg_stability_options so = {0};
+    so.interrupt = o.interrupt;
+    int input_rigid = 0;
+    double value = 0;
+    if ((st = fresh_rigid(s, &c.seed, c.time_limit, &input_rigid, &value, r, err)))
+        goto done;
+    if (!input_rigid && o.criterion == TG_SIMPLIFY_PRESTRESS) {
+        so.seed = c.seed;
+        if ((st = tg_stability_check(s, &so, &chk, err)))
+            goto done;
+        r->lp_solves += chk.lp_solves;
+        r->lp_seconds += chk.lp_seconds;
+    }
+    if (!input_rigid && !(o.criterion == TG_SIMPLIFY_PRESTRESS && chk.prestress_stable)) {
+        st = tg_error_set(err, TG_ERR_INVALID,
+                          "simplify: the input is not %s (first-order LP value %.3g > %g); "
+                          "simplification keeps stability but cannot create it (run formfind "
+                          "first)",
+                          o.criterion == TG_SIMPLIFY_RIGID ? "first-order rigid"
+                                                           : "first-order rigid nor prestress stable",
+                          value, TG_TOL_FLEX);
+        goto done;
+    }
+    tg_stability_free(&chk);
+
+    /* ---- the rigid pass (Sec. 5.5) ---- */
+    if (input_rigid) {
+        if ((st = tg_flex_lp_new(&c.f, s, err)))
+            goto done;
+        int k = 1, untested = nc;
+        for (;;) {
+            if (stop(&o)) {
+                st = tg_error_set(err, TG_ERR_INTERRUPTED, "simplification interrupted");
+                goto done;
+            }
+            /* Degree rule: no LP needed for these. */
+            for (int j = 0; j < nc; j++) {
+                if (state[j] != UNTESTED)
+                    continue;
+                if (deg[s->cables[j].a] <= 4 || deg[s->cables[j].b] <= 4) {
+                    state[j] = INDISPENSABLE;
+                    r->indispensable_degree++;
+                    untested--;
+                }
+            }
+            int nb = 0;
+            while (nb < k) {
+                int j = pick(s, state, UNTESTED, ncab, deg, len, 1);
+                if (j < 0)
+                    break;
+                state[j] = TENTATIVE;
+                drop(s, j, ncab, deg, -1);
+                batch[nb++] = j;
+            }
+            if (nb == 0)
+                break;
+            for (int q = 0; q < nb; q++)
+                if ((st = set_on(&c, batch[q], 0, err)))
+                    goto done;
+            int ok = 0;
+            double value = 0;
+            if (nb == 1) {
+                st = single_test(&c, batch[0], &ok, &value, err);
+                r->single_tests++;
+            } else {
+                st = pair_test(&c, &ok, &value, err);
+                r->batch_tests++;
+            }
+            if (st)
+                goto done;
+            r->tests++;
+            if (ok) {
+                for (int q = 0; q < nb; q++)
+                    state[batch[q]] = REMOVED;
+                untested -= nb;
+                if (!o.no_batch && k < nc)
+                    k *= 4;
+            } else {
+                for (int q = 0; q < nb; q++) {
+                    if ((st = set_on(&c, batch[q], 1, err)))
+                        goto done;
+                    state[batch[q]] = UNTESTED;
+                    drop(s, batch[q], ncab, deg, +1);
+                }
+                if (nb == 1) {
+                    state[batch[0]] = INDISPENSABLE;
+                    r->indispensable_lp++;
+                    untested--;
+                } else {
+                    r->batch_failures++;
+                }
+                k = k / 4 > 1 ? k / 4 : 1;
+            }
+            if (o.progress) {
+                tg_simplify_progress p = {0};
+                for (int j = 0; j < nc; j++) {
+                    p.removed += state[j] == REMOVED;
+                    p.indispensable += state[j] == INDISPENSABLE;
+                }
+                p.untested = untested;
+                p.tested = p.removed + p.indispensable;
+                p.batch = nb;
+                p.lp_solves = r->lp_solves + tg_flex_lp_solves(c.f);
+                o.progress(o.progress_ctx, &p);
+            }
+        }
+        r->lp_solves += tg_flex_lp_solves(c.f);
+        r->lp_seconds += tg_flex_lp_seconds(c.f);
+        tg_flex_lp_free(c.f);
+        c.f = NULL;
+        /* Re-test the result with a fresh LP and objective. */
+        if ((st = build_shape(s, state, &tmp, err)))
+            goto done;
+        int ok = 0;
+        if ((st = fresh_rigid(&tmp, &c.seed, c.time_limit, &ok, &value, r, err)))
+            goto done;
+        if (!ok) {
+            st = tg_error_set(err, TG_ERR_SOLVER,
+                              "simplify: the simplified structure failed the final re-test (LP "
+                              "value %.3g): the warm-started LP and a fresh one disagree",
+                              value);
+            goto done;
+        }
+    } else {
+        for (int j = 0; j < nc; j++)
+            state[j] = INDISPENSABLE;
+    }
+
+    /* ---- the prestress pass ---- */
+    if (o.criterion == TG_SIMPLIFY_PRESTRESS) {
+        so.first_order_only = 0;
+        for (;;) {
+            if (stop(&o)) {
+                st = tg_error_set(err, TG_ERR_INTERRUPTED, "simplification interrupted");
+                goto done;
+            }
+            int j = -1, bs = 0;
+            for (int q = 0; q < nc; q++) {
+                if (state[q] != INDISPENSABLE || ptested[q])
+                    continue;
+                int score = ncab[s->cables[q].a] + ncab[s->cables[q].b] - 2;
+                if (j < 0 || score > bs || (score == bs && len[q] > len[j])) {
+                    j = q;
+                    bs = score;
+                }
+            }
+            if (j < 0)
+                break;
+            ptested[j] = 1;
+            state[j] = REMOVED;
+            if ((st = build_shape(s, state, &tmp, err)))
+                goto done;
+            so.seed = c.seed;
+            tg_random_objective(&c.seed, 1, c.g); /* advance: a new objective per check */
+            st = tg_stability_check(&tmp, &so, &chk, err);
+            if (st == TG_ERR_SOLVER) {
+                /* A solver failure certifies nothing: keep the cable (always safe). */
+                r->check_failures++;
+                st = TG_OK;
+            } else if (st) {
+                goto done;
+            }
+            r->lp_solves += chk.lp_solves;
+            r->lp_seconds += chk.lp_seconds;
+            r->tests++;
+            if (chk.rigid || chk.prestress_stable) {
+                r->prestress_removed++;
+                drop(s, j, ncab, deg, -1);
+            } else {
+                state[j] = INDISPENSABLE;
+            }
+            tg_stability_free(&chk);
+            if (o.progress) {
+                tg_simplify_progress p = {0};
+                for (int q = 0; q < nc; q++) {
+                    p.removed += state[q] == REMOVED;
+                    p.indispensable += state[q] == INDISPENSABLE && ptested[q];
+                    p.untested += state[q] == INDISPENSABLE && !ptested[q];
+                }
+                p.tested = p.removed + p.indispensable;
+                p.batch = 1;
+                p.lp_solves = r->lp_solves;
+                o.progress(o.progress_ctx, &p);
+            }
+        }
+    }
+    if ((st = build_shape(s, state, &r->shape, err)))
+        goto done;
+    r->cables_after = r->shape.n_cables;
+done:
+    if (c.f) {
+        r->lp_solves += tg_flex_lp_solves(c.f);
+        r->lp_seconds += tg_flex_lp_seconds(c.f);
+        tg_flex_lp_free(c.f);
+    }
+    r->cold_fallbacks += c.cold;
+    r->loose_solves += c.loose;
+    r->plain_fallbacks = c.plain_fallbacks;
+    tg_stability_free(&chk);
+    tg_structure_free(&tmp);
+    free(state);
+    free(ptested);
+    free(ncab);
+    free(deg);
+    free(len);
+    free(batch);
+    free(c.g);
+    r->seconds = tg_now() - t0;
+    if (st)
+        tg_simplify_result_free(r);
+    return st;
+}
+
+char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_options *o)
+{
+    cJSON *j = cJSON_CreateObject();
+    if (!j)
+        return NULL;
+    cJSON_AddStringToObject(j, "criterion",
+                            o && o->criterion == TG_SIMPLIFY_PRESTRESS ? "prestress" : "rigid");
+    cJSON_AddBoolToObject(j, "batch", !(o && o->no_batch));
+    cJSON_AddNumberToObject(j, "seed", o ? (double)o->seed : 0.0);
+    cJSON_AddNumberToObject(j, "cables_before", r->cables_before);
+    cJSON_AddNumberToObject(j, "cables_after", r->cables_after);
+    cJSON_AddNumberToObject(j, "indispensable_lp", r->indispensable_lp);
+    cJSON_AddNumberToObject(j, "indispensable_degree", r->indispensable_degree);
+    cJSON_AddNumberToObject(j, "prestress_removed", r->prestress_removed);
+    cJSON_AddNumberToObject(j, "tests", r->tests);
+    cJSON_AddNumberToObject(j, "single_tests", r->single_tests);
+    cJSON_AddNumberToObject(j, "batch_tests", r->batch_tests);
+    cJSON_AddNumberToObject(j, "batch_failures", r->batch_failures);
+    cJSON_AddNumberToObject(j, "lp_solves", r->lp_solves);
+    cJSON_AddNumberToObject(j, "cold_fallbacks", r->cold_fallbacks);
+    cJSON_AddNumberToObject(j, "loose_solves", r->loose_solves);
+    cJSON_AddNumberToObject(j, "plain_fallbacks", r->plain_fallbacks);
+    cJSON_AddNumberToObject(j, "check_failures", r->check_failures);
+    cJSON_AddNumberToObject(j, "seconds", r->seconds);
+    cJSON_AddNumberToObject(j, "lp_seconds", r->lp_seconds);
+    char *t = tg_json_print(j);
+    cJSON_Delete(j);
+    return t;
+}

@@ -1,0 +1,99 @@
+/* simplify.h: structure simplification, paper Sec. 5.5: remove every redundant cable of a
+ * stable tensegrity while keeping it stable.
+ *
+ * In:  a validated tg_structure that is stable by the chosen criterion (not modified).
+ * Out: tg_simplify_result: the simplified structure (nodes and struts copied bit for bit,
+ *      the surviving cables in their input order, meta kept), the counts and the cost.
+ *      The result owns its arrays (tg_simplify_result_free).
+ *
+ * Criterion "rigid" (the paper's): first-order rigidity by the LP of Sec. 5.2.
+ *  - Order: the next cable tested is the untested one with the most surviving adjacent
+ *    cables (sharing a node), ties to the longer, then to the lower index. A cable found
+ *    indispensable is never tested again; one removed is never put back.
+ *  - Degree rule: a cable whose removal would leave a node with fewer than 4 members is
+ *    indispensable without any LP (formfind.h: such a node has a first-order motion).
+ *  - Adaptively delayed check: k cables (picked one after the other by the order above,
+ *    the counts updated after each pick) are removed at once and tested; success keeps
+ *    them all and sets k = 4k, failure puts them back and sets k = max(1, k/4) and
+ *    retries. k starts at 1. With no_batch, k stays 1.
+ *  - A batch (k > 1) is tested by the pair of LPs of Sec. 5.2 (a seeded random g and -g).
+ *  - One cable (k = 1) by the fast single-cable test: with its row freed (GLP_FR, the
+ *    basis stays valid), maximise its elongation e_ij.(d_i - d_j). The structure with the
+ *    cable was rigid, so any flex without it must lengthen it: redundant iff the maximum
+ *    is <= TG_TOL_FLEX. One LP instead of two. (When the answer is "redundant" the LP's
+ *    feasible set is the single point d = 0; GLPK now and then calls that infeasible,
+ *    warm and cold; the plain pair of LPs then decides: plain_fallbacks counts it.)
+ *  - One LP object for the whole run: every solve starts from the previous basis. Each
+ *    solve has a time limit (lp_time_limit, default 5 s); one that reaches it is solved
+ *    again cold without a limit (cold_fallbacks counts them).
+ *  The result is re-tested with a fresh objective at the end.
+ * Criterion "prestress": the rigid pass first, then every remaining cable (same order) is
+ * tried once more by the full tg_stability_check of the structure without it, and removed
+ * when the check still certifies it: first-order rigid, or prestress stable, i.e. some
+ * proper self-stress found by stability.c (item 3) whose stress form is positive
+ * definite on the non-trivial first-order flexes of its stressed members (Connelly and
+ * Whiteley 1996). A structure stable but not certified that way keeps the cable. The
+ * input must be certified likewise. Costs one full check (eigenproblems of size 3n) per
+ * remaining cable.
+ * Every random choice (the batch objectives) comes from options.seed.
+ * Status: TG_ERR_INVALID when the input is not stable by the criterion; TG_OK otherwise
+ * (the result is then always stable); TG_ERR_INTERRUPTED when *interrupt is raised.
+ */
+#ifndef TG_SIMPLIFY_H
+#define TG_SIMPLIFY_H
+
+#include <stdint.h>
+#include "structure.h"
+
+typedef enum tg_simplify_criterion {
+    TG_SIMPLIFY_RIGID,
+    TG_SIMPLIFY_PRESTRESS
+} tg_simplify_criterion;
+
+typedef struct tg_simplify_progress {
+    int tested;        /* cables with a verdict so far */
+    int removed, indispensable, untested;
+    int batch;         /* k of the test just done */
+    int lp_solves;
+} tg_simplify_progress;
+
+typedef struct tg_simplify_options {
+    tg_simplify_criterion criterion;
+    int no_batch;         /* k = 1 always (the plain paper order, one LP per cable) */
+    uint64_t seed;
+    double lp_time_limit; /* seconds per warm solve before the cold fallback; 0 = 5 s */
+    tg_interrupt_flag *interrupt;
+    void (*progress)(void *ctx, const tg_simplify_progress *p); /* may be NULL */
+    void *progress_ctx;
+} tg_simplify_options;
+
+typedef struct tg_simplify_result {
+    tg_structure shape;
+    int cables_before, cables_after;
+    int indispensable_lp, indispensable_degree;
+    int prestress_removed; /* removed by the prestress pass */
+    int tests;             /* stability tests (batches and single cables) */
+    int batch_tests, batch_failures, single_tests;
+    int lp_solves, cold_fallbacks;
+    int loose_solves;    /* decided at TG_TOL_LP_FEAS_RETRY (tg_tol.h) */
+    int plain_fallbacks; /* fast tests GLPK could not solve, decided by the plain test */
+    int check_failures;  /* prestress pass: checks that failed (the cable was kept) */
+    double lp_seconds, seconds;
+} tg_simplify_result;
+
+tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt,
+                      tg_simplify_result *out, tg_error *err);
+void tg_simplify_result_free(tg_simplify_result *r);
+
+/* meta.simplify as JSON text (malloc'd). Measured times are "seconds" and "lp_seconds". */
+char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_options *opt);
+
+/* The two ways to ask "is cable c redundant in the first-order rigid structure s?", for
+ * testing one against the other: FAST is the single elongation LP above, PLAIN removes the
+ * cable and runs the two LPs of Sec. 5.2 with objective seed `seed`. *value is the LP
+ * value the verdict came from. Builds its own LP (cold). */
+typedef enum tg_redundancy_test { TG_REDUNDANT_FAST, TG_REDUNDANT_PLAIN } tg_redundancy_test;
+tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_test how,
+                             uint64_t seed, int *redundant, double *value, tg_error *err);
+
+#endif
