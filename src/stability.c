@@ -333,7 +333,7 @@ static tg_status first_order(const tg_structure *s, const tg_stability_options *
     double best = -INFINITY;
     for (int pass = 0; pass < 2; pass++) {
         double v;
-        if ((st = tg_flex_lp_maximise(f, g, opt->lp_time_limit, &v, d, err)))
+        if ((st = tg_flex_lp_maximise_retry(f, g, opt->lp_time_limit, &v, d, NULL, NULL, err)))
             goto done;
         if (v > best) {
             best = v;

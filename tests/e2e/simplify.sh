@@ -1,0 +1,52 @@
+# simplify.sh: `tensegrity simplify` end to end (issue 5, simplification), checked by
+# `tensegrity check`.
+. tests/e2e_lib.sh
+
+nodes_of() { sed -n '/"nodes": \[/,/^  \]/p' "$1"; }
+
+"$TG" gen random --nodes 30 --knn 8 --seed 2 -o "$W/r.json"
+"$TG" formfind "$W/r.json" -o "$W/f.json" -q >/dev/null 2>&1
+check "formfound input rigid" 0 "$TG" check "$W/f.json" --criterion rigid -q
+check "simplify" 0 "$TG" simplify "$W/f.json" -o "$W/s.json" -q --json
+check "simplified is first-order rigid by check" 0 "$TG" check "$W/s.json" --criterion rigid -q --seed 3
+if jq -e --slurpfile f "$W/f.json" '.meta.simplify as $m |
+        $m.cables_before == ($f[0].cables | length) and $m.cables_after == (.cables | length) and
+        $m.cables_after < $m.cables_before and $m.lp_solves > 0 and $m.criterion == "rigid"' \
+        "$W/s.json" >/dev/null
+then pass "meta.simplify counts"
+else fail "meta.simplify counts" "$(jq -c .meta.simplify "$W/s.json")"; fi
+nodes_of "$W/f.json" > "$W/n1"; nodes_of "$W/s.json" > "$W/n2"
+if [ -s "$W/n1" ] && cmp -s "$W/n1" "$W/n2" &&
+    [ "$(jq -c .struts "$W/f.json")" = "$(jq -c .struts "$W/s.json")" ]
+then pass "nodes and struts unchanged"
+else fail "nodes and struts unchanged" "they differ"; fi
+# Every remaining cable is indispensable: drop each one, check must say not rigid.
+nc=$(jq '.cables | length' "$W/s.json")
+bad=0
+j=0
+while [ $j -lt "$nc" ]; do
+    jq --argjson j $j 'del(.cables[$j])' "$W/s.json" > "$W/d.json"
+    "$TG" check "$W/d.json" --criterion rigid -q >/dev/null 2>&1
+    [ $? -eq 1 ] || bad=$((bad + 1))
+    j=$((j + 1))
+done
+if [ $bad -eq 0 ] && [ "$nc" -gt 0 ]; then pass "every remaining cable indispensable ($nc)"
+else fail "every remaining cable indispensable" "$bad of $nc cables could go"; fi
+
+check "simplify --no-batch" 0 "$TG" simplify "$W/f.json" -o "$W/sn.json" -q --no-batch
+check "no-batch result rigid" 0 "$TG" check "$W/sn.json" --criterion rigid -q
+check "simplify --criterion prestress" 0 "$TG" simplify "$W/f.json" -o "$W/sp.json" -q --criterion prestress
+check "prestress result stable by check" 0 "$TG" check "$W/sp.json" --criterion prestress -q
+
+# Same seed, same bytes (but for the measured times).
+"$TG" simplify "$W/f.json" -o "$W/s2.json" -q >/dev/null 2>&1
+grep -v '"seconds":\|"lp_seconds":' "$W/s.json" > "$W/u1"
+grep -v '"seconds":\|"lp_seconds":' "$W/s2.json" > "$W/u2"
+if cmp -s "$W/u1" "$W/u2"; then pass "same seed, same bytes"; else fail "same seed, same bytes" "differ"; fi
+
+# An unstable input is refused (exit 2) and nothing is written.
+check "unstable input refused" 2 "$TG" simplify "$W/r.json" -o "$W/x.json" -q
+expect_in "refusal names the problem" "$W/err" "not first-order rigid"
+if [ -e "$W/x.json" ]; then fail "nothing written when refused" "exists"; else pass "nothing written when refused"; fi
+check "bad criterion" 2 "$TG" simplify "$W/f.json" -o "$W/x.json" --criterion super
+check "missing output" 2 "$TG" simplify "$W/f.json"

@@ -1,0 +1,219 @@
+/* test_simplify.c: simplification (Sec. 5.5) keeps the structure first-order rigid, leaves
+ * no redundant cable, touches nothing else, and its speed-ups agree with the plain test. */
+#include "test_util.h"
+
+#include "formfind.h"
+#include "gen.h"
+#include "simplify.h"
+#include "stability.h"
+#include "structure.h"
+
+/* First-order rigid by a fresh LP: the two objectives of Sec. 5.2 for three seeds (any
+ * flex is found by each pair with probability 1). Independent of simplify.c. */
+static int rigid(const tg_structure *s)
+{
+    tg_flex_lp *f = NULL;
+    tg_error err = {0};
+    assert_int_equal(tg_flex_lp_new(&f, s, &err), TG_OK);
+    int n3 = 3 * s->n_nodes, flex = 0;
+    double *g = malloc(sizeof(double) * (size_t)n3);
+    uint64_t seed = 4242;
+    for (int t = 0; t < 3 && !flex; t++) {
+        tg_random_objective(&seed, n3, g);
+        for (int sign = 0; sign < 2; sign++) {
+            double v;
+            tg_status st = tg_flex_lp_maximise_retry(f, g, 0, &v, NULL, NULL, NULL, &err);
+            if (st)
+                fail_msg("LP failed: %s", err.msg);
+            flex |= v > 1e-5;
+            for (int k = 0; k < n3; k++)
+                g[k] = -g[k];
+        }
+    }
+    free(g);
+    tg_flex_lp_free(f);
+    return !flex;
+}
+
+/* s without cable j. */
+static void without(const tg_structure *s, int j, tg_structure *t)
+{
+    tg_error err = {0};
+    assert_int_equal(tg_structure_copy(t, s, &err), TG_OK);
+    memmove(t->cables + j, t->cables + j + 1, sizeof(tg_pair) * (size_t)(s->n_cables - j - 1));
+    t->n_cables--;
+}
+
+/* A stable, over-braced input: a random kNN structure after form-finding. */
+static void stable_input(tg_structure *out, int n, uint64_t seed)
+{
+    tg_structure s = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_gen_random(&s, n, 8, seed, &err), TG_OK);
+    tg_formfind_result r;
+    tg_formfind_options o = {0};
+    o.seed = seed;
+    assert_int_equal(tg_formfind(&s, &o, &r, &err), TG_OK);
+    assert_true(r.stable);
+    assert_int_equal(tg_structure_copy(out, &r.shape, &err), TG_OK);
+    tg_formfind_result_free(&r);
+    tg_structure_free(&s);
+}
+
+/* Stable, minimal, and only cables removed (nodes and struts bit for bit, order kept). */
+static void expect_good(const tg_structure *in, const tg_simplify_result *r)
+{
+    const tg_structure *t = &r->shape;
+    assert_int_equal(t->n_nodes, in->n_nodes);
+    assert_memory_equal(t->nodes, in->nodes, sizeof(double) * 3 * (size_t)in->n_nodes);
+    assert_int_equal(t->n_struts, in->n_struts);
+    assert_memory_equal(t->struts, in->struts, sizeof(tg_pair) * (size_t)in->n_struts);
+    assert_int_equal(t->n_cables, r->cables_after);
+    assert_int_equal(in->n_cables, r->cables_before);
+    assert_true(t->n_cables < in->n_cables);
+    int q = 0;
+    for (int j = 0; j < in->n_cables && q < t->n_cables; j++)
+        if (in->cables[j].a == t->cables[q].a && in->cables[j].b == t->cables[q].b)
+            q++;
+    assert_int_equal(q, t->n_cables); /* a subsequence of the input's cables */
+    assert_true(rigid(t));
+    for (int j = 0; j < t->n_cables; j++) {
+        tg_structure u = {0};
+        without(t, j, &u);
+        if (rigid(&u))
+            fail_msg("cable %d (%d, %d) is redundant in the result", j, t->cables[j].a,
+                     t->cables[j].b);
+        tg_structure_free(&u);
+    }
+}
+
+static void test_batch_and_plain(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    stable_input(&s, 30, 2);
+    tg_error err = {0};
+    tg_simplify_result a, b;
+    tg_simplify_options o = {0};
+    o.seed = 3;
+    assert_int_equal(tg_simplify(&s, &o, &a, &err), TG_OK);
+    expect_good(&s, &a);
+    assert_true(a.batch_tests > 0);
+    o.no_batch = 1;
+    assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
+    expect_good(&s, &b);
+    assert_int_equal(b.batch_tests, 0);
+    assert_int_equal(b.single_tests + b.indispensable_degree, s.n_cables);
+    tg_simplify_result_free(&a);
+    tg_simplify_result_free(&b);
+    tg_structure_free(&s);
+}
+
+static void test_same_seed_same_result(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    stable_input(&s, 20, 3);
+    tg_error err = {0};
+    tg_simplify_result a, b;
+    tg_simplify_options o = {0};
+    o.seed = 8;
+    assert_int_equal(tg_simplify(&s, &o, &a, &err), TG_OK);
+    assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
+    assert_int_equal(a.shape.n_cables, b.shape.n_cables);
+    assert_memory_equal(a.shape.cables, b.shape.cables, sizeof(tg_pair) * (size_t)a.shape.n_cables);
+    assert_int_equal(a.lp_solves, b.lp_solves);
+    expect_good(&s, &a);
+    tg_simplify_result_free(&a);
+    tg_simplify_result_free(&b);
+    tg_structure_free(&s);
+}
+
+/* The fast single-cable test and the plain two-LP test give the same verdict on every
+ * cable of a stable structure, and both verdicts occur. */
+static void test_fast_equals_plain(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    stable_input(&s, 20, 4);
+    tg_error err = {0};
+    int red = 0, ind = 0;
+    for (int j = 0; j < s.n_cables; j++) {
+        int f = -1, p = -1;
+        double vf, vp;
+        assert_int_equal(tg_cable_redundant(&s, j, TG_REDUNDANT_FAST, 1, &f, &vf, &err), TG_OK);
+        assert_int_equal(tg_cable_redundant(&s, j, TG_REDUNDANT_PLAIN, 1 + j, &p, &vp, &err), TG_OK);
+        if (f != p)
+            fail_msg("cable %d: fast says %d (value %g), plain says %d (value %g)", j, f, vf, p, vp);
+        /* and both agree with removing it and testing from scratch */
+        tg_structure u = {0};
+        without(&s, j, &u);
+        assert_int_equal(rigid(&u), f);
+        tg_structure_free(&u);
+        red += f;
+        ind += !f;
+    }
+    assert_true(red > 0 && ind > 0);
+    assert_int_equal(tg_cable_redundant(&s, s.n_cables, TG_REDUNDANT_FAST, 1, &red, NULL, &err),
+                     TG_ERR_INVALID);
+    tg_structure_free(&s);
+}
+
+static void test_prestress_criterion(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    stable_input(&s, 20, 3);
+    tg_error err = {0};
+    tg_simplify_result a, b;
+    tg_simplify_options o = {0};
+    o.seed = 5;
+    assert_int_equal(tg_simplify(&s, &o, &a, &err), TG_OK);
+    o.criterion = TG_SIMPLIFY_PRESTRESS;
+    assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
+    /* The prestress pass starts from the rigid result: never more cables. */
+    assert_true(b.shape.n_cables <= a.shape.n_cables);
+    assert_int_equal(b.shape.n_cables + b.prestress_removed, a.shape.n_cables);
+    assert_memory_equal(b.shape.nodes, s.nodes, sizeof(double) * 3 * (size_t)s.n_nodes);
+    tg_stability r;
+    tg_stability_options so = {0};
+    so.seed = 9;
+    if (tg_stability_check(&b.shape, &so, &r, &err))
+        fail_msg("check: %s", err.msg);
+    assert_true(r.rigid || r.prestress_stable);
+    tg_stability_free(&r);
+    tg_simplify_result_free(&a);
+    tg_simplify_result_free(&b);
+    tg_structure_free(&s);
+}
+
+static void test_refuses_unstable_and_interrupts(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_gen_random(&s, 20, 8, 1, &err), TG_OK); /* flexible as generated */
+    tg_simplify_result r;
+    assert_int_equal(tg_simplify(&s, NULL, &r, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "not first-order rigid"));
+    assert_null(r.shape.nodes);
+    tg_structure_free(&s);
+    stable_input(&s, 20, 3);
+    tg_interrupt_flag flag = 1;
+    tg_simplify_options o = {0};
+    o.interrupt = &flag;
+    assert_int_equal(tg_simplify(&s, &o, &r, &err), TG_ERR_INTERRUPTED);
+    tg_structure_free(&s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_batch_and_plain),
+        cmocka_unit_test(test_same_seed_same_result),
+        cmocka_unit_test(test_fast_equals_plain),
+        cmocka_unit_test(test_prestress_criterion),
+        cmocka_unit_test(test_refuses_unstable_and_interrupts),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
