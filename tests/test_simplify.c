@@ -185,6 +185,40 @@ static void test_prestress_criterion(void **state)
     tg_simplify_result_free(&a);
     tg_simplify_result_free(&b);
     tg_structure_free(&s);
+    /* The stable prism plus 3 diagonals: super stable but not first-order rigid (15
+     * members, a flex remains). "rigid" refuses it;
+     * "prestress" removes cables while the check still certifies the structure. */
+    assert_int_equal(tg_gen_prism(&s, 3, tg_gen_prism_stable_twist(3), 1, 1, &err), TG_OK);
+    tg_structure t = {0};
+    assert_int_equal(tg_structure_alloc(&t, 6, 3, 12, &err), TG_OK);
+    memcpy(t.nodes, s.nodes, sizeof(double) * 18);
+    memcpy(t.struts, s.struts, sizeof(tg_pair) * 3);
+    memcpy(t.cables, s.cables, sizeof(tg_pair) * 9);
+    t.cables[9] = (tg_pair){0, 4};
+    t.cables[10] = (tg_pair){1, 5};
+    t.cables[11] = (tg_pair){2, 3};
+    assert_false(rigid(&t));
+    o.criterion = TG_SIMPLIFY_RIGID;
+    assert_int_equal(tg_simplify(&t, &o, &a, &err), TG_ERR_INVALID);
+    o.criterion = TG_SIMPLIFY_PRESTRESS;
+    assert_int_equal(tg_simplify(&t, &o, &b, &err), TG_OK);
+    assert_true(b.prestress_removed > 0);
+    assert_int_equal(b.shape.n_cables, 12 - b.prestress_removed);
+    assert_int_equal(tg_stability_check(&b.shape, &so, &r, &err), TG_OK);
+    assert_true(r.prestress_stable);
+    tg_stability_free(&r);
+    /* each cable left is needed for the certificate */
+    for (int j = 0; j < b.shape.n_cables; j++) {
+        tg_structure u = {0};
+        without(&b.shape, j, &u);
+        assert_int_equal(tg_stability_check(&u, &so, &r, &err), TG_OK);
+        assert_false(r.rigid || r.prestress_stable);
+        tg_stability_free(&r);
+        tg_structure_free(&u);
+    }
+    tg_simplify_result_free(&b);
+    tg_structure_free(&t);
+    tg_structure_free(&s);
 }
 
 static void test_refuses_unstable_and_interrupts(void **state)
