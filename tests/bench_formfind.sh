@@ -1,0 +1,44 @@
+#!/bin/sh
+# bench_formfind.sh BUILD: form-finding and simplification speed (make bench).
+# Generated over-braced structures (random points in a cube, kNN cables with k = 8, a
+# random strut matching), form-found with the defaults (tolerance 0.2, step 0.002,
+# 4 samples), then simplified. Prints, per size: iterations, LP solves, seconds, the time
+# per iteration against the LP time of that iteration (target: <= LP + 10 %), the same
+# with a fresh LP per iteration (--rebuild-lp, sizes <= 84) and the simplification counts.
+# BENCH_SIZES overrides the sizes (default "30 84 240").
+B=${1:-build}
+TG="$B/tensegrity"
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+sizes=${BENCH_SIZES:-"30 84 240"}
+echo "formfind (random kNN k=8, seed 1; defaults)"
+printf "%6s %6s %6s %8s %9s %9s %10s %10s %9s %12s\n" nodes cables stable iters lp_solves seconds "s/iter" "lp s/iter" overhead rebuild_s
+for n in $sizes; do
+    "$TG" gen random --nodes $n --knn 8 --seed 1 -o "$W/r$n.json"
+    "$TG" formfind "$W/r$n.json" -o "$W/f$n.json" -q --json > "$W/j$n.json" 2>/dev/null
+    rb="-"
+    if [ "$n" -le 84 ]; then
+        "$TG" formfind "$W/r$n.json" -o "$W/x.json" -q --json --rebuild-lp > "$W/k$n.json" 2>/dev/null
+        rb=$(jq '.seconds * 1000 | round / 1000' "$W/k$n.json")
+    fi
+    jq -r --arg n $n --arg c "$(jq '.cables | length' "$W/r$n.json")" --arg rb "$rb" '
+        [$n, $c, .stable, .iterations, .lp_solves, (.seconds*1000|round/1000),
+         (if .iterations > 0 then (.seconds/(.iterations+1)*1000|round/1000) else 0 end),
+         (if .iterations > 0 then (.lp_seconds/(.iterations+1)*1000|round/1000) else 0 end),
+         (if .lp_seconds > 0 then ((.seconds/.lp_seconds - 1)*1000|round/10|tostring + "%") else "-" end),
+         $rb] | @tsv' "$W/j$n.json" |
+        awk -F'\t' '{printf "%6s %6s %6s %8s %9s %9s %10s %10s %9s %12s\n",$1,$2,$3,$4,$5,$6,$7,$8,$9,$10}'
+done
+echo
+echo "simplify --criterion rigid (the form-found structures above)"
+printf "%6s %8s %8s %6s %6s %9s %9s %9s %6s\n" nodes batch before after tests lp_solves seconds "ms/LP" cold
+for n in $sizes; do
+    [ -s "$W/f$n.json" ] || continue
+    for b in "" --no-batch; do
+        "$TG" simplify "$W/f$n.json" -o "$W/s.json" -q --json $b > "$W/sj.json" 2>/dev/null || continue
+        jq -r --arg n $n --arg b "${b:-adaptive}" '[$n, ($b|ltrimstr("--")), .cables_before, .cables_after,
+            .tests, .lp_solves, (.seconds*1000|round/1000), (.lp_seconds/.lp_solves*1e4|round/10),
+            .cold_fallbacks] | @tsv' "$W/sj.json" |
+            awk -F'\t' '{printf "%6s %8s %8s %6s %6s %9s %9s %9s %6s\n",$1,$2,$3,$4,$5,$6,$7,$8,$9}'
+    done
+done
