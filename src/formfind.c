@@ -14,19 +14,23 @@
 const char *tg_formfind_reason_name(tg_formfind_reason r)
 {
     switch (r) {
-    case TG_FF_STABLE: return "stable";
-    case TG_FF_TOLERANCE: return "tolerance";
-    case TG_FF_MAX_ITERATIONS: return "max-iterations";
-    case TG_FF_TOO_FEW_MEMBERS: return "too-few-members";
-    case TG_FF_LOW_DEGREE: return "low-degree";
+    case TG_FF_STABLE:
+        return "stable";
+    case TG_FF_TOLERANCE:
+        return "tolerance";
+    case TG_FF_MAX_ITERATIONS:
+        return "max-iterations";
+    case TG_FF_TOO_FEW_MEMBERS:
+        return "too-few-members";
+    case TG_FF_LOW_DEGREE:
+        return "low-degree";
     }
     return "unknown";
 }
 
 void tg_formfind_result_free(tg_formfind_result *r)
 {
-    if (!r)
-        return;
+    if (!r) return;
     tg_structure_free(&r->shape);
     memset(r, 0, sizeof *r);
 }
@@ -41,8 +45,7 @@ static void displacement(int n, const double *p, const double *p0, double l0, do
                dz = p[3 * i + 2] - p0[3 * i + 2];
         double a = sqrt(dx * dx + dy * dy + dz * dz);
         sum += a;
-        if (a > mx)
-            mx = a;
+        if (a > mx) mx = a;
     }
     *mean = n > 0 ? sum / n / l0 : 0.0;
     *max = mx / l0;
@@ -85,8 +88,7 @@ static tg_status affine_fit(int n, const double *p, const double *p0, double *q,
         *ok = 0;
         return TG_OK;
     }
-    if (st)
-        return tg_error_set(err, st, "affine correction: %s", e2.msg);
+    if (st) return tg_error_set(err, st, "affine correction: %s", e2.msg);
     /* z = A^T column-major, i.e. A row-major: A[c][r] = z[r + 3c]. */
     memcpy(a, z, sizeof z);
     for (int i = 0; i < n; i++) {
@@ -100,21 +102,19 @@ static tg_status affine_fit(int n, const double *p, const double *p0, double *q,
     return TG_OK;
 }
 
-/* The test of Sec. 5.2 for one objective (with the solver fallbacks of stability.h): maximise g.d, and -g.d when that is not above
- * the threshold. *v gets the larger value; d the solution of the flex (when *v > TOL). */
+/* The test of Sec. 5.2 for one objective (with the solver fallbacks of stability.h): maximise g.d,
+ * and -g.d when that is not above the threshold. *v gets the larger value; d the solution of the
+ * flex (when *v > TOL). */
 static tg_status test_pair(tg_flex_lp *f, double *g, int n3, double time_limit, double *v,
                            double *d, tg_error *err)
 {
     tg_status st = tg_flex_lp_maximise_retry(f, g, time_limit, v, d, NULL, NULL, err);
-    if (st || *v > TG_TOL_FLEX)
-        return st;
+    if (st || *v > TG_TOL_FLEX) return st;
     for (int k = 0; k < n3; k++)
         g[k] = -g[k];
     double v2;
-    if ((st = tg_flex_lp_maximise_retry(f, g, time_limit, &v2, d, NULL, NULL, err)))
-        return st;
-    if (v2 > *v)
-        *v = v2;
+    if ((st = tg_flex_lp_maximise_retry(f, g, time_limit, &v2, d, NULL, NULL, err))) return st;
+    if (v2 > *v) *v = v2;
     return TG_OK;
 }
 
@@ -132,30 +132,25 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         r->affine[4 * c] = 1.0;
     r->affine_reason = "not needed (no step taken)";
     tg_formfind_options o = {0};
-    if (opt_in)
-        o = *opt_in;
-    if (o.tolerance == 0)
-        o.tolerance = 0.2;
-    if (o.step == 0)
-        o.step = 0.002;
-    if (o.samples == 0)
-        o.samples = 4;
+    if (opt_in) o = *opt_in;
+    if (o.tolerance == 0) o.tolerance = 0.2;
+    if (o.step == 0) o.step = 0.002;
+    if (o.samples == 0) o.samples = 4;
     if (!(o.tolerance > 0) || !isfinite(o.tolerance))
         return tg_error_set(err, TG_ERR_INVALID, "form-finding: tolerance must be > 0 (got %g)",
                             o.tolerance);
     if (!(o.step > 0) || !isfinite(o.step))
         return tg_error_set(err, TG_ERR_INVALID, "form-finding: step must be > 0 (got %g)", o.step);
     if (o.samples < 1 || o.samples > 1000)
-        return tg_error_set(err, TG_ERR_INVALID, "form-finding: samples must be in 1..1000 (got %d)",
-                            o.samples);
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "form-finding: samples must be in 1..1000 (got %d)", o.samples);
     if (o.max_iterations < 0)
         return tg_error_set(err, TG_ERR_INVALID,
                             "form-finding: max-iterations must be >= 0 (got %d)", o.max_iterations);
     double t0 = tg_now();
     int n = s->n_nodes, m = tg_structure_n_members(s), n3 = 3 * n;
     tg_status st = tg_structure_copy(&r->shape, s, err);
-    if (st)
-        return st;
+    if (st) return st;
     r->n_members = m;
     r->min_members = 3 * n - 5;
     /* Count check (formfind.h): no LP can help these. */
@@ -199,8 +194,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
         goto done;
     }
-    if ((st = tg_flex_lp_new(&f, &r->shape, err)))
-        goto done;
+    if ((st = tg_flex_lp_new(&f, &r->shape, err))) goto done;
     uint64_t seed = o.seed;
     int solves0 = 0;
     double secs0 = 0;
@@ -218,8 +212,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
                 f = NULL;
                 solves0 = 0;
                 secs0 = 0;
-                if ((st = tg_flex_lp_new(&f, &r->shape, err)))
-                    goto done;
+                if ((st = tg_flex_lp_new(&f, &r->shape, err))) goto done;
             } else if ((st = tg_flex_lp_set_positions(f, r->shape.nodes, err))) {
                 goto done;
             }
@@ -230,10 +223,8 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         for (int j = 0; j < o.samples; j++) {
             tg_random_objective(&seed, n3, g);
             double v;
-            if ((st = test_pair(f, g, n3, o.lp_time_limit, &v, d, err)))
-                goto done;
-            if (j == 0)
-                test_value = v;
+            if ((st = test_pair(f, g, n3, o.lp_time_limit, &v, d, err))) goto done;
+            if (j == 0) test_value = v;
             if (!(v > TG_TOL_FLEX)) {
                 if (j == 0) {
                     rigid = 1;
@@ -244,11 +235,9 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
             for (int k = 0; k < n3; k++)
                 sum[k] += d[k];
             nsol++;
-            if (interrupted(&o))
-                break;
+            if (interrupted(&o)) break;
         }
-        if (it == 0)
-            r->lp_value_first = test_value;
+        if (it == 0) r->lp_value_first = test_value;
         r->lp_value_last = test_value;
         if (o.progress) {
             tg_formfind_progress pr = {it, 0, o.tolerance, test_value, 0, 0};
@@ -274,8 +263,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         for (int i = 0; i < n; i++) {
             double a = sqrt(sum[3 * i] * sum[3 * i] + sum[3 * i + 1] * sum[3 * i + 1] +
                             sum[3 * i + 2] * sum[3 * i + 2]);
-            if (a > mx)
-                mx = a;
+            if (a > mx) mx = a;
         }
         if (!(mx > 0) || !isfinite(mx)) {
             st = tg_error_set(err, TG_ERR_SOLVER,
@@ -303,20 +291,17 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         } else {
             int ok = 0;
             double a[9];
-            if ((st = affine_fit(n, r->shape.nodes, p0, cand, a, &ok, err)))
-                goto done;
+            if ((st = affine_fit(n, r->shape.nodes, p0, cand, a, &ok, err))) goto done;
             if (!ok) {
                 r->affine_reason = "not applied: the shape is flat (singular normal equations)";
             } else {
                 double dm, dM;
                 displacement(n, cand, p0, l0, &dm, &dM);
                 /* Re-test: affine invariance holds exactly, the LP's tolerances do not. */
-                if ((st = tg_flex_lp_set_positions(f, cand, err)))
-                    goto done;
+                if ((st = tg_flex_lp_set_positions(f, cand, err))) goto done;
                 tg_random_objective(&seed, n3, g);
                 double v;
-                if ((st = test_pair(f, g, n3, o.lp_time_limit, &v, d, err)))
-                    goto done;
+                if ((st = test_pair(f, g, n3, o.lp_time_limit, &v, d, err))) goto done;
                 if (v > TG_TOL_FLEX)
                     r->affine_reason = "not applied: the corrected shape failed the re-test";
                 else if (dm > r->delta_raw)
@@ -347,19 +332,16 @@ done:
     free(sum);
     free(cand);
     r->seconds = tg_now() - t0;
-    if (st)
-        tg_formfind_result_free(r);
+    if (st) tg_formfind_result_free(r);
     return st;
 }
 
 char *tg_formfind_meta_json(const tg_formfind_result *r, const tg_formfind_options *opt_in)
 {
     tg_formfind_options o = {0};
-    if (opt_in)
-        o = *opt_in;
+    if (opt_in) o = *opt_in;
     cJSON *j = cJSON_CreateObject();
-    if (!j)
-        return NULL;
+    if (!j) return NULL;
     cJSON_AddBoolToObject(j, "stable", r->stable);
     cJSON_AddStringToObject(j, "reason", tg_formfind_reason_name(r->reason));
     cJSON_AddNumberToObject(j, "iterations", r->iterations);

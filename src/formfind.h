@@ -59,12 +59,12 @@ typedef enum tg_formfind_reason {
 const char *tg_formfind_reason_name(tg_formfind_reason r);
 
 typedef struct tg_formfind_progress {
-    int iteration;          /* iterations done (steps taken) */
-    double displacement;    /* Delta_i: max node displacement / l_0 */
-    double tolerance;       /* tau */
-    double lp_value;        /* the test's LP value at P_i (0 when rigid) */
-    double lp_seconds;      /* LP time of this iteration */
-    int lp_solves;          /* LP solves of this iteration */
+    int iteration;       /* iterations done (steps taken) */
+    double displacement; /* Delta_i: max node displacement / l_0 */
+    double tolerance;    /* tau */
+    double lp_value;     /* the test's LP value at P_i (0 when rigid) */
+    double lp_seconds;   /* LP time of this iteration */
+    int lp_solves;       /* LP solves of this iteration */
 } tg_formfind_progress;
 
 typedef struct tg_formfind_options {
@@ -73,8 +73,8 @@ typedef struct tg_formfind_options {
     int samples;        /* LP solutions averaged per step (0 = 4, the paper's) */
     int max_iterations; /* 0 = no limit other than the tolerance */
     uint64_t seed;
-    int no_affine;      /* skip Eq. 8 */
-    int rebuild_lp;     /* 1: a fresh LP per iteration instead of moving one (benchmark) */
+    int no_affine;        /* skip Eq. 8 */
+    int rebuild_lp;       /* 1: a fresh LP per iteration instead of moving one (benchmark) */
     double lp_time_limit; /* seconds per LP solve, 0 = none */
     tg_interrupt_flag *interrupt;
     /* Called after each test of P_i (may be NULL); the library never prints. */
@@ -83,18 +83,18 @@ typedef struct tg_formfind_options {
 } tg_formfind_options;
 
 typedef struct tg_formfind_result {
-    int stable;               /* first-order rigid shape found within the tolerance */
+    int stable; /* first-order rigid shape found within the tolerance */
     tg_formfind_reason reason;
-    tg_structure shape;       /* final shape (on failure: the last one within tolerance) */
-    int iterations;           /* steps taken */
+    tg_structure shape; /* final shape (on failure: the last one within tolerance) */
+    int iterations;     /* steps taken */
     int lp_solves;
     double lp_seconds, seconds;
     double lp_value_first, lp_value_last; /* test LP value at P_0 and at the last shape */
-    double delta_raw, Delta_raw; /* before the affine correction */
-    double delta, Delta;         /* of the returned shape */
+    double delta_raw, Delta_raw;          /* before the affine correction */
+    double delta, Delta;                  /* of the returned shape */
     int affine_applied;
-    const char *affine_reason; /* static text: why it was (not) applied */
-    double affine[9];          /* A, row-major; identity when not applied */
+    const char *affine_reason;  /* static text: why it was (not) applied */
+    double affine[9];           /* A, row-major; identity when not applied */
     int n_members, min_members; /* count check: m and 3n - 5 */
     int low_degree_node;        /* TG_FF_LOW_DEGREE: the node, else -1 */
     int low_degree;             /* its member count */

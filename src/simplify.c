@@ -14,8 +14,7 @@ enum { UNTESTED, TENTATIVE, REMOVED, INDISPENSABLE };
 
 void tg_simplify_result_free(tg_simplify_result *r)
 {
-    if (!r)
-        return;
+    if (!r) return;
     tg_structure_free(&r->shape);
     memset(r, 0, sizeof *r);
 }
@@ -28,7 +27,7 @@ typedef struct ctx {
     double time_limit;
     int cold;
     uint64_t seed;
-    int loose;       /* solves decided at TG_TOL_LP_FEAS_RETRY */
+    int loose;           /* solves decided at TG_TOL_LP_FEAS_RETRY */
     int plain_fallbacks; /* fast tests decided by the plain test instead */
 } ctx;
 
@@ -69,13 +68,11 @@ static tg_status pair_test(ctx *c, int *rigid, double *value, tg_error *err)
     tg_random_objective(&c->seed, c->n3, c->g);
     double v1, v2 = -INFINITY;
     tg_status st = solve(c, &v1, err);
-    if (st)
-        return st;
+    if (st) return st;
     if (!(v1 > TG_TOL_FLEX)) {
         for (int k = 0; k < c->n3; k++)
             c->g[k] = -c->g[k];
-        if ((st = solve(c, &v2, err)))
-            return st;
+        if ((st = solve(c, &v2, err))) return st;
     }
     *value = fmax(v1, v2);
     *rigid = !(*value > TG_TOL_FLEX);
@@ -94,8 +91,7 @@ static tg_status single_test(ctx *c, int cable, int *redundant, double *value, t
         c->plain_fallbacks++;
         return pair_test(c, redundant, value, err);
     }
-    if (!st)
-        *redundant = !(*value > TG_TOL_FLEX);
+    if (!st) *redundant = !(*value > TG_TOL_FLEX);
     return st;
 }
 
@@ -110,11 +106,9 @@ tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_tes
     c.n3 = 3 * s->n_nodes;
     c.seed = seed;
     c.g = malloc(sizeof(double) * (size_t)c.n3);
-    if (!c.g)
-        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    if (!c.g) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     tg_status st = tg_flex_lp_new(&c.f, s, err);
-    if (!st)
-        st = tg_flex_lp_set_member_active(c.f, s->n_struts + cable, 0, err);
+    if (!st) st = tg_flex_lp_set_member_active(c.f, s->n_struts + cable, 0, err);
     if (!st) {
         if (how == TG_REDUNDANT_FAST) {
             st = single_test(&c, cable, redundant, value, err);
@@ -139,11 +133,9 @@ static tg_status fresh_rigid(const tg_structure *s, uint64_t *seed, double time_
     c.seed = *seed;
     c.time_limit = time_limit;
     c.g = malloc(sizeof(double) * (size_t)c.n3);
-    if (!c.g)
-        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    if (!c.g) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     tg_status st = tg_flex_lp_new(&c.f, s, err);
-    if (!st)
-        st = pair_test(&c, rigid, value, err);
+    if (!st) st = pair_test(&c, rigid, value, err);
     if (c.f) {
         r->lp_solves += tg_flex_lp_solves(c.f);
         r->lp_seconds += tg_flex_lp_seconds(c.f);
@@ -165,13 +157,11 @@ static tg_status build_shape(const tg_structure *s, const char *state, tg_struct
         kept += state[j] != REMOVED;
     tg_structure t = {0};
     tg_status st = tg_structure_alloc(&t, s->n_nodes, s->n_struts, kept, err);
-    if (st)
-        return st;
+    if (st) return st;
     memcpy(t.nodes, s->nodes, sizeof(double) * 3 * (size_t)s->n_nodes);
     memcpy(t.struts, s->struts, sizeof(tg_pair) * (size_t)s->n_struts);
     for (int j = 0, w = 0; j < s->n_cables; j++)
-        if (state[j] != REMOVED)
-            t.cables[w++] = s->cables[j];
+        if (state[j] != REMOVED) t.cables[w++] = s->cables[j];
     memcpy(t.units, s->units, sizeof t.units);
     if (s->meta && !(t.meta = strdup(s->meta))) {
         tg_structure_free(&t);
@@ -184,16 +174,14 @@ static tg_status build_shape(const tg_structure *s, const char *state, tg_struct
 
 /* The paper's order: most surviving adjacent cables, then longer, then lower index.
  * need_degree: skip cables whose removal would leave a node with fewer than 4 members. */
-static int pick(const tg_structure *s, const char *state, int want, const int *ncab,
-                const int *deg, const double *len, int need_degree)
+static int pick(const tg_structure *s, const char *state, int want, const int *ncab, const int *deg,
+                const double *len, int need_degree)
 {
     int best = -1, bs = 0;
     for (int j = 0; j < s->n_cables; j++) {
-        if (state[j] != want)
-            continue;
+        if (state[j] != want) continue;
         int a = s->cables[j].a, b = s->cables[j].b;
-        if (need_degree && (deg[a] <= 4 || deg[b] <= 4))
-            continue;
+        if (need_degree && (deg[a] <= 4 || deg[b] <= 4)) continue;
         int score = ncab[a] + ncab[b] - 2;
         if (best < 0 || score > bs || (score == bs && len[j] > len[best])) {
             best = j;
@@ -212,15 +200,17 @@ static void drop(const tg_structure *s, int j, int *ncab, int *deg, int dir)
     deg[b] += dir;
 }
 
-static int stop(const tg_simplify_options *o) { return o->interrupt && *o->interrupt; }
+static int stop(const tg_simplify_options *o)
+{
+    return o->interrupt && *o->interrupt;
+}
 
 tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                       tg_simplify_result *r, tg_error *err)
 {
     memset(r, 0, sizeof *r);
     tg_simplify_options o = {0};
-    if (opt_in)
-        o = *opt_in;
+    if (opt_in) o = *opt_in;
     if (o.lp_time_limit < 0)
         return tg_error_set(err, TG_ERR_INVALID, "simplify: LP time limit must be >= 0");
     double t0 = tg_now();
@@ -267,12 +257,10 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
     so.interrupt = o.interrupt;
     int input_rigid = 0;
     double value = 0;
-    if ((st = fresh_rigid(s, &c.seed, c.time_limit, &input_rigid, &value, r, err)))
-        goto done;
+    if ((st = fresh_rigid(s, &c.seed, c.time_limit, &input_rigid, &value, r, err))) goto done;
     if (!input_rigid && o.criterion == TG_SIMPLIFY_PRESTRESS) {
         so.seed = c.seed;
-        if ((st = tg_stability_check(s, &so, &chk, err)))
-            goto done;
+        if ((st = tg_stability_check(s, &so, &chk, err))) goto done;
         r->lp_solves += chk.lp_solves;
         r->lp_seconds += chk.lp_seconds;
     }
@@ -281,8 +269,9 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                           "simplify: the input is not %s (first-order LP value %.3g > %g); "
                           "simplification keeps stability but cannot create it (run formfind "
                           "first)",
-                          o.criterion == TG_SIMPLIFY_RIGID ? "first-order rigid"
-                                                           : "first-order rigid nor prestress stable",
+                          o.criterion == TG_SIMPLIFY_RIGID
+                              ? "first-order rigid"
+                              : "first-order rigid nor prestress stable",
                           value, TG_TOL_FLEX);
         goto done;
     }
@@ -290,8 +279,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
 
     /* ---- the rigid pass (Sec. 5.5) ---- */
     if (input_rigid) {
-        if ((st = tg_flex_lp_new(&c.f, s, err)))
-            goto done;
+        if ((st = tg_flex_lp_new(&c.f, s, err))) goto done;
         int k = 1, untested = nc;
         for (;;) {
             if (stop(&o)) {
@@ -300,8 +288,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             }
             /* Degree rule: no LP needed for these. */
             for (int j = 0; j < nc; j++) {
-                if (state[j] != UNTESTED)
-                    continue;
+                if (state[j] != UNTESTED) continue;
                 if (deg[s->cables[j].a] <= 4 || deg[s->cables[j].b] <= 4) {
                     state[j] = INDISPENSABLE;
                     r->indispensable_degree++;
@@ -311,17 +298,14 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             int nb = 0;
             while (nb < k) {
                 int j = pick(s, state, UNTESTED, ncab, deg, len, 1);
-                if (j < 0)
-                    break;
+                if (j < 0) break;
                 state[j] = TENTATIVE;
                 drop(s, j, ncab, deg, -1);
                 batch[nb++] = j;
             }
-            if (nb == 0)
-                break;
+            if (nb == 0) break;
             for (int q = 0; q < nb; q++)
-                if ((st = set_on(&c, batch[q], 0, err)))
-                    goto done;
+                if ((st = set_on(&c, batch[q], 0, err))) goto done;
             int ok = 0;
             double value = 0;
             if (nb == 1) {
@@ -331,19 +315,16 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 st = pair_test(&c, &ok, &value, err);
                 r->batch_tests++;
             }
-            if (st)
-                goto done;
+            if (st) goto done;
             r->tests++;
             if (ok) {
                 for (int q = 0; q < nb; q++)
                     state[batch[q]] = REMOVED;
                 untested -= nb;
-                if (!o.no_batch && k < nc)
-                    k *= 4;
+                if (!o.no_batch && k < nc) k *= 4;
             } else {
                 for (int q = 0; q < nb; q++) {
-                    if ((st = set_on(&c, batch[q], 1, err)))
-                        goto done;
+                    if ((st = set_on(&c, batch[q], 1, err))) goto done;
                     state[batch[q]] = UNTESTED;
                     drop(s, batch[q], ncab, deg, +1);
                 }
@@ -374,11 +355,9 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         tg_flex_lp_free(c.f);
         c.f = NULL;
         /* Re-test the result with a fresh LP and objective. */
-        if ((st = build_shape(s, state, &tmp, err)))
-            goto done;
+        if ((st = build_shape(s, state, &tmp, err))) goto done;
         int ok = 0;
-        if ((st = fresh_rigid(&tmp, &c.seed, c.time_limit, &ok, &value, r, err)))
-            goto done;
+        if ((st = fresh_rigid(&tmp, &c.seed, c.time_limit, &ok, &value, r, err))) goto done;
         if (!ok) {
             st = tg_error_set(err, TG_ERR_SOLVER,
                               "simplify: the simplified structure failed the final re-test (LP "
@@ -401,20 +380,17 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             }
             int j = -1, bs = 0;
             for (int q = 0; q < nc; q++) {
-                if (state[q] != INDISPENSABLE || ptested[q])
-                    continue;
+                if (state[q] != INDISPENSABLE || ptested[q]) continue;
                 int score = ncab[s->cables[q].a] + ncab[s->cables[q].b] - 2;
                 if (j < 0 || score > bs || (score == bs && len[q] > len[j])) {
                     j = q;
                     bs = score;
                 }
             }
-            if (j < 0)
-                break;
+            if (j < 0) break;
             ptested[j] = 1;
             state[j] = REMOVED;
-            if ((st = build_shape(s, state, &tmp, err)))
-                goto done;
+            if ((st = build_shape(s, state, &tmp, err))) goto done;
             so.seed = c.seed;
             tg_random_objective(&c.seed, 1, c.g); /* advance: a new objective per check */
             st = tg_stability_check(&tmp, &so, &chk, err);
@@ -449,8 +425,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             }
         }
     }
-    if ((st = build_shape(s, state, &r->shape, err)))
-        goto done;
+    if ((st = build_shape(s, state, &r->shape, err))) goto done;
     r->cables_after = r->shape.n_cables;
 done:
     if (c.f) {
@@ -471,16 +446,14 @@ done:
     free(batch);
     free(c.g);
     r->seconds = tg_now() - t0;
-    if (st)
-        tg_simplify_result_free(r);
+    if (st) tg_simplify_result_free(r);
     return st;
 }
 
 char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_options *o)
 {
     cJSON *j = cJSON_CreateObject();
-    if (!j)
-        return NULL;
+    if (!j) return NULL;
     cJSON_AddStringToObject(j, "criterion",
                             o && o->criterion == TG_SIMPLIFY_PRESTRESS ? "prestress" : "rigid");
     cJSON_AddBoolToObject(j, "batch", !(o && o->no_batch));

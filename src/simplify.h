@@ -51,15 +51,15 @@ typedef enum tg_simplify_criterion {
 } tg_simplify_criterion;
 
 typedef struct tg_simplify_progress {
-    int tested;        /* cables with a verdict so far */
+    int tested; /* cables with a verdict so far */
     int removed, indispensable, untested;
-    int batch;         /* k of the test just done */
+    int batch; /* k of the test just done */
     int lp_solves;
 } tg_simplify_progress;
 
 typedef struct tg_simplify_options {
     tg_simplify_criterion criterion;
-    int no_batch;         /* k = 1 always (the plain paper order, one LP per cable) */
+    int no_batch; /* k = 1 always (the plain paper order, one LP per cable) */
     uint64_t seed;
     double lp_time_limit; /* seconds per warm solve before the cold fallback; 0 = 5 s */
     tg_interrupt_flag *interrupt;

@@ -257,8 +257,7 @@ static void test_affine_never_increases_delta(void **state)
         measure(&s, &a.shape, &da, &Da);
         measure(&s, &b.shape, &db, &Db);
         assert_true(da <= db);
-        if (a.affine_applied)
-            assert_true(rigid(&a.shape, 77));
+        if (a.affine_applied) assert_true(rigid(&a.shape, 77));
         tg_formfind_result_free(&a);
         tg_formfind_result_free(&b);
         tg_structure_free(&s);
@@ -289,8 +288,7 @@ static void test_count_check(void **state)
         deg += s.struts[k].a == 0 || s.struts[k].b == 0;
     for (int k = 0; k < s.n_cables; k++) {
         int touches = s.cables[k].a == 0 || s.cables[k].b == 0;
-        if (touches && deg >= 3)
-            continue;
+        if (touches && deg >= 3) continue;
         deg += touches;
         s.cables[w++] = s.cables[k];
     }

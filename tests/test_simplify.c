@@ -23,8 +23,7 @@ static int rigid(const tg_structure *s)
         for (int sign = 0; sign < 2; sign++) {
             double v;
             tg_status st = tg_flex_lp_maximise_retry(f, g, 0, &v, NULL, NULL, NULL, &err);
-            if (st)
-                fail_msg("LP failed: %s", err.msg);
+            if (st) fail_msg("LP failed: %s", err.msg);
             flex |= v > 1e-5;
             for (int k = 0; k < n3; k++)
                 g[k] = -g[k];
@@ -73,8 +72,7 @@ static void expect_good(const tg_structure *in, const tg_simplify_result *r)
     assert_true(t->n_cables < in->n_cables);
     int q = 0;
     for (int j = 0; j < in->n_cables && q < t->n_cables; j++)
-        if (in->cables[j].a == t->cables[q].a && in->cables[j].b == t->cables[q].b)
-            q++;
+        if (in->cables[j].a == t->cables[q].a && in->cables[j].b == t->cables[q].b) q++;
     assert_int_equal(q, t->n_cables); /* a subsequence of the input's cables */
     assert_true(rigid(t));
     for (int j = 0; j < t->n_cables; j++) {
@@ -142,9 +140,11 @@ static void test_fast_equals_plain(void **state)
         int f = -1, p = -1;
         double vf, vp;
         assert_int_equal(tg_cable_redundant(&s, j, TG_REDUNDANT_FAST, 1, &f, &vf, &err), TG_OK);
-        assert_int_equal(tg_cable_redundant(&s, j, TG_REDUNDANT_PLAIN, 1 + j, &p, &vp, &err), TG_OK);
+        assert_int_equal(tg_cable_redundant(&s, j, TG_REDUNDANT_PLAIN, 1 + j, &p, &vp, &err),
+                         TG_OK);
         if (f != p)
-            fail_msg("cable %d: fast says %d (value %g), plain says %d (value %g)", j, f, vf, p, vp);
+            fail_msg("cable %d: fast says %d (value %g), plain says %d (value %g)", j, f, vf, p,
+                     vp);
         /* and both agree with removing it and testing from scratch */
         tg_structure u = {0};
         without(&s, j, &u);
@@ -178,8 +178,7 @@ static void test_prestress_criterion(void **state)
     tg_stability r;
     tg_stability_options so = {0};
     so.seed = 9;
-    if (tg_stability_check(&b.shape, &so, &r, &err))
-        fail_msg("check: %s", err.msg);
+    if (tg_stability_check(&b.shape, &so, &r, &err)) fail_msg("check: %s", err.msg);
     assert_true(r.rigid || r.prestress_stable);
     tg_stability_free(&r);
     tg_simplify_result_free(&a);

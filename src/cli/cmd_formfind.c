@@ -60,8 +60,7 @@ int cmd_formfind(int argc, char **argv)
             (r = cli_flag(argv, &i, "--keep-failed", &keep_failed)) ||
             (r = cli_flag(argv, &i, "--rebuild-lp", &o.rebuild_lp)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
-            if (r < 0)
-                return EXIT_BAD;
+            if (r < 0) return EXIT_BAD;
             continue;
         }
         if (argv[i][0] == '-' && argv[i][1]) {
@@ -75,7 +74,8 @@ int cmd_formfind(int argc, char **argv)
         in = argv[i];
     }
     if (!in || !out) {
-        cli_error("formfind: %s", !in ? "no input file given" : "no output file given (-o OUT.json)");
+        cli_error("formfind: %s",
+                  !in ? "no input file given" : "no output file given (-o OUT.json)");
         return EXIT_BAD;
     }
     if (!(o.tolerance > 0) || !(o.step > 0) || o.step > o.tolerance) {
@@ -99,9 +99,9 @@ int cmd_formfind(int argc, char **argv)
 
     tg_error err = {0};
     tg_structure s = {0};
-    if (tg_structure_read(&s, in, NULL, &err))
-        return cli_fail(&err);
-    cli_progress(quiet, "formfind: %d nodes, %d struts, %d cables, tolerance %g, step %g, %d samples",
+    if (tg_structure_read(&s, in, NULL, &err)) return cli_fail(&err);
+    cli_progress(quiet,
+                 "formfind: %d nodes, %d struts, %d cables, tolerance %g, step %g, %d samples",
                  s.n_nodes, s.n_struts, s.n_cables, o.tolerance, o.step, o.samples);
     tg_formfind_result r;
     if (tg_formfind(&s, &o, &r, &err)) {
@@ -164,8 +164,7 @@ int cmd_formfind(int argc, char **argv)
                 cJSON_AddNullToObject(j, "output");
             cJSON_AddStringToObject(j, "message", why);
             char *t = cJSON_Print(j);
-            if (t)
-                puts(t);
+            if (t) puts(t);
             free(t);
             cJSON_Delete(j);
         }
@@ -184,10 +183,10 @@ int cmd_formfind(int argc, char **argv)
         if (wrote)
             printf("  written: %s%s\n", out, r.stable ? "" : " (meta.formfind.stable = false)");
         else
-            printf("  nothing written%s\n", r.stable ? "" : " (--keep-failed writes the last shape)");
+            printf("  nothing written%s\n",
+                   r.stable ? "" : " (--keep-failed writes the last shape)");
     }
-    if (!r.stable && !json)
-        cli_error("formfind: %s", why);
+    if (!r.stable && !json) cli_error("formfind: %s", why);
     free(meta);
     tg_formfind_result_free(&r);
     tg_structure_free(&s);

@@ -32,11 +32,12 @@ static void on_progress(void *ctx, const tg_simplify_progress *p)
 {
     pctx *c = ctx;
     /* One line per 25 verdicts keeps the log readable at thousands of cables. */
-    if (p->tested / 25 == c->last / 25 && p->untested > 0)
-        return;
+    if (p->tested / 25 == c->last / 25 && p->untested > 0) return;
     c->last = p->tested;
-    cli_progress(c->quiet, "simplify: %d cables tried, %d removed, %d indispensable, %d left (batch %d), %d LP solves",
-                 p->tested, p->removed, p->indispensable, p->untested, p->batch, p->lp_solves);
+    cli_progress(
+        c->quiet,
+        "simplify: %d cables tried, %d removed, %d indispensable, %d left (batch %d), %d LP solves",
+        p->tested, p->removed, p->indispensable, p->untested, p->batch, p->lp_solves);
 }
 
 int cmd_simplify(int argc, char **argv)
@@ -53,8 +54,7 @@ int cmd_simplify(int argc, char **argv)
             (r = cli_double(argc, argv, &i, "--lp-time-limit", &o.lp_time_limit)) ||
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
-            if (r < 0)
-                return EXIT_BAD;
+            if (r < 0) return EXIT_BAD;
             continue;
         }
         if (argv[i][0] == '-' && argv[i][1]) {
@@ -68,7 +68,8 @@ int cmd_simplify(int argc, char **argv)
         in = argv[i];
     }
     if (!in || !out) {
-        cli_error("simplify: %s", !in ? "no input file given" : "no output file given (-o OUT.json)");
+        cli_error("simplify: %s",
+                  !in ? "no input file given" : "no output file given (-o OUT.json)");
         return EXIT_BAD;
     }
     if (!strcmp(criterion, "rigid"))
@@ -90,8 +91,7 @@ int cmd_simplify(int argc, char **argv)
     o.progress_ctx = &pc;
     tg_error err = {0};
     tg_structure s = {0};
-    if (tg_structure_read(&s, in, NULL, &err))
-        return cli_fail(&err);
+    if (tg_structure_read(&s, in, NULL, &err)) return cli_fail(&err);
     cli_progress(quiet, "simplify: %d nodes, %d struts, %d cables, criterion %s%s", s.n_nodes,
                  s.n_struts, s.n_cables, criterion, no_batch ? ", no batch" : "");
     tg_simplify_result r;
@@ -117,24 +117,22 @@ int cmd_simplify(int argc, char **argv)
             else
                 cJSON_AddNullToObject(j, "output");
             char *t = cJSON_Print(j);
-            if (t)
-                puts(t);
+            if (t) puts(t);
             free(t);
             cJSON_Delete(j);
         }
     } else if (meta) {
         printf("%s: %d nodes, %d struts\n", in, s.n_nodes, s.n_struts);
         printf("  cables %d -> %d (criterion %s)\n", r.cables_before, r.cables_after, criterion);
-        printf("  indispensable: %d by LP, %d by the 4-members-per-node rule\n",
-               r.indispensable_lp, r.indispensable_degree);
+        printf("  indispensable: %d by LP, %d by the 4-members-per-node rule\n", r.indispensable_lp,
+               r.indispensable_degree);
         if (o.criterion == TG_SIMPLIFY_PRESTRESS)
             printf("  removed by the prestress pass: %d\n", r.prestress_removed);
         printf("  %d tests (%d single-cable, %d batches, %d batches rejected), %d LP solves "
                "(%.3fs, %d cold fallbacks, %d fast tests decided by the plain one), %.3fs in all\n",
-               r.tests, r.single_tests, r.batch_tests, r.batch_failures, r.lp_solves,
-               r.lp_seconds, r.cold_fallbacks, r.plain_fallbacks, r.seconds);
-        if (rc == 0)
-            printf("  written: %s\n", out);
+               r.tests, r.single_tests, r.batch_tests, r.batch_failures, r.lp_solves, r.lp_seconds,
+               r.cold_fallbacks, r.plain_fallbacks, r.seconds);
+        if (rc == 0) printf("  written: %s\n", out);
     }
     free(meta);
     tg_simplify_result_free(&r);
