@@ -10,7 +10,8 @@
  * Algorithm (Sec. 5.3), with l_0 the bounding-box diagonal of P_0:
  *  1. Test P_i with the first-order LP (tg_flex_lp, normalised coordinates, box |d| <= 1)
  *     for a seeded random unit objective g and for -g. Both values <= TG_TOL_FLEX: P_i is
- *     first-order rigid, stop with success.
+ *     first-order rigid, stop with success. (Solves use tg_flex_lp_maximise_retry: a
+ *     solve GLPK gets wrong is redone cold, then at a looser tolerance.)
  *  2. Otherwise draw `samples` objectives (the first is the test's), keep for each the LP
  *     solution of g or -g whose value exceeds TG_TOL_FLEX, and average them: the flex
  *     cone is convex, so the mean D_i is a flex again and lies inside the cone rather than
