@@ -195,6 +195,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         goto done;
     }
     if ((st = tg_flex_lp_new(&f, &r->shape, err))) goto done;
+    tg_flex_lp_set_interrupt(f, o.interrupt);
     uint64_t seed = o.seed;
     int solves0 = 0;
     double secs0 = 0;
@@ -213,6 +214,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
                 solves0 = 0;
                 secs0 = 0;
                 if ((st = tg_flex_lp_new(&f, &r->shape, err))) goto done;
+                tg_flex_lp_set_interrupt(f, o.interrupt);
             } else if ((st = tg_flex_lp_set_positions(f, r->shape.nodes, err))) {
                 goto done;
             }

@@ -280,6 +280,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
     /* ---- the rigid pass (Sec. 5.5) ---- */
     if (input_rigid) {
         if ((st = tg_flex_lp_new(&c.f, s, err))) goto done;
+        tg_flex_lp_set_interrupt(c.f, o.interrupt);
         int k = 1, untested = nc;
         for (;;) {
             if (stop(&o)) {
