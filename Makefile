@@ -24,7 +24,9 @@ endif
 CFLAGS_ALL += $(CFLAGS)
 CXXFLAGS_ALL += $(CXXFLAGS)
 
-LIBS := -lglpk -lcjson -llapacke -llapack -lblas -lm
+# Cbc (src/ilp_cbc.c) and CGAL (src/geom_cgal.cpp: header-only, needs GMP/MPFR).
+LIBS := -lglpk -lCbcSolver -lCbc -lCgl -lOsiClp -lClpSolver -lClp -lOsi -lCoinUtils \
+        -lgmp -lmpfr -lcjson -llapacke -llapack -lblas -lm
 EXTRA_LIBS ?=
 LDLIBS_ALL = $(EXTRA_LIBS) $(LIBS) -lstdc++ -lpthread
 

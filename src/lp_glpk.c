@@ -487,7 +487,10 @@ tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result 
     glp_iocp parm;
     glp_init_iocp(&parm);
     parm.msg_lev = GLP_MSG_OFF;
-    parm.presolve = GLP_ON;
+    /* The MIP presolver hands the callback a transformed problem (other rows and columns),
+     * so an incumbent in the original numbering would be installed as garbage: with an
+     * incumbent, solve the original problem (GLPK builds the root LP itself). */
+    parm.presolve = params->incumbent ? GLP_OFF : GLP_ON;
     if (params->time_limit > 0)
         parm.tm_lim = params->time_limit > 2e6 ? 2000000000 : (int)(params->time_limit * 1000.0);
     if (params->mip_gap > 0)
@@ -500,7 +503,28 @@ tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result 
     lp->mip_bound = NAN;
     lp->mip_gap = NAN;
     int ret = 0;
-    tg_status st = guarded_intopt(lp, &parm, &ret, err);
+    tg_status st = TG_OK;
+    if (parm.presolve == GLP_OFF) {
+        /* without the presolver glp_intopt needs an optimal basis of the relaxation */
+        glp_smcp sp;
+        glp_init_smcp(&sp);
+        sp.msg_lev = GLP_MSG_OFF;
+        sp.tm_lim = parm.tm_lim;
+        st = guarded_simplex(lp, &sp, &ret, err);
+        if (!st && ret == 0 && glp_get_status(lp->p) == GLP_NOFEAS) {
+            res->seconds = tg_now() - t0;
+            res->outcome = TG_LP_INFEASIBLE;
+            res->gap = INFINITY;
+            res->bound = NAN;
+            return TG_OK;
+        }
+        if (!st && (ret != 0 || glp_get_status(lp->p) != GLP_OPT))
+            parm.presolve = GLP_ON; /* let intopt deal with it (the incumbent is then skipped) */
+    }
+    if (parm.presolve == GLP_ON)
+        lp->incumbent = NULL;
+    if (!st)
+        st = guarded_intopt(lp, &parm, &ret, err);
     lp->incumbent = NULL;
     lp->interrupt = NULL;
     if (st)

@@ -42,4 +42,29 @@
  * unstressed (they do not count as bars in the prestress test). */
 #define TG_TOL_STRESS_ZERO 1e-9
 
+/* Mesh input (mesh.c): vertices closer than this fraction of the bounding-box diagonal are
+ * one vertex. STL files store each triangle's corners separately in float32 (relative
+ * precision 6e-8), so the threshold must sit above float rounding of normalised
+ * coordinates and far below any meaningful feature: 1e-7 is both. */
+#define TG_TOL_MERGE 1e-7
+
+/* A triangle whose area is below this fraction of l^2 is degenerate (dropped and reported):
+ * the square of TG_TOL_MERGE, i.e. a triangle with a side shorter than the merge distance
+ * relative to a unit-size side. */
+#define TG_TOL_DEGENERATE_AREA 1e-14
+
+/* Connectivity (connect.c): a node lies on a convex-hull facet plane when its distance to
+ * the plane is below this fraction of l. Hull facets are exact (CGAL), so this only
+ * absorbs the rounding of coplanar input points (float32 meshes: ~1e-7). */
+#define TG_TOL_HULL_PLANE 1e-6
+
+/* Segment-inside-mesh test (geom_cgal.cpp): intersections with the surface closer than
+ * this fraction of the segment length to an end point count as the end point itself. */
+#define TG_TOL_SEGMENT_END 1e-6
+
+/* Symmetry detection (connect.c): a node's image under a mirror or rotation must lie within
+ * this fraction of l of another node. Inputs generated symmetric in double precision match
+ * to ~1e-15; 1e-6 also accepts float32 files. */
+#define TG_TOL_SYMMETRY 1e-6
+
 #endif

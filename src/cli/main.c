@@ -6,12 +6,16 @@
 
 int cmd_check(int argc, char **argv);
 void cmd_check_usage(void);
+int cmd_connect(int argc, char **argv);
+void cmd_connect_usage(void);
 int cmd_gen(int argc, char **argv);
 void cmd_gen_usage(void);
 
 static const cli_cmd commands[] = {
     {"check", "test stability (first-order LP, Roth-Whiteley, prestress, super)", cmd_check,
      cmd_check_usage},
+    {"connect", "find an initial strut/cable connectivity from a mesh or point cloud (Sec. 5.1)",
+     cmd_connect, cmd_connect_usage},
     {"gen", "generate a classic structure (prism, icosahedron) or a random test one", cmd_gen,
      cmd_gen_usage},
 };

@@ -1,0 +1,1546 @@
+/* connect.c: see connect.h (paper Sec. 5.1). */
+#include "connect.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "geom_cgal.h"
+#include "tg_tol.h"
+#include "util.h"
+
+void tg_connect_options_default(tg_connect_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->hops = 4;
+    o->knn = 16;
+    o->likelihood = TG_LIKE_MIN_LENGTH;
+    o->min_strut_distance = -1;
+    o->odd = TG_ODD_REFUSE;
+    o->solver = TG_ILP_CBC;
+    o->time_limit = 30;
+    o->plane_samples = 20000;
+    o->planes_per_round = 16;
+    o->seed = 1;
+}
+
+void tg_connect_result_free(tg_connect_result *r)
+{
+    tg_structure_free(&r->structure);
+    memset(r, 0, sizeof *r);
+}
+
+const char *tg_likelihood_name(tg_likelihood l)
+{
+    switch (l) {
+    case TG_LIKE_MIN_LENGTH: return "min-length";
+    case TG_LIKE_MAX_LENGTH: return "max-length";
+    case TG_LIKE_NORMAL: return "normal";
+    default: return "random";
+    }
+}
+
+/* ---- small geometry ------------------------------------------------------------------ */
+
+static double dist3(const double *a, const double *b)
+{
+    double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+    return sqrt(x * x + y * y + z * z);
+}
+
+static double clamp01(double x) { return x < 0 ? 0 : x > 1 ? 1 : x; }
+
+/* Closest points of two segments (Ericson, Real-Time Collision Detection, 5.1.9). */
+double tg_segment_distance(const double *p0, const double *p1, const double *q0, const double *q1)
+{
+    double d1[3], d2[3], r[3];
+    for (int k = 0; k < 3; k++) {
+        d1[k] = p1[k] - p0[k];
+        d2[k] = q1[k] - q0[k];
+        r[k] = p0[k] - q0[k];
+    }
+    double a = d1[0] * d1[0] + d1[1] * d1[1] + d1[2] * d1[2];
+    double e = d2[0] * d2[0] + d2[1] * d2[1] + d2[2] * d2[2];
+    double f = d2[0] * r[0] + d2[1] * r[1] + d2[2] * r[2];
+    double s, t;
+    if (a <= 1e-300 && e <= 1e-300) {
+        s = t = 0;
+    } else if (a <= 1e-300) {
+        s = 0;
+        t = clamp01(f / e);
+    } else {
+        double c = d1[0] * r[0] + d1[1] * r[1] + d1[2] * r[2];
+        if (e <= 1e-300) {
+            t = 0;
+            s = clamp01(-c / a);
+        } else {
+            double b = d1[0] * d2[0] + d1[1] * d2[1] + d1[2] * d2[2];
+            double den = a * e - b * b;
+            s = den > 1e-14 * a * e ? clamp01((b * f - c * e) / den) : 0;
+            t = (b * s + f) / e;
+            if (t < 0) {
+                t = 0;
+                s = clamp01(-c / a);
+            } else if (t > 1) {
+                t = 1;
+                s = clamp01((b - c) / a);
+            }
+        }
+    }
+    double d2s = 0;
+    for (int k = 0; k < 3; k++) {
+        double x = p0[k] + d1[k] * s - (q0[k] + d2[k] * t);
+        d2s += x * x;
+    }
+    return sqrt(d2s);
+}
+
+/* A random plane splitting the points into two non-empty sets: a Gaussian (hence uniform)
+ * direction and an offset uniform over the points' extent along it. 0 when it does not
+ * split (all points on one side). proj receives the n projections. */
+static int random_plane(tg_rng *g, const double *p, int n, double nrm[3], double *off, double *proj)
+{
+    double len = 0;
+    do {
+        for (int k = 0; k < 3; k++)
+            nrm[k] = tg_rng_normal(g);
+        len = sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    } while (len < 1e-12);
+    for (int k = 0; k < 3; k++)
+        nrm[k] /= len;
+    double lo = INFINITY, hi = -INFINITY;
+    for (int i = 0; i < n; i++) {
+        proj[i] = nrm[0] * p[3 * i] + nrm[1] * p[3 * i + 1] + nrm[2] * p[3 * i + 2];
+        lo = proj[i] < lo ? proj[i] : lo;
+        hi = proj[i] > hi ? proj[i] : hi;
+    }
+    *off = tg_rng_range(g, lo, hi);
+    int below = 0, above = 0;
+    for (int i = 0; i < n && !(below && above); i++) {
+        below |= proj[i] < *off;
+        above |= proj[i] > *off;
+    }
+    return below && above;
+}
+
+static int crosses(const double *proj, double off, int a, int b)
+{
+    return (proj[a] - off) * (proj[b] - off) < 0;
+}
+
+int tg_connect_uncrossed_planes(const tg_structure *s, int samples, uint64_t seed)
+{
+    tg_rng g;
+    tg_rng_seed(&g, seed);
+    double *proj = malloc(sizeof(double) * (size_t)(s->n_nodes ? s->n_nodes : 1));
+    if (!proj)
+        return -1;
+    int bad = 0;
+    for (int k = 0; k < samples;) {
+        double nrm[3], off;
+        if (!random_plane(&g, s->nodes, s->n_nodes, nrm, &off, proj))
+            continue;
+        k++;
+        int hit = 0;
+        for (int e = 0; e < s->n_struts && !hit; e++)
+            hit = crosses(proj, off, s->struts[e].a, s->struts[e].b);
+        bad += !hit;
+    }
+    free(proj);
+    return bad;
+}
+
+/* ---- context ------------------------------------------------------------------------- */
+
+typedef struct plane {
+    double n[3], off;
+} plane;
+
+typedef struct ctx {
+    const tg_connect_options *o;
+    tg_connect_result *res;
+    tg_error *err;
+    tg_rng rng;
+    double t0;
+    /* the working vertex set (mesh vertices, possibly with a split vertex) */
+    int nv;
+    double *v;
+    int nt;
+    int *tri;
+    int dropped; /* vertex dropped by --odd drop, or -1 */
+    /* seeds = vertices except `dropped`, renumbered */
+    int n;
+    double *p;
+    double diag, cen[3];
+    /* kept edges between seeds */
+    int E;
+    int *ea, *eb;
+    double *len, *s; /* length, likelihood */
+    unsigned char *hull;
+    /* conflicting edge pairs */
+    int nconf;
+    int *ca, *cb;
+    /* symmetry: image of each seed (or NULL) */
+    int *sigma;
+    /* planes added so far */
+    int nplanes, capplanes;
+    plane *planes;
+} ctx;
+
+static void progress(ctx *c, const char *stage, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void progress(ctx *c, const char *stage, const char *fmt, ...)
+{
+    if (!c->o->progress)
+        return;
+    char m[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(m, sizeof m, fmt, ap);
+    va_end(ap);
+    c->o->progress(c->o->progress_ctx, stage, m);
+}
+
+static void note(ctx *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void note(ctx *c, const char *fmt, ...)
+{
+    size_t l = strlen(c->res->notes);
+    if (l + 2 >= sizeof c->res->notes)
+        return;
+    if (l)
+        c->res->notes[l++] = ' ';
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(c->res->notes + l, sizeof c->res->notes - l, fmt, ap);
+    va_end(ap);
+}
+
+static int interrupted(ctx *c) { return c->o->interrupt && *c->o->interrupt; }
+
+static tg_status nomem(ctx *c) { return tg_error_set(c->err, TG_ERR_NOMEM, "connect: out of memory"); }
+
+static void *xcalloc(size_t n, size_t sz) { return calloc(n ? n : 1, sz); }
+
+/* ---- sorted pair keys ---------------------------------------------------------------- */
+
+static int cmp_u64(const void *x, const void *y)
+{
+    uint64_t a = *(const uint64_t *)x, b = *(const uint64_t *)y;
+    return a < b ? -1 : a > b;
+}
+
+static uint64_t key(int a, int b)
+{
+    return a < b ? (uint64_t)a << 32 | (uint32_t)b : (uint64_t)b << 32 | (uint32_t)a;
+}
+
+static size_t sort_unique(uint64_t *k, size_t n)
+{
+    qsort(k, n, sizeof *k, cmp_u64);
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++)
+        if (m == 0 || k[i] != k[m - 1])
+            k[m++] = k[i];
+    return m;
+}
+
+/* ---- phase 0: odd seed count --------------------------------------------------------- */
+
+/* Vertex adjacency of the triangles as CSR. */
+static tg_status adjacency(ctx *c, int **start, int **nb)
+{
+    uint64_t *k = malloc(sizeof *k * 6 * (size_t)(c->nt ? c->nt : 1));
+    if (!k)
+        return nomem(c);
+    size_t m = 0;
+    for (int t = 0; t < c->nt; t++)
+        for (int q = 0; q < 3; q++) {
+            int a = c->tri[3 * t + q], b = c->tri[3 * t + (q + 1) % 3];
+            k[m++] = (uint64_t)a << 32 | (uint32_t)b;
+            k[m++] = (uint64_t)b << 32 | (uint32_t)a;
+        }
+    m = sort_unique(k, m);
+    *start = xcalloc((size_t)c->nv + 1, sizeof(int));
+    *nb = xcalloc(m, sizeof(int));
+    if (!*start || !*nb) {
+        free(k);
+        return nomem(c);
+    }
+    for (size_t i = 0; i < m; i++) {
+        (*start)[(k[i] >> 32) + 1]++;
+        (*nb)[i] = (int)(k[i] & 0xffffffffu);
+    }
+    for (int i = 0; i < c->nv; i++)
+        (*start)[i + 1] += (*start)[i];
+    free(k);
+    return TG_OK;
+}
+
+/* k nearest neighbours of every point (brute force), as CSR with k per point. */
+static tg_status knn_lists(ctx *c, int k, int **nb)
+{
+    int n = c->nv;
+    if (k > n - 1)
+        k = n - 1;
+    *nb = xcalloc((size_t)n * (size_t)k, sizeof(int));
+    double *d = xcalloc((size_t)n, sizeof(double));
+    int *ord = xcalloc((size_t)n, sizeof(int));
+    if (!*nb || !d || !ord) {
+        free(d);
+        free(ord);
+        return nomem(c);
+    }
+    for (int i = 0; i < n; i++) {
+        int m = 0;
+        for (int j = 0; j < n; j++)
+            if (j != i) {
+                d[j] = dist3(c->v + 3 * i, c->v + 3 * j);
+                ord[m++] = j;
+            }
+        /* partial selection sort: k is small */
+        for (int a = 0; a < k; a++) {
+            int best = a;
+            for (int b = a + 1; b < m; b++)
+                if (d[ord[b]] < d[ord[best]] || (d[ord[b]] == d[ord[best]] && ord[b] < ord[best]))
+                    best = b;
+            int t = ord[a];
+            ord[a] = ord[best];
+            ord[best] = t;
+            (*nb)[(size_t)i * k + a] = ord[a];
+        }
+    }
+    free(d);
+    free(ord);
+    return TG_OK;
+}
+
+static int effective_knn(ctx *c) { return c->o->knn < c->nv - 1 ? c->o->knn : c->nv - 1; }
+
+static tg_status fix_odd(ctx *c, const tg_geom_tree *coll)
+{
+    if (c->nv % 2 == 0)
+        return TG_OK;
+    if (c->o->odd == TG_ODD_REFUSE)
+        return tg_error_set(c->err, TG_ERR_INVALID,
+                            "connect: %d seeds: a pure tensegrity needs an even number (every "
+                            "node in exactly one strut); use --odd drop (remove the vertex whose "
+                            "removal changes the shape least) or --odd split (add the midpoint "
+                            "of the longest edge)",
+                            c->nv);
+    tg_status st;
+    if (c->o->odd == TG_ODD_DROP) {
+        /* the vertex closest to the centroid of its neighbours (umbrella Laplacian): the
+         * flattest spot, whose removal moves the surface least */
+        int *start = NULL, *nb = NULL, k = 0;
+        if (c->o->cloud) {
+            k = effective_knn(c);
+            st = knn_lists(c, k, &nb);
+        } else {
+            st = adjacency(c, &start, &nb);
+        }
+        if (st) {
+            free(start);
+            free(nb);
+            return st;
+        }
+        int best = -1;
+        double bs = INFINITY;
+        for (int i = 0; i < c->nv; i++) {
+            int a = c->o->cloud ? i * k : start[i], b = c->o->cloud ? (i + 1) * k : start[i + 1];
+            if (b <= a)
+                continue;
+            double m[3] = {0, 0, 0};
+            for (int q = a; q < b; q++)
+                for (int x = 0; x < 3; x++)
+                    m[x] += c->v[3 * nb[q] + x] / (b - a);
+            double s = dist3(m, c->v + 3 * i);
+            if (s < bs) {
+                bs = s;
+                best = i;
+            }
+        }
+        free(start);
+        free(nb);
+        c->dropped = best;
+        c->res->odd_action = 1;
+        c->res->odd_vertex = best;
+        note(c, "%d seeds is odd: dropped vertex %d (distance %.3g of the diagonal from its "
+                "neighbours' centroid, the smallest; --odd drop).",
+             c->nv, best, bs / c->diag);
+        return TG_OK;
+    }
+    /* split: the longest mesh edge (mesh), or the longest knn edge that stays clear of the
+     * collision mesh (cloud); its midpoint becomes a new seed */
+    int ba = -1, bb = -1;
+    double bl = -1;
+    if (c->o->cloud) {
+        int *nb = NULL, k = effective_knn(c);
+        if ((st = knn_lists(c, k, &nb)))
+            return st;
+        for (int i = 0; i < c->nv; i++)
+            for (int q = 0; q < k; q++) {
+                int j = nb[(size_t)i * k + q];
+                double l = dist3(c->v + 3 * i, c->v + 3 * j);
+                if (l <= bl)
+                    continue;
+                int hit = 0;
+                if (coll && (st = tg_geom_segment_hits(coll, c->v + 3 * i, c->v + 3 * j, &hit, c->err))) {
+                    free(nb);
+                    return st;
+                }
+                if (!hit) {
+                    bl = l;
+                    ba = i < j ? i : j;
+                    bb = i < j ? j : i;
+                }
+            }
+        free(nb);
+    } else {
+        for (int t = 0; t < c->nt; t++)
+            for (int q = 0; q < 3; q++) {
+                int a = c->tri[3 * t + q], b = c->tri[3 * t + (q + 1) % 3];
+                double l = dist3(c->v + 3 * a, c->v + 3 * b);
+                if (l > bl || (l == bl && key(a, b) < key(ba, bb))) {
+                    bl = l;
+                    ba = a < b ? a : b;
+                    bb = a < b ? b : a;
+                }
+            }
+    }
+    if (ba < 0)
+        return tg_error_set(c->err, TG_ERR_INVALID, "connect: --odd split: no edge to split");
+    double *nv = realloc(c->v, sizeof(double) * 3 * (size_t)(c->nv + 1));
+    if (!nv)
+        return nomem(c);
+    c->v = nv;
+    int m = c->nv++;
+    for (int x = 0; x < 3; x++)
+        c->v[3 * m + x] = 0.5 * (c->v[3 * ba + x] + c->v[3 * bb + x]);
+    if (!c->o->cloud) {
+        /* split the two triangles on edge (ba, bb): (a, b, x) -> (a, m, x), (m, b, x) */
+        int *nt = realloc(c->tri, sizeof(int) * 3 * (size_t)(c->nt + 2));
+        if (!nt)
+            return nomem(c);
+        c->tri = nt;
+        int old = c->nt;
+        for (int t = 0; t < old; t++)
+            for (int q = 0; q < 3; q++) {
+                int a = c->tri[3 * t + q], b = c->tri[3 * t + (q + 1) % 3], x = c->tri[3 * t + (q + 2) % 3];
+                if (key(a, b) != key(ba, bb))
+                    continue;
+                c->tri[3 * t] = a, c->tri[3 * t + 1] = m, c->tri[3 * t + 2] = x;
+                int u = c->nt++;
+                c->tri[3 * u] = m, c->tri[3 * u + 1] = b, c->tri[3 * u + 2] = x;
+                break;
+            }
+    }
+    c->res->odd_action = 2;
+    c->res->odd_vertex = m;
+    note(c, "%d seeds is odd: split the longest edge %d-%d (length %.3g of the diagonal) at its "
+            "midpoint, new seed %d (--odd split).",
+         m, ba, bb, bl / c->diag, m);
+    return TG_OK;
+}
+
+/* ---- phase 1-2: graph and pruning ---------------------------------------------------- */
+
+static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tree *coll)
+{
+    double t = tg_now();
+    tg_status st;
+    uint64_t *k = NULL;
+    size_t m = 0, cap = 0;
+    if (c->o->cloud) {
+        int kk = effective_knn(c), *nb = NULL;
+        if ((st = knn_lists(c, kk, &nb)))
+            return st;
+        cap = (size_t)c->nv * (size_t)kk;
+        k = xcalloc(cap, sizeof *k);
+        if (!k) {
+            free(nb);
+            return nomem(c);
+        }
+        for (int i = 0; i < c->nv; i++)
+            for (int q = 0; q < kk; q++)
+                k[m++] = key(i, nb[(size_t)i * kk + q]);
+        free(nb);
+    } else {
+        int *start = NULL, *nb = NULL;
+        if ((st = adjacency(c, &start, &nb))) {
+            free(start);
+            free(nb);
+            return st;
+        }
+        int *depth = malloc(sizeof(int) * (size_t)c->nv), *queue = malloc(sizeof(int) * (size_t)c->nv);
+        int *stamp = xcalloc((size_t)c->nv, sizeof(int));
+        if (!depth || !queue || !stamp) {
+            free(start), free(nb), free(depth), free(queue), free(stamp);
+            return nomem(c);
+        }
+        for (int s = 0; s < c->nv; s++) {
+            int qh = 0, qt = 0;
+            queue[qt++] = s;
+            stamp[s] = s + 1;
+            depth[s] = 0;
+            while (qh < qt) {
+                int u = queue[qh++];
+                if (u > s) {
+                    if (m == cap) {
+                        size_t nc = cap ? 2 * cap : 4096;
+                        uint64_t *nk = realloc(k, sizeof *k * nc);
+                        if (!nk) {
+                            free(k), free(start), free(nb), free(depth), free(queue), free(stamp);
+                            return nomem(c);
+                        }
+                        k = nk;
+                        cap = nc;
+                    }
+                    k[m++] = key(s, u);
+                }
+                if (depth[u] == c->o->hops)
+                    continue;
+                for (int q = start[u]; q < start[u + 1]; q++) {
+                    int w = nb[q];
+                    if (stamp[w] != s + 1) {
+                        stamp[w] = s + 1;
+                        depth[w] = depth[u] + 1;
+                        queue[qt++] = w;
+                    }
+                }
+            }
+        }
+        free(start), free(nb), free(depth), free(queue), free(stamp);
+    }
+    m = sort_unique(k, m);
+    /* drop the odd-fix vertex's edges, renumber to seeds */
+    int *map = malloc(sizeof(int) * (size_t)c->nv);
+    if (!map) {
+        free(k);
+        return nomem(c);
+    }
+    c->n = 0;
+    for (int i = 0; i < c->nv; i++)
+        map[i] = i == c->dropped ? -1 : c->n++;
+    c->p = malloc(sizeof(double) * 3 * (size_t)c->n);
+    c->ea = malloc(sizeof(int) * (m ? m : 1));
+    c->eb = malloc(sizeof(int) * (m ? m : 1));
+    if (!c->p || !c->ea || !c->eb) {
+        free(k);
+        free(map);
+        return nomem(c);
+    }
+    for (int i = 0; i < c->nv; i++)
+        if (map[i] >= 0)
+            memcpy(c->p + 3 * map[i], c->v + 3 * i, 3 * sizeof(double));
+    int graph = 0;
+    c->E = 0;
+    c->res->seconds_graph = tg_now() - t;
+    t = tg_now();
+    progress(c, "graph", "%zu candidate edges (%s)", m,
+             c->o->cloud ? "k nearest neighbours" : "mesh paths");
+    for (size_t q = 0; q < m; q++) {
+        int a = (int)(k[q] >> 32), b = (int)(k[q] & 0xffffffffu);
+        if (map[a] < 0 || map[b] < 0)
+            continue;
+        graph++;
+        int keep = 1;
+        if (tree) {
+            if ((st = tg_geom_segment_inside(tree, c->v + 3 * a, c->v + 3 * b, &keep, c->err)))
+                break;
+        } else if (coll) {
+            int hit = 0;
+            if ((st = tg_geom_segment_hits(coll, c->v + 3 * a, c->v + 3 * b, &hit, c->err)))
+                break;
+            keep = !hit;
+        }
+        if (keep) {
+            c->ea[c->E] = map[a];
+            c->eb[c->E] = map[b];
+            c->E++;
+        }
+        if (interrupted(c)) {
+            st = tg_error_set(c->err, TG_ERR_INTERRUPTED, "connect: interrupted while pruning");
+            break;
+        }
+    }
+    free(k);
+    free(map);
+    if (st)
+        return st;
+    c->res->edges_graph = graph;
+    c->res->edges_pruned = graph - c->E;
+    c->res->edges_kept = c->E;
+    c->res->seconds_prune = tg_now() - t;
+    progress(c, "prune", "%d edges kept, %d pruned (%s) in %.2f s", c->E, graph - c->E,
+             tree ? "leave the mesh" : coll ? "meet the collision mesh" : "no pruning",
+             c->res->seconds_prune);
+    return TG_OK;
+}
+
+/* ---- phase 3 setup: likelihood, hull, conflicts, symmetry ---------------------------- */
+
+static tg_status edge_data(ctx *c)
+{
+    c->len = xcalloc((size_t)c->E, sizeof(double));
+    c->s = xcalloc((size_t)c->E, sizeof(double));
+    c->hull = xcalloc((size_t)c->E, 1);
+    double *nrm = xcalloc((size_t)c->n * 3, sizeof(double));
+    if (!c->len || !c->s || !c->hull || !nrm) {
+        free(nrm);
+        return nomem(c);
+    }
+    for (int e = 0; e < c->E; e++)
+        c->len[e] = dist3(c->p + 3 * c->ea[e], c->p + 3 * c->eb[e]);
+    /* "normal" of a node: the average of the normalised directions of its incident edges,
+     * oriented away from the node (paper Sec. 5.1, likelihood 3) */
+    for (int e = 0; e < c->E; e++) {
+        int a = c->ea[e], b = c->eb[e];
+        for (int k = 0; k < 3; k++) {
+            double d = (c->p[3 * b + k] - c->p[3 * a + k]) / c->len[e];
+            nrm[3 * a + k] += d;
+            nrm[3 * b + k] -= d;
+        }
+    }
+    for (int i = 0; i < c->n; i++) {
+        double l = sqrt(nrm[3 * i] * nrm[3 * i] + nrm[3 * i + 1] * nrm[3 * i + 1] +
+                        nrm[3 * i + 2] * nrm[3 * i + 2]);
+        for (int k = 0; k < 3 && l > 0; k++)
+            nrm[3 * i + k] /= l;
+    }
+    for (int e = 0; e < c->E; e++) {
+        int a = c->ea[e], b = c->eb[e];
+        switch (c->o->likelihood) {
+        case TG_LIKE_MIN_LENGTH: c->s[e] = -c->len[e] / c->diag; break;
+        case TG_LIKE_MAX_LENGTH: c->s[e] = c->len[e] / c->diag; break;
+        case TG_LIKE_NORMAL: {
+            double da = 0, db = 0;
+            for (int k = 0; k < 3; k++) {
+                double d = (c->p[3 * b + k] - c->p[3 * a + k]) / c->len[e];
+                da += d * nrm[3 * a + k];
+                db += d * nrm[3 * b + k];
+            }
+            c->s[e] = fabs(da) + fabs(db);
+            break;
+        }
+        default: c->s[e] = tg_rng_uniform(&c->rng); break;
+        }
+    }
+    free(nrm);
+    /* (2) convex-hull edges */
+    if (!c->o->no_hull) {
+        double *pl = NULL;
+        int np = 0;
+        tg_status st = tg_geom_convex_hull_planes(c->p, c->n, &pl, &np, c->err);
+        if (st)
+            return tg_error_prefix(c->err, "connect: ");
+        double tol = TG_TOL_HULL_PLANE * c->diag;
+        for (int e = 0; e < c->E; e++) {
+            const double *a = c->p + 3 * c->ea[e], *b = c->p + 3 * c->eb[e];
+            for (int f = 0; f < np && !c->hull[e]; f++) {
+                const double *q = pl + 4 * f;
+                double da = q[0] * a[0] + q[1] * a[1] + q[2] * a[2] + q[3];
+                double db = q[0] * b[0] + q[1] * b[1] + q[2] * b[2] + q[3];
+                c->hull[e] = fabs(da) <= tol && fabs(db) <= tol;
+            }
+            c->res->hull_edges += c->hull[e];
+        }
+        free(pl);
+    }
+    return TG_OK;
+}
+
+typedef struct cellent {
+    long long cell;
+    int e;
+} cellent;
+
+static int cmp_cellent(const void *x, const void *y)
+{
+    const cellent *a = x, *b = y;
+    if (a->cell != b->cell)
+        return a->cell < b->cell ? -1 : 1;
+    return a->e - b->e;
+}
+
+/* (3) pairs of edges closer than the threshold, through a uniform grid whose cell is the
+ * mean edge length (at least the threshold), so each edge covers a handful of cells. */
+static tg_status conflicts(ctx *c)
+{
+    double d = c->o->min_strut_distance < 0 ? c->diag / 100 : c->o->min_strut_distance;
+    c->res->conflict_distance = d;
+    if (d <= 0 || c->E < 2)
+        return TG_OK;
+    double *h = NULL; /* shortest edge at each node, for the scaled threshold */
+    if (c->n > TG_CONNECT_SCALE_SEEDS) {
+        h = malloc(sizeof(double) * (size_t)c->n);
+        if (!h)
+            return nomem(c);
+        for (int i = 0; i < c->n; i++)
+            h[i] = INFINITY;
+        for (int e = 0; e < c->E; e++) {
+            h[c->ea[e]] = fmin(h[c->ea[e]], c->len[e]);
+            h[c->eb[e]] = fmin(h[c->eb[e]], c->len[e]);
+        }
+        c->res->distance_scaled = 1;
+        note(c, "%d seeds (> %d): the strut-distance threshold of a pair is min(%.3g, half the "
+                "shortest edge at its ends), not the paper's fixed diag/100, which makes large "
+                "inputs infeasible.",
+             c->n, TG_CONNECT_SCALE_SEEDS, d);
+    }
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    double mean = 0;
+    for (int i = 0; i < c->n; i++)
+        for (int k = 0; k < 3; k++) {
+            lo[k] = fmin(lo[k], c->p[3 * i + k]);
+            hi[k] = fmax(hi[k], c->p[3 * i + k]);
+        }
+    for (int e = 0; e < c->E; e++)
+        mean += c->len[e] / c->E;
+    double cell = fmax(d, mean);
+    for (int k = 0; k < 3; k++)
+        while ((hi[k] - lo[k] + 2 * d) / cell > 256)
+            cell *= 2;
+    long long dim[3];
+    for (int k = 0; k < 3; k++)
+        dim[k] = (long long)floor((hi[k] - lo[k] + 2 * d) / cell) + 1;
+    size_t ne = 0, cap = (size_t)c->E * 8;
+    cellent *ce = malloc(sizeof *ce * cap);
+    if (!ce) {
+        free(h);
+        return nomem(c);
+    }
+    tg_status st = TG_OK;
+    for (int e = 0; e < c->E && !st; e++) {
+        const double *a = c->p + 3 * c->ea[e], *b = c->p + 3 * c->eb[e];
+        long long c0[3], c1[3];
+        for (int k = 0; k < 3; k++) {
+            c0[k] = (long long)floor((fmin(a[k], b[k]) - d / 2 - lo[k] + d) / cell);
+            c1[k] = (long long)floor((fmax(a[k], b[k]) + d / 2 - lo[k] + d) / cell);
+            c0[k] = c0[k] < 0 ? 0 : c0[k];
+            c1[k] = c1[k] >= dim[k] ? dim[k] - 1 : c1[k];
+        }
+        for (long long x = c0[0]; x <= c1[0]; x++)
+            for (long long y = c0[1]; y <= c1[1]; y++)
+                for (long long z = c0[2]; z <= c1[2]; z++) {
+                    if (ne == cap) {
+                        cap *= 2;
+                        cellent *n2 = realloc(ce, sizeof *ce * cap);
+                        if (!n2) {
+                            st = nomem(c);
+                            goto out;
+                        }
+                        ce = n2;
+                    }
+                    ce[ne].cell = (x * dim[1] + y) * dim[2] + z;
+                    ce[ne++].e = e;
+                }
+    }
+    qsort(ce, ne, sizeof *ce, cmp_cellent);
+    uint64_t *pk = NULL;
+    size_t np = 0, pcap = 0;
+    for (size_t s = 0; s < ne;) {
+        size_t t = s;
+        while (t < ne && ce[t].cell == ce[s].cell)
+            t++;
+        for (size_t i = s; i < t; i++)
+            for (size_t j = i + 1; j < t; j++) {
+                int a = ce[i].e, b = ce[j].e;
+                if (c->ea[a] == c->ea[b] || c->ea[a] == c->eb[b] || c->eb[a] == c->ea[b] ||
+                    c->eb[a] == c->eb[b])
+                    continue; /* sharing a node: Eq. 2 already forbids both */
+                if (np == pcap) {
+                    pcap = pcap ? 2 * pcap : 4096;
+                    uint64_t *n2 = realloc(pk, sizeof *pk * pcap);
+                    if (!n2) {
+                        free(pk);
+                        st = nomem(c);
+                        goto out;
+                    }
+                    pk = n2;
+                }
+                pk[np++] = key(a, b);
+            }
+        s = t;
+    }
+    np = sort_unique(pk, np);
+    c->ca = malloc(sizeof(int) * (np ? np : 1));
+    c->cb = malloc(sizeof(int) * (np ? np : 1));
+    if (!c->ca || !c->cb) {
+        free(pk);
+        st = nomem(c);
+        goto out;
+    }
+    for (size_t q = 0; q < np; q++) {
+        int a = (int)(pk[q] >> 32), b = (int)(pk[q] & 0xffffffffu);
+        double thr = d;
+        if (h) {
+            double m = fmin(fmin(h[c->ea[a]], h[c->eb[a]]), fmin(h[c->ea[b]], h[c->eb[b]]));
+            thr = fmin(d, 0.5 * m);
+        }
+        double dd = tg_segment_distance(c->p + 3 * c->ea[a], c->p + 3 * c->eb[a],
+                                        c->p + 3 * c->ea[b], c->p + 3 * c->eb[b]);
+        if (dd < thr) {
+            c->ca[c->nconf] = a;
+            c->cb[c->nconf++] = b;
+        }
+    }
+    free(pk);
+    c->res->conflict_pairs = c->nconf;
+out:
+    free(ce);
+    free(h);
+    return st;
+}
+
+/* (4) the image of every seed under the symmetry, or an error naming a seed without one. */
+static tg_status symmetry_map(ctx *c)
+{
+    const tg_symmetry *sy = &c->o->symmetry;
+    if (sy->kind == TG_SYM_NONE)
+        return TG_OK;
+    c->sigma = malloc(sizeof(int) * (size_t)c->n);
+    if (!c->sigma)
+        return nomem(c);
+    double tol = TG_TOL_SYMMETRY * c->diag;
+    double ang = sy->kind == TG_SYM_ROTATE ? 2 * M_PI / sy->order : 0;
+    for (int i = 0; i < c->n; i++) {
+        double q[3], r[3];
+        for (int k = 0; k < 3; k++)
+            r[k] = c->p[3 * i + k] - c->cen[k];
+        if (sy->kind == TG_SYM_MIRROR) {
+            memcpy(q, r, sizeof q);
+            q[sy->axis] = -q[sy->axis];
+        } else {
+            q[0] = cos(ang) * r[0] - sin(ang) * r[1];
+            q[1] = sin(ang) * r[0] + cos(ang) * r[1];
+            q[2] = r[2];
+        }
+        for (int k = 0; k < 3; k++)
+            q[k] += c->cen[k];
+        int best = -1;
+        double bd = INFINITY;
+        for (int j = 0; j < c->n; j++) {
+            double dd = dist3(q, c->p + 3 * j);
+            if (dd < bd) {
+                bd = dd;
+                best = j;
+            }
+        }
+        if (bd > tol)
+            return tg_error_set(c->err, TG_ERR_INVALID,
+                                "connect: --symmetry: the input is not symmetric: seed %d (%g, %g, "
+                                "%g) has no image (nearest candidate %.3g of the diagonal away, "
+                                "tolerance %g)",
+                                i, c->p[3 * i], c->p[3 * i + 1], c->p[3 * i + 2], bd / c->diag,
+                                TG_TOL_SYMMETRY);
+        c->sigma[i] = best;
+    }
+    return TG_OK;
+}
+
+/* ---- the model ----------------------------------------------------------------------- */
+
+typedef struct model {
+    int ncls;
+    int *cls;       /* class of each edge */
+    int *mstart, *members; /* CSR of class members */
+    tg_ilp ilp;
+} model;
+
+static void model_free(model *m)
+{
+    free(m->cls);
+    free(m->mstart);
+    free(m->members);
+    tg_ilp_free(&m->ilp);
+    memset(m, 0, sizeof *m);
+}
+
+static int find_edge(const uint64_t *keys, const int *ids, int E, int a, int b)
+{
+    uint64_t k = key(a, b);
+    int lo = 0, hi = E;
+    while (lo < hi) {
+        int mid = lo + (hi - lo) / 2;
+        if (keys[mid] < k)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo < E && keys[lo] == k ? ids[lo] : -1;
+}
+
+typedef struct kid {
+    uint64_t k;
+    int id;
+} kid;
+
+static int cmp_kid(const void *x, const void *y)
+{
+    const kid *a = x, *b = y;
+    return a->k < b->k ? -1 : a->k > b->k;
+}
+
+/* Build classes and the rows of Eq. 2 and constraints (2)-(4) as enabled, plus the planes
+ * already found. */
+static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, int use_planes,
+                             model *m)
+{
+    memset(m, 0, sizeof *m);
+    int E = c->E;
+    m->cls = malloc(sizeof(int) * (size_t)(E ? E : 1));
+    unsigned char *broken = xcalloc((size_t)E, 1);
+    if (!m->cls || !broken) {
+        free(broken);
+        return nomem(c);
+    }
+    for (int e = 0; e < E; e++)
+        m->cls[e] = -1;
+    m->ncls = 0;
+    if (use_sym && c->sigma) {
+        kid *kk = malloc(sizeof *kk * (size_t)(E ? E : 1));
+        uint64_t *keys = malloc(sizeof *keys * (size_t)(E ? E : 1));
+        int *ids = malloc(sizeof(int) * (size_t)(E ? E : 1));
+        if (!kk || !keys || !ids) {
+            free(kk), free(keys), free(ids), free(broken);
+            return nomem(c);
+        }
+        for (int e = 0; e < E; e++) {
+            kk[e].k = key(c->ea[e], c->eb[e]);
+            kk[e].id = e;
+        }
+        qsort(kk, (size_t)E, sizeof *kk, cmp_kid);
+        for (int e = 0; e < E; e++) {
+            keys[e] = kk[e].k;
+            ids[e] = kk[e].id;
+        }
+        free(kk);
+        int limit = c->o->symmetry.kind == TG_SYM_ROTATE ? c->o->symmetry.order : 2;
+        for (int e = 0; e < E; e++) {
+            if (m->cls[e] >= 0)
+                continue;
+            int cl = m->ncls++;
+            m->cls[e] = cl;
+            int a = c->ea[e], b = c->eb[e];
+            for (int it = 0; it < limit; it++) {
+                a = c->sigma[a];
+                b = c->sigma[b];
+                int f = find_edge(keys, ids, E, a, b);
+                if (f < 0) {
+                    broken[cl] = 1; /* an image was pruned or is no edge: the orbit cannot be
+                                       all struts */
+                    continue;
+                }
+                m->cls[f] = cl;
+            }
+        }
+        free(keys), free(ids);
+    } else {
+        for (int e = 0; e < E; e++)
+            m->cls[e] = m->ncls++;
+    }
+    tg_status st = tg_ilp_init(&m->ilp, m->ncls, c->err);
+    m->mstart = xcalloc((size_t)m->ncls + 1, sizeof(int));
+    m->members = malloc(sizeof(int) * (size_t)(E ? E : 1));
+    int *fill = xcalloc((size_t)m->ncls, sizeof(int));
+    if (st || !m->mstart || !m->members || !fill) {
+        free(fill), free(broken);
+        return st ? st : nomem(c);
+    }
+    for (int e = 0; e < E; e++)
+        m->mstart[m->cls[e] + 1]++;
+    for (int k = 0; k < m->ncls; k++)
+        m->mstart[k + 1] += m->mstart[k];
+    for (int e = 0; e < E; e++)
+        m->members[m->mstart[m->cls[e]] + fill[m->cls[e]]++] = e;
+    free(fill);
+    for (int e = 0; e < E; e++) {
+        int k = m->cls[e];
+        m->ilp.obj[k] += c->s[e];
+        if (broken[k] || (use_hull && c->hull[e]))
+            m->ilp.fixed_zero[k] = 1;
+    }
+    free(broken);
+    /* Eq. 2: triplets (node, class) -> coefficient */
+    uint64_t *nk = malloc(sizeof *nk * 2 * (size_t)(E ? E : 1));
+    if (!nk)
+        return nomem(c);
+    size_t q = 0;
+    for (int e = 0; e < E; e++) {
+        nk[q++] = (uint64_t)c->ea[e] << 32 | (uint32_t)m->cls[e];
+        nk[q++] = (uint64_t)c->eb[e] << 32 | (uint32_t)m->cls[e];
+    }
+    qsort(nk, q, sizeof *nk, cmp_u64);
+    int *cols = malloc(sizeof(int) * (q ? q : 1));
+    double *vals = malloc(sizeof(double) * (q ? q : 1));
+    if (!cols || !vals) {
+        free(nk), free(cols), free(vals);
+        return nomem(c);
+    }
+    size_t s = 0;
+    for (int i = 0; i < c->n && !st; i++) {
+        int len = 0;
+        while (s < q && (int)(nk[s] >> 32) == i) {
+            int k = (int)(nk[s] & 0xffffffffu);
+            if (len > 0 && cols[len - 1] == k) {
+                vals[len - 1] += 1;
+            } else {
+                cols[len] = k;
+                vals[len++] = 1;
+            }
+            s++;
+        }
+        /* a class touching a node twice (an orbit through a fixed point) cannot be a strut */
+        for (int t = 0; t < len; t++)
+            if (vals[t] > 1)
+                m->ilp.fixed_zero[cols[t]] = 1;
+        st = tg_ilp_add_row(&m->ilp, len, cols, vals, 1, 1, c->err);
+    }
+    free(nk);
+    /* (3) conflicts, per class pair */
+    if (!st && use_dist && c->nconf) {
+        uint64_t *pk = malloc(sizeof *pk * (size_t)c->nconf);
+        if (!pk) {
+            free(cols), free(vals);
+            return nomem(c);
+        }
+        size_t np = 0;
+        for (int k = 0; k < c->nconf; k++) {
+            int a = m->cls[c->ca[k]], b = m->cls[c->cb[k]];
+            if (a == b)
+                m->ilp.fixed_zero[a] = 1;
+            else
+                pk[np++] = key(a, b);
+        }
+        np = sort_unique(pk, np);
+        for (size_t k = 0; k < np && !st; k++) {
+            int cc[2] = {(int)(pk[k] >> 32), (int)(pk[k] & 0xffffffffu)};
+            if (m->ilp.fixed_zero[cc[0]] || m->ilp.fixed_zero[cc[1]])
+                continue;
+            double vv[2] = {1, 1};
+            st = tg_ilp_add_row(&m->ilp, 2, cc, vv, -INFINITY, 1, c->err);
+        }
+        free(pk);
+    }
+    free(cols), free(vals);
+    (void)use_planes;
+    return st;
+}
+
+/* Add the row of plane pl: the classes with an edge crossing it, >= 1. *empty = 1 when no
+ * admissible class crosses it (the row would be infeasible; it is still added). */
+static tg_status model_add_plane(ctx *c, model *m, const plane *pl, double *proj, int *empty)
+{
+    for (int i = 0; i < c->n; i++)
+        proj[i] = pl->n[0] * c->p[3 * i] + pl->n[1] * c->p[3 * i + 1] + pl->n[2] * c->p[3 * i + 2];
+    int *cols = malloc(sizeof(int) * (size_t)(c->E ? c->E : 1));
+    double *vals = malloc(sizeof(double) * (size_t)(c->E ? c->E : 1));
+    unsigned char *seen = xcalloc((size_t)m->ncls, 1);
+    if (!cols || !vals || !seen) {
+        free(cols), free(vals), free(seen);
+        return nomem(c);
+    }
+    int len = 0;
+    for (int e = 0; e < c->E; e++) {
+        int k = m->cls[e];
+        if (seen[k] || m->ilp.fixed_zero[k] || !crosses(proj, pl->off, c->ea[e], c->eb[e]))
+            continue;
+        seen[k] = 1;
+        cols[len] = k;
+        vals[len++] = 1;
+    }
+    *empty = len == 0;
+    tg_status st = tg_ilp_add_row(&m->ilp, len, cols, vals, 1, INFINITY, c->err);
+    free(cols), free(vals), free(seen);
+    return st;
+}
+
+/* 1 when x (0/1 per class) satisfies every row and bound of the model. */
+static int model_feasible(const model *m, const double *x)
+{
+    const tg_ilp *p = &m->ilp;
+    for (int j = 0; j < p->n_cols; j++)
+        if (x[j] > 0.5 && p->fixed_zero[j])
+            return 0;
+    for (int r = 0; r < p->n_rows; r++) {
+        double a = 0;
+        for (int k = p->row_start[r]; k < p->row_start[r + 1]; k++)
+            a += p->val[k] * x[p->col[k]];
+        if (a < p->lo[r] - 1e-9 || a > p->hi[r] + 1e-9)
+            return 0;
+    }
+    return 1;
+}
+
+static double model_objective(const model *m, const double *x)
+{
+    double s = 0;
+    for (int j = 0; j < m->ilp.n_cols; j++)
+        s += x[j] > 0.5 ? m->ilp.obj[j] : 0;
+    return s;
+}
+
+typedef struct scored {
+    double obj;
+    int k;
+} scored;
+
+static int cmp_scored(const void *x, const void *y)
+{
+    const scored *a = x, *b = y;
+    if (a->obj != b->obj)
+        return a->obj > b->obj ? -1 : 1;
+    return a->k - b->k;
+}
+
+/* Greedy matching by likelihood: classes in decreasing objective, taken when their nodes are
+ * free and no chosen class conflicts. Returns 1 and fills x when every node is covered and
+ * x satisfies every row of the model. */
+static int greedy(ctx *c, const model *m, double *x)
+{
+    int nc = m->ncls;
+    scored *ord = malloc(sizeof *ord * (size_t)(nc ? nc : 1));
+    unsigned char *taken = xcalloc((size_t)c->n, 1);
+    if (!ord || !taken) {
+        free(ord), free(taken);
+        return 0;
+    }
+    for (int k = 0; k < nc; k++) {
+        ord[k].obj = m->ilp.obj[k];
+        ord[k].k = k;
+    }
+    qsort(ord, (size_t)nc, sizeof *ord, cmp_scored);
+    for (int k = 0; k < nc; k++)
+        x[k] = 0;
+    /* conflict rows (2 entries, upper 1) tell which classes exclude each other; testing the
+     * whole model after each addition would be quadratic, so check only rows with hi == 1 */
+    for (int t = 0; t < nc; t++) {
+        int k = ord[t].k;
+        if (m->ilp.fixed_zero[k])
+            continue;
+        int ok = 1;
+        for (int q = m->mstart[k]; q < m->mstart[k + 1] && ok; q++) {
+            int e = m->members[q];
+            ok = !taken[c->ea[e]] && !taken[c->eb[e]];
+        }
+        if (!ok)
+            continue;
+        x[k] = 1;
+        /* check the conflict rows touching k */
+        for (int r = c->n; r < m->ilp.n_rows && ok; r++) {
+            const tg_ilp *p = &m->ilp;
+            if (p->hi[r] != 1 || p->row_start[r + 1] - p->row_start[r] != 2)
+                continue;
+            int u = p->col[p->row_start[r]], w = p->col[p->row_start[r] + 1];
+            if ((u == k || w == k) && x[u] + x[w] > 1)
+                ok = 0;
+        }
+        if (!ok) {
+            x[k] = 0;
+            continue;
+        }
+        for (int q = m->mstart[k]; q < m->mstart[k + 1]; q++) {
+            int e = m->members[q];
+            taken[c->ea[e]] = taken[c->eb[e]] = 1;
+        }
+    }
+    free(ord), free(taken);
+    return model_feasible(m, x);
+}
+
+/* Struts of solution x as 0/1 per edge. */
+static void edges_of(const ctx *c, const model *m, const double *x, unsigned char *strut)
+{
+    for (int e = 0; e < c->E; e++)
+        strut[e] = x[m->cls[e]] > 0.5;
+}
+
+/* Sample planes; append up to `want` violated ones to c->planes. Returns the number of
+ * violated planes in the sample (or -1 on allocation failure). */
+static int separate(ctx *c, const unsigned char *strut, int want, double *proj)
+{
+    int violated = 0;
+    for (int k = 0; k < c->o->plane_samples;) {
+        plane pl;
+        if (!random_plane(&c->rng, c->p, c->n, pl.n, &pl.off, proj))
+            continue;
+        k++;
+        int hit = 0;
+        for (int e = 0; e < c->E && !hit; e++)
+            hit = strut[e] && crosses(proj, pl.off, c->ea[e], c->eb[e]);
+        if (hit)
+            continue;
+        violated++;
+        if (want-- <= 0)
+            continue;
+        if (c->nplanes == c->capplanes) {
+            int nc = c->capplanes ? 2 * c->capplanes : 64;
+            plane *np = realloc(c->planes, sizeof *np * (size_t)nc);
+            if (!np)
+                return -1;
+            c->planes = np;
+            c->capplanes = nc;
+        }
+        c->planes[c->nplanes++] = pl;
+    }
+    return violated;
+}
+
+static tg_status solve_model(ctx *c, model *m, double limit, const double *inc, tg_ilp_result *r,
+                             double *x)
+{
+    tg_ilp_params par = {0};
+    par.time_limit = limit;
+    par.incumbent = inc;
+    par.interrupt = c->o->interrupt;
+    return tg_ilp_solve(&m->ilp, c->o->solver, &par, r, x, c->err);
+}
+
+/* Which constraint makes the ILP infeasible: build the model stage by stage. */
+static tg_status diagnose(ctx *c, double *proj)
+{
+    tg_connect_result *res = c->res;
+    /* nodes without any edge, and odd components, make the matching alone impossible */
+    int *deg = xcalloc((size_t)c->n, sizeof(int));
+    if (!deg)
+        return nomem(c);
+    for (int e = 0; e < c->E; e++)
+        deg[c->ea[e]]++, deg[c->eb[e]]++;
+    for (int i = 0; i < c->n; i++)
+        if (deg[i] == 0) {
+            snprintf(res->why, sizeof res->why,
+                     "Eq. 2 (the matching) alone is infeasible: seed %d (%g, %g, %g) has no edge "
+                     "left after pruning; try a larger %s",
+                     i, c->p[3 * i], c->p[3 * i + 1], c->p[3 * i + 2],
+                     c->o->cloud ? "--knn" : "--hops");
+            free(deg);
+            return TG_OK;
+        }
+    free(deg);
+    static const char *stage[] = {"Eq. 2 (the matching) alone",
+                                  "the matching plus 'no strut on a convex-hull edge'",
+                                  "plus the minimal strut-to-strut distance",
+                                  "plus the symmetry classes", "plus the cutting planes"};
+    double budget = fmax(2.0, fmin(10.0, c->o->time_limit / 3));
+    for (int s = 0; s < 5; s++) {
+        if (s == 3 && !c->sigma)
+            continue;
+        if (s == 4 && c->nplanes == 0)
+            continue;
+        model m;
+        tg_status st = model_build(c, s >= 1 && !c->o->no_hull, s >= 2, s >= 3, 0, &m);
+        int empty = 0;
+        for (int k = 0; s == 4 && !st && k < c->nplanes; k++) {
+            int e1 = 0;
+            st = model_add_plane(c, &m, &c->planes[k], proj, &e1);
+            empty |= e1;
+        }
+        double *x = xcalloc((size_t)m.ncls, sizeof(double));
+        tg_ilp_result r;
+        if (!st && !x)
+            st = nomem(c);
+        if (!st)
+            st = solve_model(c, &m, budget, NULL, &r, x);
+        free(x);
+        model_free(&m);
+        if (st)
+            return st;
+        if (r.outcome == TG_ILP_INFEASIBLE) {
+            const char *hint = c->o->cloud ? "--knn" : "--hops";
+            if (s == 0)
+                snprintf(res->why, sizeof res->why,
+                         "%s is infeasible: the pruned graph (%d edges) has no perfect matching; "
+                         "try a larger %s",
+                         stage[s], c->E, hint);
+            else
+                snprintf(res->why, sizeof res->why,
+                         "%s is feasible, %s makes it infeasible%s; try a larger %s%s", stage[s - (s == 4 && !c->sigma ? 2 : 1)],
+                         stage[s],
+                         empty ? " (a plane splitting the seeds is crossed by no admissible edge)" : "",
+                         hint, s == 2 ? " or a smaller --min-strut-distance" : "");
+            return TG_OK;
+        }
+    }
+    snprintf(res->why, sizeof res->why,
+             "the solver proved the full model infeasible but no stage alone is (within the "
+             "diagnosis time budget); try a larger %s",
+             c->o->cloud ? "--knn" : "--hops");
+    return TG_OK;
+}
+
+static tg_status strut_ilp(ctx *c)
+{
+    tg_connect_result *res = c->res;
+    double t0 = tg_now(), deadline = t0 + c->o->time_limit;
+    model m;
+    tg_status st = model_build(c, !c->o->no_hull, 1, 1, 0, &m);
+    if (st) {
+        model_free(&m);
+        return st;
+    }
+    res->sym_classes = m.ncls;
+    double *x = xcalloc((size_t)m.ncls, sizeof(double));
+    double *best = xcalloc((size_t)m.ncls, sizeof(double));
+    double *inc = xcalloc((size_t)m.ncls, sizeof(double));
+    double *proj = xcalloc((size_t)c->n, sizeof(double));
+    unsigned char *strut = xcalloc((size_t)c->E, 1);
+    if (!x || !best || !inc || !proj || !strut) {
+        st = nomem(c);
+        goto out;
+    }
+    int have_best = 0;
+    res->greedy_incumbent = greedy(c, &m, inc);
+    progress(c, "ilp", "%d variables (edges%s), %d rows; hull edges %d, conflict "
+                       "pairs %d; greedy incumbent %s",
+             m.ncls, c->sigma ? " merged by symmetry" : "", m.ilp.n_rows, res->hull_edges, res->conflict_pairs,
+             res->greedy_incumbent ? "complete" : "none (greedy matching incomplete)");
+    const double *start = res->greedy_incumbent ? inc : NULL;
+    if (start) {
+        memcpy(best, inc, sizeof(double) * (size_t)m.ncls);
+        have_best = 1;
+        res->objective = model_objective(&m, best);
+        res->ilp_outcome = TG_ILP_FEASIBLE;
+        res->gap = NAN;
+        res->bound = NAN;
+    }
+    int infeasible = 0, clean = 0, last_viol = -1;
+    for (;;) {
+        if (interrupted(c)) {
+            st = tg_error_set(c->err, TG_ERR_INTERRUPTED, "connect: interrupted in the ILP");
+            goto out;
+        }
+        double left = deadline - tg_now();
+        if (left <= 0) {
+            res->wall_guard_hit = 1;
+            break;
+        }
+        tg_ilp_result r;
+        res->rounds++;
+        st = solve_model(c, &m, left, start, &r, x);
+        if (st)
+            goto out;
+        progress(c, "ilp", "round %d: %s, objective %.6g, gap %.3g, %.2f s, %d planes", res->rounds,
+                 tg_ilp_outcome_name(r.outcome), r.objective, r.gap, r.seconds, c->nplanes);
+        if (r.outcome == TG_ILP_INFEASIBLE) {
+            infeasible = 1;
+            break;
+        }
+        if (!r.has_solution) {
+            /* a limit before any solution: keep what we have */
+            res->wall_guard_hit = tg_now() >= deadline;
+            if (!have_best)
+                res->ilp_outcome = TG_ILP_NO_ANSWER;
+            break;
+        }
+        memcpy(best, x, sizeof(double) * (size_t)m.ncls);
+        have_best = 1;
+        res->ilp_outcome = r.outcome;
+        res->objective = model_objective(&m, x);
+        res->bound = r.bound;
+        res->gap = r.gap;
+        if (c->o->no_planes)
+            break;
+        edges_of(c, &m, best, strut);
+        int first = c->nplanes;
+        int viol = separate(c, strut, c->o->planes_per_round, proj);
+        if (viol < 0) {
+            st = nomem(c);
+            goto out;
+        }
+        last_viol = viol;
+        if (viol == 0) {
+            /* converged on this sample; a second, fresh sample must agree (thin slivers of
+             * plane space are found by one sample in a few runs out of a hundred) */
+            if (++clean >= 2)
+                break;
+            continue;
+        }
+        clean = 0;
+        int empty = 0;
+        for (int k = first; k < c->nplanes && !st; k++) {
+            int e1 = 0;
+            st = model_add_plane(c, &m, &c->planes[k], proj, &e1);
+            empty |= e1;
+        }
+        if (st)
+            goto out;
+        if (empty) {
+            infeasible = 1;
+            break;
+        }
+        /* the previous solution violates the new rows; the greedy one may still fit */
+        start = res->greedy_incumbent && model_feasible(&m, inc) ? inc : NULL;
+    }
+    res->planes_used = c->nplanes;
+    res->seconds_ilp = tg_now() - t0;
+    if (infeasible) {
+        res->feasible = 0;
+        res->ilp_outcome = TG_ILP_INFEASIBLE;
+        st = diagnose(c, proj);
+        goto out;
+    }
+    if (!have_best) {
+        res->feasible = 0;
+        snprintf(res->why, sizeof res->why,
+                 "the ILP found no solution within --ilp-time-limit %g s (and the greedy "
+                 "matching was incomplete); raise the limit or try --ilp-solver %s",
+                 c->o->time_limit, c->o->solver == TG_ILP_CBC ? "glpk" : "cbc");
+        goto out;
+    }
+    res->feasible = 1;
+    edges_of(c, &m, best, strut);
+    if (!c->o->no_planes) {
+        /* how well the kept solution meets the cutting planes: the last sample's count,
+         * or a fresh sample when the loop stopped before sampling it */
+        int viol = last_viol;
+        if (viol < 0 || res->wall_guard_hit || !model_feasible(&m, best)) {
+            viol = separate(c, strut, 0, proj);
+            if (viol < 0) {
+                st = nomem(c);
+                goto out;
+            }
+        }
+        res->planes_violated_final = viol;
+        if (viol)
+            note(c, "the ILP stopped (time limit) before every cutting plane was met: %d of %d "
+                    "sampled planes are crossed by no strut.",
+                 viol, c->o->plane_samples);
+    }
+    /* the structure: struts first, then every other kept edge as a cable */
+    int ns = 0;
+    for (int e = 0; e < c->E; e++)
+        ns += strut[e];
+    st = tg_structure_alloc(&res->structure, c->n, ns, c->E - ns, c->err);
+    if (st)
+        goto out;
+    memcpy(res->structure.nodes, c->p, sizeof(double) * 3 * (size_t)c->n);
+    int is = 0, ic = 0;
+    for (int e = 0; e < c->E; e++) {
+        tg_pair pr = {c->ea[e], c->eb[e]};
+        if (strut[e])
+            res->structure.struts[is++] = pr;
+        else
+            res->structure.cables[ic++] = pr;
+    }
+out:
+    res->planes_used = c->nplanes;
+    if (!res->seconds_ilp)
+        res->seconds_ilp = tg_now() - t0;
+    free(x), free(best), free(inc), free(proj), free(strut);
+    model_free(&m);
+    return st;
+}
+
+/* ---- entry --------------------------------------------------------------------------- */
+
+tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connect_result *res,
+                     tg_error *err)
+{
+    memset(res, 0, sizeof *res);
+    tg_connect_options def;
+    if (!opt) {
+        tg_connect_options_default(&def);
+        opt = &def;
+    }
+    if (opt->hops < 1 || opt->knn < 1 || opt->time_limit <= 0 || opt->plane_samples < 1 ||
+        opt->planes_per_round < 1)
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "connect: --hops, --knn, --ilp-time-limit must be positive");
+    if (opt->symmetry.kind == TG_SYM_ROTATE && opt->symmetry.order < 2)
+        return tg_error_set(err, TG_ERR_INVALID, "connect: rotate:z:K needs K >= 2");
+    ctx c;
+    memset(&c, 0, sizeof c);
+    c.o = opt;
+    c.res = res;
+    c.err = err;
+    c.dropped = -1;
+    c.t0 = tg_now();
+    tg_rng_seed(&c.rng, opt->seed);
+    res->input_points = in->n_verts;
+    tg_status st = TG_OK;
+    tg_geom_tree *tree = NULL, *coll = NULL;
+    if (in->n_verts < 4) {
+        st = tg_error_set(err, TG_ERR_INVALID, "connect: %d seeds; at least 4 are needed",
+                          in->n_verts);
+        goto out;
+    }
+    c.nv = in->n_verts;
+    c.v = malloc(sizeof(double) * 3 * (size_t)c.nv);
+    if (!c.v) {
+        st = nomem(&c);
+        goto out;
+    }
+    memcpy(c.v, in->v, sizeof(double) * 3 * (size_t)c.nv);
+    c.diag = tg_mesh_diagonal(in);
+    if (!(c.diag > 0)) {
+        st = tg_error_set(err, TG_ERR_INVALID, "connect: all seeds coincide");
+        goto out;
+    }
+    if (!opt->cloud) {
+        if (in->n_tris == 0) {
+            st = tg_error_set(err, TG_ERR_INVALID,
+                              "connect: the input has no faces; give --cloud for a point cloud");
+            goto out;
+        }
+        tg_mesh_report rep;
+        if ((st = tg_mesh_check(in, &rep, err)))
+            goto out;
+        if (rep.open_edges || rep.nonmanifold_edges || rep.misoriented_edges) {
+            st = tg_error_set(
+                err, TG_ERR_INVALID,
+                "connect: the mesh is %s: %d open (boundary) edges, %d non-manifold edges, %d "
+                "inconsistently oriented edges (e.g. the edge between vertices %d and %d); the "
+                "tensegrity must lie inside a closed, manifold, consistently oriented mesh (or "
+                "use --cloud)",
+                rep.open_edges ? "open" : rep.nonmanifold_edges ? "non-manifold" : "misoriented",
+                rep.open_edges, rep.nonmanifold_edges, rep.misoriented_edges, rep.example_edge[0],
+                rep.example_edge[1]);
+            goto out;
+        }
+        c.nt = in->n_tris;
+        c.tri = malloc(sizeof(int) * 3 * (size_t)c.nt);
+        if (!c.tri) {
+            st = nomem(&c);
+            goto out;
+        }
+        memcpy(c.tri, in->tri, sizeof(int) * 3 * (size_t)c.nt);
+        if ((st = tg_geom_tree_new(in->v, in->n_verts, in->tri, in->n_tris, &tree, err)))
+            goto out;
+    } else if (opt->collision) {
+        if ((st = tg_geom_tree_new(opt->collision->v, opt->collision->n_verts, opt->collision->tri,
+                                   opt->collision->n_tris, &coll, err))) {
+            tg_error_prefix(err, "collision mesh: ");
+            goto out;
+        }
+    }
+    if ((st = fix_odd(&c, coll)))
+        goto out;
+    if ((st = build_graph(&c, tree, coll)))
+        goto out;
+    res->n_seeds = c.n;
+    {
+        tg_mesh sm = {c.n, c.p, 0, NULL};
+        c.diag = tg_mesh_diagonal(&sm);
+        for (int k = 0; k < 3; k++) {
+            c.cen[k] = 0;
+            for (int i = 0; i < c.n; i++)
+                c.cen[k] += c.p[3 * i + k] / c.n;
+        }
+    }
+    if ((st = symmetry_map(&c)) || (st = edge_data(&c)) || (st = conflicts(&c)))
+        goto out;
+    progress(&c, "constraints", "%d hull edges, %d conflicting pairs closer than %.3g%s",
+             res->hull_edges, res->conflict_pairs, res->conflict_distance,
+             res->distance_scaled ? " (scaled locally)" : "");
+    st = strut_ilp(&c);
+out:
+    tg_geom_tree_free(tree);
+    tg_geom_tree_free(coll);
+    free(c.v), free(c.tri), free(c.p), free(c.ea), free(c.eb), free(c.len), free(c.s), free(c.hull);
+    free(c.ca), free(c.cb), free(c.sigma), free(c.planes);
+    if (st)
+        tg_structure_free(&res->structure);
+    return st;
+}

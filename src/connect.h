@@ -1,0 +1,124 @@
+/* connect.h: connectivity finding (paper Sec. 5.1): from a closed triangle mesh, or a point
+ * cloud with an optional collision mesh, to an initial strut/cable structure.
+ *
+ * In:  the seeds (mesh vertices or cloud points) and options.
+ * Out: tg_connect_result: the structure (every seed in exactly one strut, every other kept
+ *      graph edge a cable), the figures of each phase, and the verdict: feasible, or why
+ *      not (result.why). Infeasible is an answer, not a failure (status TG_OK).
+ * Memory: the result owns its structure (tg_connect_result_free).
+ *
+ * Phases:
+ *  1. graph: mesh: vertex pairs joined by a path of <= hops mesh edges; cloud: the knn
+ *     nearest neighbours of each point (brute force: O(n^2), fine up to ~1e4 seeds);
+ *  2. pruning: mesh: edges whose segment leaves the solid (geom_cgal.h); cloud: edges whose
+ *     segment meets the collision mesh;
+ *  3. the strut ILP (Eq. 2, Eq. 3) with the constraints of Sec. 5.1:
+ *     (1) cutting planes, generated lazily: solve, sample plane_samples random planes that
+ *         split the seeds, add up to planes_per_round violated ones, re-solve, until a
+ *         sample finds none (or time runs out);
+ *     (2) no strut on a convex-hull edge: an edge whose two ends lie on one hull facet
+ *         plane (coplanar facets of a triangulated hull count as one face);
+ *     (3) struts at least min_strut_distance apart: edge pairs closer than that (found with
+ *         a uniform grid, not all pairs) get v_a + v_b <= 1. The paper's fixed diag/100
+ *         makes large inputs infeasible (measured: every 1000-seed instance), so above
+ *         TG_CONNECT_SCALE_SEEDS seeds the threshold of a pair is min(d, 1/2 of the
+ *         shortest graph edge at its four ends) and result.distance_scaled says so;
+ *     (4) symmetry: edges of one orbit under the mirror or rotation share one variable.
+ *     A greedy matching by likelihood gives the first incumbent; the solver gets what is
+ *     left of time_limit, and a wall-clock guard stops the loop however the solver behaves.
+ *     The best solution that satisfies every added row is kept and its gap reported.
+ */
+#ifndef TG_CONNECT_H
+#define TG_CONNECT_H
+
+#include <stdint.h>
+#include "ilp.h"
+#include "mesh.h"
+#include "structure.h"
+#include "tg_status.h"
+
+/* Above this many seeds the strut-distance threshold is scaled with the local edge length. */
+#define TG_CONNECT_SCALE_SEEDS 400
+
+typedef enum tg_likelihood {
+    TG_LIKE_MIN_LENGTH, /* s = -|p_i - p_j| (lighter designs) */
+    TG_LIKE_MAX_LENGTH, /* s = +|p_i - p_j| */
+    TG_LIKE_NORMAL,     /* s = |d.n_i| + |d.n_j| */
+    TG_LIKE_RANDOM      /* s uniform in [0,1), from the seed */
+} tg_likelihood;
+
+typedef enum tg_sym_kind { TG_SYM_NONE, TG_SYM_MIRROR, TG_SYM_ROTATE } tg_sym_kind;
+
+typedef struct tg_symmetry {
+    tg_sym_kind kind;
+    int axis;  /* 0 x, 1 y, 2 z: mirror normal, or rotation axis (only z is offered) */
+    int order; /* rotate: K >= 2 */
+} tg_symmetry;
+
+typedef enum tg_odd_fix { TG_ODD_REFUSE, TG_ODD_DROP, TG_ODD_SPLIT } tg_odd_fix;
+
+typedef void (*tg_connect_progress)(void *ctx, const char *stage, const char *message);
+
+typedef struct tg_connect_options {
+    int cloud;                 /* 1: the input is a point cloud (its triangles are ignored) */
+    const tg_mesh *collision;  /* cloud only: prune edges that meet it (NULL: no pruning) */
+    int hops;                  /* mesh graph, default 4 */
+    int knn;                   /* cloud graph, default 16 */
+    tg_likelihood likelihood;
+    double min_strut_distance; /* absolute; < 0: diag/100 (the paper's), 0: off */
+    tg_symmetry symmetry;
+    tg_odd_fix odd;
+    tg_ilp_solver solver;
+    double time_limit;    /* seconds for the whole ILP phase, default 30 */
+    int plane_samples;    /* random planes per separation round, default 20000 */
+    int planes_per_round; /* violated planes added per round, default 16 */
+    int no_hull;          /* testing/diagnosis: drop constraint (2) */
+    int no_planes;        /* testing/diagnosis: drop constraint (1) */
+    uint64_t seed;
+    tg_interrupt_flag *interrupt;
+    tg_connect_progress progress;
+    void *progress_ctx;
+} tg_connect_options;
+
+/* Defaults as documented above. */
+void tg_connect_options_default(tg_connect_options *o);
+
+typedef struct tg_connect_result {
+    int feasible;     /* 1: struts found; 0: no admissible matching (see why) */
+    char why[768];    /* the diagnosis when infeasible or when no solution was found */
+    char notes[1024]; /* repairs and deviations said out loud (odd fix, scaled distance) */
+    int input_points; /* before the odd fix */
+    int n_seeds;
+    int odd_action;   /* 0 none, 1 dropped odd_vertex, 2 split an edge (new seed odd_vertex) */
+    int odd_vertex;
+    int edges_graph, edges_pruned, edges_kept;
+    int hull_edges, conflict_pairs, sym_classes;
+    double conflict_distance; /* the threshold d in model units */
+    int distance_scaled;
+    int planes_used, rounds, planes_violated_final; /* violated in the last sample */
+    int greedy_incumbent; /* 1 when the greedy matching was complete and given */
+    tg_ilp_outcome ilp_outcome;
+    double objective, bound, gap;
+    double seconds_graph, seconds_prune, seconds_ilp;
+    int wall_guard_hit; /* the loop stopped on its own deadline */
+    tg_structure structure;
+} tg_connect_result;
+
+void tg_connect_result_free(tg_connect_result *r);
+
+/* Run the whole of Sec. 5.1 on `in` (mesh: closed and edge-manifold, checked here; cloud:
+ * vertices only). */
+tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connect_result *res,
+                     tg_error *err);
+
+/* Checks used by the tests and by the loop itself. */
+/* Of `samples` random planes that split the nodes into two non-empty sets, how many are
+ * crossed by no strut. */
+int tg_connect_uncrossed_planes(const tg_structure *s, int samples, uint64_t seed);
+/* Distance between segments [p0,p1] and [q0,q1]. */
+double tg_segment_distance(const double *p0, const double *p1, const double *q0,
+                           const double *q1);
+
+const char *tg_likelihood_name(tg_likelihood l);
+
+#endif

@@ -1,0 +1,258 @@
+// geom_cgal.cpp: see geom_cgal.h. The only file that includes CGAL.
+#include "geom_cgal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <new>
+#include <vector>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+
+#include "tg_tol.h"
+
+namespace {
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef K::Segment_3 Segment;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
+typedef CGAL::AABB_traits<K, Primitive> Traits;
+typedef CGAL::AABB_tree<Traits> Tree;
+typedef CGAL::Side_of_triangle_mesh<Mesh, K> Side;
+
+tg_status build_mesh(const double *v, int nv, const int *tri, int nt, Mesh &m, tg_error *err)
+{
+    std::vector<Mesh::Vertex_index> vi;
+    vi.reserve((size_t)nv);
+    for (int i = 0; i < nv; i++)
+        vi.push_back(m.add_vertex(Point(v[3 * i], v[3 * i + 1], v[3 * i + 2])));
+    for (int t = 0; t < nt; t++) {
+        int a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
+        if (a < 0 || b < 0 || c < 0 || a >= nv || b >= nv || c >= nv)
+            return tg_error_set(err, TG_ERR_INVALID, "mesh: triangle %d: index out of range", t);
+        if (m.add_face(vi[(size_t)a], vi[(size_t)b], vi[(size_t)c]) == Mesh::null_face())
+            return tg_error_set(err, TG_ERR_INVALID,
+                                "mesh: triangle %d (%d %d %d) cannot be added: the mesh is "
+                                "non-manifold or inconsistently oriented there",
+                                t, a, b, c);
+    }
+    return TG_OK;
+}
+
+template <class F> tg_status guarded(const char *what, tg_error *err, F f)
+{
+    try {
+        return f();
+    } catch (const std::bad_alloc &) {
+        return tg_error_set(err, TG_ERR_NOMEM, "%s: out of memory", what);
+    } catch (const std::exception &e) {
+        return tg_error_set(err, TG_ERR_SOLVER, "%s: CGAL failed: %s", what, e.what());
+    } catch (...) {
+        return tg_error_set(err, TG_ERR_SOLVER, "%s: CGAL failed (unknown exception)", what);
+    }
+}
+} // namespace
+
+struct tg_geom_tree {
+    Mesh mesh;
+    Tree *tree = nullptr;
+    Side *side = nullptr;
+    ~tg_geom_tree()
+    {
+        delete side;
+        delete tree;
+    }
+};
+
+extern "C" tg_status tg_geom_tree_new(const double *v, int nv, const int *tri, int nt,
+                                      tg_geom_tree **out, tg_error *err)
+{
+    *out = nullptr;
+    return guarded("AABB tree", err, [&]() -> tg_status {
+        if (nt <= 0)
+            return tg_error_set(err, TG_ERR_INVALID, "AABB tree: the mesh has no triangles");
+        tg_geom_tree *t = new tg_geom_tree();
+        tg_status st = build_mesh(v, nv, tri, nt, t->mesh, err);
+        if (st) {
+            delete t;
+            return st;
+        }
+        t->tree = new Tree(faces(t->mesh).first, faces(t->mesh).second, t->mesh);
+        t->tree->accelerate_distance_queries();
+        t->side = new Side(t->mesh);
+        *out = t;
+        return TG_OK;
+    });
+}
+
+extern "C" void tg_geom_tree_free(tg_geom_tree *t) { delete t; }
+
+extern "C" tg_status tg_geom_point_side(const tg_geom_tree *t, const double p[3], int *side,
+                                        tg_error *err)
+{
+    return guarded("point side", err, [&]() -> tg_status {
+        CGAL::Bounded_side s = (*t->side)(Point(p[0], p[1], p[2]));
+        *side = s == CGAL::ON_BOUNDED_SIDE ? 1 : s == CGAL::ON_BOUNDARY ? 0 : -1;
+        return TG_OK;
+    });
+}
+
+extern "C" tg_status tg_geom_segment_hits(const tg_geom_tree *t, const double p[3],
+                                          const double q[3], int *hits, tg_error *err)
+{
+    return guarded("segment test", err, [&]() -> tg_status {
+        Point a(p[0], p[1], p[2]), b(q[0], q[1], q[2]);
+        if (a == b) {
+            *hits = 0;
+            return TG_OK;
+        }
+        *hits = t->tree->do_intersect(Segment(a, b)) ? 1 : 0;
+        return TG_OK;
+    });
+}
+
+extern "C" tg_status tg_geom_segment_inside(const tg_geom_tree *t, const double p[3],
+                                            const double q[3], int *inside, tg_error *err)
+{
+    return guarded("segment test", err, [&]() -> tg_status {
+        Point a(p[0], p[1], p[2]), b(q[0], q[1], q[2]);
+        *inside = 1;
+        if (a == b)
+            return TG_OK;
+        Segment s(a, b);
+        K::Vector_3 d = b - a;
+        double dd = d.squared_length();
+        std::vector<double> ts{0.0, 1.0};
+        typedef Tree::Intersection_and_primitive_id<Segment>::Type Hit;
+        std::vector<Hit> hits;
+        t->tree->all_intersections(s, std::back_inserter(hits));
+        for (const Hit &h : hits) {
+            if (const Point *x = boost::get<Point>(&h.first)) {
+                ts.push_back(((*x - a) * d) / dd);
+            } else if (const Segment *y = boost::get<Segment>(&h.first)) {
+                ts.push_back(((y->source() - a) * d) / dd);
+                ts.push_back(((y->target() - a) * d) / dd);
+            }
+        }
+        for (double &x : ts)
+            x = std::min(1.0, std::max(0.0, x));
+        std::sort(ts.begin(), ts.end());
+        for (size_t k = 0; k + 1 < ts.size(); k++) {
+            if (ts[k + 1] - ts[k] < TG_TOL_SEGMENT_END)
+                continue;
+            double m = 0.5 * (ts[k] + ts[k + 1]);
+            Point mid = a + m * d;
+            if ((*t->side)(mid) == CGAL::ON_UNBOUNDED_SIDE) {
+                *inside = 0;
+                break;
+            }
+        }
+        return TG_OK;
+    });
+}
+
+extern "C" tg_status tg_geom_convex_hull_planes(const double *pts, int n, double **planes,
+                                                int *n_planes, tg_error *err)
+{
+    *planes = nullptr;
+    *n_planes = 0;
+    return guarded("convex hull", err, [&]() -> tg_status {
+        if (n < 4)
+            return tg_error_set(err, TG_ERR_INVALID, "convex hull: %d points (need 4)", n);
+        std::vector<Point> P;
+        P.reserve((size_t)n);
+        for (int i = 0; i < n; i++)
+            P.emplace_back(pts[3 * i], pts[3 * i + 1], pts[3 * i + 2]);
+        Mesh h;
+        CGAL::convex_hull_3(P.begin(), P.end(), h);
+        size_t nf = h.number_of_faces();
+        if (nf < 4)
+            return tg_error_set(err, TG_ERR_INVALID,
+                                "convex hull: the points are coplanar (the hull is flat)");
+        double *out = static_cast<double *>(std::malloc(sizeof(double) * 4 * nf));
+        if (!out)
+            return tg_error_set(err, TG_ERR_NOMEM, "convex hull: out of memory");
+        int k = 0;
+        for (Mesh::Face_index f : h.faces()) {
+            Point c[3];
+            int j = 0;
+            for (Mesh::Vertex_index vx : vertices_around_face(h.halfedge(f), h))
+                if (j < 3)
+                    c[j++] = h.point(vx);
+            K::Vector_3 nrm = CGAL::cross_product(c[1] - c[0], c[2] - c[0]);
+            double len = std::sqrt(nrm.squared_length());
+            if (!(len > 0))
+                continue;
+            nrm = nrm / len;
+            out[4 * k] = nrm.x();
+            out[4 * k + 1] = nrm.y();
+            out[4 * k + 2] = nrm.z();
+            out[4 * k + 3] = -(nrm * (c[0] - CGAL::ORIGIN));
+            k++;
+        }
+        *planes = out;
+        *n_planes = k;
+        return TG_OK;
+    });
+}
+
+extern "C" tg_status tg_geom_decimate(const double *v, int nv, const int *tri, int nt,
+                                      int target_verts, double **ov, int *onv, int **otri,
+                                      int *ont, tg_error *err)
+{
+    *ov = nullptr;
+    *otri = nullptr;
+    *onv = *ont = 0;
+    return guarded("decimation", err, [&]() -> tg_status {
+        Mesh m;
+        tg_status st = build_mesh(v, nv, tri, nt, m, err);
+        if (st)
+            return st;
+        if (!CGAL::is_closed(m))
+            return tg_error_set(err, TG_ERR_INVALID, "decimation: the mesh is not closed");
+        // A closed triangle mesh of genus g has E = 3V - 6 + 6g edges: stop at 3N edges.
+        namespace SMS = CGAL::Surface_mesh_simplification;
+        SMS::Count_stop_predicate<Mesh> stop((std::size_t)std::max(6, 3 * target_verts));
+        SMS::edge_collapse(m, stop);
+        m.collect_garbage();
+        size_t nvo = m.number_of_vertices(), nto = m.number_of_faces();
+        double *V = static_cast<double *>(std::malloc(sizeof(double) * 3 * (nvo ? nvo : 1)));
+        int *T = static_cast<int *>(std::malloc(sizeof(int) * 3 * (nto ? nto : 1)));
+        if (!V || !T) {
+            std::free(V);
+            std::free(T);
+            return tg_error_set(err, TG_ERR_NOMEM, "decimation: out of memory");
+        }
+        for (Mesh::Vertex_index x : m.vertices()) {
+            const Point &p = m.point(x);
+            size_t i = (size_t)x;
+            V[3 * i] = p.x();
+            V[3 * i + 1] = p.y();
+            V[3 * i + 2] = p.z();
+        }
+        size_t k = 0;
+        for (Mesh::Face_index f : m.faces()) {
+            int j = 0;
+            for (Mesh::Vertex_index x : vertices_around_face(m.halfedge(f), m))
+                if (j < 3)
+                    T[3 * k + j++] = (int)(size_t)x;
+            k++;
+        }
+        *ov = V;
+        *otri = T;
+        *onv = (int)nvo;
+        *ont = (int)k;
+        return TG_OK;
+    });
+}

@@ -1,0 +1,57 @@
+/* geom_cgal.h: the geometric services connectivity finding needs from CGAL, behind a C
+ * interface. geom_cgal.cpp is the only file that includes CGAL; it catches every exception
+ * and turns it into TG_ERR_SOLVER (CGAL precondition failures) or TG_ERR_NOMEM.
+ *
+ * In:  flat arrays (v[3*nv] coordinates, tri[3*nt] 0-based vertex indices), copied.
+ * Out: verdicts in int fields; arrays the shim returns are malloc'd and owned by the caller.
+ * Kernel: Exact_predicates_inexact_constructions (exact orientation and side tests; the
+ * intersection points used to split a segment are rounded, which only moves split points
+ * along the segment).
+ */
+#ifndef TG_GEOM_CGAL_H
+#define TG_GEOM_CGAL_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#include "tg_status.h"
+
+/* An AABB tree over a closed triangle mesh plus a point-in-solid oracle
+ * (CGAL::Side_of_triangle_mesh). The mesh must be closed for "inside" to mean anything;
+ * the caller checks that first (tg_mesh_check). */
+typedef struct tg_geom_tree tg_geom_tree;
+
+tg_status tg_geom_tree_new(const double *v, int nv, const int *tri, int nt, tg_geom_tree **out,
+                           tg_error *err);
+void tg_geom_tree_free(tg_geom_tree *t);
+
+/* *inside = 1 when segment pq never leaves the closed solid: it is split at every point
+ * where it meets the surface (t in (0,1)), and the midpoint of every piece must be inside
+ * or on the surface. A segment along the surface (a mesh edge, a diagonal of a flat face)
+ * stays inside; a chord that bridges a gap or a concavity does not. */
+tg_status tg_geom_segment_inside(const tg_geom_tree *t, const double p[3], const double q[3],
+                                 int *inside, tg_error *err);
+/* *hits = 1 when segment pq meets the surface anywhere (for collision meshes). */
+tg_status tg_geom_segment_hits(const tg_geom_tree *t, const double p[3], const double q[3],
+                               int *hits, tg_error *err);
+/* *side = 1 inside, 0 on the surface, -1 outside. */
+tg_status tg_geom_point_side(const tg_geom_tree *t, const double p[3], int *side, tg_error *err);
+
+/* Convex hull (CGAL::convex_hull_3) of n >= 4 non-coplanar points: *planes gets 4 doubles
+ * (unit normal a,b,c pointing out, offset d: a x + b y + c z + d = 0) per hull facet.
+ * Coplanar facets come as separate triangles with (nearly) equal planes. */
+tg_status tg_geom_convex_hull_planes(const double *pts, int n, double **planes, int *n_planes,
+                                     tg_error *err);
+
+/* Decimate a closed triangle mesh to about target_verts vertices by edge collapse
+ * (CGAL::Surface_mesh_simplification, Lindstrom-Turk cost and placement). The output arrays
+ * are malloc'd; the caller frees *ov and *otri. */
+tg_status tg_geom_decimate(const double *v, int nv, const int *tri, int nt, int target_verts,
+                           double **ov, int *onv, int **otri, int *ont, tg_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

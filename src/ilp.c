@@ -1,0 +1,168 @@
+/* ilp.c: see ilp.h. The model arrays and the GLPK back-end (through lp.h). */
+#include "ilp.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "lp.h"
+#include "util.h"
+
+tg_status tg_ilp_init(tg_ilp *p, int n_cols, tg_error *err)
+{
+    memset(p, 0, sizeof *p);
+    if (n_cols < 0)
+        return tg_error_set(err, TG_ERR_INVALID, "ILP: negative column count");
+    p->n_cols = n_cols;
+    p->obj = calloc((size_t)(n_cols ? n_cols : 1), sizeof(double));
+    p->fixed_zero = calloc((size_t)(n_cols ? n_cols : 1), 1);
+    p->row_start = malloc(sizeof(int));
+    if (!p->obj || !p->fixed_zero || !p->row_start) {
+        tg_ilp_free(p);
+        return tg_error_set(err, TG_ERR_NOMEM, "ILP: out of memory");
+    }
+    p->row_start[0] = 0;
+    return TG_OK;
+}
+
+void tg_ilp_free(tg_ilp *p)
+{
+    free(p->obj);
+    free(p->row_start);
+    free(p->col);
+    free(p->val);
+    free(p->lo);
+    free(p->hi);
+    free(p->fixed_zero);
+    memset(p, 0, sizeof *p);
+}
+
+tg_status tg_ilp_add_row(tg_ilp *p, int len, const int *cols, const double *vals, double lo,
+                         double hi, tg_error *err)
+{
+    for (int k = 0; k < len; k++)
+        if (cols[k] < 0 || cols[k] >= p->n_cols)
+            return tg_error_set(err, TG_ERR_INTERNAL, "ILP: row column %d out of range", cols[k]);
+    if (p->n_rows + 1 > p->cap_rows) {
+        int nc = p->cap_rows ? 2 * p->cap_rows : 256;
+        int *rs = realloc(p->row_start, sizeof(int) * (size_t)(nc + 1));
+        if (rs)
+            p->row_start = rs;
+        double *l = realloc(p->lo, sizeof(double) * (size_t)nc);
+        if (l)
+            p->lo = l;
+        double *h = realloc(p->hi, sizeof(double) * (size_t)nc);
+        if (h)
+            p->hi = h;
+        if (!rs || !l || !h)
+            return tg_error_set(err, TG_ERR_NOMEM, "ILP: out of memory");
+        p->cap_rows = nc;
+    }
+    if (p->nnz + len > p->cap_nnz) {
+        int nc = p->cap_nnz ? p->cap_nnz : 1024;
+        while (nc < p->nnz + len)
+            nc *= 2;
+        int *c = realloc(p->col, sizeof(int) * (size_t)nc);
+        if (c)
+            p->col = c;
+        double *v = realloc(p->val, sizeof(double) * (size_t)nc);
+        if (v)
+            p->val = v;
+        if (!c || !v)
+            return tg_error_set(err, TG_ERR_NOMEM, "ILP: out of memory");
+        p->cap_nnz = nc;
+    }
+    memcpy(p->col + p->nnz, cols, sizeof(int) * (size_t)len);
+    memcpy(p->val + p->nnz, vals, sizeof(double) * (size_t)len);
+    p->nnz += len;
+    p->lo[p->n_rows] = lo;
+    p->hi[p->n_rows] = hi;
+    p->n_rows++;
+    p->row_start[p->n_rows] = p->nnz;
+    return TG_OK;
+}
+
+const char *tg_ilp_solver_name(tg_ilp_solver s) { return s == TG_ILP_CBC ? "cbc" : "glpk"; }
+
+const char *tg_ilp_outcome_name(tg_ilp_outcome o)
+{
+    switch (o) {
+    case TG_ILP_OPTIMAL: return "optimal";
+    case TG_ILP_FEASIBLE: return "feasible";
+    case TG_ILP_INFEASIBLE: return "infeasible";
+    default: return "no_answer";
+    }
+}
+
+tg_status tg_ilp_solve(const tg_ilp *p, tg_ilp_solver solver, const tg_ilp_params *par,
+                       tg_ilp_result *res, double *x, tg_error *err)
+{
+    return solver == TG_ILP_CBC ? tg_ilp_solve_cbc(p, par, res, x, err)
+                                : tg_ilp_solve_glpk(p, par, res, x, err);
+}
+
+tg_status tg_ilp_solve_glpk(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_result *res,
+                            double *x, tg_error *err)
+{
+    memset(res, 0, sizeof *res);
+    res->gap = NAN;
+    res->bound = NAN;
+    tg_lp *lp = NULL;
+    tg_status st = tg_lp_new(&lp, p->n_rows, p->n_cols, 1, err);
+    if (st)
+        return st;
+    for (int j = 0; j < p->n_cols && !st; j++) {
+        st = tg_lp_set_binary(lp, j, err);
+        if (!st)
+            st = tg_lp_set_col_bounds(lp, j, p->fixed_zero[j] ? TG_LP_FIXED : TG_LP_BOTH, 0,
+                                      p->fixed_zero[j] ? 0 : 1, err);
+        if (!st)
+            st = tg_lp_set_obj(lp, j, p->obj[j], err);
+    }
+    for (int r = 0; r < p->n_rows && !st; r++) {
+        int a = p->row_start[r], len = p->row_start[r + 1] - a;
+        st = tg_lp_set_row(lp, r, len, p->col + a, p->val + a, err);
+        if (st)
+            break;
+        double lo = p->lo[r], hi = p->hi[r];
+        tg_lp_bound b = isinf(lo) && isinf(hi) ? TG_LP_FREE
+                        : isinf(hi)            ? TG_LP_LOWER
+                        : isinf(lo)            ? TG_LP_UPPER
+                        : lo == hi             ? TG_LP_FIXED
+                                               : TG_LP_BOTH;
+        st = tg_lp_set_row_bounds(lp, r, b, lo, hi, err);
+    }
+    if (st) {
+        tg_lp_free(lp);
+        return st;
+    }
+    tg_mip_params mp = {0};
+    if (par) {
+        mp.time_limit = par->time_limit;
+        mp.mip_gap = par->mip_gap;
+        mp.incumbent = par->incumbent;
+        mp.interrupt = par->interrupt;
+    }
+    tg_mip_result mr;
+    st = tg_lp_solve_mip(lp, &mp, &mr, err);
+    if (st) {
+        tg_lp_free(lp);
+        return st;
+    }
+    res->has_solution = mr.has_solution;
+    res->objective = mr.objective;
+    res->bound = mr.bound;
+    res->gap = mr.has_solution ? mr.gap : NAN;
+    res->seconds = mr.seconds;
+    if (mr.outcome == TG_LP_OPTIMAL)
+        res->outcome = TG_ILP_OPTIMAL;
+    else if (mr.outcome == TG_LP_INFEASIBLE)
+        res->outcome = TG_ILP_INFEASIBLE;
+    else
+        res->outcome = mr.has_solution ? TG_ILP_FEASIBLE : TG_ILP_NO_ANSWER;
+    if (res->outcome == TG_ILP_OPTIMAL)
+        res->gap = 0;
+    if (mr.has_solution && x)
+        tg_lp_get_mip(lp, x);
+    tg_lp_free(lp);
+    return TG_OK;
+}

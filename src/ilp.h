@@ -1,0 +1,70 @@
+/* ilp.h: a 0/1 integer program held as plain arrays, solved by one of two back-ends:
+ * GLPK (ilp.c, through the tg_lp wrapper of lp.h) or COIN-OR Cbc (ilp_cbc.c, the only file
+ * that includes Cbc's C interface).
+ *
+ *   maximise c^T x  subject to  lo_r <= sum_k val[k] x[col[k]] <= hi_r,  x in {0,1}^n
+ *
+ * Rows are appended (tg_ilp_add_row), which is how lazily generated cutting planes grow the
+ * model between solves; each solve builds the back-end's model afresh (a few thousand
+ * columns: milliseconds) and warm-starts from the caller's incumbent.
+ * Memory: tg_ilp owns its arrays (tg_ilp_free); the result's x is the caller's array.
+ * "The call failed" (status) vs "the answer" (tg_ilp_result.outcome).
+ */
+#ifndef TG_ILP_H
+#define TG_ILP_H
+
+#include <math.h>
+#include "tg_status.h"
+
+typedef enum tg_ilp_solver { TG_ILP_GLPK, TG_ILP_CBC } tg_ilp_solver;
+
+typedef struct tg_ilp {
+    int n_cols;
+    double *obj; /* n_cols */
+    int n_rows, cap_rows;
+    int *row_start; /* n_rows + 1 */
+    int nnz, cap_nnz;
+    int *col;
+    double *val;
+    double *lo, *hi; /* per row; -INFINITY / INFINITY for no bound */
+    unsigned char *fixed_zero; /* per column: forced to 0 (upper bound 0) */
+} tg_ilp;
+
+tg_status tg_ilp_init(tg_ilp *p, int n_cols, tg_error *err);
+void tg_ilp_free(tg_ilp *p);
+tg_status tg_ilp_add_row(tg_ilp *p, int len, const int *cols, const double *vals, double lo,
+                         double hi, tg_error *err);
+
+typedef enum tg_ilp_outcome {
+    TG_ILP_OPTIMAL,    /* proven optimal (within mip_gap) */
+    TG_ILP_FEASIBLE,   /* a limit stopped it with a solution: see gap */
+    TG_ILP_INFEASIBLE, /* proven: no 0/1 point satisfies the rows */
+    TG_ILP_NO_ANSWER   /* a limit stopped it before any solution or proof */
+} tg_ilp_outcome;
+
+typedef struct tg_ilp_params {
+    double time_limit;       /* seconds given to the solver, 0 = none */
+    double mip_gap;          /* relative gap to stop at, 0 = prove optimal */
+    const double *incumbent; /* a feasible 0/1 point (n_cols) or NULL */
+    tg_interrupt_flag *interrupt;
+} tg_ilp_params;
+
+typedef struct tg_ilp_result {
+    tg_ilp_outcome outcome;
+    int has_solution;
+    double objective, bound, gap; /* gap = |bound - obj| / max(1, |obj|); NAN when unknown */
+    double seconds;
+} tg_ilp_result;
+
+/* Solve; on TG_OK with has_solution, x (n_cols, caller's) holds the 0/1 solution. */
+tg_status tg_ilp_solve(const tg_ilp *p, tg_ilp_solver solver, const tg_ilp_params *par,
+                       tg_ilp_result *res, double *x, tg_error *err);
+tg_status tg_ilp_solve_glpk(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_result *res,
+                            double *x, tg_error *err);
+tg_status tg_ilp_solve_cbc(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_result *res,
+                           double *x, tg_error *err);
+
+const char *tg_ilp_solver_name(tg_ilp_solver s);
+const char *tg_ilp_outcome_name(tg_ilp_outcome o);
+
+#endif

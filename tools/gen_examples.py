@@ -1,0 +1,197 @@
+#!/usr/bin/env python3
+"""gen_examples.py: write the small example meshes of examples/ (procedural, deterministic).
+
+  arch.obj      a square-section arch over a half circle, 8 stations x 4 = 32 vertices
+                (like the paper's Fig. 1; its legs stand apart, so chords across the
+                opening leave the solid and must be pruned)
+  torus.off     8 x 4 = 32 vertices
+  hypercube.off the rhombicuboctahedron (24 vertices): a cube whose faces are inset squares
+  sphere.off    a cube-sphere: the cube's faces split 2 x 2 and pushed onto the unit sphere,
+                26 vertices
+
+Quads are split into two triangles; every face is oriented outward (checked by `tensegrity
+connect`, which refuses inconsistent orientation).
+Usage: python3 tools/gen_examples.py [OUTDIR]   (default examples/)
+"""
+import math
+import os
+import sys
+
+
+def quad(f, a, b, c, d):
+    f.append((a, b, c))
+    f.append((a, c, d))
+
+
+def arch(stations=8, r=1.0, w=0.22, depth=0.3):
+    # cross-section: square (radial offset, y) around the centre line of a half circle in
+    # the x-z plane; the feet lie on z = 0
+    v, f = [], []
+    sec = [(-w, -depth), (w, -depth), (w, depth), (-w, depth)]  # (radial, y)
+    for s in range(stations):
+        t = math.pi * s / (stations - 1)
+        cx, cz = math.cos(t), math.sin(t)
+        for dr, y in sec:
+            v.append(((r + dr) * cx, y, (r + dr) * cz))
+    for s in range(stations - 1):
+        for k in range(4):
+            a = 4 * s + k
+            b = 4 * s + (k + 1) % 4
+            quad(f, a, b, b + 4, a + 4)
+    quad(f, 3, 2, 1, 0)
+    e = 4 * (stations - 1)
+    quad(f, e, e + 1, e + 2, e + 3)
+    return v, f
+
+
+def torus(n=8, m=4, R=1.0, r=0.35):
+    v, f = [], []
+    for i in range(n):
+        u = 2 * math.pi * i / n
+        for j in range(m):
+            t = 2 * math.pi * j / m + math.pi / m
+            v.append(((R + r * math.cos(t)) * math.cos(u), (R + r * math.cos(t)) * math.sin(u),
+                      r * math.sin(t)))
+    for i in range(n):
+        for j in range(m):
+            a = i * m + j
+            b = ((i + 1) % n) * m + j
+            c = ((i + 1) % n) * m + (j + 1) % m
+            d = i * m + (j + 1) % m
+            quad(f, a, b, c, d)
+    return v, f
+
+
+def convex_hull_faces(v):
+    # brute-force hull of a small convex point set: every triple whose plane has all points
+    # on one side; coplanar faces come out as several triangles, deduplicated by plane
+    n = len(v)
+    faces = []
+    eps = 1e-9
+    for i in range(n):
+        for j in range(i + 1, n):
+            for k in range(j + 1, n):
+                a, b, c = v[i], v[j], v[k]
+                u = [b[q] - a[q] for q in range(3)]
+                w = [c[q] - a[q] for q in range(3)]
+                nn = (u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0])
+                if sum(x * x for x in nn) < 1e-12:
+                    continue
+                side = [sum(nn[q] * (p[q] - a[q]) for q in range(3)) for p in v]
+                if all(s <= eps for s in side):
+                    faces.append((i, j, k))
+                elif all(s >= -eps for s in side):
+                    faces.append((i, k, j))
+    # keep a triangulation of each coplanar face: the triangles of a planar convex polygon
+    # given by its vertices sorted by angle
+    planes = {}
+    for t in faces:
+        a, b, c = (v[x] for x in t)
+        u = [b[q] - a[q] for q in range(3)]
+        w = [c[q] - a[q] for q in range(3)]
+        nn = (u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0])
+        l = math.sqrt(sum(x * x for x in nn))
+        nn = tuple(round(x / l, 6) for x in nn)
+        d = round(sum(nn[q] * a[q] for q in range(3)), 6)
+        planes.setdefault((nn, d), set()).update(t)
+    out = []
+    for (nn, d), ids in sorted(planes.items()):
+        ids = sorted(ids)
+        cen = [sum(v[i][q] for i in ids) / len(ids) for q in range(3)]
+        # basis in the plane
+        ref = [v[ids[0]][q] - cen[q] for q in range(3)]
+        l = math.sqrt(sum(x * x for x in ref))
+        e1 = [x / l for x in ref]
+        e2 = (nn[1] * e1[2] - nn[2] * e1[1], nn[2] * e1[0] - nn[0] * e1[2], nn[0] * e1[1] - nn[1] * e1[0])
+        ang = sorted(ids, key=lambda i: math.atan2(sum((v[i][q] - cen[q]) * e2[q] for q in range(3)),
+                                                   sum((v[i][q] - cen[q]) * e1[q] for q in range(3))))
+        for k in range(1, len(ang) - 1):
+            out.append((ang[0], ang[k], ang[k + 1]))
+    return out
+
+
+def rhombicuboctahedron(a=1.0, b=1.0 + math.sqrt(2)):
+    v = []
+    for axis in range(3):
+        for sa in (-1, 1):
+            for sb in (-1, 1):
+                p = [0, 0, 0]
+                p[axis] = b * 0.5
+                p[(axis + 1) % 3] = sa * a * 0.5
+                p[(axis + 2) % 3] = sb * a * 0.5
+                v.append(tuple(p))
+                q = list(p)
+                q[axis] = -q[axis]
+                v.append(tuple(q))
+    v = sorted(set(v))
+    return v, convex_hull_faces(v)
+
+
+def cube_sphere():
+    # each cube face: a 3 x 3 grid of points, 4 quads, oriented outward (the shape is
+    # star-shaped about the origin, so a triangle faces out when its normal points away)
+    ids, v, f = {}, [], []
+
+    def vid(p):
+        if p not in ids:
+            ids[p] = len(v)
+            l = math.sqrt(sum(c * c for c in p))
+            v.append(tuple(c / l for c in p))
+        return ids[p]
+
+    for axis in range(3):
+        for s in (-1, 1):
+            for i in range(2):
+                for j in range(2):
+                    corners = []
+                    for (a, b) in ((i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)):
+                        p = [0, 0, 0]
+                        p[axis] = s
+                        p[(axis + 1) % 3] = a - 1
+                        p[(axis + 2) % 3] = b - 1
+                        corners.append(vid(tuple(p)))
+                    quad(f, *corners)
+    out = []
+    for t in f:
+        a, b, c = (v[x] for x in t)
+        u = [b[q] - a[q] for q in range(3)]
+        w = [c[q] - a[q] for q in range(3)]
+        nn = (u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0])
+        out.append(t if sum(nn[q] * (a[q] + b[q] + c[q]) for q in range(3)) > 0 else (t[0], t[2], t[1]))
+    return v, out
+
+
+def fmt(x):
+    s = "%.15g" % x
+    return "0" if s == "-0" else s
+
+
+def write_off(path, v, f):
+    with open(path, "w") as o:
+        o.write("OFF\n%d %d 0\n" % (len(v), len(f)))
+        for p in v:
+            o.write(" ".join(fmt(c) for c in p) + "\n")
+        for t in f:
+            o.write("3 %d %d %d\n" % t)
+
+
+def write_obj(path, v, f):
+    with open(path, "w") as o:
+        o.write("# generated by tools/gen_examples.py\n")
+        for p in v:
+            o.write("v " + " ".join(fmt(c) for c in p) + "\n")
+        for t in f:
+            o.write("f %d %d %d\n" % tuple(x + 1 for x in t))
+
+
+def main():
+    out = sys.argv[1] if len(sys.argv) > 1 else "examples"
+    os.makedirs(out, exist_ok=True)
+    write_obj(os.path.join(out, "arch.obj"), *arch())
+    write_off(os.path.join(out, "torus.off"), *torus())
+    write_off(os.path.join(out, "hypercube.off"), *rhombicuboctahedron())
+    write_off(os.path.join(out, "sphere.off"), *cube_sphere())
+
+
+if __name__ == "__main__":
+    main()
