@@ -1305,7 +1305,7 @@ static tg_status strut_ilp(ctx *c)
         res->gap = NAN;
         res->bound = NAN;
     }
-    int infeasible = 0, clean = 0, last_viol = -1;
+    int infeasible = 0, last_viol = -1;
     for (;;) {
         if (interrupted(c)) {
             st = tg_error_set(c->err, TG_ERR_INTERRUPTED, "connect: interrupted in the ILP");
@@ -1352,12 +1352,16 @@ static tg_status strut_ilp(ctx *c)
         last_viol = viol;
         if (viol == 0) {
             /* converged on this sample; a second, fresh sample must agree (thin slivers of
-             * plane space are found by one sample in a few runs out of a hundred) */
-            if (++clean >= 2)
+             * plane space are missed by one sample in a few runs out of a hundred) */
+            viol = separate(c, strut, c->o->planes_per_round, proj);
+            if (viol < 0) {
+                st = nomem(c);
+                goto out;
+            }
+            last_viol = viol;
+            if (viol == 0)
                 break;
-            continue;
         }
-        clean = 0;
         int empty = 0;
         for (int k = first; k < c->nplanes && !st; k++) {
             int e1 = 0;

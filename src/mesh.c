@@ -173,8 +173,11 @@ static tg_status parse_long(cur *c, long *out, const char *what, int slash_ok)
     char *e;
     errno = 0;
     long v = strtol(buf, &e, 10);
-    if (e != buf + k || errno == ERANGE || v > MESH_MAX_COUNT || v < -MESH_MAX_COUNT)
+    if (e != buf + k)
         return bad(c, "bad integer (%s)", what);
+    if (errno == ERANGE || v > MESH_MAX_COUNT || v < -MESH_MAX_COUNT)
+        return tg_error_set(c->err, TG_ERR_INVALID, "%s:%d: %s %s beyond the limit of %d",
+                            c->name, c->line, what, buf, MESH_MAX_COUNT);
     *out = v;
     return TG_OK;
 }
@@ -970,8 +973,8 @@ tg_status tg_mesh_parse(tg_mesh *m, const char *data, size_t len, tg_mesh_format
         while (k < len && isspace(u[k]))
             k++;
         int solid = len - k >= 5 && !memcmp(data + k, "solid", 5);
-        if (!binary && !solid && len >= 84)
-            binary = 1; /* report the truncation in binary terms */
+        if (!binary && len >= 84 && (!solid || memchr(data, 0, len)))
+            binary = 1; /* not text: report the truncation in binary terms */
         if (binary)
             st = read_stl_binary(u, len, name, &a, err);
         else if (memchr(data, 0, len))

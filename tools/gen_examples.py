@@ -127,12 +127,13 @@ def rhombicuboctahedron(a=1.0, b=1.0 + math.sqrt(2)):
     return v, convex_hull_faces(v)
 
 
-def cube_sphere():
+def cube_sphere(k=2):
     # each cube face: a 3 x 3 grid of points, 4 quads, oriented outward (the shape is
     # star-shaped about the origin, so a triangle faces out when its normal points away)
     ids, v, f = {}, [], []
 
     def vid(p):
+        p = tuple(x * k // k for x in p)
         if p not in ids:
             ids[p] = len(v)
             l = math.sqrt(sum(c * c for c in p))
@@ -141,14 +142,14 @@ def cube_sphere():
 
     for axis in range(3):
         for s in (-1, 1):
-            for i in range(2):
-                for j in range(2):
+            for i in range(k):
+                for j in range(k):
                     corners = []
                     for (a, b) in ((i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)):
                         p = [0, 0, 0]
-                        p[axis] = s
-                        p[(axis + 1) % 3] = a - 1
-                        p[(axis + 2) % 3] = b - 1
+                        p[axis] = s * k
+                        p[(axis + 1) % 3] = 2 * a - k
+                        p[(axis + 2) % 3] = 2 * b - k
                         corners.append(vid(tuple(p)))
                     quad(f, *corners)
     out = []
@@ -185,6 +186,13 @@ def write_obj(path, v, f):
 
 
 def main():
+    # bench shapes: gen_examples.py torus N M FILE | sphere K FILE (6 K^2 + 2 vertices)
+    if len(sys.argv) > 1 and sys.argv[1] == "torus":
+        write_off(sys.argv[4], *torus(int(sys.argv[2]), int(sys.argv[3])))
+        return
+    if len(sys.argv) > 1 and sys.argv[1] == "sphere":
+        write_off(sys.argv[3], *cube_sphere(int(sys.argv[2])))
+        return
     out = sys.argv[1] if len(sys.argv) > 1 else "examples"
     os.makedirs(out, exist_ok=True)
     write_obj(os.path.join(out, "arch.obj"), *arch())

@@ -1,0 +1,267 @@
+/* test_mesh.c: the strict mesh and point-cloud readers, repairs and checks. */
+#include "test_util.h"
+
+#include "mesh.h"
+
+static void parse_ok(const char *text, size_t len, tg_mesh_format f, tg_mesh *m, tg_mesh_report *r)
+{
+    tg_error err = {0};
+    tg_status st = tg_mesh_parse(m, text, len, f, "t", r, &err);
+    if (st != TG_OK)
+        fail_msg("parse failed: %s", err.msg);
+}
+
+static void parse_bad(const char *text, size_t len, tg_mesh_format f, const char *frag)
+{
+    tg_mesh m = {0};
+    tg_error err = {0};
+    tg_status st = tg_mesh_parse(&m, text, len, f, "bad.x", NULL, &err);
+    if (st == TG_OK || !strstr(err.msg, frag))
+        fail_msg("expected failure with '%s', got status %d '%s'", frag, st, err.msg);
+    assert_null(m.v);
+}
+
+#define S(x) x, strlen(x)
+
+static const char *CUBE_OBJ = "# cube\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\n"
+                              "v 1 1 1\nv 0 1 1\nvn 0 0 1\ng box\n"
+                              "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3/1 4/1 8/1 7/1\n"
+                              "f -8//1 -4//1 -1//1 -5//1\n";
+
+static void test_obj(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    tg_mesh_report r;
+    parse_ok(S(CUBE_OBJ), TG_MESH_OBJ, &m, &r);
+    assert_int_equal(m.n_verts, 8);
+    assert_int_equal(m.n_tris, 12); /* quads fan-triangulated */
+    assert_int_equal(r.read_faces, 6);
+    tg_mesh_report c;
+    assert_int_equal(tg_mesh_check(&m, &c, NULL), TG_OK);
+    assert_true(tg_mesh_report_closed(&c));
+    assert_int_equal(c.misoriented_edges, 0);
+    assert_true(fabs(tg_mesh_diagonal(&m) - sqrt(3.0)) < 1e-12);
+    tg_mesh_free(&m);
+    parse_bad(S("v 0 0 0\nv 1 0 0\nf 1 2 3\n"), TG_MESH_OBJ, "bad.x:3: face vertex index 3 out of range");
+    parse_bad(S("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n"), TG_MESH_OBJ, "fewer than 3");
+    parse_bad(S("v 0 0 nan\n"), TG_MESH_OBJ, "non-finite");
+    parse_bad(S("v 0 0 1e999\n"), TG_MESH_OBJ, "non-finite");
+    parse_bad(S("v 0 0 x\n"), TG_MESH_OBJ, "bad.x:1: not a number");
+    parse_bad(S("v 0 0\n"), TG_MESH_OBJ, "missing number");
+    parse_bad(S("v 0 0 0\nfoo 1\n"), TG_MESH_OBJ, "bad.x:2: unknown OBJ statement 'foo'");
+    parse_bad(S("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"), TG_MESH_OBJ, "index 0");
+    parse_bad(S("# nothing\n"), TG_MESH_OBJ, "no vertices");
+    parse_bad("", 0, TG_MESH_OBJ, "empty");
+    parse_bad("v 0 0 0\0\n", 9, TG_MESH_OBJ, "NUL byte");
+}
+
+static void test_off_xyz(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    tg_mesh_report r;
+    const char *tet = "OFF\n# tetra\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
+                      "3 1 2 3\n3 0 3 2 255 0 0\n";
+    parse_ok(S(tet), TG_MESH_OFF, &m, &r);
+    assert_int_equal(m.n_verts, 4);
+    assert_int_equal(m.n_tris, 4);
+    tg_mesh_report c;
+    tg_mesh_check(&m, &c, NULL);
+    assert_true(tg_mesh_report_closed(&c));
+    assert_int_equal(c.misoriented_edges, 0);
+    tg_mesh_free(&m);
+    parse_bad(S("OFF\n4 1 0\n0 0 0\n1 0 0\n"), TG_MESH_OFF, "truncated");
+    parse_bad(S("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 9\n"), TG_MESH_OFF,
+              "face 0: vertex index 9 out of range");
+    parse_bad(S("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n2 0 1\n"), TG_MESH_OFF, "face 0 has 2 vertices");
+    parse_bad(S("OFF\n40000000 1 0\n0 0 0\n"), TG_MESH_OFF, "larger than the file can hold");
+    parse_bad(S("OFF\n-1 0 0\n"), TG_MESH_OFF, "negative");
+    parse_bad(S("PLY\n"), TG_MESH_OFF, "not an OFF file");
+    parse_ok(S("# cloud\n0 0 0\n1 0 0 0 0 1\n\n0 1 0\n"), TG_MESH_XYZ, &m, &r);
+    assert_int_equal(m.n_verts, 3);
+    assert_int_equal(m.n_tris, 0);
+    tg_mesh_free(&m);
+    parse_bad(S("0 0 0\n1 2 3 4\n"), TG_MESH_XYZ, "bad.x:2:");
+    parse_bad(S("0 0 0\n1 2 inf\n"), TG_MESH_XYZ, "non-finite");
+}
+
+/* Binary writers for the tests (little/big endian). */
+static void put32(unsigned char *p, uint32_t u, int big)
+{
+    for (int k = 0; k < 4; k++)
+        p[big ? 3 - k : k] = (unsigned char)(u >> (8 * k));
+}
+
+static void putf(unsigned char *p, float f, int big)
+{
+    uint32_t u;
+    memcpy(&u, &f, 4);
+    put32(p, u, big);
+}
+
+static const float TET[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+static const int TETF[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+
+static void test_ply(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    tg_mesh_report r;
+    const char *asc = "ply\nformat ascii 1.0\ncomment x\nelement vertex 4\nproperty float x\n"
+                      "property float y\nproperty float z\nproperty uchar red\nelement face 4\n"
+                      "property list uchar int vertex_indices\nend_header\n0 0 0 1\n1 0 0 1\n"
+                      "0 1 0 1\n0 0 1 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+    parse_ok(S(asc), TG_MESH_PLY, &m, &r);
+    assert_int_equal(m.n_verts, 4);
+    assert_int_equal(m.n_tris, 4);
+    tg_mesh_free(&m);
+    for (int big = 0; big < 2; big++) {
+        char head[512];
+        int hl = snprintf(head, sizeof head,
+                          "ply\nformat %s 1.0\nelement vertex 4\nproperty float x\nproperty float "
+                          "y\nproperty float z\nelement face 4\nproperty list uchar int "
+                          "vertex_indices\nend_header\n",
+                          big ? "binary_big_endian" : "binary_little_endian");
+        unsigned char buf[1024];
+        memcpy(buf, head, (size_t)hl);
+        unsigned char *p = buf + hl;
+        for (int i = 0; i < 4; i++)
+            for (int k = 0; k < 3; k++, p += 4)
+                putf(p, TET[i][k], big);
+        for (int f = 0; f < 4; f++) {
+            *p++ = 3;
+            for (int k = 0; k < 3; k++, p += 4)
+                put32(p, (uint32_t)TETF[f][k], big);
+        }
+        size_t len = (size_t)(p - buf);
+        parse_ok((const char *)buf, len, TG_MESH_PLY, &m, &r);
+        assert_int_equal(m.n_verts, 4);
+        assert_int_equal(m.n_tris, 4);
+        assert_true(m.v[3 * 3 + 2] == 1.0);
+        assert_int_equal(m.tri[0], 0);
+        assert_int_equal(m.tri[1], 2);
+        tg_mesh_free(&m);
+        parse_bad((const char *)buf, len - 3, TG_MESH_PLY, "truncated binary PLY");
+        /* an index out of range */
+        put32(buf + len - 4, 77, big);
+        parse_bad((const char *)buf, len, TG_MESH_PLY, "vertex index 77 out of range");
+    }
+    parse_bad(S("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n"),
+              TG_MESH_PLY, "no vertex element with x, y, z");
+    parse_bad(S("ply\nformat ascii 1.0\nelement vertex 1\n"), TG_MESH_PLY, "no 'end_header'");
+    parse_bad(S("ply\nformat weird 1.0\n"), TG_MESH_PLY, "unknown PLY format");
+    parse_bad(S("ply\nformat ascii 1.0\nelement vertex 99999999999\nend_header\n"), TG_MESH_PLY,
+              "element count 99999999999 beyond the limit");
+    parse_bad(S("ply\nformat ascii 1.0\nelement vertex 9999999\nproperty float x\nproperty "
+                "float y\nproperty float z\nend_header\n0 0 0\n"),
+              TG_MESH_PLY, "larger than the file can hold");
+}
+
+static void test_stl(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    tg_mesh_report r;
+    /* binary: 4 triangles, 12 corners, merged to 4 vertices */
+    unsigned char buf[84 + 4 * 50];
+    memset(buf, 0, sizeof buf);
+    memcpy(buf, "solid but binary", 16); /* binary files may start with "solid" too */
+    put32(buf + 80, 4, 0);
+    for (int f = 0; f < 4; f++)
+        for (int k = 0; k < 3; k++)
+            for (int q = 0; q < 3; q++)
+                putf(buf + 84 + 50 * f + 12 + 12 * k + 4 * q, TET[TETF[f][k]][q], 0);
+    parse_ok((const char *)buf, sizeof buf, TG_MESH_STL, &m, &r);
+    assert_int_equal(r.read_verts, 12);
+    assert_int_equal(m.n_verts, 4);
+    assert_int_equal(r.merged_verts, 8);
+    assert_int_equal(m.n_tris, 4);
+    tg_mesh_report c;
+    tg_mesh_check(&m, &c, NULL);
+    assert_true(tg_mesh_report_closed(&c));
+    assert_int_equal(c.misoriented_edges, 0);
+    tg_mesh_free(&m);
+    parse_bad((const char *)buf, sizeof buf - 10, TG_MESH_STL, "truncated binary STL");
+    const char *asc = "solid t\n facet normal 0 0 -1\n  outer loop\n   vertex 0 0 0\n   vertex 0 1 0\n"
+                      "   vertex 1 0 0\n  endloop\n endfacet\n facet normal 0 0 0\n outer loop\n"
+                      " vertex 0 0 0\n vertex 1 0 0\n vertex 0 0 1\n endloop\n endfacet\n"
+                      "endsolid t\n";
+    parse_ok(S(asc), TG_MESH_STL, &m, &r);
+    assert_int_equal(m.n_tris, 2);
+    assert_int_equal(m.n_verts, 4);
+    tg_mesh_check(&m, &c, NULL);
+    assert_true(c.open_edges > 0); /* two triangles: open */
+    tg_mesh_free(&m);
+    parse_bad(S("solid t\n facet normal 0 0 1\n outer loop\n vertex 0 0 0\n vertex 1 0\n"), TG_MESH_STL,
+              "bad.x:5: missing number");
+    parse_bad(S("solid t\n facet normal 0 0 1\n outer loop\n vertex 0 0 0\n"), TG_MESH_STL, "expected 'vertex'");
+    parse_bad(S("solid t\n"), TG_MESH_STL, "no 'endsolid'");
+}
+
+static void test_repairs_and_checks(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    tg_mesh_report r, c;
+    /* a duplicate vertex (1e-12 away) and a degenerate face (collinear) */
+    const char *t = "OFF\n6 6 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1e-12 0 0\n0.5 0.5 0\n"
+                    "3 0 2 1\n3 4 1 3\n3 1 2 3\n3 0 3 2\n3 1 5 2\n3 0 0 1\n";
+    parse_ok(S(t), TG_MESH_OFF, &m, &r);
+    assert_int_equal(r.merged_verts, 1);
+    assert_int_equal(m.n_verts, 5);
+    assert_int_equal(r.dropped_degenerate, 2); /* the collinear one and the repeated index */
+    assert_int_equal(r.unreferenced, 1);       /* vertex 5 (0.5 0.5 0) */
+    tg_mesh_check(&m, &c, NULL);
+    assert_true(tg_mesh_report_closed(&c));
+    tg_mesh_free(&m);
+    /* open: a tetrahedron without a face */
+    parse_ok(S("OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n"), TG_MESH_OFF, &m, &r);
+    tg_mesh_check(&m, &c, NULL);
+    assert_int_equal(c.open_edges, 3);
+    assert_true(c.example_edge[0] >= 0);
+    tg_mesh_free(&m);
+    /* non-manifold: three triangles on edge 0-1 */
+    parse_ok(S("OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 -1 0\n3 0 1 2\n3 1 0 3\n3 0 1 4\n"),
+             TG_MESH_OFF, &m, &r);
+    tg_mesh_check(&m, &c, NULL);
+    assert_int_equal(c.nonmanifold_edges, 1);
+    assert_int_equal(c.example_edge[0], 0);
+    assert_int_equal(c.example_edge[1], 1);
+    tg_mesh_free(&m);
+    /* misoriented: one face of the tetrahedron flipped */
+    parse_ok(S("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"),
+             TG_MESH_OFF, &m, &r);
+    tg_mesh_check(&m, &c, NULL);
+    assert_true(tg_mesh_report_closed(&c));
+    assert_int_equal(c.misoriented_edges, 3);
+    tg_mesh_free(&m);
+}
+
+static void test_read_files(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    tg_mesh_report r;
+    tg_error err = {0};
+    assert_int_equal(tg_mesh_read(&m, "examples/torus.off", TG_MESH_AUTO, &r, &err), TG_OK);
+    assert_int_equal(m.n_verts, 32);
+    tg_mesh_free(&m);
+    assert_int_equal(tg_mesh_read(&m, "examples/arch.obj", TG_MESH_AUTO, &r, &err), TG_OK);
+    assert_int_equal(m.n_verts, 32);
+    tg_mesh_free(&m);
+    assert_int_equal(tg_mesh_read(&m, "/nonexistent/x.off", TG_MESH_AUTO, &r, &err), TG_ERR_IO);
+    assert_int_equal(tg_mesh_read(&m, "examples/x.unknown", TG_MESH_AUTO, &r, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "unknown mesh format"));
+    assert_int_equal(tg_mesh_format_from_path("A.STL"), TG_MESH_STL);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_obj),         cmocka_unit_test(test_off_xyz),
+        cmocka_unit_test(test_ply),         cmocka_unit_test(test_stl),
+        cmocka_unit_test(test_repairs_and_checks), cmocka_unit_test(test_read_files),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
