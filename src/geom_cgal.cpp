@@ -66,6 +66,7 @@ template <class F> tg_status guarded(const char *what, tg_error *err, F f)
 
 struct tg_geom_tree {
     Mesh mesh;
+    double diag = 0; // bounding-box diagonal of the mesh
     Tree *tree = nullptr;
     Side *side = nullptr;
     ~tg_geom_tree()
@@ -90,6 +91,10 @@ extern "C" tg_status tg_geom_tree_new(const double *v, int nv, const int *tri, i
         }
         t->tree = new Tree(faces(t->mesh).first, faces(t->mesh).second, t->mesh);
         t->tree->accelerate_distance_queries();
+        CGAL::Bbox_3 bb = t->tree->bbox();
+        t->diag = std::sqrt((bb.xmax() - bb.xmin()) * (bb.xmax() - bb.xmin()) +
+                            (bb.ymax() - bb.ymin()) * (bb.ymax() - bb.ymin()) +
+                            (bb.zmax() - bb.zmin()) * (bb.zmax() - bb.zmin()));
         t->side = new Side(t->mesh);
         *out = t;
         return TG_OK;
@@ -107,6 +112,17 @@ extern "C" tg_status tg_geom_point_side(const tg_geom_tree *t, const double p[3]
         return TG_OK;
     });
 }
+
+extern "C" tg_status tg_geom_distance(const tg_geom_tree *t, const double p[3], double *d,
+                                      tg_error *err)
+{
+    return guarded("distance", err, [&]() -> tg_status {
+        *d = std::sqrt(t->tree->squared_distance(Point(p[0], p[1], p[2])));
+        return TG_OK;
+    });
+}
+
+extern "C" double tg_geom_tree_diagonal(const tg_geom_tree *t) { return t->diag; }
 
 extern "C" tg_status tg_geom_segment_hits(const tg_geom_tree *t, const double p[3],
                                           const double q[3], int *hits, tg_error *err)
@@ -153,7 +169,9 @@ extern "C" tg_status tg_geom_segment_inside(const tg_geom_tree *t, const double 
                 continue;
             double m = 0.5 * (ts[k] + ts[k + 1]);
             Point mid = a + m * d;
-            if ((*t->side)(mid) == CGAL::ON_UNBOUNDED_SIDE) {
+            // outside by more than rounding: a piece lying in a flat face is "on" it
+            if ((*t->side)(mid) == CGAL::ON_UNBOUNDED_SIDE &&
+                std::sqrt(t->tree->squared_distance(mid)) > TG_TOL_SURFACE * t->diag) {
                 *inside = 0;
                 break;
             }

@@ -28,7 +28,8 @@ void tg_geom_tree_free(tg_geom_tree *t);
 
 /* *inside = 1 when segment pq never leaves the closed solid: it is split at every point
  * where it meets the surface (t in (0,1)), and the midpoint of every piece must be inside
- * or on the surface. A segment along the surface (a mesh edge, a diagonal of a flat face)
+ * or on the surface (outside by less than TG_TOL_SURFACE of the mesh diagonal counts as on
+ * it: the rounding of a point computed in a flat face). A segment along the surface (a mesh edge, a diagonal of a flat face)
  * stays inside; a chord that bridges a gap or a concavity does not. */
 tg_status tg_geom_segment_inside(const tg_geom_tree *t, const double p[3], const double q[3],
                                  int *inside, tg_error *err);
@@ -37,6 +38,10 @@ tg_status tg_geom_segment_hits(const tg_geom_tree *t, const double p[3], const d
                                int *hits, tg_error *err);
 /* *side = 1 inside, 0 on the surface, -1 outside. */
 tg_status tg_geom_point_side(const tg_geom_tree *t, const double p[3], int *side, tg_error *err);
+
+/* Distance from p to the surface, and the mesh's bounding-box diagonal. */
+tg_status tg_geom_distance(const tg_geom_tree *t, const double p[3], double *d, tg_error *err);
+double tg_geom_tree_diagonal(const tg_geom_tree *t);
 
 /* Convex hull (CGAL::convex_hull_3) of n >= 4 non-coplanar points: *planes gets 4 doubles
  * (unit normal a,b,c pointing out, offset d: a x + b y + c z + d = 0) per hull facet.

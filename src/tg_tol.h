@@ -62,6 +62,11 @@
  * this fraction of the segment length to an end point count as the end point itself. */
 #define TG_TOL_SEGMENT_END 1e-6
 
+/* A point computed on a flat face (the midpoint of a segment lying in it) lands off the face
+ * by rounding, ~1e-16 of l; "outside by less than this fraction of l" counts as on the
+ * surface. Far below any real gap a segment could bridge. */
+#define TG_TOL_SURFACE 1e-9
+
 /* Symmetry detection (connect.c): a node's image under a mirror or rotation must lie within
  * this fraction of l of another node. Inputs generated symmetric in double precision match
  * to ~1e-15; 1e-6 also accepts float32 files. */

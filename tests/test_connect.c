@@ -1,0 +1,655 @@
+/* test_connect.c: connectivity finding (Sec. 5.1) - the properties the result must have,
+ * checked independently of the code that produced them where possible. */
+#include "test_util.h"
+
+#include "connect.h"
+#include "geom_cgal.h"
+#include "mesh.h"
+#include "util.h"
+
+static void load(const char *path, tg_mesh *m)
+{
+    tg_error err = {0};
+    tg_mesh_report r;
+    if (tg_mesh_read(m, path, TG_MESH_AUTO, &r, &err))
+        fail_msg("%s: %s", path, err.msg);
+}
+
+static void run(const tg_mesh *m, const tg_connect_options *o, tg_connect_result *r)
+{
+    tg_error err = {0};
+    if (tg_connect(m, o, r, &err))
+        fail_msg("connect failed: %s", err.msg);
+}
+
+static tg_connect_options opts(void)
+{
+    tg_connect_options o;
+    tg_connect_options_default(&o);
+    o.time_limit = 20;
+    return o;
+}
+
+static double diag_of(const tg_structure *s)
+{
+    tg_mesh m = {s->n_nodes, s->nodes, 0, NULL};
+    return tg_mesh_diagonal(&m);
+}
+
+static double strut_length(const tg_structure *s)
+{
+    double t = 0;
+    for (int k = 0; k < s->n_struts; k++) {
+        const double *a = s->nodes + 3 * s->struts[k].a, *b = s->nodes + 3 * s->struts[k].b;
+        t += sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                  (a[2] - b[2]) * (a[2] - b[2]));
+    }
+    return t;
+}
+
+/* every node in exactly one strut */
+static void assert_matching(const tg_structure *s)
+{
+    assert_int_equal(s->n_struts * 2, s->n_nodes);
+    int *cnt = calloc((size_t)s->n_nodes, sizeof(int));
+    for (int k = 0; k < s->n_struts; k++)
+        cnt[s->struts[k].a]++, cnt[s->struts[k].b]++;
+    for (int i = 0; i < s->n_nodes; i++)
+        if (cnt[i] != 1)
+            fail_msg("node %d is in %d struts", i, cnt[i]);
+    free(cnt);
+    tg_error err = {0};
+    if (tg_structure_validate(s, NULL, &err))
+        fail_msg("invalid structure: %s", err.msg);
+}
+
+/* no strut lies on the convex hull: its midpoint is strictly inside the hull (a segment
+ * between two points on one facet has its midpoint on that facet) */
+static void assert_no_hull_strut(const tg_structure *s)
+{
+    double *pl = NULL;
+    int np = 0;
+    tg_error err = {0};
+    assert_int_equal(tg_geom_convex_hull_planes(s->nodes, s->n_nodes, &pl, &np, &err), TG_OK);
+    double tol = 1e-6 * diag_of(s);
+    for (int k = 0; k < s->n_struts; k++) {
+        double m[3];
+        for (int q = 0; q < 3; q++)
+            m[q] = 0.5 * (s->nodes[3 * s->struts[k].a + q] + s->nodes[3 * s->struts[k].b + q]);
+        double mx = -INFINITY;
+        for (int f = 0; f < np; f++)
+            mx = fmax(mx, pl[4 * f] * m[0] + pl[4 * f + 1] * m[1] + pl[4 * f + 2] * m[2] + pl[4 * f + 3]);
+        if (mx > -tol)
+            fail_msg("strut %d (%d-%d) lies on the convex hull", k, s->struts[k].a, s->struts[k].b);
+    }
+    free(pl);
+}
+
+/* distance between two segments by dense sampling (independent of tg_segment_distance) */
+static double sampled_distance(const double *p0, const double *p1, const double *q0, const double *q1)
+{
+    double best = INFINITY;
+    for (int i = 0; i <= 60; i++)
+        for (int j = 0; j <= 60; j++) {
+            double d2 = 0;
+            for (int k = 0; k < 3; k++) {
+                double a = p0[k] + (p1[k] - p0[k]) * i / 60.0, b = q0[k] + (q1[k] - q0[k]) * j / 60.0;
+                d2 += (a - b) * (a - b);
+            }
+            best = fmin(best, sqrt(d2));
+        }
+    return best;
+}
+
+static void assert_min_distance(const tg_structure *s, double d)
+{
+    for (int a = 0; a < s->n_struts; a++)
+        for (int b = a + 1; b < s->n_struts; b++) {
+            const double *n = s->nodes;
+            tg_pair x = s->struts[a], y = s->struts[b];
+            double dd = tg_segment_distance(n + 3 * x.a, n + 3 * x.b, n + 3 * y.a, n + 3 * y.b);
+            if (dd < d * (1 - 1e-9))
+                fail_msg("struts %d and %d are %.4g apart (< %.4g)", a, b, dd, d);
+        }
+}
+
+/* 1000 fresh random planes splitting the nodes: each is crossed by a strut */
+static void assert_planes_crossed(const tg_structure *s, uint64_t seed)
+{
+    tg_rng g;
+    tg_rng_seed(&g, seed);
+    int n = s->n_nodes, done = 0;
+    double *pr = malloc(sizeof(double) * (size_t)n);
+    while (done < 1000) {
+        double v[3] = {tg_rng_normal(&g), tg_rng_normal(&g), tg_rng_normal(&g)};
+        double lo = INFINITY, hi = -INFINITY;
+        for (int i = 0; i < n; i++) {
+            pr[i] = v[0] * s->nodes[3 * i] + v[1] * s->nodes[3 * i + 1] + v[2] * s->nodes[3 * i + 2];
+            lo = fmin(lo, pr[i]);
+            hi = fmax(hi, pr[i]);
+        }
+        double t = lo + (hi - lo) * tg_rng_uniform(&g);
+        int below = 0, above = 0, crossed = 0;
+        for (int i = 0; i < n; i++)
+            below |= pr[i] < t, above |= pr[i] > t;
+        if (!below || !above)
+            continue;
+        done++;
+        for (int k = 0; k < s->n_struts && !crossed; k++)
+            crossed = (pr[s->struts[k].a] - t) * (pr[s->struts[k].b] - t) < 0;
+        if (!crossed)
+            fail_msg("plane %d (normal %g %g %g, offset %g) is crossed by no strut", done, v[0], v[1], v[2], t);
+    }
+    free(pr);
+}
+
+/* no member leaves the mesh: 25 samples along each, none outside */
+static void assert_inside(const tg_structure *s, const tg_mesh *m)
+{
+    tg_geom_tree *t = NULL;
+    tg_error err = {0};
+    assert_int_equal(tg_geom_tree_new(m->v, m->n_verts, m->tri, m->n_tris, &t, &err), TG_OK);
+    for (int k = 0; k < tg_structure_n_members(s); k++) {
+        tg_pair p = tg_structure_member(s, k);
+        for (int q = 1; q < 25; q++) {
+            double x[3];
+            for (int c = 0; c < 3; c++)
+                x[c] = s->nodes[3 * p.a + c] + (s->nodes[3 * p.b + c] - s->nodes[3 * p.a + c]) * q / 25.0;
+            int side;
+            double dist;
+            assert_int_equal(tg_geom_point_side(t, x, &side, &err), TG_OK);
+            assert_int_equal(tg_geom_distance(t, x, &dist, &err), TG_OK);
+            /* outside by more than rounding (samples of a member lying in a flat face) */
+            if (side < 0 && dist > 1e-9 * tg_geom_tree_diagonal(t))
+                fail_msg("member %d (%d-%d) leaves the mesh at sample %d", k, p.a, p.b, q);
+        }
+    }
+    tg_geom_tree_free(t);
+}
+
+static void test_segment_distance(void **state)
+{
+    (void)state;
+    tg_rng g;
+    tg_rng_seed(&g, 3);
+    for (int it = 0; it < 200; it++) {
+        double p[12];
+        for (int k = 0; k < 12; k++)
+            p[k] = tg_rng_range(&g, -1, 1);
+        if (it % 4 == 0) /* parallel */
+            for (int k = 0; k < 3; k++)
+                p[9 + k] = p[6 + k] + (p[3 + k] - p[k]) * 0.7;
+        double d = tg_segment_distance(p, p + 3, p + 6, p + 9);
+        double s = sampled_distance(p, p + 3, p + 6, p + 9);
+        assert_true(d <= s + 1e-12);
+        assert_true(s - d < 0.05); /* sampling step 1/60 of lengths <= 3.5 */
+    }
+}
+
+static void test_examples_all_constraints(void **state)
+{
+    (void)state;
+    const char *ex[] = {"examples/arch.obj", "examples/torus.off", "examples/hypercube.off",
+                        "examples/sphere.off"};
+    const int seeds[] = {32, 32, 24, 26};
+    for (int k = 0; k < 4; k++) {
+        tg_mesh m = {0};
+        load(ex[k], &m);
+        tg_connect_options o = opts();
+        tg_connect_result r;
+        run(&m, &o, &r);
+        if (!r.feasible)
+            fail_msg("%s: infeasible: %s", ex[k], r.why);
+        assert_int_equal(r.n_seeds, seeds[k]);
+        assert_int_equal(r.planes_violated_final, 0);
+        assert_matching(&r.structure);
+        assert_no_hull_strut(&r.structure);
+        assert_min_distance(&r.structure, diag_of(&r.structure) / 100);
+        assert_planes_crossed(&r.structure, 1000 + k);
+        assert_inside(&r.structure, &m);
+        /* every kept edge is a member: struts + cables = edges after pruning */
+        assert_int_equal(tg_structure_n_members(&r.structure), r.edges_kept);
+        assert_int_equal(r.edges_kept + r.edges_pruned, r.edges_graph);
+        tg_connect_result_free(&r);
+        tg_mesh_free(&m);
+    }
+}
+
+/* The arch stands on two legs: chords across the opening under it leave the solid. Every
+ * such chord among the candidate pairs must be pruned, and there must be some. */
+static void test_thin_part_pruning(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    load("examples/arch.obj", &m);
+    tg_connect_options o = opts();
+    o.hops = 7; /* reach from leg to leg */
+    tg_connect_result r;
+    run(&m, &o, &r);
+    assert_true(r.feasible);
+    assert_true(r.edges_pruned > 0);
+    tg_geom_tree *t = NULL;
+    tg_error err = {0};
+    assert_int_equal(tg_geom_tree_new(m.v, m.n_verts, m.tri, m.n_tris, &t, &err), TG_OK);
+    /* the two feet: stations 0 and 7 (vertices 0..3 and 28..31): every chord between them
+     * crosses the empty opening */
+    for (int a = 0; a < 4; a++)
+        for (int b = 28; b < 32; b++) {
+            double mid[3];
+            for (int c = 0; c < 3; c++)
+                mid[c] = 0.5 * (m.v[3 * a + c] + m.v[3 * b + c]);
+            int side;
+            tg_geom_point_side(t, mid, &side, &err);
+            assert_int_equal(side, -1);
+            for (int k = 0; k < tg_structure_n_members(&r.structure); k++) {
+                tg_pair p = tg_structure_member(&r.structure, k);
+                assert_false((p.a == a && p.b == b) || (p.a == b && p.b == a));
+            }
+        }
+    assert_inside(&r.structure, &m);
+    tg_geom_tree_free(t);
+    tg_connect_result_free(&r);
+    tg_mesh_free(&m);
+}
+
+static void test_symmetry(void **state)
+{
+    (void)state;
+    const char *ex[] = {"examples/hypercube.off", "examples/torus.off", "examples/hypercube.off"};
+    tg_symmetry sy[] = {{TG_SYM_MIRROR, 0, 0}, {TG_SYM_ROTATE, 2, 8}, {TG_SYM_ROTATE, 2, 4}};
+    for (int k = 0; k < 3; k++) {
+        tg_mesh m = {0};
+        load(ex[k], &m);
+        tg_connect_options o = opts();
+        o.symmetry = sy[k];
+        tg_connect_result r;
+        run(&m, &o, &r);
+        if (!r.feasible)
+            fail_msg("%s sym %d: infeasible: %s", ex[k], k, r.why);
+        const tg_structure *s = &r.structure;
+        assert_matching(s);
+        assert_true(r.sym_classes < r.edges_kept);
+        /* image of every node */
+        double cen[3] = {0, 0, 0};
+        for (int i = 0; i < s->n_nodes; i++)
+            for (int c = 0; c < 3; c++)
+                cen[c] += s->nodes[3 * i + c] / s->n_nodes;
+        int *img = malloc(sizeof(int) * (size_t)s->n_nodes);
+        for (int i = 0; i < s->n_nodes; i++) {
+            double q[3], rr[3];
+            for (int c = 0; c < 3; c++)
+                rr[c] = s->nodes[3 * i + c] - cen[c];
+            if (sy[k].kind == TG_SYM_MIRROR) {
+                memcpy(q, rr, sizeof q);
+                q[sy[k].axis] = -q[sy[k].axis];
+            } else {
+                double a = 2 * M_PI / sy[k].order;
+                q[0] = cos(a) * rr[0] - sin(a) * rr[1];
+                q[1] = sin(a) * rr[0] + cos(a) * rr[1];
+                q[2] = rr[2];
+            }
+            img[i] = -1;
+            for (int j = 0; j < s->n_nodes; j++) {
+                double d = 0;
+                for (int c = 0; c < 3; c++)
+                    d += pow(s->nodes[3 * j + c] - cen[c] - q[c], 2);
+                if (d < 1e-12)
+                    img[i] = j;
+            }
+            assert_true(img[i] >= 0);
+        }
+        /* the image of every strut is a strut */
+        for (int a = 0; a < s->n_struts; a++) {
+            int u = img[s->struts[a].a], v = img[s->struts[a].b], found = 0;
+            for (int b = 0; b < s->n_struts && !found; b++)
+                found = (s->struts[b].a == u && s->struts[b].b == v) ||
+                        (s->struts[b].a == v && s->struts[b].b == u);
+            if (!found)
+                fail_msg("%s: the image of strut %d-%d is no strut", ex[k], s->struts[a].a, s->struts[a].b);
+        }
+        free(img);
+        tg_connect_result_free(&r);
+        tg_mesh_free(&m);
+    }
+    /* the cube-sphere mirrored in x: its 8 seeds on the plane x = 0 form a convex octagon
+     * whose struts must lie in the plane (an edge to a mirror image would share the node);
+     * a non-crossing perfect matching of a convex polygon uses a side (a hull edge), so
+     * the symmetry makes it infeasible, and the diagnosis must say so */
+    {
+        tg_mesh m = {0};
+        load("examples/sphere.off", &m);
+        tg_connect_options o = opts();
+        o.symmetry.kind = TG_SYM_MIRROR;
+        tg_connect_result r;
+        run(&m, &o, &r);
+        assert_false(r.feasible);
+        if (!strstr(r.why, "symmetry classes makes it infeasible"))
+            fail_msg("why: %s", r.why);
+        tg_connect_result_free(&r);
+        tg_mesh_free(&m);
+    }
+    /* an asymmetric input is refused with the seed named */
+    tg_mesh m = {0};
+    load("examples/arch.obj", &m);
+    tg_connect_options o = opts();
+    o.symmetry.kind = TG_SYM_ROTATE;
+    o.symmetry.axis = 2;
+    o.symmetry.order = 3;
+    tg_connect_result r;
+    tg_error err = {0};
+    assert_int_equal(tg_connect(&m, &o, &r, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "not symmetric"));
+    tg_mesh_free(&m);
+}
+
+/* With the same constraint set (cutting planes off, so both models are identical) the
+ * optimal min-length total cannot exceed the max-length total, and the normal likelihood
+ * scores at least as high on its own measure as the min-length result. With the planes on
+ * (different lazily found rows) the order is checked too, on examples where the margin is
+ * wide. */
+static double normal_score(const tg_structure *s, const tg_connect_result *r_all)
+{
+    (void)r_all;
+    /* node normals from all members, as the library defines them */
+    int n = s->n_nodes, mm = tg_structure_n_members(s);
+    double *nr = calloc((size_t)n * 3, sizeof(double));
+    for (int k = 0; k < mm; k++) {
+        tg_pair p = tg_structure_member(s, k);
+        double d[3], l = 0;
+        for (int c = 0; c < 3; c++)
+            d[c] = s->nodes[3 * p.b + c] - s->nodes[3 * p.a + c], l += d[c] * d[c];
+        l = sqrt(l);
+        for (int c = 0; c < 3; c++)
+            nr[3 * p.a + c] += d[c] / l, nr[3 * p.b + c] -= d[c] / l;
+    }
+    for (int i = 0; i < n; i++) {
+        double l = sqrt(nr[3 * i] * nr[3 * i] + nr[3 * i + 1] * nr[3 * i + 1] + nr[3 * i + 2] * nr[3 * i + 2]);
+        for (int c = 0; c < 3 && l > 0; c++)
+            nr[3 * i + c] /= l;
+    }
+    double sc = 0;
+    for (int k = 0; k < s->n_struts; k++) {
+        tg_pair p = s->struts[k];
+        double d[3], l = 0, da = 0, db = 0;
+        for (int c = 0; c < 3; c++)
+            d[c] = s->nodes[3 * p.b + c] - s->nodes[3 * p.a + c], l += d[c] * d[c];
+        l = sqrt(l);
+        for (int c = 0; c < 3; c++)
+            da += d[c] / l * nr[3 * p.a + c], db += d[c] / l * nr[3 * p.b + c];
+        sc += fabs(da) + fabs(db);
+    }
+    free(nr);
+    return sc;
+}
+
+static void test_likelihoods(void **state)
+{
+    (void)state;
+    const char *ex[] = {"examples/arch.obj", "examples/hypercube.off", "examples/torus.off"};
+    for (int k = 0; k < 3; k++) {
+        for (int planes = 0; planes < 2; planes++) {
+            tg_mesh m = {0};
+            load(ex[k], &m);
+            double len[4], nsc[4];
+            for (int l = 0; l < 4; l++) {
+                tg_connect_options o = opts();
+                o.no_planes = !planes;
+                o.likelihood = (tg_likelihood)l;
+                tg_connect_result r;
+                run(&m, &o, &r);
+                assert_true(r.feasible);
+                assert_int_equal(r.ilp_outcome, TG_ILP_OPTIMAL);
+                assert_matching(&r.structure);
+                len[l] = strut_length(&r.structure);
+                nsc[l] = normal_score(&r.structure, &r);
+                tg_connect_result_free(&r);
+            }
+            if (!(len[TG_LIKE_MIN_LENGTH] <= len[TG_LIKE_MAX_LENGTH] + 1e-9))
+                fail_msg("%s planes %d: min-length total %g > max-length total %g", ex[k], planes,
+                         len[0], len[1]);
+            if (!planes) {
+                assert_true(len[TG_LIKE_MIN_LENGTH] <= len[TG_LIKE_RANDOM] + 1e-9);
+                assert_true(len[TG_LIKE_RANDOM] <= len[TG_LIKE_MAX_LENGTH] + 1e-9);
+                assert_true(nsc[TG_LIKE_NORMAL] >= nsc[TG_LIKE_MIN_LENGTH] - 1e-9);
+                assert_true(nsc[TG_LIKE_NORMAL] >= nsc[TG_LIKE_MAX_LENGTH] - 1e-9);
+            }
+            tg_mesh_free(&m);
+        }
+    }
+}
+
+static void test_random_seeded(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    load("examples/hypercube.off", &m);
+    char *txt[3];
+    uint64_t sd[3] = {7, 7, 8};
+    for (int k = 0; k < 3; k++) {
+        tg_connect_options o = opts();
+        o.likelihood = TG_LIKE_RANDOM;
+        o.seed = sd[k];
+        tg_connect_result r;
+        run(&m, &o, &r);
+        assert_true(r.feasible);
+        size_t len;
+        tg_error err = {0};
+        assert_int_equal(tg_structure_to_json(&r.structure, &txt[k], &len, &err), TG_OK);
+        tg_connect_result_free(&r);
+    }
+    assert_string_equal(txt[0], txt[1]);
+    assert_true(strcmp(txt[0], txt[2]) != 0);
+    for (int k = 0; k < 3; k++)
+        free(txt[k]);
+    tg_mesh_free(&m);
+}
+
+static void test_both_solvers_agree(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    load("examples/arch.obj", &m);
+    double obj[2];
+    for (int s = 0; s < 2; s++) {
+        tg_connect_options o = opts();
+        o.no_planes = 1;
+        o.solver = s ? TG_ILP_CBC : TG_ILP_GLPK;
+        tg_connect_result r;
+        run(&m, &o, &r);
+        assert_int_equal(r.ilp_outcome, TG_ILP_OPTIMAL);
+        assert_true(r.gap <= 1e-9);
+        obj[s] = r.objective;
+        tg_connect_result_free(&r);
+    }
+    assert_true(fabs(obj[0] - obj[1]) < 1e-7);
+    tg_mesh_free(&m);
+}
+
+static const char *PYRAMID = "OFF\n5 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 0.8\n"
+                             "3 0 2 1\n3 0 3 2\n3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n";
+
+static void test_odd(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_mesh_parse(&m, PYRAMID, strlen(PYRAMID), TG_MESH_OFF, "p.off", NULL, &err), TG_OK);
+    tg_connect_options o = opts();
+    o.no_hull = 1;   /* five points: every edge is on the hull */
+    o.no_planes = 1; /* two struts can always be split by a plane: this tests the odd fix */
+    tg_connect_result r;
+    assert_int_equal(tg_connect(&m, &o, &r, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "5 seeds"));
+    assert_non_null(strstr(err.msg, "even number"));
+    assert_non_null(strstr(err.msg, "--odd"));
+    o.odd = TG_ODD_DROP;
+    run(&m, &o, &r);
+    assert_int_equal(r.n_seeds, 4);
+    assert_int_equal(r.odd_action, 1);
+    assert_non_null(strstr(r.notes, "dropped vertex"));
+    assert_true(r.feasible);
+    assert_matching(&r.structure);
+    tg_connect_result_free(&r);
+    o.odd = TG_ODD_SPLIT;
+    run(&m, &o, &r);
+    assert_int_equal(r.n_seeds, 6);
+    assert_int_equal(r.odd_action, 2);
+    assert_non_null(strstr(r.notes, "split the longest edge"));
+    assert_true(r.feasible);
+    assert_matching(&r.structure);
+    tg_connect_result_free(&r);
+    tg_mesh_free(&m);
+}
+
+static void test_broken_meshes(void **state)
+{
+    (void)state;
+    const char *open = "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n";
+    const char *flip = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+    const char *txt[] = {open, flip};
+    const char *frag[] = {"the mesh is open: 3 open", "misoriented"};
+    for (int k = 0; k < 2; k++) {
+        tg_mesh m = {0};
+        tg_error err = {0};
+        assert_int_equal(tg_mesh_parse(&m, txt[k], strlen(txt[k]), TG_MESH_OFF, "b.off", NULL, &err), TG_OK);
+        tg_connect_options o = opts();
+        tg_connect_result r;
+        assert_int_equal(tg_connect(&m, &o, &r, &err), TG_ERR_INVALID);
+        if (!strstr(err.msg, frag[k]))
+            fail_msg("message '%s' lacks '%s'", err.msg, frag[k]);
+        tg_mesh_free(&m);
+    }
+}
+
+static void test_infeasible_explained(void **state)
+{
+    (void)state;
+    tg_error err = {0};
+    /* a tetrahedron: every edge is a hull edge, so no strut is admissible */
+    const char *tet = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+    tg_mesh m = {0};
+    assert_int_equal(tg_mesh_parse(&m, tet, strlen(tet), TG_MESH_OFF, "t.off", NULL, &err), TG_OK);
+    tg_connect_options o = opts();
+    tg_connect_result r;
+    run(&m, &o, &r);
+    assert_false(r.feasible);
+    assert_null(r.structure.nodes);
+    if (!strstr(r.why, "convex-hull edge' makes it infeasible"))
+        fail_msg("why: %s", r.why);
+    tg_connect_result_free(&r);
+    tg_mesh_free(&m);
+    /* a cloud whose 1-nearest-neighbour graph is a star plus a pair: no perfect matching */
+    const char *star = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 5 5\n5 5 5.5\n";
+    assert_int_equal(tg_mesh_parse(&m, star, strlen(star), TG_MESH_XYZ, "s.xyz", NULL, &err), TG_OK);
+    o = opts();
+    o.cloud = 1;
+    o.knn = 1;
+    o.no_hull = 1;
+    run(&m, &o, &r);
+    assert_false(r.feasible);
+    if (!strstr(r.why, "Eq. 2 (the matching) alone is infeasible") || !strstr(r.why, "--knn"))
+        fail_msg("why: %s", r.why);
+    tg_connect_result_free(&r);
+    o.knn = 5;
+    o.no_planes = 1; /* 3 struts, one far away: a plane always separates it */
+    run(&m, &o, &r);
+    assert_true(r.feasible);
+    tg_connect_result_free(&r);
+    tg_mesh_free(&m);
+}
+
+/* A point cloud (the arch's vertices) with a collision box in the opening under the arch:
+ * no member may meet the box, and some candidate edges must have been pruned. */
+static void test_cloud_collision(void **state)
+{
+    (void)state;
+    tg_mesh m = {0}, box = {0};
+    load("examples/arch.obj", &m);
+    const char *bx = "OFF\n8 12 0\n-0.4 -1 0\n0.4 -1 0\n0.4 1 0\n-0.4 1 0\n-0.4 -1 0.5\n0.4 -1 0.5\n"
+                     "0.4 1 0.5\n-0.4 1 0.5\n3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n"
+                     "3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
+    tg_error err = {0};
+    assert_int_equal(tg_mesh_parse(&box, bx, strlen(bx), TG_MESH_OFF, "box.off", NULL, &err), TG_OK);
+    tg_connect_options o = opts();
+    o.cloud = 1;
+    o.knn = 16;
+    o.collision = &box;
+    tg_connect_result r;
+    run(&m, &o, &r);
+    assert_true(r.edges_pruned > 0);
+    if (!r.feasible)
+        fail_msg("infeasible: %s", r.why);
+    assert_matching(&r.structure);
+    assert_planes_crossed(&r.structure, 99);
+    tg_geom_tree *t = NULL;
+    assert_int_equal(tg_geom_tree_new(box.v, box.n_verts, box.tri, box.n_tris, &t, &err), TG_OK);
+    for (int k = 0; k < tg_structure_n_members(&r.structure); k++) {
+        tg_pair p = tg_structure_member(&r.structure, k);
+        int hit = 1;
+        tg_geom_segment_hits(t, r.structure.nodes + 3 * p.a, r.structure.nodes + 3 * p.b, &hit, &err);
+        assert_false(hit);
+    }
+    tg_geom_tree_free(t);
+    tg_connect_result_free(&r);
+    tg_mesh_free(&m);
+    tg_mesh_free(&box);
+}
+
+/* A tiny time limit still returns the greedy incumbent, never nothing, when it is complete. */
+static void test_time_limit_keeps_incumbent(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    load("examples/arch.obj", &m);
+    tg_connect_options o = opts();
+    o.time_limit = 1e-6;
+    tg_connect_result r;
+    run(&m, &o, &r);
+    assert_true(r.greedy_incumbent);
+    assert_true(r.feasible);
+    assert_true(r.wall_guard_hit);
+    assert_matching(&r.structure);
+    assert_no_hull_strut(&r.structure);
+    assert_min_distance(&r.structure, diag_of(&r.structure) / 100);
+    tg_connect_result_free(&r);
+    tg_mesh_free(&m);
+}
+
+static void test_decimate(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    load("examples/torus.off", &m);
+    tg_mesh d = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_geom_decimate(m.v, m.n_verts, m.tri, m.n_tris, 24, &d.v, &d.n_verts, &d.tri,
+                                      &d.n_tris, &err),
+                     TG_OK);
+    assert_true(d.n_verts < m.n_verts);
+    assert_true(d.n_verts >= 20 && d.n_verts <= 28);
+    tg_mesh_report c;
+    tg_mesh_check(&d, &c, NULL);
+    assert_true(tg_mesh_report_closed(&c));
+    tg_mesh_free(&d);
+    tg_mesh_free(&m);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_segment_distance),
+        cmocka_unit_test(test_examples_all_constraints),
+        cmocka_unit_test(test_thin_part_pruning),
+        cmocka_unit_test(test_symmetry),
+        cmocka_unit_test(test_likelihoods),
+        cmocka_unit_test(test_random_seeded),
+        cmocka_unit_test(test_both_solvers_agree),
+        cmocka_unit_test(test_odd),
+        cmocka_unit_test(test_broken_meshes),
+        cmocka_unit_test(test_infeasible_explained),
+        cmocka_unit_test(test_cloud_collision),
+        cmocka_unit_test(test_time_limit_keeps_incumbent),
+        cmocka_unit_test(test_decimate),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
