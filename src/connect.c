@@ -846,11 +846,19 @@ typedef struct model {
     int ncls;
     int *cls;       /* class of each edge */
     int *mstart, *members; /* CSR of class members */
+    /* constraint (3) per class pair; rows are added lazily (only when a solution violates
+     * one: a 240-seed torus has 1e5 pairs but a matching meets a few dozen), cp_in marks
+     * the pairs already in the ILP */
+    int ncp;
+    int *cpa, *cpb;
+    unsigned char *cp_in;
+    int *cstart, *cadj; /* CSR: conflicting classes of each class */
     tg_ilp ilp;
 } model;
 
 static void model_free(model *m)
 {
+    free(m->cpa), free(m->cpb), free(m->cp_in), free(m->cstart), free(m->cadj);
     free(m->cls);
     free(m->mstart);
     free(m->members);
@@ -885,7 +893,7 @@ static int cmp_kid(const void *x, const void *y)
 
 /* Build classes and the rows of Eq. 2 and constraints (2)-(4) as enabled, plus the planes
  * already found. */
-static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, int use_planes,
+static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, int eager_dist,
                              model *m)
 {
     memset(m, 0, sizeof *m);
@@ -1015,17 +1023,41 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
                 pk[np++] = key(a, b);
         }
         np = sort_unique(pk, np);
-        for (size_t k = 0; k < np && !st; k++) {
-            int cc[2] = {(int)(pk[k] >> 32), (int)(pk[k] & 0xffffffffu)};
-            if (m->ilp.fixed_zero[cc[0]] || m->ilp.fixed_zero[cc[1]])
+        m->cpa = malloc(sizeof(int) * (np ? np : 1));
+        m->cpb = malloc(sizeof(int) * (np ? np : 1));
+        m->cp_in = xcalloc(np, 1);
+        m->cstart = xcalloc((size_t)m->ncls + 1, sizeof(int));
+        m->cadj = malloc(sizeof(int) * 2 * (np ? np : 1));
+        int *fl = xcalloc((size_t)m->ncls, sizeof(int));
+        if (!m->cpa || !m->cpb || !m->cp_in || !m->cstart || !m->cadj || !fl) {
+            free(pk), free(fl), free(cols), free(vals);
+            return nomem(c);
+        }
+        for (size_t k = 0; k < np; k++) {
+            int a = (int)(pk[k] >> 32), b = (int)(pk[k] & 0xffffffffu);
+            if (m->ilp.fixed_zero[a] || m->ilp.fixed_zero[b])
                 continue;
+            m->cpa[m->ncp] = a;
+            m->cpb[m->ncp++] = b;
+            m->cstart[a + 1]++, m->cstart[b + 1]++;
+        }
+        for (int k = 0; k < m->ncls; k++)
+            m->cstart[k + 1] += m->cstart[k];
+        for (int k = 0; k < m->ncp; k++) {
+            int a = m->cpa[k], b = m->cpb[k];
+            m->cadj[m->cstart[a] + fl[a]++] = b;
+            m->cadj[m->cstart[b] + fl[b]++] = a;
+        }
+        free(fl);
+        for (int k = 0; k < m->ncp && !st && eager_dist; k++) {
+            int cc[2] = {m->cpa[k], m->cpb[k]};
             double vv[2] = {1, 1};
             st = tg_ilp_add_row(&m->ilp, 2, cc, vv, -INFINITY, 1, c->err);
+            m->cp_in[k] = 1;
         }
         free(pk);
     }
     free(cols), free(vals);
-    (void)use_planes;
     return st;
 }
 
@@ -1071,7 +1103,27 @@ static int model_feasible(const model *m, const double *x)
         if (a < p->lo[r] - 1e-9 || a > p->hi[r] + 1e-9)
             return 0;
     }
+    for (int k = 0; k < m->ncp; k++)
+        if (x[m->cpa[k]] > 0.5 && x[m->cpb[k]] > 0.5)
+            return 0;
     return 1;
+}
+
+/* Add the rows of the conflict pairs x violates; returns how many (or -1 on failure). */
+static int add_violated_conflicts(ctx *c, model *m, const double *x)
+{
+    int added = 0;
+    for (int k = 0; k < m->ncp; k++) {
+        if (m->cp_in[k] || !(x[m->cpa[k]] > 0.5 && x[m->cpb[k]] > 0.5))
+            continue;
+        int cc[2] = {m->cpa[k], m->cpb[k]};
+        double vv[2] = {1, 1};
+        if (tg_ilp_add_row(&m->ilp, 2, cc, vv, -INFINITY, 1, c->err))
+            return -1;
+        m->cp_in[k] = 1;
+        added++;
+    }
+    return added;
 }
 
 static double model_objective(const model *m, const double *x)
@@ -1114,8 +1166,6 @@ static int greedy(ctx *c, const model *m, double *x)
     qsort(ord, (size_t)nc, sizeof *ord, cmp_scored);
     for (int k = 0; k < nc; k++)
         x[k] = 0;
-    /* conflict rows (2 entries, upper 1) tell which classes exclude each other; testing the
-     * whole model after each addition would be quadratic, so check only rows with hi == 1 */
     for (int t = 0; t < nc; t++) {
         int k = ord[t].k;
         if (m->ilp.fixed_zero[k])
@@ -1127,20 +1177,11 @@ static int greedy(ctx *c, const model *m, double *x)
         }
         if (!ok)
             continue;
-        x[k] = 1;
-        /* check the conflict rows touching k */
-        for (int r = c->n; r < m->ilp.n_rows && ok; r++) {
-            const tg_ilp *p = &m->ilp;
-            if (p->hi[r] != 1 || p->row_start[r + 1] - p->row_start[r] != 2)
-                continue;
-            int u = p->col[p->row_start[r]], w = p->col[p->row_start[r] + 1];
-            if ((u == k || w == k) && x[u] + x[w] > 1)
-                ok = 0;
-        }
-        if (!ok) {
-            x[k] = 0;
+        for (int q = m->cstart ? m->cstart[k] : 0; m->cstart && q < m->cstart[k + 1] && ok; q++)
+            ok = !(x[m->cadj[q]] > 0.5);
+        if (!ok)
             continue;
-        }
+        x[k] = 1;
         for (int q = m->mstart[k]; q < m->mstart[k + 1]; q++) {
             int e = m->members[q];
             taken[c->ea[e]] = taken[c->eb[e]] = 1;
@@ -1230,7 +1271,7 @@ static tg_status diagnose(ctx *c, double *proj)
         if (s == 4 && c->nplanes == 0)
             continue;
         model m;
-        tg_status st = model_build(c, s >= 1 && !c->o->no_hull, s >= 2, s >= 3, 0, &m);
+        tg_status st = model_build(c, s >= 1 && !c->o->no_hull, s >= 2, s >= 3, 1, &m);
         int empty = 0;
         for (int k = 0; s == 4 && !st && k < c->nplanes; k++) {
             int e1 = 0;
@@ -1275,7 +1316,9 @@ static tg_status strut_ilp(ctx *c)
     tg_connect_result *res = c->res;
     double t0 = tg_now(), deadline = t0 + c->o->time_limit;
     model m;
-    tg_status st = model_build(c, !c->o->no_hull, 1, 1, 0, &m);
+    /* constraint (3) eagerly while the pair count is moderate (fewer solver rounds), lazily
+     * above TG_CONNECT_EAGER_CONFLICTS pairs (the rows would dominate the model) */
+    tg_status st = model_build(c, !c->o->no_hull, 1, 1, c->nconf <= TG_CONNECT_EAGER_CONFLICTS, &m);
     if (st) {
         model_free(&m);
         return st;
@@ -1333,6 +1376,18 @@ static tg_status strut_ilp(ctx *c)
             if (!have_best)
                 res->ilp_outcome = TG_ILP_NO_ANSWER;
             break;
+        }
+        int nc = add_violated_conflicts(c, &m, x);
+        if (nc < 0) {
+            st = nomem(c);
+            goto out;
+        }
+        if (nc > 0) {
+            /* the solution breaks constraint (3): add those rows and solve again */
+            start = have_best && model_feasible(&m, best) ? best
+                    : res->greedy_incumbent && model_feasible(&m, inc) ? inc
+                                                                        : NULL;
+            continue;
         }
         memcpy(best, x, sizeof(double) * (size_t)m.ncls);
         have_best = 1;
@@ -1430,6 +1485,8 @@ static tg_status strut_ilp(ctx *c)
     }
 out:
     res->planes_used = c->nplanes;
+    for (int k = 0; k < m.ncp; k++)
+        res->conflict_rows += m.cp_in[k];
     if (!res->seconds_ilp)
         res->seconds_ilp = tg_now() - t0;
     free(x), free(best), free(inc), free(proj), free(strut);

@@ -39,6 +39,10 @@
 
 /* Above this many seeds the strut-distance threshold is scaled with the local edge length. */
 #define TG_CONNECT_SCALE_SEEDS 400
+/* Up to this many conflicting pairs their rows go into the ILP at once; above, a pair's row
+ * is added when a solution violates it (measured: eager is 2-10x faster on the 24-32 seed
+ * examples; a 240-seed torus has 1.1e5 pairs, and the eager model takes 12 s per solve). */
+#define TG_CONNECT_EAGER_CONFLICTS 20000
 
 typedef enum tg_likelihood {
     TG_LIKE_MIN_LENGTH, /* s = -|p_i - p_j| (lighter designs) */
@@ -93,6 +97,7 @@ typedef struct tg_connect_result {
     int odd_vertex;
     int edges_graph, edges_pruned, edges_kept;
     int hull_edges, conflict_pairs, sym_classes;
+    int conflict_rows; /* conflict pairs that became ILP rows (added lazily) */
     double conflict_distance; /* the threshold d in model units */
     int distance_scaled;
     int planes_used, rounds, planes_violated_final; /* violated in the last sample */

@@ -277,6 +277,7 @@ int cmd_connect(int argc, char **argv)
     cJSON_AddNumberToObject(mc, "edges_after_pruning", r.edges_kept);
     cJSON_AddNumberToObject(mc, "hull_edges", r.hull_edges);
     cJSON_AddNumberToObject(mc, "conflict_pairs", r.conflict_pairs);
+    cJSON_AddNumberToObject(mc, "conflict_rows_added", r.conflict_rows);
     add_num(mc, "min_strut_distance", r.conflict_distance);
     cJSON_AddBoolToObject(mc, "min_strut_distance_scaled", r.distance_scaled);
     cJSON_AddStringToObject(mc, "symmetry", sym);
