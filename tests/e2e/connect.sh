@@ -1,0 +1,85 @@
+#!/bin/sh
+# connect.sh: `tensegrity connect` end to end: the shipped examples (regression: seeds,
+# struts, a valid design file that `check` reads), every input format, the documented
+# messages and exit codes for bad input, no output on failure, byte-identical reruns.
+. "$(dirname "$0")/../e2e_lib.sh"
+
+# examples: pure tensegrity (n/2 struts), meta.connect present, check accepts the file
+for ex in arch.obj:32 torus.off:32 hypercube.off:24 sphere.off:26; do
+    f=${ex%%:*}; n=${ex##*:}
+    check "connect $f" 0 "$TG" connect "examples/$f" -o "$W/$f.json" -q --ilp-solver glpk
+    expect_in "connect $f seeds" "$W/$f.json" "\"seeds\":[[:space:]]*$n,"
+    grep -q '"planes_violated_in_final_sample":[[:space:]]*0,' "$W/$f.json" && pass "connect $f planes met" ||
+        fail "connect $f planes met" "violated planes"
+    "$TG" check "$W/$f.json" -q >/dev/null 2>&1
+    rc=$?
+    [ $rc -eq 0 ] || [ $rc -eq 1 ] && pass "check reads $f result" || fail "check reads $f result" "exit $rc"
+    ns=$(tr -d ' \n\t' < "$W/$f.json" | sed 's/.*"struts":\[\(\[[^]]*\]\(,\[[^]]*\]\)*\)\].*/\1/' | grep -o '\[' | wc -l)
+    [ "$ns" -eq $((n / 2)) ] && pass "connect $f n/2 struts" || fail "connect $f n/2 struts" "$ns struts"
+done
+
+# --json summary on stdout, progress on stderr (silenced by -q)
+check "connect --json" 0 "$TG" connect examples/torus.off -o "$W/t.json" --json --ilp-solver cbc
+expect_in "json has ilp_status" "$W/out" '"ilp_status"'
+expect_in "json has seconds_ilp" "$W/out" '"seconds_ilp"'
+expect_in "progress on stderr" "$W/err" 'connect: prune:'
+check "connect -q" 0 "$TG" connect examples/torus.off -o "$W/t.json" -q
+[ ! -s "$W/err" ] && pass "-q is silent" || fail "-q is silent" "$(head -2 "$W/err")"
+
+# same seed, same bytes (random likelihood); another seed, another result
+"$TG" connect examples/hypercube.off -o "$W/r1.json" -q --likelihood random --seed 5
+"$TG" connect examples/hypercube.off -o "$W/r2.json" -q --likelihood random --seed 5
+"$TG" connect examples/hypercube.off -o "$W/r3.json" -q --likelihood random --seed 6
+cmp -s "$W/r1.json" "$W/r2.json" && pass "same seed same bytes" || fail "same seed same bytes" "differ"
+cmp -s "$W/r1.json" "$W/r3.json" && fail "other seed differs" "identical" || pass "other seed differs"
+
+# every format: the torus as OBJ, PLY (ascii), STL (ascii) and XYZ (cloud)
+awk 'NR==2{nv=$1;nf=$2} NR>2&&NR<=2+nv{print "v",$1,$2,$3} NR>2+nv{print "f",$2+1,$3+1,$4+1}' examples/torus.off > "$W/t.obj"
+check "OBJ input" 0 "$TG" connect "$W/t.obj" -o "$W/o.json" -q
+awk 'NR==2{nv=$1;nf=$2; print "ply\nformat ascii 1.0\nelement vertex " nv "\nproperty double x\nproperty double y\nproperty double z\nelement face " nf "\nproperty list uchar int vertex_indices\nend_header"} NR>2' examples/torus.off > "$W/t.ply"
+check "PLY input" 0 "$TG" connect "$W/t.ply" -o "$W/p.json" -q
+awk 'NR==2{nv=$1} NR>2&&NR<=2+nv{x[NR-3]=$1;y[NR-3]=$2;z[NR-3]=$3} NR>2+nv{printf "facet normal 0 0 0\nouter loop\n"; for(k=2;k<=4;k++) printf "vertex %s %s %s\n",x[$k],y[$k],z[$k]; printf "endloop\nendfacet\n"} BEGIN{print "solid t"} END{print "endsolid t"}' examples/torus.off > "$W/t.stl"
+check "STL input (duplicates merged)" 0 "$TG" connect "$W/t.stl" -o "$W/s.json"
+expect_in "STL merge reported" "$W/err" "merged 160 duplicate vertices"
+grep -v '"input"' "$W/o.json" > "$W/o2"
+grep -v '"input"' "$W/p.json" > "$W/p2"
+cmp -s "$W/o2" "$W/p2" && pass "OBJ and PLY agree" || fail "OBJ and PLY agree" "differ"
+awk 'NR==2{nv=$1} NR>2&&NR<=2+nv{print $1,$2,$3}' examples/torus.off > "$W/t.xyz"
+check "XYZ cloud input" 0 "$TG" connect "$W/t.xyz" -o "$W/x.json" -q
+expect_in "cloud kind" "$W/x.json" '"input_kind":[[:space:]]*"point cloud"'
+check "--seeds decimates" 0 "$TG" connect examples/torus.off --seeds 24 --odd drop -o "$W/d.json"
+expect_in "decimation reported" "$W/err" "decimated 32 ->"
+
+# bad input: message and exit 2, and no output file created or touched
+echo "old" > "$W/keep.json"
+printf 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n' > "$W/open.off"
+check "open mesh" 2 "$TG" connect "$W/open.off" -o "$W/keep.json"
+expect_in "open mesh message" "$W/err" "the mesh is open: 3 open (boundary) edges"
+printf 'OFF\n5 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 0.8\n3 0 2 1\n3 0 3 2\n3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n' > "$W/odd.off"
+check "odd seeds" 2 "$TG" connect "$W/odd.off" -o "$W/keep.json"
+expect_in "odd message" "$W/err" "5 seeds: a pure tensegrity needs an even number"
+printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > "$W/tet.off"
+check "infeasible" 2 "$TG" connect "$W/tet.off" -o "$W/keep.json"
+expect_in "infeasible says why" "$W/err" "no strut on a convex-hull edge' makes it infeasible"
+printf 'OFF\n4 1 0\n0 0 0\n1 0 0\n' > "$W/trunc.off"
+check "truncated OFF" 2 "$TG" connect "$W/trunc.off" -o "$W/keep.json"
+expect_in "truncated message" "$W/err" "trunc.off:2: counts larger than the file can hold (truncated"
+printf 'OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n' > "$W/trunc2.off"
+check "truncated OFF faces" 2 "$TG" connect "$W/trunc2.off" -o "$W/keep.json"
+expect_in "truncated faces message" "$W/err" "trunc2.off:7: truncated: face 0 of 1 missing"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n' > "$W/idx.obj"
+check "OBJ bad index" 2 "$TG" connect "$W/idx.obj" -o "$W/keep.json"
+expect_in "OBJ bad index message" "$W/err" "idx.obj:4: face vertex index 7 out of range"
+: > "$W/empty.stl"
+check "empty file" 2 "$TG" connect "$W/empty.stl" -o "$W/keep.json"
+expect_in "empty message" "$W/err" "empty file"
+check "missing file" 2 "$TG" connect "$W/none.off" -o "$W/keep.json"
+check "unknown option" 2 "$TG" connect examples/torus.off -o "$W/keep.json" --bogus
+check "bad likelihood" 2 "$TG" connect examples/torus.off -o "$W/keep.json" --likelihood long
+check "bad symmetry" 2 "$TG" connect examples/torus.off -o "$W/keep.json" --symmetry rotate:z:1
+check "asymmetric input" 2 "$TG" connect examples/arch.obj -o "$W/keep.json" --symmetry rotate:z:3
+expect_in "asymmetric message" "$W/err" "not symmetric"
+check "no output option" 2 "$TG" connect examples/torus.off
+[ "$(cat "$W/keep.json")" = "old" ] && pass "failures leave the output untouched" ||
+    fail "failures leave the output untouched" "changed"
+ls "$W" | grep -q '\.tmp' && fail "no temporary left" "$(ls "$W")" || pass "no temporary left"
