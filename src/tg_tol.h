@@ -66,5 +66,34 @@
 /* sin(theta) of a cable almost along its tube's axis is clamped to this so the hole
  * offset r/tan(theta) stays finite; such a hole is reported as an insertion hazard. */
 #define TG_FAB_MIN_SIN 1e-6
+/* Mesh input (mesh.c): vertices closer than this fraction of the bounding-box diagonal are
+ * one vertex. STL files store each triangle's corners separately in float32 (relative
+ * precision 6e-8), so the threshold must sit above float rounding of normalised
+ * coordinates and far below any meaningful feature: 1e-7 is both. */
+#define TG_TOL_MERGE 1e-7
+
+/* A triangle whose area is below this fraction of l^2 is degenerate (dropped and reported):
+ * the square of TG_TOL_MERGE, i.e. a triangle with a side shorter than the merge distance
+ * relative to a unit-size side. */
+#define TG_TOL_DEGENERATE_AREA 1e-14
+
+/* Connectivity (connect.c): a node lies on a convex-hull facet plane when its distance to
+ * the plane is below this fraction of l. Hull facets are exact (CGAL), so this only
+ * absorbs the rounding of coplanar input points (float32 meshes: ~1e-7). */
+#define TG_TOL_HULL_PLANE 1e-6
+
+/* Segment-inside-mesh test (geom_cgal.cpp): intersections with the surface closer than
+ * this fraction of the segment length to an end point count as the end point itself. */
+#define TG_TOL_SEGMENT_END 1e-6
+
+/* A point computed on a flat face (the midpoint of a segment lying in it) lands off the face
+ * by rounding, ~1e-16 of l; "outside by less than this fraction of l" counts as on the
+ * surface. Far below any real gap a segment could bridge. */
+#define TG_TOL_SURFACE 1e-9
+
+/* Symmetry detection (connect.c): a node's image under a mirror or rotation must lie within
+ * this fraction of l of another node. Inputs generated symmetric in double precision match
+ * to ~1e-15; 1e-6 also accepts float32 files. */
+#define TG_TOL_SYMMETRY 1e-6
 
 #endif

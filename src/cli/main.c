@@ -8,6 +8,8 @@ int cmd_check(int argc, char **argv);
 void cmd_check_usage(void);
 int cmd_fab(int argc, char **argv);
 void cmd_fab_usage(void);
+int cmd_connect(int argc, char **argv);
+void cmd_connect_usage(void);
 int cmd_gen(int argc, char **argv);
 void cmd_gen_usage(void);
 int cmd_formfind(int argc, char **argv);
@@ -20,6 +22,8 @@ static const cli_cmd commands[] = {
      cmd_check_usage},
     {"fab", "fabrication plan: holes, angles, cut lengths, labels, hazards, BOM", cmd_fab,
      cmd_fab_usage},
+    {"connect", "find an initial strut/cable connectivity from a mesh or point cloud (Sec. 5.1)",
+     cmd_connect, cmd_connect_usage},
     {"gen", "generate a classic structure (prism, icosahedron) or a random test one", cmd_gen,
      cmd_gen_usage},
     {"formfind", "move the nodes until the structure is first-order rigid (Sec. 5.3)",
