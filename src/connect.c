@@ -1007,6 +1007,46 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
         st = tg_ilp_add_row(&m->ilp, len, cols, vals, 1, 1, c->err);
     }
     free(nk);
+    /* Eq. 7 (connectivity revision): sum of the classes of each cover set >= 1 */
+    if (!st && c->o->n_covers > 0) {
+        kid *kk = malloc(sizeof *kk * (size_t)(E ? E : 1));
+        uint64_t *keys = malloc(sizeof *keys * (size_t)(E ? E : 1));
+        int *ids = malloc(sizeof(int) * (size_t)(E ? E : 1));
+        if (!kk || !keys || !ids) {
+            free(kk), free(keys), free(ids), free(cols), free(vals);
+            return nomem(c);
+        }
+        for (int e = 0; e < E; e++) {
+            kk[e].k = key(c->ea[e], c->eb[e]);
+            kk[e].id = e;
+        }
+        qsort(kk, (size_t)E, sizeof *kk, cmp_kid);
+        for (int e = 0; e < E; e++) {
+            keys[e] = kk[e].k;
+            ids[e] = kk[e].id;
+        }
+        free(kk);
+        for (int k = 0; k < c->o->n_covers && !st; k++) {
+            int len = 0;
+            for (int t = c->o->cover_start[k]; t < c->o->cover_start[k + 1]; t++) {
+                tg_pair pr = c->o->cover_pairs[t];
+                if (pr.a < 0 || pr.b < 0 || pr.a >= c->n || pr.b >= c->n)
+                    continue;
+                int e = find_edge(keys, ids, E, pr.a, pr.b);
+                if (e < 0)
+                    continue;
+                int cl = m->cls[e], dup = 0;
+                for (int u = 0; u < len && !dup; u++)
+                    dup = cols[u] == cl;
+                if (!dup && (size_t)len < q) {
+                    cols[len] = cl;
+                    vals[len++] = 1;
+                }
+            }
+            st = tg_ilp_add_row(&m->ilp, len, cols, vals, 1, INFINITY, c->err);
+        }
+        free(keys), free(ids);
+    }
     /* (3) conflicts, per class pair */
     if (!st && use_dist && c->nconf) {
         uint64_t *pk = malloc(sizeof *pk * (size_t)c->nconf);

@@ -78,6 +78,13 @@ typedef struct tg_connect_options {
     int planes_per_round; /* violated planes added per round, default 16 */
     int no_hull;          /* testing/diagnosis: drop constraint (2) */
     int no_planes;        /* testing/diagnosis: drop constraint (1) */
+    /* Connectivity revision (Sec. 5.3, Eq. 7): n_covers sets of node pairs (in the numbering
+     * of the output structure); at least one pair of each set must be a strut. Set k is
+     * cover_pairs[cover_start[k] .. cover_start[k+1]-1]; pairs that are no graph edge are
+     * ignored (a set with none left makes the ILP infeasible). */
+    int n_covers;
+    const int *cover_start;
+    const tg_pair *cover_pairs;
     uint64_t seed;
     tg_interrupt_flag *interrupt;
     tg_connect_progress progress;

@@ -1,0 +1,236 @@
+/* connect_args.c: the options of connectivity finding, shared by `connect` and `design`
+ * (parsing, validation, reading the input, and meta.connect). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../geom_cgal.h"
+#include "cli.h"
+#include "connect_args.h"
+
+void cli_add_num(cJSON *o, const char *k, double v)
+{
+    if (isfinite(v))
+        cJSON_AddNumberToObject(o, k, v);
+    else
+        cJSON_AddNullToObject(o, k);
+}
+
+static int parse_symmetry(const char *s, tg_symmetry *sy)
+{
+    memset(sy, 0, sizeof *sy);
+    if (!strcmp(s, "none"))
+        return 0;
+    if (!strncmp(s, "mirror:", 7) && s[7] >= 'x' && s[7] <= 'z' && !s[8]) {
+        sy->kind = TG_SYM_MIRROR;
+        sy->axis = s[7] - 'x';
+        return 0;
+    }
+    if (!strncmp(s, "rotate:z:", 9)) {
+        char *e;
+        long k = strtol(s + 9, &e, 10);
+        if (*e || e == s + 9 || k < 2 || k > 64)
+            return -1;
+        sy->kind = TG_SYM_ROTATE;
+        sy->axis = 2;
+        sy->order = (int)k;
+        return 0;
+    }
+    return -1;
+}
+
+void cli_connect_args_init(cli_connect_args *a)
+{
+    memset(a, 0, sizeof *a);
+    a->like = "min-length";
+    a->sym = "none";
+    a->solver = "cbc";
+    a->hops = 4;
+    a->knn = 16;
+    a->samples = 20000;
+    a->mind = -1;
+    a->tlim = 30;
+    a->seed = 1;
+}
+
+int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
+{
+    int r;
+    if ((r = cli_string(argc, argv, i, "--likelihood", &a->like)) ||
+        (r = cli_string(argc, argv, i, "--symmetry", &a->sym)) ||
+        (r = cli_string(argc, argv, i, "--odd", &a->odd)) ||
+        (r = cli_string(argc, argv, i, "--ilp-solver", &a->solver)) ||
+        (r = cli_string(argc, argv, i, "--collision", &a->collision)) ||
+        (r = cli_int(argc, argv, i, "--hops", &a->hops)) ||
+        (r = cli_int(argc, argv, i, "--knn", &a->knn)) ||
+        (r = cli_int(argc, argv, i, "--seeds", &a->seeds)) ||
+        (r = cli_int(argc, argv, i, "--plane-samples", &a->samples)) ||
+        (r = cli_double(argc, argv, i, "--min-strut-distance", &a->mind)) ||
+        (r = cli_double(argc, argv, i, "--ilp-time-limit", &a->tlim)) ||
+        (r = cli_u64(argc, argv, i, "--seed", &a->seed)) ||
+        (r = cli_flag(argv, i, "--cloud", &a->cloud)))
+        return r;
+    return 0;
+}
+
+int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_mesh *m,
+                      tg_mesh *col, tg_mesh_report *rep, int *decimated_from,
+                      tg_connect_options *o)
+{
+    tg_connect_options_default(o);
+    if (!strcmp(a->like, "min-length"))
+        o->likelihood = TG_LIKE_MIN_LENGTH;
+    else if (!strcmp(a->like, "max-length"))
+        o->likelihood = TG_LIKE_MAX_LENGTH;
+    else if (!strcmp(a->like, "normal"))
+        o->likelihood = TG_LIKE_NORMAL;
+    else if (!strcmp(a->like, "random"))
+        o->likelihood = TG_LIKE_RANDOM;
+    else {
+        cli_error("connect: --likelihood must be min-length, max-length, normal or random (got '%s')", a->like);
+        return EXIT_BAD;
+    }
+    if (parse_symmetry(a->sym, &o->symmetry)) {
+        cli_error("connect: --symmetry must be mirror:x, mirror:y, mirror:z or rotate:z:K with "
+                  "2 <= K <= 64 (got '%s')", a->sym);
+        return EXIT_BAD;
+    }
+    if (a->odd && strcmp(a->odd, "drop") && strcmp(a->odd, "split")) {
+        cli_error("connect: --odd must be drop or split (got '%s')", a->odd);
+        return EXIT_BAD;
+    }
+    o->odd = !a->odd ? TG_ODD_REFUSE : !strcmp(a->odd, "drop") ? TG_ODD_DROP : TG_ODD_SPLIT;
+    if (!strcmp(a->solver, "cbc"))
+        o->solver = TG_ILP_CBC;
+    else if (!strcmp(a->solver, "glpk"))
+        o->solver = TG_ILP_GLPK;
+    else {
+        cli_error("connect: --ilp-solver must be cbc or glpk (got '%s')", a->solver);
+        return EXIT_BAD;
+    }
+    if (a->hops < 1 || a->hops > 64 || a->knn < 1 || a->knn > 1000 || a->samples < 1 || a->samples > 10000000 ||
+        a->seeds < 0 || !(a->tlim > 0) || a->tlim > 1e6 || !isfinite(a->mind)) {
+        cli_error("connect: out of range: --hops 1..64, --knn 1..1000, --plane-samples "
+                  "1..1e7, --seeds >= 0, --ilp-time-limit in (0, 1e6], finite "
+                  "--min-strut-distance");
+        return EXIT_BAD;
+    }
+    o->hops = a->hops;
+    o->knn = a->knn;
+    o->min_strut_distance = a->mind < 0 ? -1 : a->mind;
+    o->time_limit = a->tlim;
+    o->plane_samples = a->samples;
+    o->seed = a->seed;
+    o->interrupt = &cli_interrupted;
+
+    tg_error err = {0};
+    tg_mesh_format fmt = tg_mesh_format_from_path(in);
+    if (tg_mesh_read(m, in, TG_MESH_AUTO, rep, &err))
+        return cli_fail(&err);
+    o->cloud = a->cloud || fmt == TG_MESH_XYZ || m->n_tris == 0;
+    cli_progress(quiet, "connect: read %s: %d vertices, %d faces (%s)", in, rep->read_verts,
+                 rep->read_faces, o->cloud ? "point cloud" : "mesh");
+    if (rep->merged_verts)
+        cli_warn("%s: merged %d duplicate vertices (closer than 1e-7 of the diagonal)", in,
+                 rep->merged_verts);
+    if (rep->dropped_degenerate)
+        cli_warn("%s: dropped %d degenerate (zero-area) faces", in, rep->dropped_degenerate);
+    if (!o->cloud && rep->unreferenced) {
+        cli_error("%s: %d vertices are used by no face; they cannot be seeds of a mesh (give "
+                  "--cloud to use the vertices as a point cloud)",
+                  in, rep->unreferenced);
+        tg_mesh_free(m);
+        return EXIT_BAD;
+    }
+    if (a->collision) {
+        if (!o->cloud) {
+            cli_error("connect: --collision applies to point clouds (a mesh input is its own "
+                      "boundary)");
+            tg_mesh_free(m);
+            return EXIT_BAD;
+        }
+        tg_mesh_report cr;
+        if (tg_mesh_read(col, a->collision, TG_MESH_AUTO, &cr, &err) ||
+            (col->n_tris == 0 &&
+             tg_error_set(&err, TG_ERR_INVALID, "%s: collision mesh has no faces", a->collision))) {
+            tg_mesh_free(m);
+            return cli_fail(&err);
+        }
+        o->collision = col;
+    }
+    *decimated_from = 0;
+    if (a->seeds > 0 && !o->cloud && m->n_verts > a->seeds) {
+        tg_mesh_report cr;
+        tg_mesh_check(m, &cr, &err);
+        if (!tg_mesh_report_closed(&cr) || cr.misoriented_edges) {
+            cli_error("%s: --seeds needs a closed, consistently oriented mesh (%d open, %d "
+                      "non-manifold, %d misoriented edges)",
+                      in, cr.open_edges, cr.nonmanifold_edges, cr.misoriented_edges);
+            tg_mesh_free(m);
+            tg_mesh_free(col);
+            return EXIT_BAD;
+        }
+        tg_mesh d = {0};
+        if (tg_geom_decimate(m->v, m->n_verts, m->tri, m->n_tris, a->seeds, &d.v, &d.n_verts, &d.tri,
+                             &d.n_tris, &err)) {
+            tg_mesh_free(m);
+            tg_mesh_free(col);
+            return cli_fail(&err);
+        }
+        *decimated_from = m->n_verts;
+        cli_progress(quiet, "connect: decimated %d -> %d vertices (--seeds %d)", m->n_verts,
+                     d.n_verts, a->seeds);
+        tg_mesh_free(m);
+        *m = d;
+    }
+    return 0;
+}
+
+cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh_report *rep,
+                        int decimated_from, const tg_connect_options *o,
+                        const tg_connect_result *r)
+{
+    cJSON *mc = cJSON_CreateObject();
+    cJSON_AddStringToObject(mc, "input", in);
+    cJSON_AddStringToObject(mc, "input_kind", o->cloud ? "point cloud" : "mesh");
+    cJSON_AddNumberToObject(mc, "input_vertices", rep->read_verts);
+    cJSON_AddNumberToObject(mc, "merged_duplicate_vertices", rep->merged_verts);
+    cJSON_AddNumberToObject(mc, "dropped_degenerate_faces", rep->dropped_degenerate);
+    if (decimated_from)
+        cJSON_AddNumberToObject(mc, "decimated_from", decimated_from);
+    cJSON_AddNumberToObject(mc, "seeds", r->n_seeds);
+    cJSON_AddStringToObject(mc, "odd_fix",
+                            r->odd_action == 1 ? "drop" : r->odd_action == 2 ? "split" : "none");
+    if (r->odd_action)
+        cJSON_AddNumberToObject(mc, "odd_vertex", r->odd_vertex);
+    if (o->cloud)
+        cJSON_AddNumberToObject(mc, "knn", a->knn);
+    else
+        cJSON_AddNumberToObject(mc, "hops", a->hops);
+    cJSON_AddNumberToObject(mc, "edges_before_pruning", r->edges_graph);
+    cJSON_AddNumberToObject(mc, "edges_pruned", r->edges_pruned);
+    cJSON_AddNumberToObject(mc, "edges_after_pruning", r->edges_kept);
+    cJSON_AddNumberToObject(mc, "hull_edges", r->hull_edges);
+    cJSON_AddNumberToObject(mc, "conflict_pairs", r->conflict_pairs);
+    cJSON_AddNumberToObject(mc, "conflict_rows_added", r->conflict_rows);
+    cli_add_num(mc, "min_strut_distance", r->conflict_distance);
+    cJSON_AddBoolToObject(mc, "min_strut_distance_scaled", r->distance_scaled);
+    cJSON_AddStringToObject(mc, "symmetry", a->sym);
+    cJSON_AddNumberToObject(mc, "variables", r->sym_classes);
+    cJSON_AddStringToObject(mc, "likelihood", tg_likelihood_name(o->likelihood));
+    cJSON_AddNumberToObject(mc, "planes_used", r->planes_used);
+    cJSON_AddNumberToObject(mc, "rounds", r->rounds);
+    cJSON_AddNumberToObject(mc, "planes_violated_in_final_sample", r->planes_violated_final);
+    cJSON_AddNumberToObject(mc, "plane_samples", a->samples);
+    cJSON_AddStringToObject(mc, "ilp_solver", tg_ilp_solver_name(o->solver));
+    cJSON_AddStringToObject(mc, "ilp_status", tg_ilp_outcome_name(r->ilp_outcome));
+    cli_add_num(mc, "ilp_objective", r->objective);
+    cli_add_num(mc, "ilp_gap", r->gap);
+    cJSON_AddNumberToObject(mc, "ilp_time_limit", a->tlim);
+    cJSON_AddBoolToObject(mc, "greedy_incumbent", r->greedy_incumbent);
+    cJSON_AddBoolToObject(mc, "wall_guard_hit", r->wall_guard_hit);
+    cJSON_AddNumberToObject(mc, "seed", (double)a->seed);
+    cJSON_AddStringToObject(mc, "notes", r->notes);
+    return mc;
+}

@@ -1,0 +1,33 @@
+/* connect_args.h: the connectivity-finding options shared by `connect` and `design`. */
+#ifndef TG_CLI_CONNECT_ARGS_H
+#define TG_CLI_CONNECT_ARGS_H
+
+#include <stdint.h>
+
+#include "../connect.h"
+#include "../mesh.h"
+#include "../tg_json.h"
+
+typedef struct cli_connect_args {
+    const char *like, *sym, *odd, *solver, *collision;
+    int cloud, hops, knn, seeds, samples;
+    double mind, tlim;
+    uint64_t seed;
+} cli_connect_args;
+
+void cli_connect_args_init(cli_connect_args *a);
+/* 1 matched (and consumed), -1 bad value (printed), 0 not a connect option. */
+int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a);
+/* Validate the options into *o, read the input (and the collision mesh) into m/col,
+ * decimate for --seeds. 0 on success, else the exit code (the problem printed). On
+ * success the caller frees m and col (tg_mesh_free). */
+int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_mesh *m,
+                      tg_mesh *col, tg_mesh_report *rep, int *decimated_from,
+                      tg_connect_options *o);
+/* meta.connect: everything that determines the result and its figures (no timings). */
+cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh_report *rep,
+                        int decimated_from, const tg_connect_options *o,
+                        const tg_connect_result *r);
+void cli_add_num(cJSON *o, const char *k, double v);
+
+#endif

@@ -1,0 +1,408 @@
+/* design.c: see design.h. Paper Sec. 4 (pipeline) and 5.3 (connectivity revision). */
+#include "design.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tg_json.h"
+#include "util.h"
+
+void tg_design_options_default(tg_design_options *o)
+{
+    memset(o, 0, sizeof *o);
+    tg_connect_options_default(&o->connect);
+    o->max_revisions = 20;
+    o->seed = 1;
+}
+
+void tg_design_result_free(tg_design_result *r)
+{
+    if (!r)
+        return;
+    tg_structure_free(&r->structure);
+    memset(r, 0, sizeof *r);
+}
+
+typedef struct ctx {
+    const tg_design_options *o;
+    tg_design_result *r;
+    tg_error *err;
+} ctx;
+
+static void say(ctx *c, const char *stage, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void say(ctx *c, const char *stage, const char *fmt, ...)
+{
+    if (!c->o->progress)
+        return;
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    c->o->progress(c->o->progress_ctx, stage, msg);
+}
+
+static tg_formfind_options ff_options(const ctx *c)
+{
+    tg_formfind_options f = c->o->formfind;
+    f.interrupt = c->o->interrupt;
+    /* the stages' own progress goes through design's one display */
+    f.progress = NULL;
+    return f;
+}
+
+/* Form-find s (connectivity fixed); *stable and, when wanted, the result. */
+static tg_status formfind(ctx *c, const tg_structure *s, int *stable, tg_formfind_result *keep)
+{
+    tg_formfind_options f = ff_options(c);
+    tg_formfind_result fr;
+    tg_status st = tg_formfind(s, &f, &fr, c->err);
+    if (st)
+        return st;
+    *stable = fr.stable;
+    if (keep)
+        *keep = fr;
+    else
+        tg_formfind_result_free(&fr);
+    return TG_OK;
+}
+
+/* s with a dummy strut on each cable order[k], k >= removed (the first `removed` of the
+ * order have lost theirs). Pairs then appear as strut and cable: a bar (Sec. 5.3). */
+static tg_status with_dummies(const tg_structure *s, const int *order, int removed,
+                              tg_structure *out, tg_error *err)
+{
+    int extra = s->n_cables - removed;
+    tg_status st = tg_structure_alloc(out, s->n_nodes, s->n_struts + extra, s->n_cables, err);
+    if (st)
+        return st;
+    memcpy(out->nodes, s->nodes, sizeof(double) * 3 * (size_t)s->n_nodes);
+    memcpy(out->struts, s->struts, sizeof(tg_pair) * (size_t)s->n_struts);
+    memcpy(out->cables, s->cables, sizeof(tg_pair) * (size_t)s->n_cables);
+    for (int k = removed; k < s->n_cables; k++)
+        out->struts[s->n_struts + (k - removed)] = s->cables[order[k]];
+    return TG_OK;
+}
+
+/* One macro iteration: the cover set T_R (node pairs) for the failing structure s. */
+static tg_status revise_once(ctx *c, const tg_structure *s, uint64_t seed, tg_pair **cover,
+                             int *cover_len, int *hopeless)
+{
+    *cover = NULL;
+    *cover_len = 0;
+    *hopeless = 0;
+    int nc = s->n_cables;
+    int *order = malloc(sizeof(int) * (size_t)(nc > 0 ? nc : 1));
+    if (!order)
+        return tg_error_set(c->err, TG_ERR_NOMEM, "out of memory");
+    for (int k = 0; k < nc; k++)
+        order[k] = k;
+    tg_rng rng;
+    tg_rng_seed(&rng, seed);
+    for (int k = nc - 1; k > 0; k--) {
+        int j = (int)tg_rng_below(&rng, (uint64_t)k + 1);
+        int t = order[k];
+        order[k] = order[j];
+        order[j] = t;
+    }
+    tg_structure t = {0};
+    int stable = 0;
+    /* all dummies in place: the graph as bars */
+    tg_status st = with_dummies(s, order, 0, &t, c->err);
+    if (!st)
+        st = formfind(c, &t, &stable, NULL);
+    c->r->revision_formfinds++;
+    if (st)
+        goto done;
+    if (!stable) {
+        *hopeless = 1;
+        goto done;
+    }
+    /* bisection: lo removed -> stable, hi removed -> fails (hi = nc: the failed choice) */
+    int lo = 0, hi = nc;
+    while (hi - lo > 1) {
+        if (c->o->interrupt && *c->o->interrupt) {
+            st = tg_error_set(c->err, TG_ERR_INTERRUPTED, "connectivity revision interrupted");
+            goto done;
+        }
+        int mid = lo + (hi - lo) / 2;
+        if ((st = with_dummies(s, order, mid, &t, c->err)) || (st = formfind(c, &t, &stable, NULL)))
+            goto done;
+        c->r->revision_formfinds++;
+        if (stable)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    *cover = malloc(sizeof(tg_pair) * (size_t)hi);
+    if (!*cover) {
+        st = tg_error_set(c->err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int k = 0; k < hi; k++)
+        (*cover)[k] = s->cables[order[k]];
+    *cover_len = hi;
+done:
+    tg_structure_free(&t);
+    free(order);
+    return st;
+}
+
+tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_result *r,
+                    tg_error *err)
+{
+    memset(r, 0, sizeof *r);
+    tg_design_options def;
+    if (!opt) {
+        tg_design_options_default(&def);
+        opt = &def;
+    }
+    ctx c = {opt, r, err};
+    double t_start = tg_now();
+    int max_rev = opt->max_revisions > 0 ? opt->max_revisions : 20;
+    int *cstart = malloc(sizeof(int) * (size_t)(max_rev + 2));
+    tg_pair *cpairs = NULL;
+    int ncov = 0, npairs = 0;
+    tg_connect_result cr = {0};
+    tg_formfind_result fr = {0};
+    int have_fr = 0;
+    tg_status st = TG_OK;
+    if (!cstart)
+        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    cstart[0] = 0;
+    uint64_t rev_seed = opt->seed;
+    for (int macro = 0;; macro++) {
+        tg_connect_options co = opt->connect;
+        co.interrupt = opt->interrupt;
+        co.n_covers = ncov;
+        co.cover_start = cstart;
+        co.cover_pairs = cpairs;
+        double t0 = tg_now();
+        tg_connect_result_free(&cr);
+        say(&c, "connect", "macro iteration %d: strut ILP with %d revision constraint(s)", macro,
+            ncov);
+        if ((st = tg_connect(in, &co, &cr, err)))
+            goto done;
+        r->seconds_connect += tg_now() - t0;
+        if (!cr.feasible) {
+            r->failed_stage = macro == 0 ? "connect" : "revise";
+            snprintf(r->why, sizeof r->why, "%s%.700s",
+                     macro == 0 ? "no admissible strut assignment: "
+                                : "after revision constraints none remains: ",
+                     cr.why);
+            goto done;
+        }
+        say(&c, "connect", "%d seeds, %d edges, %d struts, %d cables, ILP gap %.3g", cr.n_seeds,
+            cr.edges_kept, cr.structure.n_struts, cr.structure.n_cables, cr.gap);
+        t0 = tg_now();
+        if (have_fr)
+            tg_formfind_result_free(&fr);
+        tg_formfind_options fo = ff_options(&c);
+        if ((st = tg_formfind(&cr.structure, &fo, &fr, err)))
+            goto done;
+        have_fr = 1;
+        r->seconds_formfind += tg_now() - t0;
+        say(&c, "formfind", "%s after %d iterations (Delta %.4f of the diagonal, %s)",
+            fr.stable ? "stable" : "failed", fr.iterations, fr.Delta,
+            tg_formfind_reason_name(fr.reason));
+        if (fr.stable)
+            break;
+        if (fr.reason == TG_FF_TOO_FEW_MEMBERS || fr.reason == TG_FF_LOW_DEGREE) {
+            r->failed_stage = "formfind";
+            snprintf(r->why, sizeof r->why,
+                     "form-finding cannot succeed: %s (%d members, at least %d needed; node %d "
+                     "has %d); use a larger --hops or --knn",
+                     tg_formfind_reason_name(fr.reason), fr.n_members, fr.min_members,
+                     fr.low_degree_node, fr.low_degree);
+            goto done;
+        }
+        if (macro >= max_rev) {
+            r->failed_stage = "revise";
+            snprintf(r->why, sizeof r->why,
+                     "form-finding failed (%s) and %d connectivity revisions did not find a "
+                     "strut choice that form-finds within the tolerance; raise --max-revisions "
+                     "or --tolerance",
+                     tg_formfind_reason_name(fr.reason), max_rev);
+            goto done;
+        }
+        t0 = tg_now();
+        tg_pair *cover = NULL;
+        int clen = 0, hopeless = 0;
+        st = revise_once(&c, &cr.structure, rev_seed, &cover, &clen, &hopeless);
+        rev_seed = rev_seed * 6364136223846793005ULL + 1442695040888963407ULL;
+        r->seconds_revise += tg_now() - t0;
+        if (st)
+            goto done;
+        if (hopeless) {
+            r->failed_stage = "revise";
+            snprintf(r->why, sizeof r->why,
+                     "form-finding failed (%s), and even the bare graph with every edge a bar "
+                     "cannot be made first-order rigid within the tolerance: no strut choice "
+                     "can; use a larger --hops or --knn",
+                     tg_formfind_reason_name(fr.reason));
+            goto done;
+        }
+        tg_pair *np = realloc(cpairs, sizeof(tg_pair) * (size_t)(npairs + clen + 1));
+        if (!np) {
+            free(cover);
+            st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+            goto done;
+        }
+        cpairs = np;
+        memcpy(cpairs + npairs, cover, sizeof(tg_pair) * (size_t)clen);
+        free(cover);
+        npairs += clen;
+        cstart[++ncov] = npairs;
+        if (r->revisions < 64)
+            r->cover_sizes[r->revisions] = clen;
+        r->revisions++;
+        say(&c, "revise", "macro iteration %d: %d of %d dummy struts removed before "
+            "form-finding failed; Eq. 7 constraint over them added (%d probes so far)",
+            macro + 1, clen, cr.structure.n_cables, r->revision_formfinds);
+    }
+    r->seeds = cr.n_seeds;
+    r->edges_kept = cr.edges_kept;
+    r->struts = cr.structure.n_struts;
+    r->cables_connect = cr.structure.n_cables;
+    r->ilp_gap = cr.gap;
+    r->formfind_iterations = fr.iterations;
+    r->delta = fr.delta;
+    r->Delta = fr.Delta;
+    /* simplification */
+    tg_structure *final = &fr.shape;
+    tg_simplify_result sr = {0};
+    int have_sr = 0;
+    if (!opt->no_simplify) {
+        double t0 = tg_now();
+        tg_simplify_options so = opt->simplify;
+        so.interrupt = opt->interrupt;
+        so.progress = NULL;
+        say(&c, "simplify", "removing redundant cables (%d cables)", fr.shape.n_cables);
+        if ((st = tg_simplify(&fr.shape, &so, &sr, err)))
+            goto done;
+        have_sr = 1;
+        final = &sr.shape;
+        r->seconds_simplify = tg_now() - t0;
+        say(&c, "simplify", "%d -> %d cables (%d LP solves)", sr.cables_before, sr.cables_after,
+            sr.lp_solves);
+    }
+    r->cables_final = final->n_cables;
+    /* the verdict of record */
+    {
+        double t0 = tg_now();
+        tg_stability chk;
+        tg_stability_options ko = {0};
+        ko.seed = opt->seed;
+        ko.interrupt = opt->interrupt;
+        st = tg_stability_check(final, &ko, &chk, err);
+        if (st) {
+            if (have_sr)
+                tg_simplify_result_free(&sr);
+            goto done;
+        }
+        r->cls = chk.cls;
+        r->stable = chk.rigid || chk.prestress_stable;
+        if (!r->stable) {
+            r->failed_stage = "check";
+            snprintf(r->why, sizeof r->why, "the final design failed the stability check (%s)",
+                     tg_stability_class_name(chk.cls));
+        }
+        tg_stability_free(&chk);
+        r->seconds_check = tg_now() - t0;
+        say(&c, "check", "%s", tg_stability_class_name(r->cls));
+    }
+    st = tg_structure_copy(&r->structure, final, err);
+    if (!st && cr.structure.meta)
+        free(r->structure.meta), r->structure.meta = NULL;
+    if (have_sr) {
+        char *m = tg_simplify_meta_json(&sr, &opt->simplify);
+        if (!st && m)
+            st = tg_structure_meta_set(&r->structure, "simplify", m, err);
+        free(m);
+        tg_simplify_result_free(&sr);
+    }
+    if (!st) {
+        char *m = tg_formfind_meta_json(&fr, &opt->formfind);
+        if (m)
+            st = tg_structure_meta_set(&r->structure, "formfind", m, err);
+        free(m);
+    }
+done:
+    if (r->failed_stage && !r->structure.nodes && st == TG_OK) {
+        /* keep the last shape reached so the caller can show or keep it */
+        const tg_structure *last = have_fr ? &fr.shape : cr.structure.nodes ? &cr.structure : NULL;
+        if (last)
+            st = tg_structure_copy(&r->structure, last, err);
+    }
+    r->seconds_total = tg_now() - t_start;
+    if (have_fr)
+        tg_formfind_result_free(&fr);
+    tg_connect_result_free(&cr);
+    free(cstart);
+    free(cpairs);
+    return st;
+}
+
+static const char *like_name(tg_likelihood l) { return tg_likelihood_name(l); }
+
+char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
+{
+    cJSON *m = cJSON_CreateObject();
+    if (!m)
+        return NULL;
+    cJSON *p = cJSON_AddObjectToObject(m, "parameters");
+    const tg_connect_options *co = &o->connect;
+    cJSON_AddStringToObject(p, "input_kind", co->cloud ? "point cloud" : "mesh");
+    cJSON_AddNumberToObject(p, "hops", co->hops);
+    cJSON_AddNumberToObject(p, "knn", co->knn);
+    cJSON_AddStringToObject(p, "likelihood", like_name(co->likelihood));
+    cJSON_AddNumberToObject(p, "min_strut_distance", co->min_strut_distance);
+    cJSON_AddStringToObject(p, "ilp_solver", tg_ilp_solver_name(co->solver));
+    cJSON_AddNumberToObject(p, "ilp_time_limit", co->time_limit);
+    cJSON_AddNumberToObject(p, "connect_seed", (double)co->seed);
+    cJSON_AddNumberToObject(p, "tolerance", o->formfind.tolerance > 0 ? o->formfind.tolerance : 0.2);
+    cJSON_AddNumberToObject(p, "step", o->formfind.step > 0 ? o->formfind.step : 0.002);
+    cJSON_AddNumberToObject(p, "samples", o->formfind.samples > 0 ? o->formfind.samples : 4);
+    cJSON_AddNumberToObject(p, "formfind_seed", (double)o->formfind.seed);
+    cJSON_AddBoolToObject(p, "affine", !o->formfind.no_affine);
+    cJSON_AddStringToObject(p, "simplify_criterion",
+                            o->no_simplify ? "none"
+                            : o->simplify.criterion == TG_SIMPLIFY_PRESTRESS ? "prestress"
+                                                                             : "rigid");
+    cJSON_AddNumberToObject(p, "simplify_seed", (double)o->simplify.seed);
+    cJSON_AddNumberToObject(p, "max_revisions", o->max_revisions > 0 ? o->max_revisions : 20);
+    cJSON_AddNumberToObject(p, "seed", (double)o->seed);
+    cJSON_AddBoolToObject(m, "stable", r->stable);
+    if (r->failed_stage) {
+        cJSON_AddStringToObject(m, "failed_stage", r->failed_stage);
+        cJSON_AddStringToObject(m, "why", r->why);
+    }
+    cJSON_AddStringToObject(m, "stability_class", tg_stability_class_name(r->cls));
+    cJSON_AddNumberToObject(m, "seeds", r->seeds);
+    cJSON_AddNumberToObject(m, "edges", r->edges_kept);
+    cJSON_AddNumberToObject(m, "struts", r->struts);
+    cJSON_AddNumberToObject(m, "cables_connect", r->cables_connect);
+    cJSON_AddNumberToObject(m, "cables_final", r->cables_final);
+    cJSON_AddNumberToObject(m, "ilp_gap", isfinite(r->ilp_gap) ? r->ilp_gap : -1);
+    cJSON_AddNumberToObject(m, "formfind_iterations", r->formfind_iterations);
+    cJSON_AddNumberToObject(m, "delta", r->delta);
+    cJSON_AddNumberToObject(m, "Delta", r->Delta);
+    cJSON_AddNumberToObject(m, "revisions", r->revisions);
+    cJSON_AddNumberToObject(m, "revision_formfinds", r->revision_formfinds);
+    cJSON *cs = cJSON_AddArrayToObject(m, "revision_cover_sizes");
+    for (int k = 0; k < r->revisions && k < 64; k++)
+        cJSON_AddItemToArray(cs, cJSON_CreateNumber(r->cover_sizes[k]));
+    cJSON *sec = cJSON_AddObjectToObject(m, "seconds");
+    cJSON_AddNumberToObject(sec, "connect", r->seconds_connect);
+    cJSON_AddNumberToObject(sec, "formfind", r->seconds_formfind);
+    cJSON_AddNumberToObject(sec, "revise", r->seconds_revise);
+    cJSON_AddNumberToObject(sec, "simplify", r->seconds_simplify);
+    cJSON_AddNumberToObject(sec, "check", r->seconds_check);
+    cJSON_AddNumberToObject(sec, "total", r->seconds_total);
+    char *t = tg_json_print(m);
+    cJSON_Delete(m);
+    return t;
+}

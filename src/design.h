@@ -1,0 +1,76 @@
+/* design.h: the whole pipeline of paper Sec. 4: connectivity finding (Sec. 5.1) ->
+ * form-finding (Sec. 5.3), with connectivity revision when it fails (Sec. 5.3) ->
+ * simplification (Sec. 5.5).
+ *
+ * In:  a mesh or point cloud (tg_mesh, as tg_connect takes it) and tg_design_options (the
+ *      options of every stage; valid when set by tg_design_options_default).
+ * Out: tg_design_result: the final structure (owned by the result; tg_design_result_free),
+ *      the verdict (stable, or the stage that failed and why) and the figures of every
+ *      stage. "No stable design" is an answer (TG_OK, stable = 0), not a failure.
+ *
+ * Connectivity revision, macro iteration m (Sec. 5.3): the strut choice T failed to
+ * form-find. Every cable gets a coincident dummy strut (cable + strut on one pair = a
+ * bar), which is trivially rigid when the graph is; dummies are removed in a seeded random
+ * order, and the shortest prefix T_R of that order whose removal makes form-finding fail
+ * becomes the ILP constraint of Eq. 7: sum_{e in T_R} v_e >= 1. The paper removes the
+ * dummies one at a time with a form-finding step each; here the failing prefix is found by
+ * bisection on its length (each probe form-finds from P_0), about log2 |C| form-findings
+ * per macro iteration instead of up to |C|. The same guarantee holds: the probe with T_R
+ * removed failed and the one with T_R minus its last member succeeded, so the constraint
+ * excludes the failing choice. When even all dummies in place (the bare graph as bars)
+ * cannot be made rigid, no strut choice can help and revision stops with that reason.
+ */
+#ifndef TG_DESIGN_H
+#define TG_DESIGN_H
+
+#include <stdint.h>
+#include "connect.h"
+#include "formfind.h"
+#include "simplify.h"
+#include "stability.h"
+
+typedef struct tg_design_options {
+    tg_connect_options connect;
+    tg_formfind_options formfind;
+    tg_simplify_options simplify;
+    int max_revisions; /* macro iterations of the revision, default 20 */
+    int no_simplify;
+    uint64_t seed; /* the revision's removal order (the stages keep their own seeds) */
+    tg_interrupt_flag *interrupt;
+    /* stage: "connect", "formfind", "revise", "simplify", "check"; the library never prints */
+    void (*progress)(void *ctx, const char *stage, const char *message);
+    void *progress_ctx;
+} tg_design_options;
+
+void tg_design_options_default(tg_design_options *o);
+
+typedef struct tg_design_result {
+    int stable;
+    const char *failed_stage; /* NULL on success: "connect", "formfind", "revise" */
+    char why[768];
+    tg_structure structure; /* the final design (on failure: the last shape reached) */
+    /* connect (of the accepted strut choice) */
+    int seeds, edges_kept, struts, cables_connect;
+    double ilp_gap;
+    /* form-finding of the accepted choice */
+    int formfind_iterations;
+    double delta, Delta;
+    /* revision */
+    int revisions;          /* macro iterations done */
+    int revision_formfinds; /* probes over all macro iterations */
+    int cover_sizes[64];    /* |T_R| of the first 64 macro iterations */
+    /* simplification */
+    int cables_final;
+    tg_stability_class cls;
+    double seconds_connect, seconds_formfind, seconds_revise, seconds_simplify, seconds_check;
+    double seconds_total;
+} tg_design_result;
+
+tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_result *out,
+                    tg_error *err);
+void tg_design_result_free(tg_design_result *r);
+
+/* meta.design as JSON text (malloc'd): every parameter, the seeds and the figures. */
+char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *opt);
+
+#endif
