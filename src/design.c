@@ -23,6 +23,7 @@ void tg_design_result_free(tg_design_result *r)
     if (!r)
         return;
     tg_structure_free(&r->structure);
+    tg_connect_result_free(&r->connect);
     memset(r, 0, sizeof *r);
 }
 
@@ -162,7 +163,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
     }
     ctx c = {opt, r, err};
     double t_start = tg_now();
-    int max_rev = opt->max_revisions > 0 ? opt->max_revisions : 20;
+    int max_rev = opt->max_revisions < 0 ? 0 : opt->max_revisions > 0 ? opt->max_revisions : 20;
     int *cstart = malloc(sizeof(int) * (size_t)(max_rev + 2));
     tg_pair *cpairs = NULL;
     int ncov = 0, npairs = 0;
@@ -315,8 +316,12 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         say(&c, "check", "%s", tg_stability_class_name(r->cls));
     }
     st = tg_structure_copy(&r->structure, final, err);
-    if (!st && cr.structure.meta)
-        free(r->structure.meta), r->structure.meta = NULL;
+    if (!st) {
+        /* meta is rebuilt by stage: formfind and simplify here, connect and design by the
+         * caller, which knows the input */
+        free(r->structure.meta);
+        r->structure.meta = NULL;
+    }
     if (have_sr) {
         char *m = tg_simplify_meta_json(&sr, &opt->simplify);
         if (!st && m)
@@ -340,7 +345,7 @@ done:
     r->seconds_total = tg_now() - t_start;
     if (have_fr)
         tg_formfind_result_free(&fr);
-    tg_connect_result_free(&cr);
+    r->connect = cr; /* ownership moves to the result */
     free(cstart);
     free(cpairs);
     return st;

@@ -33,7 +33,7 @@ typedef struct tg_design_options {
     tg_connect_options connect;
     tg_formfind_options formfind;
     tg_simplify_options simplify;
-    int max_revisions; /* macro iterations of the revision, default 20 */
+    int max_revisions; /* macro iterations of the revision: 0 = 20, < 0 = none */
     int no_simplify;
     uint64_t seed; /* the revision's removal order (the stages keep their own seeds) */
     tg_interrupt_flag *interrupt;
@@ -64,6 +64,8 @@ typedef struct tg_design_result {
     tg_stability_class cls;
     double seconds_connect, seconds_formfind, seconds_revise, seconds_simplify, seconds_check;
     double seconds_total;
+    /* the connectivity result of the accepted (or last) strut choice, owned */
+    tg_connect_result connect;
 } tg_design_result;
 
 tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_result *out,

@@ -10,6 +10,8 @@ int cmd_fab(int argc, char **argv);
 void cmd_fab_usage(void);
 int cmd_connect(int argc, char **argv);
 void cmd_connect_usage(void);
+int cmd_design(int argc, char **argv);
+void cmd_design_usage(void);
 int cmd_gen(int argc, char **argv);
 void cmd_gen_usage(void);
 int cmd_formfind(int argc, char **argv);
@@ -24,6 +26,8 @@ static const cli_cmd commands[] = {
      cmd_fab_usage},
     {"connect", "find an initial strut/cable connectivity from a mesh or point cloud (Sec. 5.1)",
      cmd_connect, cmd_connect_usage},
+    {"design", "the whole pipeline: connect, form-find (with revision), simplify (Sec. 4)",
+     cmd_design, cmd_design_usage},
     {"gen", "generate a classic structure (prism, icosahedron) or a random test one", cmd_gen,
      cmd_gen_usage},
     {"formfind", "move the nodes until the structure is first-order rigid (Sec. 5.3)",

@@ -1,0 +1,197 @@
+/* cmd_design.c: `tensegrity design INPUT -o OUT.json` - the whole pipeline of Sec. 4:
+ * connect -> form-find (-> connectivity revision) -> simplify. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../design.h"
+#include "../tg_json.h"
+#include "cli.h"
+#include "connect_args.h"
+
+void cmd_design_usage(void)
+{
+    puts("usage: tensegrity design INPUT -o OUT.json [options] [--seed N] [--json] [-q]\n"
+         "The whole pipeline (paper Sec. 4): connectivity finding (Sec. 5.1), form-finding\n"
+         "(Sec. 5.3) with connectivity revision when it fails, simplification (Sec. 5.5).\n"
+         "Connectivity options (as `tensegrity connect`): --hops H, --knn K, --cloud,\n"
+         "  --collision MESH, --seeds N, --likelihood L, --min-strut-distance D,\n"
+         "  --symmetry S, --odd drop|split, --ilp-solver cbc|glpk, --ilp-time-limit T,\n"
+         "  --plane-samples N\n"
+         "Form-finding options (as `tensegrity formfind`): --tolerance 0.2, --step 0.002,\n"
+         "  --samples 4, --max-iterations N, --no-affine\n"
+         "Revision: --max-revisions N (default 20)\n"
+         "Simplification: --simplify-criterion rigid|prestress (default rigid), --no-batch,\n"
+         "  --no-simplify\n"
+         "--seed N seeds every stage (default 1); --keep-failed writes the last shape when no\n"
+         "stable design is found (meta.design.stable = false).\n"
+         "Exit 0 stable design written, 1 no stable design found (the stage and why are\n"
+         "printed), 2 invalid input, 130 interrupted.");
+}
+
+typedef struct pctx {
+    int quiet;
+} pctx;
+
+static void on_progress(void *ctx, const char *stage, const char *msg)
+{
+    pctx *p = ctx;
+    cli_progress(p->quiet, "design: %-8s %s", stage, msg);
+}
+
+int cmd_design(int argc, char **argv)
+{
+    const char *in = NULL, *out = NULL, *crit = "rigid";
+    int json = 0, quiet = 0, keep_failed = 0, no_affine = 0, no_batch = 0, no_simplify = 0;
+    int samples = 4, max_it = 0, max_rev = 20;
+    double tol = 0.2, step = 0.002;
+    cli_connect_args a;
+    cli_connect_args_init(&a);
+    for (int i = 1; i < argc; i++) {
+        int r;
+        if ((r = cli_string(argc, argv, &i, "-o", &out)) ||
+            (r = cli_connect_arg(argc, argv, &i, &a)) ||
+            (r = cli_double(argc, argv, &i, "--tolerance", &tol)) ||
+            (r = cli_double(argc, argv, &i, "--step", &step)) ||
+            (r = cli_int(argc, argv, &i, "--samples", &samples)) ||
+            (r = cli_int(argc, argv, &i, "--max-iterations", &max_it)) ||
+            (r = cli_int(argc, argv, &i, "--max-revisions", &max_rev)) ||
+            (r = cli_string(argc, argv, &i, "--simplify-criterion", &crit)) ||
+            (r = cli_flag(argv, &i, "--no-affine", &no_affine)) ||
+            (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
+            (r = cli_flag(argv, &i, "--no-simplify", &no_simplify)) ||
+            (r = cli_flag(argv, &i, "--keep-failed", &keep_failed)) ||
+            (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
+            if (r < 0)
+                return EXIT_BAD;
+            continue;
+        }
+        if (argv[i][0] == '-' && argv[i][1]) {
+            cli_error("design: unknown option %s (see tensegrity help design)", argv[i]);
+            return EXIT_BAD;
+        }
+        if (in) {
+            cli_error("design: one input file expected, got '%s' and '%s'", in, argv[i]);
+            return EXIT_BAD;
+        }
+        in = argv[i];
+    }
+    if (!in || !out) {
+        cli_error("design: %s", !in ? "no input mesh or point cloud given"
+                                    : "no output given (-o OUT.json)");
+        return EXIT_BAD;
+    }
+    if (!(tol > 0) || !(step > 0) || step > tol || tol > 10) {
+        cli_error("design: need 0 < --step <= --tolerance <= 10 (got step %g, tolerance %g)",
+                  step, tol);
+        return EXIT_BAD;
+    }
+    if (samples < 1 || samples > 1000 || max_it < 0 || max_rev < 0 || max_rev > 1000) {
+        cli_error("design: out of range: --samples 1..1000, --max-iterations >= 0, "
+                  "--max-revisions 0..1000");
+        return EXIT_BAD;
+    }
+    if (strcmp(crit, "rigid") && strcmp(crit, "prestress")) {
+        cli_error("design: --simplify-criterion must be rigid or prestress (got '%s')", crit);
+        return EXIT_BAD;
+    }
+    tg_design_options o;
+    tg_design_options_default(&o);
+    tg_mesh m = {0}, col = {0};
+    tg_mesh_report rep;
+    int decimated_from = 0;
+    int rc = cli_connect_setup(&a, in, quiet, &m, &col, &rep, &decimated_from, &o.connect);
+    if (rc)
+        return rc;
+    o.formfind.tolerance = tol;
+    o.formfind.step = step;
+    o.formfind.samples = samples;
+    o.formfind.max_iterations = max_it;
+    o.formfind.no_affine = no_affine;
+    o.formfind.seed = a.seed;
+    o.simplify.criterion = !strcmp(crit, "prestress") ? TG_SIMPLIFY_PRESTRESS : TG_SIMPLIFY_RIGID;
+    o.simplify.no_batch = no_batch;
+    o.simplify.seed = a.seed;
+    o.no_simplify = no_simplify;
+    o.max_revisions = max_rev > 0 ? max_rev : 0;
+    if (max_rev == 0)
+        o.max_revisions = -1; /* explicit 0: no revision at all */
+    o.seed = a.seed;
+    o.interrupt = &cli_interrupted;
+    pctx pc = {quiet};
+    o.progress = on_progress;
+    o.progress_ctx = &pc;
+
+    tg_error err = {0};
+    tg_design_result r;
+    tg_status st = tg_design(&m, &o, &r, &err);
+    if (st) {
+        tg_mesh_free(&m);
+        tg_mesh_free(&col);
+        return cli_fail(&err);
+    }
+    if (r.connect.notes[0])
+        cli_warn("%s", r.connect.notes);
+    rc = 0;
+    if (!r.stable) {
+        cli_error("design: no stable design found: stage %s: %s",
+                  r.failed_stage ? r.failed_stage : "?", r.why);
+        /* an infeasible strut ILP is an input problem, as for `connect` */
+        rc = r.failed_stage && !strcmp(r.failed_stage, "connect") ? EXIT_BAD : EXIT_NO;
+    }
+    char *dm = tg_design_meta_json(&r, &o);
+    cJSON *cm = r.connect.structure.nodes
+                    ? cli_connect_meta(&a, in, &rep, decimated_from, &o.connect, &r.connect)
+                    : NULL;
+    char *cmt = cm ? tg_json_print(cm) : NULL;
+    int written = 0;
+    if (r.structure.nodes && (r.stable || keep_failed)) {
+        if (!dm || (cmt && tg_structure_meta_set(&r.structure, "connect", cmt, &err)) ||
+            tg_structure_meta_set(&r.structure, "design", dm, &err) ||
+            tg_structure_write(&r.structure, out, &err)) {
+            if (!dm)
+                tg_error_set(&err, TG_ERR_NOMEM, "design: out of memory");
+            rc = cli_fail(&err);
+        } else {
+            written = 1;
+        }
+    }
+    if (json) {
+        cJSON *j = cJSON_Parse(dm ? dm : "{}");
+        if (j) {
+            cJSON_AddStringToObject(j, "input", in);
+            cJSON_AddStringToObject(j, "output", written ? out : "");
+            cJSON_AddBoolToObject(j, "written", written);
+            char *t = cJSON_Print(j);
+            if (t)
+                puts(t);
+            free(t);
+            cJSON_Delete(j);
+        }
+    } else if (!quiet || written) {
+        printf("design %s: %s\n", in, r.stable ? "stable" : "NO STABLE DESIGN");
+        printf("  seeds %d, graph edges %d, struts %d\n", r.seeds, r.edges_kept, r.struts);
+        printf("  cables %d after connect -> %d after simplification\n", r.cables_connect,
+               r.cables_final);
+        printf("  form-finding: %d iterations, delta %.4f, Delta %.4f (of the diagonal; "
+               "tolerance %g)\n",
+               r.formfind_iterations, r.delta, r.Delta, tol);
+        printf("  connectivity revisions: %d (%d form-finding probes)\n", r.revisions,
+               r.revision_formfinds);
+        printf("  stability class: %s\n", tg_stability_class_name(r.cls));
+        printf("  seconds: connect %.2f, formfind %.2f, revise %.2f, simplify %.2f, check %.2f, "
+               "total %.2f\n",
+               r.seconds_connect, r.seconds_formfind, r.seconds_revise, r.seconds_simplify,
+               r.seconds_check, r.seconds_total);
+        if (written)
+            printf("  written: %s%s\n", out, r.stable ? "" : " (meta.design.stable = false)");
+    }
+    free(dm);
+    free(cmt);
+    cJSON_Delete(cm);
+    tg_design_result_free(&r);
+    tg_mesh_free(&m);
+    tg_mesh_free(&col);
+    return rc;
+}
