@@ -71,24 +71,73 @@ static tg_status formfind(ctx *c, const tg_structure *s, int *stable, tg_formfin
     return TG_OK;
 }
 
-/* s with a dummy strut on each cable order[k], k >= removed (the first `removed` of the
- * order have lost theirs). Pairs then appear as strut and cable: a bar (Sec. 5.3). */
-static tg_status with_dummies(const tg_structure *s, const int *order, int removed,
+/* s with a dummy strut on every cable k with !removed[k]. A pair then appears as strut
+ * and cable: a bar (Sec. 5.3). */
+static tg_status with_dummies(const tg_structure *s, const unsigned char *removed,
                               tg_structure *out, tg_error *err)
 {
-    int extra = s->n_cables - removed;
+    int extra = 0;
+    for (int k = 0; k < s->n_cables; k++)
+        extra += !removed[k];
     tg_status st = tg_structure_alloc(out, s->n_nodes, s->n_struts + extra, s->n_cables, err);
     if (st)
         return st;
     memcpy(out->nodes, s->nodes, sizeof(double) * 3 * (size_t)s->n_nodes);
     memcpy(out->struts, s->struts, sizeof(tg_pair) * (size_t)s->n_struts);
     memcpy(out->cables, s->cables, sizeof(tg_pair) * (size_t)s->n_cables);
-    for (int k = removed; k < s->n_cables; k++)
-        out->struts[s->n_struts + (k - removed)] = s->cables[order[k]];
+    int q = s->n_struts;
+    for (int k = 0; k < s->n_cables; k++)
+        if (!removed[k])
+            out->struts[q++] = s->cables[k];
     return TG_OK;
 }
 
-/* One macro iteration: the cover set T_R (node pairs) for the failing structure s. */
+/* Form-find s with the dummies of order[0..len-1] removed; a solver failure on these
+ * degenerate bar-heavy probes counts as "not stable" (conservative). */
+static tg_status probe(ctx *c, const tg_structure *s, const int *order, int len,
+                       unsigned char *mask, int *stable)
+{
+    memset(mask, 0, (size_t)s->n_cables);
+    for (int k = 0; k < len; k++)
+        mask[order[k]] = 1;
+    tg_structure t = {0};
+    tg_status st = with_dummies(s, mask, &t, c->err);
+    if (!st)
+        st = formfind(c, &t, stable, NULL);
+    tg_structure_free(&t);
+    c->r->revision_formfinds++;
+    if (st == TG_ERR_SOLVER || st == TG_ERR_LIMIT) {
+        *stable = 0;
+        st = TG_OK;
+    }
+    return st;
+}
+
+/* Bisection: order[0..lo-1] removed is stable, order[0..hi-1] removed fails; returns the
+ * shortest failing prefix length. */
+static tg_status bisect(ctx *c, const tg_structure *s, const int *order, int lo, int hi,
+                        unsigned char *mask, int *out)
+{
+    while (hi - lo > 1) {
+        if (c->o->interrupt && *c->o->interrupt)
+            return tg_error_set(c->err, TG_ERR_INTERRUPTED, "connectivity revision interrupted");
+        int mid = lo + (hi - lo) / 2, stable = 0;
+        tg_status st = probe(c, s, order, mid, mask, &stable);
+        if (st)
+            return st;
+        if (stable)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    *out = hi;
+    return TG_OK;
+}
+
+/* One macro iteration: the cover set T_R (node pairs) for the failing structure s: the
+ * shortest failing prefix of a seeded random removal order (design.h). (Shrinking it to a
+ * small critical core in the manner of QuickXplain was tried: on the shipped examples no
+ * core of <= 8 dummies failed on its own, at 10x the probes, so it was not kept.) */
 static tg_status revise_once(ctx *c, const tg_structure *s, uint64_t seed, tg_pair **cover,
                              int *cover_len, int *hopeless)
 {
@@ -97,8 +146,12 @@ static tg_status revise_once(ctx *c, const tg_structure *s, uint64_t seed, tg_pa
     *hopeless = 0;
     int nc = s->n_cables;
     int *order = malloc(sizeof(int) * (size_t)(nc > 0 ? nc : 1));
-    if (!order)
-        return tg_error_set(c->err, TG_ERR_NOMEM, "out of memory");
+    unsigned char *mask = malloc((size_t)(nc > 0 ? nc : 1));
+    tg_status st = TG_OK;
+    if (!order || !mask) {
+        st = tg_error_set(c->err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
     for (int k = 0; k < nc; k++)
         order[k] = k;
     tg_rng rng;
@@ -109,46 +162,29 @@ static tg_status revise_once(ctx *c, const tg_structure *s, uint64_t seed, tg_pa
         order[k] = order[j];
         order[j] = t;
     }
-    tg_structure t = {0};
     int stable = 0;
     /* all dummies in place: the graph as bars */
-    tg_status st = with_dummies(s, order, 0, &t, c->err);
-    if (!st)
-        st = formfind(c, &t, &stable, NULL);
-    c->r->revision_formfinds++;
-    if (st)
+    if ((st = probe(c, s, order, 0, mask, &stable)))
         goto done;
     if (!stable) {
         *hopeless = 1;
         goto done;
     }
-    /* bisection: lo removed -> stable, hi removed -> fails (hi = nc: the failed choice) */
-    int lo = 0, hi = nc;
-    while (hi - lo > 1) {
-        if (c->o->interrupt && *c->o->interrupt) {
-            st = tg_error_set(c->err, TG_ERR_INTERRUPTED, "connectivity revision interrupted");
-            goto done;
-        }
-        int mid = lo + (hi - lo) / 2;
-        if ((st = with_dummies(s, order, mid, &t, c->err)) || (st = formfind(c, &t, &stable, NULL)))
-            goto done;
-        c->r->revision_formfinds++;
-        if (stable)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    *cover = malloc(sizeof(tg_pair) * (size_t)hi);
+    int len = 0; /* shortest failing prefix (nc removed: the failed choice itself) */
+    if ((st = bisect(c, s, order, 0, nc, mask, &len)))
+        goto done;
+    int n = len;
+    *cover = malloc(sizeof(tg_pair) * (size_t)(n > 0 ? n : 1));
     if (!*cover) {
         st = tg_error_set(c->err, TG_ERR_NOMEM, "out of memory");
         goto done;
     }
-    for (int k = 0; k < hi; k++)
+    for (int k = 0; k < n; k++)
         (*cover)[k] = s->cables[order[k]];
-    *cover_len = hi;
+    *cover_len = n;
 done:
-    tg_structure_free(&t);
     free(order);
+    free(mask);
     return st;
 }
 
