@@ -5,7 +5,8 @@
 # 4 samples), then simplified. Prints, per size: iterations, LP solves, seconds, the time
 # per iteration against the LP time of that iteration (target: <= LP + 10 %), the same
 # with a fresh LP per iteration (--rebuild-lp, sizes <= 84) and the simplification counts.
-# BENCH_SIZES overrides the sizes (default "30 84 240").
+# BENCH_SIZES overrides the sizes (default "30 84 240"). Simplification runs on sizes <= 84
+# only (240 nodes takes ~5 min with --no-batch, longer batched) unless BENCH_SIMPLIFY_ALL=1.
 B=${1:-build}
 TG="$B/tensegrity"
 W=$(mktemp -d)
@@ -34,6 +35,7 @@ echo "simplify --criterion rigid (the form-found structures above)"
 printf "%6s %8s %8s %6s %6s %9s %9s %9s %6s\n" nodes batch before after tests lp_solves seconds "ms/LP" cold
 for n in $sizes; do
     [ -s "$W/f$n.json" ] || continue
+    [ "$n" -le 84 ] || [ "${BENCH_SIMPLIFY_ALL:-0}" = 1 ] || { echo "$n: skipped (BENCH_SIMPLIFY_ALL=1)"; continue; }
     for b in "" --no-batch; do
         "$TG" simplify "$W/f$n.json" -o "$W/s.json" -q --json $b > "$W/sj.json" 2>/dev/null || continue
         jq -r --arg n $n --arg b "${b:-adaptive}" '[$n, ($b|ltrimstr("--")), .cables_before, .cables_after,
