@@ -27,9 +27,10 @@
  * and at TG_TOL_LP_FEAS GLPK's simplex (warm, or cold dual) sometimes reports that
  * infeasible, e.g. on minimally rigid structures after simplification (measured: half of
  * the random objectives on an 84-node structure with 4 self-stresses). The retry with
- * GLPK's default tolerance solved every such case measured; spurious LP values then stay
- * near 1e-7 * O(1), two decades under TG_TOL_FLEX. Used by form-finding and simplification
- * as a fallback only. */
+ * GLPK's default tolerance solved every such case measured (cold, primal or dual). Its
+ * spurious LP values should be of order 1e-7 (not measured separately), two decades under
+ * TG_TOL_FLEX. Used only as the last fallback of tg_flex_lp_maximise_retry (form-finding,
+ * simplification and the first-order test of tg_stability_check). */
 #define TG_TOL_LP_FEAS_RETRY 1e-7
 
 /* Numerical rank of the rigidity matrix R (m x 3n): a singular value counts as zero when
