@@ -97,6 +97,18 @@ static void test_batch_and_plain(void **state)
     assert_int_equal(tg_simplify(&s, &o, &a, &err), TG_OK);
     expect_good(&s, &a);
     assert_true(a.batch_tests > 0);
+    /* A minimally rigid result is where GLPK used to call d = 0 infeasible (tg_tol.h):
+     * the check must answer for every objective, and answer "rigid". */
+    for (uint64_t seed = 1; seed <= 8; seed++) {
+        tg_stability c;
+        tg_stability_options so = {0};
+        so.seed = seed;
+        so.first_order_only = 1;
+        if (tg_stability_check(&a.shape, &so, &c, &err))
+            fail_msg("check seed %d: %s", (int)seed, err.msg);
+        assert_true(c.rigid);
+        tg_stability_free(&c);
+    }
     o.no_batch = 1;
     assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
     expect_good(&s, &b);
