@@ -1109,12 +1109,20 @@ static int model_feasible(const model *m, const double *x)
     return 1;
 }
 
-/* Add the rows of the conflict pairs x violates; returns how many (or -1 on failure). */
-static int add_violated_conflicts(ctx *c, model *m, const double *x)
+/* When x violates conflict pairs, add the rows of every pair touching a class x chooses
+ * (not only the violated ones: adding just those let the next solution break the
+ * neighbouring pairs, measured at 5+ rounds without convergence on a 218-seed sphere).
+ * Returns how many rows were added (0: x meets every pair) or -1 on failure. */
+static int add_violated_conflicts(ctx *c, model *m, const double *x, int all)
 {
+    int violated = 0;
+    for (int k = 0; k < m->ncp && !violated; k++)
+        violated = x[m->cpa[k]] > 0.5 && x[m->cpb[k]] > 0.5;
+    if (!violated)
+        return 0;
     int added = 0;
     for (int k = 0; k < m->ncp; k++) {
-        if (m->cp_in[k] || !(x[m->cpa[k]] > 0.5 && x[m->cpb[k]] > 0.5))
+        if (m->cp_in[k] || (!all && !(x[m->cpa[k]] > 0.5 || x[m->cpb[k]] > 0.5)))
             continue;
         int cc[2] = {m->cpa[k], m->cpb[k]};
         double vv[2] = {1, 1};
@@ -1148,9 +1156,10 @@ static int cmp_scored(const void *x, const void *y)
 }
 
 /* Greedy matching by likelihood: classes in decreasing objective, taken when their nodes are
- * free and no chosen class conflicts. Returns 1 and fills x when every node is covered and
- * x satisfies every row of the model. */
-static int greedy(ctx *c, const model *m, double *x)
+ * free and no chosen class conflicts. With prio (a solution that breaks some conflict pairs,
+ * e.g. the ILP's at a time limit), its classes go first: a repair that keeps most of it.
+ * Returns 1 and fills x when every node is covered and x satisfies every row of the model. */
+static int greedy(ctx *c, const model *m, double *x, const double *prio)
 {
     int nc = m->ncls;
     scored *ord = malloc(sizeof *ord * (size_t)(nc ? nc : 1));
@@ -1160,7 +1169,7 @@ static int greedy(ctx *c, const model *m, double *x)
         return 0;
     }
     for (int k = 0; k < nc; k++) {
-        ord[k].obj = m->ilp.obj[k];
+        ord[k].obj = m->ilp.obj[k] + (prio && prio[k] > 0.5 ? 1e6 : 0);
         ord[k].k = k;
     }
     qsort(ord, (size_t)nc, sizeof *ord, cmp_scored);
@@ -1189,6 +1198,104 @@ static int greedy(ctx *c, const model *m, double *x)
     }
     free(ord), free(taken);
     return model_feasible(m, x);
+}
+
+/* Fix-and-rematch repair of a solution x that breaks conflict pairs: keep its struts in
+ * decreasing likelihood while they conflict with no kept one, then solve a small ILP that
+ * matches only the freed nodes with classes clear of the kept struts (every conflict row
+ * among those candidates, and the cutting-plane rows the kept struts do not already meet).
+ * Returns 1 with out filled when the result meets every row of m. */
+static int repair_ilp(ctx *c, const model *m, const double *x, double *out, double budget)
+{
+    int nc = m->ncls, ok = 0;
+    scored *ord = malloc(sizeof *ord * (size_t)(nc ? nc : 1));
+    unsigned char *taken = xcalloc((size_t)c->n, 1), *cand = xcalloc((size_t)nc, 1);
+    int *cols = malloc(sizeof(int) * (size_t)(nc ? nc : 1));
+    double *vals = malloc(sizeof(double) * (size_t)(nc ? nc : 1)), *y = xcalloc((size_t)nc, sizeof(double));
+    tg_ilp sub;
+    memset(&sub, 0, sizeof sub);
+    if (!ord || !taken || !cand || !cols || !vals || !y || tg_ilp_init(&sub, nc, NULL))
+        goto done;
+    int no = 0;
+    for (int k = 0; k < nc; k++)
+        if (x[k] > 0.5) {
+            ord[no].obj = m->ilp.obj[k];
+            ord[no++].k = k;
+        }
+    qsort(ord, (size_t)no, sizeof *ord, cmp_scored);
+    for (int k = 0; k < nc; k++)
+        out[k] = 0;
+    for (int t = 0; t < no; t++) {
+        int k = ord[t].k, clash = 0;
+        for (int q = m->cstart ? m->cstart[k] : 0; m->cstart && q < m->cstart[k + 1] && !clash; q++)
+            clash = out[m->cadj[q]] > 0.5;
+        if (clash)
+            continue;
+        out[k] = 1;
+        for (int q = m->mstart[k]; q < m->mstart[k + 1]; q++)
+            taken[c->ea[m->members[q]]] = taken[c->eb[m->members[q]]] = 1;
+    }
+    /* candidates: admissible classes on free nodes only, clear of every kept strut */
+    for (int k = 0; k < nc; k++) {
+        int good = !m->ilp.fixed_zero[k] && out[k] < 0.5;
+        for (int q = m->mstart[k]; q < m->mstart[k + 1] && good; q++)
+            good = !taken[c->ea[m->members[q]]] && !taken[c->eb[m->members[q]]];
+        for (int q = m->cstart ? m->cstart[k] : 0; good && m->cstart && q < m->cstart[k + 1]; q++)
+            good = out[m->cadj[q]] < 0.5;
+        cand[k] = (unsigned char)good;
+        sub.obj[k] = m->ilp.obj[k];
+        sub.fixed_zero[k] = !good;
+    }
+    int free_nodes = 0;
+    for (int r = 0; r < m->ilp.n_rows; r++) {
+        const tg_ilp *p = &m->ilp;
+        int len = 0;
+        double have = 0;
+        for (int q = p->row_start[r]; q < p->row_start[r + 1]; q++) {
+            have += p->val[q] * out[p->col[q]];
+            if (cand[p->col[q]]) {
+                cols[len] = p->col[q];
+                vals[len++] = p->val[q];
+            }
+        }
+        if (r < c->n) { /* Eq. 2 of a node */
+            if (taken[r])
+                continue;
+            free_nodes++;
+        } else if (!(p->lo[r] == 1 && isinf(p->hi[r])) || have >= 1) {
+            continue; /* a conflict row (handled below) or a plane the kept struts meet */
+        }
+        if (tg_ilp_add_row(&sub, len, cols, vals, r < c->n ? 1 : 1, r < c->n ? 1 : INFINITY, NULL))
+            goto done;
+    }
+    for (int k = 0; k < m->ncp; k++)
+        if (cand[m->cpa[k]] && cand[m->cpb[k]]) {
+            int cc[2] = {m->cpa[k], m->cpb[k]};
+            double vv[2] = {1, 1};
+            if (tg_ilp_add_row(&sub, 2, cc, vv, -INFINITY, 1, NULL))
+                goto done;
+        }
+    if (free_nodes > 0) {
+        tg_ilp_params par = {0};
+        par.time_limit = budget;
+        par.interrupt = c->o->interrupt;
+        tg_ilp_result r;
+        if (tg_ilp_solve(&sub, c->o->solver, &par, &r, y, NULL) || !r.has_solution) {
+            progress(c, "ilp", "repair: %d free seeds cannot be re-matched (%s)", free_nodes,
+                     tg_ilp_outcome_name(r.outcome));
+            goto done;
+        }
+        for (int k = 0; k < nc; k++)
+            if (y[k] > 0.5)
+                out[k] = 1;
+    }
+    ok = model_feasible(m, out);
+    progress(c, "ilp", "repair: kept %d struts, re-matched %d free seeds: %s", no, free_nodes,
+             ok ? "a valid solution" : "failed");
+done:
+    free(ord), free(taken), free(cand), free(cols), free(vals), free(y);
+    tg_ilp_free(&sub);
+    return ok;
 }
 
 /* Struts of solution x as 0/1 per edge. */
@@ -1327,14 +1434,15 @@ static tg_status strut_ilp(ctx *c)
     double *x = xcalloc((size_t)m.ncls, sizeof(double));
     double *best = xcalloc((size_t)m.ncls, sizeof(double));
     double *inc = xcalloc((size_t)m.ncls, sizeof(double));
+    double *rep = xcalloc((size_t)m.ncls, sizeof(double));
     double *proj = xcalloc((size_t)c->n, sizeof(double));
     unsigned char *strut = xcalloc((size_t)c->E, 1);
-    if (!x || !best || !inc || !proj || !strut) {
+    if (!x || !best || !inc || !rep || !proj || !strut) {
         st = nomem(c);
         goto out;
     }
     int have_best = 0;
-    res->greedy_incumbent = greedy(c, &m, inc);
+    res->greedy_incumbent = greedy(c, &m, inc, NULL);
     progress(c, "ilp", "%d variables (edges%s), %d rows; hull edges %d, conflict "
                        "pairs %d; greedy incumbent %s",
              m.ncls, c->sigma ? " merged by symmetry" : "", m.ilp.n_rows, res->hull_edges, res->conflict_pairs,
@@ -1348,7 +1456,7 @@ static tg_status strut_ilp(ctx *c)
         res->gap = NAN;
         res->bound = NAN;
     }
-    int infeasible = 0, last_viol = -1;
+    int infeasible = 0, last_viol = -1, conflict_rounds = 0;
     for (;;) {
         if (interrupted(c)) {
             st = tg_error_set(c->err, TG_ERR_INTERRUPTED, "connect: interrupted in the ILP");
@@ -1377,13 +1485,31 @@ static tg_status strut_ilp(ctx *c)
                 res->ilp_outcome = TG_ILP_NO_ANSWER;
             break;
         }
-        int nc = add_violated_conflicts(c, &m, x);
+        /* after a lazy round that did not settle (1e5+ pairs on dense 200-seed inputs)
+         * every remaining pair goes in: one slower solve instead of many */
+        int nc = add_violated_conflicts(c, &m, x, conflict_rounds >= 1);
+        conflict_rounds += nc > 0;
         if (nc < 0) {
             st = nomem(c);
             goto out;
         }
         if (nc > 0) {
-            /* the solution breaks constraint (3): add those rows and solve again */
+            /* the solution breaks constraint (3): add those rows and solve again; a greedy
+             * repair of it may be a better incumbent than what we have */
+            double left2 = deadline - tg_now();
+            if (greedy(c, &m, rep, x) ||
+                (left2 > 0 && repair_ilp(c, &m, x, rep, fmin(left2, fmax(1.0, 0.2 * c->o->time_limit))))) {
+                double ro = model_objective(&m, rep);
+                if (!have_best || !model_feasible(&m, best) || ro > res->objective) {
+                    memcpy(best, rep, sizeof(double) * (size_t)m.ncls);
+                    have_best = 1;
+                    res->objective = ro;
+                    res->ilp_outcome = TG_ILP_FEASIBLE;
+                    res->gap = isfinite(r.bound) ? fabs(r.bound - ro) / fmax(1, fabs(ro)) : NAN;
+                    res->bound = r.bound;
+                    res->repaired = 1;
+                }
+            }
             start = have_best && model_feasible(&m, best) ? best
                     : res->greedy_incumbent && model_feasible(&m, inc) ? inc
                                                                         : NULL;
@@ -1489,7 +1615,7 @@ out:
         res->conflict_rows += m.cp_in[k];
     if (!res->seconds_ilp)
         res->seconds_ilp = tg_now() - t0;
-    free(x), free(best), free(inc), free(proj), free(strut);
+    free(x), free(best), free(inc), free(rep), free(proj), free(strut);
     model_free(&m);
     return st;
 }

@@ -102,6 +102,7 @@ typedef struct tg_connect_result {
     int distance_scaled;
     int planes_used, rounds, planes_violated_final; /* violated in the last sample */
     int greedy_incumbent; /* 1 when the greedy matching was complete and given */
+    int repaired;         /* 1 when the kept solution is a greedy repair of an ILP solution */
     tg_ilp_outcome ilp_outcome;
     double objective, bound, gap;
     double seconds_graph, seconds_prune, seconds_ilp;

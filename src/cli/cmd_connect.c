@@ -293,6 +293,7 @@ int cmd_connect(int argc, char **argv)
     add_num(mc, "ilp_gap", r.gap);
     cJSON_AddNumberToObject(mc, "ilp_time_limit", tlim);
     cJSON_AddBoolToObject(mc, "greedy_incumbent", r.greedy_incumbent);
+    cJSON_AddBoolToObject(mc, "repaired_solution", r.repaired);
     cJSON_AddBoolToObject(mc, "wall_guard_hit", r.wall_guard_hit);
     cJSON_AddNumberToObject(mc, "seed", (double)seed);
     cJSON_AddStringToObject(mc, "notes", r.notes);
