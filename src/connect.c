@@ -238,6 +238,8 @@ static uint64_t key(int a, int b)
 
 static size_t sort_unique(uint64_t *k, size_t n)
 {
+    if (n == 0)
+        return 0; /* k may be NULL */
     qsort(k, n, sizeof *k, cmp_u64);
     size_t m = 0;
     for (size_t i = 0; i < n; i++)

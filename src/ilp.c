@@ -71,8 +71,10 @@ tg_status tg_ilp_add_row(tg_ilp *p, int len, const int *cols, const double *vals
             return tg_error_set(err, TG_ERR_NOMEM, "ILP: out of memory");
         p->cap_nnz = nc;
     }
-    memcpy(p->col + p->nnz, cols, sizeof(int) * (size_t)len);
-    memcpy(p->val + p->nnz, vals, sizeof(double) * (size_t)len);
+    if (len > 0) {
+        memcpy(p->col + p->nnz, cols, sizeof(int) * (size_t)len);
+        memcpy(p->val + p->nnz, vals, sizeof(double) * (size_t)len);
+    }
     p->nnz += len;
     p->lo[p->n_rows] = lo;
     p->hi[p->n_rows] = hi;

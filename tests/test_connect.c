@@ -27,6 +27,9 @@ static tg_connect_options opts(void)
     tg_connect_options o;
     tg_connect_options_default(&o);
     o.time_limit = 20;
+    /* GLPK is 2-10x faster than Cbc on these small examples (README); the default back-end
+     * (Cbc) is exercised by test_examples_all_constraints and test_both_solvers_agree */
+    o.solver = TG_ILP_GLPK;
     return o;
 }
 
@@ -196,6 +199,7 @@ static void test_examples_all_constraints(void **state)
         tg_mesh m = {0};
         load(ex[k], &m);
         tg_connect_options o = opts();
+        o.solver = TG_ILP_CBC;
         tg_connect_result r;
         run(&m, &o, &r);
         if (!r.feasible)
