@@ -69,6 +69,10 @@ tg_status tg_ilp_solve_cbc(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_res
     Cbc_setLogLevel(cm, 0);
     Cbc_setParameter(cm, "timeMode", "elapsed");
     Cbc_setParameter(cm, "threads", "1"); /* determinism, and the machine is shared */
+    /* Cbc 2.10.8 crashes (NULL read in CglPreProcess::postProcess, seen under ASan on a
+     * 240-seed torus, max-length, when the time limit struck during the search) with its
+     * integer preprocessing on: keep it off */
+    Cbc_setParameter(cm, "preprocess", "off");
     if (par && par->time_limit > 0)
         Cbc_setMaximumSeconds(cm, par->time_limit);
     if (par && par->mip_gap > 0)
