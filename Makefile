@@ -92,7 +92,7 @@ test-one: build-all
 	@sh tests/run.sh $(BUILD)
 
 bench: all
-	@sh tests/bench.sh $(BUILD)
+	@for b in tests/bench*.sh; do [ -f "$$b" ] && sh "$$b" $(BUILD); done; true
 
 demo: all
 	@sh examples/demo.sh $(BUILD)

@@ -8,6 +8,7 @@
 #include "lp.h"
 
 #include <glpk.h>
+#include <limits.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdlib.h>
@@ -520,6 +521,10 @@ tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result 
         }
         if (!st && (ret != 0 || glp_get_status(lp->p) != GLP_OPT))
             parm.presolve = GLP_ON; /* let intopt deal with it (the incumbent is then skipped) */
+        if (parm.tm_lim < INT_MAX) { /* the root LP counts against the time limit */
+            int used = (int)((tg_now() - t0) * 1000.0);
+            parm.tm_lim = parm.tm_lim > used + 1 ? parm.tm_lim - used : 1;
+        }
     }
     if (parm.presolve == GLP_ON)
         lp->incumbent = NULL;

@@ -18,6 +18,15 @@ for ex in arch.obj:32 torus.off:32 hypercube.off:24 sphere.off:26; do
     [ "$ns" -eq $((n / 2)) ] && pass "connect $f n/2 struts" || fail "connect $f n/2 struts" "$ns struts"
 done
 
+# regression: the optimal min-length objective (minus the total strut length over the
+# diagonal) of each example, GLPK, seed 1, to 8 digits
+for ex in arch.obj:-5.1710254 torus.off:-3.8613975 hypercube.off:-5.3026172 sphere.off:-4.2901290; do
+    f=${ex%%:*}; want=${ex##*:}
+    got=$(sed -n 's/.*"ilp_objective":[[:space:]]*\([-0-9.e]*\).*/\1/p' "$W/$f.json")
+    [ "$(printf '%.7f' "$got")" = "$want" ] && pass "regression $f objective" ||
+        fail "regression $f objective" "got $got, expected $want"
+done
+
 # --json summary on stdout, progress on stderr (silenced by -q)
 check "connect --json" 0 "$TG" connect examples/torus.off -o "$W/t.json" --json --ilp-solver cbc
 expect_in "json has ilp_status" "$W/out" '"ilp_status"'
