@@ -1206,38 +1206,22 @@ static int greedy(ctx *c, const model *m, double *x, const double *prio)
  * decreasing likelihood while they conflict with no kept one, then solve a small ILP that
  * matches only the freed nodes with classes clear of the kept struts (every conflict row
  * among those candidates, and the cutting-plane rows the kept struts do not already meet).
- * Returns 1 with out filled when the result meets every row of m. */
-static int repair_ilp(ctx *c, const model *m, const double *x, double *out, double budget)
+ * When the freed nodes cannot be matched, the kept struts next to them (one graph edge
+ * away) are freed too, up to three times. Returns 1 with out filled when the result meets
+ * every row of m. */
+static int repair_once(ctx *c, const model *m, double *out, const unsigned char *taken,
+                       double budget, int *free_nodes, tg_ilp_outcome *why)
 {
     int nc = m->ncls, ok = 0;
-    scored *ord = malloc(sizeof *ord * (size_t)(nc ? nc : 1));
-    unsigned char *taken = xcalloc((size_t)c->n, 1), *cand = xcalloc((size_t)nc, 1);
+    unsigned char *cand = xcalloc((size_t)nc, 1);
     int *cols = malloc(sizeof(int) * (size_t)(nc ? nc : 1));
     double *vals = malloc(sizeof(double) * (size_t)(nc ? nc : 1)), *y = xcalloc((size_t)nc, sizeof(double));
     tg_ilp sub;
     memset(&sub, 0, sizeof sub);
-    if (!ord || !taken || !cand || !cols || !vals || !y || tg_ilp_init(&sub, nc, NULL))
+    *why = TG_ILP_NO_ANSWER;
+    *free_nodes = 0;
+    if (!cand || !cols || !vals || !y || tg_ilp_init(&sub, nc, NULL))
         goto done;
-    int no = 0;
-    for (int k = 0; k < nc; k++)
-        if (x[k] > 0.5) {
-            ord[no].obj = m->ilp.obj[k];
-            ord[no++].k = k;
-        }
-    qsort(ord, (size_t)no, sizeof *ord, cmp_scored);
-    for (int k = 0; k < nc; k++)
-        out[k] = 0;
-    for (int t = 0; t < no; t++) {
-        int k = ord[t].k, clash = 0;
-        for (int q = m->cstart ? m->cstart[k] : 0; m->cstart && q < m->cstart[k + 1] && !clash; q++)
-            clash = out[m->cadj[q]] > 0.5;
-        if (clash)
-            continue;
-        out[k] = 1;
-        for (int q = m->mstart[k]; q < m->mstart[k + 1]; q++)
-            taken[c->ea[m->members[q]]] = taken[c->eb[m->members[q]]] = 1;
-    }
-    /* candidates: admissible classes on free nodes only, clear of every kept strut */
     for (int k = 0; k < nc; k++) {
         int good = !m->ilp.fixed_zero[k] && out[k] < 0.5;
         for (int q = m->mstart[k]; q < m->mstart[k + 1] && good; q++)
@@ -1248,7 +1232,6 @@ static int repair_ilp(ctx *c, const model *m, const double *x, double *out, doub
         sub.obj[k] = m->ilp.obj[k];
         sub.fixed_zero[k] = !good;
     }
-    int free_nodes = 0;
     for (int r = 0; r < m->ilp.n_rows; r++) {
         const tg_ilp *p = &m->ilp;
         int len = 0;
@@ -1263,11 +1246,11 @@ static int repair_ilp(ctx *c, const model *m, const double *x, double *out, doub
         if (r < c->n) { /* Eq. 2 of a node */
             if (taken[r])
                 continue;
-            free_nodes++;
+            (*free_nodes)++;
         } else if (!(p->lo[r] == 1 && isinf(p->hi[r])) || have >= 1) {
             continue; /* a conflict row (handled below) or a plane the kept struts meet */
         }
-        if (tg_ilp_add_row(&sub, len, cols, vals, r < c->n ? 1 : 1, r < c->n ? 1 : INFINITY, NULL))
+        if (tg_ilp_add_row(&sub, len, cols, vals, 1, r < c->n ? 1 : INFINITY, NULL))
             goto done;
     }
     for (int k = 0; k < m->ncp; k++)
@@ -1277,26 +1260,106 @@ static int repair_ilp(ctx *c, const model *m, const double *x, double *out, doub
             if (tg_ilp_add_row(&sub, 2, cc, vv, -INFINITY, 1, NULL))
                 goto done;
         }
-    if (free_nodes > 0) {
+    if (*free_nodes > 0) {
         tg_ilp_params par = {0};
         par.time_limit = budget;
         par.interrupt = c->o->interrupt;
         tg_ilp_result r;
-        if (tg_ilp_solve(&sub, c->o->solver, &par, &r, y, NULL) || !r.has_solution) {
-            progress(c, "ilp", "repair: %d free seeds cannot be re-matched (%s)", free_nodes,
-                     tg_ilp_outcome_name(r.outcome));
+        if (tg_ilp_solve(&sub, c->o->solver, &par, &r, y, NULL))
             goto done;
-        }
+        *why = r.outcome;
+        if (!r.has_solution)
+            goto done;
         for (int k = 0; k < nc; k++)
             if (y[k] > 0.5)
                 out[k] = 1;
     }
     ok = model_feasible(m, out);
-    progress(c, "ilp", "repair: kept %d struts, re-matched %d free seeds: %s", no, free_nodes,
-             ok ? "a valid solution" : "failed");
 done:
-    free(ord), free(taken), free(cand), free(cols), free(vals), free(y);
+    free(cand), free(cols), free(vals), free(y);
     tg_ilp_free(&sub);
+    return ok;
+}
+
+static int repair_ilp(ctx *c, const model *m, const double *x, double *out, double budget)
+{
+    int nc = m->ncls, ok = 0;
+    double t_end = tg_now() + budget;
+    scored *ord = malloc(sizeof *ord * (size_t)(nc ? nc : 1));
+    unsigned char *taken = xcalloc((size_t)c->n, 1);
+    int *strut_of = malloc(sizeof(int) * (size_t)c->n);
+    double *kept = xcalloc((size_t)nc, sizeof(double));
+    if (!ord || !taken || !strut_of || !kept)
+        goto done;
+    int no = 0;
+    for (int k = 0; k < nc; k++)
+        if (x[k] > 0.5) {
+            ord[no].obj = m->ilp.obj[k];
+            ord[no++].k = k;
+        }
+    qsort(ord, (size_t)no, sizeof *ord, cmp_scored);
+    for (int i = 0; i < c->n; i++)
+        strut_of[i] = -1;
+    for (int t = 0; t < no; t++) {
+        int k = ord[t].k, clash = 0;
+        for (int q = m->cstart ? m->cstart[k] : 0; m->cstart && q < m->cstart[k + 1] && !clash; q++)
+            clash = kept[m->cadj[q]] > 0.5;
+        if (clash)
+            continue;
+        kept[k] = 1;
+        for (int q = m->mstart[k]; q < m->mstart[k + 1]; q++) {
+            int e = m->members[q];
+            taken[c->ea[e]] = taken[c->eb[e]] = 1;
+            strut_of[c->ea[e]] = strut_of[c->eb[e]] = k;
+        }
+    }
+    for (int widen = 0; widen < 4 && !ok; widen++) {
+        double left = t_end - tg_now();
+        if (left <= 0)
+            break;
+        memcpy(out, kept, sizeof(double) * (size_t)nc);
+        int nf;
+        tg_ilp_outcome why;
+        ok = repair_once(c, m, out, taken, left, &nf, &why);
+        progress(c, "ilp", "repair %d: %d seeds re-matched: %s", widen + 1, nf,
+                 ok ? "a valid solution" : tg_ilp_outcome_name(why));
+        if (ok || why != TG_ILP_INFEASIBLE)
+            break;
+        /* free, for every free node, the kept strut at its nearest taken neighbour */
+        unsigned char *drop = xcalloc((size_t)nc, 1);
+        double *near = malloc(sizeof(double) * (size_t)c->n);
+        int *nb = malloc(sizeof(int) * (size_t)c->n);
+        if (!drop || !near || !nb) {
+            free(drop), free(near), free(nb);
+            break;
+        }
+        for (int i = 0; i < c->n; i++)
+            near[i] = INFINITY, nb[i] = -1;
+        for (int e = 0; e < c->E; e++) {
+            int a = c->ea[e], b = c->eb[e];
+            if (taken[a] == taken[b])
+                continue;
+            int f = taken[a] ? b : a, t = taken[a] ? a : b;
+            if (c->len[e] < near[f])
+                near[f] = c->len[e], nb[f] = t;
+        }
+        for (int i = 0; i < c->n; i++)
+            if (nb[i] >= 0 && strut_of[nb[i]] >= 0)
+                drop[strut_of[nb[i]]] = 1;
+        free(near), free(nb);
+        for (int k = 0; k < nc; k++)
+            if (drop[k]) {
+                kept[k] = 0;
+                for (int q = m->mstart[k]; q < m->mstart[k + 1]; q++) {
+                    int e = m->members[q];
+                    taken[c->ea[e]] = taken[c->eb[e]] = 0;
+                    strut_of[c->ea[e]] = strut_of[c->eb[e]] = -1;
+                }
+            }
+        free(drop);
+    }
+done:
+    free(ord), free(taken), free(strut_of), free(kept);
     return ok;
 }
 
@@ -1487,9 +1550,9 @@ static tg_status strut_ilp(ctx *c)
                 res->ilp_outcome = TG_ILP_NO_ANSWER;
             break;
         }
-        /* after a lazy round that did not settle (1e5+ pairs on dense 200-seed inputs)
+        /* after a lazy round that did not settle, up to 2e5 pairs (1e5+ pairs on dense 200-seed inputs)
          * every remaining pair goes in: one slower solve instead of many */
-        int nc = add_violated_conflicts(c, &m, x, conflict_rounds >= 1);
+        int nc = add_violated_conflicts(c, &m, x, conflict_rounds >= 1 && m.ncp <= 10 * TG_CONNECT_EAGER_CONFLICTS);
         conflict_rounds += nc > 0;
         if (nc < 0) {
             st = nomem(c);
@@ -1498,9 +1561,12 @@ static tg_status strut_ilp(ctx *c)
         if (nc > 0) {
             /* the solution breaks constraint (3): add those rows and solve again; a greedy
              * repair of it may be a better incumbent than what we have */
-            double left2 = deadline - tg_now();
-            if (greedy(c, &m, rep, x) ||
-                (left2 > 0 && repair_ilp(c, &m, x, rep, fmin(left2, fmax(1.0, 0.2 * c->o->time_limit))))) {
+            /* the repair may run past the deadline by a grace of min(5 s, max(1 s, 10 % of
+             * the limit)): a matching a little late beats none */
+            double left2 = deadline - tg_now(), tl = c->o->time_limit;
+            double rb = left2 > 0 ? fmin(left2, fmax(1.0, 0.2 * tl)) : fmin(5.0, fmax(1.0, 0.1 * tl));
+            if ((!have_best || !model_feasible(&m, best) || left2 <= 0) &&
+                (greedy(c, &m, rep, x) || repair_ilp(c, &m, x, rep, rb))) {
                 double ro = model_objective(&m, rep);
                 if (!have_best || !model_feasible(&m, best) || ro > res->objective) {
                     memcpy(best, rep, sizeof(double) * (size_t)m.ncls);
