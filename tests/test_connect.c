@@ -638,6 +638,44 @@ static void test_decimate(void **state)
     tg_mesh_free(&m);
 }
 
+/* A 240-seed torus (24 x 10): 1e5+ conflicting pairs, so constraint (3) goes in lazily;
+ * the result must still meet every pair. */
+static void test_lazy_conflicts(void **state)
+{
+    (void)state;
+    int n = 24, k = 10;
+    tg_mesh m = {0};
+    m.n_verts = n * k;
+    m.n_tris = 2 * n * k;
+    m.v = malloc(sizeof(double) * 3 * (size_t)m.n_verts);
+    m.tri = malloc(sizeof(int) * 3 * (size_t)m.n_tris);
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < k; j++) {
+            double u = 2 * M_PI * i / n, t = 2 * M_PI * j / k + M_PI / k;
+            double *p = m.v + 3 * (i * k + j);
+            p[0] = (1 + 0.35 * cos(t)) * cos(u);
+            p[1] = (1 + 0.35 * cos(t)) * sin(u);
+            p[2] = 0.35 * sin(t);
+            int a = i * k + j, b = ((i + 1) % n) * k + j, c = ((i + 1) % n) * k + (j + 1) % k,
+                d = i * k + (j + 1) % k;
+            int *f = m.tri + 6 * (i * k + j);
+            f[0] = a, f[1] = b, f[2] = c, f[3] = a, f[4] = c, f[5] = d;
+        }
+    tg_connect_options o = opts();
+    tg_connect_result r;
+    run(&m, &o, &r);
+    if (!r.feasible)
+        fail_msg("infeasible: %s", r.why);
+    assert_true(r.conflict_pairs > TG_CONNECT_EAGER_CONFLICTS);
+    assert_true(r.conflict_rows < r.conflict_pairs);
+    assert_matching(&r.structure);
+    assert_no_hull_strut(&r.structure);
+    assert_min_distance(&r.structure, diag_of(&r.structure) / 100);
+    assert_planes_crossed(&r.structure, 240);
+    tg_connect_result_free(&r);
+    tg_mesh_free(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -654,6 +692,7 @@ int main(void)
         cmocka_unit_test(test_cloud_collision),
         cmocka_unit_test(test_time_limit_keeps_incumbent),
         cmocka_unit_test(test_decimate),
+        cmocka_unit_test(test_lazy_conflicts),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
