@@ -1253,6 +1253,14 @@ static int repair_once(ctx *c, const model *m, double *out, const unsigned char 
         if (tg_ilp_add_row(&sub, len, cols, vals, 1, r < c->n ? 1 : INFINITY, NULL))
             goto done;
     }
+    int npairs = 0;
+    for (int k = 0; k < m->ncp; k++)
+        npairs += cand[m->cpa[k]] && cand[m->cpb[k]];
+    if (npairs > 10 * TG_CONNECT_EAGER_CONFLICTS) {
+        /* too big to be a quick repair (measured: 40 s for 504 seeds, 5e5 pairs) */
+        progress(c, "ilp", "repair: %d conflict pairs among the candidates, too many", npairs);
+        goto done;
+    }
     for (int k = 0; k < m->ncp; k++)
         if (cand[m->cpa[k]] && cand[m->cpb[k]]) {
             int cc[2] = {m->cpa[k], m->cpb[k]};
