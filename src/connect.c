@@ -1517,9 +1517,16 @@ static tg_status strut_ilp(ctx *c)
     int have_best = 0;
     res->greedy_incumbent = greedy(c, &m, inc, NULL);
     progress(c, "ilp", "%d variables (edges%s), %d rows; hull edges %d, conflict "
-                       "pairs %d; greedy incumbent %s",
+                       "pairs %d; greedy matching %s",
              m.ncls, c->sigma ? " merged by symmetry" : "", m.ilp.n_rows, res->hull_edges, res->conflict_pairs,
-             res->greedy_incumbent ? "complete" : "none (greedy matching incomplete)");
+             res->greedy_incumbent ? "complete" : "incomplete");
+    if (!res->greedy_incumbent) {
+        /* complete the greedy matching by the fix-and-rematch repair (an ILP on the seeds it
+         * left, with a tenth of the time): a first incumbent helps both solvers most on
+         * the instances where they would otherwise stop with nothing */
+        memcpy(rep, inc, sizeof(double) * (size_t)m.ncls);
+        res->greedy_incumbent = repair_ilp(c, &m, rep, inc, fmax(0.5, 0.1 * c->o->time_limit));
+    }
     const double *start = res->greedy_incumbent ? inc : NULL;
     if (start) {
         memcpy(best, inc, sizeof(double) * (size_t)m.ncls);
