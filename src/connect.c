@@ -19,7 +19,7 @@ void tg_connect_options_default(tg_connect_options *o)
     o->likelihood = TG_LIKE_MIN_LENGTH;
     o->min_strut_distance = -1;
     o->odd = TG_ODD_REFUSE;
-    o->solver = TG_ILP_CBC;
+    o->solver = TG_ILP_GLPK; /* by measurement: README, "ILP back-ends" */
     o->time_limit = 30;
     o->plane_samples = 20000;
     o->planes_per_round = 16;

@@ -27,8 +27,8 @@ static tg_connect_options opts(void)
     tg_connect_options o;
     tg_connect_options_default(&o);
     o.time_limit = 20;
-    /* GLPK is 2-10x faster than Cbc on these small examples (README); the default back-end
-     * (Cbc) is exercised by test_examples_all_constraints and test_both_solvers_agree */
+    /* the default back-end (GLPK); Cbc is exercised by test_examples_all_constraints and
+     * test_both_solvers_agree */
     o.solver = TG_ILP_GLPK;
     return o;
 }

@@ -26,7 +26,7 @@ void cmd_connect_usage(void)
          "  --symmetry S          mirror:x | mirror:y | mirror:z | rotate:z:K\n"
          "  --odd drop|split      odd seed count: drop the flattest vertex or split the\n"
          "                        longest edge (default: refuse with exit 2)\n"
-         "  --ilp-solver S        cbc (default) | glpk\n"
+         "  --ilp-solver S        glpk (default) | cbc\n"
          "  --ilp-time-limit T    seconds for the whole ILP phase (default 30)\n"
          "  --plane-samples N     random planes per cutting-plane round (default 20000)\n"
          "Exit 0 written, 2 invalid input or no admissible strut matching (the message says\n"
@@ -77,7 +77,7 @@ static int parse_symmetry(const char *s, tg_symmetry *sy)
 int cmd_connect(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL, *like = "min-length", *sym = "none", *odd = NULL,
-               *solver = "cbc", *collision = NULL;
+               *solver = "glpk", *collision = NULL;
     int json = 0, quiet = 0, cloud = 0, hops = 4, knn = 16, seeds = 0, samples = 20000;
     double mind = -1, tlim = 30;
     uint64_t seed = 1;
