@@ -27,7 +27,7 @@ void cmd_connect_usage(void)
          "  --symmetry S          mirror:x | mirror:y | mirror:z | rotate:z:K\n"
          "  --odd drop|split      odd seed count: drop the flattest vertex or split the\n"
          "                        longest edge (default: refuse with exit 2)\n"
-         "  --ilp-solver S        cbc (default) | glpk\n"
+         "  --ilp-solver S        glpk (default) | cbc\n"
          "  --ilp-time-limit T    seconds for the whole ILP phase (default 30)\n"
          "  --plane-samples N     random planes per cutting-plane round (default 20000)\n"
          "Exit 0 written, 2 invalid input or no admissible strut matching (the message says\n"

@@ -45,7 +45,7 @@ void cli_connect_args_init(cli_connect_args *a)
     memset(a, 0, sizeof *a);
     a->like = "min-length";
     a->sym = "none";
-    a->solver = "cbc";
+    a->solver = "glpk";
     a->hops = 4;
     a->knn = 16;
     a->samples = 20000;
@@ -229,6 +229,7 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     cli_add_num(mc, "ilp_gap", r->gap);
     cJSON_AddNumberToObject(mc, "ilp_time_limit", a->tlim);
     cJSON_AddBoolToObject(mc, "greedy_incumbent", r->greedy_incumbent);
+    cJSON_AddBoolToObject(mc, "repaired_solution", r->repaired);
     cJSON_AddBoolToObject(mc, "wall_guard_hit", r->wall_guard_hit);
     cJSON_AddNumberToObject(mc, "seed", (double)a->seed);
     cJSON_AddStringToObject(mc, "notes", r->notes);
