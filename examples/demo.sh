@@ -1,18 +1,24 @@
 #!/bin/sh
-# demo.sh BUILD: the main job on a shipped example, ending with the fabrication package.
+# demo.sh BUILD: the main job on a shipped example - an arch mesh (like the paper's
+# Fig. 1, 32 seeds) through the whole design pipeline, then its fabrication package.
 # Writes into out/demo/ and says where.
 set -eu
 B=${1:-build}
 TG="$B/tensegrity"
 OUT=out/demo
 mkdir -p "$OUT"
-echo "== a classic: the 6-strut icosahedron tensegrity, 1.5 m struts"
-"$TG" gen icosahedron --strut-length 1.5 -o "$OUT/icosahedron.json"
-"$TG" check "$OUT/icosahedron.json" -q
+echo "== design: examples/arch.obj -> connect, form-find, simplify (paper Sec. 4)"
+"$TG" design examples/arch.obj -o "$OUT/arch.json"
 echo
-echo "== its fabrication package (60 mm steel tubes, 4 mm steel cable)"
+echo "== check the result"
+"$TG" check "$OUT/arch.json" -q
+echo
+echo "== fabrication package: 2.5 m tall, 60 mm steel tubes, 4 mm steel cable"
 rc=0
-"$TG" fab "$OUT/icosahedron.json" -o "$OUT/icosahedron-fab" -q || rc=$?
-[ $rc -le 1 ] || exit $rc
+"$TG" fab "$OUT/arch.json" -o "$OUT/arch-fab" --height 2.5m -q > "$OUT/fab.log" 2>&1 || rc=$?
+if [ $rc -gt 1 ]; then cat "$OUT/fab.log"; exit $rc; fi
+tail -2 "$OUT/fab.log"
+[ $rc -eq 1 ] && echo "hazards were found ($(grep -c '^error\|^warning' "$OUT/fab.log") listed in $OUT/arch-fab/report.txt): read it before drilling"
 echo
-echo "demo outputs are in $OUT/ (fabrication package: $OUT/icosahedron-fab/, read report.txt first)"
+echo "demo outputs are in $OUT/: the design $OUT/arch.json and its fabrication package"
+echo "$OUT/arch-fab/ (report.txt first, then cut-sheets.pdf, labels.pdf, preview.glb)"

@@ -6,7 +6,7 @@ set -eu
 PKGS="gcc g++ make pkg-config libglpk-dev libcgal-dev libgmp-dev libmpfr-dev libcjson-dev \
 libcmocka-dev liblapacke-dev libopenblas-dev libhpdf-dev libtinygltf-dev nlohmann-json3-dev \
 libstb-dev coinor-libcbc-dev coinor-libclp-dev qpdf poppler-utils clang-14 libclang-rt-14-dev \
-valgrind"
+valgrind python3 bc"
 here=$(cd "$(dirname "$0")/.." && pwd)
 missing=""
 for p in $PKGS; do

@@ -1,0 +1,40 @@
+# design.sh: `tensegrity design` end to end on every shipped example (Sec. 4 pipeline).
+. tests/e2e_lib.sh
+jget() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
+for ex in arch.obj torus.off hypercube.off sphere.off; do
+    out="$W/$ex.json"
+    check "design $ex" 0 "$TG" design "examples/$ex" -o "$out" -q
+    [ -f "$out" ] || { fail "design $ex wrote $out" "missing"; continue; }
+    check "design $ex: first-order rigid by check" 0 "$TG" check "$out" --criterion rigid -q
+    "$TG" check "$out" --json -q > "$W/c.json"
+    expect_in "design $ex: pure" "$W/c.json" '"pure":	true'
+    ok=$(jget "$out" "d['meta']['design']['Delta'] <= d['meta']['design']['parameters']['tolerance'] and d['meta']['design']['delta'] <= d['meta']['design']['Delta']")
+    [ "$ok" = True ] && pass "design $ex: delta <= Delta <= tolerance" || fail "design $ex: delta/Delta" "$ok"
+    ok=$(jget "$out" "len(d['cables']) == d['meta']['design']['cables_final'] < d['meta']['design']['cables_connect'] and len(d['struts'])*2 == len(d['nodes'])")
+    [ "$ok" = True ] && pass "design $ex: fewer cables than connect" || fail "design $ex: cable counts" "$ok"
+    ok=$(jget "$out" "all(k in d['meta'] for k in ('connect','formfind','simplify','design')) and d['meta']['design']['parameters']['seed'] == 1")
+    [ "$ok" = True ] && pass "design $ex: meta records every stage and the seed" || fail "design $ex: meta" "$ok"
+done
+# same seed, same bytes; another seed still stable
+"$TG" design examples/arch.obj -o "$W/r1.json" -q > /dev/null
+"$TG" design examples/arch.obj -o "$W/r2.json" -q > /dev/null
+if cmp -s "$W/r1.json" "$W/r2.json"; then pass "design: same seed, same bytes"; else fail "design: same seed, same bytes" "differ"; fi
+check "design: another seed" 0 "$TG" design examples/arch.obj -o "$W/r3.json" -q --seed 7 --likelihood random
+check "design: another seed is stable" 0 "$TG" check "$W/r3.json" --criterion rigid -q
+# no stable design within an impossible tolerance: exit 1, nothing written; --keep-failed writes
+check "design: impossible tolerance -> 1" 1 "$TG" design examples/arch.obj -o "$W/none.json" --tolerance 0.004 --step 0.002 --max-revisions 0 -q
+expect_in "design: failure names the stage" "$W/err" "no stable design found: stage"
+[ -e "$W/none.json" ] && fail "design: nothing written on failure" "file exists" || pass "design: nothing written on failure"
+check "design --keep-failed" 1 "$TG" design examples/arch.obj -o "$W/kept.json" --tolerance 0.004 --step 0.002 --max-revisions 0 --keep-failed -q
+ok=$(jget "$W/kept.json" "d['meta']['design']['stable'] == False")
+[ "$ok" = True ] && pass "design --keep-failed marks stable = false" || fail "design --keep-failed" "$ok"
+# bad input and usage: exit 2
+check "design: missing input -> 2" 2 "$TG" design "$W/nothing.obj" -o "$W/x.json"
+check "design: no -o -> 2" 2 "$TG" design examples/arch.obj
+check "design: bad tolerance -> 2" 2 "$TG" design examples/arch.obj -o "$W/x.json" --tolerance -1
+check "design: bad criterion -> 2" 2 "$TG" design examples/arch.obj -o "$W/x.json" --simplify-criterion foo
+[ -e "$W/x.json" ] && fail "design: nothing written on bad input" "file exists" || pass "design: nothing written on bad input"
+# --json summary
+"$TG" design examples/torus.off -o "$W/t.json" -q --json > "$W/j.json"
+ok=$(jget "$W/j.json" "d['stable'] and d['written'] and 'seconds' in d and d['struts'] == 16")
+[ "$ok" = True ] && pass "design --json" || fail "design --json" "$ok"
