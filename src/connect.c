@@ -893,6 +893,33 @@ static int cmp_kid(const void *x, const void *y)
     return a->k < b->k ? -1 : a->k > b->k;
 }
 
+/* The edges' keys in ascending order with their edge ids (for find_edge); 1 on
+ * allocation failure. */
+static int sorted_edge_keys(const ctx *c, uint64_t **keys_out, int **ids_out)
+{
+    int E = c->E;
+    kid *kk = malloc(sizeof *kk * (size_t)(E ? E : 1));
+    uint64_t *keys = malloc(sizeof *keys * (size_t)(E ? E : 1));
+    int *ids = malloc(sizeof(int) * (size_t)(E ? E : 1));
+    if (!kk || !keys || !ids) {
+        free(kk), free(keys), free(ids);
+        return 1;
+    }
+    for (int e = 0; e < E; e++) {
+        kk[e].k = key(c->ea[e], c->eb[e]);
+        kk[e].id = e;
+    }
+    qsort(kk, (size_t)E, sizeof *kk, cmp_kid);
+    for (int e = 0; e < E; e++) {
+        keys[e] = kk[e].k;
+        ids[e] = kk[e].id;
+    }
+    free(kk);
+    *keys_out = keys;
+    *ids_out = ids;
+    return 0;
+}
+
 /* Build classes and the rows of Eq. 2 and constraints (2)-(4) as enabled, plus the planes
  * already found. */
 static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, int eager_dist,
@@ -910,23 +937,12 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
         m->cls[e] = -1;
     m->ncls = 0;
     if (use_sym && c->sigma) {
-        kid *kk = malloc(sizeof *kk * (size_t)(E ? E : 1));
-        uint64_t *keys = malloc(sizeof *keys * (size_t)(E ? E : 1));
-        int *ids = malloc(sizeof(int) * (size_t)(E ? E : 1));
-        if (!kk || !keys || !ids) {
-            free(kk), free(keys), free(ids), free(broken);
+        uint64_t *keys = NULL;
+        int *ids = NULL;
+        if (sorted_edge_keys(c, &keys, &ids)) {
+            free(broken);
             return nomem(c);
         }
-        for (int e = 0; e < E; e++) {
-            kk[e].k = key(c->ea[e], c->eb[e]);
-            kk[e].id = e;
-        }
-        qsort(kk, (size_t)E, sizeof *kk, cmp_kid);
-        for (int e = 0; e < E; e++) {
-            keys[e] = kk[e].k;
-            ids[e] = kk[e].id;
-        }
-        free(kk);
         int limit = c->o->symmetry.kind == TG_SYM_ROTATE ? c->o->symmetry.order : 2;
         for (int e = 0; e < E; e++) {
             if (m->cls[e] >= 0)
@@ -1011,23 +1027,12 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
     free(nk);
     /* Eq. 7 (connectivity revision): sum of the classes of each cover set >= 1 */
     if (!st && c->o->n_covers > 0) {
-        kid *kk = malloc(sizeof *kk * (size_t)(E ? E : 1));
-        uint64_t *keys = malloc(sizeof *keys * (size_t)(E ? E : 1));
-        int *ids = malloc(sizeof(int) * (size_t)(E ? E : 1));
-        if (!kk || !keys || !ids) {
-            free(kk), free(keys), free(ids), free(cols), free(vals);
+        uint64_t *keys = NULL;
+        int *ids = NULL;
+        if (sorted_edge_keys(c, &keys, &ids)) {
+            free(cols), free(vals);
             return nomem(c);
         }
-        for (int e = 0; e < E; e++) {
-            kk[e].k = key(c->ea[e], c->eb[e]);
-            kk[e].id = e;
-        }
-        qsort(kk, (size_t)E, sizeof *kk, cmp_kid);
-        for (int e = 0; e < E; e++) {
-            keys[e] = kk[e].k;
-            ids[e] = kk[e].id;
-        }
-        free(kk);
         for (int k = 0; k < c->o->n_covers && !st; k++) {
             int len = 0;
             for (int t = c->o->cover_start[k]; t < c->o->cover_start[k + 1]; t++) {

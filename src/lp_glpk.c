@@ -314,7 +314,13 @@ void tg_lp_reset_basis(tg_lp *lp)
         glp_std_basis(lp->p);
 }
 
-static tg_status guarded_simplex(tg_lp *lp, const glp_smcp *parm, int *ret, tg_error *err)
+/* Run a GLPK solver call under the error hook: a GLPK internal error jumps back here and
+ * becomes TG_ERR_SOLVER (GLPK's environment is then freed: the problem is dead). */
+typedef int (*glpk_call)(glp_prob *p, const void *parm);
+static int call_simplex(glp_prob *p, const void *parm) { return glp_simplex(p, parm); }
+static int call_intopt(glp_prob *p, const void *parm) { return glp_intopt(p, parm); }
+
+static tg_status guarded(tg_lp *lp, glpk_call fn, const void *parm, int *ret, tg_error *err)
 {
     jmp_buf jb;
     jmp_buf *saved = g_jump;
@@ -323,14 +329,19 @@ static tg_status guarded_simplex(tg_lp *lp, const glp_smcp *parm, int *ret, tg_e
         glp_error_hook(NULL, NULL);
         lp->dead = 1;
         glp_free_env();
-        return tg_error_set(err, TG_ERR_SOLVER, "LP: GLPK reported an internal error");
+        return tg_error_set(err, TG_ERR_SOLVER, "GLPK reported an internal error");
     }
     g_jump = &jb;
     glp_error_hook(glpk_error_hook, NULL);
-    *ret = glp_simplex(lp->p, parm);
+    *ret = fn(lp->p, parm);
     glp_error_hook(NULL, NULL);
     g_jump = saved;
     return TG_OK;
+}
+
+static tg_status guarded_simplex(tg_lp *lp, const glp_smcp *parm, int *ret, tg_error *err)
+{
+    return guarded(lp, call_simplex, parm, ret, err);
 }
 
 tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, tg_error *err)
@@ -478,21 +489,7 @@ static void mip_callback(glp_tree *tree, void *info)
 
 static tg_status guarded_intopt(tg_lp *lp, const glp_iocp *parm, int *ret, tg_error *err)
 {
-    jmp_buf jb;
-    jmp_buf *saved = g_jump;
-    if (setjmp(jb)) {
-        g_jump = saved;
-        glp_error_hook(NULL, NULL);
-        lp->dead = 1;
-        glp_free_env();
-        return tg_error_set(err, TG_ERR_SOLVER, "ILP: GLPK reported an internal error");
-    }
-    g_jump = &jb;
-    glp_error_hook(glpk_error_hook, NULL);
-    *ret = glp_intopt(lp->p, parm);
-    glp_error_hook(NULL, NULL);
-    g_jump = saved;
-    return TG_OK;
+    return guarded(lp, call_intopt, parm, ret, err);
 }
 
 tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result *res,
