@@ -5,6 +5,8 @@
 #   make bench    benchmarks (prints figures; not part of the tests)
 #   make deps     install missing Debian packages (apt-get, as root); run by the above
 #   make format   clang-format every source file
+#   make fuzz     every libFuzzer harness tests/fuzz/fuzz_*.c, FUZZ_SECONDS each (clang-14)
+#   make valgrind memcheck on the unit tests and one end-to-end run (slow; not in make test)
 # Variables: BUILD (output folder), SAN=1 (sanitizer build), OPT (optimisation flags).
 
 BUILD ?= build
@@ -39,19 +41,26 @@ LIB_OBJ := $(LIB_C:%.c=$(BUILD)/obj/%.o) $(LIB_CXX:%.cpp=$(BUILD)/obj/%.o)
 FAB_OBJ := $(FAB_C:%.c=$(BUILD)/obj/%.o) $(FAB_CXX:%.cpp=$(BUILD)/obj/%.o)
 CLI_OBJ := $(CLI_C:%.c=$(BUILD)/obj/%.o)
 TEST_BIN := $(TEST_C:tests/%.c=$(BUILD)/tests/%)
+# Fuzz harnesses: tests/fuzz/fuzz_NAME.c with its seed corpus tests/fuzz/corpus/NAME/ and
+# the crashes found so far in tests/fuzz/crashes/NAME/. Every build also links each
+# harness with the plain-C replay driver (tests/fuzz/replay.c) as $(BUILD)/tests/replay_NAME,
+# which tests/e2e/fuzz_replay.sh runs over corpus and crashes.
+FUZZ_C := $(sort $(wildcard tests/fuzz/fuzz_*.c))
+FUZZ_NAMES := $(FUZZ_C:tests/fuzz/fuzz_%.c=%)
+REPLAY_BIN := $(FUZZ_NAMES:%=$(BUILD)/tests/replay_%)
 
 LIBTG := $(BUILD)/libtensegrity.a
 LIBFAB := $(BUILD)/libtgfab.a
 CLI := $(BUILD)/tensegrity
 ALL_LIBS := $(if $(FAB_OBJ),$(LIBFAB)) $(LIBTG)
 
-.PHONY: all deps test test-one bench demo format clean tests-bin
+.PHONY: all deps test test-one bench demo format clean tests-bin fuzz fuzz-build fuzz-libs valgrind
 .DEFAULT_GOAL := all
 
 all: deps
 	@$(MAKE) --no-print-directory build-all
 
-build-all: $(CLI) $(ALL_LIBS) $(TEST_BIN)
+build-all: $(CLI) $(ALL_LIBS) $(TEST_BIN) $(REPLAY_BIN)
 
 deps:
 	@sh tools/deps.sh
@@ -79,6 +88,10 @@ $(BUILD)/tests/%: tests/%.c $(ALL_LIBS) tests/test_util.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -Isrc -Ifabrication -o $@ $< $(ALL_LIBS) -lcmocka $(LDLIBS_ALL)
 
+$(BUILD)/tests/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(ALL_LIBS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) -o $@ tests/fuzz/replay.c $< $(ALL_LIBS) $(LDLIBS_ALL)
+
 # The whole suite twice: a normal build and an ASan+UBSan build. One closing line.
 test: deps
 	@$(MAKE) --no-print-directory build-all
@@ -94,6 +107,48 @@ bench: all
 
 demo: all
 	@sh examples/demo.sh $(BUILD)
+
+# ---- fuzzing (clang-14 libFuzzer; Debian clang-14 + libclang-rt-14-dev) ---------------
+# make fuzz [FUZZ_SECONDS=N] [FUZZ=name ...]: build the library with clang and
+# -fsanitize=fuzzer-no-link,address,undefined into build/fuzz/, link every harness with
+# -fsanitize=fuzzer,address,undefined, and run each in turn (one process, one core) for N
+# seconds on a scratch copy of its corpus (build/fuzz/corpus/NAME/, which keeps what the
+# fuzzer learnt between runs). Crash, leak and timeout inputs go to tests/fuzz/crashes/NAME/;
+# minimise one with build/fuzz/fuzz_NAME -minimize_crash=1 FILE and commit it there.
+FUZZ_SECONDS ?= 60
+FUZZ ?= $(FUZZ_NAMES)
+FUZZ_CC ?= clang-14
+FUZZ_CXX ?= clang++-14
+FUZZ_BUILD := build/fuzz
+FUZZ_SAN := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+FUZZ_FLAGS ?= -timeout=10 -rss_limit_mb=2048 -max_len=8192
+
+fuzz-libs: deps
+	@$(MAKE) --no-print-directory BUILD=$(FUZZ_BUILD) CC=$(FUZZ_CC) CXX=$(FUZZ_CXX) OPT=-O1 \
+	    CFLAGS="$(FUZZ_SAN)" CXXFLAGS="$(FUZZ_SAN)" $(FUZZ_BUILD)/libtensegrity.a $(FUZZ_BUILD)/libtgfab.a
+
+$(FUZZ_BUILD)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_BUILD)/libtensegrity.a $(FUZZ_BUILD)/libtgfab.a
+	$(FUZZ_CC) -std=c11 $(WARN) -D_DEFAULT_SOURCE -Isrc -Ifabrication -g -O1 \
+	    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -o $@ $< \
+	    $(FUZZ_BUILD)/libtgfab.a $(FUZZ_BUILD)/libtensegrity.a $(LDLIBS_ALL)
+
+fuzz-build: fuzz-libs
+	@$(MAKE) --no-print-directory $(FUZZ:%=$(FUZZ_BUILD)/fuzz_%)
+
+fuzz: fuzz-build
+	@failed=""; for n in $(FUZZ); do \
+	    mkdir -p $(FUZZ_BUILD)/corpus/$$n tests/fuzz/crashes/$$n; \
+	    cp -n tests/fuzz/corpus/$$n/* $(FUZZ_BUILD)/corpus/$$n/ 2>/dev/null; \
+	    echo "fuzz $$n: $(FUZZ_SECONDS) s"; \
+	    $(FUZZ_BUILD)/fuzz_$$n $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	        -artifact_prefix=tests/fuzz/crashes/$$n/ $(FUZZ_BUILD)/corpus/$$n \
+	        > $(FUZZ_BUILD)/$$n.log 2>&1; rc=$$?; \
+	    execs=$$(sed -n 's/^stat::number_of_executed_units: *//p' $(FUZZ_BUILD)/$$n.log); \
+	    echo "fuzz $$n: $${execs:-?} executions, exit $$rc, corpus $$(ls $(FUZZ_BUILD)/corpus/$$n | wc -l) inputs (log $(FUZZ_BUILD)/$$n.log)"; \
+	    if [ $$rc -ne 0 ]; then failed="$$failed $$n"; grep -m3 'ERROR\|SUMMARY\|Test unit written' $(FUZZ_BUILD)/$$n.log; fi; \
+	done; \
+	if [ -n "$$failed" ]; then echo "fuzz: findings in:$$failed (inputs in tests/fuzz/crashes/)"; exit 1; fi; \
+	echo "fuzz: no findings"
 
 format:
 	clang-format -i $(LIB_C) $(LIB_CXX) $(FAB_C) $(FAB_CXX) $(CLI_C) $(TEST_C) src/*.h src/cli/*.h

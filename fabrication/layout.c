@@ -86,7 +86,14 @@ tg_status tg_label_template_check(const tg_label_template *t, tg_error *err)
                                 "label template %s: label %d (row %d, column %d) crosses the "
                                 "page edge",
                                 t->name, k + 1, k / t->columns + 1, k % t->columns + 1);
-        for (int j = 0; j < k; j++) {
+        /* The slots form a regular grid, so a label can only overlap its left and upper
+         * neighbours: checking those keeps this linear (all pairs took minutes for a
+         * 1000 x 1000 sheet - a fuzz finding, tests/fuzz/crashes/label_template/). */
+        int nb[2] = {k % t->columns ? k - 1 : -1, k - t->columns};
+        for (int q = 0; q < 2; q++) {
+            int j = nb[q];
+            if (j < 0)
+                continue;
             double x2, y2;
             tg_label_slot(t, j, &x2, &y2);
             if (x < x2 + t->label_w - LABEL_EPS && x2 < x + t->label_w - LABEL_EPS &&

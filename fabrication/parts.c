@@ -77,6 +77,10 @@ tg_status tg_fab_format_length(double metres, const char *unit, char *buf, size_
     if (!isfinite(metres) || size < 48)
         return tg_error_set(err, TG_ERR_INVALID, "cannot format length %g", metres);
     double v0 = from_metres(u, metres);
+    /* 1e308 m is finite but overflows in mm: refuse rather than write "infmm". */
+    if (!isfinite(v0))
+        return tg_error_set(err, TG_ERR_INVALID, "length %g m is out of range in %s", metres,
+                            u->name);
     /* The unit conversion may round: among v0 and its neighbours within 4 ulps, take the
      * shortest text that converts back to exactly `metres`. */
     double cands[9];

@@ -505,6 +505,12 @@ static void test_units(void **state)
     assert_string_equal(buf, "60mm");
     assert_true(tg_fab_unit_metres("in") == 0.0254);
     assert_true(tg_fab_unit_metres("parsec") == 0);
+    /* fuzz finding (tests/fuzz/crashes/length/): 1e308 m is a length, but not in mm; the
+     * formatter used to write "infmm", which does not parse back. */
+    assert_int_equal(tg_fab_parse_length("1e308m", &m, &err), TG_OK);
+    assert_int_equal(tg_fab_format_length(m, "mm", buf, sizeof buf, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "out of range"));
+    assert_int_equal(tg_fab_format_length(m, "m", buf, sizeof buf, &err), TG_OK);
 }
 
 static void test_parts_invalid(void **state)
