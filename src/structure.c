@@ -153,6 +153,13 @@ tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options
                 return tg_error_set(err, TG_ERR_INVALID, "node %d: non-finite coordinate %c", i,
                                     "xyz"[c]);
     double l = tg_structure_diagonal(s);
+    /* Finite coordinates can still span more than a double holds (+-1e308): every length
+     * and the normalisation by l would then be inf or NaN. Said so here, rather than as a
+     * "zero-length member" of length inf. */
+    if (!isfinite(l))
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "the node coordinates span too far: the bounding-box diagonal "
+                            "overflows a double (coordinates up to about 1e150 are accepted)");
     int m = tg_structure_n_members(s);
     for (int k = 0; k < m; k++) {
         tg_pair p = tg_structure_member(s, k);

@@ -64,6 +64,9 @@ static void test_invalid_members(void **state)
                "\"cables\": [[1,2]]}",
                "cable 0: zero-length member");
     expect_bad("\"nodes\": [[0,0,1e999],[1,0,0]], \"struts\": [[0,1]]}", "non-finite");
+    /* finite coordinates whose span overflows (the fuzz seed huge.json) */
+    expect_bad("\"nodes\": [[1e308,0,0],[-1e308,0,0]], \"struts\": [[0,1]]}",
+               "bounding-box diagonal overflows");
     expect_bad("\"nodes\": [[0,0],[1,0,0]], \"struts\": [[0,1]]}", "nodes[0] must be [x, y, z]");
     expect_bad("\"nodes\": [[0,0,\"a\"],[1,0,0]], \"struts\": [[0,1]]}", "not a number");
     expect_bad("\"nodes\": [[0,0,0],[1,0,0]], \"struts\": [[0,1.5]]}", "integer node index");

@@ -75,6 +75,15 @@ int cli_fail(const tg_error *err)
     return EXIT_BAD;
 }
 
+int cli_too_many_nodes(const char *path, int n, int max_nodes)
+{
+    if (max_nodes == NO_LIMIT || n <= max_nodes)
+        return 0;
+    cli_error("%s: the design has %d nodes, more than --max-nodes %d; nothing done", path, n,
+              max_nodes);
+    return 1;
+}
+
 int cli_flag(char **argv, int *i, const char *name, int *out)
 {
     if (strcmp(argv[*i], name) != 0)

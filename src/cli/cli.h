@@ -10,6 +10,9 @@
 
 enum { EXIT_NO = 1, EXIT_BAD = 2, EXIT_INTERRUPTED = 130 };
 
+/* "Option not given" for integer options (cli_int never yields it). */
+#define NO_LIMIT (-2147483647 - 1)
+
 typedef struct cli_cmd {
     const char *name;
     const char *summary;
@@ -27,6 +30,9 @@ void cli_progress(int quiet, const char *fmt, ...) __attribute__((format(printf,
 /* Exit code for a failed library call (2 for input, 130 interrupted, ...), after
  * printing its message. */
 int cli_fail(const tg_error *err);
+/* --max-nodes: 1 (after printing why) when a design of n nodes exceeds max_nodes, which
+ * is NO_LIMIT when the option was not given. */
+int cli_too_many_nodes(const char *path, int n, int max_nodes);
 
 /* Option helpers: *i indexes argv; on a match they advance *i past the value. They
  * print the problem and return -1 on a bad value, 1 on a match, 0 when not this option. */

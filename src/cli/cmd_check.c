@@ -12,12 +12,14 @@
 void cmd_check_usage(void)
 {
     puts("usage: tensegrity check FILE.json [--criterion rigid|prestress|super] [--seed N]\n"
-         "                        [--allow-impure] [--first-order-only] [--json] [-q]\n"
+         "                        [--allow-impure] [--first-order-only] [--max-nodes N]\n"
+         "                        [--json] [-q]\n"
          "Tests stability: first-order rigidity by the LP of the paper (Sec. 5.2), the\n"
          "Roth-Whiteley cross-check, super and prestress stability from a self-stress.\n"
          "Exit 0 stable by the criterion (default prestress: first-order rigid or\n"
          "prestress stable), 1 not stable, 2 invalid input.\n"
-         "--first-order-only runs the paper's LP alone (with --criterion rigid).");
+         "--first-order-only runs the paper's LP alone (with --criterion rigid).\n"
+         "--max-nodes N refuses (exit 2) a design with more than N nodes.");
 }
 
 static const char *yesno(int v) { return v ? "yes" : "no"; }
@@ -25,7 +27,7 @@ static const char *yesno(int v) { return v ? "yes" : "no"; }
 int cmd_check(int argc, char **argv)
 {
     const char *path = NULL, *criterion = "prestress";
-    int json = 0, quiet = 0, impure = 0, fo_only = 0;
+    int json = 0, quiet = 0, impure = 0, fo_only = 0, max_nodes = NO_LIMIT;
     uint64_t seed = 1;
     for (int i = 1; i < argc; i++) {
         int r;
@@ -33,7 +35,8 @@ int cmd_check(int argc, char **argv)
             (r = cli_u64(argc, argv, &i, "--seed", &seed)) || (r = cli_flag(argv, &i, "--json", &json)) ||
             (r = cli_flag(argv, &i, "-q", &quiet)) ||
             (r = cli_flag(argv, &i, "--allow-impure", &impure)) ||
-            (r = cli_flag(argv, &i, "--first-order-only", &fo_only))) {
+            (r = cli_flag(argv, &i, "--first-order-only", &fo_only)) ||
+            (r = cli_int(argc, argv, &i, "--max-nodes", &max_nodes))) {
             if (r < 0)
                 return EXIT_BAD;
             continue;
@@ -52,6 +55,10 @@ int cmd_check(int argc, char **argv)
         cli_error("check: no design file given");
         return EXIT_BAD;
     }
+    if (max_nodes != NO_LIMIT && max_nodes < 1) {
+        cli_error("check: --max-nodes must be a node count of at least 1 (got %d)", max_nodes);
+        return EXIT_BAD;
+    }
     if (strcmp(criterion, "rigid") && strcmp(criterion, "prestress") && strcmp(criterion, "super")) {
         cli_error("check: --criterion must be rigid, prestress or super (got '%s')", criterion);
         return EXIT_BAD;
@@ -61,6 +68,10 @@ int cmd_check(int argc, char **argv)
     tg_validate_options vo = {impure};
     if (tg_structure_read(&s, path, &vo, &err))
         return cli_fail(&err);
+    if (cli_too_many_nodes(path, s.n_nodes, max_nodes)) {
+        tg_structure_free(&s);
+        return EXIT_BAD;
+    }
     tg_stability r;
     tg_stability_options so = {0};
     so.seed = seed;

@@ -50,6 +50,7 @@ void cmd_fab_usage(void)
         "  --plan-only          skip the PDFs and the glTF preview\n"
         "  --force              fabricate a design that is not certified stable\n"
         "  --seed N             seed of the stability check (1)\n"
+        "  --max-nodes N        refuse (exit 2) a design with more than N nodes\n"
         "Exit 0 no hazard, 1 hazards (outputs written, hazards listed first), 2 invalid\n"
         "input or a design not certified stable without --force (nothing written).\n",
         d.tube_od * 1e3, d.tube_wall * 1e3, d.tube_density, d.cable_d * 1e3, d.cable_modulus,
@@ -142,6 +143,7 @@ int cmd_fab(int argc, char **argv)
 {
     const char *path = NULL, *outdir = NULL;
     int json = 0, quiet = 0, force = 0, have_scale = 0, have_height = 0, plan_only = 0;
+    int max_nodes = NO_LIMIT;
     const char *paper_name = "a4", *label_arg = NULL;
     double height = 0;
     uint64_t seed = 1;
@@ -169,6 +171,7 @@ int cmd_fab(int argc, char **argv)
             (r = cli_double(argc, argv, &i, "--pretension", &parts.pretension)) ||
             (r = opt_length(argc, argv, &i, "--length-bin", &parts.length_bin, NULL)) ||
             (r = cli_u64(argc, argv, &i, "--seed", &seed)) ||
+            (r = cli_int(argc, argv, &i, "--max-nodes", &max_nodes)) ||
             (r = cli_flag(argv, &i, "--force", &force)) ||
             (r = cli_flag(argv, &i, "--plan-only", &plan_only)) ||
             (r = cli_string(argc, argv, &i, "--paper", &paper_name)) ||
@@ -195,6 +198,10 @@ int cmd_fab(int argc, char **argv)
         cli_error("fab: no output folder given (-o DIR)");
         return EXIT_BAD;
     }
+    if (max_nodes != NO_LIMIT && max_nodes < 1) {
+        cli_error("fab: --max-nodes must be a node count of at least 1 (got %d)", max_nodes);
+        return EXIT_BAD;
+    }
     if (have_scale && have_height) {
         cli_error("fab: give --scale or --height, not both");
         return EXIT_BAD;
@@ -217,6 +224,10 @@ int cmd_fab(int argc, char **argv)
     tg_error err = {0};
     tg_structure s = {0};
     if (tg_structure_read(&s, path, NULL, &err)) return cli_fail(&err);
+    if (cli_too_many_nodes(path, s.n_nodes, max_nodes)) {
+        tg_structure_free(&s);
+        return EXIT_BAD;
+    }
     int rc = EXIT_BAD;
     char *name = NULL;
     tg_stability r = {0};
