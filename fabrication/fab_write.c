@@ -3,11 +3,13 @@
  * masses in kilograms; fabrication.json keeps full double precision, the CSV files and
  * the report round to 0.01 mm / 0.01 deg / 0.1 N, which is finer than any workshop tool.
  * Indices are the design file's 0-based ones. */
+#define _GNU_SOURCE /* renameat2 (Linux): swap the new folder and the previous one in one step */
 #include <dirent.h>
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -504,6 +506,14 @@ tg_status tg_fab_write_dir(const tg_fab_plan *p, const tg_fab_source *src, const
             goto out;
         }
     }
+#ifdef RENAME_EXCHANGE
+    /* Swap atomically where the file system can: there is then no instant at which dir is
+     * missing, even if the process is killed (SIGKILL) between two renames. */
+    if (exists && renameat2(AT_FDCWD, tmp, AT_FDCWD, target, RENAME_EXCHANGE) == 0) {
+        remove_flat_dir(tmp); /* now the previous output */
+        goto out;
+    }
+#endif
     if (exists) {
         sprintf(old, "%s.old.XXXXXX", target);
         if (!mkdtemp(old) || rmdir(old) != 0 || rename(target, old) != 0) {

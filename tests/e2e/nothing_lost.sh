@@ -1,0 +1,80 @@
+# nothing_lost.sh: a failed or killed run leaves the previous output intact (byte for byte),
+# no partial file, and no temporary behind when the process could clean up.
+# Tests run as root, where chmod does not stop writes: write failures are forced with
+# `ulimit -f` (with SIGXFSZ ignored, write() fails with EFBIG part-way through a file; with
+# SIGXFSZ at its default the kernel kills the process mid-file, like SIGKILL), with a
+# parent path that is a regular file, and with a folder in /proc.
+. tests/e2e_lib.sh
+P=tests/bad/ok/prism3.json
+"$TG" fab "$P" -o "$W/fab" -q --pretension 1500 > /dev/null 2>&1
+cp -R "$W/fab" "$W/keep"
+"$TG" gen random --nodes 400 --knn 8 --seed 2 -o "$W/d.json" 2> /dev/null
+cp "$W/d.json" "$W/d.keep"
+same_dir() { diff -r "$W/keep" "$W/fab" > /dev/null 2>&1; }
+no_temps() { [ -z "$(ls "$W" | grep '\.tmp\.\|\.old\.')" ]; }
+verdict() { # NAME COND-FAILED-MESSAGE...
+    n=$1; shift
+    if [ -z "$*" ]; then pass "$n"; else fail "$n" "$*"; fi
+}
+
+# fab: a write fails part-way (cut-sheets.pdf is larger than the 20 KB limit)
+(trap '' XFSZ; ulimit -f 40; exec "$TG" fab "$P" -o "$W/fab" -q) > "$W/o" 2> "$W/e"
+rc=$?
+why=""
+[ $rc = 2 ] || why="exit $rc;"
+grep -q "cannot write.*File too large" "$W/e" || why="$why message: $(head -1 "$W/e");"
+same_dir || why="$why previous output changed;"
+no_temps || why="$why temporaries left: $(ls "$W" | grep '\.tmp\.\|\.old\.');"
+verdict "fab write fails mid-way (EFBIG): exit 2, message, old output intact, no temporary" "$why"
+
+# fab: killed by the kernel in the middle of a file (SIGXFSZ, not catchable cleanup)
+(ulimit -f 40; exec "$TG" fab "$P" -o "$W/fab" -q) > "$W/o" 2> "$W/e"
+rc=$?
+why=""
+[ $rc -gt 128 ] || why="exit $rc, expected death by a signal;"
+same_dir || why="$why previous output changed;"
+verdict "fab killed mid-file (SIGXFSZ): the previous output is intact" "$why"
+# A killed process cannot remove its temporary folder; it never carries the output's name.
+rm -rf "$W"/fab.tmp.*
+
+# fab: the output's parent is a regular file; a folder in /proc
+echo precious > "$W/afile"
+check "fab -o under a regular file -> 2" 2 "$TG" fab "$P" -o "$W/afile/out" -q
+expect_in "fab -o under a regular file names it" "$W/err" "afile/out"
+if [ "$(cat "$W/afile")" = precious ]; then pass "fab -o under a file: file intact"; else fail "fab -o under a file: file intact" "changed"; fi
+check "fab -o into /proc -> 2" 2 "$TG" fab "$P" -o /proc/tensegrity-out -q
+expect_in "fab -o into /proc message" "$W/err" "/proc/tensegrity-out"
+
+# gen (the design writer): a write fails part-way; the parent is a file
+(trap '' XFSZ; ulimit -f 40; exec "$TG" gen random --nodes 3000 --knn 8 -o "$W/d.json") > "$W/o" 2> "$W/e"
+rc=$?
+why=""
+[ $rc = 2 ] || why="exit $rc;"
+grep -q "cannot write" "$W/e" || why="$why message: $(head -1 "$W/e");"
+cmp -s "$W/d.json" "$W/d.keep" || why="$why previous design changed;"
+no_temps || why="$why temporaries left;"
+verdict "gen -o write fails mid-way: exit 2, message, old design intact, no temporary" "$why"
+check "gen -o under a regular file -> 2" 2 "$TG" gen prism --struts 3 -o "$W/afile/x.json"
+expect_in "gen -o under a regular file message" "$W/err" "cannot create a temporary file"
+
+# fab: SIGTERM / SIGKILL during the long stability stage of a big design (--force: it is
+# a random, over-braced test structure)
+"$TG" gen random --nodes 1000 --knn 12 --seed 3 -o "$W/big.json" 2> /dev/null
+for sig in TERM KILL; do
+    "$TG" fab "$W/big.json" -o "$W/fab" --force -q > "$W/o" 2> "$W/e" &
+    pid=$!
+    sleep 1.5
+    kill -$sig $pid
+    wait $pid
+    rc=$?
+    why=""
+    if [ $sig = TERM ]; then
+        [ $rc = 130 ] || why="exit $rc, expected 130;"
+        grep -q "stopped by a signal" "$W/e" || why="$why no message;"
+    else
+        [ $rc = 137 ] || why="exit $rc, expected 137;"
+    fi
+    same_dir || why="$why previous output changed;"
+    no_temps || why="$why temporaries left;"
+    verdict "fab SIG$sig during the stability check: old output intact, no temporary" "$why"
+done
