@@ -1,0 +1,158 @@
+/* test_limits.c: solver limits and numerical trouble surface as a status with a message
+ * (lp.h, stability.h), never as an abort of the process. */
+#include "test_util.h"
+
+#include "gen.h"
+#include "lp.h"
+#include "stability.h"
+#include "structure.h"
+#include "util.h"
+
+/* maximise sum x subject to n dense random rows a.x <= 1, 0 <= x <= 10: feasible, bounded,
+ * and needs many simplex iterations. */
+static tg_lp *dense_lp(int n, uint64_t seed)
+{
+    tg_lp *lp = NULL;
+    tg_error err = {0};
+    assert_int_equal(tg_lp_new(&lp, n, n, 1, &err), TG_OK);
+    tg_rng r;
+    tg_rng_seed(&r, seed);
+    int nnz = n * n;
+    int *ri = malloc(sizeof(int) * (size_t)nnz), *ci = malloc(sizeof(int) * (size_t)nnz);
+    double *v = malloc(sizeof(double) * (size_t)nnz);
+    for (int i = 0; i < n; i++) {
+        assert_int_equal(tg_lp_set_row_bounds(lp, i, TG_LP_UPPER, 0, 1, &err), TG_OK);
+        assert_int_equal(tg_lp_set_col_bounds(lp, i, TG_LP_BOTH, 0, 10, &err), TG_OK);
+        assert_int_equal(tg_lp_set_obj(lp, i, 1.0, &err), TG_OK);
+        for (int j = 0; j < n; j++) {
+            ri[i * n + j] = i;
+            ci[i * n + j] = j;
+            v[i * n + j] = tg_rng_range(&r, 0.01, 1.0);
+        }
+    }
+    assert_int_equal(tg_lp_load_matrix(lp, nnz, ri, ci, v, &err), TG_OK);
+    free(ri);
+    free(ci);
+    free(v);
+    return lp;
+}
+
+static void test_lp_iteration_limit(void **state)
+{
+    (void)state;
+    tg_lp *lp = dense_lp(60, 7);
+    tg_error err = {0};
+    tg_lp_params prm = {0};
+    prm.iteration_limit = 1;
+    tg_lp_result res;
+    assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
+    assert_int_equal(res.outcome, TG_LP_HIT_LIMIT);
+    /* the same problem without the cap has an answer: the limit was the only reason */
+    tg_lp_reset_basis(lp);
+    prm.iteration_limit = 0;
+    assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
+    assert_int_equal(res.outcome, TG_LP_OPTIMAL);
+    assert_true(res.iterations > 1);
+    tg_lp_free(lp);
+}
+
+static void test_lp_time_limit(void **state)
+{
+    (void)state;
+    /* with and without the interrupt flag (the sliced path of lp_glpk.c) */
+    for (int sliced = 0; sliced <= 1; sliced++) {
+        tg_lp *lp = dense_lp(400, 11);
+        tg_error err = {0};
+        tg_interrupt_flag flag = 0;
+        tg_lp_params prm = {0};
+        prm.time_limit = 1e-9;
+        prm.interrupt = sliced ? &flag : NULL;
+        tg_lp_result res;
+        assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
+        assert_int_equal(res.outcome, TG_LP_HIT_LIMIT);
+        tg_lp_free(lp);
+    }
+}
+
+/* The stability check turns a solver limit into TG_ERR_LIMIT with a message. */
+static void test_stability_limit_is_a_status(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_gen_random(&s, 300, 10, 5, &err), TG_OK);
+    tg_stability_options o = {0};
+    o.seed = 1;
+    o.lp_time_limit = 1e-9;
+    tg_stability r = {0};
+    tg_status st = tg_stability_check(&s, &o, &r, &err);
+    assert_int_equal(st, TG_ERR_LIMIT);
+    assert_int_equal(err.status, TG_ERR_LIMIT);
+    assert_non_null(strstr(err.msg, "limit reached"));
+    assert_string_equal(tg_status_name(st), "limit reached");
+    tg_stability_free(&r);
+    tg_structure_free(&s);
+}
+
+/* Bad numbers and bad indices never reach GLPK (which would abort the process); badly
+ * scaled problems end with an answer or TG_ERR_SOLVER and a message. */
+static void test_lp_numerical_trouble(void **state)
+{
+    (void)state;
+    tg_lp *lp = NULL;
+    tg_error err = {0};
+    assert_int_equal(tg_lp_new(&lp, 3, 3, 1, &err), TG_OK);
+    int rows[2] = {0, 1}, cols[2] = {0, 1};
+    double bad[2] = {1.0, NAN};
+    assert_int_equal(tg_lp_load_matrix(lp, 2, rows, cols, bad, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "non-finite"));
+    assert_int_equal(tg_lp_set_obj(lp, 0, INFINITY, &err), TG_ERR_INVALID);
+    assert_int_not_equal(tg_lp_set_col_bounds(lp, 7, TG_LP_BOTH, 0, 1, &err), TG_OK);
+    assert_non_null(strstr(err.msg, "out of range"));
+    assert_int_equal(tg_lp_set_col_bounds(lp, 0, TG_LP_BOTH, 2, 1, &err), TG_ERR_INVALID);
+    tg_lp_free(lp);
+
+    /* coefficients over 400 orders of magnitude, nearly parallel rows */
+    int n = 30;
+    assert_int_equal(tg_lp_new(&lp, n, n, 1, &err), TG_OK);
+    tg_rng r;
+    tg_rng_seed(&r, 3);
+    int *ri = malloc(sizeof(int) * (size_t)(n * n)), *ci = malloc(sizeof(int) * (size_t)(n * n));
+    double *v = malloc(sizeof(double) * (size_t)(n * n));
+    for (int i = 0; i < n; i++) {
+        assert_int_equal(tg_lp_set_row_bounds(lp, i, TG_LP_BOTH, -1, 1, &err), TG_OK);
+        assert_int_equal(tg_lp_set_col_bounds(lp, i, TG_LP_FREE, 0, 0, &err), TG_OK);
+        assert_int_equal(tg_lp_set_obj(lp, i, tg_rng_range(&r, -1, 1), &err), TG_OK);
+        for (int j = 0; j < n; j++) {
+            ri[i * n + j] = i;
+            ci[i * n + j] = j;
+            v[i * n + j] = pow(10.0, tg_rng_range(&r, -200, 200)) * (1 + 1e-15 * i);
+        }
+    }
+    assert_int_equal(tg_lp_load_matrix(lp, n * n, ri, ci, v, &err), TG_OK);
+    tg_lp_result res;
+    err.msg[0] = '\0';
+    tg_status st = tg_lp_solve(lp, NULL, &res, &err);
+    if (st != TG_OK) {
+        assert_true(st == TG_ERR_SOLVER || st == TG_ERR_LIMIT);
+        assert_true(err.msg[0] != '\0');
+    } else {
+        assert_true(res.outcome == TG_LP_OPTIMAL || res.outcome == TG_LP_INFEASIBLE ||
+                    res.outcome == TG_LP_UNBOUNDED || res.outcome == TG_LP_HIT_LIMIT);
+    }
+    free(ri);
+    free(ci);
+    free(v);
+    tg_lp_free(lp);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_lp_iteration_limit),
+        cmocka_unit_test(test_lp_time_limit),
+        cmocka_unit_test(test_stability_limit_is_a_status),
+        cmocka_unit_test(test_lp_numerical_trouble),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
