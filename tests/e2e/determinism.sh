@@ -1,0 +1,24 @@
+# determinism.sh: same input and seed, same bytes. `check --json` twice (timings removed:
+# they are measurements, not results) and `fab` twice on a perturbed design, every output
+# file compared (the perturbed prism is not certified stable: --force).
+. tests/e2e_lib.sh
+"$TG" gen prism --struts 5 --perturb 0.002 --seed 8 -o "$W/p.json" 2> /dev/null
+"$TG" gen random --nodes 40 --knn 7 --seed 4 -o "$W/r.json" 2> /dev/null
+for d in p r; do
+    for k in 1 2; do
+        "$TG" check "$W/$d.json" --json --seed 5 -q 2> /dev/null | grep -v '_seconds"' > "$W/$d.check$k"
+    done
+    if [ -s "$W/$d.check1" ] && grep -q '"lp_value"' "$W/$d.check1" && cmp -s "$W/$d.check1" "$W/$d.check2"; then
+        pass "check --json twice, same seed, same bytes ($d)"
+    else
+        fail "check --json twice, same seed, same bytes ($d)" "$(diff "$W/$d.check1" "$W/$d.check2" | head -3)"
+    fi
+done
+"$TG" fab "$W/p.json" -o "$W/f1" -q --seed 3 --force > /dev/null 2>&1
+"$TG" fab "$W/p.json" -o "$W/f2" -q --seed 3 --force > /dev/null 2>&1
+n=$(ls "$W/f1" | wc -l)
+differ=""
+for f in "$W"/f1/*; do cmp -s "$f" "$W/f2/$(basename "$f")" || differ="$differ $(basename "$f")"; done
+[ "$(ls "$W/f2" | wc -l)" = "$n" ] || differ="$differ (file count)"
+if [ "$n" -ge 9 ] && [ -z "$differ" ]; then pass "fab twice: all $n output files identical"; else
+    fail "fab twice: all output files identical" "$n files; differ:$differ"; fi
