@@ -102,6 +102,10 @@ test: deps
 test-one: build-all
 	@sh tests/run.sh $(BUILD)
 
+# memcheck on the unit tests and one end-to-end run; slow, so not part of make test.
+valgrind: all
+	@sh tests/valgrind.sh $(BUILD)
+
 bench: all
 	@sh tests/bench.sh $(BUILD)
 
