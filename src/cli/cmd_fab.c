@@ -290,6 +290,13 @@ int cmd_fab(int argc, char **argv)
     t0 = tg_now();
     tg_fab_page_plan pages;
     tg_fab_page_plan_of(&plan, print.paper, &pages);
+    /* A signal after the last LP: stop before the disk is touched. (One arriving while
+     * the folder is written lets it finish: the output is then complete, never partial.) */
+    if (cli_interrupted) {
+        tg_error_set(&err, TG_ERR_INTERRUPTED, "before writing %s", outdir);
+        rc = cli_fail(&err);
+        goto out;
+    }
     if (tg_fab_write_dir(&plan, &src, outdir, &print, &err)) {
         rc = cli_fail(&err);
         goto out;
