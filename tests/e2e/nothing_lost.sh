@@ -78,3 +78,41 @@ for sig in TERM KILL; do
     no_temps || why="$why temporaries left;"
     verdict "fab SIG$sig during the stability check: old output intact, no temporary" "$why"
 done
+
+# Signals at many instants of a short fab (stability, plan, rendering, writing, the swap):
+# whatever the instant, the folder is either the previous output or the complete new one,
+# byte for byte (a signal during rendering or writing lets the run finish: exit 0 or 1 with
+# the new output); after SIGINT/SIGTERM no temporary remains (SIGKILL may leave one, never
+# under the output's name).
+"$TG" gen prism --struts 12 -o "$W/p12.json" 2> /dev/null
+"$TG" fab "$W/p12.json" -o "$W/new" -q > /dev/null 2>&1
+"$TG" fab "$W/p12.json" -o "$W/old" -q --pretension 1500 > /dev/null 2>&1
+start=$(date +%s.%N)
+"$TG" fab "$W/p12.json" -o "$W/timing" -q > /dev/null 2>&1
+dur=$(echo "$(date +%s.%N) $start" | awk '{print $1 - $2}')
+bad=""
+for sig in INT TERM KILL; do
+    for frac in 0.1 0.4 0.7 0.9 0.97; do
+        rm -rf "$W/race"
+        cp -R "$W/old" "$W/race"
+        "$TG" fab "$W/p12.json" -o "$W/race" -q > /dev/null 2> "$W/e" &
+        pid=$!
+        sleep "$(echo "$dur $frac" | awk '{printf "%.3f", $1 * $2}')"
+        kill -$sig $pid 2> /dev/null
+        wait $pid
+        rc=$?
+        if diff -r "$W/race" "$W/old" > /dev/null 2>&1; then state=old
+        elif diff -r "$W/race" "$W/new" > /dev/null 2>&1; then state=new
+        else state=partial; fi
+        case "$state/$rc" in
+            partial/*) bad="$bad SIG$sig@$frac: folder is neither old nor new (exit $rc);" ;;
+            new/0 | new/1 | old/130 | old/137 | new/137) ;;
+            *) bad="$bad SIG$sig@$frac: $state output with exit $rc;" ;;
+        esac
+        if [ $sig != KILL ] && ls "$W" | grep -q '^race\.\(tmp\|old\)\.'; then
+            bad="$bad SIG$sig@$frac: temporary left;"
+        fi
+        rm -rf "$W"/race.tmp.* "$W"/race.old.*
+    done
+done
+verdict "fab signalled at 15 instants: old or complete new output, never partial, no temporary after INT/TERM" "$bad"
