@@ -455,7 +455,7 @@ tg_status tg_fab_write_dir(const tg_fab_plan *p, const tg_fab_source *src, const
     size_t dl = strlen(dir);
     while (dl > 1 && dir[dl - 1] == '/')
         dl--;
-    char *target = malloc(dl + 1), *tmp = malloc(dl + 32), *old = malloc(dl + 32);
+    char *target = malloc(dl + 1), *tmp = malloc(dl + 40), *old = malloc(dl + 40);
     char *path = malloc(dl + 64);
     char *texts[N_OUTPUTS] = {0};
     size_t lens[N_OUTPUTS] = {0};
@@ -489,7 +489,8 @@ tg_status tg_fab_write_dir(const tg_fab_plan *p, const tg_fab_source *src, const
                                     err)) ||
          (st = tg_fab_render_glb(p, (unsigned char **)&texts[8], &lens[8], err))))
         goto out;
-    sprintf(tmp, "%s.tmp.XXXXXX", target);
+    tg_remove_stale_temps(target); /* what a killed run left (util.h) */
+    tg_temp_template(tmp, target, "tmp");
     if (!mkdtemp(tmp)) {
         st = tg_error_set(err, TG_ERR_IO, "%s: cannot create a temporary folder beside it: %s",
                           target, strerror(errno));
@@ -515,7 +516,7 @@ tg_status tg_fab_write_dir(const tg_fab_plan *p, const tg_fab_source *src, const
     }
 #endif
     if (exists) {
-        sprintf(old, "%s.old.XXXXXX", target);
+        tg_temp_template(old, target, "old");
         if (!mkdtemp(old) || rmdir(old) != 0 || rename(target, old) != 0) {
             st = tg_error_set(err, TG_ERR_IO, "%s: cannot move the previous output aside: %s",
                               target, strerror(errno));

@@ -1,10 +1,12 @@
 /* util.c: see util.h. */
 #include "util.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -97,14 +99,81 @@ tg_status tg_read_file(const char *path, size_t max_bytes, char **data, size_t *
     return TG_OK;
 }
 
+void tg_temp_template(char *buf, const char *path, const char *kind)
+{
+    sprintf(buf, "%s.%s.%ld.XXXXXX", path, kind, (long)getpid());
+}
+
+/* Remove a folder that holds regular files only; -1 (and nothing removed but files)
+ * otherwise. */
+static int remove_flat(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return -1;
+    size_t dl = strlen(dir);
+    int rc = 0;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
+            continue;
+        char *p = malloc(dl + strlen(e->d_name) + 2);
+        struct stat sb;
+        if (!p)
+            continue;
+        sprintf(p, "%s/%s", dir, e->d_name);
+        if (lstat(p, &sb) != 0 || !S_ISREG(sb.st_mode) || unlink(p) != 0)
+            rc = -1;
+        free(p);
+    }
+    closedir(d);
+    return rc == 0 && rmdir(dir) == 0 ? 0 : -1;
+}
+
+int tg_remove_stale_temps(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    char *dir = slash ? strndup(path, (size_t)(slash - path) + (slash == path)) : strdup(".");
+    const char *base = slash ? slash + 1 : path;
+    size_t bl = strlen(base);
+    int removed = 0;
+    DIR *d = dir && bl ? opendir(dir) : NULL;
+    struct dirent *e;
+    while (d && (e = readdir(d))) {
+        const char *n = e->d_name;
+        if (strncmp(n, base, bl) != 0 || n[bl] != '.' ||
+            (strncmp(n + bl + 1, "tmp.", 4) != 0 && strncmp(n + bl + 1, "old.", 4) != 0))
+            continue;
+        char *end = NULL;
+        long pid = strtol(n + bl + 5, &end, 10);
+        if (pid <= 0 || !end || *end != '.' || strlen(end + 1) != 6 || pid == (long)getpid())
+            continue;
+        if (kill((pid_t)pid, 0) == 0 || errno != ESRCH)
+            continue; /* the writer is alive (or not ours to ask): its temporary is in use */
+        char *p = malloc(strlen(dir) + strlen(n) + 2);
+        struct stat sb;
+        if (!p)
+            continue;
+        sprintf(p, "%s/%s", dir, n);
+        if (lstat(p, &sb) == 0 &&
+            ((S_ISREG(sb.st_mode) && unlink(p) == 0) || (S_ISDIR(sb.st_mode) && remove_flat(p) == 0)))
+            removed++;
+        free(p);
+    }
+    if (d)
+        closedir(d);
+    free(dir);
+    return removed;
+}
+
 tg_status tg_write_file_atomic(const char *path, const void *data, size_t len, tg_error *err)
 {
     size_t pl = strlen(path);
-    char *tmp = malloc(pl + 16);
+    char *tmp = malloc(pl + 40);
     if (!tmp)
         return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
-    memcpy(tmp, path, pl);
-    memcpy(tmp + pl, ".tmp.XXXXXX", 12);
+    tg_remove_stale_temps(path);
+    tg_temp_template(tmp, path, "tmp");
     int fd = mkstemp(tmp);
     if (fd < 0) {
         tg_status st = tg_error_set(err, TG_ERR_IO, "%s: cannot create a temporary file: %s",

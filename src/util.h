@@ -32,6 +32,15 @@ tg_status tg_read_file(const char *path, size_t max_bytes, char **data, size_t *
  * file at path (if any) is untouched and no temporary remains. */
 tg_status tg_write_file_atomic(const char *path, const void *data, size_t len, tg_error *err);
 
+/* Temporaries beside an output are named OUTPUT.tmp.PID.XXXXXX (and OUTPUT.old.PID.XXXXXX
+ * for a previous fab folder moved aside), PID the writing process. tg_temp_template writes
+ * that mkstemp/mkdtemp template (kind "tmp" or "old") into buf, which holds at least
+ * strlen(path) + 40 bytes. tg_remove_stale_temps removes the temporaries of path whose
+ * process no longer exists - what a SIGKILL or a crash left behind: regular files, and
+ * folders holding only regular files. Best effort; returns the number removed. */
+void tg_temp_template(char *buf, const char *path, const char *kind);
+int tg_remove_stale_temps(const char *path);
+
 typedef struct tg_buf {
     char *data;
     size_t len, cap;

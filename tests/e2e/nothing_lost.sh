@@ -34,8 +34,13 @@ why=""
 [ $rc -gt 128 ] || why="exit $rc, expected death by a signal;"
 same_dir || why="$why previous output changed;"
 verdict "fab killed mid-file (SIGXFSZ): the previous output is intact" "$why"
-# A killed process cannot remove its temporary folder; it never carries the output's name.
-rm -rf "$W"/fab.tmp.*
+# A killed process cannot remove its temporary folder (it never carries the output's
+# name); the next run removes it, since its process is gone.
+if ls "$W" | grep -q '^fab\.tmp\.[0-9]*\.'; then pass "a killed fab leaves its temporary"; else
+    fail "a killed fab leaves its temporary" "none found: the test no longer kills mid-write"; fi
+"$TG" fab "$P" -o "$W/fab" -q --pretension 1500 > /dev/null 2>&1
+if no_temps && same_dir; then pass "the next fab removes the dead run's temporary"; else
+    fail "the next fab removes the dead run's temporary" "$(ls "$W" | grep '\.tmp\.\|\.old\.')"; fi
 
 # fab: the output's parent is a regular file; a folder in /proc
 echo precious > "$W/afile"
@@ -54,6 +59,15 @@ grep -q "cannot write" "$W/e" || why="$why message: $(head -1 "$W/e");"
 cmp -s "$W/d.json" "$W/d.keep" || why="$why previous design changed;"
 no_temps || why="$why temporaries left;"
 verdict "gen -o write fails mid-way: exit 2, message, old design intact, no temporary" "$why"
+(ulimit -f 40; exec "$TG" gen random --nodes 3000 --knn 8 -o "$W/d.json") > "$W/o" 2> "$W/e"
+rc=$?
+why=""
+[ $rc -gt 128 ] || why="exit $rc, expected death by a signal;"
+cmp -s "$W/d.json" "$W/d.keep" || why="$why previous design changed;"
+ls "$W" | grep -q '^d\.json\.tmp\.' || why="$why no temporary left (not killed mid-write?);"
+"$TG" gen prism --struts 3 -o "$W/d.json" 2> /dev/null
+no_temps || why="$why the next write left the dead run's temporary;"
+verdict "gen killed mid-file: old design intact; the next write removes the temporary" "$why"
 check "gen -o under a regular file -> 2" 2 "$TG" gen prism --struts 3 -o "$W/afile/x.json"
 expect_in "gen -o under a regular file message" "$W/err" "cannot create a temporary file"
 
@@ -83,7 +97,7 @@ done
 # whatever the instant, the folder is either the previous output or the complete new one,
 # byte for byte (a signal during rendering or writing lets the run finish: exit 0 or 1 with
 # the new output); after SIGINT/SIGTERM no temporary remains (SIGKILL may leave one, never
-# under the output's name).
+# under the output's name, and the next run removes it).
 "$TG" gen prism --struts 12 -o "$W/p12.json" 2> /dev/null
 "$TG" fab "$W/p12.json" -o "$W/new" -q > /dev/null 2>&1
 "$TG" fab "$W/p12.json" -o "$W/old" -q --pretension 1500 > /dev/null 2>&1
@@ -112,7 +126,9 @@ for sig in INT TERM KILL; do
         if [ $sig != KILL ] && ls "$W" | grep -q '^race\.\(tmp\|old\)\.'; then
             bad="$bad SIG$sig@$frac: temporary left;"
         fi
-        rm -rf "$W"/race.tmp.* "$W"/race.old.*
     done
 done
+# What the SIGKILLed runs left is removed by the next run.
+"$TG" fab "$W/p12.json" -o "$W/race" -q > /dev/null 2>&1
+ls "$W" | grep -q '^race\.\(tmp\|old\)\.' && bad="$bad temporaries of killed runs not removed by the next run;"
 verdict "fab signalled at 15 instants: old or complete new output, never partial, no temporary after INT/TERM" "$bad"
