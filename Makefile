@@ -133,7 +133,8 @@ fuzz-libs: deps
 
 $(FUZZ_BUILD)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_BUILD)/libtensegrity.a $(FUZZ_BUILD)/libtgfab.a
 	$(FUZZ_CC) -std=c11 $(WARN) -D_DEFAULT_SOURCE -Isrc -Ifabrication -g -O1 \
-	    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -o $@ $< \
+	    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fsanitize-link-c++-runtime \
+	    -fno-omit-frame-pointer -o $@ $< \
 	    $(FUZZ_BUILD)/libtgfab.a $(FUZZ_BUILD)/libtensegrity.a $(LDLIBS_ALL)
 
 fuzz-build: fuzz-libs

@@ -96,7 +96,13 @@ tg_status tg_fab_parts_validate(const tg_fab_parts *p, tg_error *err);
 /* ---- units ------------------------------------------------------------------------- */
 
 /* A length with an optional unit: "60mm", "2.3 m", "0.5in", "6cm", "2ft"; a plain number
- * is metres. *metres receives the value. TG_ERR_INVALID names the text and the units. */
+ * is metres. *metres receives the value. TG_ERR_INVALID names the text and the units.
+ * Magnitudes outside [TG_FAB_LENGTH_MIN, TG_FAB_LENGTH_MAX] (other than 0) are refused:
+ * no part is a picometre or a million kilometres, and inside the range every length
+ * converts to every unit and back without overflow or subnormal numbers (which strtod
+ * reads from some spellings and refuses from others: a fuzz finding). */
+#define TG_FAB_LENGTH_MIN 1e-12
+#define TG_FAB_LENGTH_MAX 1e12
 tg_status tg_fab_parse_length(const char *text, double *metres, tg_error *err);
 
 /* Format metres in unit ("mm", "cm", "m", "in" or "ft") as the shortest text that parses

@@ -43,6 +43,14 @@ double tg_fab_unit_metres(const char *unit)
     return u ? to_metres(u, 1.0) : 0.0;
 }
 
+/* The bounds get a relative slack of 1e-9 so that a length formatted in another unit
+ * (exact to an ulp or two) always parses back, even at a bound. */
+static int length_in_range(double m)
+{
+    double a = fabs(m);
+    return a == 0 || (a >= TG_FAB_LENGTH_MIN * (1 - 1e-9) && a <= TG_FAB_LENGTH_MAX * (1 + 1e-9));
+}
+
 tg_status tg_fab_parse_length(const char *text, double *metres, tg_error *err)
 {
     if (!text || !*text)
@@ -57,6 +65,10 @@ tg_status tg_fab_parse_length(const char *text, double *metres, tg_error *err)
     while (isspace((unsigned char)*end))
         end++;
     if (!*end) {
+        if (!length_in_range(v))
+            return tg_error_set(err, TG_ERR_INVALID,
+                                "'%s' is out of range (lengths are 0 or from %g m to %g m)", text,
+                                TG_FAB_LENGTH_MIN, TG_FAB_LENGTH_MAX);
         *metres = v;
         return TG_OK;
     }
@@ -65,7 +77,10 @@ tg_status tg_fab_parse_length(const char *text, double *metres, tg_error *err)
         return tg_error_set(err, TG_ERR_INVALID,
                             "'%s': unknown length unit '%s' (use mm, cm, m, in or ft)", text, end);
     *metres = to_metres(u, v);
-    if (!isfinite(*metres)) return tg_error_set(err, TG_ERR_INVALID, "'%s' is out of range", text);
+    if (!length_in_range(*metres))
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "'%s' is out of range (lengths are 0 or from %g m to %g m)", text,
+                            TG_FAB_LENGTH_MIN, TG_FAB_LENGTH_MAX);
     return TG_OK;
 }
 

@@ -505,12 +505,29 @@ static void test_units(void **state)
     assert_string_equal(buf, "60mm");
     assert_true(tg_fab_unit_metres("in") == 0.0254);
     assert_true(tg_fab_unit_metres("parsec") == 0);
-    /* fuzz finding (tests/fuzz/crashes/length/): 1e308 m is a length, but not in mm; the
-     * formatter used to write "infmm", which does not parse back. */
-    assert_int_equal(tg_fab_parse_length("1e308m", &m, &err), TG_OK);
-    assert_int_equal(tg_fab_format_length(m, "mm", buf, sizeof buf, &err), TG_ERR_INVALID);
+    /* fuzz findings (tests/fuzz/crashes/length/): 1e308 m overflowed in mm (the formatter
+     * wrote "infmm"); a subnormal length read from hex ("0x1e31p-1036") was written in a
+     * decimal spelling that strtod refuses. Such lengths are now refused on reading, and
+     * the formatter refuses what it cannot convert. */
+    assert_int_equal(tg_fab_parse_length("1e308m", &m, &err), TG_ERR_INVALID);
     assert_non_null(strstr(err.msg, "out of range"));
-    assert_int_equal(tg_fab_format_length(m, "m", buf, sizeof buf, &err), TG_OK);
+    assert_int_equal(tg_fab_parse_length("0x1e31p-1036", &m, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "out of range"));
+    assert_int_equal(tg_fab_format_length(1e308, "mm", buf, sizeof buf, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "out of range"));
+    assert_int_equal(tg_fab_parse_length("1e12m", &m, &err), TG_OK);
+    assert_int_equal(tg_fab_parse_length("1e-13m", &m, &err), TG_ERR_INVALID);
+    assert_int_equal(tg_fab_parse_length("0.000000001mm", &m, &err), TG_OK);
+    assert_int_equal(tg_fab_parse_length("0mm", &m, &err), TG_OK);
+    /* at the bounds every unit round-trips */
+    const double bounds[] = {TG_FAB_LENGTH_MIN, TG_FAB_LENGTH_MAX, -TG_FAB_LENGTH_MIN};
+    const char *us[] = {"mm", "cm", "m", "in", "ft"};
+    for (int b = 0; b < 3; b++)
+        for (int u = 0; u < 5; u++) {
+            double back = 0;
+            assert_int_equal(tg_fab_format_length(bounds[b], us[u], buf, sizeof buf, &err), TG_OK);
+            assert_int_equal(tg_fab_parse_length(buf, &back, &err), TG_OK);
+        }
 }
 
 static void test_parts_invalid(void **state)
