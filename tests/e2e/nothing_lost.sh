@@ -120,7 +120,8 @@ for sig in INT TERM KILL; do
         else state=partial; fi
         case "$state/$rc" in
             partial/*) bad="$bad SIG$sig@$frac: folder is neither old nor new (exit $rc);" ;;
-            new/0 | new/1 | old/130 | old/137 | new/137) ;;
+            # 143: SIGTERM before main installed its handler (slow sanitizer start-up)
+            new/0 | new/1 | old/130 | old/143 | old/137 | new/137) ;;
             *) bad="$bad SIG$sig@$frac: $state output with exit $rc;" ;;
         esac
         if [ $sig != KILL ] && ls "$W" | grep -q '^race\.\(tmp\|old\)\.'; then
