@@ -117,8 +117,9 @@ demo: all
 # -fsanitize=fuzzer-no-link,address,undefined into build/fuzz/, link every harness with
 # -fsanitize=fuzzer,address,undefined, and run each in turn (one process, one core) for N
 # seconds on a scratch copy of its corpus (build/fuzz/corpus/NAME/, which keeps what the
-# fuzzer learnt between runs). Crash, leak and timeout inputs go to tests/fuzz/crashes/NAME/;
-# minimise one with build/fuzz/fuzz_NAME -minimize_crash=1 FILE and commit it there.
+# fuzzer learnt between runs), with the dictionary tests/fuzz/NAME.dict when there is one.
+# Crash, leak and timeout inputs go to tests/fuzz/crashes/NAME/; minimise one with
+# build/fuzz/fuzz_NAME -minimize_crash=1 FILE and commit it there.
 FUZZ_SECONDS ?= 60
 FUZZ ?= $(FUZZ_NAMES)
 FUZZ_CC ?= clang-14
@@ -145,7 +146,8 @@ fuzz: fuzz-build
 	    mkdir -p $(FUZZ_BUILD)/corpus/$$n tests/fuzz/crashes/$$n; \
 	    cp -n tests/fuzz/corpus/$$n/* $(FUZZ_BUILD)/corpus/$$n/ 2>/dev/null; \
 	    echo "fuzz $$n: $(FUZZ_SECONDS) s"; \
-	    $(FUZZ_BUILD)/fuzz_$$n $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	    dict=""; [ -f tests/fuzz/$$n.dict ] && dict="-dict=tests/fuzz/$$n.dict"; \
+	    $(FUZZ_BUILD)/fuzz_$$n $(FUZZ_FLAGS) $$dict -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
 	        -artifact_prefix=tests/fuzz/crashes/$$n/ $(FUZZ_BUILD)/corpus/$$n \
 	        > $(FUZZ_BUILD)/$$n.log 2>&1; rc=$$?; \
 	    execs=$$(sed -n 's/^stat::number_of_executed_units: *//p' $(FUZZ_BUILD)/$$n.log); \
