@@ -37,7 +37,9 @@ tg_status tg_write_file_atomic(const char *path, const void *data, size_t len, t
  * that mkstemp/mkdtemp template (kind "tmp" or "old") into buf, which holds at least
  * strlen(path) + 40 bytes. tg_remove_stale_temps removes the temporaries of path whose
  * process no longer exists - what a SIGKILL or a crash left behind: regular files, and
- * folders holding only regular files. Best effort; returns the number removed. */
+ * folders holding only regular files. Best effort; returns the number removed. (In a
+ * folder shared between machines a writer on another host looks dead: its write then
+ * fails with an error, and nothing is corrupted.) */
 void tg_temp_template(char *buf, const char *path, const char *kind);
 int tg_remove_stale_temps(const char *path);
 
