@@ -384,6 +384,8 @@ done:
     r->connect = cr; /* ownership moves to the result */
     free(cstart);
     free(cpairs);
+    if (st)
+        tg_design_result_free(r); /* a failed call leaves nothing to free */
     return st;
 }
 

@@ -68,6 +68,8 @@ typedef struct tg_design_result {
     tg_connect_result connect;
 } tg_design_result;
 
+/* `out` is overwritten; on TG_OK free it with tg_design_result_free (on a failed call it
+ * holds nothing). */
 tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_result *out,
                     tg_error *err);
 void tg_design_result_free(tg_design_result *r);

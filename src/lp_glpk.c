@@ -390,8 +390,10 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
         /* later slices continue from the current basis, never from a presolved copy */
         parm.presolve = GLP_OFF;
     }
-    if (ret == GLP_EBADB || ret == GLP_ESING || ret == GLP_ECOND) {
-        /* The warm basis is unusable (a row was changed under it): restart cold. */
+    if (ret == GLP_EBADB || ret == GLP_ESING || ret == GLP_ECOND || ret == GLP_EFAIL) {
+        /* The warm basis is unusable (a row was changed under it, or the factorisation
+         * broke down: GLP_EFAIL, seen on degenerate form-finding LPs of 56+ seeds):
+         * restart from a crash basis, then from the slack basis. */
         glp_adv_basis(lp->p, 0);
         if ((st = guarded_simplex(lp, &parm, &ret, err)))
             return st;
