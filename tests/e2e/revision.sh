@@ -1,0 +1,27 @@
+# revision.sh: connectivity revision (paper Sec. 5.3, issue 5) rescues a strut choice that
+# cannot form-find. tests/data/revision_cloud12.xyz is 12 random points in a flat box
+# (1 x 1 x 0.3; found by a sweep over small random clouds, seeds, --knn and --tolerance,
+# see README "Connectivity revision"). With --knn 8 the min-length ILP's first choice needs
+# Delta 0.057 of the diagonal to become rigid; the choice after one revision is rigid after
+# 2 steps (Delta 0.003). At --tolerance 0.02 the first fails and the second passes, with a
+# wide margin on both sides.
+. tests/e2e_lib.sh
+
+IN=tests/data/revision_cloud12.xyz
+OPTS="--knn 8 --tolerance 0.02 --seed 1"
+check "design with revision" 0 "$TG" design $IN -o "$W/r.json" $OPTS -q
+if jq -e '.meta.design.stable == true and .meta.design.revisions >= 1 and
+        (.meta.design.revision_cover_sizes | length) == .meta.design.revisions' \
+        "$W/r.json" >/dev/null 2>&1
+then pass "revisions >= 1 recorded"
+else fail "revisions >= 1 recorded" "$(jq -c '.meta.design' "$W/r.json" 2>&1 | head -c 300)"; fi
+check "revised design rigid by check" 0 "$TG" check "$W/r.json" --criterion rigid -q
+# without revision the same input has no stable design: revision did the rescue
+check "no revision: no stable design" 1 "$TG" design $IN -o "$W/n.json" $OPTS -q --max-revisions 0
+if [ ! -e "$W/n.json" ]; then pass "no output without a stable design"
+else fail "no output without a stable design" "$W/n.json written"; fi
+# the rescued strut choice differs from the first one
+"$TG" connect $IN -o "$W/c.json" --knn 8 --seed 1 -q
+if [ "$(jq -c '.struts | sort' "$W/c.json")" != "$(jq -c '.struts | sort' "$W/r.json")" ]
+then pass "strut choice revised"
+else fail "strut choice revised" "same struts as connect"; fi
