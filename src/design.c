@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "tg_json.h"
+#include "tg_tol.h"
 #include "util.h"
 
 void tg_design_options_default(tg_design_options *o)
@@ -134,6 +135,120 @@ static tg_status bisect(ctx *c, const tg_structure *s, const int *order, int lo,
     return TG_OK;
 }
 
+/* Strain of cable q under d (normalised coordinates): u.(d_a - d_b), u the unit direction. */
+static double cable_strain(const tg_structure *s, int q, const double *d)
+{
+    const double *pa = s->nodes + 3 * s->cables[q].a, *pb = s->nodes + 3 * s->cables[q].b;
+    const double *da = d + 3 * s->cables[q].a, *db = d + 3 * s->cables[q].b;
+    double u[3] = {pa[0] - pb[0], pa[1] - pb[1], pa[2] - pb[2]};
+    double len = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    return len > 0 ? (u[0] * (da[0] - db[0]) + u[1] * (da[1] - db[1]) + u[2] * (da[2] - db[2])) / len
+                   : 0;
+}
+
+/* Flex-first removal order (design.h): sample flexes of the failed choice s at P_0 and
+ * move the dummies of the cables slackened by the one that slackens the fewest to the
+ * front of order (the rest keep their random order). A sample maximises (g + lambda h).d
+ * over the first-order LP: g a random unit objective (and -g), h the unit vector of
+ * sum_cables u.(d_a - d_b), the total cable strain, which is <= 0 on a flex; lambda > 0
+ * trades the flex's size for fewer slack cables (a plain LP vertex slackens about half of
+ * them). Only samples with g.d > TG_TOL_FLEX count (a genuine flex, not d = 0).
+ * *n_first = how many moved (0: no flex found, order unchanged). A solver hiccup on one
+ * sample only skips that sample. */
+#define REV_FLEX_SAMPLES 6
+static tg_status flex_first(ctx *c, const tg_structure *s, uint64_t seed, int *order,
+                            int *n_first)
+{
+    static const double lambdas[] = {0, 0.3, 1, 3};
+    *n_first = 0;
+    int n3 = 3 * s->n_nodes, nc = s->n_cables;
+    double *g = malloc(sizeof(double) * (size_t)n3), *d = malloc(sizeof(double) * (size_t)n3);
+    double *h = calloc((size_t)n3, sizeof(double)), *w = malloc(sizeof(double) * (size_t)n3);
+    unsigned char *cur = malloc((size_t)nc), *best = malloc((size_t)nc);
+    int *tmp = malloc(sizeof(int) * (size_t)nc);
+    tg_flex_lp *lp = NULL;
+    tg_status st = TG_OK;
+    if (!g || !d || !h || !w || !cur || !best || !tmp) {
+        st = tg_error_set(c->err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    /* h = gradient of the total cable strain */
+    for (int q = 0; q < nc; q++) {
+        const double *pa = s->nodes + 3 * s->cables[q].a, *pb = s->nodes + 3 * s->cables[q].b;
+        double u[3] = {pa[0] - pb[0], pa[1] - pb[1], pa[2] - pb[2]};
+        double len = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        if (!(len > 0))
+            continue;
+        for (int x = 0; x < 3; x++) {
+            h[3 * s->cables[q].a + x] += u[x] / len;
+            h[3 * s->cables[q].b + x] -= u[x] / len;
+        }
+    }
+    double hn = 0;
+    for (int i = 0; i < n3; i++)
+        hn += h[i] * h[i];
+    hn = sqrt(hn);
+    if (hn > 0)
+        for (int i = 0; i < n3; i++)
+            h[i] /= hn;
+    if ((st = tg_flex_lp_new(&lp, s, c->err)))
+        goto done;
+    tg_flex_lp_set_interrupt(lp, c->o->interrupt);
+    int best_n = nc + 1;
+    uint64_t gs = seed ^ 0x9e3779b97f4a7c15ULL;
+    for (int k = 0; k < REV_FLEX_SAMPLES; k++) {
+        tg_random_objective(&gs, n3, g);
+        for (int sgn = 0; sgn < 2; sgn++) {
+            if (sgn)
+                for (int i = 0; i < n3; i++)
+                    g[i] = -g[i];
+            for (size_t li = 0; li < sizeof lambdas / sizeof *lambdas; li++) {
+                for (int i = 0; i < n3; i++)
+                    w[i] = g[i] + lambdas[li] * h[i];
+                double v = 0;
+                st = tg_flex_lp_maximise_retry(lp, w, 0, &v, d, NULL, NULL, c->err);
+                if (st == TG_ERR_SOLVER || st == TG_ERR_LIMIT) {
+                    st = TG_OK;
+                    continue;
+                }
+                if (st)
+                    goto done;
+                double gd = 0, dmax = 0;
+                for (int i = 0; i < n3; i++) {
+                    gd += g[i] * d[i];
+                    dmax = fmax(dmax, fabs(d[i]));
+                }
+                if (!(gd > TG_TOL_FLEX))
+                    continue;
+                int cnt = 0;
+                for (int q = 0; q < nc; q++) {
+                    cur[q] = fabs(cable_strain(s, q, d)) > TG_TOL_REV_STRAIN * dmax;
+                    cnt += cur[q];
+                }
+                if (cnt > 0 && cnt < best_n) {
+                    best_n = cnt;
+                    memcpy(best, cur, (size_t)nc);
+                }
+            }
+        }
+    }
+    if (best_n <= nc) {
+        int q = 0;
+        for (int k = 0; k < nc; k++)
+            if (best[order[k]])
+                tmp[q++] = order[k];
+        for (int k = 0; k < nc; k++)
+            if (!best[order[k]])
+                tmp[q++] = order[k];
+        memcpy(order, tmp, sizeof(int) * (size_t)nc);
+        *n_first = best_n;
+    }
+done:
+    tg_flex_lp_free(lp);
+    free(g), free(d), free(h), free(w), free(cur), free(best), free(tmp);
+    return st;
+}
+
 /* One macro iteration: the cover set T_R (node pairs) for the failing structure s: the
  * shortest failing prefix of a seeded random removal order (design.h). (Shrinking it to a
  * small critical core in the manner of QuickXplain was tried: on the shipped examples no
@@ -171,7 +286,22 @@ static tg_status revise_once(ctx *c, const tg_structure *s, uint64_t seed, tg_pa
         goto done;
     }
     int len = 0; /* shortest failing prefix (nc removed: the failed choice itself) */
-    if ((st = bisect(c, s, order, 0, nc, mask, &len)))
+    int lo = 0, hi = nc, nf = 0;
+    if (c->o->revision_order == TG_REVISION_FLEX_FIRST) {
+        if ((st = flex_first(c, s, seed, order, &nf)))
+            goto done;
+        if (nf > 0 && nf < nc) {
+            if ((st = probe(c, s, order, nf, mask, &stable)))
+                goto done;
+            if (stable)
+                lo = nf;
+            else
+                hi = nf;
+            say(c, "revise", "flex-first: a flex slackens %d of %d cables; without their "
+                "dummies form-finding %s", nf, nc, stable ? "succeeds" : "fails");
+        }
+    }
+    if ((st = bisect(c, s, order, lo, hi, mask, &len)))
         goto done;
     int n = len;
     *cover = malloc(sizeof(tg_pair) * (size_t)(n > 0 ? n : 1));
@@ -414,6 +544,8 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
                             : o->simplify.criterion == TG_SIMPLIFY_PRESTRESS ? "prestress"
                                                                              : "rigid");
     cJSON_AddNumberToObject(p, "simplify_seed", (double)o->simplify.seed);
+    cJSON_AddStringToObject(p, "revision_order",
+                            o->revision_order == TG_REVISION_RANDOM ? "random" : "flex");
     cJSON_AddNumberToObject(p, "max_revisions", o->max_revisions > 0 ? o->max_revisions : 20);
     cJSON_AddNumberToObject(p, "seed", (double)o->seed);
     cJSON_AddBoolToObject(m, "stable", r->stable);

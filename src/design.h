@@ -19,6 +19,25 @@
  * removed failed and the one with T_R minus its last member succeeded, so the constraint
  * excludes the failing choice. When even all dummies in place (the bare graph as bars)
  * cannot be made rigid, no strut choice can help and revision stops with that reason.
+ *
+ * Removal order (revision_order). The paper does not say in which order the dummies go.
+ * With a random order the failing prefix T_R is most of the cables (arch at tolerance 0.02:
+ * 219-235 of 236), so Eq. 7 hardly constrains the ILP. TG_REVISION_FLEX_FIRST puts first
+ * the dummies on the cables that a flex of the failed choice at P_0 slackens: those bars
+ * are what blocks that flex, so removing them is the likeliest way to fail early. The flex
+ * is the sparsest of a few LP samples, maximising g.d plus a multiple of the total cable
+ * strain (which is <= 0 on a flex) so that few cables go slack. When the prefix of those
+ * dummies fails, T_R is within it; otherwise bisection continues into the random rest, so
+ * the guarantee above is unchanged. Measured (38 random clouds of 12-20 points, --knn 8,
+ * tolerance 0.02-0.1, whose first choice fails; 6 revisions at most): the median first
+ * |T_R| fell from 61 to 43 (of about 50-100 cables), but the rescues did not rise: 11 of
+ * 38 with flex-first, 12 of 38 random (a first variant without the strain term, on 41:
+ * median 49 against 62, 13 rescues each); on the test cloud tests/data/revision_cloud12.xyz,
+ * 16 against 49 of 50, both rescued after one revision. On the arch and the hyper-cube
+ * with tight tolerances the slackened set alone stayed stable and T_R
+ * stayed at 205-260, no rescue either way. It costs up to 48 small LP solves per macro
+ * iteration. So it is an option, not the default. The paper's sequential removal (one
+ * dummy per step, form-finding from the current shape) was not tried.
  */
 #ifndef TG_DESIGN_H
 #define TG_DESIGN_H
@@ -29,12 +48,18 @@
 #include "simplify.h"
 #include "stability.h"
 
+typedef enum tg_revision_order {
+    TG_REVISION_RANDOM,    /* a seeded random order (the paper leaves the order open) */
+    TG_REVISION_FLEX_FIRST /* first the cables a sparse flex of the failed choice slackens */
+} tg_revision_order;
+
 typedef struct tg_design_options {
     tg_connect_options connect;
     tg_formfind_options formfind;
     tg_simplify_options simplify;
     int max_revisions; /* macro iterations of the revision: 0 = 20, < 0 = none */
     int no_simplify;
+    tg_revision_order revision_order; /* which dummies go first (default random) */
     uint64_t seed; /* the revision's removal order (the stages keep their own seeds) */
     tg_interrupt_flag *interrupt;
     /* stage: "connect", "formfind", "revise", "simplify", "check"; the library never prints */

@@ -23,6 +23,12 @@
  * TG_TOL_FLEX has room. */
 #define TG_TOL_LP_FEAS 1e-9
 
+/* Connectivity revision (design.c): a cable counts as slackened by a flex d (normalised
+ * coordinates) when |u.(d_i - d_j)| exceeds this fraction of max_k |d_k|. An LP vertex
+ * leaves tight rows at 0 up to GLPK's TG_TOL_LP_FEAS (1e-9); genuine strains of a flex
+ * scaled to O(1) are far larger, so a decade above the noise separates the two. */
+#define TG_TOL_REV_STRAIN 1e-8
+
 /* When the structure is first-order rigid the LP's feasible set is the single point d = 0,
  * and at TG_TOL_LP_FEAS GLPK's simplex (warm, or cold dual) sometimes reports that
  * infeasible, e.g. on minimally rigid structures after simplification (measured: half of

@@ -21,7 +21,9 @@ void cmd_design_usage(void)
          "  --plane-samples N\n"
          "Form-finding options (as `tensegrity formfind`): --tolerance 0.2, --step 0.002,\n"
          "  --samples 4, --max-iterations N, --no-affine\n"
-         "Revision: --max-revisions N (default 20)\n"
+         "Revision: --max-revisions N (default 20), --revision-order random|flex (which\n"
+         "  dummy struts are removed first; default random; flex: those on the cables a\n"
+         "  flex of the failed choice slackens)\n"
          "Simplification: --simplify-criterion rigid|prestress (default rigid), --no-batch,\n"
          "  --no-simplify\n"
          "--seed N seeds every stage (default 1); --keep-failed writes the last shape when no\n"
@@ -42,7 +44,7 @@ static void on_progress(void *ctx, const char *stage, const char *msg)
 
 int cmd_design(int argc, char **argv)
 {
-    const char *in = NULL, *out = NULL, *crit = "rigid";
+    const char *in = NULL, *out = NULL, *crit = "rigid", *rorder = "random";
     int json = 0, quiet = 0, keep_failed = 0, no_affine = 0, no_batch = 0, no_simplify = 0;
     int samples = 4, max_it = 0, max_rev = 20;
     double tol = 0.2, step = 0.002;
@@ -58,6 +60,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_int(argc, argv, &i, "--max-iterations", &max_it)) ||
             (r = cli_int(argc, argv, &i, "--max-revisions", &max_rev)) ||
             (r = cli_string(argc, argv, &i, "--simplify-criterion", &crit)) ||
+            (r = cli_string(argc, argv, &i, "--revision-order", &rorder)) ||
             (r = cli_flag(argv, &i, "--no-affine", &no_affine)) ||
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
             (r = cli_flag(argv, &i, "--no-simplify", &no_simplify)) ||
@@ -96,8 +99,13 @@ int cmd_design(int argc, char **argv)
         cli_error("design: --simplify-criterion must be rigid or prestress (got '%s')", crit);
         return EXIT_BAD;
     }
+    if (strcmp(rorder, "flex") && strcmp(rorder, "random")) {
+        cli_error("design: --revision-order must be flex or random (got '%s')", rorder);
+        return EXIT_BAD;
+    }
     tg_design_options o;
     tg_design_options_default(&o);
+    o.revision_order = !strcmp(rorder, "flex") ? TG_REVISION_FLEX_FIRST : TG_REVISION_RANDOM;
     tg_mesh m = {0}, col = {0};
     tg_mesh_report rep;
     int decimated_from = 0;
