@@ -36,7 +36,12 @@
  * 16 against 49 of 50, both rescued after one revision. On the arch and the hyper-cube
  * with tight tolerances the slackened set alone stayed stable and T_R
  * stayed at 205-260, no rescue either way. It costs up to 48 small LP solves per macro
- * iteration. So it is an option, not the default. The paper's sequential removal (one
+ * iteration. Known failure: on the torus example at --tolerance 0.01 with
+ * --revision-order flex, the second macro iteration's bisection reached a probe whose
+ * first-order LP GLPK did not finish in minutes (a cold solve, the fallback of
+ * tg_flex_lp_maximise_retry, which has no time limit; a per-probe limit alone does not
+ * help for that reason); the random order finished that case in 1 s. So it is an option,
+ * not the default. The paper's sequential removal (one
  * dummy per step, form-finding from the current shape) was not tried.
  */
 #ifndef TG_DESIGN_H
