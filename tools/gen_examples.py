@@ -12,6 +12,8 @@
 Quads are split into two triangles; every face is oriented outward (checked by `tensegrity
 connect`, which refuses inconsistent orientation).
 Usage: python3 tools/gen_examples.py [OUTDIR]   (default examples/)
+       python3 tools/gen_examples.py bench DIR [NAME...]   the bench shapes sized like the
+       paper's Table 1 rows (hypercube24 arch30 torus32 arch56 arch84 twirl124 knot240)
 """
 import math
 import os
@@ -162,6 +164,95 @@ def cube_sphere(k=2):
     return v, out
 
 
+# --- bench shapes sized like the paper's Table 1 rows (tests/bench_design.sh) -----------
+# Every shape below is a tube: a polygonal cross-section swept along a centre curve, the
+# ends capped (open curve) or joined (closed curve). Faces are oriented outward by the sign
+# of the enclosed volume, so a closed, consistently oriented, manifold mesh comes out as
+# long as the tube does not meet itself (the curves and radii below keep it clear).
+
+
+def _sub(a, b):
+    return [a[q] - b[q] for q in range(3)]
+
+
+def _cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def _unit(a):
+    l = math.sqrt(sum(x * x for x in a))
+    return [x / l for x in a]
+
+
+def _orient_outward(v, f):
+    vol = 0.0
+    for a, b, c in f:
+        vol += sum(v[a][q] * _cross(v[b], v[c])[q] for q in range(3))
+    return f if vol > 0 else [(a, c, b) for a, b, c in f]
+
+
+def tube(curve, stations, sides, radius, closed, up=(0.0, 0.0, 1.0), twist=0.0, taper=None):
+    """curve(t), t in [0, 1]; sides-gon section of radius(t) (taper: t -> scale); the
+    section's first vertex lies along `up` projected normal to the tangent (up must never be
+    parallel to the tangent), rotated by twist * t turns."""
+    v, f = [], []
+    count = stations
+    for s in range(count):
+        t = s / count if closed else s / (stations - 1)
+        h = 1e-5
+        tan = _unit(_sub(curve(min(1.0, t + h)), curve(max(0.0, t - h))))
+        dot = sum(up[q] * tan[q] for q in range(3))
+        n1 = _unit([up[q] - dot * tan[q] for q in range(3)])
+        n2 = _cross(tan, n1)
+        c = curve(t)
+        r = radius * (taper(t) if taper else 1.0)
+        for k in range(sides):
+            a = 2 * math.pi * (k / sides + twist * t) + math.pi / sides
+            v.append(tuple(c[q] + r * (math.cos(a) * n1[q] + math.sin(a) * n2[q]) for q in range(3)))
+    rings = stations if closed else stations - 1
+    for s in range(rings):
+        s2 = (s + 1) % stations
+        for k in range(sides):
+            k2 = (k + 1) % sides
+            quad(f, sides * s + k, sides * s + k2, sides * s2 + k2, sides * s2 + k)
+    if not closed:
+        # fans; the start cap runs against the side faces' first ring, the end cap along
+        e = sides * (stations - 1)
+        for k in range(1, sides - 1):
+            f.append((0, k + 1, k))
+            f.append((e, e + k, e + k + 1))
+    return v, _orient_outward(v, f)
+
+
+def arch_curve(span=1.0, rise=1.0):
+    # a half ellipse in the x-z plane standing on z = 0
+    return lambda t: [span * math.cos(math.pi * t), 0.0, rise * math.sin(math.pi * t)]
+
+
+def trefoil(t, scale=1.0):
+    a = 2 * math.pi * t
+    return [scale * (math.sin(a) + 2 * math.sin(2 * a)), scale * (math.cos(a) - 2 * math.cos(2 * a)),
+            -scale * math.sin(3 * a)]
+
+
+def helix(turns=1.5, r=1.0, pitch=0.9):
+    return lambda t: [r * math.cos(2 * math.pi * turns * t), r * math.sin(2 * math.pi * turns * t),
+                      pitch * turns * t]
+
+
+BENCH = {
+    # name: (builder, paper's comparable Table 1 row)
+    "hypercube24": lambda: rhombicuboctahedron(),
+    "arch30": lambda: tube(arch_curve(), 6, 5, 0.3, False, up=(0.0, 1.0, 0.0)),
+    "torus32": lambda: torus(8, 4),
+    "arch56": lambda: tube(arch_curve(1.2, 0.9), 14, 4, 0.25, False, up=(0.0, 1.0, 0.0),
+                           taper=lambda t: 1.0 + 0.6 * abs(2 * t - 1)),
+    "arch84": lambda: tube(arch_curve(1.0, 1.3), 14, 6, 0.28, False, up=(0.0, 1.0, 0.0)),
+    "twirl124": lambda: tube(helix(), 31, 4, 0.3, False, twist=0.75),
+    "knot240": lambda: tube(trefoil, 60, 4, 0.45, True),
+}
+
+
 def fmt(x):
     s = "%.15g" % x
     return "0" if s == "-0" else s
@@ -192,6 +283,12 @@ def main():
         return
     if len(sys.argv) > 1 and sys.argv[1] == "sphere":
         write_off(sys.argv[3], *cube_sphere(int(sys.argv[2])))
+        return
+    if len(sys.argv) > 1 and sys.argv[1] == "bench":
+        # gen_examples.py bench DIR [NAME...]: the bench shapes as DIR/NAME.off
+        os.makedirs(sys.argv[2], exist_ok=True)
+        for name in sys.argv[3:] or sorted(BENCH):
+            write_off(os.path.join(sys.argv[2], name + ".off"), *BENCH[name]())
         return
     out = sys.argv[1] if len(sys.argv) > 1 else "examples"
     os.makedirs(out, exist_ok=True)

@@ -1,0 +1,65 @@
+#!/bin/sh
+# bench_design.sh BUILD: the whole pipeline (`tensegrity design --json -q`, defaults, seed 1)
+# on procedural meshes sized like the paper's Table 1 rows (tools/gen_examples.py bench),
+# one row per model: seeds, struts, cables after connect -> after simplification, delta /
+# Delta, revisions, seconds per stage and in total, the paper's time for the comparable row
+# and the speed-up (paper / ours). Not a test: figures only (make bench).
+# The paper's times (Table 1, 2.3 GHz i7, SCIP): hyper-cube 24 nodes 30 s (the fastest of
+# its three rows), arc A 30 nodes 30 s, torus 32 nodes 10 s, arc C 56 nodes 58 s (arc E:
+# 68 s), arc D 84 nodes 57 s (arc B: 124 s), twirl 124 nodes 12 min, knot 240 nodes 82 min.
+# Where Table 1 has several rows of one size, the fastest is used (the smaller speed-up).
+# Environment:
+#   BENCH_DESIGN_ALL=1      also run knot240 (takes many minutes, see README "Benchmarks")
+#   BENCH_DESIGN_MODELS     the models to run (default: all but knot240)
+#   BENCH_DESIGN_TIMEOUT    seconds allowed per model (default 900); a model that runs out
+#                           is reported as such
+B=${1:-build}
+here=$(cd "$(dirname "$0")/.." && pwd)
+case $B in /*) TG="$B/tensegrity" ;; *) TG="$here/$B/tensegrity" ;; esac
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+models=${BENCH_DESIGN_MODELS:-"hypercube24 arch30 torus32 arch56 arch84 twirl124"}
+[ "${BENCH_DESIGN_ALL:-0}" = 1 ] && [ -z "${BENCH_DESIGN_MODELS:-}" ] && models="$models knot240"
+tmo=${BENCH_DESIGN_TIMEOUT:-900}
+python3 "$here/tools/gen_examples.py" bench "$W" $models || exit 1
+paper() {
+    case $1 in
+    hypercube24) echo "30 hyper-cube" ;; arch30) echo "30 arc_A" ;; torus32) echo "10 torus" ;;
+    arch56) echo "58 arc_C" ;; arch84) echo "57 arc_D" ;; twirl124) echo "720 twirl" ;;
+    knot240) echo "4920 knot" ;; *) echo "- -" ;;
+    esac
+}
+echo "design (tensegrity design --json -q, defaults, seed 1; seconds per stage)"
+fmt='%-12s %5s %6s %12s %15s %4s %8s %8s %8s %8s %8s %8s | %-11s %7s %8s\n'
+printf "$fmt" model seeds struts "cables c->s" "delta/Delta" rev connect formfind revise simplify check total "paper row" paper_s speedup
+for m in $models; do
+    set -- $(paper $m)
+    ps=$1; pr=$2
+    timeout "$tmo" "$TG" design "$W/$m.off" -o "$W/$m.json" --json -q > "$W/j" 2> "$W/e"
+    rc=$?
+    if [ $rc -eq 124 ]; then
+        printf '%-12s TIMED OUT after %s s (BENCH_DESIGN_TIMEOUT) | %-11s %7s\n' "$m" "$tmo" "$pr" "$ps"
+        continue
+    fi
+    if ! jq -e .seconds "$W/j" > /dev/null 2>&1; then
+        printf '%-12s exit %d: %s\n' "$m" $rc "$(tail -1 "$W/e" | cut -c1-100)"
+        continue
+    fi
+    jq -r --arg m "$m" --arg ps "$ps" --arg pr "$pr" '
+        def r(x): x * 100 | round / 100;
+        [$m, .seeds, .struts, "\(.cables_connect)->\(.cables_final)",
+         "\(.delta*1000|round/1000)/\(.Delta*1000|round/1000)", .revisions,
+         r(.seconds.connect), r(.seconds.formfind), r(.seconds.revise), r(.seconds.simplify),
+         r(.seconds.check), r(.seconds.total), $pr, $ps,
+         (if .stable then "\(($ps|tonumber) / .seconds.total | round)x"
+          else "FAILED" end)] | @tsv' "$W/j" |
+        awk -F'\t' -v f="$fmt" '{printf f,$1,$2,$3,$4,$5,$6,$7,$8,$9,$10,$11,$12,$13,$14,$15}'
+    if [ $rc -ne 0 ]; then
+        echo "  $m: no stable design (exit $rc): $(jq -r '"stage \(.failed_stage // "?"): \(.why // "")"' "$W/j")"
+    fi
+done
+case " $models " in
+*" knot240 "*) ;;
+*) echo "knot240 (240 seeds, the paper's 82 min knot): skipped, takes many minutes; BENCH_DESIGN_ALL=1 runs it" ;;
+esac
+exit 0
