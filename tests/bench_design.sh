@@ -9,8 +9,9 @@
 # 68 s), arc D 84 nodes 57 s (arc B: 124 s), twirl 124 nodes 12 min, knot 240 nodes 82 min.
 # Where Table 1 has several rows of one size, the fastest is used (the smaller speed-up).
 # Environment:
-#   BENCH_DESIGN_ALL=1      also run knot240 (takes many minutes, see README "Benchmarks")
-#   BENCH_DESIGN_MODELS     the models to run (default: all but knot240)
+#   BENCH_DESIGN_ALL=1      also run twirl124 and knot240 (each takes more than 15 minutes
+#                           here, see README "Benchmarks")
+#   BENCH_DESIGN_MODELS     the models to run (default: all but twirl124 and knot240)
 #   BENCH_DESIGN_TIMEOUT    seconds allowed per model (default 900); a model that runs out
 #                           is reported as such
 B=${1:-build}
@@ -18,8 +19,8 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 case $B in /*) TG="$B/tensegrity" ;; *) TG="$here/$B/tensegrity" ;; esac
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
-models=${BENCH_DESIGN_MODELS:-"hypercube24 arch30 torus32 arch56 arch84 twirl124"}
-[ "${BENCH_DESIGN_ALL:-0}" = 1 ] && [ -z "${BENCH_DESIGN_MODELS:-}" ] && models="$models knot240"
+models=${BENCH_DESIGN_MODELS:-"hypercube24 arch30 torus32 arch56 arch84"}
+[ "${BENCH_DESIGN_ALL:-0}" = 1 ] && [ -z "${BENCH_DESIGN_MODELS:-}" ] && models="$models twirl124 knot240"
 tmo=${BENCH_DESIGN_TIMEOUT:-900}
 python3 "$here/tools/gen_examples.py" bench "$W" $models || exit 1
 paper() {
@@ -41,25 +42,27 @@ for m in $models; do
         printf '%-12s TIMED OUT after %s s (BENCH_DESIGN_TIMEOUT) | %-11s %7s\n' "$m" "$tmo" "$pr" "$ps"
         continue
     fi
-    if ! jq -e .seconds "$W/j" > /dev/null 2>&1; then
-        printf '%-12s exit %d: %s\n' "$m" $rc "$(tail -1 "$W/e" | cut -c1-100)"
-        continue
-    fi
-    jq -r --arg m "$m" --arg ps "$ps" --arg pr "$pr" '
-        def r(x): x * 100 | round / 100;
+    row=$(jq -r --arg m "$m" --arg ps "$ps" --arg pr "$pr" '
+        def r(x): if x == null then "-" else x * 100 | round / 100 end;
+        def d(x): if x == null then "-" else x * 1000 | round / 1000 end;
         [$m, .seeds, .struts, "\(.cables_connect)->\(.cables_final)",
-         "\(.delta*1000|round/1000)/\(.Delta*1000|round/1000)", .revisions,
+         "\(d(.delta))/\(d(.Delta))", .revisions,
          r(.seconds.connect), r(.seconds.formfind), r(.seconds.revise), r(.seconds.simplify),
          r(.seconds.check), r(.seconds.total), $pr, $ps,
-         (if .stable then "\(($ps|tonumber) / .seconds.total | round)x"
-          else "FAILED" end)] | @tsv' "$W/j" |
-        awk -F'\t' -v f="$fmt" '{printf f,$1,$2,$3,$4,$5,$6,$7,$8,$9,$10,$11,$12,$13,$14,$15}'
-    if [ $rc -ne 0 ]; then
-        echo "  $m: no stable design (exit $rc): $(jq -r '"stage \(.failed_stage // "?"): \(.why // "")"' "$W/j")"
+         (if .stable then "\(($ps|tonumber) / .seconds.total * 10 | round / 10)x"
+          else "FAILED" end)] | @tsv' "$W/j" 2>/dev/null)
+    if [ -n "$row" ]; then
+        printf '%s\n' "$row" | awk -F'\t' -v f="$fmt" \
+            '{printf f,$1,$2,$3,$4,$5,$6,$7,$8,$9,$10,$11,$12,$13,$14,$15}'
+    fi
+    if [ $rc -ne 0 ] || [ -z "$row" ]; then
+        echo "  $m: no stable design (exit $rc): $(grep -v '^\[' "$W/e" | tail -1 | cut -c1-160)"
     fi
 done
-case " $models " in
-*" knot240 "*) ;;
-*) echo "knot240 (240 seeds, the paper's 82 min knot): skipped, takes many minutes; BENCH_DESIGN_ALL=1 runs it" ;;
-esac
+for big in "twirl124 124 seeds, the paper's 12 min twirl" "knot240 240 seeds, the paper's 82 min knot"; do
+    case " $models " in
+    *" ${big%% *} "*) ;;
+    *) echo "${big%% *} (${big#* }): skipped, over 15 min here; BENCH_DESIGN_ALL=1 runs it" ;;
+    esac
+done
 exit 0
