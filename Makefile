@@ -109,7 +109,7 @@ valgrind: all
 	@sh tests/valgrind.sh $(BUILD)
 
 bench: all
-	@for b in tests/bench*.sh; do [ -f "$$b" ] && sh "$$b" $(BUILD); done; true
+	@sh tests/bench.sh $(BUILD)
 
 demo: all
 	@sh examples/demo.sh $(BUILD)
