@@ -92,8 +92,7 @@ tg_status tg_label_template_check(const tg_label_template *t, tg_error *err)
         int nb[2] = {k % t->columns ? k - 1 : -1, k - t->columns};
         for (int q = 0; q < 2; q++) {
             int j = nb[q];
-            if (j < 0)
-                continue;
+            if (j < 0) continue;
             double x2, y2;
             tg_label_slot(t, j, &x2, &y2);
             if (x < x2 + t->label_w - LABEL_EPS && x2 < x + t->label_w - LABEL_EPS &&

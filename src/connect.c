@@ -35,10 +35,14 @@ void tg_connect_result_free(tg_connect_result *r)
 const char *tg_likelihood_name(tg_likelihood l)
 {
     switch (l) {
-    case TG_LIKE_MIN_LENGTH: return "min-length";
-    case TG_LIKE_MAX_LENGTH: return "max-length";
-    case TG_LIKE_NORMAL: return "normal";
-    default: return "random";
+    case TG_LIKE_MIN_LENGTH:
+        return "min-length";
+    case TG_LIKE_MAX_LENGTH:
+        return "max-length";
+    case TG_LIKE_NORMAL:
+        return "normal";
+    default:
+        return "random";
     }
 }
 
@@ -50,7 +54,10 @@ static double dist3(const double *a, const double *b)
     return sqrt(x * x + y * y + z * z);
 }
 
-static double clamp01(double x) { return x < 0 ? 0 : x > 1 ? 1 : x; }
+static double clamp01(double x)
+{
+    return x < 0 ? 0 : x > 1 ? 1 : x;
+}
 
 /* Closest points of two segments (Ericson, Real-Time Collision Detection, 5.1.9). */
 double tg_segment_distance(const double *p0, const double *p1, const double *q0, const double *q1)
@@ -135,13 +142,11 @@ int tg_connect_uncrossed_planes(const tg_structure *s, int samples, uint64_t see
     tg_rng g;
     tg_rng_seed(&g, seed);
     double *proj = malloc(sizeof(double) * (size_t)(s->n_nodes ? s->n_nodes : 1));
-    if (!proj)
-        return -1;
+    if (!proj) return -1;
     int bad = 0;
     for (int k = 0; k < samples;) {
         double nrm[3], off;
-        if (!random_plane(&g, s->nodes, s->n_nodes, nrm, &off, proj))
-            continue;
+        if (!random_plane(&g, s->nodes, s->n_nodes, nrm, &off, proj)) continue;
         k++;
         int hit = 0;
         for (int e = 0; e < s->n_struts && !hit; e++)
@@ -193,8 +198,7 @@ static void progress(ctx *c, const char *stage, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 static void progress(ctx *c, const char *stage, const char *fmt, ...)
 {
-    if (!c->o->progress)
-        return;
+    if (!c->o->progress) return;
     char m[512];
     va_list ap;
     va_start(ap, fmt);
@@ -207,21 +211,28 @@ static void note(ctx *c, const char *fmt, ...) __attribute__((format(printf, 2, 
 static void note(ctx *c, const char *fmt, ...)
 {
     size_t l = strlen(c->res->notes);
-    if (l + 2 >= sizeof c->res->notes)
-        return;
-    if (l)
-        c->res->notes[l++] = ' ';
+    if (l + 2 >= sizeof c->res->notes) return;
+    if (l) c->res->notes[l++] = ' ';
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(c->res->notes + l, sizeof c->res->notes - l, fmt, ap);
     va_end(ap);
 }
 
-static int interrupted(ctx *c) { return c->o->interrupt && *c->o->interrupt; }
+static int interrupted(ctx *c)
+{
+    return c->o->interrupt && *c->o->interrupt;
+}
 
-static tg_status nomem(ctx *c) { return tg_error_set(c->err, TG_ERR_NOMEM, "connect: out of memory"); }
+static tg_status nomem(ctx *c)
+{
+    return tg_error_set(c->err, TG_ERR_NOMEM, "connect: out of memory");
+}
 
-static void *xcalloc(size_t n, size_t sz) { return calloc(n ? n : 1, sz); }
+static void *xcalloc(size_t n, size_t sz)
+{
+    return calloc(n ? n : 1, sz);
+}
 
 /* ---- sorted pair keys ---------------------------------------------------------------- */
 
@@ -238,13 +249,11 @@ static uint64_t key(int a, int b)
 
 static size_t sort_unique(uint64_t *k, size_t n)
 {
-    if (n == 0)
-        return 0; /* k may be NULL */
+    if (n == 0) return 0; /* k may be NULL */
     qsort(k, n, sizeof *k, cmp_u64);
     size_t m = 0;
     for (size_t i = 0; i < n; i++)
-        if (m == 0 || k[i] != k[m - 1])
-            k[m++] = k[i];
+        if (m == 0 || k[i] != k[m - 1]) k[m++] = k[i];
     return m;
 }
 
@@ -254,8 +263,7 @@ static size_t sort_unique(uint64_t *k, size_t n)
 static tg_status adjacency(ctx *c, int **start, int **nb)
 {
     uint64_t *k = malloc(sizeof *k * 6 * (size_t)(c->nt ? c->nt : 1));
-    if (!k)
-        return nomem(c);
+    if (!k) return nomem(c);
     size_t m = 0;
     for (int t = 0; t < c->nt; t++)
         for (int q = 0; q < 3; q++) {
@@ -284,8 +292,7 @@ static tg_status adjacency(ctx *c, int **start, int **nb)
 static tg_status knn_lists(ctx *c, int k, int **nb)
 {
     int n = c->nv;
-    if (k > n - 1)
-        k = n - 1;
+    if (k > n - 1) k = n - 1;
     *nb = xcalloc((size_t)n * (size_t)k, sizeof(int));
     double *d = xcalloc((size_t)n, sizeof(double));
     int *ord = xcalloc((size_t)n, sizeof(int));
@@ -318,12 +325,14 @@ static tg_status knn_lists(ctx *c, int k, int **nb)
     return TG_OK;
 }
 
-static int effective_knn(ctx *c) { return c->o->knn < c->nv - 1 ? c->o->knn : c->nv - 1; }
+static int effective_knn(ctx *c)
+{
+    return c->o->knn < c->nv - 1 ? c->o->knn : c->nv - 1;
+}
 
 static tg_status fix_odd(ctx *c, const tg_geom_tree *coll)
 {
-    if (c->nv % 2 == 0)
-        return TG_OK;
+    if (c->nv % 2 == 0) return TG_OK;
     if (c->o->odd == TG_ODD_REFUSE)
         return tg_error_set(c->err, TG_ERR_INVALID,
                             "connect: %d seeds: a pure tensegrity needs an even number (every "
@@ -351,8 +360,7 @@ static tg_status fix_odd(ctx *c, const tg_geom_tree *coll)
         double bs = INFINITY;
         for (int i = 0; i < c->nv; i++) {
             int a = c->o->cloud ? i * k : start[i], b = c->o->cloud ? (i + 1) * k : start[i + 1];
-            if (b <= a)
-                continue;
+            if (b <= a) continue;
             double m[3] = {0, 0, 0};
             for (int q = a; q < b; q++)
                 for (int x = 0; x < 3; x++)
@@ -368,8 +376,9 @@ static tg_status fix_odd(ctx *c, const tg_geom_tree *coll)
         c->dropped = best;
         c->res->odd_action = 1;
         c->res->odd_vertex = best;
-        note(c, "%d seeds is odd: dropped vertex %d (distance %.3g of the diagonal from its "
-                "neighbours' centroid, the smallest; --odd drop).",
+        note(c,
+             "%d seeds is odd: dropped vertex %d (distance %.3g of the diagonal from its "
+             "neighbours' centroid, the smallest; --odd drop).",
              c->nv, best, bs / c->diag);
         return TG_OK;
     }
@@ -379,16 +388,15 @@ static tg_status fix_odd(ctx *c, const tg_geom_tree *coll)
     double bl = -1;
     if (c->o->cloud) {
         int *nb = NULL, k = effective_knn(c);
-        if ((st = knn_lists(c, k, &nb)))
-            return st;
+        if ((st = knn_lists(c, k, &nb))) return st;
         for (int i = 0; i < c->nv; i++)
             for (int q = 0; q < k; q++) {
                 int j = nb[(size_t)i * k + q];
                 double l = dist3(c->v + 3 * i, c->v + 3 * j);
-                if (l <= bl)
-                    continue;
+                if (l <= bl) continue;
                 int hit = 0;
-                if (coll && (st = tg_geom_segment_hits(coll, c->v + 3 * i, c->v + 3 * j, &hit, c->err))) {
+                if (coll &&
+                    (st = tg_geom_segment_hits(coll, c->v + 3 * i, c->v + 3 * j, &hit, c->err))) {
                     free(nb);
                     return st;
                 }
@@ -414,8 +422,7 @@ static tg_status fix_odd(ctx *c, const tg_geom_tree *coll)
     if (ba < 0)
         return tg_error_set(c->err, TG_ERR_INVALID, "connect: --odd split: no edge to split");
     double *nv = realloc(c->v, sizeof(double) * 3 * (size_t)(c->nv + 1));
-    if (!nv)
-        return nomem(c);
+    if (!nv) return nomem(c);
     c->v = nv;
     int m = c->nv++;
     for (int x = 0; x < 3; x++)
@@ -423,15 +430,14 @@ static tg_status fix_odd(ctx *c, const tg_geom_tree *coll)
     if (!c->o->cloud) {
         /* split the two triangles on edge (ba, bb): (a, b, x) -> (a, m, x), (m, b, x) */
         int *nt = realloc(c->tri, sizeof(int) * 3 * (size_t)(c->nt + 2));
-        if (!nt)
-            return nomem(c);
+        if (!nt) return nomem(c);
         c->tri = nt;
         int old = c->nt;
         for (int t = 0; t < old; t++)
             for (int q = 0; q < 3; q++) {
-                int a = c->tri[3 * t + q], b = c->tri[3 * t + (q + 1) % 3], x = c->tri[3 * t + (q + 2) % 3];
-                if (key(a, b) != key(ba, bb))
-                    continue;
+                int a = c->tri[3 * t + q], b = c->tri[3 * t + (q + 1) % 3],
+                    x = c->tri[3 * t + (q + 2) % 3];
+                if (key(a, b) != key(ba, bb)) continue;
                 c->tri[3 * t] = a, c->tri[3 * t + 1] = m, c->tri[3 * t + 2] = x;
                 int u = c->nt++;
                 c->tri[3 * u] = m, c->tri[3 * u + 1] = b, c->tri[3 * u + 2] = x;
@@ -440,8 +446,9 @@ static tg_status fix_odd(ctx *c, const tg_geom_tree *coll)
     }
     c->res->odd_action = 2;
     c->res->odd_vertex = m;
-    note(c, "%d seeds is odd: split the longest edge %d-%d (length %.3g of the diagonal) at its "
-            "midpoint, new seed %d (--odd split).",
+    note(c,
+         "%d seeds is odd: split the longest edge %d-%d (length %.3g of the diagonal) at its "
+         "midpoint, new seed %d (--odd split).",
          m, ba, bb, bl / c->diag, m);
     return TG_OK;
 }
@@ -456,8 +463,7 @@ static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tre
     size_t m = 0, cap = 0;
     if (c->o->cloud) {
         int kk = effective_knn(c), *nb = NULL;
-        if ((st = knn_lists(c, kk, &nb)))
-            return st;
+        if ((st = knn_lists(c, kk, &nb))) return st;
         cap = (size_t)c->nv * (size_t)kk;
         k = xcalloc(cap, sizeof *k);
         if (!k) {
@@ -475,7 +481,8 @@ static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tre
             free(nb);
             return st;
         }
-        int *depth = malloc(sizeof(int) * (size_t)c->nv), *queue = malloc(sizeof(int) * (size_t)c->nv);
+        int *depth = malloc(sizeof(int) * (size_t)c->nv),
+            *queue = malloc(sizeof(int) * (size_t)c->nv);
         int *stamp = xcalloc((size_t)c->nv, sizeof(int));
         if (!depth || !queue || !stamp) {
             free(start), free(nb), free(depth), free(queue), free(stamp);
@@ -501,8 +508,7 @@ static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tre
                     }
                     k[m++] = key(s, u);
                 }
-                if (depth[u] == c->o->hops)
-                    continue;
+                if (depth[u] == c->o->hops) continue;
                 for (int q = start[u]; q < start[u + 1]; q++) {
                     int w = nb[q];
                     if (stamp[w] != s + 1) {
@@ -534,8 +540,7 @@ static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tre
         return nomem(c);
     }
     for (int i = 0; i < c->nv; i++)
-        if (map[i] >= 0)
-            memcpy(c->p + 3 * map[i], c->v + 3 * i, 3 * sizeof(double));
+        if (map[i] >= 0) memcpy(c->p + 3 * map[i], c->v + 3 * i, 3 * sizeof(double));
     int graph = 0;
     c->E = 0;
     c->res->seconds_graph = tg_now() - t;
@@ -544,8 +549,7 @@ static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tre
              c->o->cloud ? "k nearest neighbours" : "mesh paths");
     for (size_t q = 0; q < m; q++) {
         int a = (int)(k[q] >> 32), b = (int)(k[q] & 0xffffffffu);
-        if (map[a] < 0 || map[b] < 0)
-            continue;
+        if (map[a] < 0 || map[b] < 0) continue;
         graph++;
         int keep = 1;
         if (tree) {
@@ -553,8 +557,7 @@ static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tre
                 break;
         } else if (coll) {
             int hit = 0;
-            if ((st = tg_geom_segment_hits(coll, c->v + 3 * a, c->v + 3 * b, &hit, c->err)))
-                break;
+            if ((st = tg_geom_segment_hits(coll, c->v + 3 * a, c->v + 3 * b, &hit, c->err))) break;
             keep = !hit;
         }
         if (keep) {
@@ -569,14 +572,15 @@ static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tre
     }
     free(k);
     free(map);
-    if (st)
-        return st;
+    if (st) return st;
     c->res->edges_graph = graph;
     c->res->edges_pruned = graph - c->E;
     c->res->edges_kept = c->E;
     c->res->seconds_prune = tg_now() - t;
     progress(c, "prune", "%d edges kept, %d pruned (%s) in %.2f s", c->E, graph - c->E,
-             tree ? "leave the mesh" : coll ? "meet the collision mesh" : "no pruning",
+             tree   ? "leave the mesh"
+             : coll ? "meet the collision mesh"
+                    : "no pruning",
              c->res->seconds_prune);
     return TG_OK;
 }
@@ -614,8 +618,12 @@ static tg_status edge_data(ctx *c)
     for (int e = 0; e < c->E; e++) {
         int a = c->ea[e], b = c->eb[e];
         switch (c->o->likelihood) {
-        case TG_LIKE_MIN_LENGTH: c->s[e] = -c->len[e] / c->diag; break;
-        case TG_LIKE_MAX_LENGTH: c->s[e] = c->len[e] / c->diag; break;
+        case TG_LIKE_MIN_LENGTH:
+            c->s[e] = -c->len[e] / c->diag;
+            break;
+        case TG_LIKE_MAX_LENGTH:
+            c->s[e] = c->len[e] / c->diag;
+            break;
         case TG_LIKE_NORMAL: {
             double da = 0, db = 0;
             for (int k = 0; k < 3; k++) {
@@ -626,7 +634,9 @@ static tg_status edge_data(ctx *c)
             c->s[e] = fabs(da) + fabs(db);
             break;
         }
-        default: c->s[e] = tg_rng_uniform(&c->rng); break;
+        default:
+            c->s[e] = tg_rng_uniform(&c->rng);
+            break;
         }
     }
     free(nrm);
@@ -635,8 +645,7 @@ static tg_status edge_data(ctx *c)
         double *pl = NULL;
         int np = 0;
         tg_status st = tg_geom_convex_hull_planes(c->p, c->n, &pl, &np, c->err);
-        if (st)
-            return tg_error_prefix(c->err, "connect: ");
+        if (st) return tg_error_prefix(c->err, "connect: ");
         double tol = TG_TOL_HULL_PLANE * c->diag;
         for (int e = 0; e < c->E; e++) {
             const double *a = c->p + 3 * c->ea[e], *b = c->p + 3 * c->eb[e];
@@ -661,8 +670,7 @@ typedef struct cellent {
 static int cmp_cellent(const void *x, const void *y)
 {
     const cellent *a = x, *b = y;
-    if (a->cell != b->cell)
-        return a->cell < b->cell ? -1 : 1;
+    if (a->cell != b->cell) return a->cell < b->cell ? -1 : 1;
     return a->e - b->e;
 }
 
@@ -672,13 +680,11 @@ static tg_status conflicts(ctx *c)
 {
     double d = c->o->min_strut_distance < 0 ? c->diag / 100 : c->o->min_strut_distance;
     c->res->conflict_distance = d;
-    if (d <= 0 || c->E < 2)
-        return TG_OK;
+    if (d <= 0 || c->E < 2) return TG_OK;
     double *h = NULL; /* shortest edge at each node, for the scaled threshold */
     if (c->n > TG_CONNECT_SCALE_SEEDS) {
         h = malloc(sizeof(double) * (size_t)c->n);
-        if (!h)
-            return nomem(c);
+        if (!h) return nomem(c);
         for (int i = 0; i < c->n; i++)
             h[i] = INFINITY;
         for (int e = 0; e < c->E; e++) {
@@ -686,9 +692,10 @@ static tg_status conflicts(ctx *c)
             h[c->eb[e]] = fmin(h[c->eb[e]], c->len[e]);
         }
         c->res->distance_scaled = 1;
-        note(c, "%d seeds (> %d): the strut-distance threshold of a pair is min(%.3g, half the "
-                "shortest edge at its ends), not the paper's fixed diag/100, which makes large "
-                "inputs infeasible.",
+        note(c,
+             "%d seeds (> %d): the strut-distance threshold of a pair is min(%.3g, half the "
+             "shortest edge at its ends), not the paper's fixed diag/100, which makes large "
+             "inputs infeasible.",
              c->n, TG_CONNECT_SCALE_SEEDS, d);
     }
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -800,11 +807,9 @@ out:
 static tg_status symmetry_map(ctx *c)
 {
     const tg_symmetry *sy = &c->o->symmetry;
-    if (sy->kind == TG_SYM_NONE)
-        return TG_OK;
+    if (sy->kind == TG_SYM_NONE) return TG_OK;
     c->sigma = malloc(sizeof(int) * (size_t)c->n);
-    if (!c->sigma)
-        return nomem(c);
+    if (!c->sigma) return nomem(c);
     double tol = TG_TOL_SYMMETRY * c->diag;
     double ang = sy->kind == TG_SYM_ROTATE ? 2 * M_PI / sy->order : 0;
     for (int i = 0; i < c->n; i++) {
@@ -846,7 +851,7 @@ static tg_status symmetry_map(ctx *c)
 
 typedef struct model {
     int ncls;
-    int *cls;       /* class of each edge */
+    int *cls;              /* class of each edge */
     int *mstart, *members; /* CSR of class members */
     /* constraint (3) per class pair; rows are added lazily (only when a solution violates
      * one: a 240-seed torus has 1e5 pairs but a matching meets a few dozen), cp_in marks
@@ -945,8 +950,7 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
         }
         int limit = c->o->symmetry.kind == TG_SYM_ROTATE ? c->o->symmetry.order : 2;
         for (int e = 0; e < E; e++) {
-            if (m->cls[e] >= 0)
-                continue;
+            if (m->cls[e] >= 0) continue;
             int cl = m->ncls++;
             m->cls[e] = cl;
             int a = c->ea[e], b = c->eb[e];
@@ -985,14 +989,12 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
     for (int e = 0; e < E; e++) {
         int k = m->cls[e];
         m->ilp.obj[k] += c->s[e];
-        if (broken[k] || (use_hull && c->hull[e]))
-            m->ilp.fixed_zero[k] = 1;
+        if (broken[k] || (use_hull && c->hull[e])) m->ilp.fixed_zero[k] = 1;
     }
     free(broken);
     /* Eq. 2: triplets (node, class) -> coefficient */
     uint64_t *nk = malloc(sizeof *nk * 2 * (size_t)(E ? E : 1));
-    if (!nk)
-        return nomem(c);
+    if (!nk) return nomem(c);
     size_t q = 0;
     for (int e = 0; e < E; e++) {
         nk[q++] = (uint64_t)c->ea[e] << 32 | (uint32_t)m->cls[e];
@@ -1020,8 +1022,7 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
         }
         /* a class touching a node twice (an orbit through a fixed point) cannot be a strut */
         for (int t = 0; t < len; t++)
-            if (vals[t] > 1)
-                m->ilp.fixed_zero[cols[t]] = 1;
+            if (vals[t] > 1) m->ilp.fixed_zero[cols[t]] = 1;
         st = tg_ilp_add_row(&m->ilp, len, cols, vals, 1, 1, c->err);
     }
     free(nk);
@@ -1037,11 +1038,9 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
             int len = 0;
             for (int t = c->o->cover_start[k]; t < c->o->cover_start[k + 1]; t++) {
                 tg_pair pr = c->o->cover_pairs[t];
-                if (pr.a < 0 || pr.b < 0 || pr.a >= c->n || pr.b >= c->n)
-                    continue;
+                if (pr.a < 0 || pr.b < 0 || pr.a >= c->n || pr.b >= c->n) continue;
                 int e = find_edge(keys, ids, E, pr.a, pr.b);
-                if (e < 0)
-                    continue;
+                if (e < 0) continue;
                 int cl = m->cls[e], dup = 0;
                 for (int u = 0; u < len && !dup; u++)
                     dup = cols[u] == cl;
@@ -1082,8 +1081,7 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
         }
         for (size_t k = 0; k < np; k++) {
             int a = (int)(pk[k] >> 32), b = (int)(pk[k] & 0xffffffffu);
-            if (m->ilp.fixed_zero[a] || m->ilp.fixed_zero[b])
-                continue;
+            if (m->ilp.fixed_zero[a] || m->ilp.fixed_zero[b]) continue;
             m->cpa[m->ncp] = a;
             m->cpb[m->ncp++] = b;
             m->cstart[a + 1]++, m->cstart[b + 1]++;
@@ -1141,18 +1139,15 @@ static int model_feasible(const model *m, const double *x)
 {
     const tg_ilp *p = &m->ilp;
     for (int j = 0; j < p->n_cols; j++)
-        if (x[j] > 0.5 && p->fixed_zero[j])
-            return 0;
+        if (x[j] > 0.5 && p->fixed_zero[j]) return 0;
     for (int r = 0; r < p->n_rows; r++) {
         double a = 0;
         for (int k = p->row_start[r]; k < p->row_start[r + 1]; k++)
             a += p->val[k] * x[p->col[k]];
-        if (a < p->lo[r] - 1e-9 || a > p->hi[r] + 1e-9)
-            return 0;
+        if (a < p->lo[r] - 1e-9 || a > p->hi[r] + 1e-9) return 0;
     }
     for (int k = 0; k < m->ncp; k++)
-        if (x[m->cpa[k]] > 0.5 && x[m->cpb[k]] > 0.5)
-            return 0;
+        if (x[m->cpa[k]] > 0.5 && x[m->cpb[k]] > 0.5) return 0;
     return 1;
 }
 
@@ -1165,16 +1160,13 @@ static int add_violated_conflicts(ctx *c, model *m, const double *x, int all)
     int violated = 0;
     for (int k = 0; k < m->ncp && !violated; k++)
         violated = x[m->cpa[k]] > 0.5 && x[m->cpb[k]] > 0.5;
-    if (!violated)
-        return 0;
+    if (!violated) return 0;
     int added = 0;
     for (int k = 0; k < m->ncp; k++) {
-        if (m->cp_in[k] || (!all && !(x[m->cpa[k]] > 0.5 || x[m->cpb[k]] > 0.5)))
-            continue;
+        if (m->cp_in[k] || (!all && !(x[m->cpa[k]] > 0.5 || x[m->cpb[k]] > 0.5))) continue;
         int cc[2] = {m->cpa[k], m->cpb[k]};
         double vv[2] = {1, 1};
-        if (tg_ilp_add_row(&m->ilp, 2, cc, vv, -INFINITY, 1, c->err))
-            return -1;
+        if (tg_ilp_add_row(&m->ilp, 2, cc, vv, -INFINITY, 1, c->err)) return -1;
         m->cp_in[k] = 1;
         added++;
     }
@@ -1197,8 +1189,7 @@ typedef struct scored {
 static int cmp_scored(const void *x, const void *y)
 {
     const scored *a = x, *b = y;
-    if (a->obj != b->obj)
-        return a->obj > b->obj ? -1 : 1;
+    if (a->obj != b->obj) return a->obj > b->obj ? -1 : 1;
     return a->k - b->k;
 }
 
@@ -1224,19 +1215,16 @@ static int greedy(ctx *c, const model *m, double *x, const double *prio)
         x[k] = 0;
     for (int t = 0; t < nc; t++) {
         int k = ord[t].k;
-        if (m->ilp.fixed_zero[k])
-            continue;
+        if (m->ilp.fixed_zero[k]) continue;
         int ok = 1;
         for (int q = m->mstart[k]; q < m->mstart[k + 1] && ok; q++) {
             int e = m->members[q];
             ok = !taken[c->ea[e]] && !taken[c->eb[e]];
         }
-        if (!ok)
-            continue;
+        if (!ok) continue;
         for (int q = m->cstart ? m->cstart[k] : 0; m->cstart && q < m->cstart[k + 1] && ok; q++)
             ok = !(x[m->cadj[q]] > 0.5);
-        if (!ok)
-            continue;
+        if (!ok) continue;
         x[k] = 1;
         for (int q = m->mstart[k]; q < m->mstart[k + 1]; q++) {
             int e = m->members[q];
@@ -1260,13 +1248,13 @@ static int repair_once(ctx *c, const model *m, double *out, const unsigned char 
     int nc = m->ncls, ok = 0;
     unsigned char *cand = xcalloc((size_t)nc, 1);
     int *cols = malloc(sizeof(int) * (size_t)(nc ? nc : 1));
-    double *vals = malloc(sizeof(double) * (size_t)(nc ? nc : 1)), *y = xcalloc((size_t)nc, sizeof(double));
+    double *vals = malloc(sizeof(double) * (size_t)(nc ? nc : 1)),
+           *y = xcalloc((size_t)nc, sizeof(double));
     tg_ilp sub;
     memset(&sub, 0, sizeof sub);
     *why = TG_ILP_NO_ANSWER;
     *free_nodes = 0;
-    if (!cand || !cols || !vals || !y || tg_ilp_init(&sub, nc, NULL))
-        goto done;
+    if (!cand || !cols || !vals || !y || tg_ilp_init(&sub, nc, NULL)) goto done;
     for (int k = 0; k < nc; k++) {
         int good = !m->ilp.fixed_zero[k] && out[k] < 0.5;
         for (int q = m->mstart[k]; q < m->mstart[k + 1] && good; q++)
@@ -1289,14 +1277,12 @@ static int repair_once(ctx *c, const model *m, double *out, const unsigned char 
             }
         }
         if (r < c->n) { /* Eq. 2 of a node */
-            if (taken[r])
-                continue;
+            if (taken[r]) continue;
             (*free_nodes)++;
         } else if (!(p->lo[r] == 1 && isinf(p->hi[r])) || have >= 1) {
             continue; /* a conflict row (handled below) or a plane the kept struts meet */
         }
-        if (tg_ilp_add_row(&sub, len, cols, vals, 1, r < c->n ? 1 : INFINITY, NULL))
-            goto done;
+        if (tg_ilp_add_row(&sub, len, cols, vals, 1, r < c->n ? 1 : INFINITY, NULL)) goto done;
     }
     int npairs = 0;
     for (int k = 0; k < m->ncp; k++)
@@ -1310,22 +1296,18 @@ static int repair_once(ctx *c, const model *m, double *out, const unsigned char 
         if (cand[m->cpa[k]] && cand[m->cpb[k]]) {
             int cc[2] = {m->cpa[k], m->cpb[k]};
             double vv[2] = {1, 1};
-            if (tg_ilp_add_row(&sub, 2, cc, vv, -INFINITY, 1, NULL))
-                goto done;
+            if (tg_ilp_add_row(&sub, 2, cc, vv, -INFINITY, 1, NULL)) goto done;
         }
     if (*free_nodes > 0) {
         tg_ilp_params par = {0};
         par.time_limit = budget;
         par.interrupt = c->o->interrupt;
         tg_ilp_result r;
-        if (tg_ilp_solve(&sub, c->o->solver, &par, &r, y, NULL))
-            goto done;
+        if (tg_ilp_solve(&sub, c->o->solver, &par, &r, y, NULL)) goto done;
         *why = r.outcome;
-        if (!r.has_solution)
-            goto done;
+        if (!r.has_solution) goto done;
         for (int k = 0; k < nc; k++)
-            if (y[k] > 0.5)
-                out[k] = 1;
+            if (y[k] > 0.5) out[k] = 1;
     }
     ok = model_feasible(m, out);
 done:
@@ -1342,8 +1324,7 @@ static int repair_ilp(ctx *c, const model *m, const double *x, double *out, doub
     unsigned char *taken = xcalloc((size_t)c->n, 1);
     int *strut_of = malloc(sizeof(int) * (size_t)c->n);
     double *kept = xcalloc((size_t)nc, sizeof(double));
-    if (!ord || !taken || !strut_of || !kept)
-        goto done;
+    if (!ord || !taken || !strut_of || !kept) goto done;
     int no = 0;
     for (int k = 0; k < nc; k++)
         if (x[k] > 0.5) {
@@ -1357,8 +1338,7 @@ static int repair_ilp(ctx *c, const model *m, const double *x, double *out, doub
         int k = ord[t].k, clash = 0;
         for (int q = m->cstart ? m->cstart[k] : 0; m->cstart && q < m->cstart[k + 1] && !clash; q++)
             clash = kept[m->cadj[q]] > 0.5;
-        if (clash)
-            continue;
+        if (clash) continue;
         kept[k] = 1;
         for (int q = m->mstart[k]; q < m->mstart[k + 1]; q++) {
             int e = m->members[q];
@@ -1368,16 +1348,14 @@ static int repair_ilp(ctx *c, const model *m, const double *x, double *out, doub
     }
     for (int widen = 0; widen < 4 && !ok; widen++) {
         double left = t_end - tg_now();
-        if (left <= 0)
-            break;
+        if (left <= 0) break;
         memcpy(out, kept, sizeof(double) * (size_t)nc);
         int nf;
         tg_ilp_outcome why;
         ok = repair_once(c, m, out, taken, left, &nf, &why);
         progress(c, "ilp", "repair %d: %d seeds re-matched: %s", widen + 1, nf,
                  ok ? "a valid solution" : tg_ilp_outcome_name(why));
-        if (ok || why != TG_ILP_INFEASIBLE)
-            break;
+        if (ok || why != TG_ILP_INFEASIBLE) break;
         /* free, for every free node, the kept strut at its nearest taken neighbour */
         unsigned char *drop = xcalloc((size_t)nc, 1);
         double *near = malloc(sizeof(double) * (size_t)c->n);
@@ -1390,15 +1368,12 @@ static int repair_ilp(ctx *c, const model *m, const double *x, double *out, doub
             near[i] = INFINITY, nb[i] = -1;
         for (int e = 0; e < c->E; e++) {
             int a = c->ea[e], b = c->eb[e];
-            if (taken[a] == taken[b])
-                continue;
+            if (taken[a] == taken[b]) continue;
             int f = taken[a] ? b : a, t = taken[a] ? a : b;
-            if (c->len[e] < near[f])
-                near[f] = c->len[e], nb[f] = t;
+            if (c->len[e] < near[f]) near[f] = c->len[e], nb[f] = t;
         }
         for (int i = 0; i < c->n; i++)
-            if (nb[i] >= 0 && strut_of[nb[i]] >= 0)
-                drop[strut_of[nb[i]]] = 1;
+            if (nb[i] >= 0 && strut_of[nb[i]] >= 0) drop[strut_of[nb[i]]] = 1;
         free(near), free(nb);
         for (int k = 0; k < nc; k++)
             if (drop[k]) {
@@ -1430,22 +1405,18 @@ static int separate(ctx *c, const unsigned char *strut, int want, double *proj)
     int violated = 0;
     for (int k = 0; k < c->o->plane_samples;) {
         plane pl;
-        if (!random_plane(&c->rng, c->p, c->n, pl.n, &pl.off, proj))
-            continue;
+        if (!random_plane(&c->rng, c->p, c->n, pl.n, &pl.off, proj)) continue;
         k++;
         int hit = 0;
         for (int e = 0; e < c->E && !hit; e++)
             hit = strut[e] && crosses(proj, pl.off, c->ea[e], c->eb[e]);
-        if (hit)
-            continue;
+        if (hit) continue;
         violated++;
-        if (want-- <= 0)
-            continue;
+        if (want-- <= 0) continue;
         if (c->nplanes == c->capplanes) {
             int nc = c->capplanes ? 2 * c->capplanes : 64;
             plane *np = realloc(c->planes, sizeof *np * (size_t)nc);
-            if (!np)
-                return -1;
+            if (!np) return -1;
             c->planes = np;
             c->capplanes = nc;
         }
@@ -1470,8 +1441,7 @@ static tg_status diagnose(ctx *c, double *proj)
     tg_connect_result *res = c->res;
     /* nodes without any edge, and odd components, make the matching alone impossible */
     int *deg = xcalloc((size_t)c->n, sizeof(int));
-    if (!deg)
-        return nomem(c);
+    if (!deg) return nomem(c);
     for (int e = 0; e < c->E; e++)
         deg[c->ea[e]]++, deg[c->eb[e]]++;
     for (int i = 0; i < c->n; i++)
@@ -1491,10 +1461,8 @@ static tg_status diagnose(ctx *c, double *proj)
                                   "plus the symmetry classes", "plus the cutting planes"};
     double budget = fmax(2.0, fmin(10.0, c->o->time_limit / 3));
     for (int s = 0; s < 5; s++) {
-        if (s == 3 && !c->sigma)
-            continue;
-        if (s == 4 && c->nplanes == 0)
-            continue;
+        if (s == 3 && !c->sigma) continue;
+        if (s == 4 && c->nplanes == 0) continue;
         model m;
         tg_status st = model_build(c, s >= 1 && !c->o->no_hull, s >= 2, s >= 3, 1, &m);
         int empty = 0;
@@ -1505,14 +1473,11 @@ static tg_status diagnose(ctx *c, double *proj)
         }
         double *x = xcalloc((size_t)m.ncls, sizeof(double));
         tg_ilp_result r;
-        if (!st && !x)
-            st = nomem(c);
-        if (!st)
-            st = solve_model(c, &m, budget, NULL, &r, x);
+        if (!st && !x) st = nomem(c);
+        if (!st) st = solve_model(c, &m, budget, NULL, &r, x);
         free(x);
         model_free(&m);
-        if (st)
-            return st;
+        if (st) return st;
         if (r.outcome == TG_ILP_INFEASIBLE) {
             const char *hint = c->o->cloud ? "--knn" : "--hops";
             if (s == 0)
@@ -1522,9 +1487,10 @@ static tg_status diagnose(ctx *c, double *proj)
                          stage[s], c->E, hint);
             else
                 snprintf(res->why, sizeof res->why,
-                         "%s is feasible, %s makes it infeasible%s; try a larger %s%s", stage[s - (s == 4 && !c->sigma ? 2 : 1)],
-                         stage[s],
-                         empty ? " (a plane splitting the seeds is crossed by no admissible edge)" : "",
+                         "%s is feasible, %s makes it infeasible%s; try a larger %s%s",
+                         stage[s - (s == 4 && !c->sigma ? 2 : 1)], stage[s],
+                         empty ? " (a plane splitting the seeds is crossed by no admissible edge)"
+                               : "",
                          hint, s == 2 ? " or a smaller --min-strut-distance" : "");
             return TG_OK;
         }
@@ -1561,10 +1527,11 @@ static tg_status strut_ilp(ctx *c)
     }
     int have_best = 0;
     res->greedy_incumbent = greedy(c, &m, inc, NULL);
-    progress(c, "ilp", "%d variables (edges%s), %d rows; hull edges %d, conflict "
-                       "pairs %d; greedy matching %s",
-             m.ncls, c->sigma ? " merged by symmetry" : "", m.ilp.n_rows, res->hull_edges, res->conflict_pairs,
-             res->greedy_incumbent ? "complete" : "incomplete");
+    progress(c, "ilp",
+             "%d variables (edges%s), %d rows; hull edges %d, conflict "
+             "pairs %d; greedy matching %s",
+             m.ncls, c->sigma ? " merged by symmetry" : "", m.ilp.n_rows, res->hull_edges,
+             res->conflict_pairs, res->greedy_incumbent ? "complete" : "incomplete");
     if (!res->greedy_incumbent) {
         /* complete the greedy matching by the fix-and-rematch repair (an ILP on the seeds it
          * left, with a tenth of the time): a first incumbent helps both solvers most on
@@ -1595,8 +1562,7 @@ static tg_status strut_ilp(ctx *c)
         tg_ilp_result r;
         res->rounds++;
         st = solve_model(c, &m, left, start, &r, x);
-        if (st)
-            goto out;
+        if (st) goto out;
         progress(c, "ilp", "round %d: %s, objective %.6g, gap %.3g, %.2f s, %d planes", res->rounds,
                  tg_ilp_outcome_name(r.outcome), r.objective, r.gap, r.seconds, c->nplanes);
         if (r.outcome == TG_ILP_INFEASIBLE) {
@@ -1606,13 +1572,13 @@ static tg_status strut_ilp(ctx *c)
         if (!r.has_solution) {
             /* a limit before any solution: keep what we have */
             res->wall_guard_hit = tg_now() >= deadline;
-            if (!have_best)
-                res->ilp_outcome = TG_ILP_NO_ANSWER;
+            if (!have_best) res->ilp_outcome = TG_ILP_NO_ANSWER;
             break;
         }
-        /* after a lazy round that did not settle, up to 2e5 pairs (1e5+ pairs on dense 200-seed inputs)
-         * every remaining pair goes in: one slower solve instead of many */
-        int nc = add_violated_conflicts(c, &m, x, conflict_rounds >= 1 && m.ncp <= 10 * TG_CONNECT_EAGER_CONFLICTS);
+        /* after a lazy round that did not settle, up to 2e5 pairs (1e5+ pairs on dense 200-seed
+         * inputs) every remaining pair goes in: one slower solve instead of many */
+        int nc = add_violated_conflicts(
+            c, &m, x, conflict_rounds >= 1 && m.ncp <= 10 * TG_CONNECT_EAGER_CONFLICTS);
         conflict_rounds += nc > 0;
         if (nc < 0) {
             st = nomem(c);
@@ -1624,7 +1590,8 @@ static tg_status strut_ilp(ctx *c)
             /* the repair may run past the deadline by a grace of min(5 s, max(1 s, 10 % of
              * the limit)): a matching a little late beats none */
             double left2 = deadline - tg_now(), tl = c->o->time_limit;
-            double rb = left2 > 0 ? fmin(left2, fmax(1.0, 0.2 * tl)) : fmin(5.0, fmax(1.0, 0.1 * tl));
+            double rb =
+                left2 > 0 ? fmin(left2, fmax(1.0, 0.2 * tl)) : fmin(5.0, fmax(1.0, 0.1 * tl));
             if ((!have_best || !model_feasible(&m, best) || left2 <= 0) &&
                 (greedy(c, &m, rep, x) || repair_ilp(c, &m, x, rep, rb))) {
                 double ro = model_objective(&m, rep);
@@ -1638,9 +1605,9 @@ static tg_status strut_ilp(ctx *c)
                     res->repaired = 1;
                 }
             }
-            start = have_best && model_feasible(&m, best) ? best
+            start = have_best && model_feasible(&m, best)              ? best
                     : res->greedy_incumbent && model_feasible(&m, inc) ? inc
-                                                                        : NULL;
+                                                                       : NULL;
             continue;
         }
         memcpy(best, x, sizeof(double) * (size_t)m.ncls);
@@ -1649,8 +1616,7 @@ static tg_status strut_ilp(ctx *c)
         res->objective = model_objective(&m, x);
         res->bound = r.bound;
         res->gap = r.gap;
-        if (c->o->no_planes)
-            break;
+        if (c->o->no_planes) break;
         edges_of(c, &m, best, strut);
         int first = c->nplanes;
         int viol = separate(c, strut, c->o->planes_per_round, proj);
@@ -1668,8 +1634,7 @@ static tg_status strut_ilp(ctx *c)
                 goto out;
             }
             last_viol = viol;
-            if (viol == 0)
-                break;
+            if (viol == 0) break;
         }
         int empty = 0;
         for (int k = first; k < c->nplanes && !st; k++) {
@@ -1677,8 +1642,7 @@ static tg_status strut_ilp(ctx *c)
             st = model_add_plane(c, &m, &c->planes[k], proj, &e1);
             empty |= e1;
         }
-        if (st)
-            goto out;
+        if (st) goto out;
         if (empty) {
             infeasible = 1;
             break;
@@ -1717,8 +1681,9 @@ static tg_status strut_ilp(ctx *c)
         }
         res->planes_violated_final = viol;
         if (viol)
-            note(c, "the ILP stopped (time limit) before every cutting plane was met: %d of %d "
-                    "sampled planes are crossed by no strut.",
+            note(c,
+                 "the ILP stopped (time limit) before every cutting plane was met: %d of %d "
+                 "sampled planes are crossed by no strut.",
                  viol, c->o->plane_samples);
     }
     /* the structure: struts first, then every other kept edge as a cable */
@@ -1726,8 +1691,7 @@ static tg_status strut_ilp(ctx *c)
     for (int e = 0; e < c->E; e++)
         ns += strut[e];
     st = tg_structure_alloc(&res->structure, c->n, ns, c->E - ns, c->err);
-    if (st)
-        goto out;
+    if (st) goto out;
     memcpy(res->structure.nodes, c->p, sizeof(double) * 3 * (size_t)c->n);
     int is = 0, ic = 0;
     for (int e = 0; e < c->E; e++) {
@@ -1741,8 +1705,7 @@ out:
     res->planes_used = c->nplanes;
     for (int k = 0; k < m.ncp; k++)
         res->conflict_rows += m.cp_in[k];
-    if (!res->seconds_ilp)
-        res->seconds_ilp = tg_now() - t0;
+    if (!res->seconds_ilp) res->seconds_ilp = tg_now() - t0;
     free(x), free(best), free(inc), free(rep), free(proj), free(strut);
     model_free(&m);
     return st;
@@ -1800,8 +1763,7 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
             goto out;
         }
         tg_mesh_report rep;
-        if ((st = tg_mesh_check(in, &rep, err)))
-            goto out;
+        if ((st = tg_mesh_check(in, &rep, err))) goto out;
         if (rep.open_edges || rep.nonmanifold_edges || rep.misoriented_edges) {
             st = tg_error_set(
                 err, TG_ERR_INVALID,
@@ -1809,7 +1771,9 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
                 "inconsistently oriented edges (e.g. the edge between vertices %d and %d); the "
                 "tensegrity must lie inside a closed, manifold, consistently oriented mesh (or "
                 "use --cloud)",
-                rep.open_edges ? "open" : rep.nonmanifold_edges ? "non-manifold" : "misoriented",
+                rep.open_edges          ? "open"
+                : rep.nonmanifold_edges ? "non-manifold"
+                                        : "misoriented",
                 rep.open_edges, rep.nonmanifold_edges, rep.misoriented_edges, rep.example_edge[0],
                 rep.example_edge[1]);
             goto out;
@@ -1821,8 +1785,7 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
             goto out;
         }
         memcpy(c.tri, in->tri, sizeof(int) * 3 * (size_t)c.nt);
-        if ((st = tg_geom_tree_new(in->v, in->n_verts, in->tri, in->n_tris, &tree, err)))
-            goto out;
+        if ((st = tg_geom_tree_new(in->v, in->n_verts, in->tri, in->n_tris, &tree, err))) goto out;
     } else if (opt->collision) {
         if ((st = tg_geom_tree_new(opt->collision->v, opt->collision->n_verts, opt->collision->tri,
                                    opt->collision->n_tris, &coll, err))) {
@@ -1830,10 +1793,8 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
             goto out;
         }
     }
-    if ((st = fix_odd(&c, coll)))
-        goto out;
-    if ((st = build_graph(&c, tree, coll)))
-        goto out;
+    if ((st = fix_odd(&c, coll))) goto out;
+    if ((st = build_graph(&c, tree, coll))) goto out;
     res->n_seeds = c.n;
     {
         tg_mesh sm = {c.n, c.p, 0, NULL};
@@ -1844,8 +1805,7 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
                 c.cen[k] += c.p[3 * i + k] / c.n;
         }
     }
-    if ((st = symmetry_map(&c)) || (st = edge_data(&c)) || (st = conflicts(&c)))
-        goto out;
+    if ((st = symmetry_map(&c)) || (st = edge_data(&c)) || (st = conflicts(&c))) goto out;
     progress(&c, "constraints", "%d hull edges, %d conflicting pairs closer than %.3g%s",
              res->hull_edges, res->conflict_pairs, res->conflict_distance,
              res->distance_scaled ? " (scaled locally)" : "");
@@ -1855,7 +1815,6 @@ out:
     tg_geom_tree_free(coll);
     free(c.v), free(c.tri), free(c.p), free(c.ea), free(c.eb), free(c.len), free(c.s), free(c.hull);
     free(c.ca), free(c.cb), free(c.sigma), free(c.planes);
-    if (st)
-        tg_structure_free(&res->structure);
+    if (st) tg_structure_free(&res->structure);
     return st;
 }

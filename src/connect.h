@@ -64,10 +64,10 @@ typedef enum tg_odd_fix { TG_ODD_REFUSE, TG_ODD_DROP, TG_ODD_SPLIT } tg_odd_fix;
 typedef void (*tg_connect_progress)(void *ctx, const char *stage, const char *message);
 
 typedef struct tg_connect_options {
-    int cloud;                 /* 1: the input is a point cloud (its triangles are ignored) */
-    const tg_mesh *collision;  /* cloud only: prune edges that meet it (NULL: no pruning) */
-    int hops;                  /* mesh graph, default 4 */
-    int knn;                   /* cloud graph, default 16 */
+    int cloud;                /* 1: the input is a point cloud (its triangles are ignored) */
+    const tg_mesh *collision; /* cloud only: prune edges that meet it (NULL: no pruning) */
+    int hops;                 /* mesh graph, default 4 */
+    int knn;                  /* cloud graph, default 16 */
     tg_likelihood likelihood;
     double min_strut_distance; /* absolute; < 0: diag/100 (the paper's), 0: off */
     tg_symmetry symmetry;
@@ -100,11 +100,11 @@ typedef struct tg_connect_result {
     char notes[1024]; /* repairs and deviations said out loud (odd fix, scaled distance) */
     int input_points; /* before the odd fix */
     int n_seeds;
-    int odd_action;   /* 0 none, 1 dropped odd_vertex, 2 split an edge (new seed odd_vertex) */
+    int odd_action; /* 0 none, 1 dropped odd_vertex, 2 split an edge (new seed odd_vertex) */
     int odd_vertex;
     int edges_graph, edges_pruned, edges_kept;
     int hull_edges, conflict_pairs, sym_classes;
-    int conflict_rows; /* conflict pairs that became ILP rows (added lazily) */
+    int conflict_rows;        /* conflict pairs that became ILP rows (added lazily) */
     double conflict_distance; /* the threshold d in model units */
     int distance_scaled;
     int planes_used, rounds, planes_violated_final; /* violated in the last sample */
@@ -129,8 +129,7 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
  * crossed by no strut. */
 int tg_connect_uncrossed_planes(const tg_structure *s, int samples, uint64_t seed);
 /* Distance between segments [p0,p1] and [q0,q1]. */
-double tg_segment_distance(const double *p0, const double *p1, const double *q0,
-                           const double *q1);
+double tg_segment_distance(const double *p0, const double *p1, const double *q0, const double *q1);
 
 const char *tg_likelihood_name(tg_likelihood l);
 

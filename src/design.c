@@ -21,8 +21,7 @@ void tg_design_options_default(tg_design_options *o)
 
 void tg_design_result_free(tg_design_result *r)
 {
-    if (!r)
-        return;
+    if (!r) return;
     tg_structure_free(&r->structure);
     tg_connect_result_free(&r->connect);
     memset(r, 0, sizeof *r);
@@ -34,11 +33,11 @@ typedef struct ctx {
     tg_error *err;
 } ctx;
 
-static void say(ctx *c, const char *stage, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void say(ctx *c, const char *stage, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 static void say(ctx *c, const char *stage, const char *fmt, ...)
 {
-    if (!c->o->progress)
-        return;
+    if (!c->o->progress) return;
     char msg[512];
     va_list ap;
     va_start(ap, fmt);
@@ -62,8 +61,7 @@ static tg_status formfind(ctx *c, const tg_structure *s, int *stable, tg_formfin
     tg_formfind_options f = ff_options(c);
     tg_formfind_result fr;
     tg_status st = tg_formfind(s, &f, &fr, c->err);
-    if (st)
-        return st;
+    if (st) return st;
     *stable = fr.stable;
     if (keep)
         *keep = fr;
@@ -81,15 +79,13 @@ static tg_status with_dummies(const tg_structure *s, const unsigned char *remove
     for (int k = 0; k < s->n_cables; k++)
         extra += !removed[k];
     tg_status st = tg_structure_alloc(out, s->n_nodes, s->n_struts + extra, s->n_cables, err);
-    if (st)
-        return st;
+    if (st) return st;
     memcpy(out->nodes, s->nodes, sizeof(double) * 3 * (size_t)s->n_nodes);
     memcpy(out->struts, s->struts, sizeof(tg_pair) * (size_t)s->n_struts);
     memcpy(out->cables, s->cables, sizeof(tg_pair) * (size_t)s->n_cables);
     int q = s->n_struts;
     for (int k = 0; k < s->n_cables; k++)
-        if (!removed[k])
-            out->struts[q++] = s->cables[k];
+        if (!removed[k]) out->struts[q++] = s->cables[k];
     return TG_OK;
 }
 
@@ -103,8 +99,7 @@ static tg_status probe(ctx *c, const tg_structure *s, const int *order, int len,
         mask[order[k]] = 1;
     tg_structure t = {0};
     tg_status st = with_dummies(s, mask, &t, c->err);
-    if (!st)
-        st = formfind(c, &t, stable, NULL);
+    if (!st) st = formfind(c, &t, stable, NULL);
     tg_structure_free(&t);
     c->r->revision_formfinds++;
     if (st == TG_ERR_SOLVER || st == TG_ERR_LIMIT) {
@@ -124,8 +119,7 @@ static tg_status bisect(ctx *c, const tg_structure *s, const int *order, int lo,
             return tg_error_set(c->err, TG_ERR_INTERRUPTED, "connectivity revision interrupted");
         int mid = lo + (hi - lo) / 2, stable = 0;
         tg_status st = probe(c, s, order, mid, mask, &stable);
-        if (st)
-            return st;
+        if (st) return st;
         if (stable)
             lo = mid;
         else
@@ -142,8 +136,9 @@ static double cable_strain(const tg_structure *s, int q, const double *d)
     const double *da = d + 3 * s->cables[q].a, *db = d + 3 * s->cables[q].b;
     double u[3] = {pa[0] - pb[0], pa[1] - pb[1], pa[2] - pb[2]};
     double len = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    return len > 0 ? (u[0] * (da[0] - db[0]) + u[1] * (da[1] - db[1]) + u[2] * (da[2] - db[2])) / len
-                   : 0;
+    return len > 0
+               ? (u[0] * (da[0] - db[0]) + u[1] * (da[1] - db[1]) + u[2] * (da[2] - db[2])) / len
+               : 0;
 }
 
 /* Flex-first removal order (design.h): sample flexes of the failed choice s at P_0 and
@@ -156,8 +151,7 @@ static double cable_strain(const tg_structure *s, int q, const double *d)
  * *n_first = how many moved (0: no flex found, order unchanged). A solver hiccup on one
  * sample only skips that sample. */
 #define REV_FLEX_SAMPLES 6
-static tg_status flex_first(ctx *c, const tg_structure *s, uint64_t seed, int *order,
-                            int *n_first)
+static tg_status flex_first(ctx *c, const tg_structure *s, uint64_t seed, int *order, int *n_first)
 {
     static const double lambdas[] = {0, 0.3, 1, 3};
     *n_first = 0;
@@ -177,8 +171,7 @@ static tg_status flex_first(ctx *c, const tg_structure *s, uint64_t seed, int *o
         const double *pa = s->nodes + 3 * s->cables[q].a, *pb = s->nodes + 3 * s->cables[q].b;
         double u[3] = {pa[0] - pb[0], pa[1] - pb[1], pa[2] - pb[2]};
         double len = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-        if (!(len > 0))
-            continue;
+        if (!(len > 0)) continue;
         for (int x = 0; x < 3; x++) {
             h[3 * s->cables[q].a + x] += u[x] / len;
             h[3 * s->cables[q].b + x] -= u[x] / len;
@@ -191,8 +184,7 @@ static tg_status flex_first(ctx *c, const tg_structure *s, uint64_t seed, int *o
     if (hn > 0)
         for (int i = 0; i < n3; i++)
             h[i] /= hn;
-    if ((st = tg_flex_lp_new(&lp, s, c->err)))
-        goto done;
+    if ((st = tg_flex_lp_new(&lp, s, c->err))) goto done;
     tg_flex_lp_set_interrupt(lp, c->o->interrupt);
     int best_n = nc + 1;
     uint64_t gs = seed ^ 0x9e3779b97f4a7c15ULL;
@@ -211,15 +203,13 @@ static tg_status flex_first(ctx *c, const tg_structure *s, uint64_t seed, int *o
                     st = TG_OK;
                     continue;
                 }
-                if (st)
-                    goto done;
+                if (st) goto done;
                 double gd = 0, dmax = 0;
                 for (int i = 0; i < n3; i++) {
                     gd += g[i] * d[i];
                     dmax = fmax(dmax, fabs(d[i]));
                 }
-                if (!(gd > TG_TOL_FLEX))
-                    continue;
+                if (!(gd > TG_TOL_FLEX)) continue;
                 int cnt = 0;
                 for (int q = 0; q < nc; q++) {
                     cur[q] = fabs(cable_strain(s, q, d)) > TG_TOL_REV_STRAIN * dmax;
@@ -235,11 +225,9 @@ static tg_status flex_first(ctx *c, const tg_structure *s, uint64_t seed, int *o
     if (best_n <= nc) {
         int q = 0;
         for (int k = 0; k < nc; k++)
-            if (best[order[k]])
-                tmp[q++] = order[k];
+            if (best[order[k]]) tmp[q++] = order[k];
         for (int k = 0; k < nc; k++)
-            if (!best[order[k]])
-                tmp[q++] = order[k];
+            if (!best[order[k]]) tmp[q++] = order[k];
         memcpy(order, tmp, sizeof(int) * (size_t)nc);
         *n_first = best_n;
     }
@@ -279,8 +267,7 @@ static tg_status revise_once(ctx *c, const tg_structure *s, uint64_t seed, tg_pa
     }
     int stable = 0;
     /* all dummies in place: the graph as bars */
-    if ((st = probe(c, s, order, 0, mask, &stable)))
-        goto done;
+    if ((st = probe(c, s, order, 0, mask, &stable))) goto done;
     if (!stable) {
         *hopeless = 1;
         goto done;
@@ -288,21 +275,20 @@ static tg_status revise_once(ctx *c, const tg_structure *s, uint64_t seed, tg_pa
     int len = 0; /* shortest failing prefix (nc removed: the failed choice itself) */
     int lo = 0, hi = nc, nf = 0;
     if (c->o->revision_order == TG_REVISION_FLEX_FIRST) {
-        if ((st = flex_first(c, s, seed, order, &nf)))
-            goto done;
+        if ((st = flex_first(c, s, seed, order, &nf))) goto done;
         if (nf > 0 && nf < nc) {
-            if ((st = probe(c, s, order, nf, mask, &stable)))
-                goto done;
+            if ((st = probe(c, s, order, nf, mask, &stable))) goto done;
             if (stable)
                 lo = nf;
             else
                 hi = nf;
-            say(c, "revise", "flex-first: a flex slackens %d of %d cables; without their "
-                "dummies form-finding %s", nf, nc, stable ? "succeeds" : "fails");
+            say(c, "revise",
+                "flex-first: a flex slackens %d of %d cables; without their "
+                "dummies form-finding %s",
+                nf, nc, stable ? "succeeds" : "fails");
         }
     }
-    if ((st = bisect(c, s, order, lo, hi, mask, &len)))
-        goto done;
+    if ((st = bisect(c, s, order, lo, hi, mask, &len))) goto done;
     int n = len;
     *cover = malloc(sizeof(tg_pair) * (size_t)(n > 0 ? n : 1));
     if (!*cover) {
@@ -337,8 +323,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
     tg_formfind_result fr = {0};
     int have_fr = 0;
     tg_status st = TG_OK;
-    if (!cstart)
-        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    if (!cstart) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     cstart[0] = 0;
     uint64_t rev_seed = opt->seed;
     for (int macro = 0;; macro++) {
@@ -351,8 +336,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         tg_connect_result_free(&cr);
         say(&c, "connect", "macro iteration %d: strut ILP with %d revision constraint(s)", macro,
             ncov);
-        if ((st = tg_connect(in, &co, &cr, err)))
-            goto done;
+        if ((st = tg_connect(in, &co, &cr, err))) goto done;
         r->seconds_connect += tg_now() - t0;
         if (!cr.feasible) {
             r->failed_stage = macro == 0 ? "connect" : "revise";
@@ -365,18 +349,15 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         say(&c, "connect", "%d seeds, %d edges, %d struts, %d cables, ILP gap %.3g", cr.n_seeds,
             cr.edges_kept, cr.structure.n_struts, cr.structure.n_cables, cr.gap);
         t0 = tg_now();
-        if (have_fr)
-            tg_formfind_result_free(&fr);
+        if (have_fr) tg_formfind_result_free(&fr);
         tg_formfind_options fo = ff_options(&c);
-        if ((st = tg_formfind(&cr.structure, &fo, &fr, err)))
-            goto done;
+        if ((st = tg_formfind(&cr.structure, &fo, &fr, err))) goto done;
         have_fr = 1;
         r->seconds_formfind += tg_now() - t0;
         say(&c, "formfind", "%s after %d iterations (Delta %.4f of the diagonal, %s)",
             fr.stable ? "stable" : "failed", fr.iterations, fr.Delta,
             tg_formfind_reason_name(fr.reason));
-        if (fr.stable)
-            break;
+        if (fr.stable) break;
         if (fr.reason == TG_FF_TOO_FEW_MEMBERS || fr.reason == TG_FF_LOW_DEGREE) {
             r->failed_stage = "formfind";
             snprintf(r->why, sizeof r->why,
@@ -401,8 +382,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         st = revise_once(&c, &cr.structure, rev_seed, &cover, &clen, &hopeless);
         rev_seed = rev_seed * 6364136223846793005ULL + 1442695040888963407ULL;
         r->seconds_revise += tg_now() - t0;
-        if (st)
-            goto done;
+        if (st) goto done;
         if (hopeless) {
             r->failed_stage = "revise";
             snprintf(r->why, sizeof r->why,
@@ -423,10 +403,10 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         free(cover);
         npairs += clen;
         cstart[++ncov] = npairs;
-        if (r->revisions < 64)
-            r->cover_sizes[r->revisions] = clen;
+        if (r->revisions < 64) r->cover_sizes[r->revisions] = clen;
         r->revisions++;
-        say(&c, "revise", "macro iteration %d: %d of %d dummy struts removed before "
+        say(&c, "revise",
+            "macro iteration %d: %d of %d dummy struts removed before "
             "form-finding failed; Eq. 7 constraint over them added (%d probes so far)",
             macro + 1, clen, cr.structure.n_cables, r->revision_formfinds);
     }
@@ -448,8 +428,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         so.interrupt = opt->interrupt;
         so.progress = NULL;
         say(&c, "simplify", "removing redundant cables (%d cables)", fr.shape.n_cables);
-        if ((st = tg_simplify(&fr.shape, &so, &sr, err)))
-            goto done;
+        if ((st = tg_simplify(&fr.shape, &so, &sr, err))) goto done;
         have_sr = 1;
         final = &sr.shape;
         r->seconds_simplify = tg_now() - t0;
@@ -466,8 +445,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         ko.interrupt = opt->interrupt;
         st = tg_stability_check(final, &ko, &chk, err);
         if (st) {
-            if (have_sr)
-                tg_simplify_result_free(&sr);
+            if (have_sr) tg_simplify_result_free(&sr);
             goto done;
         }
         r->cls = chk.cls;
@@ -490,42 +468,39 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
     }
     if (have_sr) {
         char *m = tg_simplify_meta_json(&sr, &opt->simplify);
-        if (!st && m)
-            st = tg_structure_meta_set(&r->structure, "simplify", m, err);
+        if (!st && m) st = tg_structure_meta_set(&r->structure, "simplify", m, err);
         free(m);
         tg_simplify_result_free(&sr);
     }
     if (!st) {
         char *m = tg_formfind_meta_json(&fr, &opt->formfind);
-        if (m)
-            st = tg_structure_meta_set(&r->structure, "formfind", m, err);
+        if (m) st = tg_structure_meta_set(&r->structure, "formfind", m, err);
         free(m);
     }
 done:
     if (r->failed_stage && !r->structure.nodes && st == TG_OK) {
         /* keep the last shape reached so the caller can show or keep it */
         const tg_structure *last = have_fr ? &fr.shape : cr.structure.nodes ? &cr.structure : NULL;
-        if (last)
-            st = tg_structure_copy(&r->structure, last, err);
+        if (last) st = tg_structure_copy(&r->structure, last, err);
     }
     r->seconds_total = tg_now() - t_start;
-    if (have_fr)
-        tg_formfind_result_free(&fr);
+    if (have_fr) tg_formfind_result_free(&fr);
     r->connect = cr; /* ownership moves to the result */
     free(cstart);
     free(cpairs);
-    if (st)
-        tg_design_result_free(r); /* a failed call leaves nothing to free */
+    if (st) tg_design_result_free(r); /* a failed call leaves nothing to free */
     return st;
 }
 
-static const char *like_name(tg_likelihood l) { return tg_likelihood_name(l); }
+static const char *like_name(tg_likelihood l)
+{
+    return tg_likelihood_name(l);
+}
 
 char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
 {
     cJSON *m = cJSON_CreateObject();
-    if (!m)
-        return NULL;
+    if (!m) return NULL;
     cJSON *p = cJSON_AddObjectToObject(m, "parameters");
     const tg_connect_options *co = &o->connect;
     cJSON_AddStringToObject(p, "input_kind", co->cloud ? "point cloud" : "mesh");
@@ -536,13 +511,14 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddStringToObject(p, "ilp_solver", tg_ilp_solver_name(co->solver));
     cJSON_AddNumberToObject(p, "ilp_time_limit", co->time_limit);
     cJSON_AddNumberToObject(p, "connect_seed", (double)co->seed);
-    cJSON_AddNumberToObject(p, "tolerance", o->formfind.tolerance > 0 ? o->formfind.tolerance : 0.2);
+    cJSON_AddNumberToObject(p, "tolerance",
+                            o->formfind.tolerance > 0 ? o->formfind.tolerance : 0.2);
     cJSON_AddNumberToObject(p, "step", o->formfind.step > 0 ? o->formfind.step : 0.002);
     cJSON_AddNumberToObject(p, "samples", o->formfind.samples > 0 ? o->formfind.samples : 4);
     cJSON_AddNumberToObject(p, "formfind_seed", (double)o->formfind.seed);
     cJSON_AddBoolToObject(p, "affine", !o->formfind.no_affine);
     cJSON_AddStringToObject(p, "simplify_criterion",
-                            o->no_simplify ? "none"
+                            o->no_simplify                                   ? "none"
                             : o->simplify.criterion == TG_SIMPLIFY_PRESTRESS ? "prestress"
                                                                              : "rigid");
     cJSON_AddNumberToObject(p, "simplify_seed", (double)o->simplify.seed);

@@ -10,7 +10,10 @@
 
 #define TG_PI 3.14159265358979323846
 
-double tg_gen_prism_stable_twist(int n) { return TG_PI / 2 + TG_PI / n; }
+double tg_gen_prism_stable_twist(int n)
+{
+    return TG_PI / 2 + TG_PI / n;
+}
 
 tg_status tg_gen_prism(tg_structure *s, int n, double twist, double height, double radius,
                        tg_error *err)
@@ -21,8 +24,7 @@ tg_status tg_gen_prism(tg_structure *s, int n, double twist, double height, doub
         !isfinite(twist))
         return tg_error_set(err, TG_ERR_INVALID, "prism height and radius must be positive");
     tg_status st = tg_structure_alloc(s, 2 * n, n, 3 * n, err);
-    if (st)
-        return st;
+    if (st) return st;
     for (int i = 0; i < n; i++) {
         double a = 2 * TG_PI * i / n;
         s->nodes[3 * i] = radius * cos(a);
@@ -52,13 +54,10 @@ tg_status tg_gen_icosahedron(tg_structure *s, double L, double gap, tg_error *er
 {
     if (!(L > 0) || !isfinite(L))
         return tg_error_set(err, TG_ERR_INVALID, "strut length must be positive");
-    if (gap <= 0)
-        gap = L / 2;
-    if (!isfinite(gap))
-        return tg_error_set(err, TG_ERR_INVALID, "gap must be finite");
+    if (gap <= 0) gap = L / 2;
+    if (!isfinite(gap)) return tg_error_set(err, TG_ERR_INVALID, "gap must be finite");
     tg_status st = tg_structure_alloc(s, 12, 6, 24, err);
-    if (st)
-        return st;
+    if (st) return st;
     double reg[36];
     const double phi = (1 + sqrt(5.0)) / 2;
     int idx = 0;
@@ -84,8 +83,7 @@ tg_status tg_gen_icosahedron(tg_structure *s, double L, double gap, tg_error *er
             double d2 = 0;
             for (int c = 0; c < 3; c++)
                 d2 += (reg[3 * i + c] - reg[3 * j + c]) * (reg[3 * i + c] - reg[3 * j + c]);
-            if (fabs(d2 - 4.0) < 1e-9 && !same_group)
-                s->cables[nc++] = (tg_pair){i, j};
+            if (fabs(d2 - 4.0) < 1e-9 && !same_group) s->cables[nc++] = (tg_pair){i, j};
         }
     if (ns != 6 || nc != 24)
         return tg_error_set(err, TG_ERR_INTERNAL, "icosahedron: %d struts, %d cables", ns, nc);
@@ -101,8 +99,7 @@ typedef struct nb {
 static int cmp_nb(const void *x, const void *y)
 {
     const nb *a = x, *b = y;
-    if (a->d != b->d)
-        return a->d < b->d ? -1 : 1;
+    if (a->d != b->d) return a->d < b->d ? -1 : 1;
     return a->j - b->j;
 }
 
@@ -110,7 +107,8 @@ tg_status tg_gen_random(tg_structure *s, int n, int knn, uint64_t seed, tg_error
 {
     if (n < 4 || n % 2 || n > 200000)
         return tg_error_set(err, TG_ERR_INVALID,
-                            "a random structure needs an even node count of at least 4 (got %d)", n);
+                            "a random structure needs an even node count of at least 4 (got %d)",
+                            n);
     if (knn < 1 || knn >= n)
         return tg_error_set(err, TG_ERR_INVALID, "--knn must be in 1..%d", n - 1);
     tg_rng r;
@@ -145,8 +143,7 @@ tg_status tg_gen_random(tg_structure *s, int n, int knn, uint64_t seed, tg_error
     for (int i = 0; i < n; i++) {
         int c = 0;
         for (int j = 0; j < n; j++) {
-            if (j == i)
-                continue;
+            if (j == i) continue;
             double d = 0;
             for (int q = 0; q < 3; q++)
                 d += (pts[3 * i + q] - pts[3 * j + q]) * (pts[3 * i + q] - pts[3 * j + q]);
@@ -155,18 +152,15 @@ tg_status tg_gen_random(tg_structure *s, int n, int knn, uint64_t seed, tg_error
         qsort(cand, (size_t)c, sizeof *cand, cmp_nb);
         for (int q = 0; q < knn; q++) {
             int j = cand[q].j;
-            if (j == mate[i])
-                continue;
+            if (j == mate[i]) continue;
             int a = i < j ? i : j, b = i < j ? j : i;
             int dup = 0;
             for (int t = 0; t < nc && !dup; t++)
                 dup = cab[t].a == a && cab[t].b == b;
-            if (!dup)
-                cab[nc++] = (tg_pair){a, b};
+            if (!dup) cab[nc++] = (tg_pair){a, b};
         }
     }
-    if ((st = tg_structure_alloc(s, n, n / 2, nc, err)))
-        goto done;
+    if ((st = tg_structure_alloc(s, n, n / 2, nc, err))) goto done;
     memcpy(s->nodes, pts, sizeof(double) * 3 * (size_t)n);
     for (int k = 0; k < n / 2; k++) {
         int a = perm[2 * k], b = perm[2 * k + 1];
@@ -186,8 +180,7 @@ done:
 
 void tg_gen_perturb(tg_structure *s, double eps, uint64_t seed)
 {
-    if (!(eps > 0))
-        return;
+    if (!(eps > 0)) return;
     double l = tg_structure_diagonal(s);
     tg_rng r;
     tg_rng_seed(&r, seed);

@@ -21,7 +21,8 @@
 
 #include "tg_tol.h"
 
-namespace {
+namespace
+{
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point;
 typedef K::Segment_3 Segment;
@@ -101,7 +102,10 @@ extern "C" tg_status tg_geom_tree_new(const double *v, int nv, const int *tri, i
     });
 }
 
-extern "C" void tg_geom_tree_free(tg_geom_tree *t) { delete t; }
+extern "C" void tg_geom_tree_free(tg_geom_tree *t)
+{
+    delete t;
+}
 
 extern "C" tg_status tg_geom_point_side(const tg_geom_tree *t, const double p[3], int *side,
                                         tg_error *err)
@@ -122,7 +126,10 @@ extern "C" tg_status tg_geom_distance(const tg_geom_tree *t, const double p[3], 
     });
 }
 
-extern "C" double tg_geom_tree_diagonal(const tg_geom_tree *t) { return t->diag; }
+extern "C" double tg_geom_tree_diagonal(const tg_geom_tree *t)
+{
+    return t->diag;
+}
 
 extern "C" tg_status tg_geom_segment_hits(const tg_geom_tree *t, const double p[3],
                                           const double q[3], int *hits, tg_error *err)
@@ -144,8 +151,7 @@ extern "C" tg_status tg_geom_segment_inside(const tg_geom_tree *t, const double 
     return guarded("segment test", err, [&]() -> tg_status {
         Point a(p[0], p[1], p[2]), b(q[0], q[1], q[2]);
         *inside = 1;
-        if (a == b)
-            return TG_OK;
+        if (a == b) return TG_OK;
         Segment s(a, b);
         K::Vector_3 d = b - a;
         double dd = d.squared_length();
@@ -165,8 +171,7 @@ extern "C" tg_status tg_geom_segment_inside(const tg_geom_tree *t, const double 
             x = std::min(1.0, std::max(0.0, x));
         std::sort(ts.begin(), ts.end());
         for (size_t k = 0; k + 1 < ts.size(); k++) {
-            if (ts[k + 1] - ts[k] < TG_TOL_SEGMENT_END)
-                continue;
+            if (ts[k + 1] - ts[k] < TG_TOL_SEGMENT_END) continue;
             double m = 0.5 * (ts[k] + ts[k + 1]);
             Point mid = a + m * d;
             // outside by more than rounding: a piece lying in a flat face is "on" it
@@ -186,8 +191,7 @@ extern "C" tg_status tg_geom_convex_hull_planes(const double *pts, int n, double
     *planes = nullptr;
     *n_planes = 0;
     return guarded("convex hull", err, [&]() -> tg_status {
-        if (n < 4)
-            return tg_error_set(err, TG_ERR_INVALID, "convex hull: %d points (need 4)", n);
+        if (n < 4) return tg_error_set(err, TG_ERR_INVALID, "convex hull: %d points (need 4)", n);
         std::vector<Point> P;
         P.reserve((size_t)n);
         for (int i = 0; i < n; i++)
@@ -199,19 +203,16 @@ extern "C" tg_status tg_geom_convex_hull_planes(const double *pts, int n, double
             return tg_error_set(err, TG_ERR_INVALID,
                                 "convex hull: the points are coplanar (the hull is flat)");
         double *out = static_cast<double *>(std::malloc(sizeof(double) * 4 * nf));
-        if (!out)
-            return tg_error_set(err, TG_ERR_NOMEM, "convex hull: out of memory");
+        if (!out) return tg_error_set(err, TG_ERR_NOMEM, "convex hull: out of memory");
         int k = 0;
         for (Mesh::Face_index f : h.faces()) {
             Point c[3];
             int j = 0;
             for (Mesh::Vertex_index vx : vertices_around_face(h.halfedge(f), h))
-                if (j < 3)
-                    c[j++] = h.point(vx);
+                if (j < 3) c[j++] = h.point(vx);
             K::Vector_3 nrm = CGAL::cross_product(c[1] - c[0], c[2] - c[0]);
             double len = std::sqrt(nrm.squared_length());
-            if (!(len > 0))
-                continue;
+            if (!(len > 0)) continue;
             nrm = nrm / len;
             out[4 * k] = nrm.x();
             out[4 * k + 1] = nrm.y();
@@ -226,8 +227,8 @@ extern "C" tg_status tg_geom_convex_hull_planes(const double *pts, int n, double
 }
 
 extern "C" tg_status tg_geom_decimate(const double *v, int nv, const int *tri, int nt,
-                                      int target_verts, double **ov, int *onv, int **otri,
-                                      int *ont, tg_error *err)
+                                      int target_verts, double **ov, int *onv, int **otri, int *ont,
+                                      tg_error *err)
 {
     *ov = nullptr;
     *otri = nullptr;
@@ -235,8 +236,7 @@ extern "C" tg_status tg_geom_decimate(const double *v, int nv, const int *tri, i
     return guarded("decimation", err, [&]() -> tg_status {
         Mesh m;
         tg_status st = build_mesh(v, nv, tri, nt, m, err);
-        if (st)
-            return st;
+        if (st) return st;
         if (!CGAL::is_closed(m))
             return tg_error_set(err, TG_ERR_INVALID, "decimation: the mesh is not closed");
         // A closed triangle mesh of genus g has E = 3V - 6 + 6g edges: stop at 3N edges.
@@ -263,8 +263,7 @@ extern "C" tg_status tg_geom_decimate(const double *v, int nv, const int *tri, i
         for (Mesh::Face_index f : m.faces()) {
             int j = 0;
             for (Mesh::Vertex_index x : vertices_around_face(m.halfedge(f), m))
-                if (j < 3)
-                    T[3 * k + j++] = (int)(size_t)x;
+                if (j < 3) T[3 * k + j++] = (int)(size_t)x;
             k++;
         }
         *ov = V;

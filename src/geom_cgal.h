@@ -29,8 +29,8 @@ void tg_geom_tree_free(tg_geom_tree *t);
 /* *inside = 1 when segment pq never leaves the closed solid: it is split at every point
  * where it meets the surface (t in (0,1)), and the midpoint of every piece must be inside
  * or on the surface (outside by less than TG_TOL_SURFACE of the mesh diagonal counts as on
- * it: the rounding of a point computed in a flat face). A segment along the surface (a mesh edge, a diagonal of a flat face)
- * stays inside; a chord that bridges a gap or a concavity does not. */
+ * it: the rounding of a point computed in a flat face). A segment along the surface (a mesh edge, a
+ * diagonal of a flat face) stays inside; a chord that bridges a gap or a concavity does not. */
 tg_status tg_geom_segment_inside(const tg_geom_tree *t, const double p[3], const double q[3],
                                  int *inside, tg_error *err);
 /* *hits = 1 when segment pq meets the surface anywhere (for collision meshes). */

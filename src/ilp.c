@@ -10,8 +10,7 @@
 tg_status tg_ilp_init(tg_ilp *p, int n_cols, tg_error *err)
 {
     memset(p, 0, sizeof *p);
-    if (n_cols < 0)
-        return tg_error_set(err, TG_ERR_INVALID, "ILP: negative column count");
+    if (n_cols < 0) return tg_error_set(err, TG_ERR_INVALID, "ILP: negative column count");
     p->n_cols = n_cols;
     p->obj = calloc((size_t)(n_cols ? n_cols : 1), sizeof(double));
     p->fixed_zero = calloc((size_t)(n_cols ? n_cols : 1), 1);
@@ -45,16 +44,12 @@ tg_status tg_ilp_add_row(tg_ilp *p, int len, const int *cols, const double *vals
     if (p->n_rows + 1 > p->cap_rows) {
         int nc = p->cap_rows ? 2 * p->cap_rows : 256;
         int *rs = realloc(p->row_start, sizeof(int) * (size_t)(nc + 1));
-        if (rs)
-            p->row_start = rs;
+        if (rs) p->row_start = rs;
         double *l = realloc(p->lo, sizeof(double) * (size_t)nc);
-        if (l)
-            p->lo = l;
+        if (l) p->lo = l;
         double *h = realloc(p->hi, sizeof(double) * (size_t)nc);
-        if (h)
-            p->hi = h;
-        if (!rs || !l || !h)
-            return tg_error_set(err, TG_ERR_NOMEM, "ILP: out of memory");
+        if (h) p->hi = h;
+        if (!rs || !l || !h) return tg_error_set(err, TG_ERR_NOMEM, "ILP: out of memory");
         p->cap_rows = nc;
     }
     if (p->nnz + len > p->cap_nnz) {
@@ -62,13 +57,10 @@ tg_status tg_ilp_add_row(tg_ilp *p, int len, const int *cols, const double *vals
         while (nc < p->nnz + len)
             nc *= 2;
         int *c = realloc(p->col, sizeof(int) * (size_t)nc);
-        if (c)
-            p->col = c;
+        if (c) p->col = c;
         double *v = realloc(p->val, sizeof(double) * (size_t)nc);
-        if (v)
-            p->val = v;
-        if (!c || !v)
-            return tg_error_set(err, TG_ERR_NOMEM, "ILP: out of memory");
+        if (v) p->val = v;
+        if (!c || !v) return tg_error_set(err, TG_ERR_NOMEM, "ILP: out of memory");
         p->cap_nnz = nc;
     }
     if (len > 0) {
@@ -83,15 +75,22 @@ tg_status tg_ilp_add_row(tg_ilp *p, int len, const int *cols, const double *vals
     return TG_OK;
 }
 
-const char *tg_ilp_solver_name(tg_ilp_solver s) { return s == TG_ILP_CBC ? "cbc" : "glpk"; }
+const char *tg_ilp_solver_name(tg_ilp_solver s)
+{
+    return s == TG_ILP_CBC ? "cbc" : "glpk";
+}
 
 const char *tg_ilp_outcome_name(tg_ilp_outcome o)
 {
     switch (o) {
-    case TG_ILP_OPTIMAL: return "optimal";
-    case TG_ILP_FEASIBLE: return "feasible";
-    case TG_ILP_INFEASIBLE: return "infeasible";
-    default: return "no_answer";
+    case TG_ILP_OPTIMAL:
+        return "optimal";
+    case TG_ILP_FEASIBLE:
+        return "feasible";
+    case TG_ILP_INFEASIBLE:
+        return "infeasible";
+    default:
+        return "no_answer";
     }
 }
 
@@ -110,21 +109,18 @@ tg_status tg_ilp_solve_glpk(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_re
     res->bound = NAN;
     tg_lp *lp = NULL;
     tg_status st = tg_lp_new(&lp, p->n_rows, p->n_cols, 1, err);
-    if (st)
-        return st;
+    if (st) return st;
     for (int j = 0; j < p->n_cols && !st; j++) {
         st = tg_lp_set_binary(lp, j, err);
         if (!st)
             st = tg_lp_set_col_bounds(lp, j, p->fixed_zero[j] ? TG_LP_FIXED : TG_LP_BOTH, 0,
                                       p->fixed_zero[j] ? 0 : 1, err);
-        if (!st)
-            st = tg_lp_set_obj(lp, j, p->obj[j], err);
+        if (!st) st = tg_lp_set_obj(lp, j, p->obj[j], err);
     }
     for (int r = 0; r < p->n_rows && !st; r++) {
         int a = p->row_start[r], len = p->row_start[r + 1] - a;
         st = tg_lp_set_row(lp, r, len, p->col + a, p->val + a, err);
-        if (st)
-            break;
+        if (st) break;
         double lo = p->lo[r], hi = p->hi[r];
         tg_lp_bound b = isinf(lo) && isinf(hi) ? TG_LP_FREE
                         : isinf(hi)            ? TG_LP_LOWER
@@ -161,10 +157,8 @@ tg_status tg_ilp_solve_glpk(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_re
         res->outcome = TG_ILP_INFEASIBLE;
     else
         res->outcome = mr.has_solution ? TG_ILP_FEASIBLE : TG_ILP_NO_ANSWER;
-    if (res->outcome == TG_ILP_OPTIMAL)
-        res->gap = 0;
-    if (mr.has_solution && x)
-        tg_lp_get_mip(lp, x);
+    if (res->outcome == TG_ILP_OPTIMAL) res->gap = 0;
+    if (mr.has_solution && x) tg_lp_get_mip(lp, x);
     tg_lp_free(lp);
     return TG_OK;
 }

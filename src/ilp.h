@@ -26,7 +26,7 @@ typedef struct tg_ilp {
     int nnz, cap_nnz;
     int *col;
     double *val;
-    double *lo, *hi; /* per row; -INFINITY / INFINITY for no bound */
+    double *lo, *hi;           /* per row; -INFINITY / INFINITY for no bound */
     unsigned char *fixed_zero; /* per column: forced to 0 (upper bound 0) */
 } tg_ilp;
 
@@ -61,8 +61,8 @@ tg_status tg_ilp_solve(const tg_ilp *p, tg_ilp_solver solver, const tg_ilp_param
                        tg_ilp_result *res, double *x, tg_error *err);
 tg_status tg_ilp_solve_glpk(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_result *res,
                             double *x, tg_error *err);
-tg_status tg_ilp_solve_cbc(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_result *res,
-                           double *x, tg_error *err);
+tg_status tg_ilp_solve_cbc(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_result *res, double *x,
+                           tg_error *err);
 
 const char *tg_ilp_solver_name(tg_ilp_solver s);
 const char *tg_ilp_outcome_name(tg_ilp_outcome o);

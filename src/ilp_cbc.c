@@ -11,8 +11,8 @@
 
 #include "util.h"
 
-tg_status tg_ilp_solve_cbc(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_result *res,
-                           double *x, tg_error *err)
+tg_status tg_ilp_solve_cbc(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_result *res, double *x,
+                           tg_error *err)
 {
     memset(res, 0, sizeof *res);
     res->gap = NAN;
@@ -73,12 +73,9 @@ tg_status tg_ilp_solve_cbc(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_res
      * 240-seed torus, max-length, when the time limit struck during the search) with its
      * integer preprocessing on: keep it off */
     Cbc_setParameter(cm, "preprocess", "off");
-    if (par && par->time_limit > 0)
-        Cbc_setMaximumSeconds(cm, par->time_limit);
-    if (par && par->mip_gap > 0)
-        Cbc_setAllowableFractionGap(cm, par->mip_gap);
-    if (par && par->incumbent)
-        Cbc_setMIPStartI(cm, n, idx, par->incumbent);
+    if (par && par->time_limit > 0) Cbc_setMaximumSeconds(cm, par->time_limit);
+    if (par && par->mip_gap > 0) Cbc_setAllowableFractionGap(cm, par->mip_gap);
+    if (par && par->incumbent) Cbc_setMIPStartI(cm, n, idx, par->incumbent);
     double t0 = tg_now();
     int rc = Cbc_solve(cm);
     res->seconds = tg_now() - t0;

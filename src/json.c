@@ -6,18 +6,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-tg_status tg_json_parse(const char *text, size_t len, const char *name, cJSON **out,
-                        tg_error *err)
+tg_status tg_json_parse(const char *text, size_t len, const char *name, cJSON **out, tg_error *err)
 {
     *out = NULL;
-    if (len == 0)
-        return tg_error_set(err, TG_ERR_INVALID, "%s: empty file, expected JSON", name);
+    if (len == 0) return tg_error_set(err, TG_ERR_INVALID, "%s: empty file, expected JSON", name);
     const char *end = NULL;
     cJSON *root = cJSON_ParseWithLengthOpts(text, len, &end, 0);
     if (!root) {
         size_t off = end ? (size_t)(end - text) : 0;
-        if (off > len)
-            off = len;
+        if (off > len) off = len;
         int line = 1, col = 1;
         for (size_t i = 0; i < off; i++) {
             if (text[i] == '\n') {
@@ -57,9 +54,11 @@ void tg_json_fmt_double(char *buf, double v)
     }
     for (int prec = 15; prec <= 17; prec++) {
         snprintf(buf, 32, "%.*g", prec, v);
-        if (strtod(buf, NULL) == v)
-            return;
+        if (strtod(buf, NULL) == v) return;
     }
 }
 
-char *tg_json_print(const cJSON *v) { return cJSON_PrintUnformatted(v); }
+char *tg_json_print(const cJSON *v)
+{
+    return cJSON_PrintUnformatted(v);
+}

@@ -7,8 +7,7 @@
 
 tg_status tg_la_sym_eig(int n, double *a, int want_vectors, double *w, tg_error *err)
 {
-    if (n <= 0)
-        return TG_OK;
+    if (n <= 0) return TG_OK;
     lapack_int info = LAPACKE_dsyevd(LAPACK_COL_MAJOR, want_vectors ? 'V' : 'N', 'U', n, a, n, w);
     if (info != 0)
         return tg_error_set(err, TG_ERR_SOLVER, "LAPACK dsyevd failed (info %d)", (int)info);
@@ -19,12 +18,10 @@ tg_status tg_la_sym_eig_below(int n, double *a, double vu, int *count, double *w
                               tg_error *err)
 {
     *count = 0;
-    if (n <= 0)
-        return TG_OK;
+    if (n <= 0) return TG_OK;
     lapack_int m = 0;
     lapack_int *isuppz = malloc(sizeof(lapack_int) * 2 * (size_t)n);
-    if (!isuppz)
-        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    if (!isuppz) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     /* vl must be strictly below every eigenvalue of interest; the matrices here are PSD up
      * to rounding, so any negative number below -|vu| works. */
     double vl = -1.0 - (vu < 0 ? -vu : vu);
@@ -40,8 +37,7 @@ tg_status tg_la_sym_eig_below(int n, double *a, double vu, int *count, double *w
 tg_status tg_la_orthonormal_basis(int m, int k, double *a, double tol, int *rank, tg_error *err)
 {
     *rank = 0;
-    if (m <= 0 || k <= 0)
-        return TG_OK;
+    if (m <= 0 || k <= 0) return TG_OK;
     int mn = m < k ? m : k;
     double *s = malloc(sizeof(double) * (size_t)mn);
     double *u = malloc(sizeof(double) * (size_t)m * (size_t)mn);
@@ -72,8 +68,7 @@ tg_status tg_la_orthonormal_basis(int m, int k, double *a, double tol, int *rank
 tg_status tg_la_solve(int n, int nrhs, double *a, double *b, tg_error *err)
 {
     lapack_int *ipiv = malloc(sizeof(lapack_int) * (size_t)(n > 0 ? n : 1));
-    if (!ipiv)
-        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    if (!ipiv) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, n, nrhs, a, n, ipiv, b, n);
     free(ipiv);
     if (info > 0)

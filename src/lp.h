@@ -18,7 +18,7 @@
 typedef struct tg_lp tg_lp;
 
 typedef enum tg_lp_bound {
-    TG_LP_FREE, /* -inf < x < +inf */
+    TG_LP_FREE,  /* -inf < x < +inf */
     TG_LP_LOWER, /* lo <= x */
     TG_LP_UPPER, /* x <= hi */
     TG_LP_BOTH,  /* lo <= x <= hi */
@@ -33,12 +33,12 @@ typedef enum tg_lp_outcome {
 } tg_lp_outcome;
 
 typedef struct tg_lp_params {
-    double time_limit; /* seconds, 0 = none */
-    int iteration_limit; /* 0 = none */
-    int use_dual;        /* 1: dual simplex (falls back to primal when needed), with the
-                            long-step ratio test, which measured 20-40% faster here */
-    int presolve;        /* 1: GLPK's LP presolver (drops the warm basis) */
-    double feas_tol;     /* 0 = TG_TOL_LP_FEAS */
+    double time_limit;            /* seconds, 0 = none */
+    int iteration_limit;          /* 0 = none */
+    int use_dual;                 /* 1: dual simplex (falls back to primal when needed), with the
+                                     long-step ratio test, which measured 20-40% faster here */
+    int presolve;                 /* 1: GLPK's LP presolver (drops the warm basis) */
+    double feas_tol;              /* 0 = TG_TOL_LP_FEAS */
     tg_interrupt_flag *interrupt; /* polled about every 0.25 s; raised -> TG_ERR_INTERRUPTED */
 } tg_lp_params;
 

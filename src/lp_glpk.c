@@ -35,8 +35,7 @@ static jmp_buf *g_jump; /* set only around a guarded GLPK call */
 static void glpk_error_hook(void *info)
 {
     (void)info;
-    if (g_jump)
-        longjmp(*g_jump, 1);
+    if (g_jump) longjmp(*g_jump, 1);
 }
 
 static int term_hook(void *info, const char *s)
@@ -49,16 +48,19 @@ static int term_hook(void *info, const char *s)
 static tg_status check_row(const tg_lp *lp, int row, tg_error *err)
 {
     if (lp->dead)
-        return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier; rebuild the problem");
+        return tg_error_set(err, TG_ERR_SOLVER,
+                            "LP: the solver failed earlier; rebuild the problem");
     if (row < 0 || row >= lp->rows)
-        return tg_error_set(err, TG_ERR_INTERNAL, "LP: row %d out of range 0..%d", row, lp->rows - 1);
+        return tg_error_set(err, TG_ERR_INTERNAL, "LP: row %d out of range 0..%d", row,
+                            lp->rows - 1);
     return TG_OK;
 }
 
 static tg_status check_col(const tg_lp *lp, int col, tg_error *err)
 {
     if (lp->dead)
-        return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier; rebuild the problem");
+        return tg_error_set(err, TG_ERR_SOLVER,
+                            "LP: the solver failed earlier; rebuild the problem");
     if (col < 0 || col >= lp->cols)
         return tg_error_set(err, TG_ERR_INTERNAL, "LP: column %d out of range 0..%d", col,
                             lp->cols - 1);
@@ -67,16 +69,13 @@ static tg_status check_col(const tg_lp *lp, int col, tg_error *err)
 
 static tg_status ensure_scratch(tg_lp *lp, int n, tg_error *err)
 {
-    if (n + 1 <= lp->scratch_cap)
-        return TG_OK;
+    if (n + 1 <= lp->scratch_cap) return TG_OK;
     int cap = n + 1;
     int *ni = realloc(lp->ind, sizeof(int) * (size_t)cap);
-    if (!ni)
-        return tg_error_set(err, TG_ERR_NOMEM, "LP: out of memory");
+    if (!ni) return tg_error_set(err, TG_ERR_NOMEM, "LP: out of memory");
     lp->ind = ni;
     double *nv = realloc(lp->val, sizeof(double) * (size_t)cap);
-    if (!nv)
-        return tg_error_set(err, TG_ERR_NOMEM, "LP: out of memory");
+    if (!nv) return tg_error_set(err, TG_ERR_NOMEM, "LP: out of memory");
     lp->val = nv;
     lp->scratch_cap = cap;
     return TG_OK;
@@ -88,16 +87,13 @@ tg_status tg_lp_new(tg_lp **out, int n_rows, int n_cols, int maximise, tg_error 
     if (n_rows < 0 || n_cols < 0 || n_rows > 100000000 || n_cols > 100000000)
         return tg_error_set(err, TG_ERR_INVALID, "LP: bad size %d x %d", n_rows, n_cols);
     tg_lp *lp = calloc(1, sizeof *lp);
-    if (!lp)
-        return tg_error_set(err, TG_ERR_NOMEM, "LP: out of memory");
+    if (!lp) return tg_error_set(err, TG_ERR_NOMEM, "LP: out of memory");
     glp_term_hook(term_hook, NULL);
     glp_term_out(GLP_OFF);
     lp->p = glp_create_prob();
     glp_set_obj_dir(lp->p, maximise ? GLP_MAX : GLP_MIN);
-    if (n_rows > 0)
-        glp_add_rows(lp->p, n_rows);
-    if (n_cols > 0)
-        glp_add_cols(lp->p, n_cols);
+    if (n_rows > 0) glp_add_rows(lp->p, n_rows);
+    if (n_cols > 0) glp_add_cols(lp->p, n_cols);
     lp->rows = n_rows;
     lp->cols = n_cols;
     /* GLPK's defaults: rows free, columns fixed at 0; make columns free as documented. */
@@ -113,26 +109,28 @@ tg_status tg_lp_new(tg_lp **out, int n_rows, int n_cols, int maximise, tg_error 
 
 void tg_lp_free(tg_lp *lp)
 {
-    if (!lp)
-        return;
-    if (lp->p && !lp->dead)
-        glp_delete_prob(lp->p);
+    if (!lp) return;
+    if (lp->p && !lp->dead) glp_delete_prob(lp->p);
     free(lp->ind);
     free(lp->val);
     free(lp);
 }
 
-int tg_lp_rows(const tg_lp *lp) { return lp->rows; }
-int tg_lp_cols(const tg_lp *lp) { return lp->cols; }
+int tg_lp_rows(const tg_lp *lp)
+{
+    return lp->rows;
+}
+int tg_lp_cols(const tg_lp *lp)
+{
+    return lp->cols;
+}
 
 tg_status tg_lp_add_rows(tg_lp *lp, int count, int *first, tg_error *err)
 {
     if (lp->dead || count < 0)
         return tg_error_set(err, TG_ERR_INTERNAL, "LP: cannot add %d rows", count);
-    if (first)
-        *first = lp->rows;
-    if (count > 0)
-        glp_add_rows(lp->p, count);
+    if (first) *first = lp->rows;
+    if (count > 0) glp_add_rows(lp->p, count);
     lp->rows += count;
     return TG_OK;
 }
@@ -141,8 +139,7 @@ tg_status tg_lp_add_cols(tg_lp *lp, int count, int *first, tg_error *err)
 {
     if (lp->dead || count < 0)
         return tg_error_set(err, TG_ERR_INTERNAL, "LP: cannot add %d columns", count);
-    if (first)
-        *first = lp->cols;
+    if (first) *first = lp->cols;
     if (count > 0) {
         int j0 = glp_add_cols(lp->p, count);
         for (int j = j0; j < j0 + count; j++)
@@ -155,14 +152,26 @@ tg_status tg_lp_add_cols(tg_lp *lp, int count, int *first, tg_error *err)
 static tg_status bounds(tg_lp_bound type, double lo, double hi, int *gtype, tg_error *err)
 {
     switch (type) {
-    case TG_LP_FREE: *gtype = GLP_FR; return TG_OK;
-    case TG_LP_LOWER: *gtype = GLP_LO; break;
-    case TG_LP_UPPER: *gtype = GLP_UP; break;
-    case TG_LP_BOTH: *gtype = lo == hi ? GLP_FX : GLP_DB; break;
-    case TG_LP_FIXED: *gtype = GLP_FX; break;
-    default: return tg_error_set(err, TG_ERR_INTERNAL, "LP: bad bound type %d", (int)type);
+    case TG_LP_FREE:
+        *gtype = GLP_FR;
+        return TG_OK;
+    case TG_LP_LOWER:
+        *gtype = GLP_LO;
+        break;
+    case TG_LP_UPPER:
+        *gtype = GLP_UP;
+        break;
+    case TG_LP_BOTH:
+        *gtype = lo == hi ? GLP_FX : GLP_DB;
+        break;
+    case TG_LP_FIXED:
+        *gtype = GLP_FX;
+        break;
+    default:
+        return tg_error_set(err, TG_ERR_INTERNAL, "LP: bad bound type %d", (int)type);
     }
-    if ((type != TG_LP_UPPER && !isfinite(lo)) || (type != TG_LP_LOWER && type != TG_LP_FIXED && !isfinite(hi)))
+    if ((type != TG_LP_UPPER && !isfinite(lo)) ||
+        (type != TG_LP_LOWER && type != TG_LP_FIXED && !isfinite(hi)))
         return tg_error_set(err, TG_ERR_INVALID, "LP: non-finite bound");
     if (type == TG_LP_BOTH && lo > hi)
         return tg_error_set(err, TG_ERR_INVALID, "LP: lower bound %g above upper bound %g", lo, hi);
@@ -174,10 +183,8 @@ tg_status tg_lp_set_row_bounds(tg_lp *lp, int row, tg_lp_bound type, double lo, 
 {
     int gt;
     tg_status st = check_row(lp, row, err);
-    if (!st)
-        st = bounds(type, lo, hi, &gt, err);
-    if (st)
-        return st;
+    if (!st) st = bounds(type, lo, hi, &gt, err);
+    if (st) return st;
     glp_set_row_bnds(lp->p, row + 1, gt, lo, type == TG_LP_FIXED ? lo : hi);
     return TG_OK;
 }
@@ -187,10 +194,8 @@ tg_status tg_lp_set_col_bounds(tg_lp *lp, int col, tg_lp_bound type, double lo, 
 {
     int gt;
     tg_status st = check_col(lp, col, err);
-    if (!st)
-        st = bounds(type, lo, hi, &gt, err);
-    if (st)
-        return st;
+    if (!st) st = bounds(type, lo, hi, &gt, err);
+    if (st) return st;
     glp_set_col_bnds(lp->p, col + 1, gt, lo, type == TG_LP_FIXED ? lo : hi);
     return TG_OK;
 }
@@ -198,8 +203,7 @@ tg_status tg_lp_set_col_bounds(tg_lp *lp, int col, tg_lp_bound type, double lo, 
 tg_status tg_lp_set_obj(tg_lp *lp, int col, double coef, tg_error *err)
 {
     tg_status st = check_col(lp, col, err);
-    if (st)
-        return st;
+    if (st) return st;
     if (!isfinite(coef))
         return tg_error_set(err, TG_ERR_INVALID, "LP: non-finite objective coefficient");
     glp_set_obj_coef(lp->p, col + 1, coef);
@@ -210,16 +214,14 @@ tg_status tg_lp_set_obj_all(tg_lp *lp, const double *c, tg_error *err)
 {
     for (int j = 0; j < lp->cols; j++) {
         tg_status st = tg_lp_set_obj(lp, j, c[j], err);
-        if (st)
-            return st;
+        if (st) return st;
     }
     return TG_OK;
 }
 
 tg_status tg_lp_set_direction(tg_lp *lp, int maximise, tg_error *err)
 {
-    if (lp->dead)
-        return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
+    if (lp->dead) return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
     glp_set_obj_dir(lp->p, maximise ? GLP_MAX : GLP_MIN);
     return TG_OK;
 }
@@ -228,21 +230,19 @@ tg_status tg_lp_set_row(tg_lp *lp, int row, int len, const int *cols, const doub
                         tg_error *err)
 {
     tg_status st = check_row(lp, row, err);
-    if (st)
-        return st;
+    if (st) return st;
     if (len < 0 || len > lp->cols)
         return tg_error_set(err, TG_ERR_INTERNAL, "LP: row %d has %d entries for %d columns", row,
                             len, lp->cols);
     for (int k = 0; k < len; k++) {
-        if ((st = check_col(lp, cols[k], err)))
-            return st;
+        if ((st = check_col(lp, cols[k], err))) return st;
         if (!isfinite(vals[k]))
             return tg_error_set(err, TG_ERR_INVALID, "LP: non-finite coefficient in row %d", row);
         /* GLPK aborts on a repeated column: check with the scratch buffer as a marker. */
         for (int q = 0; q < k; q++)
             if (cols[q] == cols[k])
-                return tg_error_set(err, TG_ERR_INTERNAL, "LP: column %d twice in row %d",
-                                    cols[k], row);
+                return tg_error_set(err, TG_ERR_INTERNAL, "LP: column %d twice in row %d", cols[k],
+                                    row);
         lp->ind[k + 1] = cols[k] + 1;
         lp->val[k + 1] = vals[k];
     }
@@ -257,18 +257,15 @@ typedef struct trip {
 static int cmp_trip(const void *x, const void *y)
 {
     const trip *a = x, *b = y;
-    if (a->r != b->r)
-        return a->r < b->r ? -1 : 1;
+    if (a->r != b->r) return a->r < b->r ? -1 : 1;
     return a->c < b->c ? -1 : a->c > b->c;
 }
 
 tg_status tg_lp_load_matrix(tg_lp *lp, int nnz, const int *rows, const int *cols,
                             const double *vals, tg_error *err)
 {
-    if (lp->dead)
-        return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
-    if (nnz < 0)
-        return tg_error_set(err, TG_ERR_INTERNAL, "LP: negative entry count");
+    if (lp->dead) return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
+    if (nnz < 0) return tg_error_set(err, TG_ERR_INTERNAL, "LP: negative entry count");
     int *ia = malloc(sizeof(int) * (size_t)(nnz + 1));
     int *ja = malloc(sizeof(int) * (size_t)(nnz + 1));
     double *ar = malloc(sizeof(double) * (size_t)(nnz + 1));
@@ -279,8 +276,7 @@ tg_status tg_lp_load_matrix(tg_lp *lp, int nnz, const int *rows, const int *cols
         goto done;
     }
     for (int k = 0; k < nnz; k++) {
-        if ((st = check_row(lp, rows[k], err)) || (st = check_col(lp, cols[k], err)))
-            goto done;
+        if ((st = check_row(lp, rows[k], err)) || (st = check_col(lp, cols[k], err))) goto done;
         if (!isfinite(vals[k])) {
             st = tg_error_set(err, TG_ERR_INVALID, "LP: non-finite coefficient at (%d, %d)",
                               rows[k], cols[k]);
@@ -310,15 +306,20 @@ done:
 
 void tg_lp_reset_basis(tg_lp *lp)
 {
-    if (!lp->dead)
-        glp_std_basis(lp->p);
+    if (!lp->dead) glp_std_basis(lp->p);
 }
 
 /* Run a GLPK solver call under the error hook: a GLPK internal error jumps back here and
  * becomes TG_ERR_SOLVER (GLPK's environment is then freed: the problem is dead). */
 typedef int (*glpk_call)(glp_prob *p, const void *parm);
-static int call_simplex(glp_prob *p, const void *parm) { return glp_simplex(p, parm); }
-static int call_intopt(glp_prob *p, const void *parm) { return glp_intopt(p, parm); }
+static int call_simplex(glp_prob *p, const void *parm)
+{
+    return glp_simplex(p, parm);
+}
+static int call_intopt(glp_prob *p, const void *parm)
+{
+    return glp_intopt(p, parm);
+}
 
 static tg_status guarded(tg_lp *lp, glpk_call fn, const void *parm, int *ret, tg_error *err)
 {
@@ -347,25 +348,21 @@ static tg_status guarded_simplex(tg_lp *lp, const glp_smcp *parm, int *ret, tg_e
 tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, tg_error *err)
 {
     memset(res, 0, sizeof *res);
-    if (lp->dead)
-        return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
+    if (lp->dead) return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
     tg_lp_params def = {0};
-    if (!params)
-        params = &def;
+    if (!params) params = &def;
     glp_smcp parm;
     glp_init_smcp(&parm);
     parm.msg_lev = GLP_MSG_OFF;
     parm.meth = params->use_dual ? GLP_DUALP : GLP_PRIMAL;
-    if (params->use_dual)
-        parm.r_test = GLP_RT_FLIP;
+    if (params->use_dual) parm.r_test = GLP_RT_FLIP;
     parm.presolve = params->presolve ? GLP_ON : GLP_OFF;
     double tol = params->feas_tol > 0 ? params->feas_tol : TG_TOL_LP_FEAS;
     parm.tol_bnd = tol;
     parm.tol_dj = tol;
     if (params->time_limit > 0)
         parm.tm_lim = params->time_limit > 2e6 ? 2000000000 : (int)(params->time_limit * 1000.0);
-    if (params->iteration_limit > 0)
-        parm.it_lim = params->iteration_limit;
+    if (params->iteration_limit > 0) parm.it_lim = params->iteration_limit;
     int it0 = glp_get_it_cnt(lp->p);
     double t0 = tg_now();
     int ret = 0;
@@ -381,10 +378,8 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
             }
             parm.tm_lim = left < 0.25 ? (int)(left * 1000.0) + 1 : 250;
         }
-        if ((st = guarded_simplex(lp, &parm, &ret, err)))
-            return st;
-        if (!params->interrupt || ret != GLP_ETMLIM)
-            break;
+        if ((st = guarded_simplex(lp, &parm, &ret, err))) return st;
+        if (!params->interrupt || ret != GLP_ETMLIM) break;
         if (*params->interrupt)
             return tg_error_set(err, TG_ERR_INTERRUPTED, "interrupted during an LP solve");
         /* later slices continue from the current basis, never from a presolved copy */
@@ -395,22 +390,27 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
          * broke down: GLP_EFAIL, seen on degenerate form-finding LPs of 56+ seeds):
          * restart from a crash basis, then from the slack basis. */
         glp_adv_basis(lp->p, 0);
-        if ((st = guarded_simplex(lp, &parm, &ret, err)))
-            return st;
+        if ((st = guarded_simplex(lp, &parm, &ret, err))) return st;
         if (ret == GLP_ESING || ret == GLP_ECOND || ret == GLP_EBADB) {
             glp_std_basis(lp->p);
-            if ((st = guarded_simplex(lp, &parm, &ret, err)))
-                return st;
+            if ((st = guarded_simplex(lp, &parm, &ret, err))) return st;
         }
     }
     res->seconds = tg_now() - t0;
     res->iterations = glp_get_it_cnt(lp->p) - it0;
     switch (ret) {
-    case 0: break;
+    case 0:
+        break;
     case GLP_EITLIM:
-    case GLP_ETMLIM: res->outcome = TG_LP_HIT_LIMIT; return TG_OK;
-    case GLP_ENOPFS: res->outcome = TG_LP_INFEASIBLE; return TG_OK;
-    case GLP_ENODFS: res->outcome = TG_LP_UNBOUNDED; return TG_OK;
+    case GLP_ETMLIM:
+        res->outcome = TG_LP_HIT_LIMIT;
+        return TG_OK;
+    case GLP_ENOPFS:
+        res->outcome = TG_LP_INFEASIBLE;
+        return TG_OK;
+    case GLP_ENODFS:
+        res->outcome = TG_LP_UNBOUNDED;
+        return TG_OK;
     case GLP_EBOUND:
         return tg_error_set(err, TG_ERR_INTERNAL, "LP: a double-bounded variable has bad bounds");
     default:
@@ -419,11 +419,19 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
                                              : "numerical difficulty");
     }
     switch (glp_get_status(lp->p)) {
-    case GLP_OPT: res->outcome = TG_LP_OPTIMAL; break;
+    case GLP_OPT:
+        res->outcome = TG_LP_OPTIMAL;
+        break;
     case GLP_NOFEAS:
-    case GLP_INFEAS: res->outcome = TG_LP_INFEASIBLE; break;
-    case GLP_UNBND: res->outcome = TG_LP_UNBOUNDED; break;
-    default: res->outcome = TG_LP_HIT_LIMIT; break;
+    case GLP_INFEAS:
+        res->outcome = TG_LP_INFEASIBLE;
+        break;
+    case GLP_UNBND:
+        res->outcome = TG_LP_UNBOUNDED;
+        break;
+    default:
+        res->outcome = TG_LP_HIT_LIMIT;
+        break;
     }
     res->objective = glp_get_obj_val(lp->p);
     return TG_OK;
@@ -437,15 +445,13 @@ void tg_lp_get_primal(const tg_lp *lp, double *x)
 
 double tg_lp_get_col(const tg_lp *lp, int col)
 {
-    if (lp->dead || col < 0 || col >= lp->cols)
-        return NAN;
+    if (lp->dead || col < 0 || col >= lp->cols) return NAN;
     return glp_get_col_prim(lp->p, col + 1);
 }
 
 double tg_lp_get_row_activity(const tg_lp *lp, int row)
 {
-    if (lp->dead || row < 0 || row >= lp->rows)
-        return NAN;
+    if (lp->dead || row < 0 || row >= lp->rows) return NAN;
     return glp_get_row_prim(lp->p, row + 1);
 }
 
@@ -460,8 +466,7 @@ void tg_lp_get_row_duals(const tg_lp *lp, double *y)
 tg_status tg_lp_set_binary(tg_lp *lp, int col, tg_error *err)
 {
     tg_status st = check_col(lp, col, err);
-    if (st)
-        return st;
+    if (st) return st;
     glp_set_col_kind(lp->p, col + 1, GLP_BV);
     return TG_OK;
 }
@@ -479,14 +484,15 @@ static void mip_callback(glp_tree *tree, void *info)
             lp->incumbent_given = 1;
         }
         break;
-    case GLP_IBINGO: lp->mip_gap = glp_ios_mip_gap(tree); break;
-    default: break;
+    case GLP_IBINGO:
+        lp->mip_gap = glp_ios_mip_gap(tree);
+        break;
+    default:
+        break;
     }
     int best = glp_ios_best_node(tree);
-    if (best)
-        lp->mip_bound = glp_ios_node_bound(tree, best);
-    if (lp->interrupt && *lp->interrupt)
-        glp_ios_terminate(tree);
+    if (best) lp->mip_bound = glp_ios_node_bound(tree, best);
+    if (lp->interrupt && *lp->interrupt) glp_ios_terminate(tree);
 }
 
 static tg_status guarded_intopt(tg_lp *lp, const glp_iocp *parm, int *ret, tg_error *err)
@@ -494,15 +500,12 @@ static tg_status guarded_intopt(tg_lp *lp, const glp_iocp *parm, int *ret, tg_er
     return guarded(lp, call_intopt, parm, ret, err);
 }
 
-tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result *res,
-                          tg_error *err)
+tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result *res, tg_error *err)
 {
     memset(res, 0, sizeof *res);
-    if (lp->dead)
-        return tg_error_set(err, TG_ERR_SOLVER, "ILP: the solver failed earlier");
+    if (lp->dead) return tg_error_set(err, TG_ERR_SOLVER, "ILP: the solver failed earlier");
     tg_mip_params def = {0};
-    if (!params)
-        params = &def;
+    if (!params) params = &def;
     double t0 = tg_now();
     glp_iocp parm;
     glp_init_iocp(&parm);
@@ -513,8 +516,7 @@ tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result 
     parm.presolve = params->incumbent ? GLP_OFF : GLP_ON;
     if (params->time_limit > 0)
         parm.tm_lim = params->time_limit > 2e6 ? 2000000000 : (int)(params->time_limit * 1000.0);
-    if (params->mip_gap > 0)
-        parm.mip_gap = params->mip_gap;
+    if (params->mip_gap > 0) parm.mip_gap = params->mip_gap;
     parm.cb_func = mip_callback;
     parm.cb_info = lp;
     lp->incumbent = params->incumbent;
@@ -539,25 +541,21 @@ tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result 
             return TG_OK;
         }
         if (!st && (ret != 0 || glp_get_status(lp->p) != GLP_OPT))
-            parm.presolve = GLP_ON; /* let intopt deal with it (the incumbent is then skipped) */
+            parm.presolve = GLP_ON;  /* let intopt deal with it (the incumbent is then skipped) */
         if (parm.tm_lim < INT_MAX) { /* the root LP counts against the time limit */
             int used = (int)((tg_now() - t0) * 1000.0);
             parm.tm_lim = parm.tm_lim > used + 1 ? parm.tm_lim - used : 1;
         }
     }
-    if (parm.presolve == GLP_ON)
-        lp->incumbent = NULL;
-    if (!st)
-        st = guarded_intopt(lp, &parm, &ret, err);
+    if (parm.presolve == GLP_ON) lp->incumbent = NULL;
+    if (!st) st = guarded_intopt(lp, &parm, &ret, err);
     lp->incumbent = NULL;
     lp->interrupt = NULL;
-    if (st)
-        return st;
+    if (st) return st;
     res->seconds = tg_now() - t0;
     int mst = glp_mip_status(lp->p);
     res->has_solution = (mst == GLP_OPT || mst == GLP_FEAS);
-    if (res->has_solution)
-        res->objective = glp_mip_obj_val(lp->p);
+    if (res->has_solution) res->objective = glp_mip_obj_val(lp->p);
     res->bound = lp->mip_bound;
     switch (ret) {
     case 0:
@@ -570,11 +568,17 @@ tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result 
             res->outcome = TG_LP_HIT_LIMIT;
         }
         break;
-    case GLP_ENOPFS: res->outcome = TG_LP_INFEASIBLE; break;
+    case GLP_ENOPFS:
+        res->outcome = TG_LP_INFEASIBLE;
+        break;
     case GLP_ETMLIM:
     case GLP_ESTOP:
-    case GLP_EMIPGAP: res->outcome = res->has_solution && ret == GLP_EMIPGAP ? TG_LP_OPTIMAL : TG_LP_HIT_LIMIT; break;
-    case GLP_ENODFS: res->outcome = TG_LP_UNBOUNDED; break;
+    case GLP_EMIPGAP:
+        res->outcome = res->has_solution && ret == GLP_EMIPGAP ? TG_LP_OPTIMAL : TG_LP_HIT_LIMIT;
+        break;
+    case GLP_ENODFS:
+        res->outcome = TG_LP_UNBOUNDED;
+        break;
     default:
         return tg_error_set(err, TG_ERR_SOLVER, "ILP: GLPK branch-and-cut failed (code %d)", ret);
     }

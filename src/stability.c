@@ -14,19 +14,23 @@
 const char *tg_stability_class_name(tg_stability_class c)
 {
     switch (c) {
-    case TG_CLASS_RIGID: return "rigid";
-    case TG_CLASS_SUPER_STABLE: return "super-stable";
-    case TG_CLASS_PRESTRESS_STABLE: return "prestress-stable";
-    case TG_CLASS_NOT_CERTIFIED: return "not-certified";
-    case TG_CLASS_UNSTABLE: return "unstable";
+    case TG_CLASS_RIGID:
+        return "rigid";
+    case TG_CLASS_SUPER_STABLE:
+        return "super-stable";
+    case TG_CLASS_PRESTRESS_STABLE:
+        return "prestress-stable";
+    case TG_CLASS_NOT_CERTIFIED:
+        return "not-certified";
+    case TG_CLASS_UNSTABLE:
+        return "unstable";
     }
     return "unknown";
 }
 
 void tg_stability_free(tg_stability *r)
 {
-    if (!r)
-        return;
+    if (!r) return;
     free(r->flex);
     free(r->stress);
     memset(r, 0, sizeof *r);
@@ -50,8 +54,8 @@ void tg_random_objective(uint64_t *seed, int n3, double *g)
 /* Normalised coordinates q = (p - b) / l and unit member directions e_k = (q_a - q_b)/|.|. */
 typedef struct geom {
     int n, m, n_struts;
-    double *q; /* 3n */
-    double *e; /* 3m */
+    double *q;   /* 3n */
+    double *e;   /* 3m */
     double *len; /* m, normalised lengths */
     tg_pair *mem;
     double b[3], l;
@@ -81,14 +85,13 @@ static tg_status geom_build(geom *g, const tg_structure *s, const double *pos, t
         return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     }
     tg_structure tmp = *s;
-    if (pos)
-        tmp.nodes = (double *)pos;
+    if (pos) tmp.nodes = (double *)pos;
     tg_structure_centroid(&tmp, g->b);
     g->l = tg_structure_diagonal(&tmp);
     if (!(g->l > 0) || !isfinite(g->l)) {
         geom_free(g);
-        return tg_error_set(err, TG_ERR_INVALID, "the nodes span no volume (bounding box diagonal %g)",
-                            g->l);
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "the nodes span no volume (bounding box diagonal %g)", g->l);
     }
     for (int i = 0; i < g->n; i++)
         for (int c = 0; c < 3; c++)
@@ -142,8 +145,7 @@ static tg_status flex_fill_rows(tg_flex_lp *f, tg_error *err)
             f->cols[3 + c] = 3 * p.b + c;
             f->vals[3 + c] = -g->e[3 * k + c];
         }
-        if ((st = tg_lp_set_row(f->lp, k, 6, f->cols, f->vals, err)))
-            return st;
+        if ((st = tg_lp_set_row(f->lp, k, 6, f->cols, f->vals, err))) return st;
     }
     /* Eq. 4, rotation part: sum_i q_i x d_i = 0, component c. */
     for (int c = 0; c < 3; c++) {
@@ -156,8 +158,7 @@ static tg_status flex_fill_rows(tg_flex_lp *f, tg_error *err)
             f->cols[len] = 3 * i + c1;
             f->vals[len++] = -g->q[3 * i + c2];
         }
-        if ((st = tg_lp_set_row(f->lp, g->m + 3 + c, len, f->cols, f->vals, err)))
-            return st;
+        if ((st = tg_lp_set_row(f->lp, g->m + 3 + c, len, f->cols, f->vals, err))) return st;
     }
     return TG_OK;
 }
@@ -166,8 +167,7 @@ tg_status tg_flex_lp_new(tg_flex_lp **out, const tg_structure *s, tg_error *err)
 {
     *out = NULL;
     tg_flex_lp *f = calloc(1, sizeof *f);
-    if (!f)
-        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    if (!f) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     tg_status st = geom_build(&f->g, s, NULL, err);
     if (st) {
         free(f);
@@ -183,30 +183,25 @@ tg_status tg_flex_lp_new(tg_flex_lp **out, const tg_structure *s, tg_error *err)
         return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     }
     memset(f->active, 1, (size_t)m + 1);
-    if ((st = tg_lp_new(&f->lp, m + 6, 3 * n, 1, err)))
-        goto fail;
+    if ((st = tg_lp_new(&f->lp, m + 6, 3 * n, 1, err))) goto fail;
     for (int j = 0; j < 3 * n; j++)
-        if ((st = tg_lp_set_col_bounds(f->lp, j, TG_LP_BOTH, -1.0, 1.0, err)))
-            goto fail;
+        if ((st = tg_lp_set_col_bounds(f->lp, j, TG_LP_BOTH, -1.0, 1.0, err))) goto fail;
     for (int k = 0; k < m; k++) {
         int strut = k < f->g.n_struts;
         if ((st = tg_lp_set_row_bounds(f->lp, k, strut ? TG_LP_LOWER : TG_LP_UPPER, 0.0, 0.0, err)))
             goto fail;
     }
     for (int r = 0; r < 6; r++)
-        if ((st = tg_lp_set_row_bounds(f->lp, m + r, TG_LP_FIXED, 0.0, 0.0, err)))
-            goto fail;
+        if ((st = tg_lp_set_row_bounds(f->lp, m + r, TG_LP_FIXED, 0.0, 0.0, err))) goto fail;
     /* Eq. 4, translation part: these rows never change. */
     for (int c = 0; c < 3; c++) {
         for (int i = 0; i < n; i++) {
             f->cols[i] = 3 * i + c;
             f->vals[i] = 1.0;
         }
-        if ((st = tg_lp_set_row(f->lp, m + c, n, f->cols, f->vals, err)))
-            goto fail;
+        if ((st = tg_lp_set_row(f->lp, m + c, n, f->cols, f->vals, err))) goto fail;
     }
-    if ((st = flex_fill_rows(f, err)))
-        goto fail;
+    if ((st = flex_fill_rows(f, err))) goto fail;
     *out = f;
     return TG_OK;
 fail:
@@ -216,8 +211,7 @@ fail:
 
 void tg_flex_lp_free(tg_flex_lp *f)
 {
-    if (!f)
-        return;
+    if (!f) return;
     tg_lp_free(f->lp);
     geom_free(&f->g);
     free(f->cols);
@@ -230,8 +224,7 @@ tg_status tg_flex_lp_set_positions(tg_flex_lp *f, const double *positions, tg_er
 {
     geom ng;
     tg_status st = geom_build(&ng, f->s, positions, err);
-    if (st)
-        return st;
+    if (st) return st;
     geom_free(&f->g);
     f->g = ng;
     return flex_fill_rows(f, err);
@@ -252,8 +245,7 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
                               double *d, tg_error *err)
 {
     tg_status st = tg_lp_set_obj_all(f->lp, g, err);
-    if (st)
-        return st;
+    if (st) return st;
     tg_lp_params prm = {0};
     prm.time_limit = time_limit;
     prm.interrupt = f->interrupt;
@@ -266,8 +258,7 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
     st = tg_lp_solve(f->lp, &prm, &res, err);
     f->solves++;
     f->seconds += res.seconds;
-    if (st)
-        return st;
+    if (st) return st;
     if (res.outcome == TG_LP_HIT_LIMIT)
         return tg_error_set(err, TG_ERR_LIMIT, "first-order LP: time or iteration limit reached");
     if (res.outcome != TG_LP_OPTIMAL)
@@ -276,29 +267,29 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
                             "first-order LP: solver reports %s for a feasible bounded problem",
                             res.outcome == TG_LP_INFEASIBLE ? "infeasibility" : "unboundedness");
     *value = res.objective;
-    if (d)
-        tg_lp_get_primal(f->lp, d);
+    if (d) tg_lp_get_primal(f->lp, d);
     return TG_OK;
 }
 
-void tg_flex_lp_reset_basis(tg_flex_lp *f) { tg_lp_reset_basis(f->lp); }
-void tg_flex_lp_set_feas_tol(tg_flex_lp *f, double tol) { f->feas_tol = tol > 0 ? tol : 0.0; }
+void tg_flex_lp_reset_basis(tg_flex_lp *f)
+{
+    tg_lp_reset_basis(f->lp);
+}
+void tg_flex_lp_set_feas_tol(tg_flex_lp *f, double tol)
+{
+    f->feas_tol = tol > 0 ? tol : 0.0;
+}
 
 tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_limit,
-                                    double *value, double *d, int *cold, int *loose,
-                                    tg_error *err)
+                                    double *value, double *d, int *cold, int *loose, tg_error *err)
 {
     tg_status st = tg_flex_lp_maximise(f, g, time_limit, value, d, err);
-    if (st != TG_ERR_LIMIT && st != TG_ERR_SOLVER)
-        return st;
-    if (cold)
-        (*cold)++;
+    if (st != TG_ERR_LIMIT && st != TG_ERR_SOLVER) return st;
+    if (cold) (*cold)++;
     tg_flex_lp_reset_basis(f);
     st = tg_flex_lp_maximise(f, g, 0.0, value, d, err);
-    if (st != TG_ERR_SOLVER)
-        return st;
-    if (loose)
-        (*loose)++;
+    if (st != TG_ERR_SOLVER) return st;
+    if (loose) (*loose)++;
     double keep = f->feas_tol;
     tg_flex_lp_reset_basis(f);
     f->feas_tol = TG_TOL_LP_FEAS_RETRY;
@@ -313,18 +304,26 @@ void tg_flex_lp_normalisation(const tg_flex_lp *f, double centroid[3], double *s
     *scale = f->g.l;
 }
 
-void tg_flex_lp_set_interrupt(tg_flex_lp *f, tg_interrupt_flag *flag) { f->interrupt = flag; }
+void tg_flex_lp_set_interrupt(tg_flex_lp *f, tg_interrupt_flag *flag)
+{
+    f->interrupt = flag;
+}
 
-int tg_flex_lp_solves(const tg_flex_lp *f) { return f->solves; }
-double tg_flex_lp_seconds(const tg_flex_lp *f) { return f->seconds; }
+int tg_flex_lp_solves(const tg_flex_lp *f)
+{
+    return f->solves;
+}
+double tg_flex_lp_seconds(const tg_flex_lp *f)
+{
+    return f->seconds;
+}
 
 static tg_status first_order(const tg_structure *s, const tg_stability_options *opt,
                              tg_stability *r, tg_error *err)
 {
     tg_flex_lp *f = NULL;
     tg_status st = tg_flex_lp_new(&f, s, err);
-    if (st)
-        return st;
+    if (st) return st;
     tg_flex_lp_set_interrupt(f, opt->interrupt);
     int n3 = 3 * s->n_nodes;
     double *g = malloc(sizeof(double) * (size_t)n3);
@@ -356,8 +355,7 @@ static tg_status first_order(const tg_structure *s, const tg_stability_options *
         }
         /* A flex settles the verdict: the second LP (for -g) is needed only to prove
          * rigidity (Sec. 5.2: a flex s has g.s > 0 or -g.s > 0). */
-        if (best > TG_TOL_FLEX)
-            break;
+        if (best > TG_TOL_FLEX) break;
         for (int k = 0; k < n3; k++)
             g[k] = -g[k];
     }
@@ -366,10 +364,10 @@ static tg_status first_order(const tg_structure *s, const tg_stability_options *
     r->flex_norm = 0.0;
     if (r->flex) {
         for (int i = 0; i < s->n_nodes; i++) {
-            double a = sqrt(r->flex[3 * i] * r->flex[3 * i] + r->flex[3 * i + 1] * r->flex[3 * i + 1] +
-                            r->flex[3 * i + 2] * r->flex[3 * i + 2]);
-            if (a > r->flex_norm)
-                r->flex_norm = a;
+            double a =
+                sqrt(r->flex[3 * i] * r->flex[3 * i] + r->flex[3 * i + 1] * r->flex[3 * i + 1] +
+                     r->flex[3 * i + 2] * r->flex[3 * i + 2]);
+            if (a > r->flex_norm) r->flex_norm = a;
         }
     }
 done:
@@ -389,11 +387,9 @@ static double *gram_matrix(const geom *g, const char *use, double *gersh)
 {
     size_t N = 3 * (size_t)g->n;
     double *a = calloc(N * N, sizeof(double));
-    if (!a)
-        return NULL;
+    if (!a) return NULL;
     for (int k = 0; k < g->m; k++) {
-        if (use && !use[k])
-            continue;
+        if (use && !use[k]) continue;
         const double *e = g->e + 3 * k;
         int ends[2] = {g->mem[k].a, g->mem[k].b};
         for (int x = 0; x < 2; x++)
@@ -410,16 +406,14 @@ static double *gram_matrix(const geom *g, const char *use, double *gersh)
         double sum = 0;
         for (size_t i = 0; i < N; i++)
             sum += fabs(a[j * N + i]);
-        if (sum > gb)
-            gb = sum;
+        if (sum > gb) gb = sum;
     }
     *gersh = gb;
     return a;
 }
 
 /* Null space of the bars `use`: *dim vectors in z (3n x dim); rank = 3n - dim. */
-static tg_status bar_null_space(const geom *g, const char *use, double **z, int *dim,
-                                tg_error *err)
+static tg_status bar_null_space(const geom *g, const char *use, double **z, int *dim, tg_error *err)
 {
     *z = NULL;
     *dim = 0;
@@ -435,8 +429,7 @@ static tg_status bar_null_space(const geom *g, const char *use, double **z, int 
     }
     double vu = TG_TOL_RANK * TG_TOL_RANK * (gb > 0 ? gb : 1.0);
     int count = 0;
-    if ((st = tg_la_sym_eig_below((int)N, a, vu, &count, w, zz, err)))
-        goto done;
+    if ((st = tg_la_sym_eig_below((int)N, a, vu, &count, w, zz, err))) goto done;
     *dim = count;
     *z = zz;
     zz = NULL;
@@ -458,8 +451,7 @@ static tg_status stress_lp(const geom *g, const double *obj, int maximise_t, dou
     tg_lp *lp = NULL;
     /* rows: 3n equilibrium, m margin rows, 1 normalisation; cols: m forces + t */
     tg_status st = tg_lp_new(&lp, 3 * n + m + 1, m + 1, 1, err);
-    if (st)
-        return st;
+    if (st) return st;
     size_t nnz_max = (size_t)6 * m + 2 * (size_t)m + (size_t)m + 1;
     int *ri = malloc(sizeof(int) * nnz_max), *ci = malloc(sizeof(int) * nnz_max);
     double *v = malloc(sizeof(double) * nnz_max);
@@ -480,23 +472,18 @@ static tg_status stress_lp(const geom *g, const double *obj, int maximise_t, dou
         ri[nz] = 3 * n + m, ci[nz] = k, v[nz++] = strut ? -1.0 : 1.0;
         if ((st = tg_lp_set_col_bounds(lp, k, strut ? TG_LP_UPPER : TG_LP_LOWER, 0.0, 0.0, err)))
             goto done;
-        if ((st = tg_lp_set_row_bounds(lp, 3 * n + k, TG_LP_LOWER, 0.0, 0.0, err)))
-            goto done;
-        if ((st = tg_lp_set_obj(lp, k, obj ? obj[k] : 0.0, err)))
-            goto done;
+        if ((st = tg_lp_set_row_bounds(lp, 3 * n + k, TG_LP_LOWER, 0.0, 0.0, err))) goto done;
+        if ((st = tg_lp_set_obj(lp, k, obj ? obj[k] : 0.0, err))) goto done;
     }
     for (int i = 0; i < 3 * n; i++)
-        if ((st = tg_lp_set_row_bounds(lp, i, TG_LP_FIXED, 0.0, 0.0, err)))
-            goto done;
+        if ((st = tg_lp_set_row_bounds(lp, i, TG_LP_FIXED, 0.0, 0.0, err))) goto done;
     if ((st = tg_lp_set_row_bounds(lp, 3 * n + m, TG_LP_FIXED, (double)m, (double)m, err)))
         goto done;
     if ((st = tg_lp_set_col_bounds(lp, m, maximise_t ? TG_LP_BOTH : TG_LP_FIXED, 0.0,
                                    maximise_t ? 1.0 : 0.0, err)))
         goto done;
-    if ((st = tg_lp_set_obj(lp, m, maximise_t ? 1.0 : 0.0, err)))
-        goto done;
-    if ((st = tg_lp_load_matrix(lp, nz, ri, ci, v, err)))
-        goto done;
+    if ((st = tg_lp_set_obj(lp, m, maximise_t ? 1.0 : 0.0, err))) goto done;
+    if ((st = tg_lp_load_matrix(lp, nz, ri, ci, v, err))) goto done;
     tg_lp_params prm = {0};
     prm.time_limit = time_limit;
     prm.use_dual = 0;
@@ -506,8 +493,7 @@ static tg_status stress_lp(const geom *g, const double *obj, int maximise_t, dou
     st = tg_lp_solve(lp, &prm, &res, err);
     r->lp_solves++;
     r->lp_seconds += res.seconds;
-    if (st)
-        goto done;
+    if (st) goto done;
     if (res.outcome == TG_LP_HIT_LIMIT) {
         st = tg_error_set(err, TG_ERR_LIMIT, "self-stress LP: time or iteration limit reached");
         goto done;
@@ -537,8 +523,7 @@ static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag 
     int nc = m - g->n_struts;
     tg_lp *lp = NULL;
     tg_status st = tg_lp_new(&lp, 3 * n + nc, m + 1, 1, err);
-    if (st)
-        return st;
+    if (st) return st;
     size_t nnz_max = (size_t)6 * m + 2 * (size_t)nc + 1;
     int *ri = malloc(sizeof(int) * nnz_max), *ci = malloc(sizeof(int) * nnz_max);
     double *v = malloc(sizeof(double) * nnz_max);
@@ -554,21 +539,17 @@ static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag 
             ri[nz] = 3 * g->mem[k].b + c, ci[nz] = k, v[nz++] = g->e[3 * k + c];
         }
         if (strut) {
-            if ((st = tg_lp_set_col_bounds(lp, k, TG_LP_UPPER, 0.0, 0.0, err)))
-                goto done;
+            if ((st = tg_lp_set_col_bounds(lp, k, TG_LP_UPPER, 0.0, 0.0, err))) goto done;
         } else {
-            if ((st = tg_lp_set_col_bounds(lp, k, TG_LP_BOTH, 0.0, 1.0, err)))
-                goto done;
+            if ((st = tg_lp_set_col_bounds(lp, k, TG_LP_BOTH, 0.0, 1.0, err))) goto done;
             ri[nz] = row, ci[nz] = k, v[nz++] = 1.0;
             ri[nz] = row, ci[nz] = m, v[nz++] = -1.0;
-            if ((st = tg_lp_set_row_bounds(lp, row, TG_LP_LOWER, 0.0, 0.0, err)))
-                goto done;
+            if ((st = tg_lp_set_row_bounds(lp, row, TG_LP_LOWER, 0.0, 0.0, err))) goto done;
             row++;
         }
     }
     for (int i = 0; i < 3 * n; i++)
-        if ((st = tg_lp_set_row_bounds(lp, i, TG_LP_FIXED, 0.0, 0.0, err)))
-            goto done;
+        if ((st = tg_lp_set_row_bounds(lp, i, TG_LP_FIXED, 0.0, 0.0, err))) goto done;
     if ((st = tg_lp_set_col_bounds(lp, m, TG_LP_BOTH, 0.0, 1.0, err)) ||
         (st = tg_lp_set_obj(lp, m, 1.0, err)) || (st = tg_lp_load_matrix(lp, nz, ri, ci, v, err)))
         goto done;
@@ -580,8 +561,7 @@ static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag 
     st = tg_lp_solve(lp, &prm, &res, err);
     r->lp_solves++;
     r->lp_seconds += res.seconds;
-    if (st)
-        goto done;
+    if (st) goto done;
     if (res.outcome == TG_LP_HIT_LIMIT) {
         st = tg_error_set(err, TG_ERR_LIMIT, "tension LP: time or iteration limit reached");
         goto done;
@@ -635,8 +615,7 @@ static tg_status certify(const geom *g, const double *w, cert *c, tg_stability *
     double t0 = tg_now();
     double wmax = 0;
     for (int k = 0; k < m; k++)
-        if (fabs(w[k]) > wmax)
-            wmax = fabs(w[k]);
+        if (fabs(w[k]) > wmax) wmax = fabs(w[k]);
     char *use = calloc((size_t)m + 1, 1);
     double *omega = calloc((size_t)n * (size_t)n, sizeof(double));
     double *ev = malloc(sizeof(double) * (size_t)(n + 1));
@@ -667,8 +646,7 @@ static tg_status certify(const geom *g, const double *w, cert *c, tg_stability *
     double emax = fmax(fabs(ev[0]), fabs(ev[n - 1]));
     int nul = 0;
     for (int i = 0; i < n; i++)
-        if (fabs(ev[i]) <= TG_TOL_EIG * emax)
-            nul++;
+        if (fabs(ev[i]) <= TG_TOL_EIG * emax) nul++;
     c->nullity = nul;
     c->omega_min = emax > 0 ? ev[0] / emax : 0.0;
     int psd = ev[0] >= -TG_TOL_EIG * emax;
@@ -685,11 +663,10 @@ static tg_status certify(const geom *g, const double *w, cert *c, tg_stability *
         }
         int row = 0;
         for (int k = 0; k < m; k++) {
-            if (!use[k])
-                continue;
+            if (!use[k]) continue;
             const double *e = g->e + 3 * k;
-            double v6[6] = {e[0] * e[0], e[1] * e[1], e[2] * e[2], 2 * e[0] * e[1], 2 * e[0] * e[2],
-                            2 * e[1] * e[2]};
+            double v6[6] = {e[0] * e[0],     e[1] * e[1],     e[2] * e[2],
+                            2 * e[0] * e[1], 2 * e[0] * e[2], 2 * e[1] * e[2]};
             for (int j = 0; j < 6; j++)
                 cm[(size_t)j * ns + row] = v6[j];
             row++;
@@ -753,8 +730,7 @@ static tg_status certify(const geom *g, const double *w, cert *c, tg_stability *
             goto done;
         }
         for (int k = 0; k < m; k++) {
-            if (!use[k])
-                continue;
+            if (!use[k]) continue;
             int a = g->mem[k].a, b = g->mem[k].b;
             for (int j = 0; j < k2; j++)
                 for (int cc = 0; cc < 3; cc++)
@@ -799,8 +775,7 @@ static int cert_better(const cert *a, const cert *b)
 {
     int ra = a->super_stable ? 2 : a->prestress_stable ? 1 : 0;
     int rb = b->super_stable ? 2 : b->prestress_stable ? 1 : 0;
-    if (ra != rb)
-        return ra > rb;
+    if (ra != rb) return ra > rb;
     return a->pre_min > b->pre_min;
 }
 
@@ -808,8 +783,7 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
                              tg_stability *r, tg_error *err)
 {
     tg_stability_options def = {0};
-    if (!opt)
-        opt = &def;
+    if (!opt) opt = &def;
     memset(r, 0, sizeof *r);
     r->n_nodes = s->n_nodes;
     r->n_members = tg_structure_n_members(s);
@@ -817,14 +791,12 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
     geom g = {0};
     double *w = NULL, *best_w = NULL, *obj = NULL, *z = NULL;
     tg_status st = first_order(s, opt, r, err);
-    if (st)
-        goto fail;
+    if (st) goto fail;
     if (opt->first_order_only) {
         r->cls = r->rigid ? TG_CLASS_RIGID : TG_CLASS_NOT_CERTIFIED;
         return TG_OK;
     }
-    if ((st = geom_build(&g, s, NULL, err)))
-        goto fail;
+    if ((st = geom_build(&g, s, NULL, err))) goto fail;
     int m = g.m;
     w = malloc(sizeof(double) * (size_t)(m + 1));
     best_w = malloc(sizeof(double) * (size_t)(m + 1));
@@ -836,8 +808,7 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
     /* Rank of R (all members). */
     double t0 = tg_now();
     int dim = 0;
-    if ((st = bar_null_space(&g, NULL, &z, &dim, err)))
-        goto fail;
+    if ((st = bar_null_space(&g, NULL, &z, &dim, err))) goto fail;
     free(z);
     z = NULL;
     r->la_seconds += tg_now() - t0;
@@ -858,8 +829,7 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
     }
     if (feasible) {
         cert best, c;
-        if ((st = certify(&g, w, &best, r, err)))
-            goto fail;
+        if ((st = certify(&g, w, &best, r, err))) goto fail;
         memcpy(best_w, w, sizeof(double) * (size_t)m);
         r->stresses_tried = 1;
         /* Several independent stresses: try vertices for random objectives, and the mean
@@ -882,8 +852,7 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
                     free(mean);
                     goto fail;
                 }
-                if (!f2)
-                    continue;
+                if (!f2) continue;
                 for (int k = 0; k < m; k++)
                     mean[k] += w[k];
                 for (int pass = 0; pass < 2; pass++) {
@@ -910,8 +879,7 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
         r->flex_dim = best.flex_dim;
         /* Item 4: fabrication's stress when cables can all be kept taut. */
         int f3 = 0;
-        if ((st = tension_lp(&g, opt->lp_time_limit, opt->interrupt, w, &f3, r, err)))
-            goto fail;
+        if ((st = tension_lp(&g, opt->lp_time_limit, opt->interrupt, w, &f3, r, err))) goto fail;
         const double *src = f3 ? w : best_w;
         r->stress = malloc(sizeof(double) * (size_t)(m + 1));
         if (!r->stress) {
@@ -921,8 +889,7 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
         double cmax = 0;
         for (int k = 0; k < m; k++) {
             r->stress[k] = src[k] / g.len[k];
-            if (k >= g.n_struts && r->stress[k] > cmax)
-                cmax = r->stress[k];
+            if (k >= g.n_struts && r->stress[k] > cmax) cmax = r->stress[k];
         }
         if (cmax <= 0)
             for (int k = 0; k < m; k++)

@@ -43,10 +43,10 @@ typedef enum tg_stability_class {
 const char *tg_stability_class_name(tg_stability_class c);
 
 typedef struct tg_stability_options {
-    uint64_t seed;            /* objective g of the first-order LP */
-    int first_order_only;     /* skip items 2-4 */
-    int extra_stresses;       /* random stresses tried for item 3 (0 = default 4) */
-    double lp_time_limit;     /* seconds per LP solve, 0 = none */
+    uint64_t seed;        /* objective g of the first-order LP */
+    int first_order_only; /* skip items 2-4 */
+    int extra_stresses;   /* random stresses tried for item 3 (0 = default 4) */
+    double lp_time_limit; /* seconds per LP solve, 0 = none */
     tg_interrupt_flag *interrupt;
 } tg_stability_options;
 
@@ -116,8 +116,7 @@ void tg_flex_lp_set_interrupt(tg_flex_lp *lp, tg_interrupt_flag *flag);
  * TG_TOL_LP_FEAS_RETRY. *cold and *loose (may be NULL) count the retries of each kind.
  * The basis is kept after a successful first try, replaced by the cold one otherwise. */
 tg_status tg_flex_lp_maximise_retry(tg_flex_lp *lp, const double *g, double time_limit,
-                                    double *value, double *d, int *cold, int *loose,
-                                    tg_error *err);
+                                    double *value, double *d, int *cold, int *loose, tg_error *err);
 
 /* GLPK feasibility tolerance of the following solves (0 = TG_TOL_LP_FEAS). The retry
  * value TG_TOL_LP_FEAS_RETRY is for problems GLPK wrongly calls infeasible. */

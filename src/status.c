@@ -19,8 +19,7 @@ tg_status tg_error_set(tg_error *err, tg_status status, const char *fmt, ...)
 
 tg_status tg_error_prefix(tg_error *err, const char *fmt, ...)
 {
-    if (!err)
-        return TG_ERR_INTERNAL;
+    if (!err) return TG_ERR_INTERNAL;
     char head[TG_ERROR_MAX];
     va_list ap;
     va_start(ap, fmt);
@@ -28,10 +27,8 @@ tg_status tg_error_prefix(tg_error *err, const char *fmt, ...)
     va_end(ap);
     /* Shift the old message right by the prefix, truncating at the buffer end. */
     size_t hl = strlen(head), ol = strlen(err->msg);
-    if (hl + 2 >= sizeof err->msg)
-        hl = sizeof err->msg - 3;
-    if (hl + 2 + ol >= sizeof err->msg)
-        ol = sizeof err->msg - hl - 3;
+    if (hl + 2 >= sizeof err->msg) hl = sizeof err->msg - 3;
+    if (hl + 2 + ol >= sizeof err->msg) ol = sizeof err->msg - hl - 3;
     memmove(err->msg + hl + 2, err->msg, ol);
     err->msg[hl + 2 + ol] = '\0';
     memcpy(err->msg, head, hl);
@@ -43,14 +40,22 @@ tg_status tg_error_prefix(tg_error *err, const char *fmt, ...)
 const char *tg_status_name(tg_status s)
 {
     switch (s) {
-    case TG_OK: return "ok";
-    case TG_ERR_INVALID: return "invalid input";
-    case TG_ERR_IO: return "input/output error";
-    case TG_ERR_NOMEM: return "out of memory";
-    case TG_ERR_SOLVER: return "solver failure";
-    case TG_ERR_LIMIT: return "limit reached";
-    case TG_ERR_INTERRUPTED: return "interrupted";
-    case TG_ERR_INTERNAL: return "internal error";
+    case TG_OK:
+        return "ok";
+    case TG_ERR_INVALID:
+        return "invalid input";
+    case TG_ERR_IO:
+        return "input/output error";
+    case TG_ERR_NOMEM:
+        return "out of memory";
+    case TG_ERR_SOLVER:
+        return "solver failure";
+    case TG_ERR_LIMIT:
+        return "limit reached";
+    case TG_ERR_INTERRUPTED:
+        return "interrupted";
+    case TG_ERR_INTERNAL:
+        return "internal error";
     }
     return "unknown status";
 }

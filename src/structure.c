@@ -21,8 +21,7 @@ tg_pair tg_structure_member(const tg_structure *s, int k)
 
 void tg_structure_free(tg_structure *s)
 {
-    if (!s)
-        return;
+    if (!s) return;
     free(s->nodes);
     free(s->struts);
     free(s->cables);
@@ -55,8 +54,7 @@ tg_status tg_structure_copy(tg_structure *dst, const tg_structure *src, tg_error
 {
     tg_structure tmp = {0};
     tg_status st = tg_structure_alloc(&tmp, src->n_nodes, src->n_struts, src->n_cables, err);
-    if (st)
-        return st;
+    if (st) return st;
     memcpy(tmp.nodes, src->nodes, sizeof(double) * 3 * (size_t)src->n_nodes);
     memcpy(tmp.struts, src->struts, sizeof(tg_pair) * (size_t)src->n_struts);
     memcpy(tmp.cables, src->cables, sizeof(tg_pair) * (size_t)src->n_cables);
@@ -68,26 +66,22 @@ tg_status tg_structure_copy(tg_structure *dst, const tg_structure *src, tg_error
             return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
         }
     }
-    if (dst != src)
-        tg_structure_free(dst);
+    if (dst != src) tg_structure_free(dst);
     *dst = tmp;
     return TG_OK;
 }
 
 double tg_structure_diagonal(const tg_structure *s)
 {
-    if (s->n_nodes == 0)
-        return 0.0;
+    if (s->n_nodes == 0) return 0.0;
     double lo[3], hi[3];
     for (int c = 0; c < 3; c++)
         lo[c] = hi[c] = s->nodes[c];
     for (int i = 1; i < s->n_nodes; i++)
         for (int c = 0; c < 3; c++) {
             double v = s->nodes[3 * i + c];
-            if (v < lo[c])
-                lo[c] = v;
-            if (v > hi[c])
-                hi[c] = v;
+            if (v < lo[c]) lo[c] = v;
+            if (v > hi[c]) hi[c] = v;
         }
     return sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                 (hi[2] - lo[2]) * (hi[2] - lo[2]));
@@ -106,11 +100,9 @@ void tg_structure_centroid(const tg_structure *s, double b[3])
 
 int tg_structure_is_pure(const tg_structure *s)
 {
-    if (s->n_nodes == 0 || s->n_nodes != 2 * s->n_struts)
-        return 0;
+    if (s->n_nodes == 0 || s->n_nodes != 2 * s->n_struts) return 0;
     char *seen = calloc((size_t)s->n_nodes, 1);
-    if (!seen)
-        return 0;
+    if (!seen) return 0;
     int ok = 1;
     for (int k = 0; k < s->n_struts && ok; k++) {
         tg_pair p = s->struts[k];
@@ -131,22 +123,25 @@ typedef struct keyed_pair {
 static int cmp_keyed(const void *x, const void *y)
 {
     const keyed_pair *a = x, *b = y;
-    if (a->lo != b->lo)
-        return a->lo < b->lo ? -1 : 1;
-    if (a->hi != b->hi)
-        return a->hi < b->hi ? -1 : 1;
+    if (a->lo != b->lo) return a->lo < b->lo ? -1 : 1;
+    if (a->hi != b->hi) return a->hi < b->hi ? -1 : 1;
     return a->member < b->member ? -1 : a->member > b->member;
 }
 
-static const char *member_kind(const tg_structure *s, int k) { return k < s->n_struts ? "strut" : "cable"; }
-static int member_local(const tg_structure *s, int k) { return k < s->n_struts ? k : k - s->n_struts; }
+static const char *member_kind(const tg_structure *s, int k)
+{
+    return k < s->n_struts ? "strut" : "cable";
+}
+static int member_local(const tg_structure *s, int k)
+{
+    return k < s->n_struts ? k : k - s->n_struts;
+}
 
 tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options *opt,
                                 tg_error *err)
 {
     int allow_impure = opt && opt->allow_impure;
-    if (s->n_nodes == 0)
-        return tg_error_set(err, TG_ERR_INVALID, "the structure has no nodes");
+    if (s->n_nodes == 0) return tg_error_set(err, TG_ERR_INVALID, "the structure has no nodes");
     for (int i = 0; i < s->n_nodes; i++)
         for (int c = 0; c < 3; c++)
             if (!isfinite(s->nodes[3 * i + c]))
@@ -170,8 +165,7 @@ tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options
                                 "%s %d: node index out of range in [%d, %d] (nodes are 0..%d)",
                                 kind, id, p.a, p.b, s->n_nodes - 1);
         if (p.a == p.b)
-            return tg_error_set(err, TG_ERR_INVALID, "%s %d: self-loop on node %d", kind, id,
-                                p.a);
+            return tg_error_set(err, TG_ERR_INVALID, "%s %d: self-loop on node %d", kind, id, p.a);
         const double *x = s->nodes + 3 * p.a, *y = s->nodes + 3 * p.b;
         double d = sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
                         (x[2] - y[2]) * (x[2] - y[2]));
@@ -182,8 +176,7 @@ tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options
     }
     if (m > 0) {
         keyed_pair *kp = malloc(sizeof *kp * (size_t)m);
-        if (!kp)
-            return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        if (!kp) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
         for (int k = 0; k < m; k++) {
             tg_pair p = tg_structure_member(s, k);
             kp[k].lo = p.a < p.b ? p.a : p.b;
@@ -201,8 +194,8 @@ tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options
                                       kp[k].hi, a, b - s->n_struts);
                 else
                     st = tg_error_set(err, TG_ERR_INVALID,
-                                      "the pair [%d, %d] appears twice: %s %d and %s %d",
-                                      kp[k].lo, kp[k].hi, member_kind(s, a), member_local(s, a),
+                                      "the pair [%d, %d] appears twice: %s %d and %s %d", kp[k].lo,
+                                      kp[k].hi, member_kind(s, a), member_local(s, a),
                                       member_kind(s, b), member_local(s, b));
                 free(kp);
                 return st;
@@ -212,8 +205,7 @@ tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options
     }
     if (!allow_impure) {
         int *owner = malloc(sizeof(int) * (size_t)s->n_nodes);
-        if (!owner)
-            return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        if (!owner) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
         for (int i = 0; i < s->n_nodes; i++)
             owner[i] = -1;
         tg_status st = TG_OK;
@@ -236,8 +228,7 @@ tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options
                                   "exactly one strut%s (use --allow-impure to accept it)",
                                   i, s->n_nodes % 2 ? ", so it needs an even node count" : "");
         free(owner);
-        if (st)
-            return st;
+        if (st) return st;
     }
     return TG_OK;
 }
@@ -249,8 +240,7 @@ static tg_status read_pairs(const cJSON *arr, const char *key, const char *name,
 {
     *out = NULL;
     *count = 0;
-    if (!arr)
-        return TG_OK;
+    if (!arr) return TG_OK;
     if (!cJSON_IsArray(arr))
         return tg_error_set(err, TG_ERR_INVALID, "%s: \"%s\" must be an array of [i, j] pairs",
                             name, key);
@@ -258,16 +248,15 @@ static tg_status read_pairs(const cJSON *arr, const char *key, const char *name,
     if (n > TG_MAX_ELEMENTS)
         return tg_error_set(err, TG_ERR_INVALID, "%s: too many %s (%d)", name, key, n);
     tg_pair *p = malloc(sizeof *p * (size_t)(n + 1));
-    if (!p)
-        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    if (!p) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     int k = 0;
     const cJSON *e;
     cJSON_ArrayForEach(e, arr)
     {
         if (!cJSON_IsArray(e) || cJSON_GetArraySize(e) != 2) {
             free(p);
-            return tg_error_set(err, TG_ERR_INVALID, "%s: %s[%d] must be a pair [i, j]", name,
-                                key, k);
+            return tg_error_set(err, TG_ERR_INVALID, "%s: %s[%d] must be a pair [i, j]", name, key,
+                                k);
         }
         int v[2];
         for (int c = 0; c < 2; c++) {
@@ -297,8 +286,7 @@ tg_status tg_structure_parse(tg_structure *s, const char *text, size_t len, cons
     cJSON *root = NULL;
     tg_structure t = {0};
     tg_status st = tg_json_parse(text, len, name, &root, err);
-    if (st)
-        return st;
+    if (st) return st;
     if (!cJSON_IsObject(root)) {
         st = tg_error_set(err, TG_ERR_INVALID, "%s: the top level must be a JSON object", name);
         goto done;
@@ -307,7 +295,9 @@ tg_status tg_structure_parse(tg_structure *s, const char *text, size_t len, cons
     if (!cJSON_IsString(fmt) || strcmp(fmt->valuestring, "tensegrity-design") != 0) {
         st = tg_error_set(err, TG_ERR_INVALID,
                           "%s: \"format\" must be \"tensegrity-design\" (found %s)", name,
-                          cJSON_IsString(fmt) ? fmt->valuestring : fmt ? "a non-string" : "none");
+                          cJSON_IsString(fmt) ? fmt->valuestring
+                          : fmt               ? "a non-string"
+                                              : "none");
         goto done;
     }
     const cJSON *ver = cJSON_GetObjectItemCaseSensitive(root, "version");
@@ -319,8 +309,8 @@ tg_status tg_structure_parse(tg_structure *s, const char *text, size_t len, cons
     if (units) {
         if (!cJSON_IsString(units) || strlen(units->valuestring) >= sizeof t.units ||
             strlen(units->valuestring) == 0) {
-            st = tg_error_set(err, TG_ERR_INVALID, "%s: \"units\" must be a short string such as \"m\"",
-                              name);
+            st = tg_error_set(err, TG_ERR_INVALID,
+                              "%s: \"units\" must be a short string such as \"m\"", name);
             goto done;
         }
     }
@@ -334,8 +324,7 @@ tg_status tg_structure_parse(tg_structure *s, const char *text, size_t len, cons
     int ns = 0, nc = 0;
     st = read_pairs(cJSON_GetObjectItemCaseSensitive(root, "struts"), "struts", name, &struts, &ns,
                     err);
-    if (st)
-        goto done;
+    if (st) goto done;
     st = read_pairs(cJSON_GetObjectItemCaseSensitive(root, "cables"), "cables", name, &cables, &nc,
                     err);
     if (st) {
@@ -365,8 +354,8 @@ tg_status tg_structure_parse(tg_structure *s, const char *text, size_t len, cons
         for (int c = 0; c < 3; c++) {
             const cJSON *x = cJSON_GetArrayItem(e, c);
             if (!cJSON_IsNumber(x)) {
-                st = tg_error_set(err, TG_ERR_INVALID, "%s: nodes[%d][%d] is not a number", name,
-                                  i, c);
+                st = tg_error_set(err, TG_ERR_INVALID, "%s: nodes[%d][%d] is not a number", name, i,
+                                  c);
                 goto done;
             }
             if (!isfinite(x->valuedouble)) {
@@ -379,8 +368,7 @@ tg_status tg_structure_parse(tg_structure *s, const char *text, size_t len, cons
         }
         i++;
     }
-    if (units)
-        snprintf(t.units, sizeof t.units, "%s", units->valuestring);
+    if (units) snprintf(t.units, sizeof t.units, "%s", units->valuestring);
     const cJSON *meta = cJSON_GetObjectItemCaseSensitive(root, "meta");
     if (meta) {
         if (!cJSON_IsObject(meta)) {
@@ -413,8 +401,7 @@ tg_status tg_structure_read(tg_structure *s, const char *path, const tg_validate
     char *text = NULL;
     size_t len = 0;
     tg_status st = tg_read_file(path, 0, &text, &len, err);
-    if (st)
-        return st;
+    if (st) return st;
     st = tg_structure_parse(s, text, len, path, opt, err);
     free(text);
     return st;
@@ -485,8 +472,7 @@ tg_status tg_structure_write(const tg_structure *s, const char *path, tg_error *
     char *text = NULL;
     size_t len = 0;
     tg_status st = tg_structure_to_json(s, &text, &len, err);
-    if (st)
-        return st;
+    if (st) return st;
     st = tg_write_file_atomic(path, text, len, err);
     free(text);
     return st;
@@ -508,8 +494,7 @@ tg_status tg_structure_meta_set(tg_structure *s, const char *key, const char *va
         cJSON_AddItemToObject(meta, key, val);
     char *text = tg_json_print(meta);
     cJSON_Delete(meta);
-    if (!text)
-        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    if (!text) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     free(s->meta);
     s->meta = text;
     return TG_OK;
@@ -517,8 +502,7 @@ tg_status tg_structure_meta_set(tg_structure *s, const char *key, const char *va
 
 char *tg_structure_meta_get(const tg_structure *s, const char *key)
 {
-    if (!s->meta)
-        return NULL;
+    if (!s->meta) return NULL;
     cJSON *meta = cJSON_Parse(s->meta);
     const cJSON *v = meta ? cJSON_GetObjectItemCaseSensitive(meta, key) : NULL;
     char *text = v ? tg_json_print(v) : NULL;

@@ -35,7 +35,10 @@ typedef struct tg_validate_options {
 
 /* Members are numbered struts first, then cables: member k < n_struts is struts[k],
  * otherwise cables[k - n_struts]. Stability results use this numbering. */
-static inline int tg_structure_n_members(const tg_structure *s) { return s->n_struts + s->n_cables; }
+static inline int tg_structure_n_members(const tg_structure *s)
+{
+    return s->n_struts + s->n_cables;
+}
 tg_pair tg_structure_member(const tg_structure *s, int k);
 
 /* Allocate arrays for the given counts (contents zeroed); frees what s held. */

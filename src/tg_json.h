@@ -12,8 +12,7 @@
 #include <cjson/cJSON.h>
 #include "tg_status.h"
 
-tg_status tg_json_parse(const char *text, size_t len, const char *name, cJSON **out,
-                        tg_error *err);
+tg_status tg_json_parse(const char *text, size_t len, const char *name, cJSON **out, tg_error *err);
 
 /* buf must hold at least 32 bytes. Non-finite values are written as null. */
 void tg_json_fmt_double(char *buf, double v);

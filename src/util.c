@@ -15,7 +15,10 @@
 #include <time.h>
 #include <unistd.h>
 
-void tg_rng_seed(tg_rng *r, uint64_t seed) { r->state = seed ^ 0x6a09e667f3bcc909ULL; }
+void tg_rng_seed(tg_rng *r, uint64_t seed)
+{
+    r->state = seed ^ 0x6a09e667f3bcc909ULL;
+}
 
 uint64_t tg_rng_next(tg_rng *r)
 {
@@ -25,15 +28,20 @@ uint64_t tg_rng_next(tg_rng *r)
     return z ^ (z >> 31);
 }
 
-double tg_rng_uniform(tg_rng *r) { return (double)(tg_rng_next(r) >> 11) * 0x1.0p-53; }
+double tg_rng_uniform(tg_rng *r)
+{
+    return (double)(tg_rng_next(r) >> 11) * 0x1.0p-53;
+}
 
-double tg_rng_range(tg_rng *r, double lo, double hi) { return lo + (hi - lo) * tg_rng_uniform(r); }
+double tg_rng_range(tg_rng *r, double lo, double hi)
+{
+    return lo + (hi - lo) * tg_rng_uniform(r);
+}
 
 double tg_rng_normal(tg_rng *r)
 {
     double u1 = tg_rng_uniform(r), u2 = tg_rng_uniform(r);
-    if (u1 < 1e-300)
-        u1 = 1e-300;
+    if (u1 < 1e-300) u1 = 1e-300;
     return sqrt(-2.0 * log(u1)) * cos(6.283185307179586476925 * u2);
 }
 
@@ -52,11 +60,9 @@ tg_status tg_read_file(const char *path, size_t max_bytes, char **data, size_t *
 {
     *data = NULL;
     *len = 0;
-    if (max_bytes == 0)
-        max_bytes = (size_t)1 << 30;
+    if (max_bytes == 0) max_bytes = (size_t)1 << 30;
     FILE *f = fopen(path, "rb");
-    if (!f)
-        return tg_error_set(err, TG_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+    if (!f) return tg_error_set(err, TG_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
     size_t cap = 65536, n = 0;
     char *buf = malloc(cap + 1);
     if (!buf) {
@@ -109,21 +115,17 @@ void tg_temp_template(char *buf, const char *path, const char *kind)
 static int remove_flat(const char *dir)
 {
     DIR *d = opendir(dir);
-    if (!d)
-        return -1;
+    if (!d) return -1;
     size_t dl = strlen(dir);
     int rc = 0;
     struct dirent *e;
     while ((e = readdir(d))) {
-        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
-            continue;
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
         char *p = malloc(dl + strlen(e->d_name) + 2);
         struct stat sb;
-        if (!p)
-            continue;
+        if (!p) continue;
         sprintf(p, "%s/%s", dir, e->d_name);
-        if (lstat(p, &sb) != 0 || !S_ISREG(sb.st_mode) || unlink(p) != 0)
-            rc = -1;
+        if (lstat(p, &sb) != 0 || !S_ISREG(sb.st_mode) || unlink(p) != 0) rc = -1;
         free(p);
     }
     closedir(d);
@@ -152,16 +154,14 @@ int tg_remove_stale_temps(const char *path)
             continue; /* the writer is alive (or not ours to ask): its temporary is in use */
         char *p = malloc(strlen(dir) + strlen(n) + 2);
         struct stat sb;
-        if (!p)
-            continue;
+        if (!p) continue;
         sprintf(p, "%s/%s", dir, n);
-        if (lstat(p, &sb) == 0 &&
-            ((S_ISREG(sb.st_mode) && unlink(p) == 0) || (S_ISDIR(sb.st_mode) && remove_flat(p) == 0)))
+        if (lstat(p, &sb) == 0 && ((S_ISREG(sb.st_mode) && unlink(p) == 0) ||
+                                   (S_ISDIR(sb.st_mode) && remove_flat(p) == 0)))
             removed++;
         free(p);
     }
-    if (d)
-        closedir(d);
+    if (d) closedir(d);
     free(dir);
     return removed;
 }
@@ -170,14 +170,13 @@ tg_status tg_write_file_atomic(const char *path, const void *data, size_t len, t
 {
     size_t pl = strlen(path);
     char *tmp = malloc(pl + 40);
-    if (!tmp)
-        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    if (!tmp) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     tg_remove_stale_temps(path);
     tg_temp_template(tmp, path, "tmp");
     int fd = mkstemp(tmp);
     if (fd < 0) {
-        tg_status st = tg_error_set(err, TG_ERR_IO, "%s: cannot create a temporary file: %s",
-                                    path, strerror(errno));
+        tg_status st = tg_error_set(err, TG_ERR_IO, "%s: cannot create a temporary file: %s", path,
+                                    strerror(errno));
         free(tmp);
         return st;
     }
@@ -186,15 +185,13 @@ tg_status tg_write_file_atomic(const char *path, const void *data, size_t len, t
     while (left > 0) {
         ssize_t w = write(fd, p, left);
         if (w < 0) {
-            if (errno == EINTR)
-                continue;
+            if (errno == EINTR) continue;
             goto fail;
         }
         p += w;
         left -= (size_t)w;
     }
-    if (fsync(fd) != 0 && errno != EINVAL)
-        goto fail;
+    if (fsync(fd) != 0 && errno != EINVAL) goto fail;
     /* mkstemp creates 0600; a design file is an ordinary document. */
     mode_t um = umask(0);
     umask(um);
@@ -204,14 +201,12 @@ tg_status tg_write_file_atomic(const char *path, const void *data, size_t len, t
         goto fail;
     }
     fd = -1;
-    if (rename(tmp, path) != 0)
-        goto fail;
+    if (rename(tmp, path) != 0) goto fail;
     free(tmp);
     return TG_OK;
 fail:;
     tg_status st = tg_error_set(err, TG_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
-    if (fd >= 0)
-        close(fd);
+    if (fd >= 0) close(fd);
     unlink(tmp);
     free(tmp);
     return st;
@@ -219,10 +214,8 @@ fail:;
 
 static int buf_reserve(tg_buf *b, size_t extra)
 {
-    if (b->failed)
-        return 0;
-    if (b->len + extra + 1 <= b->cap)
-        return 1;
+    if (b->failed) return 0;
+    if (b->len + extra + 1 <= b->cap) return 1;
     size_t ncap = b->cap ? b->cap : 256;
     while (ncap < b->len + extra + 1)
         ncap *= 2;
@@ -238,8 +231,7 @@ static int buf_reserve(tg_buf *b, size_t extra)
 
 void tg_buf_append(tg_buf *b, const char *s, size_t n)
 {
-    if (!buf_reserve(b, n))
-        return;
+    if (!buf_reserve(b, n)) return;
     memcpy(b->data + b->len, s, n);
     b->len += n;
     b->data[b->len] = '\0';

@@ -20,14 +20,13 @@ typedef struct tg_rng {
 
 void tg_rng_seed(tg_rng *r, uint64_t seed);
 uint64_t tg_rng_next(tg_rng *r);
-double tg_rng_uniform(tg_rng *r);            /* [0, 1) with 53 random bits */
+double tg_rng_uniform(tg_rng *r); /* [0, 1) with 53 random bits */
 double tg_rng_range(tg_rng *r, double lo, double hi);
-double tg_rng_normal(tg_rng *r);             /* standard normal (Box-Muller) */
+double tg_rng_normal(tg_rng *r);              /* standard normal (Box-Muller) */
 uint64_t tg_rng_below(tg_rng *r, uint64_t n); /* uniform in [0, n), n > 0 */
 
 /* Read a whole file; refuses files above max_bytes (0 = 1 GiB). */
-tg_status tg_read_file(const char *path, size_t max_bytes, char **data, size_t *len,
-                       tg_error *err);
+tg_status tg_read_file(const char *path, size_t max_bytes, char **data, size_t *len, tg_error *err);
 /* Write data to a temporary file beside path, fsync, rename over path. On failure the old
  * file at path (if any) is untouched and no temporary remains. */
 tg_status tg_write_file_atomic(const char *path, const void *data, size_t len, tg_error *err);

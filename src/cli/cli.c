@@ -53,10 +53,8 @@ void cli_warn(const char *fmt, ...)
 
 void cli_progress(int quiet, const char *fmt, ...)
 {
-    if (quiet)
-        return;
-    if (g_start < 0)
-        g_start = tg_now();
+    if (quiet) return;
+    if (g_start < 0) g_start = tg_now();
     va_list ap;
     va_start(ap, fmt);
     fprintf(stderr, "[%7.2fs] ", tg_now() - g_start);
@@ -77,8 +75,7 @@ int cli_fail(const tg_error *err)
 
 int cli_too_many_nodes(const char *path, int n, int max_nodes)
 {
-    if (max_nodes == NO_LIMIT || n <= max_nodes)
-        return 0;
+    if (max_nodes == NO_LIMIT || n <= max_nodes) return 0;
     cli_error("%s: the design has %d nodes, more than --max-nodes %d; nothing done", path, n,
               max_nodes);
     return 1;
@@ -86,16 +83,14 @@ int cli_too_many_nodes(const char *path, int n, int max_nodes)
 
 int cli_flag(char **argv, int *i, const char *name, int *out)
 {
-    if (strcmp(argv[*i], name) != 0)
-        return 0;
+    if (strcmp(argv[*i], name) != 0) return 0;
     *out = 1;
     return 1;
 }
 
 static const char *value_of(int argc, char **argv, int *i, const char *name)
 {
-    if (strcmp(argv[*i], name) != 0)
-        return NULL;
+    if (strcmp(argv[*i], name) != 0) return NULL;
     if (*i + 1 >= argc) {
         cli_error("option %s needs a value", name);
         return (const char *)-1;
@@ -107,10 +102,8 @@ static const char *value_of(int argc, char **argv, int *i, const char *name)
 int cli_string(int argc, char **argv, int *i, const char *name, const char **out)
 {
     const char *v = value_of(argc, argv, i, name);
-    if (!v)
-        return 0;
-    if (v == (const char *)-1)
-        return -1;
+    if (!v) return 0;
+    if (v == (const char *)-1) return -1;
     *out = v;
     return 1;
 }
@@ -118,10 +111,8 @@ int cli_string(int argc, char **argv, int *i, const char *name, const char **out
 int cli_double(int argc, char **argv, int *i, const char *name, double *out)
 {
     const char *v = value_of(argc, argv, i, name);
-    if (!v)
-        return 0;
-    if (v == (const char *)-1)
-        return -1;
+    if (!v) return 0;
+    if (v == (const char *)-1) return -1;
     char *end = NULL;
     errno = 0;
     double d = strtod(v, &end);
@@ -136,10 +127,8 @@ int cli_double(int argc, char **argv, int *i, const char *name, double *out)
 int cli_int(int argc, char **argv, int *i, const char *name, int *out)
 {
     const char *v = value_of(argc, argv, i, name);
-    if (!v)
-        return 0;
-    if (v == (const char *)-1)
-        return -1;
+    if (!v) return 0;
+    if (v == (const char *)-1) return -1;
     char *end = NULL;
     errno = 0;
     long d = strtol(v, &end, 10);
@@ -154,10 +143,8 @@ int cli_int(int argc, char **argv, int *i, const char *name, int *out)
 int cli_u64(int argc, char **argv, int *i, const char *name, uint64_t *out)
 {
     const char *v = value_of(argc, argv, i, name);
-    if (!v)
-        return 0;
-    if (v == (const char *)-1)
-        return -1;
+    if (!v) return 0;
+    if (v == (const char *)-1) return -1;
     char *end = NULL;
     errno = 0;
     unsigned long long d = strtoull(v, &end, 10);

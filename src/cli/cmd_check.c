@@ -22,7 +22,10 @@ void cmd_check_usage(void)
          "--max-nodes N refuses (exit 2) a design with more than N nodes.");
 }
 
-static const char *yesno(int v) { return v ? "yes" : "no"; }
+static const char *yesno(int v)
+{
+    return v ? "yes" : "no";
+}
 
 int cmd_check(int argc, char **argv)
 {
@@ -32,13 +35,12 @@ int cmd_check(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         int r;
         if ((r = cli_string(argc, argv, &i, "--criterion", &criterion)) ||
-            (r = cli_u64(argc, argv, &i, "--seed", &seed)) || (r = cli_flag(argv, &i, "--json", &json)) ||
-            (r = cli_flag(argv, &i, "-q", &quiet)) ||
+            (r = cli_u64(argc, argv, &i, "--seed", &seed)) ||
+            (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet)) ||
             (r = cli_flag(argv, &i, "--allow-impure", &impure)) ||
             (r = cli_flag(argv, &i, "--first-order-only", &fo_only)) ||
             (r = cli_int(argc, argv, &i, "--max-nodes", &max_nodes))) {
-            if (r < 0)
-                return EXIT_BAD;
+            if (r < 0) return EXIT_BAD;
             continue;
         }
         if (argv[i][0] == '-' && argv[i][1]) {
@@ -59,15 +61,15 @@ int cmd_check(int argc, char **argv)
         cli_error("check: --max-nodes must be a node count of at least 1 (got %d)", max_nodes);
         return EXIT_BAD;
     }
-    if (strcmp(criterion, "rigid") && strcmp(criterion, "prestress") && strcmp(criterion, "super")) {
+    if (strcmp(criterion, "rigid") && strcmp(criterion, "prestress") &&
+        strcmp(criterion, "super")) {
         cli_error("check: --criterion must be rigid, prestress or super (got '%s')", criterion);
         return EXIT_BAD;
     }
     tg_error err = {0};
     tg_structure s = {0};
     tg_validate_options vo = {impure};
-    if (tg_structure_read(&s, path, &vo, &err))
-        return cli_fail(&err);
+    if (tg_structure_read(&s, path, &vo, &err)) return cli_fail(&err);
     if (cli_too_many_nodes(path, s.n_nodes, max_nodes)) {
         tg_structure_free(&s);
         return EXIT_BAD;
@@ -138,8 +140,7 @@ int cmd_check(int argc, char **argv)
             cJSON_AddNullToObject(o, "stress");
         }
         char *t = cJSON_Print(o);
-        if (t)
-            puts(t);
+        if (t) puts(t);
         free(t);
         cJSON_Delete(o);
     } else {
@@ -147,15 +148,16 @@ int cmd_check(int argc, char **argv)
                tg_structure_is_pure(&s) ? " (pure tensegrity)" : " (not pure)");
         printf("  first-order rigid (paper, Sec. 5.2): %s   LP value %.3g (threshold %g)%s\n",
                yesno(r.rigid), r.lp_value, TG_TOL_FLEX, r.rigid ? "" : ", a flex exists");
-        if (fo_only)
-            goto summary;
-        printf("  Roth-Whiteley: rank %d of %d, self-stresses %d, strictly proper stress %s -> %s\n",
-               r.rigidity_rank, r.expected_rank, r.stress_dim, yesno(r.proper_stress),
-               r.rigid_rw ? "rigid" : "not rigid");
+        if (fo_only) goto summary;
+        printf(
+            "  Roth-Whiteley: rank %d of %d, self-stresses %d, strictly proper stress %s -> %s\n",
+            r.rigidity_rank, r.expected_rank, r.stress_dim, yesno(r.proper_stress),
+            r.rigid_rw ? "rigid" : "not rigid");
         if (r.any_proper_stress) {
-            printf("  super-stable: %s   (stress matrix nullity %d, min eigenvalue %.3g, conic %s)\n",
-                   yesno(r.super_stable), r.omega_nullity, r.omega_min_eig,
-                   r.conic_ok ? "none" : "found");
+            printf(
+                "  super-stable: %s   (stress matrix nullity %d, min eigenvalue %.3g, conic %s)\n",
+                yesno(r.super_stable), r.omega_nullity, r.omega_min_eig,
+                r.conic_ok ? "none" : "found");
             printf("  prestress-stable: %s   (%d non-trivial flexes, min stiffness %.3g; %d "
                    "stress(es) tried)\n",
                    yesno(r.prestress_stable), r.flex_dim, r.prestress_min_eig, r.stresses_tried);

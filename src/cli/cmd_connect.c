@@ -52,10 +52,10 @@ int cmd_connect(int argc, char **argv)
     cli_connect_args_init(&a);
     for (int i = 1; i < argc; i++) {
         int r;
-        if ((r = cli_string(argc, argv, &i, "-o", &out)) || (r = cli_connect_arg(argc, argv, &i, &a)) ||
+        if ((r = cli_string(argc, argv, &i, "-o", &out)) ||
+            (r = cli_connect_arg(argc, argv, &i, &a)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
-            if (r < 0)
-                return EXIT_BAD;
+            if (r < 0) return EXIT_BAD;
             continue;
         }
         if (argv[i][0] == '-' && argv[i][1]) {
@@ -69,7 +69,8 @@ int cmd_connect(int argc, char **argv)
         in = argv[i];
     }
     if (!in || !out) {
-        cli_error("connect: %s", !in ? "no input mesh or point cloud given" : "no output given (-o OUT.json)");
+        cli_error("connect: %s",
+                  !in ? "no input mesh or point cloud given" : "no output given (-o OUT.json)");
         return EXIT_BAD;
     }
     tg_connect_options o;
@@ -77,8 +78,7 @@ int cmd_connect(int argc, char **argv)
     tg_mesh_report rep;
     int decimated_from = 0;
     int rc0 = cli_connect_setup(&a, in, quiet, &m, &col, &rep, &decimated_from, &o);
-    if (rc0)
-        return rc0;
+    if (rc0) return rc0;
     pctx pc = {quiet};
     o.progress = on_progress;
     o.progress_ctx = &pc;
@@ -90,8 +90,7 @@ int cmd_connect(int argc, char **argv)
         tg_mesh_free(&col);
         return cli_fail(&err);
     }
-    if (r.notes[0])
-        cli_warn("%s", r.notes);
+    if (r.notes[0]) cli_warn("%s", r.notes);
     if (!r.feasible) {
         cli_error("connect: no admissible strut assignment: %s", r.why);
         if (json) {
@@ -99,8 +98,7 @@ int cmd_connect(int argc, char **argv)
             cJSON_AddBoolToObject(j, "feasible", 0);
             cJSON_AddStringToObject(j, "why", r.why);
             char *t = cJSON_Print(j);
-            if (t)
-                puts(t);
+            if (t) puts(t);
             free(t);
             cJSON_Delete(j);
         }
@@ -116,8 +114,7 @@ int cmd_connect(int argc, char **argv)
     int rc = 0;
     if (!mt || tg_structure_meta_set(&r.structure, "connect", mt, &err) ||
         tg_structure_write(&r.structure, out, &err)) {
-        if (!mt)
-            tg_error_set(&err, TG_ERR_NOMEM, "connect: out of memory");
+        if (!mt) tg_error_set(&err, TG_ERR_NOMEM, "connect: out of memory");
         rc = cli_fail(&err);
     }
     free(mt);
@@ -135,8 +132,7 @@ int cmd_connect(int argc, char **argv)
             cJSON_AddNumberToObject(mc, "seconds_prune", r.seconds_prune);
             cJSON_AddNumberToObject(mc, "seconds_ilp", r.seconds_ilp);
             char *t = cJSON_Print(mc);
-            if (t)
-                puts(t);
+            if (t) puts(t);
             free(t);
         }
     }

@@ -36,14 +36,13 @@ void cmd_design_usage(void)
  * the same input and seed give the same bytes (times go to --json and the summary). */
 static void strip_timings(cJSON *o)
 {
-    if (!cJSON_IsObject(o) && !cJSON_IsArray(o))
-        return;
+    if (!cJSON_IsObject(o) && !cJSON_IsArray(o)) return;
     cJSON *c = o->child;
     while (c) {
         cJSON *next = c->next;
         size_t n = c->string ? strlen(c->string) : 0;
-        if (c->string && (!strcmp(c->string, "seconds") ||
-                          (n > 8 && !strcmp(c->string + n - 8, "_seconds"))))
+        if (c->string &&
+            (!strcmp(c->string, "seconds") || (n > 8 && !strcmp(c->string + n - 8, "_seconds"))))
             cJSON_Delete(cJSON_DetachItemViaPointer(o, c));
         else
             strip_timings(c);
@@ -53,16 +52,13 @@ static void strip_timings(cJSON *o)
 
 static int strip_meta_timings(tg_structure *s, tg_error *err)
 {
-    if (!s->meta)
-        return 0;
+    if (!s->meta) return 0;
     cJSON *m = cJSON_Parse(s->meta);
-    if (!m)
-        return tg_error_set(err, TG_ERR_INTERNAL, "design: meta is not JSON");
+    if (!m) return tg_error_set(err, TG_ERR_INTERNAL, "design: meta is not JSON");
     strip_timings(m);
     char *t = tg_json_print(m);
     cJSON_Delete(m);
-    if (!t)
-        return tg_error_set(err, TG_ERR_NOMEM, "design: out of memory");
+    if (!t) return tg_error_set(err, TG_ERR_NOMEM, "design: out of memory");
     free(s->meta);
     s->meta = t;
     return 0;
@@ -102,8 +98,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_flag(argv, &i, "--no-simplify", &no_simplify)) ||
             (r = cli_flag(argv, &i, "--keep-failed", &keep_failed)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
-            if (r < 0)
-                return EXIT_BAD;
+            if (r < 0) return EXIT_BAD;
             continue;
         }
         if (argv[i][0] == '-' && argv[i][1]) {
@@ -117,13 +112,13 @@ int cmd_design(int argc, char **argv)
         in = argv[i];
     }
     if (!in || !out) {
-        cli_error("design: %s", !in ? "no input mesh or point cloud given"
-                                    : "no output given (-o OUT.json)");
+        cli_error("design: %s",
+                  !in ? "no input mesh or point cloud given" : "no output given (-o OUT.json)");
         return EXIT_BAD;
     }
     if (!(tol > 0) || !(step > 0) || step > tol || tol > 10) {
-        cli_error("design: need 0 < --step <= --tolerance <= 10 (got step %g, tolerance %g)",
-                  step, tol);
+        cli_error("design: need 0 < --step <= --tolerance <= 10 (got step %g, tolerance %g)", step,
+                  tol);
         return EXIT_BAD;
     }
     if (samples < 1 || samples > 1000 || max_it < 0 || max_rev < 0 || max_rev > 1000) {
@@ -146,8 +141,7 @@ int cmd_design(int argc, char **argv)
     tg_mesh_report rep;
     int decimated_from = 0;
     int rc = cli_connect_setup(&a, in, quiet, &m, &col, &rep, &decimated_from, &o.connect);
-    if (rc)
-        return rc;
+    if (rc) return rc;
     o.formfind.tolerance = tol;
     o.formfind.step = step;
     o.formfind.samples = samples;
@@ -159,8 +153,7 @@ int cmd_design(int argc, char **argv)
     o.simplify.seed = a.seed;
     o.no_simplify = no_simplify;
     o.max_revisions = max_rev > 0 ? max_rev : 0;
-    if (max_rev == 0)
-        o.max_revisions = -1; /* explicit 0: no revision at all */
+    if (max_rev == 0) o.max_revisions = -1; /* explicit 0: no revision at all */
     o.seed = a.seed;
     o.interrupt = &cli_interrupted;
     pctx pc = {quiet};
@@ -175,8 +168,7 @@ int cmd_design(int argc, char **argv)
         tg_mesh_free(&col);
         return cli_fail(&err);
     }
-    if (r.connect.notes[0])
-        cli_warn("%s", r.connect.notes);
+    if (r.connect.notes[0]) cli_warn("%s", r.connect.notes);
     rc = 0;
     if (!r.stable) {
         cli_error("design: no stable design found: stage %s: %s",
@@ -194,8 +186,7 @@ int cmd_design(int argc, char **argv)
         if (!dm || (cmt && tg_structure_meta_set(&r.structure, "connect", cmt, &err)) ||
             tg_structure_meta_set(&r.structure, "design", dm, &err) ||
             strip_meta_timings(&r.structure, &err) || tg_structure_write(&r.structure, out, &err)) {
-            if (!dm)
-                tg_error_set(&err, TG_ERR_NOMEM, "design: out of memory");
+            if (!dm) tg_error_set(&err, TG_ERR_NOMEM, "design: out of memory");
             rc = cli_fail(&err);
         } else {
             written = 1;
@@ -208,8 +199,7 @@ int cmd_design(int argc, char **argv)
             cJSON_AddStringToObject(j, "output", written ? out : "");
             cJSON_AddBoolToObject(j, "written", written);
             char *t = cJSON_Print(j);
-            if (t)
-                puts(t);
+            if (t) puts(t);
             free(t);
             cJSON_Delete(j);
         }

@@ -42,13 +42,11 @@ int cmd_gen(int argc, char **argv)
             (r = cli_double(argc, argv, &i, "--perturb", &eps)) ||
             (r = cli_u64(argc, argv, &i, "--seed", &seed)) ||
             (r = cli_string(argc, argv, &i, "-o", &out))) {
-            if (r < 0)
-                return EXIT_BAD;
+            if (r < 0) return EXIT_BAD;
             continue;
         }
         if ((r = cli_double(argc, argv, &i, "--twist", &tw))) {
-            if (r < 0)
-                return EXIT_BAD;
+            if (r < 0) return EXIT_BAD;
             twist = tw;
             have_twist = 1;
             continue;
@@ -83,15 +81,15 @@ int cmd_gen(int argc, char **argv)
                  len, gap > 0 ? gap : len / 2, eps, (unsigned long long)seed);
     } else if (!strcmp(kind, "random")) {
         st = tg_gen_random(&s, nodes, knn, seed, &err);
-        snprintf(meta, sizeof meta,
-                 "{\"generator\":\"random\",\"nodes\":%d,\"knn\":%d,\"perturb\":%.17g,\"seed\":%llu}",
-                 nodes, knn, eps, (unsigned long long)seed);
+        snprintf(
+            meta, sizeof meta,
+            "{\"generator\":\"random\",\"nodes\":%d,\"knn\":%d,\"perturb\":%.17g,\"seed\":%llu}",
+            nodes, knn, eps, (unsigned long long)seed);
     } else {
         cli_error("gen: unknown structure '%s' (prism, icosahedron, random)", kind);
         return EXIT_BAD;
     }
-    if (st)
-        return cli_fail(&err);
+    if (st) return cli_fail(&err);
     tg_gen_perturb(&s, eps, seed ^ 0x9e3779b97f4a7c15ULL);
     if ((st = tg_structure_meta_set(&s, "gen", meta, &err))) {
         tg_structure_free(&s);
@@ -103,8 +101,7 @@ int cmd_gen(int argc, char **argv)
         char *text = NULL;
         size_t tl = 0;
         st = tg_structure_to_json(&s, &text, &tl, &err);
-        if (!st)
-            fwrite(text, 1, tl, stdout);
+        if (!st) fwrite(text, 1, tl, stdout);
         free(text);
     }
     tg_structure_free(&s);

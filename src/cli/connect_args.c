@@ -20,8 +20,7 @@ void cli_add_num(cJSON *o, const char *k, double v)
 static int parse_symmetry(const char *s, tg_symmetry *sy)
 {
     memset(sy, 0, sizeof *sy);
-    if (!strcmp(s, "none"))
-        return 0;
+    if (!strcmp(s, "none")) return 0;
     if (!strncmp(s, "mirror:", 7) && s[7] >= 'x' && s[7] <= 'z' && !s[8]) {
         sy->kind = TG_SYM_MIRROR;
         sy->axis = s[7] - 'x';
@@ -30,8 +29,7 @@ static int parse_symmetry(const char *s, tg_symmetry *sy)
     if (!strncmp(s, "rotate:z:", 9)) {
         char *e;
         long k = strtol(s + 9, &e, 10);
-        if (*e || e == s + 9 || k < 2 || k > 64)
-            return -1;
+        if (*e || e == s + 9 || k < 2 || k > 64) return -1;
         sy->kind = TG_SYM_ROTATE;
         sy->axis = 2;
         sy->order = (int)k;
@@ -75,8 +73,7 @@ int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
 }
 
 int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_mesh *m,
-                      tg_mesh *col, tg_mesh_report *rep, int *decimated_from,
-                      tg_connect_options *o)
+                      tg_mesh *col, tg_mesh_report *rep, int *decimated_from, tg_connect_options *o)
 {
     tg_connect_options_default(o);
     if (!strcmp(a->like, "min-length"))
@@ -88,12 +85,15 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
     else if (!strcmp(a->like, "random"))
         o->likelihood = TG_LIKE_RANDOM;
     else {
-        cli_error("connect: --likelihood must be min-length, max-length, normal or random (got '%s')", a->like);
+        cli_error(
+            "connect: --likelihood must be min-length, max-length, normal or random (got '%s')",
+            a->like);
         return EXIT_BAD;
     }
     if (parse_symmetry(a->sym, &o->symmetry)) {
         cli_error("connect: --symmetry must be mirror:x, mirror:y, mirror:z or rotate:z:K with "
-                  "2 <= K <= 64 (got '%s')", a->sym);
+                  "2 <= K <= 64 (got '%s')",
+                  a->sym);
         return EXIT_BAD;
     }
     if (a->odd && strcmp(a->odd, "drop") && strcmp(a->odd, "split")) {
@@ -109,8 +109,9 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
         cli_error("connect: --ilp-solver must be cbc or glpk (got '%s')", a->solver);
         return EXIT_BAD;
     }
-    if (a->hops < 1 || a->hops > 64 || a->knn < 1 || a->knn > 1000 || a->samples < 1 || a->samples > 10000000 ||
-        a->seeds < 0 || !(a->tlim > 0) || a->tlim > 1e6 || !isfinite(a->mind)) {
+    if (a->hops < 1 || a->hops > 64 || a->knn < 1 || a->knn > 1000 || a->samples < 1 ||
+        a->samples > 10000000 || a->seeds < 0 || !(a->tlim > 0) || a->tlim > 1e6 ||
+        !isfinite(a->mind)) {
         cli_error("connect: out of range: --hops 1..64, --knn 1..1000, --plane-samples "
                   "1..1e7, --seeds >= 0, --ilp-time-limit in (0, 1e6], finite "
                   "--min-strut-distance");
@@ -126,8 +127,7 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
 
     tg_error err = {0};
     tg_mesh_format fmt = tg_mesh_format_from_path(in);
-    if (tg_mesh_read(m, in, TG_MESH_AUTO, rep, &err))
-        return cli_fail(&err);
+    if (tg_mesh_read(m, in, TG_MESH_AUTO, rep, &err)) return cli_fail(&err);
     o->cloud = a->cloud || fmt == TG_MESH_XYZ || m->n_tris == 0;
     cli_progress(quiet, "connect: read %s: %d vertices, %d faces (%s)", in, rep->read_verts,
                  rep->read_faces, o->cloud ? "point cloud" : "mesh");
@@ -172,8 +172,8 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
             return EXIT_BAD;
         }
         tg_mesh d = {0};
-        if (tg_geom_decimate(m->v, m->n_verts, m->tri, m->n_tris, a->seeds, &d.v, &d.n_verts, &d.tri,
-                             &d.n_tris, &err)) {
+        if (tg_geom_decimate(m->v, m->n_verts, m->tri, m->n_tris, a->seeds, &d.v, &d.n_verts,
+                             &d.tri, &d.n_tris, &err)) {
             tg_mesh_free(m);
             tg_mesh_free(col);
             return cli_fail(&err);
@@ -188,8 +188,7 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
 }
 
 cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh_report *rep,
-                        int decimated_from, const tg_connect_options *o,
-                        const tg_connect_result *r)
+                        int decimated_from, const tg_connect_options *o, const tg_connect_result *r)
 {
     cJSON *mc = cJSON_CreateObject();
     cJSON_AddStringToObject(mc, "input", in);
@@ -197,13 +196,13 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     cJSON_AddNumberToObject(mc, "input_vertices", rep->read_verts);
     cJSON_AddNumberToObject(mc, "merged_duplicate_vertices", rep->merged_verts);
     cJSON_AddNumberToObject(mc, "dropped_degenerate_faces", rep->dropped_degenerate);
-    if (decimated_from)
-        cJSON_AddNumberToObject(mc, "decimated_from", decimated_from);
+    if (decimated_from) cJSON_AddNumberToObject(mc, "decimated_from", decimated_from);
     cJSON_AddNumberToObject(mc, "seeds", r->n_seeds);
     cJSON_AddStringToObject(mc, "odd_fix",
-                            r->odd_action == 1 ? "drop" : r->odd_action == 2 ? "split" : "none");
-    if (r->odd_action)
-        cJSON_AddNumberToObject(mc, "odd_vertex", r->odd_vertex);
+                            r->odd_action == 1   ? "drop"
+                            : r->odd_action == 2 ? "split"
+                                                 : "none");
+    if (r->odd_action) cJSON_AddNumberToObject(mc, "odd_vertex", r->odd_vertex);
     if (o->cloud)
         cJSON_AddNumberToObject(mc, "knn", a->knn);
     else

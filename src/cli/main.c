@@ -30,10 +30,10 @@ static const cli_cmd commands[] = {
      cmd_design, cmd_design_usage},
     {"gen", "generate a classic structure (prism, icosahedron) or a random test one", cmd_gen,
      cmd_gen_usage},
-    {"formfind", "move the nodes until the structure is first-order rigid (Sec. 5.3)",
-     cmd_formfind, cmd_formfind_usage},
-    {"simplify", "remove redundant cables, keeping the structure stable (Sec. 5.5)",
-     cmd_simplify, cmd_simplify_usage},
+    {"formfind", "move the nodes until the structure is first-order rigid (Sec. 5.3)", cmd_formfind,
+     cmd_formfind_usage},
+    {"simplify", "remove redundant cables, keeping the structure stable (Sec. 5.5)", cmd_simplify,
+     cmd_simplify_usage},
 };
 
 static void usage(void)
