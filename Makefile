@@ -90,7 +90,7 @@ $(BUILD)/tests/%: tests/%.c $(ALL_LIBS) tests/test_util.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -Isrc -Ifabrication -o $@ $< $(ALL_LIBS) -lcmocka $(LDLIBS_ALL)
 
-$(BUILD)/tests/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(ALL_LIBS)
+$(BUILD)/tests/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(wildcard tests/fuzz/*.h) $(ALL_LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -o $@ tests/fuzz/replay.c $< $(ALL_LIBS) $(LDLIBS_ALL)
 
@@ -134,7 +134,7 @@ fuzz-libs: deps
 	@$(MAKE) --no-print-directory BUILD=$(FUZZ_BUILD) CC=$(FUZZ_CC) CXX=$(FUZZ_CXX) OPT=-O1 \
 	    CFLAGS="$(FUZZ_SAN)" CXXFLAGS="$(FUZZ_SAN)" $(FUZZ_BUILD)/libtensegrity.a $(FUZZ_BUILD)/libtgfab.a
 
-$(FUZZ_BUILD)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_BUILD)/libtensegrity.a $(FUZZ_BUILD)/libtgfab.a
+$(FUZZ_BUILD)/fuzz_%: tests/fuzz/fuzz_%.c $(wildcard tests/fuzz/*.h) $(FUZZ_BUILD)/libtensegrity.a $(FUZZ_BUILD)/libtgfab.a
 	$(FUZZ_CC) -std=c11 $(WARN) -D_DEFAULT_SOURCE -Isrc -Ifabrication -g -O1 \
 	    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fsanitize-link-c++-runtime \
 	    -fno-omit-frame-pointer -o $@ $< \

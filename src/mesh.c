@@ -774,7 +774,19 @@ static tg_status clean(acc *a, tg_mesh *m, tg_mesh_report *rep, const char *name
 {
     tg_mesh tmp = {a->nv, a->v, 0, NULL};
     double diag = tg_mesh_diagonal(&tmp);
+    if (!isfinite(diag))
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "%s: coordinates too far apart (the bounding box overflows a double)",
+                            name);
     double cell = diag * TG_TOL_MERGE;
+    /* quantise relative to the box corner: then every cell index is at most diag / cell
+     * (about 1 / TG_TOL_MERGE), whereas v / cell overflows long long for a small mesh far
+     * from the origin (fuzz finding, crashes/xyz/) */
+    double lo[3] = {0, 0, 0};
+    for (int i = 0; i < a->nv; i++)
+        for (int k = 0; k < 3; k++)
+            if (i == 0 || a->v[3 * i + k] < lo[k])
+                lo[k] = a->v[3 * i + k];
     int *map = malloc(sizeof(int) * (size_t)(a->nv ? a->nv : 1));
     vkey *keys = malloc(sizeof(vkey) * (size_t)(a->nv ? a->nv : 1));
     if (!map || !keys) {
@@ -785,7 +797,7 @@ static tg_status clean(acc *a, tg_mesh *m, tg_mesh_report *rep, const char *name
     for (int i = 0; i < a->nv; i++) {
         keys[i].id = i;
         for (int k = 0; k < 3; k++)
-            keys[i].q[k] = cell > 0 ? (long long)floor(a->v[3 * i + k] / cell) : 0;
+            keys[i].q[k] = cell > 0 ? (long long)floor((a->v[3 * i + k] - lo[k]) / cell) : 0;
         map[i] = -1;
     }
     qsort(keys, (size_t)a->nv, sizeof *keys, cmp_vkey);

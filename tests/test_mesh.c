@@ -238,6 +238,28 @@ static void test_repairs_and_checks(void **state)
     tg_mesh_free(&m);
 }
 
+/* Fuzz findings (tests/fuzz/crashes/xyz/, crashes/off/): merge cells were indexed by
+ * floor(v / cell), which overflows long long (undefined) for a small cloud far from the
+ * origin; coordinates whose bounding box overflows a double are refused by name. */
+static void test_far_and_huge_coordinates(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    tg_mesh_report r;
+    /* three points 1e300 from the origin, 201 apart: nothing to merge */
+    parse_ok(S("0 1e300 201\n0 1e300 0\n1 1e300 100\n"), TG_MESH_XYZ, &m, &r);
+    assert_int_equal(m.n_verts, 3);
+    assert_int_equal(r.merged_verts, 0);
+    tg_mesh_free(&m);
+    /* and two of them 1e-12 apart (well under 1e-7 of the diagonal) still merge */
+    parse_ok(S("5e299 0 0\n5e299 1e-12 0\n5e299 0 10\n"), TG_MESH_XYZ, &m, &r);
+    assert_int_equal(m.n_verts, 2);
+    assert_int_equal(r.merged_verts, 1);
+    tg_mesh_free(&m);
+    parse_bad(S("OFF\n3 1 0\n-1e308 0 0\n1e308 0 0\n0 1 0\n3 0 1 2\n"), TG_MESH_OFF,
+              "bad.x: coordinates too far apart");
+}
+
 static void test_read_files(void **state)
 {
     (void)state;
@@ -262,6 +284,7 @@ int main(void)
         cmocka_unit_test(test_obj),         cmocka_unit_test(test_off_xyz),
         cmocka_unit_test(test_ply),         cmocka_unit_test(test_stl),
         cmocka_unit_test(test_repairs_and_checks), cmocka_unit_test(test_read_files),
+        cmocka_unit_test(test_far_and_huge_coordinates),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

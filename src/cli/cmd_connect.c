@@ -30,6 +30,7 @@ void cmd_connect_usage(void)
          "  --ilp-solver S        glpk (default) | cbc\n"
          "  --ilp-time-limit T    seconds for the whole ILP phase (default 30)\n"
          "  --plane-samples N     random planes per cutting-plane round (default 20000)\n"
+         "  --max-nodes N         refuse (exit 2) an input that would give more than N nodes\n"
          "Exit 0 written, 2 invalid input or no admissible strut matching (the message says\n"
          "which constraint), 130 interrupted.");
 }

@@ -18,7 +18,7 @@ void cmd_design_usage(void)
          "Connectivity options (as `tensegrity connect`): --hops H, --knn K, --cloud,\n"
          "  --collision MESH, --seeds N, --likelihood L, --min-strut-distance D,\n"
          "  --symmetry S, --odd drop|split, --ilp-solver cbc|glpk, --ilp-time-limit T,\n"
-         "  --plane-samples N\n"
+         "  --plane-samples N, --max-nodes N (refuse, exit 2, an input giving more nodes)\n"
          "Form-finding options (as `tensegrity formfind`): --tolerance 0.2, --step 0.002,\n"
          "  --samples 4, --max-iterations N, --no-affine\n"
          "Revision: --max-revisions N (default 20)\n"

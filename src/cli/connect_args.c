@@ -52,6 +52,7 @@ void cli_connect_args_init(cli_connect_args *a)
     a->mind = -1;
     a->tlim = 30;
     a->seed = 1;
+    a->max_nodes = NO_LIMIT;
 }
 
 int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
@@ -65,6 +66,7 @@ int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
         (r = cli_int(argc, argv, i, "--hops", &a->hops)) ||
         (r = cli_int(argc, argv, i, "--knn", &a->knn)) ||
         (r = cli_int(argc, argv, i, "--seeds", &a->seeds)) ||
+        (r = cli_int(argc, argv, i, "--max-nodes", &a->max_nodes)) ||
         (r = cli_int(argc, argv, i, "--plane-samples", &a->samples)) ||
         (r = cli_double(argc, argv, i, "--min-strut-distance", &a->mind)) ||
         (r = cli_double(argc, argv, i, "--ilp-time-limit", &a->tlim)) ||
@@ -114,6 +116,10 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
         cli_error("connect: out of range: --hops 1..64, --knn 1..1000, --plane-samples "
                   "1..1e7, --seeds >= 0, --ilp-time-limit in (0, 1e6], finite "
                   "--min-strut-distance");
+        return EXIT_BAD;
+    }
+    if (a->max_nodes != NO_LIMIT && a->max_nodes < 1) {
+        cli_error("connect: --max-nodes must be a node count of at least 1 (got %d)", a->max_nodes);
         return EXIT_BAD;
     }
     o->hops = a->hops;
@@ -183,6 +189,14 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
                      d.n_verts, a->seeds);
         tg_mesh_free(m);
         *m = d;
+    }
+    /* every seed becomes a node; --odd drop removes one, --odd split adds one. Checked
+     * before the ILP, so a too-large input is refused at once. */
+    int nodes = m->n_verts + (m->n_verts % 2 ? (o->odd == TG_ODD_SPLIT) - (o->odd == TG_ODD_DROP) : 0);
+    if (cli_too_many_nodes(in, nodes, a->max_nodes)) {
+        tg_mesh_free(m);
+        tg_mesh_free(col);
+        return EXIT_BAD;
     }
     return 0;
 }

@@ -11,6 +11,7 @@
 typedef struct cli_connect_args {
     const char *like, *sym, *odd, *solver, *collision;
     int cloud, hops, knn, seeds, samples;
+    int max_nodes; /* --max-nodes, NO_LIMIT when not given */
     double mind, tlim;
     uint64_t seed;
 } cli_connect_args;

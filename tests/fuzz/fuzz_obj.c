@@ -1,0 +1,11 @@
+/* fuzz_obj.c: libFuzzer harness for the OBJ (Wavefront: v, f with v/vt/vn forms, negative indices) reader of mesh.c, format forced; the checks
+ * are in mesh_harness.h. */
+#include "mesh_harness.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    tg_fuzz_mesh(data, size, TG_MESH_OBJ);
+    return 0;
+}
