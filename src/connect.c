@@ -636,7 +636,7 @@ static tg_status edge_data(ctx *c)
         int np = 0;
         tg_status st = tg_geom_convex_hull_planes(c->p, c->n, &pl, &np, c->err);
         if (st)
-            return tg_error_prefix(c->err, "connect: ");
+            return tg_error_prefix(c->err, "connect");
         double tol = TG_TOL_HULL_PLANE * c->diag;
         for (int e = 0; e < c->E; e++) {
             const double *a = c->p + 3 * c->ea[e], *b = c->p + 3 * c->eb[e];
@@ -1826,7 +1826,7 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
     } else if (opt->collision) {
         if ((st = tg_geom_tree_new(opt->collision->v, opt->collision->n_verts, opt->collision->tri,
                                    opt->collision->n_tris, &coll, err))) {
-            tg_error_prefix(err, "collision mesh: ");
+            tg_error_prefix(err, "collision mesh");
             goto out;
         }
     }

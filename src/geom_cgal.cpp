@@ -197,7 +197,7 @@ extern "C" tg_status tg_geom_convex_hull_planes(const double *pts, int n, double
         size_t nf = h.number_of_faces();
         if (nf < 4)
             return tg_error_set(err, TG_ERR_INVALID,
-                                "convex hull: the points are coplanar (the hull is flat)");
+                                "convex hull: the points are coplanar or collinear (the hull is flat)");
         double *out = static_cast<double *>(std::malloc(sizeof(double) * 4 * nf));
         if (!out)
             return tg_error_set(err, TG_ERR_NOMEM, "convex hull: out of memory");

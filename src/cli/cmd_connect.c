@@ -87,6 +87,8 @@ int cmd_connect(int argc, char **argv)
     tg_connect_result r;
     tg_status st = tg_connect(&m, &o, &r, &err);
     if (st) {
+        if (st == TG_ERR_INVALID) /* name the input: the library knows only its points */
+            tg_error_prefix(&err, "%s", in);
         tg_mesh_free(&m);
         tg_mesh_free(&col);
         return cli_fail(&err);
@@ -94,7 +96,7 @@ int cmd_connect(int argc, char **argv)
     if (r.notes[0])
         cli_warn("%s", r.notes);
     if (!r.feasible) {
-        cli_error("connect: no admissible strut assignment: %s", r.why);
+        cli_error("connect: %s: no admissible strut assignment: %s", in, r.why);
         if (json) {
             cJSON *j = cJSON_CreateObject();
             cJSON_AddBoolToObject(j, "feasible", 0);

@@ -163,6 +163,8 @@ int cmd_design(int argc, char **argv)
     tg_design_result r;
     tg_status st = tg_design(&m, &o, &r, &err);
     if (st) {
+        if (st == TG_ERR_INVALID) /* name the input: the library knows only its points */
+            tg_error_prefix(&err, "%s", in);
         tg_mesh_free(&m);
         tg_mesh_free(&col);
         return cli_fail(&err);
@@ -171,7 +173,7 @@ int cmd_design(int argc, char **argv)
         cli_warn("%s", r.connect.notes);
     rc = 0;
     if (!r.stable) {
-        cli_error("design: no stable design found: stage %s: %s",
+        cli_error("design: %s: no stable design found: stage %s: %s", in,
                   r.failed_stage ? r.failed_stage : "?", r.why);
         /* an infeasible strut ILP is an input problem, as for `connect` */
         rc = r.failed_stage && !strcmp(r.failed_stage, "connect") ? EXIT_BAD : EXIT_NO;

@@ -134,6 +134,14 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
     tg_mesh_format fmt = tg_mesh_format_from_path(in);
     if (tg_mesh_read(m, in, TG_MESH_AUTO, rep, &err))
         return cli_fail(&err);
+    if (!a->cloud && fmt != TG_MESH_XYZ && rep->read_faces > 0 && m->n_tris == 0) {
+        /* without this the input would silently become a point cloud */
+        cli_error("%s: all %d faces are degenerate (zero area or a repeated vertex); give "
+                  "--cloud to use the vertices as a point cloud",
+                  in, rep->read_faces);
+        tg_mesh_free(m);
+        return EXIT_BAD;
+    }
     o->cloud = a->cloud || fmt == TG_MESH_XYZ || m->n_tris == 0;
     cli_progress(quiet, "connect: read %s: %d vertices, %d faces (%s)", in, rep->read_verts,
                  rep->read_faces, o->cloud ? "point cloud" : "mesh");
