@@ -1,6 +1,8 @@
 # determinism.sh: same input and seed, same bytes. `check --json` twice (timings removed:
-# they are measurements, not results) and `fab` twice on a perturbed design, every output
-# file compared (the perturbed prism is not certified stable: --force).
+# they are measurements, not results), `fab` twice on a perturbed design, every output
+# file compared (the perturbed prism is not certified stable: --force), and `design` twice
+# on a mesh (random strut likelihoods, form-finding that moves nodes) and on a point cloud:
+# the design file keeps no timings, so it must be identical byte for byte.
 . tests/e2e_lib.sh
 "$TG" gen prism --struts 5 --perturb 0.002 --seed 8 -o "$W/p.json" 2> /dev/null
 "$TG" gen random --nodes 40 --knn 7 --seed 4 -o "$W/r.json" 2> /dev/null
@@ -22,3 +24,17 @@ for f in "$W"/f1/*; do cmp -s "$f" "$W/f2/$(basename "$f")" || differ="$differ $
 [ "$(ls "$W/f2" | wc -l)" = "$n" ] || differ="$differ (file count)"
 if [ "$n" -ge 9 ] && [ -z "$differ" ]; then pass "fab twice: all $n output files identical"; else
     fail "fab twice: all output files identical" "$n files; differ:$differ"; fi
+for run in "torus.off --seed 5 --likelihood random" "sphere.off --cloud --seed 3"; do
+    set -- $run
+    ex=$1; shift
+    "$TG" design "examples/$ex" -o "$W/design1.json" -q "$@" > /dev/null 2>&1
+    rc1=$?
+    "$TG" design "examples/$ex" -o "$W/design2.json" -q "$@" > /dev/null 2>&1
+    rc2=$?
+    if [ $rc1 = 0 ] && [ $rc2 = 0 ] && [ -s "$W/design1.json" ] && cmp -s "$W/design1.json" "$W/design2.json"; then
+        pass "design $ex $* twice: identical design files"
+    else
+        fail "design $ex $* twice: identical design files" "exit $rc1/$rc2; $(cmp "$W/design1.json" "$W/design2.json" 2>&1 | head -1)"
+    fi
+    rm -f "$W/design1.json" "$W/design2.json"
+done

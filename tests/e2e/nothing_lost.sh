@@ -133,3 +133,44 @@ done
 "$TG" fab "$W/p12.json" -o "$W/race" -q > /dev/null 2>&1
 ls "$W" | grep -q '^race\.\(tmp\|old\)\.' && bad="$bad temporaries of killed runs not removed by the next run;"
 verdict "fab signalled at 15 instants: old or complete new output, never partial, no temporary after INT/TERM" "$bad"
+
+# design: the previous design file survives a failing run (no stable design: exit 1), a
+# write that fails part-way (EFBIG), a kill by the kernel mid-file (SIGXFSZ), SIGTERM and
+# SIGKILL during a long form-finding; no temporary remains whenever the process could
+# clean up, and the next write removes a dead run's temporary.
+"$TG" design examples/torus.off -o "$W/design.json" -q > /dev/null 2>&1
+cp "$W/design.json" "$W/design.keep"
+design_verdict() { # NAME RC WANT-RC CHECK-TEMPS
+    why=""
+    [ "$2" = "$3" ] || why="exit $2, expected $3;"
+    cmp -s "$W/design.json" "$W/design.keep" || why="$why previous design changed;"
+    if [ "$4" = 1 ] && ls "$W" | grep -q '^design\.json\.tmp\.'; then why="$why temporary left;"; fi
+    verdict "$1" "$why"
+}
+"$TG" design examples/torus.off -o "$W/design.json" --tolerance 0.004 --step 0.002 --max-revisions 0 -q > /dev/null 2> "$W/e"
+design_verdict "design without a stable result (exit 1): old design intact, no temporary" $? 1 1
+(trap '' XFSZ; ulimit -f 4; exec "$TG" design examples/torus.off -o "$W/design.json" -q --seed 4) > /dev/null 2> "$W/e"
+rc=$?
+grep -q "cannot write" "$W/e" || rc="$rc (message: $(head -1 "$W/e"))"
+design_verdict "design write fails mid-way (EFBIG): exit 2, message, old design intact, no temporary" "$rc" 2 1
+(ulimit -f 4; exec "$TG" design examples/torus.off -o "$W/design.json" -q --seed 4) > /dev/null 2> "$W/e"
+rc=$?
+[ $rc -gt 128 ] && rc=killed
+design_verdict "design killed mid-file (SIGXFSZ): old design intact" "$rc" killed 0
+if ls "$W" | grep -q '^design\.json\.tmp\.'; then pass "a design killed mid-file leaves its temporary"; else
+    fail "a design killed mid-file leaves its temporary" "none found: the test no longer kills mid-write"; fi
+"$TG" design examples/torus.off -o "$W/design.json" -q --seed 6 > /dev/null 2>&1
+if ls "$W" | grep -q '^design\.json\.tmp\.'; then fail "the next design write removes the dead run's temporary" "$(ls "$W" | grep tmp)"; else
+    pass "the next design write removes the dead run's temporary"; fi
+cp "$W/design.json" "$W/design.keep"
+for sig in TERM KILL; do
+    "$TG" design examples/sphere.off -o "$W/design.json" --tolerance 0.05 -q > /dev/null 2> "$W/e" &
+    pid=$!
+    sleep 1
+    kill -$sig $pid
+    wait $pid
+    rc=$?
+    want=130
+    [ $sig = KILL ] && want=137
+    design_verdict "design SIG$sig during form-finding: exit $want, old design intact, no temporary" $rc $want 1
+done
