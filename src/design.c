@@ -381,6 +381,12 @@ done:
     r->seconds_total = tg_now() - t_start;
     if (have_fr)
         tg_formfind_result_free(&fr);
+    if (st) {
+        /* a failed call owns nothing: an interrupted form-finding used to leak the connect
+         * result (found by signals.sh under ASan) */
+        tg_connect_result_free(&cr);
+        tg_structure_free(&r->structure);
+    }
     r->connect = cr; /* ownership moves to the result */
     free(cstart);
     free(cpairs);

@@ -7,6 +7,7 @@
  * Out: tg_design_result: the final structure (owned by the result; tg_design_result_free),
  *      the verdict (stable, or the stage that failed and why) and the figures of every
  *      stage. "No stable design" is an answer (TG_OK, stable = 0), not a failure.
+ *      On a failure (any other status) the result owns no memory.
  *
  * Connectivity revision, macro iteration m (Sec. 5.3): the strut choice T failed to
  * form-find. Every cable gets a coincident dummy strut (cable + strut on one pair = a
