@@ -30,6 +30,7 @@ void cmd_connect_usage(void)
          "  --ilp-solver S        glpk (default) | cbc\n"
          "  --ilp-time-limit T    seconds for the whole ILP phase (default 30)\n"
          "  --plane-samples N     random planes per cutting-plane round (default 20000)\n"
+         "  --max-nodes N         refuse (exit 2) an input that would give more than N nodes\n"
          "Exit 0 written, 2 invalid input or no admissible strut matching (the message says\n"
          "which constraint), 130 interrupted.");
 }
@@ -86,13 +87,15 @@ int cmd_connect(int argc, char **argv)
     tg_connect_result r;
     tg_status st = tg_connect(&m, &o, &r, &err);
     if (st) {
+        if (st == TG_ERR_INVALID) /* name the input: the library knows only its points */
+            tg_error_prefix(&err, "%s", in);
         tg_mesh_free(&m);
         tg_mesh_free(&col);
         return cli_fail(&err);
     }
     if (r.notes[0]) cli_warn("%s", r.notes);
     if (!r.feasible) {
-        cli_error("connect: no admissible strut assignment: %s", r.why);
+        cli_error("connect: %s: no admissible strut assignment: %s", in, r.why);
         if (json) {
             cJSON *j = cJSON_CreateObject();
             cJSON_AddBoolToObject(j, "feasible", 0);

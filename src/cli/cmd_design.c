@@ -18,7 +18,7 @@ void cmd_design_usage(void)
          "Connectivity options (as `tensegrity connect`): --hops H, --knn K, --cloud,\n"
          "  --collision MESH, --seeds N, --likelihood L, --min-strut-distance D,\n"
          "  --symmetry S, --odd drop|split, --ilp-solver cbc|glpk, --ilp-time-limit T,\n"
-         "  --plane-samples N\n"
+         "  --plane-samples N, --max-nodes N (refuse, exit 2, an input giving more nodes)\n"
          "Form-finding options (as `tensegrity formfind`): --tolerance 0.2, --step 0.002,\n"
          "  --samples 4, --max-iterations N, --no-affine\n"
          "Revision: --max-revisions N (default 20), --revision-order random|flex (which\n"
@@ -164,6 +164,8 @@ int cmd_design(int argc, char **argv)
     tg_design_result r;
     tg_status st = tg_design(&m, &o, &r, &err);
     if (st) {
+        if (st == TG_ERR_INVALID) /* name the input: the library knows only its points */
+            tg_error_prefix(&err, "%s", in);
         tg_mesh_free(&m);
         tg_mesh_free(&col);
         return cli_fail(&err);
@@ -171,7 +173,7 @@ int cmd_design(int argc, char **argv)
     if (r.connect.notes[0]) cli_warn("%s", r.connect.notes);
     rc = 0;
     if (!r.stable) {
-        cli_error("design: no stable design found: stage %s: %s",
+        cli_error("design: %s: no stable design found: stage %s: %s", in,
                   r.failed_stage ? r.failed_stage : "?", r.why);
         /* an infeasible strut ILP is an input problem, as for `connect` */
         rc = r.failed_stage && !strcmp(r.failed_stage, "connect") ? EXIT_BAD : EXIT_NO;

@@ -50,6 +50,7 @@ void cli_connect_args_init(cli_connect_args *a)
     a->mind = -1;
     a->tlim = 30;
     a->seed = 1;
+    a->max_nodes = NO_LIMIT;
 }
 
 int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
@@ -63,6 +64,7 @@ int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
         (r = cli_int(argc, argv, i, "--hops", &a->hops)) ||
         (r = cli_int(argc, argv, i, "--knn", &a->knn)) ||
         (r = cli_int(argc, argv, i, "--seeds", &a->seeds)) ||
+        (r = cli_int(argc, argv, i, "--max-nodes", &a->max_nodes)) ||
         (r = cli_int(argc, argv, i, "--plane-samples", &a->samples)) ||
         (r = cli_double(argc, argv, i, "--min-strut-distance", &a->mind)) ||
         (r = cli_double(argc, argv, i, "--ilp-time-limit", &a->tlim)) ||
@@ -117,6 +119,10 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
                   "--min-strut-distance");
         return EXIT_BAD;
     }
+    if (a->max_nodes != NO_LIMIT && a->max_nodes < 1) {
+        cli_error("connect: --max-nodes must be a node count of at least 1 (got %d)", a->max_nodes);
+        return EXIT_BAD;
+    }
     o->hops = a->hops;
     o->knn = a->knn;
     o->min_strut_distance = a->mind < 0 ? -1 : a->mind;
@@ -127,7 +133,16 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
 
     tg_error err = {0};
     tg_mesh_format fmt = tg_mesh_format_from_path(in);
-    if (tg_mesh_read(m, in, TG_MESH_AUTO, rep, &err)) return cli_fail(&err);
+    if (tg_mesh_read(m, in, TG_MESH_AUTO, rep, &err))
+        return cli_fail(&err);
+    if (!a->cloud && fmt != TG_MESH_XYZ && rep->read_faces > 0 && m->n_tris == 0) {
+        /* without this the input would silently become a point cloud */
+        cli_error("%s: all %d faces are degenerate (zero area or a repeated vertex); give "
+                  "--cloud to use the vertices as a point cloud",
+                  in, rep->read_faces);
+        tg_mesh_free(m);
+        return EXIT_BAD;
+    }
     o->cloud = a->cloud || fmt == TG_MESH_XYZ || m->n_tris == 0;
     cli_progress(quiet, "connect: read %s: %d vertices, %d faces (%s)", in, rep->read_verts,
                  rep->read_faces, o->cloud ? "point cloud" : "mesh");
@@ -183,6 +198,14 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
                      d.n_verts, a->seeds);
         tg_mesh_free(m);
         *m = d;
+    }
+    /* every seed becomes a node; --odd drop removes one, --odd split adds one. Checked
+     * before the ILP, so a too-large input is refused at once. */
+    int nodes = m->n_verts + (m->n_verts % 2 ? (o->odd == TG_ODD_SPLIT) - (o->odd == TG_ODD_DROP) : 0);
+    if (cli_too_many_nodes(in, nodes, a->max_nodes)) {
+        tg_mesh_free(m);
+        tg_mesh_free(col);
+        return EXIT_BAD;
     }
     return 0;
 }
