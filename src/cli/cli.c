@@ -155,3 +155,17 @@ int cli_u64(int argc, char **argv, int *i, const char *name, uint64_t *out)
     *out = (uint64_t)d;
     return 1;
 }
+
+int cli_positional(const char *cmd, const char *arg, const char **in)
+{
+    if (arg[0] == '-' && arg[1]) {
+        cli_error("%s: unknown option %s (see tensegrity help %s)", cmd, arg, cmd);
+        return -1;
+    }
+    if (*in) {
+        cli_error("%s: one input file expected, got '%s' and '%s'", cmd, *in, arg);
+        return -1;
+    }
+    *in = arg;
+    return 0;
+}

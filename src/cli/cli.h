@@ -41,5 +41,8 @@ int cli_double(int argc, char **argv, int *i, const char *name, double *out);
 int cli_int(int argc, char **argv, int *i, const char *name, int *out);
 int cli_u64(int argc, char **argv, int *i, const char *name, uint64_t *out);
 int cli_string(int argc, char **argv, int *i, const char *name, const char **out);
+/* A positional argument of command `cmd`: refuses an unknown option and a second input
+ * file (printing why, returns -1), else stores arg in *in and returns 0. */
+int cli_positional(const char *cmd, const char *arg, const char **in);
 
 #endif

@@ -43,15 +43,8 @@ int cmd_check(int argc, char **argv)
             if (r < 0) return EXIT_BAD;
             continue;
         }
-        if (argv[i][0] == '-' && argv[i][1]) {
-            cli_error("check: unknown option %s (see tensegrity help check)", argv[i]);
+        if (cli_positional("check", argv[i], &path))
             return EXIT_BAD;
-        }
-        if (path) {
-            cli_error("check: one design file expected, got '%s' and '%s'", path, argv[i]);
-            return EXIT_BAD;
-        }
-        path = argv[i];
     }
     if (!path) {
         cli_error("check: no design file given");

@@ -59,15 +59,8 @@ int cmd_connect(int argc, char **argv)
             if (r < 0) return EXIT_BAD;
             continue;
         }
-        if (argv[i][0] == '-' && argv[i][1]) {
-            cli_error("connect: unknown option %s (see tensegrity help connect)", argv[i]);
+        if (cli_positional("connect", argv[i], &in))
             return EXIT_BAD;
-        }
-        if (in) {
-            cli_error("connect: one input file expected, got '%s' and '%s'", in, argv[i]);
-            return EXIT_BAD;
-        }
-        in = argv[i];
     }
     if (!in || !out) {
         cli_error("connect: %s",

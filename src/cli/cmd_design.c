@@ -101,15 +101,8 @@ int cmd_design(int argc, char **argv)
             if (r < 0) return EXIT_BAD;
             continue;
         }
-        if (argv[i][0] == '-' && argv[i][1]) {
-            cli_error("design: unknown option %s (see tensegrity help design)", argv[i]);
+        if (cli_positional("design", argv[i], &in))
             return EXIT_BAD;
-        }
-        if (in) {
-            cli_error("design: one input file expected, got '%s' and '%s'", in, argv[i]);
-            return EXIT_BAD;
-        }
-        in = argv[i];
     }
     if (!in || !out) {
         cli_error("design: %s",

@@ -180,15 +180,8 @@ int cmd_fab(int argc, char **argv)
             if (r < 0) return EXIT_BAD;
             continue;
         }
-        if (argv[i][0] == '-' && argv[i][1]) {
-            cli_error("fab: unknown option %s (see tensegrity help fab)", argv[i]);
+        if (cli_positional("fab", argv[i], &path))
             return EXIT_BAD;
-        }
-        if (path) {
-            cli_error("fab: one design file expected, got '%s' and '%s'", path, argv[i]);
-            return EXIT_BAD;
-        }
-        path = argv[i];
     }
     if (!path) {
         cli_error("fab: no design file given");

@@ -63,15 +63,8 @@ int cmd_formfind(int argc, char **argv)
             if (r < 0) return EXIT_BAD;
             continue;
         }
-        if (argv[i][0] == '-' && argv[i][1]) {
-            cli_error("formfind: unknown option %s (see tensegrity help formfind)", argv[i]);
+        if (cli_positional("formfind", argv[i], &in))
             return EXIT_BAD;
-        }
-        if (in) {
-            cli_error("formfind: one input file expected, got '%s' and '%s'", in, argv[i]);
-            return EXIT_BAD;
-        }
-        in = argv[i];
     }
     if (!in || !out) {
         cli_error("formfind: %s",

@@ -57,15 +57,8 @@ int cmd_simplify(int argc, char **argv)
             if (r < 0) return EXIT_BAD;
             continue;
         }
-        if (argv[i][0] == '-' && argv[i][1]) {
-            cli_error("simplify: unknown option %s (see tensegrity help simplify)", argv[i]);
+        if (cli_positional("simplify", argv[i], &in))
             return EXIT_BAD;
-        }
-        if (in) {
-            cli_error("simplify: one input file expected, got '%s' and '%s'", in, argv[i]);
-            return EXIT_BAD;
-        }
-        in = argv[i];
     }
     if (!in || !out) {
         cli_error("simplify: %s",
