@@ -145,8 +145,7 @@ int cmd_design(int argc, char **argv)
     o.simplify.no_batch = no_batch;
     o.simplify.seed = a.seed;
     o.no_simplify = no_simplify;
-    o.max_revisions = max_rev > 0 ? max_rev : 0;
-    if (max_rev == 0) o.max_revisions = -1; /* explicit 0: no revision at all */
+    o.max_revisions = max_rev > 0 ? max_rev : -1; /* an explicit 0: no revision at all */
     o.seed = a.seed;
     o.interrupt = &cli_interrupted;
     pctx pc = {quiet};
