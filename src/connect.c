@@ -1108,30 +1108,46 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
 }
 
 /* Add the row of plane pl: the classes with an edge crossing it, >= 1. *empty = 1 when no
- * admissible class crosses it (the row would be infeasible; it is still added). */
+ * admissible class crosses it (the row would be infeasible; it is still added).
+ * Parity makes it stronger: every seed is in exactly one strut (Eq. 2), so when an even
+ * number of seeds lies on each side (none on the plane) the struts inside a side pair off
+ * and the crossing ones number an even count, hence at least 2. The row is then
+ * sum_k c_k v_k >= 2, c_k the edges of class k that cross: the same integer points, a much
+ * tighter LP relaxation (the half-integral odd cycles of a matching relaxation straddle
+ * such planes; measured on arch30/56: fewer branch-and-bound nodes per round). */
 static tg_status model_add_plane(ctx *c, model *m, const plane *pl, double *proj, int *empty)
 {
-    for (int i = 0; i < c->n; i++)
+    int above = 0, on = 0;
+    for (int i = 0; i < c->n; i++) {
         proj[i] = pl->n[0] * c->p[3 * i] + pl->n[1] * c->p[3 * i + 1] + pl->n[2] * c->p[3 * i + 2];
+        above += proj[i] > pl->off;
+        on += proj[i] == pl->off;
+    }
+    int even = on == 0 && above % 2 == 0;
     int *cols = malloc(sizeof(int) * (size_t)(c->E ? c->E : 1));
     double *vals = malloc(sizeof(double) * (size_t)(c->E ? c->E : 1));
-    unsigned char *seen = xcalloc((size_t)m->ncls, 1);
-    if (!cols || !vals || !seen) {
-        free(cols), free(vals), free(seen);
+    int *at = malloc(sizeof(int) * (size_t)(m->ncls ? m->ncls : 1));
+    if (!cols || !vals || !at) {
+        free(cols), free(vals), free(at);
         return nomem(c);
     }
+    for (int k = 0; k < m->ncls; k++)
+        at[k] = -1;
     int len = 0;
     for (int e = 0; e < c->E; e++) {
         int k = m->cls[e];
-        if (seen[k] || m->ilp.fixed_zero[k] || !crosses(proj, pl->off, c->ea[e], c->eb[e]))
-            continue;
-        seen[k] = 1;
-        cols[len] = k;
-        vals[len++] = 1;
+        if (m->ilp.fixed_zero[k] || !crosses(proj, pl->off, c->ea[e], c->eb[e])) continue;
+        if (at[k] < 0) {
+            at[k] = len;
+            cols[len] = k;
+            vals[len++] = 0;
+        }
+        if (even) vals[at[k]] += 1;
+        else vals[at[k]] = 1;
     }
     *empty = len == 0;
-    tg_status st = tg_ilp_add_row(&m->ilp, len, cols, vals, 1, INFINITY, c->err);
-    free(cols), free(vals), free(seen);
+    tg_status st = tg_ilp_add_row(&m->ilp, len, cols, vals, even ? 2 : 1, INFINITY, c->err);
+    free(cols), free(vals), free(at);
     return st;
 }
 
@@ -1426,6 +1442,168 @@ static int separate(ctx *c, const unsigned char *strut, int want, double *proj)
     return violated;
 }
 
+/* ---- separation on the LP relaxation ------------------------------------------------- */
+
+static int uf_find(int *up, int a)
+{
+    while (up[a] != a)
+        a = up[a] = up[up[a]];
+    return a;
+}
+
+typedef struct cand_plane {
+    plane pl;
+    double viol;
+} cand_plane;
+
+static int cmp_cand(const void *x, const void *y)
+{
+    double a = ((const cand_plane *)x)->viol, b = ((const cand_plane *)y)->viol;
+    return a > b ? -1 : a < b;
+}
+
+/* Row sum_k c_k v_k >= 1 over the classes with an edge leaving the seed set {i : in[i]}
+ * (c_k: how many of its edges leave). For an odd set this is Edmonds' blossom inequality:
+ * a perfect matching (Eq. 2) matches an odd set's seeds outside it at least once. */
+static tg_status add_blossom(ctx *c, model *m, const unsigned char *in, int *cols, double *vals,
+                             int *at)
+{
+    int len = 0;
+    for (int e = 0; e < c->E; e++) {
+        int k = m->cls[e];
+        if (m->ilp.fixed_zero[k] || in[c->ea[e]] == in[c->eb[e]]) continue;
+        if (at[k] < 0) {
+            at[k] = len;
+            cols[len] = k;
+            vals[len++] = 0;
+        }
+        vals[at[k]] += 1;
+    }
+    for (int q = 0; q < len; q++)
+        at[cols[q]] = -1;
+    return tg_ilp_add_row(&m->ilp, len, cols, vals, 1, INFINITY, c->err);
+}
+
+/* Before the first ILP solve: solve the LP relaxation and add what its optimum violates,
+ * until it violates nothing found (or TG_CONNECT_LP_ROUNDS rounds, or the budget runs out):
+ *  - cutting planes (constraint (1)) from a sample of random planes, the most violated
+ *    first, with the parity right-hand side of model_add_plane (a plane with an odd side
+ *    gives a blossom inequality, valid for every perfect matching);
+ *  - blossom inequalities of the odd components of the fractional support (a component S
+ *    of the edges with 0 < x < 1 has x(delta(S)) = 0: its nodes are matched among
+ *    themselves, impossible for odd |S|);
+ *  - conflict rows (constraint (3)) of lazily handled pairs the point violates.
+ * Every row is valid for every admissible matching, so the ILP's optimum is unchanged; the
+ * branch-and-bound starts from a relaxation close to integral instead of re-solving the
+ * whole ILP for each round of planes (measured: arch56 went from 30 s (time limit) to
+ * seconds). Returns the LP rounds done in *rounds. */
+static tg_status lp_separate(ctx *c, model *m, double *proj, double deadline, int *rounds)
+{
+    *rounds = 0;
+    int nc = m->ncls;
+    double *x = xcalloc((size_t)nc, sizeof(double));
+    double *xe = xcalloc((size_t)c->E, sizeof(double));
+    int *up = xcalloc((size_t)c->n, sizeof(int));
+    int *cnt = xcalloc((size_t)c->n, sizeof(int));
+    unsigned char *in = xcalloc((size_t)c->n, 1);
+    int *cols = xcalloc((size_t)c->E, sizeof(int));
+    double *vals = xcalloc((size_t)c->E, sizeof(double));
+    int *at = xcalloc((size_t)nc, sizeof(int));
+    int want = 2 * c->o->planes_per_round;
+    cand_plane *cp = xcalloc((size_t)(c->o->plane_samples), sizeof(cand_plane));
+    tg_status st = TG_OK;
+    if (!x || !xe || !up || !cnt || !in || !cols || !vals || !at || !cp) {
+        st = nomem(c);
+        goto out;
+    }
+    for (int k = 0; k < nc; k++)
+        at[k] = -1;
+    for (int round = 0; round < TG_CONNECT_LP_ROUNDS && !st; round++) {
+        double left = deadline - tg_now();
+        if (left <= 0 || interrupted(c)) break;
+        tg_ilp_params par = {0};
+        par.time_limit = left;
+        par.interrupt = c->o->interrupt;
+        tg_ilp_relaxation r;
+        if ((st = tg_ilp_relax(&m->ilp, &par, &r, x, c->err))) break;
+        if (r.outcome != TG_ILP_OPTIMAL) break; /* infeasible or a limit: the ILP says */
+        ++*rounds;
+        int added = 0;
+        for (int e = 0; e < c->E; e++)
+            xe[e] = x[m->cls[e]];
+        /* conflict rows */
+        for (int k = 0; k < m->ncp && !st; k++) {
+            if (m->cp_in[k] || !(x[m->cpa[k]] + x[m->cpb[k]] > 1 + TG_TOL_LP_CUT)) continue;
+            int cc[2] = {m->cpa[k], m->cpb[k]};
+            double vv[2] = {1, 1};
+            st = tg_ilp_add_row(&m->ilp, 2, cc, vv, -INFINITY, 1, c->err);
+            m->cp_in[k] = 1;
+            added++;
+        }
+        /* blossoms of the fractional support */
+        for (int i = 0; i < c->n; i++) {
+            up[i] = i;
+            cnt[i] = 0;
+        }
+        for (int e = 0; e < c->E; e++)
+            if (xe[e] > TG_TOL_LP_CUT && xe[e] < 1 - TG_TOL_LP_CUT)
+                up[uf_find(up, c->ea[e])] = uf_find(up, c->eb[e]);
+        for (int i = 0; i < c->n; i++)
+            cnt[uf_find(up, i)]++;
+        for (int root = 0; root < c->n && !st; root++) {
+            if (uf_find(up, root) != root || cnt[root] % 2 == 0 || cnt[root] < 3) continue;
+            for (int i = 0; i < c->n; i++)
+                in[i] = uf_find(up, i) == root;
+            double cross = 0;
+            for (int e = 0; e < c->E; e++)
+                if (in[c->ea[e]] != in[c->eb[e]]) cross += xe[e];
+            if (cross > 1 - TG_TOL_LP_CUT) continue;
+            st = add_blossom(c, m, in, cols, vals, at);
+            added++;
+        }
+        /* planes */
+        int ncand = 0;
+        for (int k = 0; k < c->o->plane_samples && !c->o->no_planes;) {
+            plane pl;
+            if (!random_plane(&c->rng, c->p, c->n, pl.n, &pl.off, proj)) continue;
+            k++;
+            int above = 0, on = 0;
+            for (int i = 0; i < c->n; i++) {
+                above += proj[i] > pl.off;
+                on += proj[i] == pl.off;
+            }
+            double rhs = on == 0 && above % 2 == 0 ? 2 : 1, sum = 0;
+            for (int e = 0; e < c->E && sum < rhs; e++)
+                if (xe[e] > 0 && crosses(proj, pl.off, c->ea[e], c->eb[e])) sum += xe[e];
+            if (sum < rhs - TG_TOL_LP_CUT) cp[ncand++] = (cand_plane){pl, rhs - sum};
+        }
+        qsort(cp, (size_t)ncand, sizeof *cp, cmp_cand);
+        for (int q = 0; q < ncand && q < want && !st; q++) {
+            if (c->nplanes == c->capplanes) {
+                int ncap = c->capplanes ? 2 * c->capplanes : 64;
+                plane *np = realloc(c->planes, sizeof *np * (size_t)ncap);
+                if (!np) {
+                    st = nomem(c);
+                    break;
+                }
+                c->planes = np;
+                c->capplanes = ncap;
+            }
+            c->planes[c->nplanes++] = cp[q].pl;
+            int empty = 0;
+            st = model_add_plane(c, m, &cp[q].pl, proj, &empty);
+            added++;
+        }
+        if (!st)
+            progress(c, "ilp", "LP round %d: bound %.6g, %d rows added (%d planes so far), %.2f s",
+                     *rounds, r.objective, added, c->nplanes, r.seconds);
+        if (!added) break;
+    }
+out:
+    free(x), free(xe), free(up), free(cnt), free(in), free(cols), free(vals), free(at), free(cp);
+    return st;
+}
+
 static tg_status solve_model(ctx *c, model *m, double limit, const double *inc, tg_ilp_result *r,
                              double *x)
 {
@@ -1550,6 +1728,14 @@ static tg_status strut_ilp(ctx *c)
         res->bound = NAN;
     }
     int infeasible = 0, last_viol = -1, conflict_rounds = 0;
+    {
+        /* half of the budget at most for the relaxation rounds: the ILP needs the rest */
+        int lp_rounds = 0;
+        st = lp_separate(c, &m, proj, t0 + 0.5 * c->o->time_limit, &lp_rounds);
+        if (st) goto out;
+        res->lp_rounds = lp_rounds;
+        if (start && !model_feasible(&m, start)) start = NULL;
+    }
     for (;;) {
         if (interrupted(c)) {
             st = tg_error_set(c->err, TG_ERR_INTERRUPTED, "connect: interrupted in the ILP");

@@ -43,6 +43,8 @@
  * is added when a solution violates it (measured: eager is 2-10x faster on the 24-32 seed
  * examples; a 240-seed torus has 1.1e5 pairs, and the eager model takes 12 s per solve). */
 #define TG_CONNECT_EAGER_CONFLICTS 20000
+/* At most this many LP-relaxation separation rounds before the first ILP solve. */
+#define TG_CONNECT_LP_ROUNDS 200
 
 typedef enum tg_likelihood {
     TG_LIKE_MIN_LENGTH, /* s = -|p_i - p_j| (lighter designs) */
@@ -108,6 +110,7 @@ typedef struct tg_connect_result {
     double conflict_distance; /* the threshold d in model units */
     int distance_scaled;
     int planes_used, rounds, planes_violated_final; /* violated in the last sample */
+    int lp_rounds; /* separation rounds on the LP relaxation before the first ILP solve */
     int greedy_incumbent; /* 1 when the greedy matching was complete and given */
     int repaired;         /* 1 when the kept solution is a greedy repair of an ILP solution */
     tg_ilp_outcome ilp_outcome;

@@ -101,6 +101,78 @@ tg_status tg_ilp_solve(const tg_ilp *p, tg_ilp_solver solver, const tg_ilp_param
                                 : tg_ilp_solve_glpk(p, par, res, x, err);
 }
 
+/* Bounds of model row r as a tg_lp_bound. */
+static tg_lp_bound row_bound(const tg_ilp *p, int r)
+{
+    double lo = p->lo[r], hi = p->hi[r];
+    return isinf(lo) && isinf(hi) ? TG_LP_FREE
+           : isinf(hi)            ? TG_LP_LOWER
+           : isinf(lo)            ? TG_LP_UPPER
+           : lo == hi             ? TG_LP_FIXED
+                                  : TG_LP_BOTH;
+}
+
+/* Copy the model's rows into lp. */
+static tg_status load_rows(const tg_ilp *p, tg_lp *lp, tg_error *err)
+{
+    tg_status st = TG_OK;
+    for (int r = 0; r < p->n_rows && !st; r++) {
+        int a = p->row_start[r], len = p->row_start[r + 1] - a;
+        st = tg_lp_set_row(lp, r, len, p->col + a, p->val + a, err);
+        if (!st) st = tg_lp_set_row_bounds(lp, r, row_bound(p, r), p->lo[r], p->hi[r], err);
+    }
+    return st;
+}
+
+/* The model as a GLPK problem (binary columns when `binary`). */
+static tg_status build_glpk(const tg_ilp *p, int binary, tg_lp **out, tg_error *err)
+{
+    tg_lp *lp = NULL;
+    tg_status st = tg_lp_new(&lp, p->n_rows, p->n_cols, 1, err);
+    if (st) return st;
+    for (int j = 0; j < p->n_cols && !st; j++) {
+        if (binary) st = tg_lp_set_binary(lp, j, err);
+        if (!st)
+            st = tg_lp_set_col_bounds(lp, j, p->fixed_zero[j] ? TG_LP_FIXED : TG_LP_BOTH, 0,
+                                      p->fixed_zero[j] ? 0 : 1, err);
+        if (!st) st = tg_lp_set_obj(lp, j, p->obj[j], err);
+    }
+    if (!st) st = load_rows(p, lp, err);
+    if (st) {
+        tg_lp_free(lp);
+        return st;
+    }
+    *out = lp;
+    return TG_OK;
+}
+
+tg_status tg_ilp_relax(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_relaxation *res, double *x,
+                       tg_error *err)
+{
+    memset(res, 0, sizeof *res);
+    tg_lp *lp = NULL;
+    tg_status st = build_glpk(p, 0, &lp, err);
+    if (st) return st;
+    tg_lp_params lpp = {0};
+    lpp.use_dual = 1;
+    if (par) {
+        lpp.time_limit = par->time_limit;
+        lpp.interrupt = par->interrupt;
+    }
+    tg_lp_result r;
+    st = tg_lp_solve(lp, &lpp, &r, err);
+    if (!st) {
+        res->seconds = r.seconds;
+        res->outcome = r.outcome == TG_LP_OPTIMAL      ? TG_ILP_OPTIMAL
+                       : r.outcome == TG_LP_INFEASIBLE ? TG_ILP_INFEASIBLE
+                                                       : TG_ILP_NO_ANSWER;
+        res->objective = r.objective;
+        if (res->outcome == TG_ILP_OPTIMAL && x) tg_lp_get_primal(lp, x);
+    }
+    tg_lp_free(lp);
+    return st;
+}
+
 tg_status tg_ilp_solve_glpk(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_result *res,
                             double *x, tg_error *err)
 {
@@ -108,31 +180,8 @@ tg_status tg_ilp_solve_glpk(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_re
     res->gap = NAN;
     res->bound = NAN;
     tg_lp *lp = NULL;
-    tg_status st = tg_lp_new(&lp, p->n_rows, p->n_cols, 1, err);
+    tg_status st = build_glpk(p, 1, &lp, err);
     if (st) return st;
-    for (int j = 0; j < p->n_cols && !st; j++) {
-        st = tg_lp_set_binary(lp, j, err);
-        if (!st)
-            st = tg_lp_set_col_bounds(lp, j, p->fixed_zero[j] ? TG_LP_FIXED : TG_LP_BOTH, 0,
-                                      p->fixed_zero[j] ? 0 : 1, err);
-        if (!st) st = tg_lp_set_obj(lp, j, p->obj[j], err);
-    }
-    for (int r = 0; r < p->n_rows && !st; r++) {
-        int a = p->row_start[r], len = p->row_start[r + 1] - a;
-        st = tg_lp_set_row(lp, r, len, p->col + a, p->val + a, err);
-        if (st) break;
-        double lo = p->lo[r], hi = p->hi[r];
-        tg_lp_bound b = isinf(lo) && isinf(hi) ? TG_LP_FREE
-                        : isinf(hi)            ? TG_LP_LOWER
-                        : isinf(lo)            ? TG_LP_UPPER
-                        : lo == hi             ? TG_LP_FIXED
-                                               : TG_LP_BOTH;
-        st = tg_lp_set_row_bounds(lp, r, b, lo, hi, err);
-    }
-    if (st) {
-        tg_lp_free(lp);
-        return st;
-    }
     tg_mip_params mp = {0};
     if (par) {
         mp.time_limit = par->time_limit;

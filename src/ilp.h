@@ -64,6 +64,17 @@ tg_status tg_ilp_solve_glpk(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_re
 tg_status tg_ilp_solve_cbc(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_result *res, double *x,
                            tg_error *err);
 
+/* The LP relaxation (0 <= x <= 1), always with GLPK: for cutting planes separated from a
+ * fractional point before the ILP is solved. outcome is OPTIMAL (x filled), INFEASIBLE or
+ * NO_ANSWER (a limit). */
+typedef struct tg_ilp_relaxation {
+    tg_ilp_outcome outcome;
+    double objective;
+    double seconds;
+} tg_ilp_relaxation;
+tg_status tg_ilp_relax(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_relaxation *res, double *x,
+                       tg_error *err);
+
 const char *tg_ilp_solver_name(tg_ilp_solver s);
 const char *tg_ilp_outcome_name(tg_ilp_outcome o);
 

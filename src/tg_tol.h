@@ -103,4 +103,10 @@
  * to ~1e-15; 1e-6 also accepts float32 files. */
 #define TG_TOL_SYMMETRY 1e-6
 
+/* A cut (cutting plane, blossom, conflict row) is added from the LP relaxation's optimum
+ * only when it is violated by more than this (the rows have 0/1/2 coefficients and
+ * right-hand sides 1 or 2: an absolute margin above GLPK's feasibility tolerance), and an
+ * edge counts as fractional when 1e-6 < x < 1 - 1e-6. */
+#define TG_TOL_LP_CUT 1e-6
+
 #endif

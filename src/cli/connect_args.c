@@ -243,6 +243,7 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     cJSON_AddStringToObject(mc, "likelihood", tg_likelihood_name(o->likelihood));
     cJSON_AddNumberToObject(mc, "planes_used", r->planes_used);
     cJSON_AddNumberToObject(mc, "rounds", r->rounds);
+    cJSON_AddNumberToObject(mc, "lp_separation_rounds", r->lp_rounds);
     cJSON_AddNumberToObject(mc, "planes_violated_in_final_sample", r->planes_violated_final);
     cJSON_AddNumberToObject(mc, "plane_samples", a->samples);
     cJSON_AddStringToObject(mc, "ilp_solver", tg_ilp_solver_name(o->solver));
