@@ -69,9 +69,14 @@ void tg_label_slot(const tg_label_template *t, int k, double *x, double *y)
 
 tg_status tg_label_template_check(const tg_label_template *t, tg_error *err)
 {
-    if (t->rows < 1 || t->columns < 1 || !(t->label_w > 0) || !(t->label_h > 0) ||
-        !(t->page_w > 0) || !(t->page_h > 0) || t->gap_x < 0 || t->gap_y < 0 ||
-        t->margin_left < 0 || t->margin_top < 0)
+    /* every comparison is written so that NaN fails it; infinity fails isfinite (a fuzz
+     * finding: an infinite label width gave 0 * inf = NaN slot positions, which passed) */
+    const double sz[8] = {t->label_w,     t->label_h,    t->page_w, t->page_h,
+                          t->margin_left, t->margin_top, t->gap_x,  t->gap_y};
+    int bad = 0;
+    for (int q = 0; q < 8; q++)
+        bad |= !isfinite(sz[q]) || !(sz[q] >= 0) || (q < 4 && !(sz[q] > 0));
+    if (t->rows < 1 || t->columns < 1 || bad)
         return tg_error_set(err, TG_ERR_INVALID,
                             "label template %s: sizes must be positive, gaps and margins not "
                             "negative, rows and columns at least 1",
@@ -80,8 +85,8 @@ tg_status tg_label_template_check(const tg_label_template *t, tg_error *err)
     for (int k = 0; k < n; k++) {
         double x, y;
         tg_label_slot(t, k, &x, &y);
-        if (x < -LABEL_EPS || y < -LABEL_EPS || x + t->label_w > t->page_w + LABEL_EPS ||
-            y + t->label_h > t->page_h + LABEL_EPS)
+        if (!(x >= -LABEL_EPS) || !(y >= -LABEL_EPS) || !(x + t->label_w <= t->page_w + LABEL_EPS) ||
+            !(y + t->label_h <= t->page_h + LABEL_EPS))
             return tg_error_set(err, TG_ERR_INVALID,
                                 "label template %s: label %d (row %d, column %d) crosses the "
                                 "page edge",
@@ -130,6 +135,9 @@ static tg_status get_len(const cJSON *o, const char *key, int required, double *
         return tg_error_set(err, TG_ERR_INVALID, "label template %s: \"%s\" must be a number", name,
                             k);
     *out = v->valuedouble * f;
+    if (!isfinite(*out))
+        return tg_error_set(err, TG_ERR_INVALID, "label template %s: \"%s\" is out of range (%g)",
+                            name, k, v->valuedouble);
     return TG_OK;
 }
 

@@ -95,6 +95,21 @@ static void test_label_templates(void **state)
     assert_int_equal(tg_label_template_parse(missing, strlen(missing), "m.json", &bad, &err),
                      TG_ERR_INVALID);
     assert_non_null(strstr(err.msg, "page_height"));
+    /* fuzz finding (crashes/label_template/crash-infinite-label-width-1.61e308in.json):
+     * 1.61e308 in is infinite in mm, and 0 * inf = NaN slot positions passed every check */
+    const char *huge = "{\"page_width_in\": 8.5, \"page_height_in\": 22, \"margin_left_in\": 0,"
+                       "\"margin_top_in\": 0.5, \"label_width_in\": 1.61e308,"
+                       "\"label_height_in\": 1, \"rows\": 20, \"columns\": 1}";
+    assert_int_equal(tg_label_template_parse(huge, strlen(huge), "h.json", &bad, &err),
+                     TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "label_width_in"));
+    assert_non_null(strstr(err.msg, "out of range"));
+    bad = a4;
+    bad.label_w = INFINITY;
+    assert_int_equal(tg_label_template_check(&bad, &err), TG_ERR_INVALID);
+    bad = a4;
+    bad.gap_x = NAN;
+    assert_int_equal(tg_label_template_check(&bad, &err), TG_ERR_INVALID);
 }
 
 static void test_scale_bar_and_pieces(void **state)
