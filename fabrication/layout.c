@@ -85,7 +85,8 @@ tg_status tg_label_template_check(const tg_label_template *t, tg_error *err)
     for (int k = 0; k < n; k++) {
         double x, y;
         tg_label_slot(t, k, &x, &y);
-        if (!(x >= -LABEL_EPS) || !(y >= -LABEL_EPS) || !(x + t->label_w <= t->page_w + LABEL_EPS) ||
+        if (!(x >= -LABEL_EPS) || !(y >= -LABEL_EPS) ||
+            !(x + t->label_w <= t->page_w + LABEL_EPS) ||
             !(y + t->label_h <= t->page_h + LABEL_EPS))
             return tg_error_set(err, TG_ERR_INVALID,
                                 "label template %s: label %d (row %d, column %d) crosses the "

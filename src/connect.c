@@ -645,8 +645,7 @@ static tg_status edge_data(ctx *c)
         double *pl = NULL;
         int np = 0;
         tg_status st = tg_geom_convex_hull_planes(c->p, c->n, &pl, &np, c->err);
-        if (st)
-            return tg_error_prefix(c->err, "connect");
+        if (st) return tg_error_prefix(c->err, "connect");
         double tol = TG_TOL_HULL_PLANE * c->diag;
         for (int e = 0; e < c->E; e++) {
             const double *a = c->p + 3 * c->ea[e], *b = c->p + 3 * c->eb[e];
@@ -1142,8 +1141,10 @@ static tg_status model_add_plane(ctx *c, model *m, const plane *pl, double *proj
             cols[len] = k;
             vals[len++] = 0;
         }
-        if (even) vals[at[k]] += 1;
-        else vals[at[k]] = 1;
+        if (even)
+            vals[at[k]] += 1;
+        else
+            vals[at[k]] = 1;
     }
     *empty = len == 0;
     tg_status st = tg_ilp_add_row(&m->ilp, len, cols, vals, even ? 2 : 1, INFINITY, c->err);

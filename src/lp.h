@@ -39,6 +39,10 @@ typedef struct tg_lp_params {
                                      long-step ratio test, which measured 20-40% faster here */
     int presolve;                 /* 1: GLPK's LP presolver (drops the warm basis) */
     double feas_tol;              /* 0 = TG_TOL_LP_FEAS */
+    int exact;                    /* 1: GLPK's rational simplex (glp_exact, GMP arithmetic)
+                                     from the current basis: slow, the last resort when the
+                                     floating-point solver contradicts what is known (a
+                                     feasible LP called infeasible); no time slicing */
     tg_interrupt_flag *interrupt; /* polled about every 0.25 s; raised -> TG_ERR_INTERRUPTED */
 } tg_lp_params;
 
@@ -89,6 +93,26 @@ double tg_lp_get_col(const tg_lp *lp, int col);
 double tg_lp_get_row_activity(const tg_lp *lp, int row);
 /* Row duals of the last solve (y has tg_lp_rows entries). */
 void tg_lp_get_row_duals(const tg_lp *lp, double *y);
+
+/* ---- a second LP solver for the problems GLPK gets wrong ------------------------------ */
+
+/* The problem as plain arrays: column-major matrix (start has cols + 1 entries), bounds
+ * with +-INFINITY for none, the objective and its sense. tg_lp_data_free releases it. */
+typedef struct tg_lp_data {
+    int rows, cols, maximise;
+    int *start, *index;
+    double *value;
+    double *col_lo, *col_hi, *row_lo, *row_hi, *obj;
+} tg_lp_data;
+
+tg_status tg_lp_export(const tg_lp *lp, tg_lp_data *out, tg_error *err);
+void tg_lp_data_free(tg_lp_data *d);
+
+/* lp_clp.c (the only file that includes Clp's C interface): solve d with COIN-OR Clp's
+ * dual simplex (primal when that stops early), cold, at most time_limit seconds (0: 60 s;
+ * Clp cannot be interrupted). On OPTIMAL, x (cols) gets the solution. */
+tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *res, double *x,
+                          tg_error *err);
 
 /* ---- mixed-integer extension (used by the strut ILP) -------------------------------- */
 

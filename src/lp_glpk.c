@@ -309,12 +309,73 @@ void tg_lp_reset_basis(tg_lp *lp)
     if (!lp->dead) glp_std_basis(lp->p);
 }
 
+void tg_lp_data_free(tg_lp_data *d)
+{
+    free(d->start), free(d->index), free(d->value);
+    free(d->col_lo), free(d->col_hi), free(d->row_lo), free(d->row_hi), free(d->obj);
+    memset(d, 0, sizeof *d);
+}
+
+static void glpk_bounds(int type, double lb, double ub, double *lo, double *hi)
+{
+    *lo = type == GLP_LO || type == GLP_DB || type == GLP_FX ? lb : -INFINITY;
+    *hi = type == GLP_UP || type == GLP_DB ? ub : type == GLP_FX ? lb : INFINITY;
+}
+
+tg_status tg_lp_export(const tg_lp *lp, tg_lp_data *d, tg_error *err)
+{
+    memset(d, 0, sizeof *d);
+    if (lp->dead) return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
+    int m = lp->rows, n = lp->cols, nnz = glp_get_num_nz(lp->p);
+    d->rows = m;
+    d->cols = n;
+    d->maximise = glp_get_obj_dir(lp->p) == GLP_MAX;
+    d->start = malloc(sizeof(int) * (size_t)(n + 1));
+    d->index = malloc(sizeof(int) * (size_t)(nnz ? nnz : 1));
+    d->value = malloc(sizeof(double) * (size_t)(nnz ? nnz : 1));
+    d->col_lo = malloc(sizeof(double) * (size_t)(n ? n : 1));
+    d->col_hi = malloc(sizeof(double) * (size_t)(n ? n : 1));
+    d->obj = malloc(sizeof(double) * (size_t)(n ? n : 1));
+    d->row_lo = malloc(sizeof(double) * (size_t)(m ? m : 1));
+    d->row_hi = malloc(sizeof(double) * (size_t)(m ? m : 1));
+    int *ind = malloc(sizeof(int) * (size_t)(m + 1));
+    double *val = malloc(sizeof(double) * (size_t)(m + 1));
+    if (!d->start || !d->index || !d->value || !d->col_lo || !d->col_hi || !d->obj || !d->row_lo ||
+        !d->row_hi || !ind || !val) {
+        free(ind), free(val);
+        tg_lp_data_free(d);
+        return tg_error_set(err, TG_ERR_NOMEM, "LP: out of memory");
+    }
+    int k = 0;
+    for (int j = 0; j < n; j++) {
+        d->start[j] = k;
+        int len = glp_get_mat_col(lp->p, j + 1, ind, val);
+        for (int q = 1; q <= len; q++) {
+            d->index[k] = ind[q] - 1;
+            d->value[k++] = val[q];
+        }
+        glpk_bounds(glp_get_col_type(lp->p, j + 1), glp_get_col_lb(lp->p, j + 1),
+                    glp_get_col_ub(lp->p, j + 1), &d->col_lo[j], &d->col_hi[j]);
+        d->obj[j] = glp_get_obj_coef(lp->p, j + 1);
+    }
+    d->start[n] = k;
+    for (int i = 0; i < m; i++)
+        glpk_bounds(glp_get_row_type(lp->p, i + 1), glp_get_row_lb(lp->p, i + 1),
+                    glp_get_row_ub(lp->p, i + 1), &d->row_lo[i], &d->row_hi[i]);
+    free(ind), free(val);
+    return TG_OK;
+}
+
 /* Run a GLPK solver call under the error hook: a GLPK internal error jumps back here and
  * becomes TG_ERR_SOLVER (GLPK's environment is then freed: the problem is dead). */
 typedef int (*glpk_call)(glp_prob *p, const void *parm);
 static int call_simplex(glp_prob *p, const void *parm)
 {
     return glp_simplex(p, parm);
+}
+static int call_exact(glp_prob *p, const void *parm)
+{
+    return glp_exact(p, parm);
 }
 static int call_intopt(glp_prob *p, const void *parm)
 {
@@ -345,6 +406,31 @@ static tg_status guarded_simplex(tg_lp *lp, const glp_smcp *parm, int *ret, tg_e
     return guarded(lp, call_simplex, parm, ret, err);
 }
 
+/* One simplex solve under params' time limit; with an interrupt flag in slices of a
+ * quarter second: GLPK resumes from the basis it stopped at, so a slice costs one
+ * refactorisation and nothing else. */
+static tg_status sliced_simplex(tg_lp *lp, glp_smcp *parm, const tg_lp_params *params, double t0,
+                                int *ret, tg_error *err)
+{
+    for (;;) {
+        if (params->interrupt) {
+            double left = params->time_limit > 0 ? params->time_limit - (tg_now() - t0) : 1e9;
+            if (left <= 0) {
+                *ret = GLP_ETMLIM;
+                return TG_OK;
+            }
+            parm->tm_lim = left < 0.25 ? (int)(left * 1000.0) + 1 : 250;
+        }
+        tg_status st = guarded_simplex(lp, parm, ret, err);
+        if (st) return st;
+        if (!params->interrupt || *ret != GLP_ETMLIM) return TG_OK;
+        if (*params->interrupt)
+            return tg_error_set(err, TG_ERR_INTERRUPTED, "interrupted during an LP solve");
+        /* later slices continue from the current basis, never from a presolved copy */
+        parm->presolve = GLP_OFF;
+    }
+}
+
 tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, tg_error *err)
 {
     memset(res, 0, sizeof *res);
@@ -367,33 +453,25 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
     double t0 = tg_now();
     int ret = 0;
     tg_status st;
-    /* With an interrupt flag, solve in slices of a quarter second: GLPK resumes from the
-     * basis it stopped at, so a slice costs one refactorisation and nothing else. */
-    for (;;) {
-        if (params->interrupt) {
-            double left = params->time_limit > 0 ? params->time_limit - (tg_now() - t0) : 1e9;
-            if (left <= 0) {
-                ret = GLP_ETMLIM;
-                break;
-            }
-            parm.tm_lim = left < 0.25 ? (int)(left * 1000.0) + 1 : 250;
-        }
-        if ((st = guarded_simplex(lp, &parm, &ret, err))) return st;
-        if (!params->interrupt || ret != GLP_ETMLIM) break;
-        if (*params->interrupt)
-            return tg_error_set(err, TG_ERR_INTERRUPTED, "interrupted during an LP solve");
-        /* later slices continue from the current basis, never from a presolved copy */
-        parm.presolve = GLP_OFF;
+    if (params->exact) {
+        /* glp_exact needs a valid basis to start from; the slack basis always is one */
+        if (glp_warm_up(lp->p) != 0) glp_std_basis(lp->p);
+        if ((st = guarded(lp, call_exact, &parm, &ret, err))) return st;
+    } else if ((st = sliced_simplex(lp, &parm, params, t0, &ret, err))) {
+        return st;
     }
-    if (ret == GLP_EBADB || ret == GLP_ESING || ret == GLP_ECOND || ret == GLP_EFAIL) {
+    if (!params->exact &&
+        (ret == GLP_EBADB || ret == GLP_ESING || ret == GLP_ECOND || ret == GLP_EFAIL)) {
         /* The warm basis is unusable (a row was changed under it, or the factorisation
          * broke down: GLP_EFAIL, seen on degenerate form-finding LPs of 56+ seeds):
-         * restart from a crash basis, then from the slack basis. */
+         * restart from a crash basis, then from the slack basis. The restarts are sliced
+         * like the first try (a single quarter-second slice made them report a time
+         * limit that was never set: simplification of a 56-seed arch stopped on it). */
         glp_adv_basis(lp->p, 0);
-        if ((st = guarded_simplex(lp, &parm, &ret, err))) return st;
-        if (ret == GLP_ESING || ret == GLP_ECOND || ret == GLP_EBADB) {
+        if ((st = sliced_simplex(lp, &parm, params, t0, &ret, err))) return st;
+        if (ret == GLP_ESING || ret == GLP_ECOND || ret == GLP_EBADB || ret == GLP_EFAIL) {
             glp_std_basis(lp->p);
-            if ((st = guarded_simplex(lp, &parm, &ret, err))) return st;
+            if ((st = sliced_simplex(lp, &parm, params, t0, &ret, err))) return st;
         }
     }
     res->seconds = tg_now() - t0;

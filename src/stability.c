@@ -127,6 +127,9 @@ struct tg_flex_lp {
     int solves;
     double seconds;
     double feas_tol; /* 0 = TG_TOL_LP_FEAS */
+    int cold;        /* the basis was reset: the next solve is a cold (dual simplex) one */
+    int clp_solves;  /* solves handed to Clp by tg_flex_lp_maximise_retry */
+    int exact;       /* the next solve in rational arithmetic (the retry's last resort) */
     int *cols;
     double *vals;
     char *active;
@@ -253,7 +256,9 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
     /* Box-bounded columns make every basis dual feasible after a bound flip, so the dual
      * simplex suits a cold start; a warm start after an objective change stays primal
      * feasible, so the primal simplex suits it. */
-    prm.use_dual = f->solves == 0;
+    prm.use_dual = f->solves == 0 || f->cold;
+    prm.exact = f->exact;
+    f->cold = 0;
     tg_lp_result res;
     st = tg_lp_solve(f->lp, &prm, &res, err);
     f->solves++;
@@ -274,10 +279,49 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
 void tg_flex_lp_reset_basis(tg_flex_lp *f)
 {
     tg_lp_reset_basis(f->lp);
+    f->cold = 1;
 }
 void tg_flex_lp_set_feas_tol(tg_flex_lp *f, double tol)
 {
     f->feas_tol = tol > 0 ? tol : 0.0;
+}
+
+/* The current LP (objective already set by tg_flex_lp_maximise) solved by Clp, cold. GLPK's
+ * basis is reset afterwards (the next GLPK solve is a cold dual one): installing Clp's
+ * optimal basis in GLPK was tried, and simplification then accepted a removal that a fresh
+ * LP refuted. TG_ERR_SOLVER when Clp has no optimum either. */
+static tg_status clp_maximise(tg_flex_lp *f, double time_limit, double *value, double *d,
+                              tg_error *err)
+{
+    tg_lp_data data;
+    tg_status st = tg_lp_export(f->lp, &data, err);
+    if (st) return st == TG_ERR_NOMEM ? st : TG_ERR_SOLVER;
+    int n = data.cols;
+    double *x = malloc(sizeof(double) * (size_t)(n ? n : 1));
+    if (!x) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    tg_lp_result res;
+    tg_error e2 = {0};
+    st = tg_lp_solve_clp(&data, time_limit, &res, x, &e2);
+    f->solves++;
+    f->seconds += res.seconds;
+    f->clp_solves++;
+    if (st || res.outcome != TG_LP_OPTIMAL) {
+        st = tg_error_set(err, TG_ERR_SOLVER, "first-order LP: Clp found no optimum either (%s)",
+                          st                                ? e2.msg
+                          : res.outcome == TG_LP_INFEASIBLE ? "infeasible"
+                                                            : "limit");
+        goto done;
+    }
+    *value = res.objective;
+    if (d) memcpy(d, x, sizeof(double) * (size_t)n);
+    tg_flex_lp_reset_basis(f);
+done:
+    free(x);
+    tg_lp_data_free(&data);
+    return st;
 }
 
 tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_limit,
@@ -286,6 +330,9 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
     tg_status st = tg_flex_lp_maximise(f, g, time_limit, value, d, err);
     if (st != TG_ERR_LIMIT && st != TG_ERR_SOLVER) return st;
     if (cold) (*cold)++;
+    /* A second solver first: Clp, cold (milliseconds where a cold GLPK solve of the same
+     * degenerate LP stalled for minutes). */
+    if ((st = clp_maximise(f, time_limit, value, d, err)) != TG_ERR_SOLVER) return st;
     tg_flex_lp_reset_basis(f);
     st = tg_flex_lp_maximise(f, g, 0.0, value, d, err);
     if (st != TG_ERR_SOLVER) return st;
@@ -295,6 +342,13 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
     f->feas_tol = TG_TOL_LP_FEAS_RETRY;
     st = tg_flex_lp_maximise(f, g, 0.0, value, d, err);
     f->feas_tol = keep;
+    if (st != TG_ERR_SOLVER) return st;
+    /* Every floating-point try contradicted d = 0 being feasible (seen on the degenerate
+     * LPs of 56- and 84-seed arches): GLPK's rational simplex settles it exactly. */
+    if (loose) (*loose)++;
+    f->exact = 1;
+    st = tg_flex_lp_maximise(f, g, 0.0, value, d, err);
+    f->exact = 0;
     return st;
 }
 

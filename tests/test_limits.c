@@ -37,6 +37,71 @@ static tg_lp *dense_lp(int n, uint64_t seed)
     return lp;
 }
 
+/* max x + y s.t. x + 2y <= 4, 3x + y <= 6, 0 <= x, y <= 10: by hand the optimum is the
+ * corner x = 8/5, y = 6/5, value 14/5. `infeasible` adds x + y >= 5. */
+static tg_lp *small_lp(int infeasible)
+{
+    tg_lp *lp = NULL;
+    tg_error err = {0};
+    assert_int_equal(tg_lp_new(&lp, 2 + infeasible, 2, 1, &err), TG_OK);
+    int c[2] = {0, 1};
+    double r0[2] = {1, 2}, r1[2] = {3, 1}, r2[2] = {1, 1};
+    assert_int_equal(tg_lp_set_row(lp, 0, 2, c, r0, &err), TG_OK);
+    assert_int_equal(tg_lp_set_row(lp, 1, 2, c, r1, &err), TG_OK);
+    assert_int_equal(tg_lp_set_row_bounds(lp, 0, TG_LP_UPPER, 0, 4, &err), TG_OK);
+    assert_int_equal(tg_lp_set_row_bounds(lp, 1, TG_LP_UPPER, 0, 6, &err), TG_OK);
+    if (infeasible) {
+        assert_int_equal(tg_lp_set_row(lp, 2, 2, c, r2, &err), TG_OK);
+        assert_int_equal(tg_lp_set_row_bounds(lp, 2, TG_LP_LOWER, 5, 0, &err), TG_OK);
+    }
+    for (int j = 0; j < 2; j++) {
+        assert_int_equal(tg_lp_set_col_bounds(lp, j, TG_LP_BOTH, 0, 10, &err), TG_OK);
+        assert_int_equal(tg_lp_set_obj(lp, j, 1.0, &err), TG_OK);
+    }
+    return lp;
+}
+
+/* GLPK (floating point and exact rational) and Clp (on the exported arrays) agree on the
+ * hand-solved optimum, and on infeasibility. */
+static void test_lp_three_solvers_agree(void **state)
+{
+    (void)state;
+    tg_error err = {0};
+    for (int inf = 0; inf < 2; inf++) {
+        tg_lp *lp = small_lp(inf);
+        tg_lp_result res;
+        double x[2] = {-1, -1};
+        tg_lp_params prm = {0};
+        assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
+        assert_int_equal(res.outcome, inf ? TG_LP_INFEASIBLE : TG_LP_OPTIMAL);
+        if (!inf) assert_true(fabs(res.objective - 2.8) < 1e-12);
+        tg_lp_reset_basis(lp);
+        prm.exact = 1;
+        assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
+        assert_int_equal(res.outcome, inf ? TG_LP_INFEASIBLE : TG_LP_OPTIMAL);
+        if (!inf) {
+            tg_lp_get_primal(lp, x);
+            assert_true(fabs(x[0] - 1.6) < 1e-15 && fabs(x[1] - 1.2) < 1e-15);
+        }
+        tg_lp_data d;
+        assert_int_equal(tg_lp_export(lp, &d, &err), TG_OK);
+        assert_int_equal(d.rows, 2 + inf);
+        assert_int_equal(d.cols, 2);
+        assert_true(d.maximise);
+        assert_int_equal(d.start[2], 4 + 2 * inf);
+        assert_true(isinf(d.row_lo[0]) && d.row_hi[0] == 4 && d.col_lo[1] == 0 && d.col_hi[1] == 10);
+        x[0] = x[1] = -1;
+        assert_int_equal(tg_lp_solve_clp(&d, 10, &res, x, &err), TG_OK);
+        assert_int_equal(res.outcome, inf ? TG_LP_INFEASIBLE : TG_LP_OPTIMAL);
+        if (!inf) {
+            assert_true(fabs(res.objective - 2.8) < 1e-9);
+            assert_true(fabs(x[0] - 1.6) < 1e-9 && fabs(x[1] - 1.2) < 1e-9);
+        }
+        tg_lp_data_free(&d);
+        tg_lp_free(lp);
+    }
+}
+
 static void test_lp_iteration_limit(void **state)
 {
     (void)state;
@@ -149,6 +214,7 @@ static void test_lp_numerical_trouble(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_lp_three_solvers_agree),
         cmocka_unit_test(test_lp_iteration_limit),
         cmocka_unit_test(test_lp_time_limit),
         cmocka_unit_test(test_stability_limit_is_a_status),
