@@ -57,6 +57,8 @@ tg_status tg_lp_new(tg_lp **out, int n_rows, int n_cols, int maximise, tg_error 
 void tg_lp_free(tg_lp *lp);
 
 int tg_lp_rows(const tg_lp *lp);
+/* 1 after a GLPK internal error: the object can only be freed (and rebuilt by its owner). */
+int tg_lp_is_dead(const tg_lp *lp);
 int tg_lp_cols(const tg_lp *lp);
 
 /* Append rows / columns (bounds free, coefficients zero); returns the first new index

@@ -116,6 +116,11 @@ void tg_lp_free(tg_lp *lp)
     free(lp);
 }
 
+int tg_lp_is_dead(const tg_lp *lp)
+{
+    return lp->dead;
+}
+
 int tg_lp_rows(const tg_lp *lp)
 {
     return lp->rows;

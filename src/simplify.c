@@ -205,6 +205,20 @@ static int stop(const tg_simplify_options *o)
     return o->interrupt && *o->interrupt;
 }
 
+/* The final verification of simplify.h on s without the REMOVED cables: the pair test on
+ * a fresh LP for TG_SIMPLIFY_VERIFY_OBJECTIVES objectives, all rigid. */
+static tg_status verify(const tg_structure *s, const char *state, uint64_t *seed, double time_limit,
+                        int *good, double *value, tg_simplify_result *r, tg_structure *tmp,
+                        tg_error *err)
+{
+    tg_structure_free(tmp);
+    tg_status st = build_shape(s, state, tmp, err);
+    *good = 1;
+    for (int q = 0; !st && *good && q < TG_SIMPLIFY_VERIFY_OBJECTIVES; q++)
+        st = fresh_rigid(tmp, seed, time_limit, good, value, r, err);
+    return st;
+}
+
 tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                       tg_simplify_result *r, tg_error *err)
 {
@@ -227,11 +241,13 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
     int *deg = calloc((size_t)n + 1, sizeof(int));
     double *len = malloc(sizeof(double) * ((size_t)nc + 1));
     int *batch = malloc(sizeof(int) * ((size_t)nc + 1));
+    int *order = malloc(sizeof(int) * ((size_t)nc + 1)); /* cables in the order removed */
+    int nrem = 0;
     c.g = malloc(sizeof(double) * (size_t)c.n3);
     tg_stability chk = {0};
     tg_structure tmp = {0};
     tg_status st = TG_OK;
-    if (!state || !ptested || !ncab || !deg || !len || !batch || !c.g) {
+    if (!state || !ptested || !ncab || !deg || !len || !batch || !order || !c.g) {
         st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
         goto done;
     }
@@ -319,8 +335,10 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             if (st) goto done;
             r->tests++;
             if (ok) {
-                for (int q = 0; q < nb; q++)
+                for (int q = 0; q < nb; q++) {
                     state[batch[q]] = REMOVED;
+                    order[nrem++] = batch[q];
+                }
                 untested -= nb;
                 if (!o.no_batch && k < nc) k *= 4;
             } else {
@@ -355,16 +373,37 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         r->lp_seconds += tg_flex_lp_seconds(c.f);
         tg_flex_lp_free(c.f);
         c.f = NULL;
-        /* Re-test the result with a fresh LP and objective. */
-        if ((st = build_shape(s, state, &tmp, err))) goto done;
-        int ok = 0;
-        if ((st = fresh_rigid(&tmp, &c.seed, c.time_limit, &ok, &value, r, err))) goto done;
-        if (!ok) {
-            st = tg_error_set(err, TG_ERR_SOLVER,
-                              "simplify: the simplified structure failed the final re-test (LP "
-                              "value %.3g): the warm-started LP and a fresh one disagree",
-                              value);
-            goto done;
+        /* Verify (simplify.h); undo the removals after the longest prefix that passes. */
+        int good = 0;
+        if ((st = verify(s, state, &c.seed, c.time_limit, &good, &value, r, &tmp, err))) goto done;
+        if (!good) {
+            for (int q = 0; q < nrem; q++)
+                state[order[q]] = UNTESTED;
+            if ((st = verify(s, state, &c.seed, c.time_limit, &good, &value, r, &tmp, err)))
+                goto done;
+            if (!good) {
+                st = tg_error_set(err, TG_ERR_SOLVER,
+                                  "simplify: the input itself fails the final verification (the "
+                                  "first-order LP and Roth-Whiteley disagree, LP value %.3g): "
+                                  "it is too close to flexible to simplify reliably",
+                                  value);
+                goto done;
+            }
+            int lo = 0, hi = nrem; /* prefix lo passes, prefix hi fails */
+            while (hi - lo > 1) {
+                int mid = lo + (hi - lo) / 2;
+                for (int q = 0; q < nrem; q++)
+                    state[order[q]] = q < mid ? REMOVED : UNTESTED;
+                if ((st = verify(s, state, &c.seed, c.time_limit, &good, &value, r, &tmp, err)))
+                    goto done;
+                if (good)
+                    lo = mid;
+                else
+                    hi = mid;
+            }
+            for (int q = 0; q < nrem; q++)
+                state[order[q]] = q < lo ? REMOVED : INDISPENSABLE;
+            r->restored = nrem - lo;
         }
     } else {
         for (int j = 0; j < nc; j++)
@@ -445,6 +484,7 @@ done:
     free(deg);
     free(len);
     free(batch);
+    free(order);
     free(c.g);
     r->seconds = tg_now() - t0;
     if (st) tg_simplify_result_free(r);
@@ -473,6 +513,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "loose_solves", r->loose_solves);
     cJSON_AddNumberToObject(j, "plain_fallbacks", r->plain_fallbacks);
     cJSON_AddNumberToObject(j, "check_failures", r->check_failures);
+    cJSON_AddNumberToObject(j, "restored", r->restored);
     cJSON_AddNumberToObject(j, "seconds", r->seconds);
     cJSON_AddNumberToObject(j, "lp_seconds", r->lp_seconds);
     char *t = tg_json_print(j);

@@ -26,7 +26,16 @@
  *  - One LP object for the whole run: every solve starts from the previous basis. Each
  *    solve has a time limit (lp_time_limit, default 5 s); one that reaches it is solved
  *    again cold without a limit (cold_fallbacks counts them).
- *  The result is re-tested with a fresh objective at the end.
+ *  The result is verified at the end by the pair test on a fresh LP for
+ *  TG_SIMPLIFY_VERIFY_OBJECTIVES random objectives: all must say rigid. The removals are
+ *  decided by a threshold (TG_TOL_FLEX) on one objective each, and on nearly flexible
+ *  shapes (measured: a 56-seed arch, where the removals left a flex of LP value 1.6e-4
+ *  that the run's own objectives had scored below 1e-5) one is not enough. (Requiring
+ *  Roth-Whiteley as well was tried: its strictly-proper-stress margin fell below
+ *  TG_TOL_STRESS_MARGIN after 3 of 340 removals there, so it undid nearly all.) When the
+ *  verification fails, the longest prefix of the removals (in the order they were made)
+ *  that passes it is found by bisection and the later removals are undone (restored
+ *  counts them); the input itself must pass, else the run fails with TG_ERR_SOLVER.
  * Criterion "prestress": the rigid pass first, then every remaining cable (same order) is
  * tried once more by the full tg_stability_check of the structure without it, and removed
  * when the check still certifies it: first-order rigid, or prestress stable, i.e. some
@@ -67,6 +76,9 @@ typedef struct tg_simplify_options {
     void *progress_ctx;
 } tg_simplify_options;
 
+/* Objectives of the final verification (each a max/min pair on a fresh LP). */
+#define TG_SIMPLIFY_VERIFY_OBJECTIVES 4
+
 typedef struct tg_simplify_result {
     tg_structure shape;
     int cables_before, cables_after;
@@ -78,6 +90,7 @@ typedef struct tg_simplify_result {
     int loose_solves;    /* decided at TG_TOL_LP_FEAS_RETRY (tg_tol.h) */
     int plain_fallbacks; /* fast tests GLPK could not solve, decided by the plain test */
     int check_failures;  /* prestress pass: checks that failed (the cable was kept) */
+    int restored;        /* removals undone because the final verification refuted them */
     double lp_seconds, seconds;
 } tg_simplify_result;
 

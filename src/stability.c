@@ -166,6 +166,38 @@ static tg_status flex_fill_rows(tg_flex_lp *f, tg_error *err)
     return TG_OK;
 }
 
+/* (Re)build f->lp from f->g and f->active: the box, Eq. 5 per member (a switched-off member
+ * free), Eq. 4. Also how the LP recovers after a GLPK internal error killed its problem
+ * object (seen: an assertion in GLPK's primal ratio test, spxprim.c "teta_lim >= 0.0", on a
+ * 56-seed arch). */
+static tg_status flex_build_lp(tg_flex_lp *f, tg_error *err)
+{
+    tg_lp_free(f->lp);
+    f->lp = NULL;
+    int n = f->g.n, m = f->g.m;
+    tg_status st = tg_lp_new(&f->lp, m + 6, 3 * n, 1, err);
+    if (st) return st;
+    for (int j = 0; j < 3 * n; j++)
+        if ((st = tg_lp_set_col_bounds(f->lp, j, TG_LP_BOTH, -1.0, 1.0, err))) return st;
+    for (int k = 0; k < m; k++) {
+        int strut = k < f->g.n_struts;
+        tg_lp_bound b = !f->active[k] ? TG_LP_FREE : strut ? TG_LP_LOWER : TG_LP_UPPER;
+        if ((st = tg_lp_set_row_bounds(f->lp, k, b, 0.0, 0.0, err))) return st;
+    }
+    for (int r = 0; r < 6; r++)
+        if ((st = tg_lp_set_row_bounds(f->lp, m + r, TG_LP_FIXED, 0.0, 0.0, err))) return st;
+    /* Eq. 4, translation part: these rows never change. */
+    for (int c = 0; c < 3; c++) {
+        for (int i = 0; i < n; i++) {
+            f->cols[i] = 3 * i + c;
+            f->vals[i] = 1.0;
+        }
+        if ((st = tg_lp_set_row(f->lp, m + c, n, f->cols, f->vals, err))) return st;
+    }
+    f->cold = 1;
+    return flex_fill_rows(f, err);
+}
+
 tg_status tg_flex_lp_new(tg_flex_lp **out, const tg_structure *s, tg_error *err)
 {
     *out = NULL;
@@ -186,30 +218,12 @@ tg_status tg_flex_lp_new(tg_flex_lp **out, const tg_structure *s, tg_error *err)
         return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     }
     memset(f->active, 1, (size_t)m + 1);
-    if ((st = tg_lp_new(&f->lp, m + 6, 3 * n, 1, err))) goto fail;
-    for (int j = 0; j < 3 * n; j++)
-        if ((st = tg_lp_set_col_bounds(f->lp, j, TG_LP_BOTH, -1.0, 1.0, err))) goto fail;
-    for (int k = 0; k < m; k++) {
-        int strut = k < f->g.n_struts;
-        if ((st = tg_lp_set_row_bounds(f->lp, k, strut ? TG_LP_LOWER : TG_LP_UPPER, 0.0, 0.0, err)))
-            goto fail;
+    if ((st = flex_build_lp(f, err))) {
+        tg_flex_lp_free(f);
+        return st;
     }
-    for (int r = 0; r < 6; r++)
-        if ((st = tg_lp_set_row_bounds(f->lp, m + r, TG_LP_FIXED, 0.0, 0.0, err))) goto fail;
-    /* Eq. 4, translation part: these rows never change. */
-    for (int c = 0; c < 3; c++) {
-        for (int i = 0; i < n; i++) {
-            f->cols[i] = 3 * i + c;
-            f->vals[i] = 1.0;
-        }
-        if ((st = tg_lp_set_row(f->lp, m + c, n, f->cols, f->vals, err))) goto fail;
-    }
-    if ((st = flex_fill_rows(f, err))) goto fail;
     *out = f;
     return TG_OK;
-fail:
-    tg_flex_lp_free(f);
-    return st;
 }
 
 void tg_flex_lp_free(tg_flex_lp *f)
@@ -230,7 +244,7 @@ tg_status tg_flex_lp_set_positions(tg_flex_lp *f, const double *positions, tg_er
     if (st) return st;
     geom_free(&f->g);
     f->g = ng;
-    return flex_fill_rows(f, err);
+    return tg_lp_is_dead(f->lp) ? flex_build_lp(f, err) : flex_fill_rows(f, err);
 }
 
 tg_status tg_flex_lp_set_member_active(tg_flex_lp *f, int member, int active, tg_error *err)
@@ -238,6 +252,7 @@ tg_status tg_flex_lp_set_member_active(tg_flex_lp *f, int member, int active, tg
     if (member < 0 || member >= f->g.m)
         return tg_error_set(err, TG_ERR_INTERNAL, "member %d out of range", member);
     f->active[member] = (char)(active != 0);
+    if (tg_lp_is_dead(f->lp)) return flex_build_lp(f, err);
     int strut = member < f->g.n_struts;
     /* Freeing the row (instead of deleting it) keeps the simplex basis valid. */
     tg_lp_bound b = !active ? TG_LP_FREE : strut ? TG_LP_LOWER : TG_LP_UPPER;
@@ -290,11 +305,12 @@ void tg_flex_lp_set_feas_tol(tg_flex_lp *f, double tol)
  * basis is reset afterwards (the next GLPK solve is a cold dual one): installing Clp's
  * optimal basis in GLPK was tried, and simplification then accepted a removal that a fresh
  * LP refuted. TG_ERR_SOLVER when Clp has no optimum either. */
-static tg_status clp_maximise(tg_flex_lp *f, double time_limit, double *value, double *d,
-                              tg_error *err)
+static tg_status clp_maximise(tg_flex_lp *f, const double *g, double time_limit, double *value,
+                              double *d, tg_error *err)
 {
     tg_lp_data data;
-    tg_status st = tg_lp_export(f->lp, &data, err);
+    tg_status st = tg_lp_set_obj_all(f->lp, g, err);
+    if (!st) st = tg_lp_export(f->lp, &data, err);
     if (st) return st == TG_ERR_NOMEM ? st : TG_ERR_SOLVER;
     int n = data.cols;
     double *x = malloc(sizeof(double) * (size_t)(n ? n : 1));
@@ -324,19 +340,28 @@ done:
     return st;
 }
 
+/* A GLPK internal error leaves the problem object dead: build it again. */
+static tg_status revive(tg_flex_lp *f, tg_error *err)
+{
+    return tg_lp_is_dead(f->lp) ? flex_build_lp(f, err) : TG_OK;
+}
+
 tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_limit,
                                     double *value, double *d, int *cold, int *loose, tg_error *err)
 {
     tg_status st = tg_flex_lp_maximise(f, g, time_limit, value, d, err);
     if (st != TG_ERR_LIMIT && st != TG_ERR_SOLVER) return st;
     if (cold) (*cold)++;
-    /* A second solver first: Clp, cold (milliseconds where a cold GLPK solve of the same
-     * degenerate LP stalled for minutes). */
-    if ((st = clp_maximise(f, time_limit, value, d, err)) != TG_ERR_SOLVER) return st;
+    /* A second solver first: Clp, cold (a tenth of a second where a cold GLPK solve of the
+     * same degenerate LP stalled for minutes). */
+    if ((st = revive(f, err))) return st;
+    if ((st = clp_maximise(f, g, time_limit, value, d, err)) != TG_ERR_SOLVER) return st;
+    if ((st = revive(f, err))) return st;
     tg_flex_lp_reset_basis(f);
     st = tg_flex_lp_maximise(f, g, 0.0, value, d, err);
     if (st != TG_ERR_SOLVER) return st;
     if (loose) (*loose)++;
+    if ((st = revive(f, err))) return st;
     double keep = f->feas_tol;
     tg_flex_lp_reset_basis(f);
     f->feas_tol = TG_TOL_LP_FEAS_RETRY;
@@ -345,7 +370,7 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
     if (st != TG_ERR_SOLVER) return st;
     /* Every floating-point try contradicted d = 0 being feasible (seen on the degenerate
      * LPs of 56- and 84-seed arches): GLPK's rational simplex settles it exactly. */
-    if (loose) (*loose)++;
+    if ((st = revive(f, err))) return st;
     f->exact = 1;
     st = tg_flex_lp_maximise(f, g, 0.0, value, d, err);
     f->exact = 0;

@@ -57,8 +57,7 @@ int cmd_simplify(int argc, char **argv)
             if (r < 0) return EXIT_BAD;
             continue;
         }
-        if (cli_positional("simplify", argv[i], &in))
-            return EXIT_BAD;
+        if (cli_positional("simplify", argv[i], &in)) return EXIT_BAD;
     }
     if (!in || !out) {
         cli_error("simplify: %s",
@@ -121,6 +120,10 @@ int cmd_simplify(int argc, char **argv)
                r.indispensable_degree);
         if (o.criterion == TG_SIMPLIFY_PRESTRESS)
             printf("  removed by the prestress pass: %d\n", r.prestress_removed);
+        if (r.restored)
+            printf("  restored: %d removal(s) undone, refuted by the final verification "
+                   "(first-order LP and Roth-Whiteley)\n",
+                   r.restored);
         printf("  %d tests (%d single-cable, %d batches, %d batches rejected), %d LP solves "
                "(%.3fs, %d cold fallbacks, %d fast tests decided by the plain one), %.3fs in all\n",
                r.tests, r.single_tests, r.batch_tests, r.batch_failures, r.lp_solves, r.lp_seconds,
