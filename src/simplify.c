@@ -124,8 +124,9 @@ tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_tes
 }
 
 /* Sec. 5.2 on a fresh LP with the fallbacks of solve() (tg_stability_check has none). */
-static tg_status fresh_rigid(const tg_structure *s, uint64_t *seed, double time_limit, int *rigid,
-                             double *value, tg_simplify_result *r, tg_error *err)
+static tg_status fresh_rigid(const tg_structure *s, tg_interrupt_flag *intr, uint64_t *seed,
+                             double time_limit, int *rigid, double *value, tg_simplify_result *r,
+                             tg_error *err)
 {
     ctx c = {0};
     c.s = s;
@@ -135,7 +136,11 @@ static tg_status fresh_rigid(const tg_structure *s, uint64_t *seed, double time_
     c.g = malloc(sizeof(double) * (size_t)c.n3);
     if (!c.g) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     tg_status st = tg_flex_lp_new(&c.f, s, err);
-    if (!st) st = pair_test(&c, rigid, value, err);
+    if (!st) {
+        /* polled by every solve: without it a stalled fallback ignored SIGTERM */
+        tg_flex_lp_set_interrupt(c.f, intr);
+        st = pair_test(&c, rigid, value, err);
+    }
     if (c.f) {
         r->lp_solves += tg_flex_lp_solves(c.f);
         r->lp_seconds += tg_flex_lp_seconds(c.f);
@@ -207,15 +212,15 @@ static int stop(const tg_simplify_options *o)
 
 /* The final verification of simplify.h on s without the REMOVED cables: the pair test on
  * a fresh LP for TG_SIMPLIFY_VERIFY_OBJECTIVES objectives, all rigid. */
-static tg_status verify(const tg_structure *s, const char *state, uint64_t *seed, double time_limit,
-                        int *good, double *value, tg_simplify_result *r, tg_structure *tmp,
-                        tg_error *err)
+static tg_status verify(const tg_structure *s, const char *state, tg_interrupt_flag *intr,
+                        uint64_t *seed, double time_limit, int *good, double *value,
+                        tg_simplify_result *r, tg_structure *tmp, tg_error *err)
 {
     tg_structure_free(tmp);
     tg_status st = build_shape(s, state, tmp, err);
     *good = 1;
     for (int q = 0; !st && *good && q < TG_SIMPLIFY_VERIFY_OBJECTIVES; q++)
-        st = fresh_rigid(tmp, seed, time_limit, good, value, r, err);
+        st = fresh_rigid(tmp, intr, seed, time_limit, good, value, r, err);
     return st;
 }
 
@@ -273,7 +278,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
     so.interrupt = o.interrupt;
     int input_rigid = 0;
     double value = 0;
-    if ((st = fresh_rigid(s, &c.seed, c.time_limit, &input_rigid, &value, r, err))) goto done;
+    if ((st = fresh_rigid(s, o.interrupt, &c.seed, c.time_limit, &input_rigid, &value, r, err)))
+        goto done;
     if (!input_rigid && o.criterion == TG_SIMPLIFY_PRESTRESS) {
         so.seed = c.seed;
         if ((st = tg_stability_check(s, &so, &chk, err))) goto done;
@@ -375,11 +381,14 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         c.f = NULL;
         /* Verify (simplify.h); undo the removals after the longest prefix that passes. */
         int good = 0;
-        if ((st = verify(s, state, &c.seed, c.time_limit, &good, &value, r, &tmp, err))) goto done;
+        if ((st =
+                 verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, r, &tmp, err)))
+            goto done;
         if (!good) {
             for (int q = 0; q < nrem; q++)
                 state[order[q]] = UNTESTED;
-            if ((st = verify(s, state, &c.seed, c.time_limit, &good, &value, r, &tmp, err)))
+            if ((st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, r, &tmp,
+                             err)))
                 goto done;
             if (!good) {
                 st = tg_error_set(err, TG_ERR_SOLVER,
@@ -394,7 +403,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 int mid = lo + (hi - lo) / 2;
                 for (int q = 0; q < nrem; q++)
                     state[order[q]] = q < mid ? REMOVED : UNTESTED;
-                if ((st = verify(s, state, &c.seed, c.time_limit, &good, &value, r, &tmp, err)))
+                if ((st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, r,
+                                 &tmp, err)))
                     goto done;
                 if (good)
                     lo = mid;

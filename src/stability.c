@@ -358,21 +358,21 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
     if ((st = clp_maximise(f, g, time_limit, value, d, err)) != TG_ERR_SOLVER) return st;
     if ((st = revive(f, err))) return st;
     tg_flex_lp_reset_basis(f);
-    st = tg_flex_lp_maximise(f, g, 0.0, value, d, err);
-    if (st != TG_ERR_SOLVER) return st;
+    st = tg_flex_lp_maximise(f, g, TG_FLEX_FALLBACK_SECONDS, value, d, err);
+    if (st != TG_ERR_SOLVER && st != TG_ERR_LIMIT) return st;
     if (loose) (*loose)++;
     if ((st = revive(f, err))) return st;
     double keep = f->feas_tol;
     tg_flex_lp_reset_basis(f);
     f->feas_tol = TG_TOL_LP_FEAS_RETRY;
-    st = tg_flex_lp_maximise(f, g, 0.0, value, d, err);
+    st = tg_flex_lp_maximise(f, g, TG_FLEX_FALLBACK_SECONDS, value, d, err);
     f->feas_tol = keep;
-    if (st != TG_ERR_SOLVER) return st;
+    if (st != TG_ERR_SOLVER && st != TG_ERR_LIMIT) return st;
     /* Every floating-point try contradicted d = 0 being feasible (seen on the degenerate
      * LPs of 56- and 84-seed arches): GLPK's rational simplex settles it exactly. */
     if ((st = revive(f, err))) return st;
     f->exact = 1;
-    st = tg_flex_lp_maximise(f, g, 0.0, value, d, err);
+    st = tg_flex_lp_maximise(f, g, TG_FLEX_FALLBACK_SECONDS, value, d, err);
     f->exact = 0;
     return st;
 }
