@@ -27,6 +27,19 @@ for ex in arch.obj:-5.1710254 torus.off:-3.8613975 hypercube.off:-5.3026172 sphe
         fail "regression $f objective" "got $got, expected $want"
 done
 
+# the bench's 30-seed arch: with the parity rows and the LP separation the ILP still
+# reaches the optimum the plain round loop of the first version found (-4.4291841, 8
+# rounds, 7 s then); a wrong cut would lose it. Separation rounds ran.
+python3 tools/gen_examples.py bench "$W" arch30 >/dev/null 2>&1
+check "connect bench arch30" 0 "$TG" connect "$W/arch30.off" -o "$W/a30.json" -q
+got=$(sed -n 's/.*"ilp_objective":[[:space:]]*\([-0-9.e]*\).*/\1/p' "$W/a30.json")
+[ "$(printf '%.7f' "$got")" = "-4.4291841" ] && pass "bench arch30 optimum" ||
+    fail "bench arch30 optimum" "got $got, expected -4.4291841"
+expect_in "bench arch30 optimal" "$W/a30.json" '"ilp_status":[[:space:]]*"optimal"'
+lr=$(sed -n 's/.*"lp_separation_rounds":[[:space:]]*\([0-9]*\).*/\1/p' "$W/a30.json")
+[ "${lr:-0}" -gt 0 ] && pass "bench arch30 LP separation" ||
+    fail "bench arch30 LP separation" "lp_separation_rounds ${lr:-missing}"
+
 # --json summary on stdout, progress on stderr (silenced by -q)
 check "connect --json" 0 "$TG" connect examples/torus.off -o "$W/t.json" --json --ilp-solver cbc
 expect_in "json has ilp_status" "$W/out" '"ilp_status"'
