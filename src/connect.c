@@ -1106,6 +1106,32 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
     return st;
 }
 
+/* Right-hand side of a plane's row by the parity rule of model_add_plane: 2 when each side
+ * holds an even number of seeds and none lies on the plane, else 1. */
+static int plane_rhs(const double *proj, int n, double off)
+{
+    int above = 0, on = 0;
+    for (int i = 0; i < n; i++) {
+        above += proj[i] > off;
+        on += proj[i] == off;
+    }
+    return on == 0 && above % 2 == 0 ? 2 : 1;
+}
+
+/* Append pl to c->planes; -1 when out of memory. */
+static int push_plane(ctx *c, const plane *pl)
+{
+    if (c->nplanes == c->capplanes) {
+        int nc = c->capplanes ? 2 * c->capplanes : 64;
+        plane *np = realloc(c->planes, sizeof *np * (size_t)nc);
+        if (!np) return -1;
+        c->planes = np;
+        c->capplanes = nc;
+    }
+    c->planes[c->nplanes++] = *pl;
+    return 0;
+}
+
 /* Add the row of plane pl: the classes with an edge crossing it, >= 1. *empty = 1 when no
  * admissible class crosses it (the row would be infeasible; it is still added).
  * Parity makes it stronger: every seed is in exactly one strut (Eq. 2), so when an even
@@ -1116,13 +1142,9 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
  * such planes; measured on arch30/56: fewer branch-and-bound nodes per round). */
 static tg_status model_add_plane(ctx *c, model *m, const plane *pl, double *proj, int *empty)
 {
-    int above = 0, on = 0;
-    for (int i = 0; i < c->n; i++) {
+    for (int i = 0; i < c->n; i++)
         proj[i] = pl->n[0] * c->p[3 * i] + pl->n[1] * c->p[3 * i + 1] + pl->n[2] * c->p[3 * i + 2];
-        above += proj[i] > pl->off;
-        on += proj[i] == pl->off;
-    }
-    int even = on == 0 && above % 2 == 0;
+    int even = plane_rhs(proj, c->n, pl->off) == 2;
     int *cols = malloc(sizeof(int) * (size_t)(c->E ? c->E : 1));
     double *vals = malloc(sizeof(double) * (size_t)(c->E ? c->E : 1));
     int *at = malloc(sizeof(int) * (size_t)(m->ncls ? m->ncls : 1));
@@ -1431,14 +1453,7 @@ static int separate(ctx *c, const unsigned char *strut, int want, double *proj)
         if (hit) continue;
         violated++;
         if (want-- <= 0) continue;
-        if (c->nplanes == c->capplanes) {
-            int nc = c->capplanes ? 2 * c->capplanes : 64;
-            plane *np = realloc(c->planes, sizeof *np * (size_t)nc);
-            if (!np) return -1;
-            c->planes = np;
-            c->capplanes = nc;
-        }
-        c->planes[c->nplanes++] = pl;
+        if (push_plane(c, &pl)) return -1;
     }
     return violated;
 }
@@ -1568,29 +1583,17 @@ static tg_status lp_separate(ctx *c, model *m, double *proj, double deadline, in
             plane pl;
             if (!random_plane(&c->rng, c->p, c->n, pl.n, &pl.off, proj)) continue;
             k++;
-            int above = 0, on = 0;
-            for (int i = 0; i < c->n; i++) {
-                above += proj[i] > pl.off;
-                on += proj[i] == pl.off;
-            }
-            double rhs = on == 0 && above % 2 == 0 ? 2 : 1, sum = 0;
+            double rhs = plane_rhs(proj, c->n, pl.off), sum = 0;
             for (int e = 0; e < c->E && sum < rhs; e++)
                 if (xe[e] > 0 && crosses(proj, pl.off, c->ea[e], c->eb[e])) sum += xe[e];
             if (sum < rhs - TG_TOL_LP_CUT) cp[ncand++] = (cand_plane){pl, rhs - sum};
         }
         qsort(cp, (size_t)ncand, sizeof *cp, cmp_cand);
         for (int q = 0; q < ncand && q < want && !st; q++) {
-            if (c->nplanes == c->capplanes) {
-                int ncap = c->capplanes ? 2 * c->capplanes : 64;
-                plane *np = realloc(c->planes, sizeof *np * (size_t)ncap);
-                if (!np) {
-                    st = nomem(c);
-                    break;
-                }
-                c->planes = np;
-                c->capplanes = ncap;
+            if (push_plane(c, &cp[q].pl)) {
+                st = nomem(c);
+                break;
             }
-            c->planes[c->nplanes++] = cp[q].pl;
             int empty = 0;
             st = model_add_plane(c, m, &cp[q].pl, proj, &empty);
             added++;
