@@ -522,6 +522,18 @@ done:
 /* Strict-properness LP: maximise t, R^T w = 0, cables w - t >= 0, struts -w - t >= 0,
  * sum |w| = m (signs fixed by bounds), 0 <= t. Forces w live on the unit-direction rows.
  * outcome INFEASIBLE: no non-zero proper stress. `use` restricts members (NULL = all). */
+/* Column k of the 3n equilibrium rows R^T w = 0 (triplets appended at nz; returns the new
+ * count): a force w_k along e_k pulls node a towards b for a cable (w > 0). Shared by the
+ * self-stress and tension LPs. */
+static int equilibrium_column(const geom *g, int k, int nz, int *ri, int *ci, double *v)
+{
+    for (int c = 0; c < 3; c++) {
+        ri[nz] = 3 * g->mem[k].a + c, ci[nz] = k, v[nz++] = -g->e[3 * k + c];
+        ri[nz] = 3 * g->mem[k].b + c, ci[nz] = k, v[nz++] = g->e[3 * k + c];
+    }
+    return nz;
+}
+
 static tg_status stress_lp(const geom *g, const double *obj, int maximise_t, double time_limit,
                            tg_interrupt_flag *intr, double *w, double *t, int *feasible,
                            tg_stability *r, tg_error *err)
@@ -541,11 +553,7 @@ static tg_status stress_lp(const geom *g, const double *obj, int maximise_t, dou
     int nz = 0;
     for (int k = 0; k < m; k++) {
         int strut = k < g->n_struts;
-        for (int c = 0; c < 3; c++) {
-            /* force w_k along e_k pulls node a towards b for a cable (w > 0) */
-            ri[nz] = 3 * g->mem[k].a + c, ci[nz] = k, v[nz++] = -g->e[3 * k + c];
-            ri[nz] = 3 * g->mem[k].b + c, ci[nz] = k, v[nz++] = g->e[3 * k + c];
-        }
+        nz = equilibrium_column(g, k, nz, ri, ci, v);
         ri[nz] = 3 * n + k, ci[nz] = k, v[nz++] = strut ? -1.0 : 1.0;
         ri[nz] = 3 * n + k, ci[nz] = m, v[nz++] = -1.0;
         ri[nz] = 3 * n + m, ci[nz] = k, v[nz++] = strut ? -1.0 : 1.0;
@@ -613,10 +621,7 @@ static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag 
     int nz = 0, row = 3 * n;
     for (int k = 0; k < m; k++) {
         int strut = k < g->n_struts;
-        for (int c = 0; c < 3; c++) {
-            ri[nz] = 3 * g->mem[k].a + c, ci[nz] = k, v[nz++] = -g->e[3 * k + c];
-            ri[nz] = 3 * g->mem[k].b + c, ci[nz] = k, v[nz++] = g->e[3 * k + c];
-        }
+        nz = equilibrium_column(g, k, nz, ri, ci, v);
         if (strut) {
             if ((st = tg_lp_set_col_bounds(lp, k, TG_LP_UPPER, 0.0, 0.0, err))) goto done;
         } else {
