@@ -78,14 +78,7 @@ int cmd_connect(int argc, char **argv)
     o.progress_ctx = &pc;
     tg_error err = {0};
     tg_connect_result r;
-    tg_status st = tg_connect(&m, &o, &r, &err);
-    if (st) {
-        if (st == TG_ERR_INVALID) /* name the input: the library knows only its points */
-            tg_error_prefix(&err, "%s", in);
-        tg_mesh_free(&m);
-        tg_mesh_free(&col);
-        return cli_fail(&err);
-    }
+    if (tg_connect(&m, &o, &r, &err)) return cli_connect_fail(in, &err, &m, &col);
     if (r.notes[0]) cli_warn("%s", r.notes);
     if (!r.feasible) {
         cli_error("connect: %s: no admissible strut assignment: %s", in, r.why);

@@ -154,14 +154,7 @@ int cmd_design(int argc, char **argv)
 
     tg_error err = {0};
     tg_design_result r;
-    tg_status st = tg_design(&m, &o, &r, &err);
-    if (st) {
-        if (st == TG_ERR_INVALID) /* name the input: the library knows only its points */
-            tg_error_prefix(&err, "%s", in);
-        tg_mesh_free(&m);
-        tg_mesh_free(&col);
-        return cli_fail(&err);
-    }
+    if (tg_design(&m, &o, &r, &err)) return cli_connect_fail(in, &err, &m, &col);
     if (r.connect.notes[0]) cli_warn("%s", r.connect.notes);
     rc = 0;
     if (!r.stable) {

@@ -74,6 +74,14 @@ int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
     return 0;
 }
 
+int cli_connect_fail(const char *in, tg_error *err, tg_mesh *m, tg_mesh *col)
+{
+    if (err->status == TG_ERR_INVALID) tg_error_prefix(err, "%s", in);
+    tg_mesh_free(m);
+    tg_mesh_free(col);
+    return cli_fail(err);
+}
+
 int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_mesh *m,
                       tg_mesh *col, tg_mesh_report *rep, int *decimated_from, tg_connect_options *o)
 {

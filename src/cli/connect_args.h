@@ -25,6 +25,10 @@ int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a);
 int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_mesh *m,
                       tg_mesh *col, tg_mesh_report *rep, int *decimated_from,
                       tg_connect_options *o);
+/* A library call on the meshes of cli_connect_setup failed: name the input when the input
+ * is the problem (the library knows only its points), free m and col, print, and return
+ * the exit code. */
+int cli_connect_fail(const char *in, tg_error *err, tg_mesh *m, tg_mesh *col);
 /* meta.connect: everything that determines the result and its figures (no timings). */
 cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh_report *rep,
                         int decimated_from, const tg_connect_options *o,
