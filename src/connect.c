@@ -1608,11 +1608,12 @@ out:
     return st;
 }
 
-static tg_status solve_model(ctx *c, model *m, double limit, const double *inc, tg_ilp_result *r,
-                             double *x)
+static tg_status solve_model(ctx *c, model *m, double limit, int nodes, const double *inc,
+                             tg_ilp_result *r, double *x)
 {
     tg_ilp_params par = {0};
     par.time_limit = limit;
+    par.node_limit = nodes;
     par.incumbent = inc;
     par.interrupt = c->o->interrupt;
     return tg_ilp_solve(&m->ilp, c->o->solver, &par, r, x, c->err);
@@ -1657,7 +1658,7 @@ static tg_status diagnose(ctx *c, double *proj)
         double *x = xcalloc((size_t)m.ncls, sizeof(double));
         tg_ilp_result r;
         if (!st && !x) st = nomem(c);
-        if (!st) st = solve_model(c, &m, budget, NULL, &r, x);
+        if (!st) st = solve_model(c, &m, budget, 0, NULL, &r, x);
         free(x);
         model_free(&m);
         if (st) return st;
@@ -1750,12 +1751,22 @@ static tg_status strut_ilp(ctx *c)
             res->wall_guard_hit = 1;
             break;
         }
+        int nodes_left = c->o->node_limit > 0 ? c->o->node_limit - res->nodes : 0;
+        if (c->o->node_limit > 0 && nodes_left <= 0) {
+            res->node_limit_hit = 1;
+            break;
+        }
         tg_ilp_result r;
         res->rounds++;
-        st = solve_model(c, &m, left, start, &r, x);
+        st = solve_model(c, &m, left, nodes_left, start, &r, x);
         if (st) goto out;
-        progress(c, "ilp", "round %d: %s, objective %.6g, gap %.3g, %.2f s, %d planes", res->rounds,
-                 tg_ilp_outcome_name(r.outcome), r.objective, r.gap, r.seconds, c->nplanes);
+        res->nodes += r.nodes;
+        if (c->o->node_limit > 0 && res->nodes >= c->o->node_limit && r.outcome != TG_ILP_OPTIMAL &&
+            r.outcome != TG_ILP_INFEASIBLE)
+            res->node_limit_hit = 1;
+        progress(c, "ilp", "round %d: %s, objective %.6g, gap %.3g, %.2f s, %d nodes, %d planes",
+                 res->rounds, tg_ilp_outcome_name(r.outcome), r.objective, r.gap, r.seconds,
+                 r.nodes, c->nplanes);
         if (r.outcome == TG_ILP_INFEASIBLE) {
             infeasible = 1;
             break;

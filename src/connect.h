@@ -76,6 +76,8 @@ typedef struct tg_connect_options {
     tg_odd_fix odd;
     tg_ilp_solver solver;
     double time_limit;    /* seconds for the whole ILP phase, default 30 */
+    int node_limit;       /* branch-and-bound nodes for the whole plane loop, 0 = none: the
+                             budget that stops at the same point on every machine */
     int plane_samples;    /* random planes per separation round, default 20000 */
     int planes_per_round; /* violated planes added per round, default 16 */
     int no_hull;          /* testing/diagnosis: drop constraint (2) */
@@ -117,6 +119,8 @@ typedef struct tg_connect_result {
     double objective, bound, gap;
     double seconds_graph, seconds_prune, seconds_ilp;
     int wall_guard_hit; /* the loop stopped on its own deadline */
+    int nodes;          /* branch-and-bound nodes used by the plane loop's solves */
+    int node_limit_hit; /* the loop stopped on node_limit */
     tg_structure structure;
 } tg_connect_result;
 

@@ -510,6 +510,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(p, "min_strut_distance", co->min_strut_distance);
     cJSON_AddStringToObject(p, "ilp_solver", tg_ilp_solver_name(co->solver));
     cJSON_AddNumberToObject(p, "ilp_time_limit", co->time_limit);
+    cJSON_AddNumberToObject(p, "ilp_node_limit", co->node_limit);
     cJSON_AddNumberToObject(p, "connect_seed", (double)co->seed);
     cJSON_AddNumberToObject(p, "tolerance",
                             o->formfind.tolerance > 0 ? o->formfind.tolerance : 0.2);

@@ -187,6 +187,7 @@ tg_status tg_ilp_solve_glpk(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_re
         mp.time_limit = par->time_limit;
         mp.mip_gap = par->mip_gap;
         mp.incumbent = par->incumbent;
+        mp.node_limit = par->node_limit;
         mp.interrupt = par->interrupt;
     }
     tg_mip_result mr;
@@ -200,6 +201,7 @@ tg_status tg_ilp_solve_glpk(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_re
     res->bound = mr.bound;
     res->gap = mr.has_solution ? mr.gap : NAN;
     res->seconds = mr.seconds;
+    res->nodes = mr.nodes;
     if (mr.outcome == TG_LP_OPTIMAL)
         res->outcome = TG_ILP_OPTIMAL;
     else if (mr.outcome == TG_LP_INFEASIBLE)

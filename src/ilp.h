@@ -46,6 +46,8 @@ typedef struct tg_ilp_params {
     double time_limit;       /* seconds given to the solver, 0 = none */
     double mip_gap;          /* relative gap to stop at, 0 = prove optimal */
     const double *incumbent; /* a feasible 0/1 point (n_cols) or NULL */
+    int node_limit;          /* branch-and-bound nodes, 0 = none (a limit that, unlike
+                                time, stops at the same point on every machine) */
     tg_interrupt_flag *interrupt;
 } tg_ilp_params;
 
@@ -54,6 +56,7 @@ typedef struct tg_ilp_result {
     int has_solution;
     double objective, bound, gap; /* gap = |bound - obj| / max(1, |obj|); NAN when unknown */
     double seconds;
+    int nodes; /* branch-and-bound nodes the solve used */
 } tg_ilp_result;
 
 /* Solve; on TG_OK with has_solution, x (n_cols, caller's) holds the 0/1 solution. */

@@ -75,6 +75,7 @@ tg_status tg_ilp_solve_cbc(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_res
     Cbc_setParameter(cm, "preprocess", "off");
     if (par && par->time_limit > 0) Cbc_setMaximumSeconds(cm, par->time_limit);
     if (par && par->mip_gap > 0) Cbc_setAllowableFractionGap(cm, par->mip_gap);
+    if (par && par->node_limit > 0) Cbc_setMaximumNodes(cm, par->node_limit);
     if (par && par->incumbent) Cbc_setMIPStartI(cm, n, idx, par->incumbent);
     double t0 = tg_now();
     int rc = Cbc_solve(cm);
@@ -86,6 +87,7 @@ tg_status tg_ilp_solve_cbc(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_res
         return tg_error_set(err, TG_ERR_SOLVER, "ILP (Cbc): abandoned (numerical difficulties)");
     }
     (void)rc;
+    res->nodes = Cbc_getNodeCount(cm);
     const double *best = Cbc_bestSolution(cm);
     res->has_solution = best != NULL;
     if (best) {

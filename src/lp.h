@@ -88,6 +88,11 @@ tg_status tg_lp_load_matrix(tg_lp *lp, int nnz, const int *rows, const int *cols
 tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, tg_error *err);
 /* Forget the basis: the next solve starts from the standard (slack) basis. */
 void tg_lp_reset_basis(tg_lp *lp);
+/* Copy the basis out (stat has rows + cols entries, opaque values) and install it again
+ * later, on the same problem or one with the same shape (bounds may have changed: a
+ * status that no longer fits a bound is mapped to one that does). */
+void tg_lp_get_basis(const tg_lp *lp, int *stat);
+void tg_lp_set_basis(tg_lp *lp, const int *stat);
 
 /* Primal values of the last solve (x has tg_lp_cols entries) and row activities. */
 void tg_lp_get_primal(const tg_lp *lp, double *x);
@@ -124,6 +129,8 @@ typedef struct tg_mip_params {
     double time_limit;       /* seconds, 0 = none */
     double mip_gap;          /* relative gap at which to stop, 0 = prove optimal */
     const double *incumbent; /* a feasible 0/1 start (tg_lp_cols entries) or NULL */
+    int node_limit;          /* branch-and-bound nodes, 0 = none: unlike the time limit, the
+                                same answer on every machine */
     tg_interrupt_flag *interrupt;
 } tg_mip_params;
 
@@ -134,6 +141,7 @@ typedef struct tg_mip_result {
     double bound; /* best bound on the optimum (for the gap) */
     double gap;   /* relative gap |bound - objective| / max(1, |objective|) */
     double seconds;
+    int nodes; /* branch-and-bound nodes created */
 } tg_mip_result;
 
 tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result *res,

@@ -25,6 +25,7 @@ struct tg_lp {
     double *val;     /* scratch values (cols + 1) */
     int scratch_cap; /* capacity of ind/val */
     double mip_bound, mip_gap;
+    int mip_nodes, mip_node_limit;
     const double *incumbent;
     tg_interrupt_flag *interrupt;
     int incumbent_given;
@@ -314,6 +315,43 @@ void tg_lp_reset_basis(tg_lp *lp)
     if (!lp->dead) glp_std_basis(lp->p);
 }
 
+void tg_lp_get_basis(const tg_lp *lp, int *stat)
+{
+    for (int i = 0; i < lp->rows; i++)
+        stat[i] = lp->dead ? GLP_BS : glp_get_row_stat(lp->p, i + 1);
+    for (int j = 0; j < lp->cols; j++)
+        stat[lp->rows + j] = lp->dead ? GLP_NL : glp_get_col_stat(lp->p, j + 1);
+}
+
+/* A non-basic status must match the variable's current bounds (GLPK checks it when it
+ * factorises): free -> NF, fixed -> NS, one-sided -> that side. */
+static int fit_status(int stat, int type)
+{
+    if (stat == GLP_BS) return GLP_BS;
+    switch (type) {
+    case GLP_FR:
+        return GLP_NF;
+    case GLP_LO:
+        return GLP_NL;
+    case GLP_UP:
+        return GLP_NU;
+    case GLP_FX:
+        return GLP_NS;
+    default: /* GLP_DB */
+        return stat == GLP_NU ? GLP_NU : GLP_NL;
+    }
+}
+
+void tg_lp_set_basis(tg_lp *lp, const int *stat)
+{
+    if (lp->dead) return;
+    for (int i = 0; i < lp->rows; i++)
+        glp_set_row_stat(lp->p, i + 1, fit_status(stat[i], glp_get_row_type(lp->p, i + 1)));
+    for (int j = 0; j < lp->cols; j++)
+        glp_set_col_stat(lp->p, j + 1,
+                         fit_status(stat[lp->rows + j], glp_get_col_type(lp->p, j + 1)));
+}
+
 void tg_lp_data_free(tg_lp_data *d)
 {
     free(d->start), free(d->index), free(d->value);
@@ -415,9 +453,19 @@ static tg_status guarded_simplex(tg_lp *lp, const glp_smcp *parm, int *ret, tg_e
  * quarter second: GLPK resumes from the basis it stopped at, so a slice costs one
  * refactorisation and nothing else. */
 static tg_status sliced_simplex(tg_lp *lp, glp_smcp *parm, const tg_lp_params *params, double t0,
-                                int *ret, tg_error *err)
+                                int it0, int *ret, tg_error *err)
 {
     for (;;) {
+        if (params->iteration_limit > 0) {
+            /* GLPK counts it_lim per call: the limit is on the whole solve, over its slices
+             * and restarts */
+            int left = params->iteration_limit - (glp_get_it_cnt(lp->p) - it0);
+            if (left <= 0) {
+                *ret = GLP_EITLIM;
+                return TG_OK;
+            }
+            parm->it_lim = left;
+        }
         if (params->interrupt) {
             double left = params->time_limit > 0 ? params->time_limit - (tg_now() - t0) : 1e9;
             if (left <= 0) {
@@ -453,7 +501,6 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
     parm.tol_dj = tol;
     if (params->time_limit > 0)
         parm.tm_lim = params->time_limit > 2e6 ? 2000000000 : (int)(params->time_limit * 1000.0);
-    if (params->iteration_limit > 0) parm.it_lim = params->iteration_limit;
     int it0 = glp_get_it_cnt(lp->p);
     double t0 = tg_now();
     int ret = 0;
@@ -462,7 +509,7 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
         /* glp_exact needs a valid basis to start from; the slack basis always is one */
         if (glp_warm_up(lp->p) != 0) glp_std_basis(lp->p);
         if ((st = guarded(lp, call_exact, &parm, &ret, err))) return st;
-    } else if ((st = sliced_simplex(lp, &parm, params, t0, &ret, err))) {
+    } else if ((st = sliced_simplex(lp, &parm, params, t0, it0, &ret, err))) {
         return st;
     }
     if (!params->exact &&
@@ -473,10 +520,10 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
          * like the first try (a single quarter-second slice made them report a time
          * limit that was never set: simplification of a 56-seed arch stopped on it). */
         glp_adv_basis(lp->p, 0);
-        if ((st = sliced_simplex(lp, &parm, params, t0, &ret, err))) return st;
+        if ((st = sliced_simplex(lp, &parm, params, t0, it0, &ret, err))) return st;
         if (ret == GLP_ESING || ret == GLP_ECOND || ret == GLP_EBADB || ret == GLP_EFAIL) {
             glp_std_basis(lp->p);
-            if ((st = sliced_simplex(lp, &parm, params, t0, &ret, err))) return st;
+            if ((st = sliced_simplex(lp, &parm, params, t0, it0, &ret, err))) return st;
         }
     }
     res->seconds = tg_now() - t0;
@@ -575,6 +622,8 @@ static void mip_callback(glp_tree *tree, void *info)
     }
     int best = glp_ios_best_node(tree);
     if (best) lp->mip_bound = glp_ios_node_bound(tree, best);
+    glp_ios_tree_size(tree, NULL, NULL, &lp->mip_nodes);
+    if (lp->mip_node_limit > 0 && lp->mip_nodes > lp->mip_node_limit) glp_ios_terminate(tree);
     if (lp->interrupt && *lp->interrupt) glp_ios_terminate(tree);
 }
 
@@ -607,6 +656,8 @@ tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result 
     lp->interrupt = params->interrupt;
     lp->mip_bound = NAN;
     lp->mip_gap = NAN;
+    lp->mip_nodes = 0;
+    lp->mip_node_limit = params->node_limit;
     int ret = 0;
     tg_status st = TG_OK;
     if (parm.presolve == GLP_OFF) {
@@ -636,6 +687,7 @@ tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result 
     lp->interrupt = NULL;
     if (st) return st;
     res->seconds = tg_now() - t0;
+    res->nodes = lp->mip_nodes;
     int mst = glp_mip_status(lp->p);
     res->has_solution = (mst == GLP_OPT || mst == GLP_FEAS);
     if (res->has_solution) res->objective = glp_mip_obj_val(lp->p);

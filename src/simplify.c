@@ -303,6 +303,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
     if (input_rigid) {
         if ((st = tg_flex_lp_new(&c.f, s, err))) goto done;
         tg_flex_lp_set_interrupt(c.f, o.interrupt);
+        /* an undecided test keeps its cables: the minutes of exact arithmetic buy nothing */
+        tg_flex_lp_set_exact_fallback(c.f, 0);
         int k = 1, untested = nc;
         for (;;) {
             if (stop(&o)) {
@@ -337,6 +339,13 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             } else {
                 st = pair_test(&c, &ok, &value, err);
                 r->batch_tests++;
+            }
+            if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
+                /* every solver of the retry chain failed on this LP: undecided, and keeping
+                 * the cables never costs stability */
+                st = TG_OK;
+                ok = 0;
+                r->undecided++;
             }
             if (st) goto done;
             r->tests++;
@@ -524,6 +533,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "plain_fallbacks", r->plain_fallbacks);
     cJSON_AddNumberToObject(j, "check_failures", r->check_failures);
     cJSON_AddNumberToObject(j, "restored", r->restored);
+    cJSON_AddNumberToObject(j, "undecided", r->undecided);
     cJSON_AddNumberToObject(j, "seconds", r->seconds);
     cJSON_AddNumberToObject(j, "lp_seconds", r->lp_seconds);
     char *t = tg_json_print(j);

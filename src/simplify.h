@@ -26,6 +26,9 @@
  *  - One LP object for the whole run: every solve starts from the previous basis. Each
  *    solve has a time limit (lp_time_limit, default 5 s); one that reaches it is solved
  *    again cold without a limit (cold_fallbacks counts them).
+ *  - A test that no solver of tg_flex_lp_maximise_retry answers (all limits reached,
+ *    seen on an 84-seed arch) keeps its cables, as a failed test does: undecided counts
+ *    it; the exact-arithmetic last resort is skipped in this pass.
  *  The result is verified at the end by the pair test on a fresh LP for
  *  TG_SIMPLIFY_VERIFY_OBJECTIVES random objectives: all must say rigid. The removals are
  *  decided by a threshold (TG_TOL_FLEX) on one objective each, and on nearly flexible
@@ -91,6 +94,7 @@ typedef struct tg_simplify_result {
     int plain_fallbacks; /* fast tests GLPK could not solve, decided by the plain test */
     int check_failures;  /* prestress pass: checks that failed (the cable was kept) */
     int restored;        /* removals undone because the final verification refuted them */
+    int undecided;       /* tests no solver of the retry chain could answer: cables kept */
     double lp_seconds, seconds;
 } tg_simplify_result;
 

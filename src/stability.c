@@ -130,6 +130,10 @@ struct tg_flex_lp {
     int cold;        /* the basis was reset: the next solve is a cold (dual simplex) one */
     int clp_solves;  /* solves handed to Clp by tg_flex_lp_maximise_retry */
     int exact;       /* the next solve in rational arithmetic (the retry's last resort) */
+    int fallback;    /* the next solve is a GLPK fallback of the retry chain */
+    int *basis;      /* the basis of the last first-try solve that succeeded */
+    int have_basis;
+    int no_exact;    /* tg_flex_lp_set_exact_fallback(0) */
     int *cols;
     double *vals;
     char *active;
@@ -213,7 +217,8 @@ tg_status tg_flex_lp_new(tg_flex_lp **out, const tg_structure *s, tg_error *err)
     f->cols = malloc(sizeof(int) * (size_t)(6 * n + 6));
     f->vals = malloc(sizeof(double) * (size_t)(6 * n + 6));
     f->active = malloc((size_t)m + 1);
-    if (!f->cols || !f->vals || !f->active) {
+    f->basis = malloc(sizeof(int) * (size_t)(m + 6 + 3 * n));
+    if (!f->cols || !f->vals || !f->active || !f->basis) {
         tg_flex_lp_free(f);
         return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     }
@@ -234,6 +239,7 @@ void tg_flex_lp_free(tg_flex_lp *f)
     free(f->cols);
     free(f->vals);
     free(f->active);
+    free(f->basis);
     free(f);
 }
 
@@ -273,6 +279,10 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
      * feasible, so the primal simplex suits it. */
     prm.use_dual = f->solves == 0 || f->cold;
     prm.exact = f->exact;
+    /* A deterministic stall detector (stability.h): the time limit stays as a safety net */
+    if (!f->exact)
+        prm.iteration_limit = (f->fallback ? TG_FLEX_ITERATIONS_FALLBACK : TG_FLEX_ITERATIONS) *
+                              (f->g.m + 6 + 3 * f->g.n);
     f->cold = 0;
     tg_lp_result res;
     st = tg_lp_solve(f->lp, &prm, &res, err);
@@ -288,6 +298,10 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
                             res.outcome == TG_LP_INFEASIBLE ? "infeasibility" : "unboundedness");
     *value = res.objective;
     if (d) tg_lp_get_primal(f->lp, d);
+    if (!f->fallback && !f->exact) {
+        tg_lp_get_basis(f->lp, f->basis);
+        f->have_basis = 1;
+    }
     return TG_OK;
 }
 
@@ -296,15 +310,20 @@ void tg_flex_lp_reset_basis(tg_flex_lp *f)
     tg_lp_reset_basis(f->lp);
     f->cold = 1;
 }
+void tg_flex_lp_set_exact_fallback(tg_flex_lp *f, int on)
+{
+    f->no_exact = !on;
+}
 void tg_flex_lp_set_feas_tol(tg_flex_lp *f, double tol)
 {
     f->feas_tol = tol > 0 ? tol : 0.0;
 }
 
-/* The current LP (objective already set by tg_flex_lp_maximise) solved by Clp, cold. GLPK's
- * basis is reset afterwards (the next GLPK solve is a cold dual one): installing Clp's
- * optimal basis in GLPK was tried, and simplification then accepted a removal that a fresh
- * LP refuted. TG_ERR_SOLVER when Clp has no optimum either. */
+/* The current LP (objective already set by tg_flex_lp_maximise) solved by Clp, cold. GLPK
+ * then goes on from the basis of its last successful first try (or cold when there is
+ * none): installing Clp's optimal basis in GLPK was tried, and simplification then
+ * accepted a removal that a fresh LP refuted. TG_ERR_SOLVER when Clp has no optimum
+ * either. */
 static tg_status clp_maximise(tg_flex_lp *f, const double *g, double time_limit, double *value,
                               double *d, tg_error *err)
 {
@@ -333,7 +352,14 @@ static tg_status clp_maximise(tg_flex_lp *f, const double *g, double time_limit,
     }
     *value = res.objective;
     if (d) memcpy(d, x, sizeof(double) * (size_t)n);
-    tg_flex_lp_reset_basis(f);
+    /* GLPK goes on from its own last good basis: it fits a problem that differs from the
+     * next one by a few rows, where a cold solve costs 5-10 warm ones (84 seeds) */
+    if (f->have_basis && !tg_lp_is_dead(f->lp)) {
+        tg_lp_set_basis(f->lp, f->basis);
+        f->cold = 0;
+    } else {
+        tg_flex_lp_reset_basis(f);
+    }
 done:
     free(x);
     tg_lp_data_free(&data);
@@ -358,8 +384,12 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
     if ((st = clp_maximise(f, g, time_limit, value, d, err)) != TG_ERR_SOLVER) return st;
     if ((st = revive(f, err))) return st;
     tg_flex_lp_reset_basis(f);
+    f->fallback = 1;
     st = tg_flex_lp_maximise(f, g, TG_FLEX_FALLBACK_SECONDS, value, d, err);
-    if (st != TG_ERR_SOLVER && st != TG_ERR_LIMIT) return st;
+    if (st != TG_ERR_SOLVER && st != TG_ERR_LIMIT) {
+        f->fallback = 0;
+        return st;
+    }
     if (loose) (*loose)++;
     if ((st = revive(f, err))) return st;
     double keep = f->feas_tol;
@@ -367,7 +397,9 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
     f->feas_tol = TG_TOL_LP_FEAS_RETRY;
     st = tg_flex_lp_maximise(f, g, TG_FLEX_FALLBACK_SECONDS, value, d, err);
     f->feas_tol = keep;
+    f->fallback = 0;
     if (st != TG_ERR_SOLVER && st != TG_ERR_LIMIT) return st;
+    if (f->no_exact) return st;
     /* Every floating-point try contradicted d = 0 being feasible (seen on the degenerate
      * LPs of 56- and 84-seed arches): GLPK's rational simplex settles it exactly. */
     if ((st = revive(f, err))) return st;

@@ -122,8 +122,19 @@ void tg_flex_lp_set_interrupt(tg_flex_lp *lp, tg_interrupt_flag *flag);
 /* Limit of each GLPK fallback solve (a cold GLPK solve ran for more than 10 minutes on an
  * 84-seed arch). */
 #define TG_FLEX_FALLBACK_SECONDS 60.0
+/* Simplex iterations allowed per solve, times rows + columns: the first try, then each
+ * GLPK fallback. The homogeneous LP is degenerate at d = 0 and GLPK now and then stalls
+ * there (10^4 dual or 2 * 10^5 primal iterations in 5 s on a 56-seed arch, where a cold
+ * solve that converges takes at most 1.9 x (rows + columns)); an iteration count detects
+ * the stall in a tenth of the time and, unlike a clock, gives the same verdicts on every
+ * machine. */
+#define TG_FLEX_ITERATIONS 5
+#define TG_FLEX_ITERATIONS_FALLBACK 20
 tg_status tg_flex_lp_maximise_retry(tg_flex_lp *lp, const double *g, double time_limit,
                                     double *value, double *d, int *cold, int *loose, tg_error *err);
+
+/* Whether tg_flex_lp_maximise_retry ends with the exact-arithmetic solve (default 1). */
+void tg_flex_lp_set_exact_fallback(tg_flex_lp *lp, int on);
 
 /* GLPK feasibility tolerance of the following solves (0 = TG_TOL_LP_FEAS). The retry
  * value TG_TOL_LP_FEAS_RETRY is for problems GLPK wrongly calls infeasible. */

@@ -3,6 +3,7 @@
 #include "test_util.h"
 
 #include "gen.h"
+#include "ilp.h"
 #include "lp.h"
 #include "stability.h"
 #include "structure.h"
@@ -211,12 +212,126 @@ static void test_lp_numerical_trouble(void **state)
     tg_lp_free(lp);
 }
 
+/* The iteration limit holds for the whole solve: the sliced path (interrupt flag set)
+ * calls GLPK once per quarter second, and GLPK's it_lim counts per call. */
+static void test_lp_iteration_limit_whole_solve(void **state)
+{
+    (void)state;
+    /* big enough that the solve spans several slices (about 0.7 s here, 2 s under ASan) */
+    tg_lp *lp = dense_lp(500, 5);
+    tg_error err = {0};
+    tg_interrupt_flag flag = 0;
+    tg_lp_params prm = {0};
+    prm.interrupt = &flag;
+    tg_lp_result res;
+    assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
+    assert_int_equal(res.outcome, TG_LP_OPTIMAL);
+    int full = res.iterations;
+    assert_true(full > 20);
+    tg_lp_reset_basis(lp);
+    prm.iteration_limit = full * 3 / 4;
+    assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
+    assert_int_equal(res.outcome, TG_LP_HIT_LIMIT);
+    assert_int_equal(res.iterations, full * 3 / 4);
+    tg_lp_free(lp);
+}
+
+/* A basis copied out and installed again: the re-solve starts at the optimum (no
+ * iteration), also after the bounds changed type (a status that no longer fits is
+ * mapped to one that does, else GLPK would refuse the basis). */
+static void test_lp_basis_roundtrip(void **state)
+{
+    (void)state;
+    tg_lp *lp = dense_lp(60, 9);
+    tg_error err = {0};
+    tg_lp_result res;
+    assert_int_equal(tg_lp_solve(lp, NULL, &res, &err), TG_OK);
+    assert_int_equal(res.outcome, TG_LP_OPTIMAL);
+    double opt = res.objective;
+    assert_true(res.iterations > 0);
+    int *stat = malloc(sizeof(int) * 120);
+    tg_lp_get_basis(lp, stat);
+    tg_lp_reset_basis(lp);
+    tg_lp_set_basis(lp, stat);
+    assert_int_equal(tg_lp_solve(lp, NULL, &res, &err), TG_OK);
+    assert_int_equal(res.outcome, TG_LP_OPTIMAL);
+    assert_int_equal(res.iterations, 0);
+    assert_true(fabs(res.objective - opt) <= 1e-9 * fabs(opt));
+    /* free every row: a non-basic row at its upper bound must become "non-basic free" */
+    for (int i = 0; i < 60; i++)
+        assert_int_equal(tg_lp_set_row_bounds(lp, i, TG_LP_FREE, 0, 0, &err), TG_OK);
+    tg_lp_set_basis(lp, stat);
+    assert_int_equal(tg_lp_solve(lp, NULL, &res, &err), TG_OK);
+    assert_int_equal(res.outcome, TG_LP_OPTIMAL);
+    assert_true(fabs(res.objective - 600.0) <= 1e-6); /* every x at its bound 10 */
+    free(stat);
+    tg_lp_free(lp);
+}
+
+/* A 0/1 knapsack that needs branching: a node limit stops both back-ends early (with the
+ * greedy incumbent: FEASIBLE, never OPTIMAL), and without it they prove the optimum, which
+ * a brute force over all 2^16 subsets confirms. */
+static void test_ilp_node_limit(void **state)
+{
+    (void)state;
+    enum { N = 16 };
+    double w[N], v[N];
+    tg_rng r;
+    tg_rng_seed(&r, 21);
+    for (int i = 0; i < N; i++) {
+        w[i] = floor(tg_rng_range(&r, 1000, 2000));
+        v[i] = w[i] + floor(tg_rng_range(&r, 0, 100));
+    }
+    double cap = 0;
+    for (int i = 0; i < N; i++)
+        cap += w[i];
+    cap = floor(cap / 2) + 0.5;
+    double best = 0;
+    for (int mask = 0; mask < 1 << N; mask++) {
+        double ww = 0, vv = 0;
+        for (int i = 0; i < N; i++)
+            if (mask >> i & 1) ww += w[i], vv += v[i];
+        if (ww <= cap && vv > best) best = vv;
+    }
+    tg_error err = {0};
+    tg_ilp p;
+    assert_int_equal(tg_ilp_init(&p, N, &err), TG_OK);
+    int cols[N];
+    for (int i = 0; i < N; i++) {
+        cols[i] = i;
+        p.obj[i] = v[i];
+    }
+    assert_int_equal(tg_ilp_add_row(&p, N, cols, w, -INFINITY, cap, &err), TG_OK);
+    double inc[N] = {0}, x[N];
+    double load = 0;
+    for (int i = 0; i < N; i++)
+        if (load + w[i] <= cap) inc[i] = 1, load += w[i];
+    for (int solver = TG_ILP_GLPK; solver <= TG_ILP_CBC; solver++) {
+        tg_ilp_params par = {0};
+        par.incumbent = inc;
+        tg_ilp_result res;
+        assert_int_equal(tg_ilp_solve(&p, (tg_ilp_solver)solver, &par, &res, x, &err), TG_OK);
+        assert_int_equal(res.outcome, TG_ILP_OPTIMAL);
+        assert_true(fabs(res.objective - best) < 1e-6);
+        int full = res.nodes;
+        if (full < 4) continue; /* solved near the root: no limit to test on this back-end */
+        par.node_limit = 2;
+        assert_int_equal(tg_ilp_solve(&p, (tg_ilp_solver)solver, &par, &res, x, &err), TG_OK);
+        assert_true(res.outcome == TG_ILP_FEASIBLE || res.outcome == TG_ILP_NO_ANSWER);
+        assert_true(res.nodes < full);
+    }
+    tg_ilp_free(&p);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_lp_three_solvers_agree),
         cmocka_unit_test(test_lp_iteration_limit),
         cmocka_unit_test(test_lp_time_limit),
+        cmocka_unit_test(test_lp_iteration_limit_whole_solve),
+        cmocka_unit_test(test_lp_basis_roundtrip),
+        cmocka_unit_test(test_ilp_node_limit),
         cmocka_unit_test(test_stability_limit_is_a_status),
         cmocka_unit_test(test_lp_numerical_trouble),
     };

@@ -122,8 +122,11 @@ int cmd_simplify(int argc, char **argv)
             printf("  removed by the prestress pass: %d\n", r.prestress_removed);
         if (r.restored)
             printf("  restored: %d removal(s) undone, refuted by the final verification "
-                   "(first-order LP and Roth-Whiteley)\n",
+                   "(fresh first-order LPs)\n",
                    r.restored);
+        if (r.undecided)
+            printf("  undecided: %d test(s) no LP solver could answer; their cables were kept\n",
+                   r.undecided);
         printf("  %d tests (%d single-cable, %d batches, %d batches rejected), %d LP solves "
                "(%.3fs, %d cold fallbacks, %d fast tests decided by the plain one), %.3fs in all\n",
                r.tests, r.single_tests, r.batch_tests, r.batch_failures, r.lp_solves, r.lp_seconds,

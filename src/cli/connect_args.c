@@ -65,6 +65,7 @@ int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
         (r = cli_int(argc, argv, i, "--knn", &a->knn)) ||
         (r = cli_int(argc, argv, i, "--seeds", &a->seeds)) ||
         (r = cli_int(argc, argv, i, "--max-nodes", &a->max_nodes)) ||
+        (r = cli_int(argc, argv, i, "--ilp-node-limit", &a->node_limit)) ||
         (r = cli_int(argc, argv, i, "--plane-samples", &a->samples)) ||
         (r = cli_double(argc, argv, i, "--min-strut-distance", &a->mind)) ||
         (r = cli_double(argc, argv, i, "--ilp-time-limit", &a->tlim)) ||
@@ -120,10 +121,10 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
         return EXIT_BAD;
     }
     if (a->hops < 1 || a->hops > 64 || a->knn < 1 || a->knn > 1000 || a->samples < 1 ||
-        a->samples > 10000000 || a->seeds < 0 || !(a->tlim > 0) || a->tlim > 1e6 ||
+        a->samples > 10000000 || a->seeds < 0 || !(a->tlim > 0) || a->tlim > 1e6 || a->node_limit < 0 ||
         !isfinite(a->mind)) {
         cli_error("connect: out of range: --hops 1..64, --knn 1..1000, --plane-samples "
-                  "1..1e7, --seeds >= 0, --ilp-time-limit in (0, 1e6], finite "
+                  "1..1e7, --seeds >= 0, --ilp-time-limit in (0, 1e6], --ilp-node-limit >= 0, finite "
                   "--min-strut-distance");
         return EXIT_BAD;
     }
@@ -135,6 +136,7 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
     o->knn = a->knn;
     o->min_strut_distance = a->mind < 0 ? -1 : a->mind;
     o->time_limit = a->tlim;
+    o->node_limit = a->node_limit;
     o->plane_samples = a->samples;
     o->seed = a->seed;
     o->interrupt = &cli_interrupted;
@@ -259,6 +261,9 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     cli_add_num(mc, "ilp_objective", r->objective);
     cli_add_num(mc, "ilp_gap", r->gap);
     cJSON_AddNumberToObject(mc, "ilp_time_limit", a->tlim);
+    cJSON_AddNumberToObject(mc, "ilp_node_limit", o->node_limit);
+    cJSON_AddNumberToObject(mc, "ilp_nodes", r->nodes);
+    cJSON_AddBoolToObject(mc, "node_limit_hit", r->node_limit_hit);
     cJSON_AddBoolToObject(mc, "greedy_incumbent", r->greedy_incumbent);
     cJSON_AddBoolToObject(mc, "repaired_solution", r->repaired);
     cJSON_AddBoolToObject(mc, "wall_guard_hit", r->wall_guard_hit);

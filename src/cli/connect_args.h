@@ -13,6 +13,7 @@ typedef struct cli_connect_args {
     int cloud, hops, knn, seeds, samples;
     int max_nodes; /* --max-nodes, NO_LIMIT when not given */
     double mind, tlim;
+    int node_limit;
     uint64_t seed;
 } cli_connect_args;
 
