@@ -19,7 +19,7 @@ void tg_connect_options_default(tg_connect_options *o)
     o->likelihood = TG_LIKE_MIN_LENGTH;
     o->min_strut_distance = -1;
     o->odd = TG_ODD_REFUSE;
-    o->solver = TG_ILP_GLPK; /* by measurement: README, "ILP back-ends" */
+    o->solver = TG_ILP_AUTO; /* by measurement: ilp.h, README "ILP back-ends" */
     o->time_limit = 30;
     o->plane_samples = 20000;
     o->planes_per_round = 16;
@@ -1699,6 +1699,7 @@ static tg_status strut_ilp(ctx *c)
         return st;
     }
     res->sym_classes = m.ncls;
+    res->backend = tg_ilp_backend(&m.ilp, c->o->solver);
     double *x = xcalloc((size_t)m.ncls, sizeof(double));
     double *best = xcalloc((size_t)m.ncls, sizeof(double));
     double *inc = xcalloc((size_t)m.ncls, sizeof(double));
@@ -1865,7 +1866,7 @@ static tg_status strut_ilp(ctx *c)
         snprintf(res->why, sizeof res->why,
                  "the ILP found no solution within --ilp-time-limit %g s (and the greedy "
                  "matching was incomplete); raise the limit or try --ilp-solver %s",
-                 c->o->time_limit, c->o->solver == TG_ILP_CBC ? "glpk" : "cbc");
+                 c->o->time_limit, res->backend == TG_ILP_CBC ? "glpk" : "cbc");
         goto out;
     }
     res->feasible = 1;
@@ -1884,9 +1885,10 @@ static tg_status strut_ilp(ctx *c)
         res->planes_violated_final = viol;
         if (viol)
             note(c,
-                 "the ILP stopped (time limit) before every cutting plane was met: %d of %d "
+                 "the ILP stopped (%s) before every cutting plane was met: %d of %d "
                  "sampled planes are crossed by no strut.",
-                 viol, c->o->plane_samples);
+                 res->node_limit_hit ? "--ilp-node-limit" : "time limit", viol,
+                 c->o->plane_samples);
     }
     /* the structure: struts first, then every other kept edge as a cable */
     int ns = 0;

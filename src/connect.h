@@ -120,6 +120,7 @@ typedef struct tg_connect_result {
     double seconds_graph, seconds_prune, seconds_ilp;
     int wall_guard_hit; /* the loop stopped on its own deadline */
     int nodes;          /* branch-and-bound nodes used by the plane loop's solves */
+    tg_ilp_solver backend; /* the back-end that solved the strut ILP (AUTO resolved) */
     int node_limit_hit; /* the loop stopped on node_limit */
     tg_structure structure;
 } tg_connect_result;

@@ -46,6 +46,19 @@ static void say(ctx *c, const char *stage, const char *fmt, ...)
     c->o->progress(c->o->progress_ctx, stage, msg);
 }
 
+/* A stage whose LP solvers all gave up (limits, numerical failure) ends the run with "no
+ * stable design found" at that stage, as issue 5 asks of design (exit 1), rather than as
+ * a failed call: the input was valid, the answer is "not found". Other statuses pass. */
+static tg_status solver_gave_up(tg_design_result *r, const char *stage, tg_status st,
+                                tg_error *err)
+{
+    if (st != TG_ERR_LIMIT && st != TG_ERR_SOLVER) return st;
+    r->failed_stage = stage;
+    snprintf(r->why, sizeof r->why, "the LP solvers gave up: %.700s",
+             err ? err->msg : tg_status_name(st));
+    return TG_OK;
+}
+
 static tg_formfind_options ff_options(const ctx *c)
 {
     tg_formfind_options f = c->o->formfind;
@@ -351,7 +364,10 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         t0 = tg_now();
         if (have_fr) tg_formfind_result_free(&fr);
         tg_formfind_options fo = ff_options(&c);
-        if ((st = tg_formfind(&cr.structure, &fo, &fr, err))) goto done;
+        if ((st = tg_formfind(&cr.structure, &fo, &fr, err))) {
+            st = solver_gave_up(r, "formfind", st, err);
+            goto done;
+        }
         have_fr = 1;
         r->seconds_formfind += tg_now() - t0;
         say(&c, "formfind", "%s after %d iterations (Delta %.4f of the diagonal, %s)",
@@ -428,7 +444,10 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         so.interrupt = opt->interrupt;
         so.progress = NULL;
         say(&c, "simplify", "removing redundant cables (%d cables)", fr.shape.n_cables);
-        if ((st = tg_simplify(&fr.shape, &so, &sr, err))) goto done;
+        if ((st = tg_simplify(&fr.shape, &so, &sr, err))) {
+            st = solver_gave_up(r, "simplify", st, err);
+            goto done;
+        }
         have_sr = 1;
         final = &sr.shape;
         r->seconds_simplify = tg_now() - t0;
@@ -446,6 +465,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         st = tg_stability_check(final, &ko, &chk, err);
         if (st) {
             if (have_sr) tg_simplify_result_free(&sr);
+            st = solver_gave_up(r, "check", st, err);
             goto done;
         }
         r->cls = chk.cls;

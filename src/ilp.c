@@ -77,7 +77,13 @@ tg_status tg_ilp_add_row(tg_ilp *p, int len, const int *cols, const double *vals
 
 const char *tg_ilp_solver_name(tg_ilp_solver s)
 {
-    return s == TG_ILP_CBC ? "cbc" : "glpk";
+    return s == TG_ILP_CBC ? "cbc" : s == TG_ILP_AUTO ? "auto" : "glpk";
+}
+
+tg_ilp_solver tg_ilp_backend(const tg_ilp *p, tg_ilp_solver solver)
+{
+    if (solver != TG_ILP_AUTO) return solver;
+    return p->n_cols >= TG_ILP_AUTO_CBC_COLUMNS ? TG_ILP_CBC : TG_ILP_GLPK;
 }
 
 const char *tg_ilp_outcome_name(tg_ilp_outcome o)
@@ -97,8 +103,8 @@ const char *tg_ilp_outcome_name(tg_ilp_outcome o)
 tg_status tg_ilp_solve(const tg_ilp *p, tg_ilp_solver solver, const tg_ilp_params *par,
                        tg_ilp_result *res, double *x, tg_error *err)
 {
-    return solver == TG_ILP_CBC ? tg_ilp_solve_cbc(p, par, res, x, err)
-                                : tg_ilp_solve_glpk(p, par, res, x, err);
+    return tg_ilp_backend(p, solver) == TG_ILP_CBC ? tg_ilp_solve_cbc(p, par, res, x, err)
+                                                   : tg_ilp_solve_glpk(p, par, res, x, err);
 }
 
 /* Bounds of model row r as a tg_lp_bound. */

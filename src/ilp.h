@@ -16,7 +16,15 @@
 #include <math.h>
 #include "tg_status.h"
 
-typedef enum tg_ilp_solver { TG_ILP_GLPK, TG_ILP_CBC } tg_ilp_solver;
+/* TG_ILP_AUTO: GLPK below TG_ILP_AUTO_CBC_COLUMNS columns, Cbc from there on. Measured
+ * (README, "ILP back-ends"): GLPK is 2-10x faster on strut ILPs of up to ~300 edges (its
+ * B&B starts at once where Cbc spends about a second on root cuts), Cbc as fast or faster
+ * from ~500 edges on, and proves optima there that GLPK does not reach in 30 s (56- and
+ * 84-seed arches: 22 s and 10 s against 30 s with a gap). A rule on size, not on time,
+ * so the choice is the same on every machine. */
+typedef enum tg_ilp_solver { TG_ILP_GLPK, TG_ILP_CBC, TG_ILP_AUTO } tg_ilp_solver;
+#define TG_ILP_AUTO_CBC_COLUMNS 400
+
 
 typedef struct tg_ilp {
     int n_cols;
@@ -31,6 +39,8 @@ typedef struct tg_ilp {
 } tg_ilp;
 
 tg_status tg_ilp_init(tg_ilp *p, int n_cols, tg_error *err);
+/* The back-end `solver` stands for on p (AUTO resolved by size). */
+tg_ilp_solver tg_ilp_backend(const tg_ilp *p, tg_ilp_solver solver);
 void tg_ilp_free(tg_ilp *p);
 tg_status tg_ilp_add_row(tg_ilp *p, int len, const int *cols, const double *vals, double lo,
                          double hi, tg_error *err);

@@ -323,6 +323,23 @@ static void test_ilp_node_limit(void **state)
     tg_ilp_free(&p);
 }
 
+/* --ilp-solver auto: the rule of ilp.h, by column count, nothing else */
+static void test_ilp_auto_rule(void **state)
+{
+    (void)state;
+    tg_error err = {0};
+    tg_ilp p;
+    assert_int_equal(tg_ilp_init(&p, TG_ILP_AUTO_CBC_COLUMNS - 1, &err), TG_OK);
+    assert_int_equal(tg_ilp_backend(&p, TG_ILP_AUTO), TG_ILP_GLPK);
+    assert_int_equal(tg_ilp_backend(&p, TG_ILP_CBC), TG_ILP_CBC);
+    tg_ilp_free(&p);
+    assert_int_equal(tg_ilp_init(&p, TG_ILP_AUTO_CBC_COLUMNS, &err), TG_OK);
+    assert_int_equal(tg_ilp_backend(&p, TG_ILP_AUTO), TG_ILP_CBC);
+    assert_int_equal(tg_ilp_backend(&p, TG_ILP_GLPK), TG_ILP_GLPK);
+    tg_ilp_free(&p);
+    assert_string_equal(tg_ilp_solver_name(TG_ILP_AUTO), "auto");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -332,6 +349,7 @@ int main(void)
         cmocka_unit_test(test_lp_iteration_limit_whole_solve),
         cmocka_unit_test(test_lp_basis_roundtrip),
         cmocka_unit_test(test_ilp_node_limit),
+        cmocka_unit_test(test_ilp_auto_rule),
         cmocka_unit_test(test_stability_limit_is_a_status),
         cmocka_unit_test(test_lp_numerical_trouble),
     };

@@ -43,7 +43,7 @@ void cli_connect_args_init(cli_connect_args *a)
     memset(a, 0, sizeof *a);
     a->like = "min-length";
     a->sym = "none";
-    a->solver = "glpk";
+    a->solver = "auto";
     a->hops = 4;
     a->knn = 16;
     a->samples = 20000;
@@ -116,8 +116,10 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
         o->solver = TG_ILP_CBC;
     else if (!strcmp(a->solver, "glpk"))
         o->solver = TG_ILP_GLPK;
+    else if (!strcmp(a->solver, "auto"))
+        o->solver = TG_ILP_AUTO;
     else {
-        cli_error("connect: --ilp-solver must be cbc or glpk (got '%s')", a->solver);
+        cli_error("connect: --ilp-solver must be auto, cbc or glpk (got '%s')", a->solver);
         return EXIT_BAD;
     }
     if (a->hops < 1 || a->hops > 64 || a->knn < 1 || a->knn > 1000 || a->samples < 1 ||
@@ -257,6 +259,7 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     cJSON_AddNumberToObject(mc, "planes_violated_in_final_sample", r->planes_violated_final);
     cJSON_AddNumberToObject(mc, "plane_samples", a->samples);
     cJSON_AddStringToObject(mc, "ilp_solver", tg_ilp_solver_name(o->solver));
+    cJSON_AddStringToObject(mc, "ilp_backend", tg_ilp_solver_name(r->backend));
     cJSON_AddStringToObject(mc, "ilp_status", tg_ilp_outcome_name(r->ilp_outcome));
     cli_add_num(mc, "ilp_objective", r->objective);
     cli_add_num(mc, "ilp_gap", r->gap);

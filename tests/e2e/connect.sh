@@ -40,6 +40,23 @@ lr=$(sed -n 's/.*"lp_separation_rounds":[[:space:]]*\([0-9]*\).*/\1/p' "$W/a30.j
 [ "${lr:-0}" -gt 0 ] && pass "bench arch30 LP separation" ||
     fail "bench arch30 LP separation" "lp_separation_rounds ${lr:-missing}"
 
+# --ilp-solver auto (the default) names the back-end it chose: GLPK below 400 edges
+expect_in "auto by default" "$W/a30.json" '"ilp_solver":[[:space:]]*"auto"'
+expect_in "auto chose glpk (232 edges)" "$W/a30.json" '"ilp_backend":[[:space:]]*"glpk"'
+# --ilp-node-limit: the loop stops on the node budget (the arch needs 81 nodes), keeps the
+# greedy matching, says why, and the result is the same bytes on a rerun
+check "node limit" 0 "$TG" connect examples/arch.obj -o "$W/nl1.json" --ilp-node-limit 10
+expect_in "node limit hit" "$W/nl1.json" '"node_limit_hit":[[:space:]]*true'
+expect_in "node limit recorded" "$W/nl1.json" '"ilp_node_limit":[[:space:]]*10,'
+expect_in "node limit named" "$W/err" 'the ILP stopped (--ilp-node-limit)'
+"$TG" connect examples/arch.obj -o "$W/nl2.json" -q --ilp-node-limit 10
+cmp -s "$W/nl1.json" "$W/nl2.json" && pass "node limit same bytes" || fail "node limit same bytes" "differ"
+check "node limit off" 0 "$TG" connect examples/arch.obj -o "$W/nl3.json" -q
+expect_in "no node limit hit" "$W/nl3.json" '"node_limit_hit":[[:space:]]*false'
+check "negative node limit" 2 "$TG" connect examples/arch.obj -o "$W/nl4.json" --ilp-node-limit -1
+expect_in "negative node limit message" "$W/err" '--ilp-node-limit >= 0'
+[ ! -e "$W/nl4.json" ] && pass "negative node limit: no output" || fail "negative node limit: no output" "written"
+
 # --json summary on stdout, progress on stderr (silenced by -q)
 check "connect --json" 0 "$TG" connect examples/torus.off -o "$W/t.json" --json --ilp-solver cbc
 expect_in "json has ilp_status" "$W/out" '"ilp_status"'
