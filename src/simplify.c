@@ -28,6 +28,7 @@ typedef struct ctx {
     int cold;
     uint64_t seed;
     int loose;           /* solves decided at TG_TOL_LP_FEAS_RETRY */
+    double thr;          /* verdict threshold: TG_TOL_FLEX_MARGIN, TG_TOL_FLEX for the input */
     int plain_fallbacks; /* fast tests decided by the plain test instead */
 } ctx;
 
@@ -62,20 +63,25 @@ static void elongation(const tg_structure *s, int cable, double *g)
     }
 }
 
-/* Sec. 5.2: rigid iff max g.d and max -g.d are both <= TG_TOL_FLEX. */
+/* Sec. 5.2: rigid iff max g.d and max -g.d are both <= the threshold (c->thr). */
+static double threshold(const ctx *c)
+{
+    return c->thr > 0 ? c->thr : TG_TOL_FLEX_MARGIN;
+}
+
 static tg_status pair_test(ctx *c, int *rigid, double *value, tg_error *err)
 {
     tg_random_objective(&c->seed, c->n3, c->g);
     double v1, v2 = -INFINITY;
     tg_status st = solve(c, &v1, err);
     if (st) return st;
-    if (!(v1 > TG_TOL_FLEX)) {
+    if (!(v1 > threshold(c))) {
         for (int k = 0; k < c->n3; k++)
             c->g[k] = -c->g[k];
         if ((st = solve(c, &v2, err))) return st;
     }
     *value = fmax(v1, v2);
-    *rigid = !(*value > TG_TOL_FLEX);
+    *rigid = !(*value > threshold(c));
     return TG_OK;
 }
 
@@ -91,7 +97,7 @@ static tg_status single_test(ctx *c, int cable, int *redundant, double *value, t
         c->plain_fallbacks++;
         return pair_test(c, redundant, value, err);
     }
-    if (!st) *redundant = !(*value > TG_TOL_FLEX);
+    if (!st) *redundant = !(*value > threshold(c));
     return st;
 }
 
@@ -125,11 +131,12 @@ tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_tes
 
 /* Sec. 5.2 on a fresh LP with the fallbacks of solve() (tg_stability_check has none). */
 static tg_status fresh_rigid(const tg_structure *s, tg_interrupt_flag *intr, uint64_t *seed,
-                             double time_limit, int *rigid, double *value, tg_simplify_result *r,
-                             tg_error *err)
+                             double time_limit, double thr, int *rigid, double *value,
+                             tg_simplify_result *r, tg_error *err)
 {
     ctx c = {0};
     c.s = s;
+    c.thr = thr;
     c.n3 = 3 * s->n_nodes;
     c.seed = *seed;
     c.time_limit = time_limit;
@@ -139,7 +146,16 @@ static tg_status fresh_rigid(const tg_structure *s, tg_interrupt_flag *intr, uin
     if (!st) {
         /* polled by every solve: without it a stalled fallback ignored SIGTERM */
         tg_flex_lp_set_interrupt(c.f, intr);
+        /* in the final verification an LP no solver answers counts as "not verified" (the
+         * removals are then undone): measured on a 56-seed arch, where GLPK and Clp both
+         * called a prefix's LP infeasible and the exact solve ran out of its 60 s */
+        if (thr == TG_TOL_FLEX_MARGIN) tg_flex_lp_set_exact_fallback(c.f, 0);
         st = pair_test(&c, rigid, value, err);
+        if (thr == TG_TOL_FLEX_MARGIN && (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER)) {
+            st = TG_OK;
+            *rigid = -1; /* no answer: verify() draws another objective */
+            *value = NAN;
+        }
     }
     if (c.f) {
         r->lp_solves += tg_flex_lp_solves(c.f);
@@ -218,9 +234,17 @@ static tg_status verify(const tg_structure *s, const char *state, tg_interrupt_f
 {
     tg_structure_free(tmp);
     tg_status st = build_shape(s, state, tmp, err);
-    *good = 1;
-    for (int q = 0; !st && *good && q < TG_SIMPLIFY_VERIFY_OBJECTIVES; q++)
-        st = fresh_rigid(tmp, intr, seed, time_limit, good, value, r, err);
+    /* TG_SIMPLIFY_VERIFY_OBJECTIVES answers, all rigid; an objective no solver answers is
+     * replaced by another, up to three times as many in all */
+    int answers = 0, rigid = 1;
+    for (int q = 0; !st && rigid == 1 && answers < TG_SIMPLIFY_VERIFY_OBJECTIVES &&
+                    q < 3 * TG_SIMPLIFY_VERIFY_OBJECTIVES;
+         q++) {
+        st = fresh_rigid(tmp, intr, seed, time_limit, TG_TOL_FLEX_MARGIN, &rigid, value, r, err);
+        answers += rigid >= 0;
+        if (rigid < 0) rigid = 1;
+    }
+    *good = !st && rigid == 1 && answers == TG_SIMPLIFY_VERIFY_OBJECTIVES;
     return st;
 }
 
@@ -278,7 +302,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
     so.interrupt = o.interrupt;
     int input_rigid = 0;
     double value = 0;
-    if ((st = fresh_rigid(s, o.interrupt, &c.seed, c.time_limit, &input_rigid, &value, r, err)))
+    if ((st = fresh_rigid(s, o.interrupt, &c.seed, c.time_limit, TG_TOL_FLEX, &input_rigid, &value,
+                          r, err)))
         goto done;
     if (!input_rigid && o.criterion == TG_SIMPLIFY_PRESTRESS) {
         so.seed = c.seed;
@@ -399,15 +424,9 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             if ((st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, r, &tmp,
                              err)))
                 goto done;
-            if (!good) {
-                st = tg_error_set(err, TG_ERR_SOLVER,
-                                  "simplify: the input itself fails the final verification (the "
-                                  "first-order LP and Roth-Whiteley disagree, LP value %.3g): "
-                                  "it is too close to flexible to simplify reliably",
-                                  value);
-                goto done;
-            }
-            int lo = 0, hi = nrem; /* prefix lo passes, prefix hi fails */
+            /* An input rigid by TG_TOL_FLEX but not with the margin (nearly flexible) gets no
+             * removal at all: prefix 0, the input as it came. */
+            int lo = 0, hi = good ? nrem : 1; /* prefix lo passes, prefix hi fails */
             while (hi - lo > 1) {
                 int mid = lo + (hi - lo) / 2;
                 for (int q = 0; q < nrem; q++)

@@ -20,25 +20,31 @@
  *  - One cable (k = 1) by the fast single-cable test: with its row freed (GLP_FR, the
  *    basis stays valid), maximise its elongation e_ij.(d_i - d_j). The structure with the
  *    cable was rigid, so any flex without it must lengthen it: redundant iff the maximum
- *    is <= TG_TOL_FLEX. One LP instead of two. (When the answer is "redundant" the LP's
+ *    is <= TG_TOL_FLEX_MARGIN. One LP instead of two. (When the answer is "redundant" the LP's
  *    feasible set is the single point d = 0; GLPK now and then calls that infeasible,
  *    warm and cold; the plain pair of LPs then decides: plain_fallbacks counts it.)
+ *  - Removal verdicts (and the final verification) use TG_TOL_FLEX_MARGIN, a decade under
+ *    the TG_TOL_FLEX of the input test and of `check` (tg_tol.h): a removal that leaves a
+ *    nearly flexible structure is refused, so the result is rigid for any objective, not
+ *    only for the ones this run drew.
  *  - One LP object for the whole run: every solve starts from the previous basis. Each
- *    solve has a time limit (lp_time_limit, default 5 s); one that reaches it is solved
- *    again cold without a limit (cold_fallbacks counts them).
+ *    solve has an iteration limit (TG_FLEX_ITERATIONS) and a time limit (lp_time_limit,
+ *    default 5 s); one that reaches either goes down the fallbacks of
+ *    tg_flex_lp_maximise_retry (cold_fallbacks counts them).
  *  - A test that no solver of tg_flex_lp_maximise_retry answers (all limits reached,
  *    seen on an 84-seed arch) keeps its cables, as a failed test does: undecided counts
  *    it; the exact-arithmetic last resort is skipped in this pass.
  *  The result is verified at the end by the pair test on a fresh LP for
  *  TG_SIMPLIFY_VERIFY_OBJECTIVES random objectives: all must say rigid. The removals are
- *  decided by a threshold (TG_TOL_FLEX) on one objective each, and on nearly flexible
+ *  decided by a threshold on one objective each, and on nearly flexible
  *  shapes (measured: a 56-seed arch, where the removals left a flex of LP value 1.6e-4
  *  that the run's own objectives had scored below 1e-5) one is not enough. (Requiring
  *  Roth-Whiteley as well was tried: its strictly-proper-stress margin fell below
  *  TG_TOL_STRESS_MARGIN after 3 of 340 removals there, so it undid nearly all.) When the
  *  verification fails, the longest prefix of the removals (in the order they were made)
  *  that passes it is found by bisection and the later removals are undone (restored
- *  counts them); the input itself must pass, else the run fails with TG_ERR_SOLVER.
+ *  counts them); an input that fails it (rigid, but not with the margin) comes back with
+ *  every cable.
  * Criterion "prestress": the rigid pass first, then every remaining cable (same order) is
  * tried once more by the full tg_stability_check of the structure without it, and removed
  * when the check still certifies it: first-order rigid, or prestress stable, i.e. some

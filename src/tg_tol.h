@@ -18,6 +18,15 @@
  * verdict threshold sits between, four decades above the noise. */
 #define TG_TOL_FLEX 1e-5
 
+/* Simplification removes a cable only when the structure without it stays rigid with a
+ * decade of margin: LP value <= this. A value between it and TG_TOL_FLEX is not a genuine
+ * flex (a flex of a random unit g gives 1e-3..1) but an ill-conditioned, nearly flexible
+ * structure (the LP stretches d to TG_TOL_LP_FEAS / sigma_min), whose verdict then
+ * depends on the objective: measured on a 56-seed arch, where the removals passed four
+ * verification objectives below 1e-5 and the design's check then found 1.07e-5 (and
+ * Roth-Whiteley no strictly proper stress). Two decades above the noise (1e-8). */
+#define TG_TOL_FLEX_MARGIN 1e-6
+
 /* GLPK primal/dual feasibility tolerance (tol_bnd, tol_dj); its default 1e-7 is relative
  * to O(1) data, which normalised coordinates provide. Tighter than the default so that
  * TG_TOL_FLEX has room. */
