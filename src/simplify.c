@@ -29,13 +29,14 @@ typedef struct ctx {
     uint64_t seed;
     int loose;           /* solves decided at TG_TOL_LP_FEAS_RETRY */
     double thr;          /* verdict threshold: TG_TOL_FLEX_MARGIN, TG_TOL_FLEX for the input */
+    double *d;           /* 3n: the last solve's d, or NULL when not wanted */
     int plain_fallbacks; /* fast tests decided by the plain test instead */
 } ctx;
 
 /* One warm solve with the fallbacks of tg_flex_lp_maximise_retry (stability.h). */
 static tg_status solve(ctx *c, double *value, tg_error *err)
 {
-    return tg_flex_lp_maximise_retry(c->f, c->g, c->time_limit, value, NULL, &c->cold, &c->loose,
+    return tg_flex_lp_maximise_retry(c->f, c->g, c->time_limit, value, c->d, &c->cold, &c->loose,
                                      err);
 }
 
@@ -132,11 +133,12 @@ tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_tes
 /* Sec. 5.2 on a fresh LP with the fallbacks of solve() (tg_stability_check has none). */
 static tg_status fresh_rigid(const tg_structure *s, tg_interrupt_flag *intr, uint64_t *seed,
                              double time_limit, double thr, int *rigid, double *value,
-                             tg_simplify_result *r, tg_error *err)
+                             double *flex, tg_simplify_result *r, tg_error *err)
 {
     ctx c = {0};
     c.s = s;
     c.thr = thr;
+    c.d = flex;
     c.n3 = 3 * s->n_nodes;
     c.seed = *seed;
     c.time_limit = time_limit;
@@ -227,11 +229,14 @@ static int stop(const tg_simplify_options *o)
 }
 
 /* The final verification of simplify.h on s without the REMOVED cables: the pair test on
- * a fresh LP for TG_SIMPLIFY_VERIFY_OBJECTIVES objectives, all rigid. */
+ * a fresh LP for TG_SIMPLIFY_VERIFY_OBJECTIVES objectives, all rigid. When one finds a flex,
+ * *have_flex is set and flex (3n, normalised coordinates) holds it. */
 static tg_status verify(const tg_structure *s, const char *state, tg_interrupt_flag *intr,
                         uint64_t *seed, double time_limit, int *good, double *value,
-                        tg_simplify_result *r, tg_structure *tmp, tg_error *err)
+                        double *flex, int *have_flex, tg_simplify_result *r, tg_structure *tmp,
+                        tg_error *err)
 {
+    *have_flex = 0;
     tg_structure_free(tmp);
     tg_status st = build_shape(s, state, tmp, err);
     /* TG_SIMPLIFY_VERIFY_OBJECTIVES answers, all rigid; an objective no solver answers is
@@ -240,8 +245,10 @@ static tg_status verify(const tg_structure *s, const char *state, tg_interrupt_f
     for (int q = 0; !st && rigid == 1 && answers < TG_SIMPLIFY_VERIFY_OBJECTIVES &&
                     q < 3 * TG_SIMPLIFY_VERIFY_OBJECTIVES;
          q++) {
-        st = fresh_rigid(tmp, intr, seed, time_limit, TG_TOL_FLEX_MARGIN, &rigid, value, r, err);
+        st = fresh_rigid(tmp, intr, seed, time_limit, TG_TOL_FLEX_MARGIN, &rigid, value, flex, r,
+                         err);
         answers += rigid >= 0;
+        *have_flex = !st && rigid == 0;
         if (rigid < 0) rigid = 1;
     }
     *good = !st && rigid == 1 && answers == TG_SIMPLIFY_VERIFY_OBJECTIVES;
@@ -303,6 +310,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
     int input_rigid = 0;
     double value = 0;
     if ((st = fresh_rigid(s, o.interrupt, &c.seed, c.time_limit, TG_TOL_FLEX, &input_rigid, &value,
+                          NULL,
                           r, err)))
         goto done;
     if (!input_rigid && o.criterion == TG_SIMPLIFY_PRESTRESS) {
@@ -413,16 +421,45 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         r->lp_seconds += tg_flex_lp_seconds(c.f);
         tg_flex_lp_free(c.f);
         c.f = NULL;
-        /* Verify (simplify.h); undo the removals after the longest prefix that passes. */
-        int good = 0;
-        if ((st =
-                 verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, r, &tmp, err)))
+        /* Verify (simplify.h): put back the removed cable the flex found lengthens most,
+         * again while the verification finds flexes; then, if it still fails, undo the
+         * removals after the longest prefix that passes. */
+        int good = 0, have_flex = 0;
+        double *flex = malloc(sizeof(double) * (size_t)c.n3);
+        if (!flex) {
+            st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
             goto done;
+        }
+        st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, flex, &have_flex, r,
+                    &tmp, err);
+        for (int rep = 0; !st && !good && have_flex && rep < TG_SIMPLIFY_REPAIRS; rep++) {
+            int best = -1;
+            double bv = 0;
+            for (int q = 0; q < nrem; q++) {
+                int j = order[q];
+                if (state[j] != REMOVED) continue;
+                tg_pair p = s->cables[j];
+                double el = 0;
+                for (int x = 0; x < 3; x++) {
+                    double e = s->nodes[3 * p.a + x] - s->nodes[3 * p.b + x];
+                    el += e / len[j] * (flex[3 * p.a + x] - flex[3 * p.b + x]);
+                }
+                if (el > bv) bv = el, best = j;
+            }
+            if (best < 0) break; /* no removed cable would block it: bisect below */
+            state[best] = INDISPENSABLE;
+            r->repaired++;
+            st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, flex,
+                        &have_flex, r, &tmp, err);
+        }
+        free(flex);
+        if (st) goto done;
         if (!good) {
             for (int q = 0; q < nrem; q++)
                 state[order[q]] = UNTESTED;
-            if ((st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, r, &tmp,
-                             err)))
+            int hf = 0;
+            if ((st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, NULL, &hf,
+                             r, &tmp, err)))
                 goto done;
             /* An input rigid by TG_TOL_FLEX but not with the margin (nearly flexible) gets no
              * removal at all: prefix 0, the input as it came. */
@@ -431,8 +468,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 int mid = lo + (hi - lo) / 2;
                 for (int q = 0; q < nrem; q++)
                     state[order[q]] = q < mid ? REMOVED : UNTESTED;
-                if ((st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, r,
-                                 &tmp, err)))
+                if ((st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, NULL,
+                                 &hf, r, &tmp, err)))
                     goto done;
                 if (good)
                     lo = mid;
@@ -441,8 +478,10 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             }
             for (int q = 0; q < nrem; q++)
                 state[order[q]] = q < lo ? REMOVED : INDISPENSABLE;
-            r->restored = nrem - lo;
+            r->repaired = 0;
         }
+        for (int q = 0; q < nrem; q++)
+            r->restored += state[order[q]] != REMOVED;
     } else {
         for (int j = 0; j < nc; j++)
             state[j] = INDISPENSABLE;
@@ -552,6 +591,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "plain_fallbacks", r->plain_fallbacks);
     cJSON_AddNumberToObject(j, "check_failures", r->check_failures);
     cJSON_AddNumberToObject(j, "restored", r->restored);
+    cJSON_AddNumberToObject(j, "restored_by_flex", r->repaired);
     cJSON_AddNumberToObject(j, "undecided", r->undecided);
     cJSON_AddNumberToObject(j, "seconds", r->seconds);
     cJSON_AddNumberToObject(j, "lp_seconds", r->lp_seconds);

@@ -41,9 +41,11 @@
  *  that the run's own objectives had scored below 1e-5) one is not enough. (Requiring
  *  Roth-Whiteley as well was tried: its strictly-proper-stress margin fell below
  *  TG_TOL_STRESS_MARGIN after 3 of 340 removals there, so it undid nearly all.) When the
- *  verification fails, the longest prefix of the removals (in the order they were made)
- *  that passes it is found by bisection and the later removals are undone (restored
- *  counts them); an input that fails it (rigid, but not with the margin) comes back with
+ *  verification fails, the removed cable its flex lengthens most is put back (a flex of
+ *  the structure without it that lengthens it is blocked by it) and the verification
+ *  runs again, up to TG_SIMPLIFY_REPAIRS times (repaired counts them); if it still fails,
+ *  the longest prefix of the removals (in the order they were made) that passes it is
+ *  found by bisection and the later removals are undone (restored counts all undone); an input that fails it (rigid, but not with the margin) comes back with
  *  every cable.
  * Criterion "prestress": the rigid pass first, then every remaining cable (same order) is
  * tried once more by the full tg_stability_check of the structure without it, and removed
@@ -87,6 +89,9 @@ typedef struct tg_simplify_options {
 
 /* Objectives of the final verification (each a max/min pair on a fresh LP). */
 #define TG_SIMPLIFY_VERIFY_OBJECTIVES 4
+/* Cables the final verification may put back one at a time, by the flex it found, before
+ * falling back to bisection on the removal order. */
+#define TG_SIMPLIFY_REPAIRS 64
 
 typedef struct tg_simplify_result {
     tg_structure shape;
@@ -100,6 +105,8 @@ typedef struct tg_simplify_result {
     int plain_fallbacks; /* fast tests GLPK could not solve, decided by the plain test */
     int check_failures;  /* prestress pass: checks that failed (the cable was kept) */
     int restored;        /* removals undone because the final verification refuted them */
+    int repaired;        /* of those, put back one by one after the flex each refuting LP
+                            found (the rest by bisection) */
     int undecided;       /* tests no solver of the retry chain could answer: cables kept */
     double lp_seconds, seconds;
 } tg_simplify_result;

@@ -122,8 +122,8 @@ int cmd_simplify(int argc, char **argv)
             printf("  removed by the prestress pass: %d\n", r.prestress_removed);
         if (r.restored)
             printf("  restored: %d removal(s) undone, refuted by the final verification "
-                   "(fresh first-order LPs)\n",
-                   r.restored);
+                   "(fresh first-order LPs; %d put back by the flex found)\n",
+                   r.restored, r.repaired);
         if (r.undecided)
             printf("  undecided: %d test(s) no LP solver could answer; their cables were kept\n",
                    r.undecided);

@@ -50,3 +50,17 @@ expect_in "refusal names the problem" "$W/err" "not first-order rigid"
 if [ -e "$W/x.json" ]; then fail "nothing written when refused" "exists"; else pass "nothing written when refused"; fi
 check "bad criterion" 2 "$TG" simplify "$W/f.json" -o "$W/x.json" --criterion super
 check "missing output" 2 "$TG" simplify "$W/f.json"
+
+# The final verification's flex repair, on the bench's 56-seed arch after form-finding
+# (tests/data/arch56_formfound.json, 478 cables): the removal pass leaves a structure the
+# fresh verification LPs refute; putting back the cables their flexes lengthen settles it
+# with a handful (bisection on the removal order alone kept about 240 cables). The result
+# is rigid by check, the nodes and struts are the input's.
+check "simplify arch56" 0 "$TG" simplify tests/data/arch56_formfound.json -o "$W/a56.json" -q
+check "arch56 result rigid" 0 "$TG" check "$W/a56.json" --criterion rigid -q
+rbf=$(jq '.meta.simplify.restored_by_flex' "$W/a56.json")
+ca=$(jq '.meta.simplify.cables_after' "$W/a56.json")
+if [ "${rbf:-0}" -gt 0 ] && [ "${ca:-999}" -lt 200 ]; then pass "arch56 flex repair ($rbf put back, $ca cables)"
+else fail "arch56 flex repair" "restored_by_flex $rbf, cables_after $ca"; fi
+if [ "$(jq -c '[.nodes, .struts]' "$W/a56.json")" = "$(jq -c '[.nodes, .struts]' tests/data/arch56_formfound.json)" ]
+then pass "arch56 nodes and struts unchanged"; else fail "arch56 nodes and struts unchanged" "differ"; fi
