@@ -566,6 +566,41 @@ static int equilibrium_column(const geom *g, int k, int nz, int *ri, int *ci, do
     return nz;
 }
 
+/* One solve of a stress LP (items 2 and 4) with one fallback: when GLPK fails or stops at a
+ * limit, COIN-OR Clp solves the same problem cold (GLPK's simplex failed with GLP_EFAIL on
+ * the self-stress LP of a simplified 56-seed arch, which then failed the whole check). On
+ * TG_OK with res->outcome OPTIMAL, x (the LP's columns) holds the solution. */
+static tg_status stress_solve(tg_lp *lp, const tg_lp_params *prm, tg_lp_result *res, double *x,
+                              tg_stability *r, tg_error *err)
+{
+    tg_error e1 = {0};
+    tg_status st = tg_lp_solve(lp, prm, res, &e1);
+    r->lp_solves++;
+    r->lp_seconds += res->seconds;
+    if (!st && res->outcome != TG_LP_HIT_LIMIT) {
+        if (res->outcome == TG_LP_OPTIMAL) tg_lp_get_primal(lp, x);
+        return TG_OK;
+    }
+    if (st == TG_ERR_NOMEM || st == TG_ERR_INTERRUPTED || st == TG_ERR_INVALID ||
+        st == TG_ERR_INTERNAL) {
+        if (err) *err = e1;
+        return st;
+    }
+    tg_lp_data data;
+    tg_status s2 = tg_lp_export(lp, &data, err);
+    if (s2) return s2;
+    s2 = tg_lp_solve_clp(&data, prm->time_limit, res, x, err);
+    tg_lp_data_free(&data);
+    r->lp_solves++;
+    r->lp_seconds += res->seconds;
+    if (s2) return s2;
+    if (st && res->outcome == TG_LP_HIT_LIMIT) {
+        if (err) *err = e1;
+        return st;
+    }
+    return TG_OK;
+}
+
 static tg_status stress_lp(const geom *g, const double *obj, int maximise_t, double time_limit,
                            tg_interrupt_flag *intr, double *w, double *t, int *feasible,
                            tg_stability *r, tg_error *err)
@@ -609,22 +644,22 @@ static tg_status stress_lp(const geom *g, const double *obj, int maximise_t, dou
     prm.presolve = 1;
     prm.interrupt = intr;
     tg_lp_result res;
-    st = tg_lp_solve(lp, &prm, &res, err);
-    r->lp_solves++;
-    r->lp_seconds += res.seconds;
-    if (st) goto done;
-    if (res.outcome == TG_LP_HIT_LIMIT) {
-        st = tg_error_set(err, TG_ERR_LIMIT, "self-stress LP: time or iteration limit reached");
+    double *x = malloc(sizeof(double) * (size_t)(m + 1));
+    if (!x) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
         goto done;
     }
-    *feasible = res.outcome == TG_LP_OPTIMAL;
+    st = stress_solve(lp, &prm, &res, x, r, err);
+    if (!st && res.outcome == TG_LP_HIT_LIMIT)
+        st = tg_error_set(err, TG_ERR_LIMIT, "self-stress LP: time or iteration limit reached");
+    *feasible = !st && res.outcome == TG_LP_OPTIMAL;
     if (*feasible) {
-        for (int k = 0; k < m; k++)
-            w[k] = tg_lp_get_col(lp, k);
-        *t = tg_lp_get_col(lp, m);
+        memcpy(w, x, sizeof(double) * (size_t)m);
+        *t = x[m];
     } else {
         *t = 0.0;
     }
+    free(x);
 done:
     free(ri);
     free(ci);
@@ -674,18 +709,17 @@ static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag 
     prm.presolve = 1;
     prm.interrupt = intr;
     tg_lp_result res;
-    st = tg_lp_solve(lp, &prm, &res, err);
-    r->lp_solves++;
-    r->lp_seconds += res.seconds;
-    if (st) goto done;
-    if (res.outcome == TG_LP_HIT_LIMIT) {
-        st = tg_error_set(err, TG_ERR_LIMIT, "tension LP: time or iteration limit reached");
+    double *x = malloc(sizeof(double) * (size_t)(m + 1));
+    if (!x) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
         goto done;
     }
-    *feasible = res.outcome == TG_LP_OPTIMAL && res.objective > TG_TOL_STRESS_MARGIN;
-    if (*feasible)
-        for (int k = 0; k < m; k++)
-            w[k] = tg_lp_get_col(lp, k);
+    st = stress_solve(lp, &prm, &res, x, r, err);
+    if (!st && res.outcome == TG_LP_HIT_LIMIT)
+        st = tg_error_set(err, TG_ERR_LIMIT, "tension LP: time or iteration limit reached");
+    *feasible = !st && res.outcome == TG_LP_OPTIMAL && res.objective > TG_TOL_STRESS_MARGIN;
+    if (*feasible) memcpy(w, x, sizeof(double) * (size_t)m);
+    free(x);
 done:
     free(ri);
     free(ci);
