@@ -120,8 +120,9 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
 
 /* The two ways to ask "is cable c redundant in the first-order rigid structure s?", for
  * testing one against the other: FAST is the single elongation LP above, PLAIN removes the
- * cable and runs the two LPs of Sec. 5.2 with objective seed `seed`. *value is the LP
- * value the verdict came from. Builds its own LP (cold). */
+ * cable and runs the two LPs of Sec. 5.2 with objective seed `seed`. Both answer as the
+ * removal pass does, at TG_TOL_FLEX_MARGIN. *value is the LP value the verdict came from.
+ * Builds its own LP (cold). */
 typedef enum tg_redundancy_test { TG_REDUNDANT_FAST, TG_REDUNDANT_PLAIN } tg_redundancy_test;
 tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_test how,
                              uint64_t seed, int *redundant, double *value, tg_error *err);
