@@ -112,16 +112,16 @@ typedef struct tg_connect_result {
     double conflict_distance; /* the threshold d in model units */
     int distance_scaled;
     int planes_used, rounds, planes_violated_final; /* violated in the last sample */
-    int lp_rounds; /* separation rounds on the LP relaxation before the first ILP solve */
+    int lp_rounds;        /* separation rounds on the LP relaxation before the first ILP solve */
     int greedy_incumbent; /* 1 when the greedy matching was complete and given */
     int repaired;         /* 1 when the kept solution is a greedy repair of an ILP solution */
     tg_ilp_outcome ilp_outcome;
     double objective, bound, gap;
     double seconds_graph, seconds_prune, seconds_ilp;
-    int wall_guard_hit; /* the loop stopped on its own deadline */
-    int nodes;          /* branch-and-bound nodes used by the plane loop's solves */
+    int wall_guard_hit;    /* the loop stopped on its own deadline */
+    int nodes;             /* branch-and-bound nodes used by the plane loop's solves */
     tg_ilp_solver backend; /* the back-end that solved the strut ILP (AUTO resolved) */
-    int node_limit_hit; /* the loop stopped on node_limit */
+    int node_limit_hit;    /* the loop stopped on node_limit */
     tg_structure structure;
 } tg_connect_result;
 

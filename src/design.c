@@ -49,8 +49,7 @@ static void say(ctx *c, const char *stage, const char *fmt, ...)
 /* A stage whose LP solvers all gave up (limits, numerical failure) ends the run with "no
  * stable design found" at that stage, as issue 5 asks of design (exit 1), rather than as
  * a failed call: the input was valid, the answer is "not found". Other statuses pass. */
-static tg_status solver_gave_up(tg_design_result *r, const char *stage, tg_status st,
-                                tg_error *err)
+static tg_status solver_gave_up(tg_design_result *r, const char *stage, tg_status st, tg_error *err)
 {
     if (st != TG_ERR_LIMIT && st != TG_ERR_SOLVER) return st;
     r->failed_stage = stage;

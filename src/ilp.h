@@ -25,7 +25,6 @@
 typedef enum tg_ilp_solver { TG_ILP_GLPK, TG_ILP_CBC, TG_ILP_AUTO } tg_ilp_solver;
 #define TG_ILP_AUTO_CBC_COLUMNS 400
 
-
 typedef struct tg_ilp {
     int n_cols;
     double *obj; /* n_cols */

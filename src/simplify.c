@@ -132,8 +132,8 @@ tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_tes
 
 /* Sec. 5.2 on a fresh LP with the fallbacks of solve() (tg_stability_check has none). */
 static tg_status fresh_rigid(const tg_structure *s, tg_interrupt_flag *intr, uint64_t *seed,
-                             double time_limit, double thr, int *rigid, double *value,
-                             double *flex, tg_simplify_result *r, tg_error *err)
+                             double time_limit, double thr, int *rigid, double *value, double *flex,
+                             tg_simplify_result *r, tg_error *err)
 {
     ctx c = {0};
     c.s = s;
@@ -232,9 +232,8 @@ static int stop(const tg_simplify_options *o)
  * a fresh LP for TG_SIMPLIFY_VERIFY_OBJECTIVES objectives, all rigid. When one finds a flex,
  * *have_flex is set and flex (3n, normalised coordinates) holds it. */
 static tg_status verify(const tg_structure *s, const char *state, tg_interrupt_flag *intr,
-                        uint64_t *seed, double time_limit, int *good, double *value,
-                        double *flex, int *have_flex, tg_simplify_result *r, tg_structure *tmp,
-                        tg_error *err)
+                        uint64_t *seed, double time_limit, int *good, double *value, double *flex,
+                        int *have_flex, tg_simplify_result *r, tg_structure *tmp, tg_error *err)
 {
     *have_flex = 0;
     tg_structure_free(tmp);
@@ -310,8 +309,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
     int input_rigid = 0;
     double value = 0;
     if ((st = fresh_rigid(s, o.interrupt, &c.seed, c.time_limit, TG_TOL_FLEX, &input_rigid, &value,
-                          NULL,
-                          r, err)))
+                          NULL, r, err)))
         goto done;
     if (!input_rigid && o.criterion == TG_SIMPLIFY_PRESTRESS) {
         so.seed = c.seed;
@@ -430,8 +428,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
             goto done;
         }
-        st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, flex, &have_flex, r,
-                    &tmp, err);
+        st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, flex, &have_flex,
+                    r, &tmp, err);
         for (int rep = 0; !st && !good && have_flex && rep < TG_SIMPLIFY_REPAIRS; rep++) {
             int best = -1;
             double bv = 0;

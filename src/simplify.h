@@ -45,15 +45,14 @@
  *  the structure without it that lengthens it is blocked by it) and the verification
  *  runs again, up to TG_SIMPLIFY_REPAIRS times (repaired counts them); if it still fails,
  *  the longest prefix of the removals (in the order they were made) that passes it is
- *  found by bisection and the later removals are undone (restored counts all undone); an input that fails it (rigid, but not with the margin) comes back with
- *  every cable.
- * Criterion "prestress": the rigid pass first, then every remaining cable (same order) is
- * tried once more by the full tg_stability_check of the structure without it, and removed
- * when the check still certifies it: first-order rigid, or prestress stable, i.e. some
- * proper self-stress found by stability.c (item 3) whose stress form is positive
- * definite on the non-trivial first-order flexes of its stressed members (Connelly and
- * Whiteley 1996). A structure stable but not certified that way keeps the cable. The
- * input must be certified likewise. Costs one full check (eigenproblems of size 3n) per
+ *  found by bisection and the later removals are undone (restored counts all undone); an input that
+ * fails it (rigid, but not with the margin) comes back with every cable. Criterion "prestress": the
+ * rigid pass first, then every remaining cable (same order) is tried once more by the full
+ * tg_stability_check of the structure without it, and removed when the check still certifies it:
+ * first-order rigid, or prestress stable, i.e. some proper self-stress found by stability.c (item
+ * 3) whose stress form is positive definite on the non-trivial first-order flexes of its stressed
+ * members (Connelly and Whiteley 1996). A structure stable but not certified that way keeps the
+ * cable. The input must be certified likewise. Costs one full check (eigenproblems of size 3n) per
  * remaining cable.
  * Every random choice (the batch objectives) comes from options.seed.
  * Status: TG_ERR_INVALID when the input is not stable by the criterion; TG_OK otherwise

@@ -133,7 +133,7 @@ struct tg_flex_lp {
     int fallback;    /* the next solve is a GLPK fallback of the retry chain */
     int *basis;      /* the basis of the last first-try solve that succeeded */
     int have_basis;
-    int no_exact;    /* tg_flex_lp_set_exact_fallback(0) */
+    int no_exact; /* tg_flex_lp_set_exact_fallback(0) */
     int *cols;
     double *vals;
     char *active;

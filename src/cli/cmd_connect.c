@@ -63,8 +63,7 @@ int cmd_connect(int argc, char **argv)
             if (r < 0) return EXIT_BAD;
             continue;
         }
-        if (cli_positional("connect", argv[i], &in))
-            return EXIT_BAD;
+        if (cli_positional("connect", argv[i], &in)) return EXIT_BAD;
     }
     if (!in || !out) {
         cli_error("connect: %s",

@@ -18,7 +18,8 @@ void cmd_design_usage(void)
          "Connectivity options (as `tensegrity connect`): --hops H, --knn K, --cloud,\n"
          "  --collision MESH, --seeds N, --likelihood L, --min-strut-distance D,\n"
          "  --symmetry S, --odd drop|split, --ilp-solver auto|cbc|glpk, --ilp-time-limit T,\n"
-         "  --ilp-node-limit N, --plane-samples N, --max-nodes N (refuse, exit 2, an input giving more nodes)\n"
+         "  --ilp-node-limit N, --plane-samples N, --max-nodes N (refuse, exit 2, an input giving "
+         "more nodes)\n"
          "Form-finding options (as `tensegrity formfind`): --tolerance 0.2, --step 0.002,\n"
          "  --samples 4, --max-iterations N, --no-affine\n"
          "Revision: --max-revisions N (default 20), --revision-order random|flex (which\n"
@@ -101,8 +102,7 @@ int cmd_design(int argc, char **argv)
             if (r < 0) return EXIT_BAD;
             continue;
         }
-        if (cli_positional("design", argv[i], &in))
-            return EXIT_BAD;
+        if (cli_positional("design", argv[i], &in)) return EXIT_BAD;
     }
     if (!in || !out) {
         cli_error("design: %s",

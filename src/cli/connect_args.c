@@ -123,11 +123,12 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
         return EXIT_BAD;
     }
     if (a->hops < 1 || a->hops > 64 || a->knn < 1 || a->knn > 1000 || a->samples < 1 ||
-        a->samples > 10000000 || a->seeds < 0 || !(a->tlim > 0) || a->tlim > 1e6 || a->node_limit < 0 ||
-        !isfinite(a->mind)) {
-        cli_error("connect: out of range: --hops 1..64, --knn 1..1000, --plane-samples "
-                  "1..1e7, --seeds >= 0, --ilp-time-limit in (0, 1e6], --ilp-node-limit >= 0, finite "
-                  "--min-strut-distance");
+        a->samples > 10000000 || a->seeds < 0 || !(a->tlim > 0) || a->tlim > 1e6 ||
+        a->node_limit < 0 || !isfinite(a->mind)) {
+        cli_error(
+            "connect: out of range: --hops 1..64, --knn 1..1000, --plane-samples "
+            "1..1e7, --seeds >= 0, --ilp-time-limit in (0, 1e6], --ilp-node-limit >= 0, finite "
+            "--min-strut-distance");
         return EXIT_BAD;
     }
     if (a->max_nodes != NO_LIMIT && a->max_nodes < 1) {
@@ -145,8 +146,7 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
 
     tg_error err = {0};
     tg_mesh_format fmt = tg_mesh_format_from_path(in);
-    if (tg_mesh_read(m, in, TG_MESH_AUTO, rep, &err))
-        return cli_fail(&err);
+    if (tg_mesh_read(m, in, TG_MESH_AUTO, rep, &err)) return cli_fail(&err);
     if (!a->cloud && fmt != TG_MESH_XYZ && rep->read_faces > 0 && m->n_tris == 0) {
         /* without this the input would silently become a point cloud */
         cli_error("%s: all %d faces are degenerate (zero area or a repeated vertex); give "
@@ -213,7 +213,8 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
     }
     /* every seed becomes a node; --odd drop removes one, --odd split adds one. Checked
      * before the ILP, so a too-large input is refused at once. */
-    int nodes = m->n_verts + (m->n_verts % 2 ? (o->odd == TG_ODD_SPLIT) - (o->odd == TG_ODD_DROP) : 0);
+    int nodes =
+        m->n_verts + (m->n_verts % 2 ? (o->odd == TG_ODD_SPLIT) - (o->odd == TG_ODD_DROP) : 0);
     if (cli_too_many_nodes(in, nodes, a->max_nodes)) {
         tg_mesh_free(m);
         tg_mesh_free(col);
