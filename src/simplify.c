@@ -31,6 +31,8 @@ typedef struct ctx {
     double thr;          /* verdict threshold: TG_TOL_FLEX_MARGIN, TG_TOL_FLEX for the input */
     double *d;           /* 3n: the last solve's d, or NULL when not wanted */
     int plain_fallbacks; /* fast tests decided by the plain test instead */
+    int *row;            /* per cable: its member in the LP, -1 when left out; NULL: all */
+    tg_structure lpshape; /* what the LP was built from after a compaction */
 } ctx;
 
 /* One warm solve with the fallbacks of tg_flex_lp_maximise_retry (stability.h). */
@@ -43,7 +45,9 @@ static tg_status solve(ctx *c, double *value, tg_error *err)
 /* Switch cable j's row off (on = 0) or on again. */
 static tg_status set_on(ctx *c, int j, int on, tg_error *err)
 {
-    return tg_flex_lp_set_member_active(c->f, c->s->n_struts + j, on, err);
+    int k = c->row ? c->row[j] : c->s->n_struts + j;
+    if (k < 0) return tg_error_set(err, TG_ERR_INTERNAL, "simplify: cable %d is not in the LP", j);
+    return tg_flex_lp_set_member_active(c->f, k, on, err);
 }
 
 /* g = the elongation of cable `cable`: e.(d_a - d_b), e its unit direction (the same in
@@ -336,11 +340,36 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         tg_flex_lp_set_interrupt(c.f, o.interrupt);
         /* an undecided test keeps its cables: the minutes of exact arithmetic buy nothing */
         tg_flex_lp_set_exact_fallback(c.f, 0);
-        int k = 1, untested = nc;
+        int k = 1, untested = nc, in_lp = nc, freed = 0;
+        c.row = malloc(sizeof(int) * ((size_t)nc + 1));
+        if (!c.row) {
+            st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+            goto done;
+        }
+        for (int j = 0; j < nc; j++)
+            c.row[j] = s->n_struts + j;
         for (;;) {
             if (stop(&o)) {
                 st = tg_error_set(err, TG_ERR_INTERRUPTED, "simplification interrupted");
                 goto done;
+            }
+            if (freed > in_lp / 2 && in_lp >= TG_SIMPLIFY_COMPACT_MIN) {
+                /* Compaction: once half the LP's cable rows are free (removed), build it
+                 * again from the cables left; the warm basis is lost (one cold solve), every
+                 * later solve is on a smaller LP */
+                if ((st = build_shape(s, state, &c.lpshape, err))) goto done;
+                r->lp_solves += tg_flex_lp_solves(c.f);
+                r->lp_seconds += tg_flex_lp_seconds(c.f);
+                tg_flex_lp_free(c.f);
+                c.f = NULL;
+                if ((st = tg_flex_lp_new(&c.f, &c.lpshape, err))) goto done;
+                tg_flex_lp_set_interrupt(c.f, o.interrupt);
+                tg_flex_lp_set_exact_fallback(c.f, 0);
+                in_lp = 0;
+                for (int j = 0; j < nc; j++)
+                    c.row[j] = state[j] == REMOVED ? -1 : s->n_struts + in_lp++;
+                freed = 0;
+                r->compactions++;
             }
             /* Degree rule: no LP needed for these. */
             for (int j = 0; j < nc; j++) {
@@ -385,6 +414,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                     state[batch[q]] = REMOVED;
                     order[nrem++] = batch[q];
                 }
+                freed += nb;
                 untested -= nb;
                 if (!o.no_batch && k < nc) k *= 4;
             } else {
@@ -419,6 +449,9 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         r->lp_seconds += tg_flex_lp_seconds(c.f);
         tg_flex_lp_free(c.f);
         c.f = NULL;
+        free(c.row);
+        c.row = NULL;
+        tg_structure_free(&c.lpshape);
         /* Verify (simplify.h): put back the removed cable the flex found lengthens most,
          * again while the verification finds flexes; then, if it still fails, undo the
          * removals after the longest prefix that passes. */
@@ -553,6 +586,8 @@ done:
     r->plain_fallbacks = c.plain_fallbacks;
     tg_stability_free(&chk);
     tg_structure_free(&tmp);
+    tg_structure_free(&c.lpshape);
+    free(c.row);
     free(state);
     free(ptested);
     free(ncab);
@@ -589,6 +624,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "plain_fallbacks", r->plain_fallbacks);
     cJSON_AddNumberToObject(j, "check_failures", r->check_failures);
     cJSON_AddNumberToObject(j, "restored", r->restored);
+    cJSON_AddNumberToObject(j, "compactions", r->compactions);
     cJSON_AddNumberToObject(j, "restored_by_flex", r->repaired);
     cJSON_AddNumberToObject(j, "undecided", r->undecided);
     cJSON_AddNumberToObject(j, "seconds", r->seconds);

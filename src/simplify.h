@@ -87,10 +87,13 @@ typedef struct tg_simplify_options {
 } tg_simplify_options;
 
 /* Objectives of the final verification (each a max/min pair on a fresh LP). */
-#define TG_SIMPLIFY_VERIFY_OBJECTIVES 4
+#define TG_SIMPLIFY_VERIFY_OBJECTIVES 8
 /* Cables the final verification may put back one at a time, by the flex it found, before
  * falling back to bisection on the removal order. */
 #define TG_SIMPLIFY_REPAIRS 64
+/* The LP is rebuilt without the removed cables once they are half of its cable rows, from
+ * this many cable rows on (below, a rebuild costs more than the smaller LP saves). */
+#define TG_SIMPLIFY_COMPACT_MIN 200
 
 typedef struct tg_simplify_result {
     tg_structure shape;
@@ -107,6 +110,7 @@ typedef struct tg_simplify_result {
     int repaired;        /* of those, put back one by one after the flex each refuting LP
                             found (the rest by bisection) */
     int undecided;       /* tests no solver of the retry chain could answer: cables kept */
+    int compactions;     /* times the LP was rebuilt without the removed cables */
     double lp_seconds, seconds;
 } tg_simplify_result;
 

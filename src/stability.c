@@ -446,10 +446,25 @@ static tg_status first_order(const tg_structure *s, const tg_stability_options *
     uint64_t seed = opt->seed;
     tg_random_objective(&seed, n3, g);
     double best = -INFINITY;
+    /* An objective whose LP no solver of the retry chain answers (seen on a simplified
+     * 84-seed arch: GLPK warm and cold, Clp, and 60 s of exact arithmetic) is replaced by
+     * the next one of the seed's sequence, up to TG_FIRST_ORDER_OBJECTIVES in all; exact
+     * arithmetic is kept for the last. */
+    int attempt = 0;
+    tg_flex_lp_set_exact_fallback(f, 0);
     for (int pass = 0; pass < 2; pass++) {
         double v;
-        if ((st = tg_flex_lp_maximise_retry(f, g, opt->lp_time_limit, &v, d, NULL, NULL, err)))
-            goto done;
+        st = tg_flex_lp_maximise_retry(f, g, opt->lp_time_limit, &v, d, NULL, NULL, err);
+        if ((st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) && attempt + 1 < TG_FIRST_ORDER_OBJECTIVES) {
+            attempt++;
+            r->objectives_replaced++;
+            if (attempt + 1 == TG_FIRST_ORDER_OBJECTIVES) tg_flex_lp_set_exact_fallback(f, 1);
+            tg_random_objective(&seed, n3, g);
+            best = -INFINITY;
+            pass = -1;
+            continue;
+        }
+        if (st) goto done;
         if (v > best) {
             best = v;
             if (v > TG_TOL_FLEX) {

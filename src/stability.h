@@ -71,6 +71,7 @@ typedef struct tg_stability {
     double prestress_min_eig; /* smallest eigenvalue of the form on flexes (relative) */
     int flex_dim;             /* non-trivial flexes of the stressed bars */
     int stresses_tried;
+    int objectives_replaced; /* item 1: objectives no LP solver answered, replaced */
     /* 4 */
     double *stress; /* n_members force densities, largest cable = 1; NULL if none */
     tg_stability_class cls;
@@ -79,6 +80,9 @@ typedef struct tg_stability {
     int lp_solves;
     double lp_seconds, la_seconds;
 } tg_stability;
+
+/* Item 1 tries at most this many objectives (each a g, -g pair), see stability.c. */
+#define TG_FIRST_ORDER_OBJECTIVES 3
 
 /* Run items 1-4 (or 1 only). TG_OK whatever the verdict; a status only when a call fails.
  * `out` is overwritten (free it with tg_stability_free). */

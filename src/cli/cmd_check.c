@@ -119,6 +119,7 @@ int cmd_check(int argc, char **argv)
         cJSON_AddNumberToObject(o, "flex_norm", r.flex_norm);
         cJSON_AddNumberToObject(o, "lp_value", r.lp_value);
         cJSON_AddNumberToObject(o, "lp_threshold", TG_TOL_FLEX);
+        cJSON_AddNumberToObject(o, "objectives_replaced", r.objectives_replaced);
         cJSON_AddBoolToObject(o, "disagree", r.disagree);
         cJSON_AddNumberToObject(o, "seed", (double)seed);
         cJSON_AddNumberToObject(o, "lp_solves", r.lp_solves);
@@ -141,6 +142,10 @@ int cmd_check(int argc, char **argv)
                tg_structure_is_pure(&s) ? " (pure tensegrity)" : " (not pure)");
         printf("  first-order rigid (paper, Sec. 5.2): %s   LP value %.3g (threshold %g)%s\n",
                yesno(r.rigid), r.lp_value, TG_TOL_FLEX, r.rigid ? "" : ", a flex exists");
+        if (r.objectives_replaced)
+            printf("  (%d objective(s) no LP solver could answer were replaced by the next of the "
+                   "seed's sequence)\n",
+                   r.objectives_replaced);
         if (fo_only) goto summary;
         printf(
             "  Roth-Whiteley: rank %d of %d, self-stresses %d, strictly proper stress %s -> %s\n",

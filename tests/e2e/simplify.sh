@@ -62,5 +62,8 @@ rbf=$(jq '.meta.simplify.restored_by_flex' "$W/a56.json")
 ca=$(jq '.meta.simplify.cables_after' "$W/a56.json")
 if [ "${rbf:-0}" -gt 0 ] && [ "${ca:-999}" -lt 200 ]; then pass "arch56 flex repair ($rbf put back, $ca cables)"
 else fail "arch56 flex repair" "restored_by_flex $rbf, cables_after $ca"; fi
+# the LP was rebuilt without the removed cables once they were half its rows (478 >= 200)
+cp=$(jq '.meta.simplify.compactions' "$W/a56.json")
+if [ "${cp:-0}" -ge 1 ]; then pass "arch56 LP compacted ($cp)"; else fail "arch56 LP compacted" "compactions $cp"; fi
 if [ "$(jq -c '[.nodes, .struts]' "$W/a56.json")" = "$(jq -c '[.nodes, .struts]' tests/data/arch56_formfound.json)" ]
 then pass "arch56 nodes and struts unchanged"; else fail "arch56 nodes and struts unchanged" "differ"; fi
