@@ -509,7 +509,10 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         r->seconds_simplify = tg_now() - t0;
         say(&c, "simplify", "%d -> %d cables (%d LP solves)", sr.cables_before, sr.cables_after,
             sr.lp_solves);
-        if ((st = check_repair(&c, &fr.shape, &sr.shape, &r->check_repairs))) {
+        /* (first-order rigidity is the rigid criterion's verdict; a prestress-stable shape
+         * is meant to have flexes) */
+        if (opt->simplify.criterion == TG_SIMPLIFY_RIGID &&
+            (st = check_repair(&c, &fr.shape, &sr.shape, &r->check_repairs))) {
             tg_simplify_result_free(&sr);
             st = solver_gave_up(r, "check", st, err);
             goto done;
