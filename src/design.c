@@ -58,63 +58,6 @@ static tg_status solver_gave_up(tg_design_result *r, const char *stage, tg_statu
     return TG_OK;
 }
 
-/* The check of record (first-order, the run's seed) on the simplified shape; while it
- * finds a flex, put back the cable of the form-found shape that flex lengthens most (it
- * blocks the flex), at most TG_DESIGN_CHECK_REPAIRS times. Simplification verifies with
- * its own objectives; on nearly flexible shapes (an 84-seed arch: a flex of LP value
- * 1e-3 that 5 of 12 objectives find and the others miss) the check's objective can still
- * find one. */
-static tg_status check_repair(ctx *c, const tg_structure *full, tg_structure *shape, int *repairs)
-{
-    tg_status st = TG_OK;
-    for (int rep = 0; rep < TG_DESIGN_CHECK_REPAIRS; rep++) {
-        tg_stability chk;
-        tg_stability_options ko = {0};
-        ko.seed = c->o->seed;
-        ko.interrupt = c->o->interrupt;
-        ko.first_order_only = 1;
-        if ((st = tg_stability_check(shape, &ko, &chk, c->err))) return st;
-        int best = -1;
-        double bv = 0;
-        if (!chk.rigid && chk.flex) {
-            for (int j = 0; j < full->n_cables; j++) {
-                tg_pair p = full->cables[j];
-                int kept = 0;
-                for (int q = 0; q < shape->n_cables && !kept; q++)
-                    kept = (shape->cables[q].a == p.a && shape->cables[q].b == p.b) ||
-                           (shape->cables[q].a == p.b && shape->cables[q].b == p.a);
-                if (kept) continue;
-                double e[3], nn = 0, el = 0;
-                for (int x = 0; x < 3; x++) {
-                    e[x] = full->nodes[3 * p.a + x] - full->nodes[3 * p.b + x];
-                    nn += e[x] * e[x];
-                }
-                nn = sqrt(nn);
-                for (int x = 0; x < 3; x++)
-                    el += e[x] / nn * (chk.flex[3 * p.a + x] - chk.flex[3 * p.b + x]);
-                if (el > bv) bv = el, best = j;
-            }
-        }
-        tg_stability_free(&chk);
-        if (best < 0) return TG_OK; /* rigid, or nothing left to put back */
-        tg_structure t = {0};
-        if ((st = tg_structure_alloc(&t, shape->n_nodes, shape->n_struts, shape->n_cables + 1,
-                                     c->err)))
-            return st;
-        memcpy(t.nodes, shape->nodes, sizeof(double) * 3 * (size_t)shape->n_nodes);
-        memcpy(t.struts, shape->struts, sizeof(tg_pair) * (size_t)shape->n_struts);
-        memcpy(t.cables, shape->cables, sizeof(tg_pair) * (size_t)shape->n_cables);
-        t.cables[shape->n_cables] = full->cables[best];
-        memcpy(t.units, shape->units, sizeof t.units);
-        t.meta = shape->meta;
-        shape->meta = NULL;
-        tg_structure_free(shape);
-        *shape = t;
-        ++*repairs;
-    }
-    return TG_OK;
-}
-
 static tg_formfind_options ff_options(const ctx *c)
 {
     tg_formfind_options f = c->o->formfind;
@@ -198,18 +141,6 @@ static tg_status bisect(ctx *c, const tg_structure *s, const int *order, int lo,
     return TG_OK;
 }
 
-/* Strain of cable q under d (normalised coordinates): u.(d_a - d_b), u the unit direction. */
-static double cable_strain(const tg_structure *s, int q, const double *d)
-{
-    const double *pa = s->nodes + 3 * s->cables[q].a, *pb = s->nodes + 3 * s->cables[q].b;
-    const double *da = d + 3 * s->cables[q].a, *db = d + 3 * s->cables[q].b;
-    double u[3] = {pa[0] - pb[0], pa[1] - pb[1], pa[2] - pb[2]};
-    double len = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    return len > 0
-               ? (u[0] * (da[0] - db[0]) + u[1] * (da[1] - db[1]) + u[2] * (da[2] - db[2])) / len
-               : 0;
-}
-
 /* Flex-first removal order (design.h): sample flexes of the failed choice s at P_0 and
  * move the dummies of the cables slackened by the one that slackens the fewest to the
  * front of order (the rest keep their random order). A sample maximises (g + lambda h).d
@@ -281,7 +212,7 @@ static tg_status flex_first(ctx *c, const tg_structure *s, uint64_t seed, int *o
                 if (!(gd > TG_TOL_FLEX)) continue;
                 int cnt = 0;
                 for (int q = 0; q < nc; q++) {
-                    cur[q] = fabs(cable_strain(s, q, d)) > TG_TOL_REV_STRAIN * dmax;
+                    cur[q] = fabs(tg_cable_strain(s, q, d)) > TG_TOL_REV_STRAIN * dmax;
                     cnt += cur[q];
                 }
                 if (cnt > 0 && cnt < best_n) {
@@ -499,6 +430,9 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         tg_simplify_options so = opt->simplify;
         so.interrupt = opt->interrupt;
         so.progress = NULL;
+        /* simplification verifies with the objective of the check of record too */
+        so.verify_check_seed = 1;
+        so.check_seed = opt->seed;
         say(&c, "simplify", "removing redundant cables (%d cables)", fr.shape.n_cables);
         if ((st = tg_simplify(&fr.shape, &so, &sr, err))) {
             st = solver_gave_up(r, "simplify", st, err);
@@ -509,17 +443,6 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         r->seconds_simplify = tg_now() - t0;
         say(&c, "simplify", "%d -> %d cables (%d LP solves)", sr.cables_before, sr.cables_after,
             sr.lp_solves);
-        /* (first-order rigidity is the rigid criterion's verdict; a prestress-stable shape
-         * is meant to have flexes) */
-        if (opt->simplify.criterion == TG_SIMPLIFY_RIGID &&
-            (st = check_repair(&c, &fr.shape, &sr.shape, &r->check_repairs))) {
-            tg_simplify_result_free(&sr);
-            st = solver_gave_up(r, "check", st, err);
-            goto done;
-        }
-        if (r->check_repairs)
-            say(&c, "check", "%d removed cable(s) put back by the flexes the check found",
-                r->check_repairs);
     }
     r->cables_final = final->n_cables;
     /* the verdict of record */
@@ -625,7 +548,6 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(m, "struts", r->struts);
     cJSON_AddNumberToObject(m, "cables_connect", r->cables_connect);
     cJSON_AddNumberToObject(m, "cables_final", r->cables_final);
-    cJSON_AddNumberToObject(m, "check_repairs", r->check_repairs);
     cJSON_AddNumberToObject(m, "ilp_gap", isfinite(r->ilp_gap) ? r->ilp_gap : -1);
     cJSON_AddNumberToObject(m, "formfind_iterations", r->formfind_iterations);
     cJSON_AddNumberToObject(m, "delta", r->delta);

@@ -44,17 +44,9 @@
  * help for that reason); the random order finished that case in 1 s. So it is an option,
  * not the default. The paper's sequential removal (one
  * dummy per step, form-finding from the current shape) was not tried.
- *
- * After simplification, the check of record (first-order LP, the run's seed) runs on the
- * result; while it finds a flex, the removed cable that flex lengthens most is put back
- * (check_repairs counts them, at most TG_DESIGN_CHECK_REPAIRS): simplification verifies
- * with objectives of its own, and on nearly flexible shapes one objective can find a flex
- * others miss.
  */
 #ifndef TG_DESIGN_H
 #define TG_DESIGN_H
-
-#define TG_DESIGN_CHECK_REPAIRS 64
 
 #include <stdint.h>
 #include "connect.h"
@@ -100,7 +92,6 @@ typedef struct tg_design_result {
     int cover_sizes[64];    /* |T_R| of the first 64 macro iterations */
     /* simplification */
     int cables_final;
-    int check_repairs; /* cables put back after simplification by the check's flexes */
     tg_stability_class cls;
     double seconds_connect, seconds_formfind, seconds_revise, seconds_simplify, seconds_check;
     double seconds_total;

@@ -235,16 +235,26 @@ static int stop(const tg_simplify_options *o)
 /* The final verification of simplify.h on s without the REMOVED cables: the pair test on
  * a fresh LP for TG_SIMPLIFY_VERIFY_OBJECTIVES objectives, all rigid. When one finds a flex,
  * *have_flex is set and flex (3n, normalised coordinates) holds it. */
-static tg_status verify(const tg_structure *s, const char *state, tg_interrupt_flag *intr,
+static tg_status verify(const tg_structure *s, const char *state, const tg_simplify_options *o,
                         uint64_t *seed, double time_limit, int *good, double *value, double *flex,
                         int *have_flex, tg_simplify_result *r, tg_structure *tmp, tg_error *err)
 {
+    tg_interrupt_flag *intr = o->interrupt;
     *have_flex = 0;
     tg_structure_free(tmp);
     tg_status st = build_shape(s, state, tmp, err);
+    int answers = 0, rigid = 1;
+    if (!st && o->verify_check_seed) {
+        /* the check's objective: its seed, not the run's stream (an unanswered one is left
+         * to the check itself, which then draws the next) */
+        uint64_t cs = o->check_seed;
+        st = fresh_rigid(tmp, intr, &cs, time_limit, TG_TOL_FLEX_MARGIN, &rigid, value, flex, r,
+                         err);
+        *have_flex = !st && rigid == 0;
+        if (rigid < 0) rigid = 1;
+    }
     /* TG_SIMPLIFY_VERIFY_OBJECTIVES answers, all rigid; an objective no solver answers is
      * replaced by another, up to three times as many in all */
-    int answers = 0, rigid = 1;
     for (int q = 0; !st && rigid == 1 && answers < TG_SIMPLIFY_VERIFY_OBJECTIVES &&
                     q < 3 * TG_SIMPLIFY_VERIFY_OBJECTIVES;
          q++) {
@@ -461,7 +471,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
             goto done;
         }
-        st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, flex, &have_flex,
+        st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, flex, &have_flex,
                     r, &tmp, err);
         for (int rep = 0; !st && !good && have_flex && rep < TG_SIMPLIFY_REPAIRS; rep++) {
             int best = -1;
@@ -469,18 +479,13 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             for (int q = 0; q < nrem; q++) {
                 int j = order[q];
                 if (state[j] != REMOVED) continue;
-                tg_pair p = s->cables[j];
-                double el = 0;
-                for (int x = 0; x < 3; x++) {
-                    double e = s->nodes[3 * p.a + x] - s->nodes[3 * p.b + x];
-                    el += e / len[j] * (flex[3 * p.a + x] - flex[3 * p.b + x]);
-                }
+                double el = tg_cable_strain(s, j, flex);
                 if (el > bv) bv = el, best = j;
             }
             if (best < 0) break; /* no removed cable would block it: bisect below */
             state[best] = INDISPENSABLE;
             r->repaired++;
-            st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, flex,
+            st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, flex,
                         &have_flex, r, &tmp, err);
         }
         free(flex);
@@ -489,7 +494,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             for (int q = 0; q < nrem; q++)
                 state[order[q]] = UNTESTED;
             int hf = 0;
-            if ((st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, NULL, &hf,
+            if ((st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, NULL, &hf,
                              r, &tmp, err)))
                 goto done;
             /* An input rigid by TG_TOL_FLEX but not with the margin (nearly flexible) gets no
@@ -499,7 +504,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 int mid = lo + (hi - lo) / 2;
                 for (int q = 0; q < nrem; q++)
                     state[order[q]] = q < mid ? REMOVED : UNTESTED;
-                if ((st = verify(s, state, o.interrupt, &c.seed, c.time_limit, &good, &value, NULL,
+                if ((st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, NULL,
                                  &hf, r, &tmp, err)))
                     goto done;
                 if (good)

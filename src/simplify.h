@@ -35,7 +35,8 @@
  *    seen on an 84-seed arch) keeps its cables, as a failed test does: undecided counts
  *    it; the exact-arithmetic last resort is skipped in this pass.
  *  The result is verified at the end by the pair test on a fresh LP for
- *  TG_SIMPLIFY_VERIFY_OBJECTIVES random objectives: all must say rigid. The removals are
+ *  TG_SIMPLIFY_VERIFY_OBJECTIVES random objectives (and, with verify_check_seed, the one
+ *  `check` draws for that seed): all must say rigid. The removals are
  *  decided by a threshold on one objective each, and on nearly flexible
  *  shapes (measured: a 56-seed arch, where the removals left a flex of LP value 1.6e-4
  *  that the run's own objectives had scored below 1e-5) one is not enough. (Requiring
@@ -81,6 +82,11 @@ typedef struct tg_simplify_options {
     int no_batch; /* k = 1 always (the plain paper order, one LP per cable) */
     uint64_t seed;
     double lp_time_limit; /* seconds per warm solve before the cold fallback; 0 = 5 s */
+    /* verify_check_seed: the final verification also tests the objective that
+     * tg_stability_check with seed check_seed draws (design passes its own seed, so the
+     * check of record finds no flex the verification did not) */
+    int verify_check_seed;
+    uint64_t check_seed;
     tg_interrupt_flag *interrupt;
     void (*progress)(void *ctx, const tg_simplify_progress *p); /* may be NULL */
     void *progress_ctx;

@@ -71,6 +71,17 @@ tg_status tg_structure_copy(tg_structure *dst, const tg_structure *src, tg_error
     return TG_OK;
 }
 
+double tg_cable_strain(const tg_structure *s, int q, const double *d)
+{
+    const double *pa = s->nodes + 3 * s->cables[q].a, *pb = s->nodes + 3 * s->cables[q].b;
+    const double *da = d + 3 * s->cables[q].a, *db = d + 3 * s->cables[q].b;
+    double u[3] = {pa[0] - pb[0], pa[1] - pb[1], pa[2] - pb[2]};
+    double len = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    return len > 0
+               ? (u[0] * (da[0] - db[0]) + u[1] * (da[1] - db[1]) + u[2] * (da[2] - db[2])) / len
+               : 0;
+}
+
 double tg_structure_diagonal(const tg_structure *s)
 {
     if (s->n_nodes == 0) return 0.0;

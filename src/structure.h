@@ -56,6 +56,11 @@ tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options
 /* 1 when every node is in exactly one strut. */
 int tg_structure_is_pure(const tg_structure *s);
 
+/* Strain rate of cable q under the node velocities d (3n): u.(d_a - d_b), u the unit
+ * direction a - b; > 0 when d lengthens it. d may be in normalised coordinates (they only
+ * shift and scale). 0 for a zero-length cable. */
+double tg_cable_strain(const tg_structure *s, int q, const double *d);
+
 /* Bounding-box diagonal l and node centroid b. */
 double tg_structure_diagonal(const tg_structure *s);
 void tg_structure_centroid(const tg_structure *s, double b[3]);

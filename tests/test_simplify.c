@@ -251,12 +251,41 @@ static void test_refuses_unstable_and_interrupts(void **state)
     tg_structure_free(&s);
 }
 
+/* With verify_check_seed, the result passes the check of that seed (the check of record of
+ * `design`), for each of a few seeds. */
+static void test_verify_check_seed(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    stable_input(&s, 24, 5);
+    tg_error err = {0};
+    for (uint64_t cs = 1; cs <= 3; cs++) {
+        tg_simplify_options o = {0};
+        o.seed = 11;
+        o.verify_check_seed = 1;
+        o.check_seed = cs;
+        tg_simplify_result r;
+        assert_int_equal(tg_simplify(&s, &o, &r, &err), TG_OK);
+        assert_true(r.cables_after < s.n_cables);
+        tg_stability_options ko = {0};
+        ko.seed = cs;
+        ko.first_order_only = 1;
+        tg_stability chk;
+        assert_int_equal(tg_stability_check(&r.shape, &ko, &chk, &err), TG_OK);
+        assert_true(chk.rigid);
+        tg_stability_free(&chk);
+        tg_simplify_result_free(&r);
+    }
+    tg_structure_free(&s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_batch_and_plain),
         cmocka_unit_test(test_same_seed_same_result),
         cmocka_unit_test(test_fast_equals_plain),
+        cmocka_unit_test(test_verify_check_seed),
         cmocka_unit_test(test_prestress_criterion),
         cmocka_unit_test(test_refuses_unstable_and_interrupts),
     };
