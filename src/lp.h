@@ -120,6 +120,9 @@ void tg_lp_data_free(tg_lp_data *d);
  * Clp cannot be interrupted). On OPTIMAL, x (cols) gets the solution. */
 tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *res, double *x,
                           tg_error *err);
+/* The same for the problem held by lp (exported, then solved by Clp; lp is unchanged). */
+tg_status tg_lp_solve_clp_of(const tg_lp *lp, double time_limit, tg_lp_result *res, double *x,
+                             tg_error *err);
 
 /* ---- mixed-integer extension (used by the strut ILP) -------------------------------- */
 

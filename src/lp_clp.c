@@ -87,3 +87,18 @@ tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *
     free(cl), free(cu), free(rl), free(ru), free(start);
     return st;
 }
+
+tg_status tg_lp_solve_clp_of(const tg_lp *lp, double time_limit, tg_lp_result *res, double *x,
+                             tg_error *err)
+{
+    res->outcome = TG_LP_HIT_LIMIT;
+    res->objective = NAN;
+    res->iterations = 0;
+    res->seconds = 0;
+    tg_lp_data data;
+    tg_status st = tg_lp_export(lp, &data, err);
+    if (st) return st;
+    st = tg_lp_solve_clp(&data, time_limit, res, x, err);
+    tg_lp_data_free(&data);
+    return st;
+}

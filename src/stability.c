@@ -327,19 +327,19 @@ void tg_flex_lp_set_feas_tol(tg_flex_lp *f, double tol)
 static tg_status clp_maximise(tg_flex_lp *f, const double *g, double time_limit, double *value,
                               double *d, tg_error *err)
 {
-    tg_lp_data data;
     tg_status st = tg_lp_set_obj_all(f->lp, g, err);
-    if (!st) st = tg_lp_export(f->lp, &data, err);
     if (st) return st == TG_ERR_NOMEM ? st : TG_ERR_SOLVER;
-    int n = data.cols;
+    int n = 3 * f->g.n;
     double *x = malloc(sizeof(double) * (size_t)(n ? n : 1));
-    if (!x) {
-        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
-        goto done;
-    }
+    if (!x) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     tg_lp_result res;
     tg_error e2 = {0};
-    st = tg_lp_solve_clp(&data, time_limit, &res, x, &e2);
+    st = tg_lp_solve_clp_of(f->lp, time_limit, &res, x, &e2);
+    if (st == TG_ERR_NOMEM) {
+        free(x);
+        if (err) *err = e2;
+        return st;
+    }
     f->solves++;
     f->seconds += res.seconds;
     f->clp_solves++;
@@ -362,7 +362,6 @@ static tg_status clp_maximise(tg_flex_lp *f, const double *g, double time_limit,
     }
 done:
     free(x);
-    tg_lp_data_free(&data);
     return st;
 }
 
@@ -566,9 +565,6 @@ done:
     return st;
 }
 
-/* Strict-properness LP: maximise t, R^T w = 0, cables w - t >= 0, struts -w - t >= 0,
- * sum |w| = m (signs fixed by bounds), 0 <= t. Forces w live on the unit-direction rows.
- * outcome INFEASIBLE: no non-zero proper stress. `use` restricts members (NULL = all). */
 /* Column k of the 3n equilibrium rows R^T w = 0 (triplets appended at nz; returns the new
  * count): a force w_k along e_k pulls node a towards b for a cable (w > 0). Shared by the
  * self-stress and tension LPs. */
@@ -601,11 +597,7 @@ static tg_status stress_solve(tg_lp *lp, const tg_lp_params *prm, tg_lp_result *
         if (err) *err = e1;
         return st;
     }
-    tg_lp_data data;
-    tg_status s2 = tg_lp_export(lp, &data, err);
-    if (s2) return s2;
-    s2 = tg_lp_solve_clp(&data, prm->time_limit, res, x, err);
-    tg_lp_data_free(&data);
+    tg_status s2 = tg_lp_solve_clp_of(lp, prm->time_limit, res, x, err);
     r->lp_solves++;
     r->lp_seconds += res->seconds;
     if (s2) return s2;
@@ -616,6 +608,9 @@ static tg_status stress_solve(tg_lp *lp, const tg_lp_params *prm, tg_lp_result *
     return TG_OK;
 }
 
+/* Strict-properness LP: maximise t, R^T w = 0, cables w - t >= 0, struts -w - t >= 0,
+ * sum |w| = m (signs fixed by bounds), 0 <= t. Forces w live on the unit-direction rows.
+ * outcome INFEASIBLE: no non-zero proper stress. `use` restricts members (NULL = all). */
 static tg_status stress_lp(const geom *g, const double *obj, int maximise_t, double time_limit,
                            tg_interrupt_flag *intr, double *w, double *t, int *feasible,
                            tg_stability *r, tg_error *err)
