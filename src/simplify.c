@@ -27,11 +27,11 @@ typedef struct ctx {
     double time_limit;
     int cold;
     uint64_t seed;
-    int loose;           /* solves decided at TG_TOL_LP_FEAS_RETRY */
-    double thr;          /* verdict threshold: TG_TOL_FLEX_MARGIN, TG_TOL_FLEX for the input */
-    double *d;           /* 3n: the last solve's d, or NULL when not wanted */
-    int plain_fallbacks; /* fast tests decided by the plain test instead */
-    int *row;            /* per cable: its member in the LP, -1 when left out; NULL: all */
+    int loose;            /* solves decided at TG_TOL_LP_FEAS_RETRY */
+    double thr;           /* verdict threshold: TG_TOL_FLEX_MARGIN, TG_TOL_FLEX for the input */
+    double *d;            /* 3n: the last solve's d, or NULL when not wanted */
+    int plain_fallbacks;  /* fast tests decided by the plain test instead */
+    int *row;             /* per cable: its member in the LP, -1 when left out; NULL: all */
     tg_structure lpshape; /* what the LP was built from after a compaction */
 } ctx;
 
@@ -471,8 +471,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
             goto done;
         }
-        st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, flex, &have_flex,
-                    r, &tmp, err);
+        st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, flex, &have_flex, r, &tmp,
+                    err);
         for (int rep = 0; !st && !good && have_flex && rep < TG_SIMPLIFY_REPAIRS; rep++) {
             int best = -1;
             double bv = 0;
@@ -485,8 +485,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             if (best < 0) break; /* no removed cable would block it: bisect below */
             state[best] = INDISPENSABLE;
             r->repaired++;
-            st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, flex,
-                        &have_flex, r, &tmp, err);
+            st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, flex, &have_flex, r,
+                        &tmp, err);
         }
         free(flex);
         if (st) goto done;
@@ -494,8 +494,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             for (int q = 0; q < nrem; q++)
                 state[order[q]] = UNTESTED;
             int hf = 0;
-            if ((st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, NULL, &hf,
-                             r, &tmp, err)))
+            if ((st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, NULL, &hf, r, &tmp,
+                             err)))
                 goto done;
             /* An input rigid by TG_TOL_FLEX but not with the margin (nearly flexible) gets no
              * removal at all: prefix 0, the input as it came. */
@@ -504,8 +504,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 int mid = lo + (hi - lo) / 2;
                 for (int q = 0; q < nrem; q++)
                     state[order[q]] = q < mid ? REMOVED : UNTESTED;
-                if ((st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, NULL,
-                                 &hf, r, &tmp, err)))
+                if ((st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, NULL, &hf, r,
+                                 &tmp, err)))
                     goto done;
                 if (good)
                     lo = mid;

@@ -454,7 +454,8 @@ static tg_status first_order(const tg_structure *s, const tg_stability_options *
     for (int pass = 0; pass < 2; pass++) {
         double v;
         st = tg_flex_lp_maximise_retry(f, g, opt->lp_time_limit, &v, d, NULL, NULL, err);
-        if ((st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) && attempt + 1 < TG_FIRST_ORDER_OBJECTIVES) {
+        if ((st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) &&
+            attempt + 1 < TG_FIRST_ORDER_OBJECTIVES) {
             attempt++;
             r->objectives_replaced++;
             if (attempt + 1 == TG_FIRST_ORDER_OBJECTIVES) tg_flex_lp_set_exact_fallback(f, 1);
