@@ -65,6 +65,20 @@ tg_status tg_la_orthonormal_basis(int m, int k, double *a, double tol, int *rank
     return st;
 }
 
+tg_status tg_la_lstsq(int m, int k, double *a, double *b, tg_error *err)
+{
+    int mk = m > k ? m : k;
+    double *s = malloc(sizeof(double) * (size_t)(mk > 0 ? mk : 1));
+    if (!s) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    lapack_int rank = 0;
+    lapack_int info = LAPACKE_dgelsd(LAPACK_COL_MAJOR, m, k, 1, a, m > 0 ? m : 1, b,
+                                     mk > 0 ? mk : 1, s, 1e-12, &rank);
+    free(s);
+    if (info != 0)
+        return tg_error_set(err, TG_ERR_SOLVER, "LAPACK dgelsd failed (info %d)", (int)info);
+    return TG_OK;
+}
+
 tg_status tg_la_solve(int n, int nrhs, double *a, double *b, tg_error *err)
 {
     lapack_int *ipiv = malloc(sizeof(lapack_int) * (size_t)(n > 0 ? n : 1));

@@ -29,4 +29,9 @@ tg_status tg_la_orthonormal_basis(int m, int k, double *a, double tol, int *rank
  * A singular a is TG_ERR_INVALID. */
 tg_status tg_la_solve(int n, int nrhs, double *a, double *b, tg_error *err);
 
+/* Least squares: the x (k entries) of least norm minimising |a x - b| for m x k a of any
+ * rank (overwrites a; b has room for max(m, k) entries, its first k become x). dgelsd,
+ * singular values under 1e-12 of the largest count as zero. */
+tg_status tg_la_lstsq(int m, int k, double *a, double *b, tg_error *err);
+
 #endif

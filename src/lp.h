@@ -100,6 +100,12 @@ double tg_lp_get_col(const tg_lp *lp, int col);
 double tg_lp_get_row_activity(const tg_lp *lp, int row);
 /* Row duals of the last solve (y has tg_lp_rows entries). */
 void tg_lp_get_row_duals(const tg_lp *lp, double *y);
+/* The same after one step of iterative refinement on the final basis: the reduced costs of
+ * the basic variables, recomputed from the original matrix, are solved away with GLPK's
+ * factorisation (BTRAN). On a degenerate, ill-conditioned basis the plain duals carry
+ * errors of 1e-7 and more that this removes. Falls back to the plain duals when there is
+ * no factorisation to use. */
+tg_status tg_lp_get_row_duals_refined(tg_lp *lp, double *y, tg_error *err);
 
 /* ---- a second LP solver for the problems GLPK gets wrong ------------------------------ */
 
@@ -117,12 +123,14 @@ void tg_lp_data_free(tg_lp_data *d);
 
 /* lp_clp.c (the only file that includes Clp's C interface): solve d with COIN-OR Clp's
  * dual simplex (primal when that stops early), cold, at most time_limit seconds (0: 60 s;
- * Clp cannot be interrupted). On OPTIMAL, x (cols) gets the solution. */
+ * Clp cannot be interrupted). On OPTIMAL, x (cols) gets the solution and y (rows, may be
+ * NULL) the row duals, signed as tg_lp_get_row_duals: the objective's rate of change per
+ * unit of the row's bound. */
 tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *res, double *x,
-                          tg_error *err);
+                          double *y, tg_error *err);
 /* The same for the problem held by lp (exported, then solved by Clp; lp is unchanged). */
 tg_status tg_lp_solve_clp_of(const tg_lp *lp, double time_limit, tg_lp_result *res, double *x,
-                             tg_error *err);
+                             double *y, tg_error *err);
 
 /* ---- mixed-integer extension (used by the strut ILP) -------------------------------- */
 

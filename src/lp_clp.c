@@ -19,7 +19,7 @@ static double finite_or(double v, double inf)
 }
 
 tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *res, double *x,
-                          tg_error *err)
+                          double *y, tg_error *err)
 {
     res->outcome = TG_LP_HIT_LIMIT;
     res->objective = NAN;
@@ -69,6 +69,13 @@ tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *
             for (int j = 0; j < n; j++)
                 x[j] = sol[j];
         }
+        if (y) {
+            /* already in the objective's own sense when maximising (sense -1): checked
+             * against the hand-solved LP of test_limits.c */
+            const double *dual = Clp_dualRowSolution(model);
+            for (int i = 0; i < m; i++)
+                y[i] = dual[i];
+        }
         break;
     case 1:
         res->outcome = TG_LP_INFEASIBLE;
@@ -89,7 +96,7 @@ tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *
 }
 
 tg_status tg_lp_solve_clp_of(const tg_lp *lp, double time_limit, tg_lp_result *res, double *x,
-                             tg_error *err)
+                             double *y, tg_error *err)
 {
     res->outcome = TG_LP_HIT_LIMIT;
     res->objective = NAN;
@@ -98,7 +105,7 @@ tg_status tg_lp_solve_clp_of(const tg_lp *lp, double time_limit, tg_lp_result *r
     tg_lp_data data;
     tg_status st = tg_lp_export(lp, &data, err);
     if (st) return st;
-    st = tg_lp_solve_clp(&data, time_limit, res, x, err);
+    st = tg_lp_solve_clp(&data, time_limit, res, x, y, err);
     tg_lp_data_free(&data);
     return st;
 }

@@ -591,6 +591,43 @@ void tg_lp_get_row_duals(const tg_lp *lp, double *y)
         y[i] = lp->dead ? 0.0 : glp_get_row_dual(lp->p, i + 1);
 }
 
+tg_status tg_lp_get_row_duals_refined(tg_lp *lp, double *y, tg_error *err)
+{
+    tg_lp_get_row_duals(lp, y);
+    if (lp->dead || lp->rows == 0) return TG_OK;
+    /* GLPK's multipliers pi solve B^T pi = c_B for the basis columns of (I | -A); the row
+     * dual of row i is -pi_i, so residual rho = c_B - B^T pi is: for a basic row i its dual
+     * (0 when exact), for a basic column j its reduced cost c_j - A_j^T y. B^T delta = rho
+     * corrects pi by delta, the duals by -delta. */
+    if (!glp_bf_exists(lp->p) && glp_factorize(lp->p) != 0) return TG_OK;
+    int m = lp->rows;
+    double *rho = malloc(sizeof(double) * (size_t)(m + 1));
+    int *ind = malloc(sizeof(int) * (size_t)(m + 1));
+    double *val = malloc(sizeof(double) * (size_t)(m + 1));
+    if (!rho || !ind || !val) {
+        free(rho), free(ind), free(val);
+        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    }
+    for (int k = 1; k <= m; k++) {
+        int v = glp_get_bhead(lp->p, k);
+        if (v <= m) {
+            rho[k] = y[v - 1];
+        } else {
+            int j = v - m;
+            double r = glp_get_obj_coef(lp->p, j);
+            int len = glp_get_mat_col(lp->p, j, ind, val);
+            for (int t = 1; t <= len; t++)
+                r -= val[t] * y[ind[t] - 1];
+            rho[k] = r;
+        }
+    }
+    glp_btran(lp->p, rho);
+    for (int i = 0; i < m; i++)
+        if (isfinite(rho[i + 1])) y[i] -= rho[i + 1];
+    free(rho), free(ind), free(val);
+    return TG_OK;
+}
+
 /* ---- MIP ----------------------------------------------------------------------------- */
 
 tg_status tg_lp_set_binary(tg_lp *lp, int col, tg_error *err)

@@ -119,6 +119,7 @@ tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_tes
     c.g = malloc(sizeof(double) * (size_t)c.n3);
     if (!c.g) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     tg_status st = tg_flex_lp_new(&c.f, s, err);
+    if (!st) tg_flex_lp_set_certify(c.f, threshold(&c));
     if (!st) st = tg_flex_lp_set_member_active(c.f, s->n_struts + cable, 0, err);
     if (!st) {
         if (how == TG_REDUNDANT_FAST) {
@@ -152,10 +153,15 @@ static tg_status fresh_rigid(const tg_structure *s, tg_interrupt_flag *intr, uin
     if (!st) {
         /* polled by every solve: without it a stalled fallback ignored SIGTERM */
         tg_flex_lp_set_interrupt(c.f, intr);
+        tg_flex_lp_set_certify(c.f, threshold(&c));
         /* in the final verification an LP no solver answers counts as "not verified" (the
          * removals are then undone): measured on a 56-seed arch, where GLPK and Clp both
          * called a prefix's LP infeasible and the exact solve ran out of its 60 s */
-        if (thr == TG_TOL_FLEX_MARGIN) tg_flex_lp_set_exact_fallback(c.f, 0);
+        if (thr == TG_TOL_FLEX_MARGIN) {
+            tg_flex_lp_set_exact_fallback(c.f, 0);
+            /* and another objective is drawn (verify) sooner than cold GLPK would answer */
+            tg_flex_lp_set_short_chain(c.f, 1);
+        }
         st = pair_test(&c, rigid, value, err);
         if (thr == TG_TOL_FLEX_MARGIN && (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER)) {
             st = TG_OK;
@@ -232,40 +238,179 @@ static int stop(const tg_simplify_options *o)
     return o->interrupt && *o->interrupt;
 }
 
+/* Where the final verification stands: the objectives that passed stay passed while the
+ * repairs put cables back (each adds a constraint, so no LP maximum can grow), so after a
+ * repair the verification goes on from the objective that found the flex instead of
+ * starting over (84 seeds: ten repairs had cost 50 s of fresh LPs). */
+typedef struct verifier {
+    uint64_t seed;  /* the stream position of the next random objective */
+    int check_done; /* the check's objective passed (or no solver answered it) */
+    int answers;    /* random objectives that passed */
+    int tries;      /* random objectives drawn, answered or not */
+} verifier;
+
 /* The final verification of simplify.h on s without the REMOVED cables: the pair test on
- * a fresh LP for TG_SIMPLIFY_VERIFY_OBJECTIVES objectives, all rigid. When one finds a flex,
- * *have_flex is set and flex (3n, normalised coordinates) holds it. */
+ * a fresh LP for TG_SIMPLIFY_VERIFY_OBJECTIVES objectives, all rigid, going on from *v.
+ * When one finds a flex, *have_flex is set, flex (3n, normalised coordinates) holds it and
+ * *v points at that objective again. */
 static tg_status verify(const tg_structure *s, const char *state, const tg_simplify_options *o,
-                        uint64_t *seed, double time_limit, int *good, double *value, double *flex,
+                        verifier *v, double time_limit, int *good, double *value, double *flex,
                         int *have_flex, tg_simplify_result *r, tg_structure *tmp, tg_error *err)
 {
     tg_interrupt_flag *intr = o->interrupt;
     *have_flex = 0;
+    *good = 0;
     tg_structure_free(tmp);
     tg_status st = build_shape(s, state, tmp, err);
-    int answers = 0, rigid = 1;
-    if (!st && o->verify_check_seed) {
+    if (st) return st;
+    int rigid = 1;
+    if (o->verify_check_seed && !v->check_done) {
         /* the check's objective: its seed, not the run's stream (an unanswered one is left
          * to the check itself, which then draws the next) */
         uint64_t cs = o->check_seed;
         st = fresh_rigid(tmp, intr, &cs, time_limit, TG_TOL_FLEX_MARGIN, &rigid, value, flex, r,
                          err);
-        *have_flex = !st && rigid == 0;
-        if (rigid < 0) rigid = 1;
+        if (st) return st;
+        if (rigid == 0) {
+            *have_flex = 1;
+            return TG_OK;
+        }
+        v->check_done = 1;
     }
     /* TG_SIMPLIFY_VERIFY_OBJECTIVES answers, all rigid; an objective no solver answers is
      * replaced by another, up to three times as many in all */
-    for (int q = 0; !st && rigid == 1 && answers < TG_SIMPLIFY_VERIFY_OBJECTIVES &&
-                    q < 3 * TG_SIMPLIFY_VERIFY_OBJECTIVES;
-         q++) {
-        st = fresh_rigid(tmp, intr, seed, time_limit, TG_TOL_FLEX_MARGIN, &rigid, value, flex, r,
-                         err);
-        answers += rigid >= 0;
-        *have_flex = !st && rigid == 0;
-        if (rigid < 0) rigid = 1;
+    while (v->answers < TG_SIMPLIFY_VERIFY_OBJECTIVES &&
+           v->tries < 3 * TG_SIMPLIFY_VERIFY_OBJECTIVES) {
+        uint64_t at = v->seed;
+        st = fresh_rigid(tmp, intr, &v->seed, time_limit, TG_TOL_FLEX_MARGIN, &rigid, value, flex,
+                         r, err);
+        if (st) return st;
+        if (rigid == 0) {
+            v->seed = at;
+            *have_flex = 1;
+            return TG_OK;
+        }
+        v->tries++;
+        v->answers += rigid > 0;
     }
-    *good = !st && rigid == 1 && answers == TG_SIMPLIFY_VERIFY_OBJECTIVES;
+    *good = v->answers == TG_SIMPLIFY_VERIFY_OBJECTIVES;
+    return TG_OK;
+}
+
+/* A verification from the start, drawing from the run's stream *seed (advanced). */
+static tg_status verify_fresh(const tg_structure *s, const char *state,
+                              const tg_simplify_options *o, uint64_t *seed, double time_limit,
+                              int *good, double *value, tg_simplify_result *r, tg_structure *tmp,
+                              tg_error *err)
+{
+    verifier v = {*seed, 0, 0, 0};
+    int hf = 0;
+    tg_status st = verify(s, state, o, &v, time_limit, good, value, NULL, &hf, r, tmp, err);
+    *seed = v.seed;
     return st;
+}
+
+/* Flex witnesses: every flex d a failed batch test found. d moves no strut and no cable
+ * left in the LP the wrong way (up to the LP's tolerance), so while the cables it lengthens
+ * are all still there, at least one of them must stay; once all but one are gone, d is a
+ * flex of the structure without that last one that lengthens it, so that cable is
+ * indispensable, now and after any later removal (fewer cables, d is still a flex): the
+ * single-cable test would say so too (its LP maximum is at least d's elongation). A
+ * witness is kept as the cables it lengthens beyond TG_TOL_LP_FEAS (a cable at the
+ * tolerance counts as lengthened, which only ever withholds an inference) and their
+ * elongations; it is dropped once one of them is found indispensable (that cable stays,
+ * so d can never single out another). */
+typedef struct witness {
+    int n;      /* cables listed (still in the structure) */
+    int *cab;   /* the cables d lengthens */
+    double *el; /* their elongations */
+} witness;
+
+typedef struct witnesses {
+    witness *w;
+    int n, cap;
+} witnesses;
+
+static void witnesses_free(witnesses *p)
+{
+    for (int i = 0; i < p->n; i++) {
+        free(p->w[i].cab);
+        free(p->w[i].el);
+    }
+    free(p->w);
+    memset(p, 0, sizeof *p);
+}
+
+/* Record flex d (normalised coordinates) that a failed batch test found, once the batch is
+ * back (state UNTESTED), unless a cable found indispensable blocks it already. */
+static tg_status witness_add(witnesses *p, const tg_structure *s, const char *state,
+                             const double *d, tg_error *err)
+{
+    int n = 0;
+    for (int j = 0; j < s->n_cables; j++) {
+        if (state[j] == REMOVED || !(tg_cable_strain(s, j, d) > TG_TOL_LP_FEAS)) continue;
+        if (state[j] == INDISPENSABLE) return TG_OK;
+        n++;
+    }
+    if (n == 0) return TG_OK; /* the LP's answer was not a flex after all: nothing to learn */
+    if (p->n == p->cap) {
+        int cap = p->cap ? 2 * p->cap : 64;
+        witness *w = realloc(p->w, sizeof(witness) * (size_t)cap);
+        if (!w) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        p->w = w;
+        p->cap = cap;
+    }
+    witness *w = &p->w[p->n];
+    w->cab = malloc(sizeof(int) * (size_t)n);
+    w->el = malloc(sizeof(double) * (size_t)n);
+    if (!w->cab || !w->el) {
+        free(w->cab);
+        free(w->el);
+        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    }
+    w->n = 0;
+    for (int j = 0; j < s->n_cables; j++) {
+        double el;
+        if (state[j] == REMOVED || !((el = tg_cable_strain(s, j, d)) > TG_TOL_LP_FEAS)) continue;
+        w->cab[w->n] = j;
+        w->el[w->n++] = el;
+    }
+    p->n++;
+    return TG_OK;
+}
+
+/* Bring the witnesses up to date with state (cables removed or found indispensable since)
+ * and mark the untested cables they single out INDISPENSABLE (elongation above thr, as
+ * the single-cable test's verdict); returns how many. */
+static int witness_infer(witnesses *p, char *state, double thr)
+{
+    int found = 0;
+    for (int changed = 1; changed;) {
+        changed = 0;
+        for (int i = 0; i < p->n; i++) {
+            witness *w = &p->w[i];
+            int blocked = 0, k = 0;
+            for (int q = 0; q < w->n; q++) {
+                if (state[w->cab[q]] == REMOVED) continue;
+                blocked |= state[w->cab[q]] == INDISPENSABLE;
+                w->cab[k] = w->cab[q];
+                w->el[k++] = w->el[q];
+            }
+            w->n = k;
+            if (!blocked && k == 1 && state[w->cab[0]] == UNTESTED && w->el[0] > thr) {
+                state[w->cab[0]] = INDISPENSABLE;
+                found++;
+                blocked = 1;
+                changed = 1;
+            }
+            if (blocked || k == 0) {
+                free(w->cab);
+                free(w->el);
+                p->w[i--] = p->w[--p->n];
+            }
+        }
+    }
+    return found;
 }
 
 tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
@@ -295,8 +440,10 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
     c.g = malloc(sizeof(double) * (size_t)c.n3);
     tg_stability chk = {0};
     tg_structure tmp = {0};
+    witnesses wit = {0};
+    double *flexd = malloc(sizeof(double) * (size_t)c.n3);
     tg_status st = TG_OK;
-    if (!state || !ptested || !ncab || !deg || !len || !batch || !order || !c.g) {
+    if (!state || !ptested || !ncab || !deg || !len || !batch || !order || !c.g || !flexd) {
         st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
         goto done;
     }
@@ -350,6 +497,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         tg_flex_lp_set_interrupt(c.f, o.interrupt);
         /* an undecided test keeps its cables: the minutes of exact arithmetic buy nothing */
         tg_flex_lp_set_exact_fallback(c.f, 0);
+        tg_flex_lp_set_certify(c.f, threshold(&c));
+        tg_flex_lp_set_short_chain(c.f, 1);
         int k = 1, untested = nc, in_lp = nc, freed = 0;
         c.row = malloc(sizeof(int) * ((size_t)nc + 1));
         if (!c.row) {
@@ -375,6 +524,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 if ((st = tg_flex_lp_new(&c.f, &c.lpshape, err))) goto done;
                 tg_flex_lp_set_interrupt(c.f, o.interrupt);
                 tg_flex_lp_set_exact_fallback(c.f, 0);
+                tg_flex_lp_set_certify(c.f, threshold(&c));
+                tg_flex_lp_set_short_chain(c.f, 1);
                 in_lp = 0;
                 for (int j = 0; j < nc; j++)
                     c.row[j] = state[j] == REMOVED ? -1 : s->n_struts + in_lp++;
@@ -403,6 +554,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 if ((st = set_on(&c, batch[q], 0, err))) goto done;
             int ok = 0;
             double value = 0;
+            c.d = nb > 1 ? flexd : NULL;
             if (nb == 1) {
                 st = single_test(&c, batch[0], &ok, &value, err);
                 r->single_tests++;
@@ -410,6 +562,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 st = pair_test(&c, &ok, &value, err);
                 r->batch_tests++;
             }
+            c.d = NULL;
             if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
                 /* every solver of the retry chain failed on this LP: undecided, and keeping
                  * the cables never costs stability */
@@ -439,8 +592,16 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                     untested--;
                 } else {
                     r->batch_failures++;
+                    /* a flex (not an undecided test): a witness */
+                    if (value > threshold(&c) && (st = witness_add(&wit, s, state, flexd, err)))
+                        goto done;
                 }
                 k = k / 4 > 1 ? k / 4 : 1;
+            }
+            if (wit.n > 0) {
+                int inf = witness_infer(&wit, state, threshold(&c));
+                r->indispensable_witness += inf;
+                untested -= inf;
             }
             if (o.progress) {
                 tg_simplify_progress p = {0};
@@ -471,8 +632,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
             goto done;
         }
-        st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, flex, &have_flex, r, &tmp,
-                    err);
+        verifier v = {c.seed, 0, 0, 0};
+        st = verify(s, state, &o, &v, c.time_limit, &good, &value, flex, &have_flex, r, &tmp, err);
         for (int rep = 0; !st && !good && have_flex && rep < TG_SIMPLIFY_REPAIRS; rep++) {
             int best = -1;
             double bv = 0;
@@ -485,17 +646,17 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             if (best < 0) break; /* no removed cable would block it: bisect below */
             state[best] = INDISPENSABLE;
             r->repaired++;
-            st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, flex, &have_flex, r,
-                        &tmp, err);
+            st = verify(s, state, &o, &v, c.time_limit, &good, &value, flex, &have_flex, r, &tmp,
+                        err);
         }
+        c.seed = v.seed;
         free(flex);
         if (st) goto done;
         if (!good) {
             for (int q = 0; q < nrem; q++)
                 state[order[q]] = UNTESTED;
-            int hf = 0;
-            if ((st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, NULL, &hf, r, &tmp,
-                             err)))
+            if ((st = verify_fresh(s, state, &o, &c.seed, c.time_limit, &good, &value, r, &tmp,
+                                   err)))
                 goto done;
             /* An input rigid by TG_TOL_FLEX but not with the margin (nearly flexible) gets no
              * removal at all: prefix 0, the input as it came. */
@@ -504,8 +665,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 int mid = lo + (hi - lo) / 2;
                 for (int q = 0; q < nrem; q++)
                     state[order[q]] = q < mid ? REMOVED : UNTESTED;
-                if ((st = verify(s, state, &o, &c.seed, c.time_limit, &good, &value, NULL, &hf, r,
-                                 &tmp, err)))
+                if ((st = verify_fresh(s, state, &o, &c.seed, c.time_limit, &good, &value, r, &tmp,
+                                       err)))
                     goto done;
                 if (good)
                     lo = mid;
@@ -592,6 +753,8 @@ done:
     tg_stability_free(&chk);
     tg_structure_free(&tmp);
     tg_structure_free(&c.lpshape);
+    witnesses_free(&wit);
+    free(flexd);
     free(c.row);
     free(state);
     free(ptested);
@@ -618,6 +781,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "cables_after", r->cables_after);
     cJSON_AddNumberToObject(j, "indispensable_lp", r->indispensable_lp);
     cJSON_AddNumberToObject(j, "indispensable_degree", r->indispensable_degree);
+    cJSON_AddNumberToObject(j, "indispensable_witness", r->indispensable_witness);
     cJSON_AddNumberToObject(j, "prestress_removed", r->prestress_removed);
     cJSON_AddNumberToObject(j, "tests", r->tests);
     cJSON_AddNumberToObject(j, "single_tests", r->single_tests);

@@ -105,8 +105,9 @@ typedef struct tg_simplify_result {
     tg_structure shape;
     int cables_before, cables_after;
     int indispensable_lp, indispensable_degree;
-    int prestress_removed; /* removed by the prestress pass */
-    int tests;             /* stability tests (batches and single cables) */
+    int indispensable_witness; /* found by a batch test's flex, without an LP of their own */
+    int prestress_removed;     /* removed by the prestress pass */
+    int tests;                 /* stability tests (batches and single cables) */
     int batch_tests, batch_failures, single_tests;
     int lp_solves, cold_fallbacks;
     int loose_solves;    /* decided at TG_TOL_LP_FEAS_RETRY (tg_tol.h) */

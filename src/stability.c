@@ -133,7 +133,12 @@ struct tg_flex_lp {
     int fallback;    /* the next solve is a GLPK fallback of the retry chain */
     int *basis;      /* the basis of the last first-try solve that succeeded */
     int have_basis;
-    int no_exact; /* tg_flex_lp_set_exact_fallback(0) */
+    int no_exact;    /* tg_flex_lp_set_exact_fallback(0) */
+    double certify;  /* optima at or under this must be certified (tg_flex_lp_set_certify) */
+    int short_chain; /* tg_flex_lp_set_short_chain */
+    double bound;    /* the last certificate's bound */
+    int uncertified; /* optima the duals did not certify (answered by the next solver) */
+    double *y;       /* m + 6 row duals */
     int *cols;
     double *vals;
     char *active;
@@ -218,7 +223,9 @@ tg_status tg_flex_lp_new(tg_flex_lp **out, const tg_structure *s, tg_error *err)
     f->vals = malloc(sizeof(double) * (size_t)(6 * n + 6));
     f->active = malloc((size_t)m + 1);
     f->basis = malloc(sizeof(int) * (size_t)(m + 6 + 3 * n));
-    if (!f->cols || !f->vals || !f->active || !f->basis) {
+    f->y = malloc(sizeof(double) * (size_t)(m + 6));
+    f->certify = TG_TOL_FLEX;
+    if (!f->cols || !f->vals || !f->active || !f->basis || !f->y) {
         tg_flex_lp_free(f);
         return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     }
@@ -240,6 +247,7 @@ void tg_flex_lp_free(tg_flex_lp *f)
     free(f->vals);
     free(f->active);
     free(f->basis);
+    free(f->y);
     free(f);
 }
 
@@ -263,6 +271,137 @@ tg_status tg_flex_lp_set_member_active(tg_flex_lp *f, int member, int active, tg
     /* Freeing the row (instead of deleting it) keeps the simplex basis valid. */
     tg_lp_bound b = !active ? TG_LP_FREE : strut ? TG_LP_LOWER : TG_LP_UPPER;
     return tg_lp_set_row_bounds(f->lp, member, b, 0.0, 0.0, err);
+}
+
+/* Weak duality, checked in our own arithmetic: for row multipliers y of the right signs
+ * (>= 0 on a cable row e.d <= 0, <= 0 on a strut row e.d >= 0, any on Eq. 4, 0 on a free
+ * row), every feasible d has y.(A d) <= 0, so g.d = y.(A d) + z.d <= sum_j |z_j| with
+ * z = g - A^T y (the box |d_j| <= 1). The solver's duals, with any wrong-signed entry set
+ * to 0, give that bound whatever went wrong inside the solver; both signs of y are tried
+ * (each is a valid bound). Seen on an 84-seed arch: GLPK and Clp both called optima of 0
+ * where a flex of value 0.7 existed. */
+static double dual_bound(const tg_flex_lp *f, const double *g, const double *y, int *best_sign);
+
+double tg_flex_lp_dual_bound(const tg_flex_lp *f, const double *g, const double *y)
+{
+    return dual_bound(f, g, y, NULL);
+}
+
+static double dual_bound(const tg_flex_lp *f, const double *g, const double *y, int *best_sign)
+{
+    const geom *gm = &f->g;
+    int n = gm->n, m = gm->m;
+    double best = INFINITY;
+    if (best_sign) *best_sign = 1;
+    double *z = f->vals; /* 6n + 6 >= 3n scratch */
+    for (int sign = -1; sign <= 1; sign += 2) {
+        memcpy(z, g, sizeof(double) * 3 * (size_t)n);
+        for (int k = 0; k < m; k++) {
+            double yk = sign * y[k];
+            if (!f->active[k] || (k < gm->n_struts ? yk > 0 : yk < 0)) continue;
+            tg_pair p = gm->mem[k];
+            for (int c = 0; c < 3; c++) {
+                z[3 * p.a + c] -= yk * gm->e[3 * k + c];
+                z[3 * p.b + c] += yk * gm->e[3 * k + c];
+            }
+        }
+        for (int c = 0; c < 3; c++) {
+            double yt = sign * y[m + c], yr = sign * y[m + 3 + c];
+            int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+            for (int i = 0; i < n; i++) {
+                z[3 * i + c] -= yt;
+                z[3 * i + c2] -= yr * gm->q[3 * i + c1];
+                z[3 * i + c1] += yr * gm->q[3 * i + c2];
+            }
+        }
+        double b = 0;
+        for (int j = 0; j < 3 * n; j++)
+            b += fabs(z[j]);
+        if (b < best) {
+            best = b;
+            if (best_sign) *best_sign = sign;
+        }
+    }
+    return best;
+}
+
+/* The solver's duals polished in our own arithmetic: on the rows they use (the right
+ * signs, nonzero) and Eq. 4, the least-squares multipliers of g (dgelsd); keeps them in
+ * f->y when they bound the value better. For solvers without a refinement of their own
+ * (Clp), whose duals on the degenerate LPs of 56+ seeds carry errors of 1e-6. */
+static tg_status polish_duals(tg_flex_lp *f, const double *g, tg_error *err)
+{
+    const geom *gm = &f->g;
+    int n3 = 3 * gm->n, m = gm->m, sign = 1;
+    double before = dual_bound(f, g, f->y, &sign);
+    int *use = malloc(sizeof(int) * (size_t)(m + 6));
+    if (!use) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    int k = 0;
+    for (int r = 0; r < m; r++) {
+        double yr = sign * f->y[r];
+        if (f->active[r] && yr != 0 && (r < gm->n_struts ? yr < 0 : yr > 0)) use[k++] = r;
+    }
+    for (int r = m; r < m + 6; r++)
+        use[k++] = r;
+    int ld = n3 > k ? n3 : k;
+    double *a = calloc((size_t)n3 * (size_t)k, sizeof(double));
+    double *b = malloc(sizeof(double) * (size_t)ld);
+    double *y2 = calloc((size_t)m + 6, sizeof(double));
+    tg_status st = TG_OK;
+    if (!a || !b || !y2) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int t = 0; t < k; t++) {
+        double *col = a + (size_t)t * (size_t)n3;
+        int r = use[t];
+        if (r < m) {
+            tg_pair p = gm->mem[r];
+            for (int c = 0; c < 3; c++) {
+                col[3 * p.a + c] = gm->e[3 * r + c];
+                col[3 * p.b + c] = -gm->e[3 * r + c];
+            }
+        } else if (r < m + 3) {
+            for (int i = 0; i < gm->n; i++)
+                col[3 * i + (r - m)] = 1.0;
+        } else {
+            int c = r - m - 3, c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+            for (int i = 0; i < gm->n; i++) {
+                col[3 * i + c2] = gm->q[3 * i + c1];
+                col[3 * i + c1] = -gm->q[3 * i + c2];
+            }
+        }
+    }
+    memcpy(b, g, sizeof(double) * (size_t)n3);
+    if ((st = tg_la_lstsq(n3, k, a, b, err))) goto done;
+    for (int t = 0; t < k; t++)
+        y2[use[t]] = sign * b[t];
+    if (dual_bound(f, g, y2, NULL) < before) memcpy(f->y, y2, sizeof(double) * (size_t)(m + 6));
+done:
+    free(use);
+    free(a);
+    free(b);
+    free(y2);
+    return st;
+}
+
+/* An optimum at or under f->certify (a "no flex" answer) stands only when its duals bound
+ * the LP's value by TG_TOL_FLEX (dual_bound); otherwise it is the solver's error. */
+static tg_status certify_optimum(tg_flex_lp *f, const double *g, double value, tg_error *err)
+{
+    if (!(value <= f->certify)) return TG_OK;
+    f->bound = dual_bound(f, g, f->y, NULL);
+    if (f->bound > TG_TOL_FLEX) {
+        tg_status st = polish_duals(f, g, err);
+        if (st) return st;
+        f->bound = dual_bound(f, g, f->y, NULL);
+    }
+    if (f->bound <= TG_TOL_FLEX) return TG_OK;
+    f->uncertified++;
+    return tg_error_set(err, TG_ERR_SOLVER,
+                        "first-order LP: the optimum %.3g is not certified by its duals (bound "
+                        "%.3g > %g)",
+                        value, f->bound, TG_TOL_FLEX);
 }
 
 tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit, double *value,
@@ -296,6 +435,8 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
         return tg_error_set(err, TG_ERR_SOLVER,
                             "first-order LP: solver reports %s for a feasible bounded problem",
                             res.outcome == TG_LP_INFEASIBLE ? "infeasibility" : "unboundedness");
+    if ((st = tg_lp_get_row_duals_refined(f->lp, f->y, err))) return st;
+    if ((st = certify_optimum(f, g, res.objective, err))) return st;
     *value = res.objective;
     if (d) tg_lp_get_primal(f->lp, d);
     if (!f->fallback && !f->exact) {
@@ -309,6 +450,18 @@ void tg_flex_lp_reset_basis(tg_flex_lp *f)
 {
     tg_lp_reset_basis(f->lp);
     f->cold = 1;
+}
+void tg_flex_lp_set_short_chain(tg_flex_lp *f, int on)
+{
+    f->short_chain = on != 0;
+}
+void tg_flex_lp_set_certify(tg_flex_lp *f, double claim)
+{
+    f->certify = claim;
+}
+int tg_flex_lp_uncertified(const tg_flex_lp *f)
+{
+    return f->uncertified;
 }
 void tg_flex_lp_set_exact_fallback(tg_flex_lp *f, int on)
 {
@@ -334,7 +487,7 @@ static tg_status clp_maximise(tg_flex_lp *f, const double *g, double time_limit,
     if (!x) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     tg_lp_result res;
     tg_error e2 = {0};
-    st = tg_lp_solve_clp_of(f->lp, time_limit, &res, x, &e2);
+    st = tg_lp_solve_clp_of(f->lp, time_limit, &res, x, f->y, &e2);
     if (st == TG_ERR_NOMEM) {
         free(x);
         if (err) *err = e2;
@@ -350,6 +503,7 @@ static tg_status clp_maximise(tg_flex_lp *f, const double *g, double time_limit,
                                                             : "limit");
         goto done;
     }
+    if ((st = certify_optimum(f, g, res.objective, err))) goto done;
     *value = res.objective;
     if (d) memcpy(d, x, sizeof(double) * (size_t)n);
     /* GLPK goes on from its own last good basis: it fits a problem that differs from the
@@ -381,6 +535,7 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
      * same degenerate LP stalled for minutes). */
     if ((st = revive(f, err))) return st;
     if ((st = clp_maximise(f, g, time_limit, value, d, err)) != TG_ERR_SOLVER) return st;
+    if (f->short_chain) return st;
     if ((st = revive(f, err))) return st;
     tg_flex_lp_reset_basis(f);
     f->fallback = 1;
@@ -464,6 +619,14 @@ static tg_status first_order(const tg_structure *s, const tg_stability_options *
             pass = -1;
             continue;
         }
+        if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
+            /* no solver answers, or none with a certificate, even the last objective: the
+             * LP cannot show rigidity, which is a verdict, not a failed call */
+            r->first_order_unanswered = 1;
+            best = NAN;
+            st = TG_OK;
+            break;
+        }
         if (st) goto done;
         if (v > best) {
             best = v;
@@ -486,7 +649,7 @@ static tg_status first_order(const tg_structure *s, const tg_stability_options *
             g[k] = -g[k];
     }
     r->lp_value = best;
-    r->rigid = !(best > TG_TOL_FLEX);
+    r->rigid = !r->first_order_unanswered && !(best > TG_TOL_FLEX);
     r->flex_norm = 0.0;
     if (r->flex) {
         for (int i = 0; i < s->n_nodes; i++) {
@@ -598,7 +761,7 @@ static tg_status stress_solve(tg_lp *lp, const tg_lp_params *prm, tg_lp_result *
         if (err) *err = e1;
         return st;
     }
-    tg_status s2 = tg_lp_solve_clp_of(lp, prm->time_limit, res, x, err);
+    tg_status s2 = tg_lp_solve_clp_of(lp, prm->time_limit, res, x, NULL, err);
     r->lp_solves++;
     r->lp_seconds += res->seconds;
     if (s2) return s2;
@@ -983,7 +1146,7 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
     r->stress_margin = feasible ? t : 0.0;
     r->proper_stress = feasible && t > TG_TOL_STRESS_MARGIN;
     r->rigid_rw = r->rigidity_rank == r->expected_rank && r->proper_stress;
-    r->disagree = r->rigid != r->rigid_rw;
+    r->disagree = !r->first_order_unanswered && r->rigid != r->rigid_rw;
     if (opt->interrupt && *opt->interrupt) {
         st = tg_error_set(err, TG_ERR_INTERRUPTED, "interrupted");
         goto fail;

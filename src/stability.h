@@ -71,7 +71,10 @@ typedef struct tg_stability {
     double prestress_min_eig; /* smallest eigenvalue of the form on flexes (relative) */
     int flex_dim;             /* non-trivial flexes of the stressed bars */
     int stresses_tried;
-    int objectives_replaced; /* item 1: objectives no LP solver answered, replaced */
+    int objectives_replaced;    /* item 1: objectives no LP solver answered, replaced */
+    int first_order_unanswered; /* item 1: not even the last objective was answered with a
+                                   certificate (stability.h, tg_flex_lp_set_certify): rigid
+                                   is then 0 (not shown) and lp_value NaN */
     /* 4 */
     double *stress; /* n_members force densities, largest cable = 1; NULL if none */
     tg_stability_class cls;
@@ -136,6 +139,30 @@ void tg_flex_lp_set_interrupt(tg_flex_lp *lp, tg_interrupt_flag *flag);
 #define TG_FLEX_ITERATIONS_FALLBACK 20
 tg_status tg_flex_lp_maximise_retry(tg_flex_lp *lp, const double *g, double time_limit,
                                     double *value, double *d, int *cold, int *loose, tg_error *err);
+
+/* Certified answers. A solver's optimum at or under `claim` (default TG_TOL_FLEX: the
+ * verdict "no flex" of a caller whose threshold is claim) is accepted only when the
+ * solver's row duals (GLPK's refined by one BTRAN step, lp.h) prove by weak duality, in
+ * this file's own arithmetic, that the LP's value is at most TG_TOL_FLEX: for multipliers
+ * y of the right signs every feasible d has g.d <= sum_j |(g - A^T y)_j| (the box).
+ * Otherwise the answer is the solver's error (TG_ERR_SOLVER, the next solver of the retry
+ * chain is asked; tg_flex_lp_uncertified counts them). Measured on a simplified 84-seed
+ * arch: GLPK and Clp called the optimum 0 for 4 of 12 random objectives where a flex of
+ * value 0.04-0.7 for them was known (the structure had passed eight objectives in
+ * simplification's verification); their duals bounded the value by 0.03-0.4 only. A flex
+ * found (an optimum above claim) needs no certificate: it is a feasible d. */
+void tg_flex_lp_set_certify(tg_flex_lp *lp, double claim);
+/* The weak-duality bound itself, for row multipliers y (m + 6 entries: members in the
+ * structure's order, then Eq. 4), wrong-signed entries ignored: an upper bound of
+ * max g.d for any y (for tests and diagnostics). */
+double tg_flex_lp_dual_bound(const tg_flex_lp *lp, const double *g, const double *y);
+int tg_flex_lp_uncertified(const tg_flex_lp *lp);
+
+/* With on, tg_flex_lp_maximise_retry stops after Clp (TG_ERR_SOLVER when neither GLPK's
+ * first try nor Clp answered with a certificate): for callers to whom "no answer" is a safe
+ * answer (simplification keeps the cable). The cold GLPK solves that follow cost up to
+ * 2 x 60 s each and, measured on 56- and 84-seed arches, seldom answer where Clp did not. */
+void tg_flex_lp_set_short_chain(tg_flex_lp *lp, int on);
 
 /* Whether tg_flex_lp_maximise_retry ends with the exact-arithmetic solve (default 1). */
 void tg_flex_lp_set_exact_fallback(tg_flex_lp *lp, int on);

@@ -75,7 +75,14 @@ static void test_lp_three_solvers_agree(void **state)
         tg_lp_params prm = {0};
         assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
         assert_int_equal(res.outcome, inf ? TG_LP_INFEASIBLE : TG_LP_OPTIMAL);
-        if (!inf) assert_true(fabs(res.objective - 2.8) < 1e-12);
+        /* the duals by hand: (1, 1) = y0 (1, 2) + y1 (3, 1), so y = (2/5, 1/5), each the
+         * objective's gain per unit of its row's bound */
+        double y[3] = {0, 0, 0};
+        if (!inf) {
+            assert_true(fabs(res.objective - 2.8) < 1e-12);
+            tg_lp_get_row_duals(lp, y);
+            assert_true(fabs(y[0] - 0.4) < 1e-12 && fabs(y[1] - 0.2) < 1e-12);
+        }
         tg_lp_reset_basis(lp);
         prm.exact = 1;
         assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
@@ -92,11 +99,13 @@ static void test_lp_three_solvers_agree(void **state)
         assert_int_equal(d.start[2], 4 + 2 * inf);
         assert_true(isinf(d.row_lo[0]) && d.row_hi[0] == 4 && d.col_lo[1] == 0 && d.col_hi[1] == 10);
         x[0] = x[1] = -1;
-        assert_int_equal(tg_lp_solve_clp(&d, 10, &res, x, &err), TG_OK);
+        y[0] = y[1] = -1;
+        assert_int_equal(tg_lp_solve_clp(&d, 10, &res, x, y, &err), TG_OK);
         assert_int_equal(res.outcome, inf ? TG_LP_INFEASIBLE : TG_LP_OPTIMAL);
         if (!inf) {
             assert_true(fabs(res.objective - 2.8) < 1e-9);
             assert_true(fabs(x[0] - 1.6) < 1e-9 && fabs(x[1] - 1.2) < 1e-9);
+            assert_true(fabs(y[0] - 0.4) < 1e-9 && fabs(y[1] - 0.2) < 1e-9);
         }
         tg_lp_data_free(&d);
         tg_lp_free(lp);

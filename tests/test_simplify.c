@@ -113,7 +113,16 @@ static void test_batch_and_plain(void **state)
     assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
     expect_good(&s, &b);
     assert_int_equal(b.batch_tests, 0);
+    assert_int_equal(b.indispensable_witness, 0);
     assert_int_equal(b.single_tests + b.indispensable_degree, s.n_cables);
+    /* The order alone decides the result: a batch that passes removes what single tests
+     * would, one that fails removes nothing, and a witness (a rejected batch's flex) marks
+     * indispensable only what the single test would. So both runs keep the same cables,
+     * and the batched one used witnesses (expect_good found each of them indispensable). */
+    assert_true(a.indispensable_witness > 0);
+    assert_true(a.single_tests + a.indispensable_witness < b.single_tests);
+    assert_int_equal(a.shape.n_cables, b.shape.n_cables);
+    assert_memory_equal(a.shape.cables, b.shape.cables, sizeof(tg_pair) * (size_t)a.shape.n_cables);
     tg_simplify_result_free(&a);
     tg_simplify_result_free(&b);
     tg_structure_free(&s);
@@ -168,6 +177,58 @@ static void test_fast_equals_plain(void **state)
     assert_true(red > 0 && ind > 0);
     assert_int_equal(tg_cable_redundant(&s, s.n_cables, TG_REDUNDANT_FAST, 1, &red, NULL, &err),
                      TG_ERR_INVALID);
+    tg_structure_free(&s);
+}
+
+/* The final verification goes on after a repair from the objective that found the flex
+ * (simplify.c, verifier): putting a cable back adds a constraint, so no objective's LP
+ * maximum may grow. Checked on fresh LPs of a flexible structure (the stable input without
+ * its first cables) and the same with each of those cables back. */
+static double lp_max(const tg_structure *s, const double *g)
+{
+    tg_flex_lp *f = NULL;
+    tg_error err = {0};
+    assert_int_equal(tg_flex_lp_new(&f, s, &err), TG_OK);
+    double v = NAN;
+    if (tg_flex_lp_maximise_retry(f, g, 0, &v, NULL, NULL, NULL, &err))
+        fail_msg("LP failed: %s", err.msg);
+    tg_flex_lp_free(f);
+    return v;
+}
+
+static void test_cable_back_never_raises_lp_value(void **state)
+{
+    (void)state;
+    tg_structure s = {0}, t = {0}, u = {0};
+    stable_input(&s, 20, 4);
+    tg_error err = {0};
+    const int cut = 12;
+    assert_int_equal(tg_structure_copy(&t, &s, &err), TG_OK);
+    memmove(t.cables, t.cables + cut, sizeof(tg_pair) * (size_t)(s.n_cables - cut));
+    t.n_cables -= cut;
+    int n3 = 3 * s.n_nodes, flexible = 0;
+    double *g = malloc(sizeof(double) * (size_t)n3);
+    uint64_t seed = 99;
+    for (int q = 0; q < 4; q++) {
+        tg_random_objective(&seed, n3, g);
+        double v0 = lp_max(&t, g);
+        flexible |= v0 > 1e-5;
+        for (int j = 0; j < cut; j++) {
+            /* t plus cable j, in a copy of s (room for the cables): j, then t's */
+            assert_int_equal(tg_structure_copy(&u, &s, &err), TG_OK);
+            u.cables[0] = s.cables[j];
+            memcpy(u.cables + 1, t.cables, sizeof(tg_pair) * (size_t)t.n_cables);
+            u.n_cables = t.n_cables + 1;
+            double v1 = lp_max(&u, g);
+            if (!(v1 <= v0 + 1e-9))
+                fail_msg("objective %d: cable %d back raised the LP maximum %g -> %g", q, j, v0,
+                         v1);
+        }
+    }
+    assert_true(flexible); /* the property was tested where it has content */
+    free(g);
+    tg_structure_free(&u);
+    tg_structure_free(&t);
     tg_structure_free(&s);
 }
 
@@ -286,6 +347,7 @@ int main(void)
         cmocka_unit_test(test_same_seed_same_result),
         cmocka_unit_test(test_fast_equals_plain),
         cmocka_unit_test(test_verify_check_seed),
+        cmocka_unit_test(test_cable_back_never_raises_lp_value),
         cmocka_unit_test(test_prestress_criterion),
         cmocka_unit_test(test_refuses_unstable_and_interrupts),
     };

@@ -218,6 +218,75 @@ static void test_overbraced_rigid_and_needed_cable(void **state)
     tg_structure_free(&s);
 }
 
+/* The certificate of a "no flex" answer (stability.h, tg_flex_lp_set_certify) is weak
+ * duality: a bound of the LP's value for any multipliers y. So no y, whatever its signs
+ * and size, may bound a flexible structure's LP below the value the LP reaches (a sign
+ * rule turned around would let some do so), y = 0 bounds it by |g|_1, and on the rigid
+ * octahedron every answer of the solvers is certified. */
+static void test_dual_bound_bounds_lp_value(void **state)
+{
+    (void)state;
+    tg_structure s = {0}, t = {0};
+    make_octahedron(&s);
+    tg_error err = {0};
+    int n3 = 3 * s.n_nodes;
+    double g[18], d[18];
+    uint64_t seed = 7;
+    tg_flex_lp *f = NULL;
+    assert_int_equal(tg_flex_lp_new(&f, &s, &err), TG_OK);
+    for (int q = 0; q < 6; q++) {
+        tg_random_objective(&seed, n3, g);
+        double v;
+        assert_int_equal(tg_flex_lp_maximise_retry(f, g, 0, &v, d, NULL, NULL, &err), TG_OK);
+        assert_true(v <= 1e-9);
+    }
+    assert_int_equal(tg_flex_lp_uncertified(f), 0);
+    tg_flex_lp_free(f);
+    /* without a needed cable: flexible, some objective reaches a value > 1e-3 */
+    double v = 0;
+    for (int drop = 0; drop < s.n_cables && !(v > 1e-3); drop++) {
+        tg_structure_free(&t);
+        assert_int_equal(tg_structure_copy(&t, &s, &err), TG_OK);
+        t.cables[drop] = t.cables[t.n_cables - 1];
+        t.n_cables--;
+        assert_int_equal(tg_flex_lp_new(&f, &t, &err), TG_OK);
+        for (int q = 0; q < 4 && !(v > 1e-3); q++) {
+            tg_random_objective(&seed, n3, g);
+            for (int sg = 0; sg < 2 && !(v > 1e-3); sg++) {
+                for (int k = 0; k < n3; k++)
+                    g[k] = -g[k];
+                assert_int_equal(tg_flex_lp_maximise_retry(f, g, 0, &v, d, NULL, NULL, &err),
+                                 TG_OK);
+            }
+        }
+        if (!(v > 1e-3)) tg_flex_lp_free(f);
+    }
+    assert_true(v > 1e-3);
+    int rows = t.n_struts + t.n_cables + 6;
+    double y[64];
+    assert_true(rows <= 64);
+    double l1 = 0;
+    for (int k = 0; k < n3; k++)
+        l1 += fabs(g[k]);
+    memset(y, 0, sizeof y);
+    assert_true(fabs(tg_flex_lp_dual_bound(f, g, y) - l1) < 1e-12);
+    uint64_t r = 12345;
+    for (int trial = 0; trial < 2000; trial++) {
+        for (int k = 0; k < rows; k++) {
+            r = r * 6364136223846793005ULL + 1442695040888963407ULL;
+            double u = (double)(r >> 11) / 9007199254740992.0; /* [0, 1) */
+            r = r * 6364136223846793005ULL + 1442695040888963407ULL;
+            double mag = pow(10.0, -3.0 + 4.0 * (double)(r >> 11) / 9007199254740992.0);
+            y[k] = (2.0 * u - 1.0) * mag;
+        }
+        double b = tg_flex_lp_dual_bound(f, g, y);
+        if (!(b >= v - 1e-12)) fail_msg("trial %d: bound %g below the LP value %g", trial, b, v);
+    }
+    tg_flex_lp_free(f);
+    tg_structure_free(&t);
+    tg_structure_free(&s);
+}
+
 static void affine_map(tg_structure *s, const double a[9], const double t[3])
 {
     for (int i = 0; i < s->n_nodes; i++) {
@@ -329,6 +398,7 @@ int main(void)
         cmocka_unit_test(test_prism_stable_twist_is_super_stable),
         cmocka_unit_test(test_twist_sweep_finds_stable_twist),
         cmocka_unit_test(test_overbraced_rigid_and_needed_cable),
+        cmocka_unit_test(test_dual_bound_bounds_lp_value),
         cmocka_unit_test(test_affine_invariance),
         cmocka_unit_test(test_icosahedron_condition),
         cmocka_unit_test(test_seed_reproducible),

@@ -43,8 +43,7 @@ int cmd_check(int argc, char **argv)
             if (r < 0) return EXIT_BAD;
             continue;
         }
-        if (cli_positional("check", argv[i], &path))
-            return EXIT_BAD;
+        if (cli_positional("check", argv[i], &path)) return EXIT_BAD;
     }
     if (!path) {
         cli_error("check: no design file given");
@@ -120,6 +119,7 @@ int cmd_check(int argc, char **argv)
         cJSON_AddNumberToObject(o, "lp_value", r.lp_value);
         cJSON_AddNumberToObject(o, "lp_threshold", TG_TOL_FLEX);
         cJSON_AddNumberToObject(o, "objectives_replaced", r.objectives_replaced);
+        cJSON_AddBoolToObject(o, "first_order_unanswered", r.first_order_unanswered);
         cJSON_AddBoolToObject(o, "disagree", r.disagree);
         cJSON_AddNumberToObject(o, "seed", (double)seed);
         cJSON_AddNumberToObject(o, "lp_solves", r.lp_solves);
@@ -140,8 +140,13 @@ int cmd_check(int argc, char **argv)
     } else {
         printf("%s: %d nodes, %d struts, %d cables%s\n", path, s.n_nodes, s.n_struts, s.n_cables,
                tg_structure_is_pure(&s) ? " (pure tensegrity)" : " (not pure)");
-        printf("  first-order rigid (paper, Sec. 5.2): %s   LP value %.3g (threshold %g)%s\n",
-               yesno(r.rigid), r.lp_value, TG_TOL_FLEX, r.rigid ? "" : ", a flex exists");
+        if (r.first_order_unanswered)
+            printf("  first-order rigid (paper, Sec. 5.2): not shown   (no LP solver answered "
+                   "%d objectives with a certificate)\n",
+                   r.objectives_replaced + 1);
+        else
+            printf("  first-order rigid (paper, Sec. 5.2): %s   LP value %.3g (threshold %g)%s\n",
+                   yesno(r.rigid), r.lp_value, TG_TOL_FLEX, r.rigid ? "" : ", a flex exists");
         if (r.objectives_replaced)
             printf("  (%d objective(s) no LP solver could answer were replaced by the next of the "
                    "seed's sequence)\n",

@@ -116,8 +116,9 @@ int cmd_simplify(int argc, char **argv)
     } else if (meta) {
         printf("%s: %d nodes, %d struts\n", in, s.n_nodes, s.n_struts);
         printf("  cables %d -> %d (criterion %s)\n", r.cables_before, r.cables_after, criterion);
-        printf("  indispensable: %d by LP, %d by the 4-members-per-node rule\n", r.indispensable_lp,
-               r.indispensable_degree);
+        printf("  indispensable: %d by their own LP, %d by a rejected batch's flex, %d by the "
+               "4-members-per-node rule\n",
+               r.indispensable_lp, r.indispensable_witness, r.indispensable_degree);
         if (o.criterion == TG_SIMPLIFY_PRESTRESS)
             printf("  removed by the prestress pass: %d\n", r.prestress_removed);
         if (r.restored)
