@@ -136,6 +136,46 @@ tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_tes
 }
 
 /* Sec. 5.2 on a fresh LP with the fallbacks of solve() (tg_stability_check has none). */
+/* No certified answer for the objective drawn from `seed`: the structure is at best barely
+ * rigid. The same objective (and its negative) on the LP with TG_TOL_NEAR_FLEX_SLACK
+ * (stability.h, tg_flex_lp_set_slack) gives a near-flex in c->d when one moves beyond the
+ * feasibility noise: *rigid = 0 then, so the verification puts back the removed cable it
+ * lengthens most. */
+static tg_status near_flex(ctx *c, uint64_t seed, int *rigid, double *value, tg_simplify_result *r,
+                           tg_error *err)
+{
+    tg_status st = tg_flex_lp_set_slack(c->f, TG_TOL_NEAR_FLEX_SLACK, err);
+    if (st) return st;
+    tg_flex_lp_set_certify(c->f, -INFINITY);
+    double *keep = c->d, *d = malloc(sizeof(double) * (size_t)c->n3);
+    if (!d) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    tg_random_objective(&seed, c->n3, c->g);
+    double best = -INFINITY;
+    for (int sg = 0; sg < 2; sg++) {
+        double v;
+        c->d = d;
+        st = solve(c, &v, err);
+        c->d = keep;
+        if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
+            st = TG_OK;
+        } else if (st) {
+            break;
+        } else if (v > best) {
+            best = v;
+            memcpy(keep, d, sizeof(double) * (size_t)c->n3);
+        }
+        for (int k = 0; k < c->n3; k++)
+            c->g[k] = -c->g[k];
+    }
+    free(d);
+    if (!st && best > TG_TOL_REV_STRAIN) {
+        *rigid = 0;
+        *value = best;
+        r->near_flexes++;
+    }
+    return st;
+}
+
 static tg_status fresh_rigid(const tg_structure *s, tg_interrupt_flag *intr, uint64_t *seed,
                              double time_limit, double thr, int *rigid, double *value, double *flex,
                              tg_simplify_result *r, tg_error *err)
@@ -167,6 +207,7 @@ static tg_status fresh_rigid(const tg_structure *s, tg_interrupt_flag *intr, uin
             st = TG_OK;
             *rigid = -1; /* no answer: verify() draws another objective */
             *value = NAN;
+            if (flex) st = near_flex(&c, *seed, rigid, value, r, err);
         }
     }
     if (c.f) {
@@ -794,6 +835,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "check_failures", r->check_failures);
     cJSON_AddNumberToObject(j, "restored", r->restored);
     cJSON_AddNumberToObject(j, "compactions", r->compactions);
+    cJSON_AddNumberToObject(j, "near_flexes", r->near_flexes);
     cJSON_AddNumberToObject(j, "restored_by_flex", r->repaired);
     cJSON_AddNumberToObject(j, "undecided", r->undecided);
     cJSON_AddNumberToObject(j, "seconds", r->seconds);

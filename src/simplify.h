@@ -118,6 +118,8 @@ typedef struct tg_simplify_result {
                             found (the rest by bisection) */
     int undecided;       /* tests no solver of the retry chain could answer: cables kept */
     int compactions;     /* times the LP was rebuilt without the removed cables */
+    int near_flexes;     /* verification objectives without a certified answer whose
+                            near-flex (TG_TOL_NEAR_FLEX_SLACK) chose the cable to put back */
     double lp_seconds, seconds;
 } tg_simplify_result;
 

@@ -136,6 +136,7 @@ struct tg_flex_lp {
     int no_exact;    /* tg_flex_lp_set_exact_fallback(0) */
     double certify;  /* optima at or under this must be certified (tg_flex_lp_set_certify) */
     int short_chain; /* tg_flex_lp_set_short_chain */
+    double slack;    /* tg_flex_lp_set_slack */
     double bound;    /* the last certificate's bound */
     int uncertified; /* optima the duals did not certify (answered by the next solver) */
     double *y;       /* m + 6 row duals */
@@ -191,7 +192,7 @@ static tg_status flex_build_lp(tg_flex_lp *f, tg_error *err)
     for (int k = 0; k < m; k++) {
         int strut = k < f->g.n_struts;
         tg_lp_bound b = !f->active[k] ? TG_LP_FREE : strut ? TG_LP_LOWER : TG_LP_UPPER;
-        if ((st = tg_lp_set_row_bounds(f->lp, k, b, 0.0, 0.0, err))) return st;
+        if ((st = tg_lp_set_row_bounds(f->lp, k, b, -f->slack, f->slack, err))) return st;
     }
     for (int r = 0; r < 6; r++)
         if ((st = tg_lp_set_row_bounds(f->lp, m + r, TG_LP_FIXED, 0.0, 0.0, err))) return st;
@@ -270,7 +271,20 @@ tg_status tg_flex_lp_set_member_active(tg_flex_lp *f, int member, int active, tg
     int strut = member < f->g.n_struts;
     /* Freeing the row (instead of deleting it) keeps the simplex basis valid. */
     tg_lp_bound b = !active ? TG_LP_FREE : strut ? TG_LP_LOWER : TG_LP_UPPER;
-    return tg_lp_set_row_bounds(f->lp, member, b, 0.0, 0.0, err);
+    return tg_lp_set_row_bounds(f->lp, member, b, -f->slack, f->slack, err);
+}
+
+tg_status tg_flex_lp_set_slack(tg_flex_lp *f, double slack, tg_error *err)
+{
+    f->slack = slack > 0 ? slack : 0.0;
+    if (tg_lp_is_dead(f->lp)) return flex_build_lp(f, err);
+    for (int k = 0; k < f->g.m; k++) {
+        if (!f->active[k]) continue;
+        tg_lp_bound b = k < f->g.n_struts ? TG_LP_LOWER : TG_LP_UPPER;
+        tg_status st = tg_lp_set_row_bounds(f->lp, k, b, -f->slack, f->slack, err);
+        if (st) return st;
+    }
+    return TG_OK;
 }
 
 /* Weak duality, checked in our own arithmetic: for row multipliers y of the right signs

@@ -163,6 +163,12 @@ int tg_flex_lp_uncertified(const tg_flex_lp *lp);
  * answer (simplification keeps the cable). The cold GLPK solves that follow cost up to
  * 2 x 60 s each and, measured on 56- and 84-seed arches, seldom answer where Clp did not. */
 void tg_flex_lp_set_short_chain(tg_flex_lp *lp, int on);
+/* Let every member stretch the wrong way by `slack` (cables e.d <= slack, struts
+ * e.d >= -slack; 0, the default, is the LP of item 1). A structure that is rigid only with
+ * enormous dual multipliers (uncertifiable) then shows a near-flex: the d that such tiny
+ * stretches allow. Turn certification off (tg_flex_lp_set_certify(lp, -INFINITY)): the
+ * weak-duality bound above is for slack 0. */
+tg_status tg_flex_lp_set_slack(tg_flex_lp *lp, double slack, tg_error *err);
 
 /* Whether tg_flex_lp_maximise_retry ends with the exact-arithmetic solve (default 1). */
 void tg_flex_lp_set_exact_fallback(tg_flex_lp *lp, int on);

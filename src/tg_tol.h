@@ -38,6 +38,15 @@
  * scaled to O(1) are far larger, so a decade above the noise separates the two. */
 #define TG_TOL_REV_STRAIN 1e-8
 
+/* Simplification's final verification, for an objective no solver answers with a
+ * certificate (stability.h, tg_flex_lp_set_certify: the structure is rigid, if at all,
+ * only with dual multipliers of 1e9-1e11, measured on an 84-seed arch): each member may
+ * stretch the wrong way by this much (normalised coordinates, a hundred times GLPK's
+ * TG_TOL_LP_FEAS) and the d that allows, a near-flex, picks the removed cable to put back.
+ * A well-braced structure moves by about this times its multipliers, far under the
+ * verdict threshold. */
+#define TG_TOL_NEAR_FLEX_SLACK 1e-7
+
 /* When the structure is first-order rigid the LP's feasible set is the single point d = 0,
  * and at TG_TOL_LP_FEAS GLPK's simplex (warm, or cold dual) sometimes reports that
  * infeasible, e.g. on minimally rigid structures after simplification (measured: half of

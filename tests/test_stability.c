@@ -287,6 +287,36 @@ static void test_dual_bound_bounds_lp_value(void **state)
     tg_structure_free(&s);
 }
 
+/* With slack (tg_flex_lp_set_slack) every member may stretch the wrong way by that much:
+ * the rigid octahedron then moves, and by an amount proportional to the slack (the feasible
+ * set is the slack times a fixed polytope while the box does not bind); slack 0 again is
+ * the LP of item 1. */
+static void test_slack_scales_the_near_flex(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    make_octahedron(&s);
+    tg_error err = {0};
+    double g[18];
+    uint64_t seed = 3;
+    tg_random_objective(&seed, 18, g);
+    tg_flex_lp *f = NULL;
+    assert_int_equal(tg_flex_lp_new(&f, &s, &err), TG_OK);
+    tg_flex_lp_set_certify(f, -INFINITY);
+    double v[3];
+    const double slack[3] = {1e-7, 2e-7, 0};
+    for (int t = 0; t < 3; t++) {
+        assert_int_equal(tg_flex_lp_set_slack(f, slack[t], &err), TG_OK);
+        assert_int_equal(tg_flex_lp_maximise_retry(f, g, 0, &v[t], NULL, NULL, NULL, &err),
+                         TG_OK);
+    }
+    assert_true(v[0] > 1e-9);
+    assert_true(fabs(v[1] / v[0] - 2.0) < 1e-6);
+    assert_true(fabs(v[2]) < 1e-9);
+    tg_flex_lp_free(f);
+    tg_structure_free(&s);
+}
+
 static void affine_map(tg_structure *s, const double a[9], const double t[3])
 {
     for (int i = 0; i < s->n_nodes; i++) {
@@ -399,6 +429,7 @@ int main(void)
         cmocka_unit_test(test_twist_sweep_finds_stable_twist),
         cmocka_unit_test(test_overbraced_rigid_and_needed_cable),
         cmocka_unit_test(test_dual_bound_bounds_lp_value),
+        cmocka_unit_test(test_slack_scales_the_near_flex),
         cmocka_unit_test(test_affine_invariance),
         cmocka_unit_test(test_icosahedron_condition),
         cmocka_unit_test(test_seed_reproducible),
