@@ -67,7 +67,8 @@ template <class F> tg_status guarded(const char *what, tg_error *err, F f)
 
 struct tg_geom_tree {
     Mesh mesh;
-    double diag = 0; // bounding-box diagonal of the mesh
+    double diag = 0;     // bounding-box diagonal of the mesh
+    bool closed = false; // a closed surface: "inside" means something
     Tree *tree = nullptr;
     Side *side = nullptr;
     ~tg_geom_tree()
@@ -96,7 +97,8 @@ extern "C" tg_status tg_geom_tree_new(const double *v, int nv, const int *tri, i
         t->diag = std::sqrt((bb.xmax() - bb.xmin()) * (bb.xmax() - bb.xmin()) +
                             (bb.ymax() - bb.ymin()) * (bb.ymax() - bb.ymin()) +
                             (bb.zmax() - bb.zmin()) * (bb.zmax() - bb.zmin()));
-        t->side = new Side(t->mesh);
+        t->closed = CGAL::is_closed(t->mesh);
+        if (t->closed) t->side = new Side(t->mesh);
         *out = t;
         return TG_OK;
     });
@@ -111,6 +113,8 @@ extern "C" tg_status tg_geom_point_side(const tg_geom_tree *t, const double p[3]
                                         tg_error *err)
 {
     return guarded("point side", err, [&]() -> tg_status {
+        if (!t->side)
+            return tg_error_set(err, TG_ERR_INVALID, "point side: the mesh is not closed");
         CGAL::Bounded_side s = (*t->side)(Point(p[0], p[1], p[2]));
         *side = s == CGAL::ON_BOUNDED_SIDE ? 1 : s == CGAL::ON_BOUNDARY ? 0 : -1;
         return TG_OK;
@@ -136,11 +140,43 @@ extern "C" tg_status tg_geom_segment_hits(const tg_geom_tree *t, const double p[
 {
     return guarded("segment test", err, [&]() -> tg_status {
         Point a(p[0], p[1], p[2]), b(q[0], q[1], q[2]);
-        if (a == b) {
-            *hits = 0;
+        *hits = 0;
+        if (a == b) return TG_OK;
+        Segment s(a, b);
+        if (!t->tree->do_intersect(s)) return TG_OK;
+        K::Vector_3 d = b - a;
+        double dd = d.squared_length();
+        std::vector<double> ts{0.0, 1.0};
+        typedef Tree::Intersection_and_primitive_id<Segment>::Type Hit;
+        std::vector<Hit> found;
+        t->tree->all_intersections(s, std::back_inserter(found));
+        for (const Hit &h : found) {
+            if (const Point *x = boost::get<Point>(&h.first)) {
+                ts.push_back(((*x - a) * d) / dd);
+            } else if (const Segment *y = boost::get<Segment>(&h.first)) {
+                ts.push_back(((y->source() - a) * d) / dd);
+                ts.push_back(((y->target() - a) * d) / dd);
+            }
+        }
+        for (double &x : ts)
+            x = std::min(1.0, std::max(0.0, x));
+        std::sort(ts.begin(), ts.end());
+        if (!t->closed) {
+            // no solid to be inside of: any contact away from the end points is a hit
+            for (double x : ts)
+                if (x > TG_TOL_SEGMENT_END && x < 1.0 - TG_TOL_SEGMENT_END) *hits = 1;
             return TG_OK;
         }
-        *hits = t->tree->do_intersect(Segment(a, b)) ? 1 : 0;
+        // a closed obstacle: a hit is a piece of the segment inside the solid (beyond
+        // rounding); touching the surface, at an end point (a seed on the obstacle) or
+        // along a face, is not
+        for (size_t k = 0; k + 1 < ts.size() && !*hits; k++) {
+            if (ts[k + 1] - ts[k] < TG_TOL_SEGMENT_END) continue;
+            Point mid = a + (0.5 * (ts[k] + ts[k + 1])) * d;
+            if ((*t->side)(mid) == CGAL::ON_BOUNDED_SIDE &&
+                std::sqrt(t->tree->squared_distance(mid)) > TG_TOL_SURFACE * t->diag)
+                *hits = 1;
+        }
         return TG_OK;
     });
 }
@@ -149,6 +185,8 @@ extern "C" tg_status tg_geom_segment_inside(const tg_geom_tree *t, const double 
                                             const double q[3], int *inside, tg_error *err)
 {
     return guarded("segment test", err, [&]() -> tg_status {
+        if (!t->side)
+            return tg_error_set(err, TG_ERR_INVALID, "segment test: the mesh is not closed");
         Point a(p[0], p[1], p[2]), b(q[0], q[1], q[2]);
         *inside = 1;
         if (a == b) return TG_OK;
@@ -200,8 +238,9 @@ extern "C" tg_status tg_geom_convex_hull_planes(const double *pts, int n, double
         CGAL::convex_hull_3(P.begin(), P.end(), h);
         size_t nf = h.number_of_faces();
         if (nf < 4)
-            return tg_error_set(err, TG_ERR_INVALID,
-                                "convex hull: the points are coplanar or collinear (the hull is flat)");
+            return tg_error_set(
+                err, TG_ERR_INVALID,
+                "convex hull: the points are coplanar or collinear (the hull is flat)");
         double *out = static_cast<double *>(std::malloc(sizeof(double) * 4 * nf));
         if (!out) return tg_error_set(err, TG_ERR_NOMEM, "convex hull: out of memory");
         int k = 0;

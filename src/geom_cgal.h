@@ -33,7 +33,11 @@ void tg_geom_tree_free(tg_geom_tree *t);
  * diagonal of a flat face) stays inside; a chord that bridges a gap or a concavity does not. */
 tg_status tg_geom_segment_inside(const tg_geom_tree *t, const double p[3], const double q[3],
                                  int *inside, tg_error *err);
-/* *hits = 1 when segment pq meets the surface anywhere (for collision meshes). */
+/* *hits = 1 when segment pq goes through the obstacle (collision meshes): for a closed
+ * mesh, when a piece of it (between the points where it meets the surface) lies inside the
+ * solid beyond TG_TOL_SURFACE; for an open one, when it meets the surface farther than
+ * TG_TOL_SEGMENT_END of its length from both end points. Touching the surface at an end
+ * point (a seed on the obstacle) or lying along a face is no hit. */
 tg_status tg_geom_segment_hits(const tg_geom_tree *t, const double p[3], const double q[3],
                                int *hits, tg_error *err);
 /* *side = 1 inside, 0 on the surface, -1 outside. */

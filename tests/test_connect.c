@@ -11,15 +11,13 @@ static void load(const char *path, tg_mesh *m)
 {
     tg_error err = {0};
     tg_mesh_report r;
-    if (tg_mesh_read(m, path, TG_MESH_AUTO, &r, &err))
-        fail_msg("%s: %s", path, err.msg);
+    if (tg_mesh_read(m, path, TG_MESH_AUTO, &r, &err)) fail_msg("%s: %s", path, err.msg);
 }
 
 static void run(const tg_mesh *m, const tg_connect_options *o, tg_connect_result *r)
 {
     tg_error err = {0};
-    if (tg_connect(m, o, r, &err))
-        fail_msg("connect failed: %s", err.msg);
+    if (tg_connect(m, o, r, &err)) fail_msg("connect failed: %s", err.msg);
 }
 
 static tg_connect_options opts(void)
@@ -58,12 +56,10 @@ static void assert_matching(const tg_structure *s)
     for (int k = 0; k < s->n_struts; k++)
         cnt[s->struts[k].a]++, cnt[s->struts[k].b]++;
     for (int i = 0; i < s->n_nodes; i++)
-        if (cnt[i] != 1)
-            fail_msg("node %d is in %d struts", i, cnt[i]);
+        if (cnt[i] != 1) fail_msg("node %d is in %d struts", i, cnt[i]);
     free(cnt);
     tg_error err = {0};
-    if (tg_structure_validate(s, NULL, &err))
-        fail_msg("invalid structure: %s", err.msg);
+    if (tg_structure_validate(s, NULL, &err)) fail_msg("invalid structure: %s", err.msg);
 }
 
 /* no strut lies on the convex hull: its midpoint is strictly inside the hull (a segment
@@ -81,7 +77,8 @@ static void assert_no_hull_strut(const tg_structure *s)
             m[q] = 0.5 * (s->nodes[3 * s->struts[k].a + q] + s->nodes[3 * s->struts[k].b + q]);
         double mx = -INFINITY;
         for (int f = 0; f < np; f++)
-            mx = fmax(mx, pl[4 * f] * m[0] + pl[4 * f + 1] * m[1] + pl[4 * f + 2] * m[2] + pl[4 * f + 3]);
+            mx = fmax(mx, pl[4 * f] * m[0] + pl[4 * f + 1] * m[1] + pl[4 * f + 2] * m[2] +
+                              pl[4 * f + 3]);
         if (mx > -tol)
             fail_msg("strut %d (%d-%d) lies on the convex hull", k, s->struts[k].a, s->struts[k].b);
     }
@@ -89,14 +86,16 @@ static void assert_no_hull_strut(const tg_structure *s)
 }
 
 /* distance between two segments by dense sampling (independent of tg_segment_distance) */
-static double sampled_distance(const double *p0, const double *p1, const double *q0, const double *q1)
+static double sampled_distance(const double *p0, const double *p1, const double *q0,
+                               const double *q1)
 {
     double best = INFINITY;
     for (int i = 0; i <= 60; i++)
         for (int j = 0; j <= 60; j++) {
             double d2 = 0;
             for (int k = 0; k < 3; k++) {
-                double a = p0[k] + (p1[k] - p0[k]) * i / 60.0, b = q0[k] + (q1[k] - q0[k]) * j / 60.0;
+                double a = p0[k] + (p1[k] - p0[k]) * i / 60.0,
+                       b = q0[k] + (q1[k] - q0[k]) * j / 60.0;
                 d2 += (a - b) * (a - b);
             }
             best = fmin(best, sqrt(d2));
@@ -127,21 +126,22 @@ static void assert_planes_crossed(const tg_structure *s, uint64_t seed)
         double v[3] = {tg_rng_normal(&g), tg_rng_normal(&g), tg_rng_normal(&g)};
         double lo = INFINITY, hi = -INFINITY;
         for (int i = 0; i < n; i++) {
-            pr[i] = v[0] * s->nodes[3 * i] + v[1] * s->nodes[3 * i + 1] + v[2] * s->nodes[3 * i + 2];
+            pr[i] =
+                v[0] * s->nodes[3 * i] + v[1] * s->nodes[3 * i + 1] + v[2] * s->nodes[3 * i + 2];
             lo = fmin(lo, pr[i]);
             hi = fmax(hi, pr[i]);
         }
         double t = lo + (hi - lo) * tg_rng_uniform(&g);
         int below = 0, above = 0, crossed = 0;
         for (int i = 0; i < n; i++)
-            below |= pr[i] < t, above |= pr[i] > t;
-        if (!below || !above)
-            continue;
+            below |= pr[i]<t, above |= pr[i]> t;
+        if (!below || !above) continue;
         done++;
         for (int k = 0; k < s->n_struts && !crossed; k++)
             crossed = (pr[s->struts[k].a] - t) * (pr[s->struts[k].b] - t) < 0;
         if (!crossed)
-            fail_msg("plane %d (normal %g %g %g, offset %g) is crossed by no strut", done, v[0], v[1], v[2], t);
+            fail_msg("plane %d (normal %g %g %g, offset %g) is crossed by no strut", done, v[0],
+                     v[1], v[2], t);
     }
     free(pr);
 }
@@ -157,7 +157,8 @@ static void assert_inside(const tg_structure *s, const tg_mesh *m)
         for (int q = 1; q < 25; q++) {
             double x[3];
             for (int c = 0; c < 3; c++)
-                x[c] = s->nodes[3 * p.a + c] + (s->nodes[3 * p.b + c] - s->nodes[3 * p.a + c]) * q / 25.0;
+                x[c] = s->nodes[3 * p.a + c] +
+                       (s->nodes[3 * p.b + c] - s->nodes[3 * p.a + c]) * q / 25.0;
             int side;
             double dist;
             assert_int_equal(tg_geom_point_side(t, x, &side, &err), TG_OK);
@@ -202,8 +203,7 @@ static void test_examples_all_constraints(void **state)
         o.solver = TG_ILP_CBC;
         tg_connect_result r;
         run(&m, &o, &r);
-        if (!r.feasible)
-            fail_msg("%s: infeasible: %s", ex[k], r.why);
+        if (!r.feasible) fail_msg("%s: infeasible: %s", ex[k], r.why);
         assert_int_equal(r.n_seeds, seeds[k]);
         assert_int_equal(r.planes_violated_final, 0);
         assert_matching(&r.structure);
@@ -268,8 +268,7 @@ static void test_symmetry(void **state)
         o.symmetry = sy[k];
         tg_connect_result r;
         run(&m, &o, &r);
-        if (!r.feasible)
-            fail_msg("%s sym %d: infeasible: %s", ex[k], k, r.why);
+        if (!r.feasible) fail_msg("%s sym %d: infeasible: %s", ex[k], k, r.why);
         const tg_structure *s = &r.structure;
         assert_matching(s);
         assert_true(r.sym_classes < r.edges_kept);
@@ -297,8 +296,7 @@ static void test_symmetry(void **state)
                 double d = 0;
                 for (int c = 0; c < 3; c++)
                     d += pow(s->nodes[3 * j + c] - cen[c] - q[c], 2);
-                if (d < 1e-12)
-                    img[i] = j;
+                if (d < 1e-12) img[i] = j;
             }
             assert_true(img[i] >= 0);
         }
@@ -309,7 +307,8 @@ static void test_symmetry(void **state)
                 found = (s->struts[b].a == u && s->struts[b].b == v) ||
                         (s->struts[b].a == v && s->struts[b].b == u);
             if (!found)
-                fail_msg("%s: the image of strut %d-%d is no strut", ex[k], s->struts[a].a, s->struts[a].b);
+                fail_msg("%s: the image of strut %d-%d is no strut", ex[k], s->struts[a].a,
+                         s->struts[a].b);
         }
         free(img);
         tg_connect_result_free(&r);
@@ -327,8 +326,7 @@ static void test_symmetry(void **state)
         tg_connect_result r;
         run(&m, &o, &r);
         assert_false(r.feasible);
-        if (!strstr(r.why, "symmetry classes makes it infeasible"))
-            fail_msg("why: %s", r.why);
+        if (!strstr(r.why, "symmetry classes makes it infeasible")) fail_msg("why: %s", r.why);
         tg_connect_result_free(&r);
         tg_mesh_free(&m);
     }
@@ -367,7 +365,8 @@ static double normal_score(const tg_structure *s, const tg_connect_result *r_all
             nr[3 * p.a + c] += d[c] / l, nr[3 * p.b + c] -= d[c] / l;
     }
     for (int i = 0; i < n; i++) {
-        double l = sqrt(nr[3 * i] * nr[3 * i] + nr[3 * i + 1] * nr[3 * i + 1] + nr[3 * i + 2] * nr[3 * i + 2]);
+        double l = sqrt(nr[3 * i] * nr[3 * i] + nr[3 * i + 1] * nr[3 * i + 1] +
+                        nr[3 * i + 2] * nr[3 * i + 2]);
         for (int c = 0; c < 3 && l > 0; c++)
             nr[3 * i + c] /= l;
     }
@@ -477,7 +476,8 @@ static void test_odd(void **state)
     (void)state;
     tg_mesh m = {0};
     tg_error err = {0};
-    assert_int_equal(tg_mesh_parse(&m, PYRAMID, strlen(PYRAMID), TG_MESH_OFF, "p.off", NULL, &err), TG_OK);
+    assert_int_equal(tg_mesh_parse(&m, PYRAMID, strlen(PYRAMID), TG_MESH_OFF, "p.off", NULL, &err),
+                     TG_OK);
     tg_connect_options o = opts();
     o.no_hull = 1;   /* five points: every edge is on the hull */
     o.no_planes = 1; /* two struts can always be split by a plane: this tests the odd fix */
@@ -509,18 +509,19 @@ static void test_broken_meshes(void **state)
 {
     (void)state;
     const char *open = "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n";
-    const char *flip = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+    const char *flip =
+        "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
     const char *txt[] = {open, flip};
     const char *frag[] = {"the mesh is open: 3 open", "misoriented"};
     for (int k = 0; k < 2; k++) {
         tg_mesh m = {0};
         tg_error err = {0};
-        assert_int_equal(tg_mesh_parse(&m, txt[k], strlen(txt[k]), TG_MESH_OFF, "b.off", NULL, &err), TG_OK);
+        assert_int_equal(
+            tg_mesh_parse(&m, txt[k], strlen(txt[k]), TG_MESH_OFF, "b.off", NULL, &err), TG_OK);
         tg_connect_options o = opts();
         tg_connect_result r;
         assert_int_equal(tg_connect(&m, &o, &r, &err), TG_ERR_INVALID);
-        if (!strstr(err.msg, frag[k]))
-            fail_msg("message '%s' lacks '%s'", err.msg, frag[k]);
+        if (!strstr(err.msg, frag[k])) fail_msg("message '%s' lacks '%s'", err.msg, frag[k]);
         tg_mesh_free(&m);
     }
 }
@@ -530,7 +531,8 @@ static void test_infeasible_explained(void **state)
     (void)state;
     tg_error err = {0};
     /* a tetrahedron: every edge is a hull edge, so no strut is admissible */
-    const char *tet = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+    const char *tet =
+        "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
     tg_mesh m = {0};
     assert_int_equal(tg_mesh_parse(&m, tet, strlen(tet), TG_MESH_OFF, "t.off", NULL, &err), TG_OK);
     tg_connect_options o = opts();
@@ -538,13 +540,13 @@ static void test_infeasible_explained(void **state)
     run(&m, &o, &r);
     assert_false(r.feasible);
     assert_null(r.structure.nodes);
-    if (!strstr(r.why, "convex-hull edge' makes it infeasible"))
-        fail_msg("why: %s", r.why);
+    if (!strstr(r.why, "convex-hull edge' makes it infeasible")) fail_msg("why: %s", r.why);
     tg_connect_result_free(&r);
     tg_mesh_free(&m);
     /* a cloud whose 1-nearest-neighbour graph is a star plus a pair: no perfect matching */
     const char *star = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 5 5\n5 5 5.5\n";
-    assert_int_equal(tg_mesh_parse(&m, star, strlen(star), TG_MESH_XYZ, "s.xyz", NULL, &err), TG_OK);
+    assert_int_equal(tg_mesh_parse(&m, star, strlen(star), TG_MESH_XYZ, "s.xyz", NULL, &err),
+                     TG_OK);
     o = opts();
     o.cloud = 1;
     o.knn = 1;
@@ -569,11 +571,13 @@ static void test_cloud_collision(void **state)
     (void)state;
     tg_mesh m = {0}, box = {0};
     load("examples/arch.obj", &m);
-    const char *bx = "OFF\n8 12 0\n-0.4 -1 0\n0.4 -1 0\n0.4 1 0\n-0.4 1 0\n-0.4 -1 0.5\n0.4 -1 0.5\n"
-                     "0.4 1 0.5\n-0.4 1 0.5\n3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n"
-                     "3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
+    const char *bx =
+        "OFF\n8 12 0\n-0.4 -1 0\n0.4 -1 0\n0.4 1 0\n-0.4 1 0\n-0.4 -1 0.5\n0.4 -1 0.5\n"
+        "0.4 1 0.5\n-0.4 1 0.5\n3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n"
+        "3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
     tg_error err = {0};
-    assert_int_equal(tg_mesh_parse(&box, bx, strlen(bx), TG_MESH_OFF, "box.off", NULL, &err), TG_OK);
+    assert_int_equal(tg_mesh_parse(&box, bx, strlen(bx), TG_MESH_OFF, "box.off", NULL, &err),
+                     TG_OK);
     tg_connect_options o = opts();
     o.cloud = 1;
     o.knn = 16;
@@ -581,8 +585,7 @@ static void test_cloud_collision(void **state)
     tg_connect_result r;
     run(&m, &o, &r);
     assert_true(r.edges_pruned > 0);
-    if (!r.feasible)
-        fail_msg("infeasible: %s", r.why);
+    if (!r.feasible) fail_msg("infeasible: %s", r.why);
     assert_matching(&r.structure);
     assert_planes_crossed(&r.structure, 99);
     tg_geom_tree *t = NULL;
@@ -590,13 +593,65 @@ static void test_cloud_collision(void **state)
     for (int k = 0; k < tg_structure_n_members(&r.structure); k++) {
         tg_pair p = tg_structure_member(&r.structure, k);
         int hit = 1;
-        tg_geom_segment_hits(t, r.structure.nodes + 3 * p.a, r.structure.nodes + 3 * p.b, &hit, &err);
+        tg_geom_segment_hits(t, r.structure.nodes + 3 * p.a, r.structure.nodes + 3 * p.b, &hit,
+                             &err);
         assert_false(hit);
     }
     tg_geom_tree_free(t);
     tg_connect_result_free(&r);
     tg_mesh_free(&m);
     tg_mesh_free(&box);
+}
+
+/* The collision test is "goes through the obstacle": for the closed unit cube a segment
+ * from a seed on a face outwards, or along a face, is no hit, a chord through the cube or a
+ * segment crossing it is; for the same cube without its top (open: no solid) a crossing
+ * of the surface away from the end points is a hit, a contact at an end point or along a
+ * face is not. (The old test, "meets the surface anywhere", pruned every edge of a seed
+ * lying on the obstacle.) */
+static void test_collision_semantics(void **state)
+{
+    (void)state;
+    const double v[24] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
+    const int tri[36] = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
+                         1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
+    struct {
+        double p[3], q[3];
+        int closed_hit, open_hit;
+    } cases[] = {
+        {{1, 0.5, 0.5}, {2, 0.5, 0.5}, 0, 0},    /* from a seed on a side, outwards */
+        {{1, 0.2, 0.2}, {1, 0.8, 0.7}, 0, 0},    /* along a side face */
+        {{0, 0.5, 0.5}, {1, 0.5, 0.5}, 1, 0},    /* seed to seed through the solid */
+        {{-1, 0.5, 0.5}, {2, 0.5, 0.5}, 1, 1},   /* crossing it */
+        {{-1, 2, 0.5}, {2, 2, 0.5}, 0, 0},       /* passing by */
+        {{0.5, 0.5, 0.5}, {0.5, 0.5, 3}, 1, 0},  /* from inside out through the top */
+        {{0.5, 0.5, 0.5}, {0.5, 0.5, -1}, 1, 1}, /* from inside out through the bottom */
+    };
+    tg_error err = {0};
+    for (int open = 0; open < 2; open++) {
+        tg_geom_tree *t = NULL;
+        /* open: drop the two top triangles (the second pair) */
+        int tt[36], nt = 0;
+        for (int f = 0; f < 12; f++) {
+            if (open && (f == 2 || f == 3)) continue;
+            memcpy(tt + 3 * nt++, tri + 3 * f, sizeof(int) * 3);
+        }
+        assert_int_equal(tg_geom_tree_new(v, 8, tt, nt, &t, &err), TG_OK);
+        for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+            int hit = -1;
+            assert_int_equal(tg_geom_segment_hits(t, cases[c].p, cases[c].q, &hit, &err), TG_OK);
+            int want = open ? cases[c].open_hit : cases[c].closed_hit;
+            if (hit != want)
+                fail_msg("%s cube, case %d: hit %d, expected %d", open ? "open" : "closed", (int)c,
+                         hit, want);
+        }
+        if (open) {
+            int side = 0;
+            const double m[3] = {0.5, 0.5, 0.5};
+            assert_int_equal(tg_geom_point_side(t, m, &side, &err), TG_ERR_INVALID);
+        }
+        tg_geom_tree_free(t);
+    }
 }
 
 /* A tiny time limit still returns the greedy incumbent, never nothing, when it is complete. */
@@ -664,8 +719,7 @@ static void test_lazy_conflicts(void **state)
     tg_connect_options o = opts();
     tg_connect_result r;
     run(&m, &o, &r);
-    if (!r.feasible)
-        fail_msg("infeasible: %s", r.why);
+    if (!r.feasible) fail_msg("infeasible: %s", r.why);
     assert_true(r.conflict_pairs > TG_CONNECT_EAGER_CONFLICTS);
     assert_true(r.conflict_rows < r.conflict_pairs);
     assert_matching(&r.structure);
@@ -690,6 +744,7 @@ int main(void)
         cmocka_unit_test(test_broken_meshes),
         cmocka_unit_test(test_infeasible_explained),
         cmocka_unit_test(test_cloud_collision),
+        cmocka_unit_test(test_collision_semantics),
         cmocka_unit_test(test_time_limit_keeps_incumbent),
         cmocka_unit_test(test_decimate),
         cmocka_unit_test(test_lazy_conflicts),
