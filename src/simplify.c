@@ -135,7 +135,6 @@ tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_tes
     return st;
 }
 
-/* Sec. 5.2 on a fresh LP with the fallbacks of solve() (tg_stability_check has none). */
 /* No certified answer for the objective drawn from `seed`: the structure is at best barely
  * rigid. The same objective (and its negative) on the LP with TG_TOL_NEAR_FLEX_SLACK
  * (stability.h, tg_flex_lp_set_slack) gives a near-flex in c->d when one moves beyond the
@@ -176,6 +175,7 @@ static tg_status near_flex(ctx *c, uint64_t seed, int *rigid, double *value, tg_
     return st;
 }
 
+/* Sec. 5.2 on a fresh LP with the fallbacks of solve() (tg_stability_check has none). */
 static tg_status fresh_rigid(const tg_structure *s, tg_interrupt_flag *intr, uint64_t *seed,
                              double time_limit, double thr, int *rigid, double *value, double *flex,
                              tg_simplify_result *r, tg_error *err)
