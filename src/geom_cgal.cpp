@@ -135,6 +135,30 @@ extern "C" double tg_geom_tree_diagonal(const tg_geom_tree *t)
     return t->diag;
 }
 
+// The parameters t in [0, 1] (sorted, with 0 and 1) where segment ab meets the surface: the
+// pieces between them lie wholly inside or outside the solid.
+static std::vector<double> surface_params(const tg_geom_tree *t, const Point &a, const Point &b)
+{
+    K::Vector_3 d = b - a;
+    double dd = d.squared_length();
+    std::vector<double> ts{0.0, 1.0};
+    typedef Tree::Intersection_and_primitive_id<Segment>::Type Hit;
+    std::vector<Hit> found;
+    t->tree->all_intersections(Segment(a, b), std::back_inserter(found));
+    for (const Hit &h : found) {
+        if (const Point *x = boost::get<Point>(&h.first)) {
+            ts.push_back(((*x - a) * d) / dd);
+        } else if (const Segment *y = boost::get<Segment>(&h.first)) {
+            ts.push_back(((y->source() - a) * d) / dd);
+            ts.push_back(((y->target() - a) * d) / dd);
+        }
+    }
+    for (double &x : ts)
+        x = std::min(1.0, std::max(0.0, x));
+    std::sort(ts.begin(), ts.end());
+    return ts;
+}
+
 extern "C" tg_status tg_geom_segment_hits(const tg_geom_tree *t, const double p[3],
                                           const double q[3], int *hits, tg_error *err)
 {
@@ -142,25 +166,9 @@ extern "C" tg_status tg_geom_segment_hits(const tg_geom_tree *t, const double p[
         Point a(p[0], p[1], p[2]), b(q[0], q[1], q[2]);
         *hits = 0;
         if (a == b) return TG_OK;
-        Segment s(a, b);
-        if (!t->tree->do_intersect(s)) return TG_OK;
+        if (!t->tree->do_intersect(Segment(a, b))) return TG_OK;
         K::Vector_3 d = b - a;
-        double dd = d.squared_length();
-        std::vector<double> ts{0.0, 1.0};
-        typedef Tree::Intersection_and_primitive_id<Segment>::Type Hit;
-        std::vector<Hit> found;
-        t->tree->all_intersections(s, std::back_inserter(found));
-        for (const Hit &h : found) {
-            if (const Point *x = boost::get<Point>(&h.first)) {
-                ts.push_back(((*x - a) * d) / dd);
-            } else if (const Segment *y = boost::get<Segment>(&h.first)) {
-                ts.push_back(((y->source() - a) * d) / dd);
-                ts.push_back(((y->target() - a) * d) / dd);
-            }
-        }
-        for (double &x : ts)
-            x = std::min(1.0, std::max(0.0, x));
-        std::sort(ts.begin(), ts.end());
+        std::vector<double> ts = surface_params(t, a, b);
         if (!t->closed) {
             // no solid to be inside of: any contact away from the end points is a hit
             for (double x : ts)
@@ -190,24 +198,8 @@ extern "C" tg_status tg_geom_segment_inside(const tg_geom_tree *t, const double 
         Point a(p[0], p[1], p[2]), b(q[0], q[1], q[2]);
         *inside = 1;
         if (a == b) return TG_OK;
-        Segment s(a, b);
         K::Vector_3 d = b - a;
-        double dd = d.squared_length();
-        std::vector<double> ts{0.0, 1.0};
-        typedef Tree::Intersection_and_primitive_id<Segment>::Type Hit;
-        std::vector<Hit> hits;
-        t->tree->all_intersections(s, std::back_inserter(hits));
-        for (const Hit &h : hits) {
-            if (const Point *x = boost::get<Point>(&h.first)) {
-                ts.push_back(((*x - a) * d) / dd);
-            } else if (const Segment *y = boost::get<Segment>(&h.first)) {
-                ts.push_back(((y->source() - a) * d) / dd);
-                ts.push_back(((y->target() - a) * d) / dd);
-            }
-        }
-        for (double &x : ts)
-            x = std::min(1.0, std::max(0.0, x));
-        std::sort(ts.begin(), ts.end());
+        std::vector<double> ts = surface_params(t, a, b);
         for (size_t k = 0; k + 1 < ts.size(); k++) {
             if (ts[k + 1] - ts[k] < TG_TOL_SEGMENT_END) continue;
             double m = 0.5 * (ts[k] + ts[k + 1]);

@@ -18,13 +18,19 @@ static double finite_or(double v, double inf)
     return isinf(v) ? inf : v;
 }
 
-tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *res, double *x,
-                          double *y, tg_error *err)
+/* The result before any solve: no answer yet. */
+static void no_result(tg_lp_result *res)
 {
     res->outcome = TG_LP_HIT_LIMIT;
     res->objective = NAN;
     res->iterations = 0;
     res->seconds = 0;
+}
+
+tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *res, double *x,
+                          double *y, tg_error *err)
+{
+    no_result(res);
     if (d->rows < 0 || d->cols < 0)
         return tg_error_set(err, TG_ERR_INTERNAL, "Clp: bad size %d x %d", d->rows, d->cols);
     int n = d->cols, m = d->rows;
@@ -98,10 +104,7 @@ tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *
 tg_status tg_lp_solve_clp_of(const tg_lp *lp, double time_limit, tg_lp_result *res, double *x,
                              double *y, tg_error *err)
 {
-    res->outcome = TG_LP_HIT_LIMIT;
-    res->objective = NAN;
-    res->iterations = 0;
-    res->seconds = 0;
+    no_result(res);
     tg_lp_data data;
     tg_status st = tg_lp_export(lp, &data, err);
     if (st) return st;

@@ -294,13 +294,6 @@ tg_status tg_flex_lp_set_slack(tg_flex_lp *f, double slack, tg_error *err)
  * to 0, give that bound whatever went wrong inside the solver; both signs of y are tried
  * (each is a valid bound). Seen on an 84-seed arch: GLPK and Clp both called optima of 0
  * where a flex of value 0.7 existed. */
-static double dual_bound(const tg_flex_lp *f, const double *g, const double *y, int *best_sign);
-
-double tg_flex_lp_dual_bound(const tg_flex_lp *f, const double *g, const double *y)
-{
-    return dual_bound(f, g, y, NULL);
-}
-
 static double dual_bound(const tg_flex_lp *f, const double *g, const double *y, int *best_sign)
 {
     const geom *gm = &f->g;
@@ -337,6 +330,11 @@ static double dual_bound(const tg_flex_lp *f, const double *g, const double *y, 
         }
     }
     return best;
+}
+
+double tg_flex_lp_dual_bound(const tg_flex_lp *f, const double *g, const double *y)
+{
+    return dual_bound(f, g, y, NULL);
 }
 
 /* The solver's duals polished in our own arithmetic: on the rows they use (the right
