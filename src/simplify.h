@@ -27,6 +27,11 @@
  *    the TG_TOL_FLEX of the input test and of `check` (tg_tol.h): a removal that leaves a
  *    nearly flexible structure is refused, so the result is rigid for any objective, not
  *    only for the ones this run drew.
+ *  - Witnesses: the flex a rejected batch found marks a cable indispensable, without an
+ *    LP of its own, once it is the only cable still present that the flex lengthens (the
+ *    single-cable test's own verdict; indispensable_witness counts them).
+ *  - Every "no flex" answer must be certified by the solver's duals (stability.h,
+ *    tg_flex_lp_set_certify); a test without a certified answer keeps its cables.
  *  - One LP object for the whole run: every solve starts from the previous basis. Each
  *    solve has an iteration limit (TG_FLEX_ITERATIONS) and a time limit (lp_time_limit,
  *    default 5 s); one that reaches either goes down the fallbacks of
@@ -34,6 +39,9 @@
  *  - A test that no solver of tg_flex_lp_maximise_retry answers (all limits reached,
  *    seen on an 84-seed arch) keeps its cables, as a failed test does: undecided counts
  *    it; the exact-arithmetic last resort is skipped in this pass.
+ *  The final verification (below) resumes after each repair from the objective that found the flex
+ *  (a cable back never raises an LP maximum); an objective without a certified answer gets
+ *  a near-flex (TG_TOL_NEAR_FLEX_SLACK) to choose the cable (near_flexes).
  *  The result is verified at the end by the pair test on a fresh LP for
  *  TG_SIMPLIFY_VERIFY_OBJECTIVES random objectives (and, with verify_check_seed, the one
  *  `check` draws for that seed): all must say rigid. The removals are
