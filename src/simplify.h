@@ -39,9 +39,10 @@
  *  - A test that no solver of tg_flex_lp_maximise_retry answers (all limits reached,
  *    seen on an 84-seed arch) keeps its cables, as a failed test does: undecided counts
  *    it; the exact-arithmetic last resort is skipped in this pass.
- *  The final verification (below) resumes after each repair from the objective that found the flex
- *  (a cable back never raises an LP maximum); an objective without a certified answer gets
- *  a near-flex (TG_TOL_NEAR_FLEX_SLACK) to choose the cable (near_flexes).
+ *  The final verification (below) resumes after each repair from the objective that
+ *  found the flex (a cable back never raises an LP maximum); an objective without a
+ *  certified answer gets a near-flex (TG_TOL_NEAR_FLEX_SLACK) to choose the cable
+ *  (near_flexes).
  *  The result is verified at the end by the pair test on a fresh LP for
  *  TG_SIMPLIFY_VERIFY_OBJECTIVES random objectives (and, with verify_check_seed, the one
  *  `check` draws for that seed): all must say rigid. The removals are
