@@ -443,6 +443,11 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         r->seconds_simplify = tg_now() - t0;
         say(&c, "simplify", "%d -> %d cables (%d LP solves)", sr.cables_before, sr.cables_after,
             sr.lp_solves);
+        r->simplify_stopped = sr.stopped;
+        r->simplify_untested = sr.untested_kept;
+        if (sr.stopped)
+            say(&c, "simplify", "budget (%s) reached: %d cables kept untested",
+                tg_simplify_stop_name(sr.stopped), sr.untested_kept);
     }
     r->cables_final = final->n_cables;
     /* the verdict of record */
@@ -533,6 +538,8 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
                             : o->simplify.criterion == TG_SIMPLIFY_PRESTRESS ? "prestress"
                                                                              : "rigid");
     cJSON_AddNumberToObject(p, "simplify_seed", (double)o->simplify.seed);
+    cJSON_AddNumberToObject(p, "simplify_max_tests", o->simplify.max_tests);
+    cJSON_AddNumberToObject(p, "simplify_time_limit", o->simplify.time_limit);
     cJSON_AddStringToObject(p, "revision_order",
                             o->revision_order == TG_REVISION_RANDOM ? "random" : "flex");
     cJSON_AddNumberToObject(p, "max_revisions", o->max_revisions > 0 ? o->max_revisions : 20);

@@ -92,6 +92,8 @@ typedef struct tg_design_result {
     int cover_sizes[64];    /* |T_R| of the first 64 macro iterations */
     /* simplification */
     int cables_final;
+    tg_simplify_stop simplify_stopped; /* its budget fired (simplify.h) */
+    int simplify_untested;             /* cables it kept untested because of that */
     tg_stability_class cls;
     double seconds_connect, seconds_formfind, seconds_revise, seconds_simplify, seconds_check;
     double seconds_total;

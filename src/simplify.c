@@ -279,6 +279,16 @@ static int stop(const tg_simplify_options *o)
     return o->interrupt && *o->interrupt;
 }
 
+/* The removal budget of tg_simplify_options: notes in r which limit fired. */
+static int budget_spent(const tg_simplify_options *o, tg_simplify_result *r, double t0)
+{
+    if (o->max_tests > 0 && r->tests >= o->max_tests)
+        r->stopped = TG_SIMPLIFY_MAX_TESTS;
+    else if (o->time_limit > 0 && tg_now() - t0 >= o->time_limit)
+        r->stopped = TG_SIMPLIFY_TIME_LIMIT;
+    return r->stopped != TG_SIMPLIFY_DONE;
+}
+
 /* Where the final verification stands: the objectives that passed stay passed while the
  * repairs put cables back (each adds a constraint, so no LP maximum can grow), so after a
  * repair the verification goes on from the objective that found the flex instead of
@@ -553,6 +563,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 st = tg_error_set(err, TG_ERR_INTERRUPTED, "simplification interrupted");
                 goto done;
             }
+            if (untested > 0 && budget_spent(&o, r, t0)) break;
             if (freed > in_lp / 2 && in_lp >= TG_SIMPLIFY_COMPACT_MIN) {
                 /* Compaction: once half the LP's cable rows are free (removed), build it
                  * again from the cables left; the warm basis is lost (one cold solve), every
@@ -664,6 +675,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         free(c.row);
         c.row = NULL;
         tg_structure_free(&c.lpshape);
+        for (int j = 0; j < nc; j++)
+            r->untested_kept += state[j] == UNTESTED;
         /* Verify (simplify.h): put back the removed cable the flex found lengthens most,
          * again while the verification finds flexes; then, if it still fails, undo the
          * removals after the longest prefix that passes. */
@@ -742,7 +755,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                     bs = score;
                 }
             }
-            if (j < 0) break;
+            if (j < 0 || budget_spent(&o, r, t0)) break;
             ptested[j] = 1;
             state[j] = REMOVED;
             if ((st = build_shape(s, state, &tmp, err))) goto done;
@@ -779,6 +792,9 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 o.progress(o.progress_ctx, &p);
             }
         }
+        if (r->stopped)
+            for (int q = 0; q < nc; q++)
+                r->untested_kept += state[q] == INDISPENSABLE && !ptested[q];
     }
     if ((st = build_shape(s, state, &r->shape, err))) goto done;
     r->cables_after = r->shape.n_cables;
@@ -810,6 +826,13 @@ done:
     return st;
 }
 
+const char *tg_simplify_stop_name(tg_simplify_stop s)
+{
+    return s == TG_SIMPLIFY_MAX_TESTS    ? "max_tests"
+           : s == TG_SIMPLIFY_TIME_LIMIT ? "time_limit"
+                                         : "done";
+}
+
 char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_options *o)
 {
     cJSON *j = cJSON_CreateObject();
@@ -838,6 +861,10 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "near_flexes", r->near_flexes);
     cJSON_AddNumberToObject(j, "restored_by_flex", r->repaired);
     cJSON_AddNumberToObject(j, "undecided", r->undecided);
+    cJSON_AddNumberToObject(j, "max_tests", o ? o->max_tests : 0);
+    cJSON_AddNumberToObject(j, "time_limit", o ? o->time_limit : 0);
+    cJSON_AddStringToObject(j, "stopped", tg_simplify_stop_name(r->stopped));
+    cJSON_AddNumberToObject(j, "untested_kept", r->untested_kept);
     cJSON_AddNumberToObject(j, "seconds", r->seconds);
     cJSON_AddNumberToObject(j, "lp_seconds", r->lp_seconds);
     char *t = tg_json_print(j);

@@ -64,6 +64,9 @@
  * members (Connelly and Whiteley 1996). A structure stable but not certified that way keeps the
  * cable. The input must be certified likewise. Costs one full check (eigenproblems of size 3n) per
  * remaining cable.
+ * Budget (options.max_tests, options.time_limit): when it runs out the passes stop, the
+ * cables not yet tested are kept (result.untested_kept) and the final verification runs as
+ * always, so the result is stable, only less simplified (result.stopped).
  * Every random choice (the batch objectives) comes from options.seed.
  * Status: TG_ERR_INVALID when the input is not stable by the criterion; TG_OK otherwise
  * (the result is then always stable); TG_ERR_INTERRUPTED when *interrupt is raised.
@@ -78,6 +81,12 @@ typedef enum tg_simplify_criterion {
     TG_SIMPLIFY_RIGID,
     TG_SIMPLIFY_PRESTRESS
 } tg_simplify_criterion;
+
+typedef enum tg_simplify_stop {
+    TG_SIMPLIFY_DONE,      /* every cable got a verdict */
+    TG_SIMPLIFY_MAX_TESTS, /* options.max_tests reached */
+    TG_SIMPLIFY_TIME_LIMIT /* options.time_limit reached */
+} tg_simplify_stop;
 
 typedef struct tg_simplify_progress {
     int tested; /* cables with a verdict so far */
@@ -96,6 +105,14 @@ typedef struct tg_simplify_options {
      * check of record finds no flex the verification did not) */
     int verify_check_seed;
     uint64_t check_seed;
+    /* A budget for the removal passes (0 = none): once max_tests removal tests have been
+     * made, or time_limit seconds have passed since the call (checked between tests; the
+     * final verification comes on top), no further cable is tested; the
+     * untested ones are kept (keeping a cable never costs stability) and the result is
+     * verified as always. max_tests stops at the same point on every machine; time_limit
+     * does not. stopped says whether either fired. */
+    int max_tests;
+    double time_limit;
     tg_interrupt_flag *interrupt;
     void (*progress)(void *ctx, const tg_simplify_progress *p); /* may be NULL */
     void *progress_ctx;
@@ -119,22 +136,27 @@ typedef struct tg_simplify_result {
     int tests;                 /* stability tests (batches and single cables) */
     int batch_tests, batch_failures, single_tests;
     int lp_solves, cold_fallbacks;
-    int loose_solves;    /* decided at TG_TOL_LP_FEAS_RETRY (tg_tol.h) */
-    int plain_fallbacks; /* fast tests GLPK could not solve, decided by the plain test */
-    int check_failures;  /* prestress pass: checks that failed (the cable was kept) */
-    int restored;        /* removals undone because the final verification refuted them */
-    int repaired;        /* of those, put back one by one after the flex each refuting LP
-                            found (the rest by bisection) */
-    int undecided;       /* tests no solver of the retry chain could answer: cables kept */
-    int compactions;     /* times the LP was rebuilt without the removed cables */
-    int near_flexes;     /* verification objectives without a certified answer whose
-                            near-flex (TG_TOL_NEAR_FLEX_SLACK) chose the cable to put back */
+    int loose_solves;         /* decided at TG_TOL_LP_FEAS_RETRY (tg_tol.h) */
+    int plain_fallbacks;      /* fast tests GLPK could not solve, decided by the plain test */
+    int check_failures;       /* prestress pass: checks that failed (the cable was kept) */
+    int restored;             /* removals undone because the final verification refuted them */
+    int repaired;             /* of those, put back one by one after the flex each refuting LP
+                                 found (the rest by bisection) */
+    int undecided;            /* tests no solver of the retry chain could answer: cables kept */
+    int compactions;          /* times the LP was rebuilt without the removed cables */
+    int near_flexes;          /* verification objectives without a certified answer whose
+                                 near-flex (TG_TOL_NEAR_FLEX_SLACK) chose the cable to put back */
+    tg_simplify_stop stopped; /* the budget of tg_simplify_options fired */
+    int untested_kept;        /* cables kept untested because it did */
     double lp_seconds, seconds;
 } tg_simplify_result;
 
 tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt,
                       tg_simplify_result *out, tg_error *err);
 void tg_simplify_result_free(tg_simplify_result *r);
+
+/* "done", "max_tests", "time_limit" (meta.simplify.stopped). */
+const char *tg_simplify_stop_name(tg_simplify_stop s);
 
 /* meta.simplify as JSON text (malloc'd). Measured times are "seconds" and "lp_seconds". */
 char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_options *opt);

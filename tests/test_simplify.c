@@ -148,6 +148,73 @@ static void test_same_seed_same_result(void **state)
     tg_structure_free(&s);
 }
 
+/* 1 when every cable of a is also in b. */
+static int cables_within(const tg_structure *a, const tg_structure *b)
+{
+    for (int i = 0; i < a->n_cables; i++) {
+        int found = 0;
+        for (int j = 0; j < b->n_cables && !found; j++)
+            found = a->cables[i].a == b->cables[j].a && a->cables[i].b == b->cables[j].b;
+        if (!found) return 0;
+    }
+    return 1;
+}
+
+/* The budget stops the removal pass where the full run would have gone on: what it
+ * removed so far is a prefix of the full run's removals (the order does not depend on the
+ * budget), the cables it did not test are kept, and the result is still rigid. */
+static void test_budget(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    stable_input(&s, 20, 3);
+    tg_error err = {0};
+    tg_simplify_result full, cut, again, roomy, none;
+    tg_simplify_options o = {0};
+    o.seed = 8;
+    assert_int_equal(tg_simplify(&s, &o, &full, &err), TG_OK);
+    assert_int_equal(full.stopped, TG_SIMPLIFY_DONE);
+    assert_int_equal(full.untested_kept, 0);
+    assert_true(full.tests > 8);
+    o.max_tests = 6;
+    assert_int_equal(tg_simplify(&s, &o, &cut, &err), TG_OK);
+    assert_int_equal(cut.stopped, TG_SIMPLIFY_MAX_TESTS);
+    assert_int_equal(cut.tests, 6);
+    assert_true(cut.untested_kept > 0);
+    assert_true(cut.shape.n_cables > full.shape.n_cables);
+    assert_true(cut.shape.n_cables < s.n_cables);
+    assert_true(cables_within(&full.shape, &cut.shape));
+    assert_true(cables_within(&cut.shape, &s));
+    assert_memory_equal(cut.shape.nodes, s.nodes, sizeof(double) * 3 * (size_t)s.n_nodes);
+    assert_true(rigid(&cut.shape));
+    /* a test budget stops at the same point every time */
+    assert_int_equal(tg_simplify(&s, &o, &again, &err), TG_OK);
+    assert_int_equal(again.shape.n_cables, cut.shape.n_cables);
+    assert_memory_equal(again.shape.cables, cut.shape.cables,
+                        sizeof(tg_pair) * (size_t)cut.shape.n_cables);
+    /* a budget exactly as large as the full run's tests never fires */
+    o.max_tests = full.tests;
+    assert_int_equal(tg_simplify(&s, &o, &roomy, &err), TG_OK);
+    assert_int_equal(roomy.stopped, TG_SIMPLIFY_DONE);
+    assert_int_equal(roomy.shape.n_cables, full.shape.n_cables);
+    assert_memory_equal(roomy.shape.cables, full.shape.cables,
+                        sizeof(tg_pair) * (size_t)full.shape.n_cables);
+    /* a time limit that has passed before the first test: nothing removed, all verified */
+    o.max_tests = 0;
+    o.time_limit = 1e-9;
+    assert_int_equal(tg_simplify(&s, &o, &none, &err), TG_OK);
+    assert_int_equal(none.stopped, TG_SIMPLIFY_TIME_LIMIT);
+    assert_int_equal(none.tests, 0);
+    assert_int_equal(none.shape.n_cables, s.n_cables);
+    assert_int_equal(none.untested_kept + none.indispensable_degree, s.n_cables);
+    tg_simplify_result_free(&full);
+    tg_simplify_result_free(&cut);
+    tg_simplify_result_free(&again);
+    tg_simplify_result_free(&roomy);
+    tg_simplify_result_free(&none);
+    tg_structure_free(&s);
+}
+
 /* The fast single-cable test and the plain two-LP test give the same verdict on every
  * cable of a stable structure, and both verdicts occur. */
 static void test_fast_equals_plain(void **state)
@@ -345,6 +412,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_batch_and_plain),
         cmocka_unit_test(test_same_seed_same_result),
+        cmocka_unit_test(test_budget),
         cmocka_unit_test(test_fast_equals_plain),
         cmocka_unit_test(test_verify_check_seed),
         cmocka_unit_test(test_cable_back_never_raises_lp_value),

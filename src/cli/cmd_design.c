@@ -26,7 +26,8 @@ void cmd_design_usage(void)
          "  dummy struts are removed first; default random; flex: those on the cables a\n"
          "  flex of the failed choice slackens)\n"
          "Simplification: --simplify-criterion rigid|prestress (default rigid), --no-batch,\n"
-         "  --no-simplify\n"
+         "  --no-simplify, --simplify-max-tests N, --simplify-time-limit S (a budget: the\n"
+         "  cables not tested by then are kept; see `tensegrity help simplify`)\n"
          "--seed N seeds every stage (default 1); --keep-failed writes the last shape when no\n"
          "stable design is found (meta.design.stable = false).\n"
          "Exit 0 stable design written, 1 no stable design found (the stage and why are\n"
@@ -80,7 +81,8 @@ int cmd_design(int argc, char **argv)
     const char *in = NULL, *out = NULL, *crit = "rigid", *rorder = "random";
     int json = 0, quiet = 0, keep_failed = 0, no_affine = 0, no_batch = 0, no_simplify = 0;
     int samples = 4, max_it = 0, max_rev = 20;
-    double tol = 0.2, step = 0.002;
+    double tol = 0.2, step = 0.002, stime = 0;
+    int smax = 0;
     cli_connect_args a;
     cli_connect_args_init(&a);
     for (int i = 1; i < argc; i++) {
@@ -93,6 +95,8 @@ int cmd_design(int argc, char **argv)
             (r = cli_int(argc, argv, &i, "--max-iterations", &max_it)) ||
             (r = cli_int(argc, argv, &i, "--max-revisions", &max_rev)) ||
             (r = cli_string(argc, argv, &i, "--simplify-criterion", &crit)) ||
+            (r = cli_int(argc, argv, &i, "--simplify-max-tests", &smax)) ||
+            (r = cli_double(argc, argv, &i, "--simplify-time-limit", &stime)) ||
             (r = cli_string(argc, argv, &i, "--revision-order", &rorder)) ||
             (r = cli_flag(argv, &i, "--no-affine", &no_affine)) ||
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
@@ -119,6 +123,10 @@ int cmd_design(int argc, char **argv)
                   "--max-revisions 0..1000");
         return EXIT_BAD;
     }
+    if (smax < 0 || stime < 0) {
+        cli_error("design: --simplify-max-tests and --simplify-time-limit must be >= 0");
+        return EXIT_BAD;
+    }
     if (strcmp(crit, "rigid") && strcmp(crit, "prestress")) {
         cli_error("design: --simplify-criterion must be rigid or prestress (got '%s')", crit);
         return EXIT_BAD;
@@ -143,6 +151,8 @@ int cmd_design(int argc, char **argv)
     o.formfind.seed = a.seed;
     o.simplify.criterion = !strcmp(crit, "prestress") ? TG_SIMPLIFY_PRESTRESS : TG_SIMPLIFY_RIGID;
     o.simplify.no_batch = no_batch;
+    o.simplify.max_tests = smax;
+    o.simplify.time_limit = stime;
     o.simplify.seed = a.seed;
     o.no_simplify = no_simplify;
     o.max_revisions = max_rev > 0 ? max_rev : -1; /* an explicit 0: no revision at all */
@@ -195,6 +205,10 @@ int cmd_design(int argc, char **argv)
         printf("  seeds %d, graph edges %d, struts %d\n", r.seeds, r.edges_kept, r.struts);
         printf("  cables %d after connect -> %d after simplification\n", r.cables_connect,
                r.cables_final);
+        if (r.simplify_stopped)
+            printf("  simplification stopped by --simplify-%s: %d cable(s) kept untested\n",
+                   r.simplify_stopped == TG_SIMPLIFY_MAX_TESTS ? "max-tests" : "time-limit",
+                   r.simplify_untested);
         printf("  form-finding: %d iterations, delta %.4f, Delta %.4f (of the diagonal; "
                "tolerance %g)\n",
                r.formfind_iterations, r.delta, r.Delta, tol);

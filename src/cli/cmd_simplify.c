@@ -11,7 +11,8 @@
 void cmd_simplify_usage(void)
 {
     puts("usage: tensegrity simplify IN.json -o OUT.json [--criterion rigid|prestress]\n"
-         "         [--no-batch] [--seed N] [--lp-time-limit S] [--json] [-q]\n"
+         "         [--no-batch] [--seed N] [--lp-time-limit S] [--max-tests N]\n"
+         "         [--time-limit S] [--json] [-q]\n"
          "Removes every redundant cable of a stable structure, keeping it stable (paper\n"
          "Sec. 5.5): cables are tried in order of most surviving adjacent cables (ties: the\n"
          "longer), a cable found indispensable is never tried again. Removals are tested in\n"
@@ -20,6 +21,11 @@ void cmd_simplify_usage(void)
          "--criterion rigid (default) keeps first-order rigidity; prestress then also\n"
          "removes cables while `check` still certifies prestress stability (slower).\n"
          "--lp-time-limit: seconds per warm LP solve before a cold re-solve (default 5).\n"
+         "--max-tests N / --time-limit S: stop testing after N removal tests / S seconds\n"
+         "(checked between tests; default: no limit) and keep the cables not yet tested;\n"
+         "the final verification still runs (not counted in S: ~20 s at 124 seeds), so the\n"
+         "result is stable, only less simplified. --max-tests stops at the same point on\n"
+         "every machine, --time-limit does not.\n"
          "Nodes and struts are copied unchanged. Exit 0 written, 2 invalid input (including\n"
          "an input that is not stable by the criterion).");
 }
@@ -52,6 +58,8 @@ int cmd_simplify(int argc, char **argv)
             (r = cli_string(argc, argv, &i, "--criterion", &criterion)) ||
             (r = cli_u64(argc, argv, &i, "--seed", &o.seed)) ||
             (r = cli_double(argc, argv, &i, "--lp-time-limit", &o.lp_time_limit)) ||
+            (r = cli_int(argc, argv, &i, "--max-tests", &o.max_tests)) ||
+            (r = cli_double(argc, argv, &i, "--time-limit", &o.time_limit)) ||
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
             if (r < 0) return EXIT_BAD;
@@ -74,6 +82,12 @@ int cmd_simplify(int argc, char **argv)
     }
     if (o.lp_time_limit < 0) {
         cli_error("simplify: --lp-time-limit must be >= 0 (got %g)", o.lp_time_limit);
+        return EXIT_BAD;
+    }
+    if (o.max_tests < 0 || o.time_limit < 0) {
+        cli_error("simplify: --%s must be >= 0 (got %g)",
+                  o.max_tests < 0 ? "max-tests" : "time-limit",
+                  o.max_tests < 0 ? (double)o.max_tests : o.time_limit);
         return EXIT_BAD;
     }
     o.no_batch = no_batch;
@@ -125,6 +139,10 @@ int cmd_simplify(int argc, char **argv)
             printf("  restored: %d removal(s) undone, refuted by the final verification "
                    "(fresh first-order LPs; %d put back by the flex found)\n",
                    r.restored, r.repaired);
+        if (r.stopped)
+            printf("  stopped by --%s: %d cable(s) kept untested (the result is verified stable)\n",
+                   r.stopped == TG_SIMPLIFY_MAX_TESTS ? "max-tests" : "time-limit",
+                   r.untested_kept);
         if (r.undecided)
             printf("  undecided: %d test(s) no LP solver could answer; their cables were kept\n",
                    r.undecided);

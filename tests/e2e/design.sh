@@ -21,6 +21,12 @@ done
 if cmp -s "$W/r1.json" "$W/r2.json"; then pass "design: same seed, same bytes"; else fail "design: same seed, same bytes" "differ"; fi
 check "design: another seed" 0 "$TG" design examples/arch.obj -o "$W/r3.json" -q --seed 7 --likelihood random
 check "design: another seed is stable" 0 "$TG" check "$W/r3.json" --criterion rigid -q
+# a simplification budget: stable, recorded, fewer removals than without it
+check "design --simplify-max-tests 4" 0 "$TG" design examples/arch.obj -o "$W/b.json" -q --simplify-max-tests 4
+check "design --simplify-max-tests: rigid by check" 0 "$TG" check "$W/b.json" --criterion rigid -q
+ok=$(python3 -c "import json; b=json.load(open('$W/b.json'))['meta']; r=json.load(open('$W/r1.json'))['meta']; print(b['design']['parameters']['simplify_max_tests'] == 4 and b['simplify']['stopped'] == 'max_tests' and b['simplify']['tests'] == 4 and b['design']['cables_final'] > r['design']['cables_final'])")
+[ "$ok" = True ] && pass "design --simplify-max-tests: recorded, stopped early" || fail "design --simplify-max-tests" "$ok"
+check "design: negative --simplify-time-limit -> 2" 2 "$TG" design examples/arch.obj -o "$W/x2.json" --simplify-time-limit -3
 # no stable design within an impossible tolerance: exit 1, nothing written; --keep-failed writes
 check "design: impossible tolerance -> 1" 1 "$TG" design examples/arch.obj -o "$W/none.json" --tolerance 0.004 --step 0.002 --max-revisions 0 -q
 expect_in "design: failure names the stage" "$W/err" "no stable design found: stage"

@@ -44,6 +44,17 @@ grep -v '"seconds":\|"lp_seconds":' "$W/s.json" > "$W/u1"
 grep -v '"seconds":\|"lp_seconds":' "$W/s2.json" > "$W/u2"
 if cmp -s "$W/u1" "$W/u2"; then pass "same seed, same bytes"; else fail "same seed, same bytes" "differ"; fi
 
+# A test budget: stops early, keeps the untested cables, still rigid by check.
+check "simplify --max-tests 5" 0 "$TG" simplify "$W/f.json" -o "$W/sb.json" -q --max-tests 5
+check "budgeted result rigid" 0 "$TG" check "$W/sb.json" --criterion rigid -q --seed 5
+if jq -e --slurpfile s "$W/s.json" '.meta.simplify as $m | $m.stopped == "max_tests" and
+        $m.tests == 5 and $m.untested_kept > 0 and $m.cables_after > $s[0].meta.simplify.cables_after' \
+        "$W/sb.json" >/dev/null
+then pass "meta.simplify: stopped by the test budget"
+else fail "meta.simplify: stopped by the test budget" "$(jq -c .meta.simplify "$W/sb.json")"; fi
+check "negative --max-tests" 2 "$TG" simplify "$W/f.json" -o "$W/x.json" --max-tests -1
+check "NaN --time-limit" 2 "$TG" simplify "$W/f.json" -o "$W/x.json" --time-limit nan
+
 # An unstable input is refused (exit 2) and nothing is written.
 check "unstable input refused" 2 "$TG" simplify "$W/r.json" -o "$W/x.json" -q
 expect_in "refusal names the problem" "$W/err" "not first-order rigid"
