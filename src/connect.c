@@ -1675,7 +1675,11 @@ static tg_status diagnose(ctx *c, double *proj)
                          stage[s - (s == 4 && !c->sigma ? 2 : 1)], stage[s],
                          empty ? " (a plane splitting the seeds is crossed by no admissible edge)"
                                : "",
-                         hint, s == 2 ? " or a smaller --min-strut-distance" : "");
+                         hint,
+                         s == 2 ? ", other seeds, or a smaller --min-strut-distance (struts "
+                                  "closer than it may touch: `tensegrity fab` reports tube "
+                                  "clashes)"
+                                : "");
             return TG_OK;
         }
     }

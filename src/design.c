@@ -549,7 +549,10 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
         cJSON_AddStringToObject(m, "failed_stage", r->failed_stage);
         cJSON_AddStringToObject(m, "why", r->why);
     }
-    cJSON_AddStringToObject(m, "stability_class", tg_stability_class_name(r->cls));
+    if (r->failed_stage && strcmp(r->failed_stage, "check"))
+        cJSON_AddNullToObject(m, "stability_class"); /* no final check was made */
+    else
+        cJSON_AddStringToObject(m, "stability_class", tg_stability_class_name(r->cls));
     cJSON_AddNumberToObject(m, "seeds", r->seeds);
     cJSON_AddNumberToObject(m, "edges", r->edges_kept);
     cJSON_AddNumberToObject(m, "struts", r->struts);

@@ -28,8 +28,9 @@ ok=$(python3 -c "import json; b=json.load(open('$W/b.json'))['meta']; r=json.loa
 [ "$ok" = True ] && pass "design --simplify-max-tests: recorded, stopped early" || fail "design --simplify-max-tests" "$ok"
 check "design: negative --simplify-time-limit -> 2" 2 "$TG" design examples/arch.obj -o "$W/x2.json" --simplify-time-limit -3
 # no stable design within an impossible tolerance: exit 1, nothing written; --keep-failed writes
-check "design: impossible tolerance -> 1" 1 "$TG" design examples/arch.obj -o "$W/none.json" --tolerance 0.004 --step 0.002 --max-revisions 0 -q
+check "design: impossible tolerance -> 1" 1 "$TG" design examples/arch.obj -o "$W/none.json" --tolerance 0.004 --step 0.002 --max-revisions 0
 expect_in "design: failure names the stage" "$W/err" "no stable design found: stage"
+expect_in "design: no class claimed without a final check" "$W/out" "stability class: none"
 [ -e "$W/none.json" ] && fail "design: nothing written on failure" "file exists" || pass "design: nothing written on failure"
 check "design --keep-failed" 1 "$TG" design examples/arch.obj -o "$W/kept.json" --tolerance 0.004 --step 0.002 --max-revisions 0 --keep-failed -q
 ok=$(jget "$W/kept.json" "d['meta']['design']['stable'] == False")
