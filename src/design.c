@@ -433,7 +433,11 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         /* simplification verifies with the objective of the check of record too */
         so.verify_check_seed = 1;
         so.check_seed = opt->seed;
-        say(&c, "simplify", "removing redundant cables (%d cables)", fr.shape.n_cables);
+        say(&c, "simplify", "removing redundant cables (%d cables)%s", fr.shape.n_cables,
+            fr.shape.n_cables >= TG_SIMPLIFY_LARGE && !so.max_tests && !so.time_limit
+                ? "; a large input: --simplify-time-limit S or --simplify-max-tests N bound "
+                  "this stage"
+                : "");
         if ((st = tg_simplify(&fr.shape, &so, &sr, err))) {
             st = solver_gave_up(r, "simplify", st, err);
             goto done;

@@ -118,6 +118,11 @@ typedef struct tg_simplify_options {
     void *progress_ctx;
 } tg_simplify_options;
 
+/* From this many cables on, callers point at the budget (measured: an unbudgeted run on a
+ * 124-seed twirl with 971 cables took 459 s, on a 240-seed knot with 2460 cables over an
+ * hour). */
+#define TG_SIMPLIFY_LARGE 1000
+
 /* Objectives of the final verification (each a max/min pair on a fresh LP). */
 #define TG_SIMPLIFY_VERIFY_OBJECTIVES 8
 /* Cables the final verification may put back one at a time, by the flex it found, before

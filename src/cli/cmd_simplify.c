@@ -98,8 +98,11 @@ int cmd_simplify(int argc, char **argv)
     tg_error err = {0};
     tg_structure s = {0};
     if (tg_structure_read(&s, in, NULL, &err)) return cli_fail(&err);
-    cli_progress(quiet, "simplify: %d nodes, %d struts, %d cables, criterion %s%s", s.n_nodes,
-                 s.n_struts, s.n_cables, criterion, no_batch ? ", no batch" : "");
+    cli_progress(quiet, "simplify: %d nodes, %d struts, %d cables, criterion %s%s%s", s.n_nodes,
+                 s.n_struts, s.n_cables, criterion, no_batch ? ", no batch" : "",
+                 s.n_cables >= TG_SIMPLIFY_LARGE && !o.max_tests && !o.time_limit
+                     ? "; a large input: --time-limit S or --max-tests N bound the run"
+                     : "");
     tg_simplify_result r;
     if (tg_simplify(&s, &o, &r, &err)) {
         tg_structure_free(&s);
