@@ -44,6 +44,8 @@ const char *tg_fab_hazard_name(tg_fab_hazard_kind k)
         return "cable_tube";
     case TG_FAB_TUBE_TUBE:
         return "tube_tube";
+    case TG_FAB_LOW_TENSION:
+        return "low_tension";
     }
     return "unknown";
 }
@@ -177,8 +179,21 @@ tg_status tg_fab_run_checks(tg_fab_plan *p, tg_error *err)
         (st = push(&L, TG_FAB_NOT_CERTIFIED, TG_FAB_ERROR, -1, -1, -1, -1, -1, -1, 0, 0, err,
                    "the design is not certified stable (fabricated anyway: --force)")))
         return st;
+    double tmax = 0;
+    for (int k = 0; k < p->n_cables; k++)
+        if (p->cables[k].tension > tmax) tmax = p->cables[k].tension;
     for (int k = 0; k < p->n_cables; k++) {
         const tg_fab_cable *c = &p->cables[k];
+        if (c->force_density > TG_TOL_STRESS_ZERO && c->tension < TG_TOL_LOW_TENSION * tmax &&
+            (st = push(&L, TG_FAB_LOW_TENSION, TG_FAB_WARNING, c->strut[0], c->strut[1], k, -1, -1,
+                       -1, c->tension, TG_TOL_LOW_TENSION * tmax, err,
+                       "%s (%s-%c to %s-%c) carries %.2g %% of the largest cable tension (%.3g N "
+                       "of %.4g N) in the most even self-stress: expect it slack after hand "
+                       "tensioning, and the structure soft where it braces",
+                       c->label, p->struts[c->strut[0]].label, c->end[0] ? 'B' : 'A',
+                       p->struts[c->strut[1]].label, c->end[1] ? 'B' : 'A', 100 * c->tension / tmax,
+                       c->tension, tmax)))
+            return st;
         if (c->force_density <= TG_TOL_STRESS_ZERO &&
             (st = push(&L, TG_FAB_SLACK_CABLE, TG_FAB_ERROR, c->strut[0], c->strut[1], k, -1, -1,
                        -1, c->tension, 0, err,

@@ -172,9 +172,10 @@ typedef enum tg_fab_hazard_kind {
     TG_FAB_HOLE_CLASH,      /* ligament between two holes of one end below the minimum */
     TG_FAB_LOW_INSERTION,   /* insertion angle below the minimum */
     TG_FAB_CABLE_TUBE,      /* a cable too close to a tube it does not attach to */
-    TG_FAB_TUBE_TUBE        /* two tubes closer than 2r + clearance */
+    TG_FAB_TUBE_TUBE,       /* two tubes closer than 2r + clearance */
+    TG_FAB_LOW_TENSION      /* tension under TG_TOL_LOW_TENSION of the largest (warning) */
 } tg_fab_hazard_kind;
-#define TG_FAB_N_HAZARD_KINDS 8
+#define TG_FAB_N_HAZARD_KINDS 9
 
 typedef enum tg_fab_severity { TG_FAB_WARNING, TG_FAB_ERROR } tg_fab_severity;
 

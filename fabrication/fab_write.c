@@ -115,7 +115,8 @@ tg_status tg_fab_render_json(const tg_fab_plan *p, const tg_fab_source *src, cha
         cJSON_AddItemToObject(x, "cables", index_list(h->cables, 2));
         cJSON_AddItemToObject(x, "holes", index_list(h->holes, 2));
         /* value/limit: lengths in mm, angles in degrees, forces in N */
-        int angle = h->kind == TG_FAB_LOW_INSERTION, force = h->kind == TG_FAB_SLACK_CABLE;
+        int angle = h->kind == TG_FAB_LOW_INSERTION,
+            force = h->kind == TG_FAB_SLACK_CABLE || h->kind == TG_FAB_LOW_TENSION;
         double f = angle || force ? 1 : 1000;
         cJSON_AddNumberToObject(x, "value", h->value * f);
         cJSON_AddNumberToObject(x, "limit", h->limit * f);

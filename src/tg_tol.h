@@ -76,6 +76,14 @@
  * unstressed (they do not count as bars in the prestress test). */
 #define TG_TOL_STRESS_ZERO 1e-9
 
+/* Fabrication (checks.c): a cable whose tension in the fabrication self-stress (the most
+ * even one, stability.h item 4) is under this fraction of the largest cable's is slack in
+ * practice: pretension set by hand with tensioners (the paper, Sec. 6.1) is good to a few
+ * percent, and the structure is then soft in the directions the cable braces. Measured
+ * (fifth session): every design of the shipped examples has such cables (its most even
+ * stress leaves 5-10 % of them under 1 %), a warning, not an error. */
+#define TG_TOL_LOW_TENSION 0.01
+
 /* ---- fabrication (fabrication/fab.h): physical lengths in metres, angles in radians -- */
 
 /* A tube's reference line is the design's +z projected on the plane normal to the axis;

@@ -9,6 +9,7 @@
 #include "gen.h"
 #include "stability.h"
 #include "structure.h"
+#include "tg_tol.h"
 
 #define R 0.03 /* default tube radius, m */
 #define DEG (M_PI / 180)
@@ -285,6 +286,23 @@ static void test_hazards(void **state)
     tg_fab_plan_free(&p);
     p = plan_of(&s, NULL, 1, &parts);
     assert_int_equal(count_kind(&p, TG_FAB_SLACK_CABLE), 2);
+    tg_fab_plan_free(&p);
+    /* low tension: the ladder's cables are equally long, so their tensions are in the ratio
+     * of their force densities: 0.5 % of the largest warns, 2 % does not */
+    double wl[4] = {-1, -1, 1, 0.005};
+    p = plan_of(&s, wl, 1, &parts);
+    assert_int_equal(p.n_hazards, 1);
+    assert_int_equal(p.hazards[0].kind, TG_FAB_LOW_TENSION);
+    assert_int_equal(p.hazards[0].severity, TG_FAB_WARNING);
+    assert_int_equal(p.hazards[0].cables[0], 1);
+    assert_true(fabs(p.hazards[0].value - 0.005 * parts.pretension) < 1e-9);
+    assert_true(fabs(p.hazards[0].limit - TG_TOL_LOW_TENSION * parts.pretension) < 1e-9);
+    assert_non_null(strstr(p.hazards[0].message, "C002"));
+    assert_string_equal(tg_fab_hazard_name(TG_FAB_LOW_TENSION), "low_tension");
+    tg_fab_plan_free(&p);
+    double wk[4] = {-1, -1, 1, 0.02};
+    p = plan_of(&s, wk, 1, &parts);
+    assert_int_equal(p.n_hazards, 0);
     tg_fab_plan_free(&p);
     /* too short: terminals longer than the cable */
     tg_fab_parts q = parts;
