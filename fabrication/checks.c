@@ -14,6 +14,8 @@
  *  - cable_tube (error): a cable (hole to hole) passes closer than cable_d/2 + r +
  *    clearance to the axis of a tube (its physical extent) it does not attach to.
  *  - tube_tube (error): two tube axes (physical extents) closer than 2r + clearance.
+ *  - low_tension (warning): a stressed cable whose tension is under TG_TOL_LOW_TENSION of
+ *    the largest cable tension.
  */
 #include <math.h>
 #include <stdarg.h>
