@@ -1121,6 +1121,7 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
     tg_stability_options def = {0};
     if (!opt) opt = &def;
     memset(r, 0, sizeof *r);
+    r->tension_ratio = NAN;
     r->n_nodes = s->n_nodes;
     r->n_members = tg_structure_n_members(s);
     r->expected_rank = s->n_nodes >= 3 ? 3 * s->n_nodes - 6 : (s->n_nodes == 2 ? 1 : 0);
@@ -1222,11 +1223,13 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
             st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
             goto fail;
         }
-        double cmax = 0;
+        double cmax = 0, fmin = INFINITY, fmaxc = 0;
         for (int k = 0; k < m; k++) {
             r->stress[k] = src[k] / g.len[k];
             if (k >= g.n_struts && r->stress[k] > cmax) cmax = r->stress[k];
+            if (k >= g.n_struts) fmin = fmin < src[k] ? fmin : src[k], fmaxc = fmax(fmaxc, src[k]);
         }
+        r->tension_ratio = fmaxc > 0 && m > g.n_struts ? fmax(0.0, fmin) / fmaxc : NAN;
         if (cmax <= 0)
             for (int k = 0; k < m; k++)
                 cmax = fmax(cmax, fabs(r->stress[k]));

@@ -76,7 +76,9 @@ typedef struct tg_stability {
                                    certificate (stability.h, tg_flex_lp_set_certify): rigid
                                    is then 0 (not shown) and lp_value NaN */
     /* 4 */
-    double *stress; /* n_members force densities, largest cable = 1; NULL if none */
+    double *stress;       /* n_members force densities, largest cable = 1; NULL if none */
+    double tension_ratio; /* smallest cable force over the largest in that stress (NaN
+                             without one): how far from slack the least loaded cable is */
     tg_stability_class cls;
     /* cost */
     double first_order_seconds; /* item 1 alone (the paper's test) */

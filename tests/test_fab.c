@@ -398,12 +398,17 @@ static void check_classic(tg_structure *s, int expect_clean)
     tg_fab_plan p = plan_of(s, r.stress, 1, &parts);
     if (expect_clean && p.n_hazards) fail_msg("unexpected hazard: %s", p.hazards[0].message);
     /* tensions: the largest equals the pretension, all positive */
-    double tmax = 0;
+    double tmax = 0, tmin = INFINITY;
     for (int k = 0; k < p.n_cables; k++) {
         assert_true(p.cables[k].tension > 0);
         tmax = fmax(tmax, p.cables[k].tension);
+        tmin = fmin(tmin, p.cables[k].tension);
     }
     assert_true(fabs(tmax - parts.pretension) < 1e-9 * parts.pretension);
+    /* check's tension ratio is the one the cut list gets (force density x length: the
+     * prisms' ring and side cables differ in both) */
+    assert_true(fabs(r.tension_ratio - tmin / tmax) < 1e-9);
+    assert_true(r.tension_ratio > TG_TOL_LOW_TENSION);
     /* labels unique */
     for (int i = 0; i < p.n_struts; i++)
         for (int j = i + 1; j < p.n_struts; j++)

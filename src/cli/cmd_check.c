@@ -108,6 +108,10 @@ int cmd_check(int argc, char **argv)
         cJSON_AddBoolToObject(o, "proper_stress", r.proper_stress);
         cJSON_AddBoolToObject(o, "any_proper_stress", r.any_proper_stress);
         cJSON_AddNumberToObject(o, "stress_margin", r.stress_margin);
+        if (isnan(r.tension_ratio))
+            cJSON_AddNullToObject(o, "tension_ratio");
+        else
+            cJSON_AddNumberToObject(o, "tension_ratio", r.tension_ratio);
         cJSON_AddBoolToObject(o, "prestress_stable", r.prestress_stable);
         cJSON_AddBoolToObject(o, "super_stable", r.super_stable);
         cJSON_AddNumberToObject(o, "omega_nullity", r.omega_nullity);
@@ -168,6 +172,12 @@ int cmd_check(int argc, char **argv)
             printf("  no sign-correct self-stress exists: a motion shortens every cable and "
                    "lengthens every strut\n");
         }
+        if (!isnan(r.tension_ratio))
+            printf("  cable tensions in the fabrication self-stress: the smallest is %.3g %% of "
+                   "the largest%s\n",
+                   100 * r.tension_ratio,
+                   r.tension_ratio < TG_TOL_LOW_TENSION ? " (under 1 %: `fab` warns low_tension)"
+                                                        : "");
     summary:
         printf("  stability class: %s%s\n", tg_stability_class_name(r.cls),
                fo_only && !r.rigid ? " (only the first-order test was run)" : "");
