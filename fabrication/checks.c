@@ -181,9 +181,7 @@ tg_status tg_fab_run_checks(tg_fab_plan *p, tg_error *err)
         (st = push(&L, TG_FAB_NOT_CERTIFIED, TG_FAB_ERROR, -1, -1, -1, -1, -1, -1, 0, 0, err,
                    "the design is not certified stable (fabricated anyway: --force)")))
         return st;
-    double tmax = 0;
-    for (int k = 0; k < p->n_cables; k++)
-        if (p->cables[k].tension > tmax) tmax = p->cables[k].tension;
+    const double tmax = p->bom.max_tension_n; /* the plan's bill of materials has it */
     for (int k = 0; k < p->n_cables; k++) {
         const tg_fab_cable *c = &p->cables[k];
         if (c->force_density > TG_TOL_STRESS_ZERO && c->tension < TG_TOL_LOW_TENSION * tmax &&

@@ -468,6 +468,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
             goto done;
         }
         r->cls = chk.cls;
+        r->checked = 1;
         r->stable = chk.rigid || chk.prestress_stable;
         if (!r->stable) {
             r->failed_stage = "check";
@@ -553,10 +554,10 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
         cJSON_AddStringToObject(m, "failed_stage", r->failed_stage);
         cJSON_AddStringToObject(m, "why", r->why);
     }
-    if (r->failed_stage && strcmp(r->failed_stage, "check"))
-        cJSON_AddNullToObject(m, "stability_class"); /* no final check was made */
-    else
+    if (r->checked)
         cJSON_AddStringToObject(m, "stability_class", tg_stability_class_name(r->cls));
+    else
+        cJSON_AddNullToObject(m, "stability_class");
     cJSON_AddNumberToObject(m, "seeds", r->seeds);
     cJSON_AddNumberToObject(m, "edges", r->edges_kept);
     cJSON_AddNumberToObject(m, "struts", r->struts);

@@ -94,6 +94,7 @@ typedef struct tg_design_result {
     int cables_final;
     tg_simplify_stop simplify_stopped; /* its budget fired (simplify.h) */
     int simplify_untested;             /* cables it kept untested because of that */
+    int checked; /* the final check ran: cls is its verdict (else cls means nothing) */
     tg_stability_class cls;
     double seconds_connect, seconds_formfind, seconds_revise, seconds_simplify, seconds_check;
     double seconds_total;

@@ -1223,13 +1223,15 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
             st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
             goto fail;
         }
-        double cmax = 0, fmin = INFINITY, fmaxc = 0;
+        double cmax = 0, force_lo = INFINITY, force_hi = 0; /* cable forces */
         for (int k = 0; k < m; k++) {
             r->stress[k] = src[k] / g.len[k];
-            if (k >= g.n_struts && r->stress[k] > cmax) cmax = r->stress[k];
-            if (k >= g.n_struts) fmin = fmin < src[k] ? fmin : src[k], fmaxc = fmax(fmaxc, src[k]);
+            if (k < g.n_struts) continue;
+            if (r->stress[k] > cmax) cmax = r->stress[k];
+            force_lo = fmin(force_lo, src[k]);
+            force_hi = fmax(force_hi, src[k]);
         }
-        r->tension_ratio = fmaxc > 0 && m > g.n_struts ? fmax(0.0, fmin) / fmaxc : NAN;
+        r->tension_ratio = force_hi > 0 ? fmax(0.0, force_lo) / force_hi : NAN;
         if (cmax <= 0)
             for (int k = 0; k < m; k++)
                 cmax = fmax(cmax, fabs(r->stress[k]));

@@ -214,10 +214,8 @@ int cmd_design(int argc, char **argv)
                r.formfind_iterations, r.delta, r.Delta, tol);
         printf("  connectivity revisions: %d (%d form-finding probes)\n", r.revisions,
                r.revision_formfinds);
-        /* the class is the final check's; a run that stopped before it has none */
-        printf("  stability class: %s\n", r.failed_stage && strcmp(r.failed_stage, "check")
-                                              ? "none (no final check)"
-                                              : tg_stability_class_name(r.cls));
+        printf("  stability class: %s\n",
+               r.checked ? tg_stability_class_name(r.cls) : "none (no final check)");
         printf("  seconds: connect %.2f, formfind %.2f, revise %.2f, simplify %.2f, check %.2f, "
                "total %.2f\n",
                r.seconds_connect, r.seconds_formfind, r.seconds_revise, r.seconds_simplify,
