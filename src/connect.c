@@ -288,41 +288,13 @@ static tg_status adjacency(ctx *c, int **start, int **nb)
     return TG_OK;
 }
 
-/* k nearest neighbours of every point (brute force), as CSR with k per point. */
+/* k nearest neighbours of every point (util.h), k per point. */
 static tg_status knn_lists(ctx *c, int k, int **nb)
 {
-    int n = c->nv;
-    if (k > n - 1) k = n - 1;
-    *nb = xcalloc((size_t)n * (size_t)k, sizeof(int));
-    double *d = xcalloc((size_t)n, sizeof(double));
-    int *ord = xcalloc((size_t)n, sizeof(int));
-    if (!*nb || !d || !ord) {
-        free(d);
-        free(ord);
-        return nomem(c);
-    }
-    for (int i = 0; i < n; i++) {
-        int m = 0;
-        for (int j = 0; j < n; j++)
-            if (j != i) {
-                d[j] = dist3(c->v + 3 * i, c->v + 3 * j);
-                ord[m++] = j;
-            }
-        /* partial selection sort: k is small */
-        for (int a = 0; a < k; a++) {
-            int best = a;
-            for (int b = a + 1; b < m; b++)
-                if (d[ord[b]] < d[ord[best]] || (d[ord[b]] == d[ord[best]] && ord[b] < ord[best]))
-                    best = b;
-            int t = ord[a];
-            ord[a] = ord[best];
-            ord[best] = t;
-            (*nb)[(size_t)i * k + a] = ord[a];
-        }
-    }
-    free(d);
-    free(ord);
-    return TG_OK;
+    if (k > c->nv - 1) k = c->nv - 1;
+    *nb = xcalloc((size_t)c->nv * (size_t)k, sizeof(int));
+    if (!*nb) return nomem(c);
+    return tg_knn(c->v, c->nv, k, *nb, c->err);
 }
 
 static int effective_knn(ctx *c)

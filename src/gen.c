@@ -91,6 +91,51 @@ tg_status tg_gen_icosahedron(tg_structure *s, double L, double gap, tg_error *er
     return TG_OK;
 }
 
+tg_status tg_gen_bridge(tg_structure *s, int panels, double span, double height, double width,
+                        tg_error *err)
+{
+    if (panels < 1 || panels > 10000)
+        return tg_error_set(err, TG_ERR_INVALID, "bridge: --panels must be in 1..10000 (got %d)",
+                            panels);
+    if (!(span > 0) || !(height > 0) || !(width > 0) || !isfinite(span) || !isfinite(height) ||
+        !isfinite(width))
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "bridge: span, height and width must be positive and finite");
+    int side = 2 * panels + 1; /* nodes per side: b_0..b_P, then t_0..t_{P-1} */
+    int per_side = panels + (panels - 1) + 2 * panels;
+    tg_status st = tg_structure_alloc(s, 2 * side, 2 * per_side + side, 0, err);
+    if (st) return st;
+    int k = 0;
+    for (int y = 0; y < 2; y++) {
+        int o = y * side;
+        for (int i = 0; i <= panels; i++) {
+            double *x = s->nodes + 3 * (o + i);
+            x[0] = span * i / panels;
+            x[1] = width * y;
+            x[2] = 0;
+        }
+        for (int i = 0; i < panels; i++) {
+            double *x = s->nodes + 3 * (o + panels + 1 + i);
+            x[0] = span * (i + 0.5) / panels;
+            x[1] = width * y;
+            x[2] = height;
+        }
+        for (int i = 0; i < panels; i++) {
+            int b = o + i, t = o + panels + 1 + i;
+            s->struts[k++] = (tg_pair){b, b + 1};
+            s->struts[k++] = (tg_pair){b, t};
+            s->struts[k++] = (tg_pair){b + 1, t};
+            if (i + 1 < panels) s->struts[k++] = (tg_pair){t, t + 1};
+        }
+    }
+    for (int i = 0; i < side; i++)
+        s->struts[k++] = (tg_pair){i, side + i};
+    if (k != s->n_struts)
+        return tg_error_set(err, TG_ERR_INTERNAL, "bridge: %d struts, expected %d", k, s->n_struts);
+    snprintf(s->units, sizeof s->units, "m");
+    return TG_OK;
+}
+
 typedef struct nb {
     double d;
     int j;

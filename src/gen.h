@@ -10,6 +10,12 @@
  * gap = L/2 (half the strut length equals the distance between parallel struts).
  * Random: points uniform in the unit cube, a random perfect matching as struts and the
  * k nearest neighbours of every point as cables (an over-braced test structure).
+ * Bridge (a truss for the variant of Sec. 6.2): two planar Warren side trusses a width w
+ * apart, each with panels+1 bottom chord nodes b_i = (i L / panels, y, 0) and panels top
+ * chord nodes t_i = ((i + 1/2) L / panels, y, h); struts along both chords, the diagonals
+ * b_i-t_i and t_i-b_{i+1}, and a cross strut between the two sides at every chord node.
+ * Nodes are shared by up to six struts (not a pure tensegrity) and there are no cables:
+ * without bracing in the deck and roof it is a mechanism, whatever the struts carry.
  * Out: a filled tg_structure (caller frees). All draws come from `seed`.
  */
 #ifndef TG_GEN_H
@@ -24,6 +30,9 @@ tg_status tg_gen_prism(tg_structure *s, int n_struts, double twist_rad, double h
 double tg_gen_prism_stable_twist(int n_struts);
 
 tg_status tg_gen_icosahedron(tg_structure *s, double strut_length, double gap, tg_error *err);
+
+tg_status tg_gen_bridge(tg_structure *s, int panels, double span, double height, double width,
+                        tg_error *err);
 
 tg_status tg_gen_random(tg_structure *s, int n_nodes, int knn, uint64_t seed, tg_error *err);
 

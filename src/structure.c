@@ -226,8 +226,8 @@ tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options
                 if (owner[ends[e]] >= 0)
                     st = tg_error_set(err, TG_ERR_INVALID,
                                       "node %d is in two struts (%d and %d): a pure tensegrity "
-                                      "has each node in exactly one strut (use --allow-impure "
-                                      "for trusses)",
+                                      "has each node in exactly one strut (trusses: only "
+                                      "`truss` and `check --allow-impure` take them)",
                                       ends[e], owner[ends[e]], k);
                 owner[ends[e]] = k;
             }
@@ -236,7 +236,8 @@ tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options
             if (owner[i] < 0)
                 st = tg_error_set(err, TG_ERR_INVALID,
                                   "node %d is in no strut: a pure tensegrity has each node in "
-                                  "exactly one strut%s (use --allow-impure to accept it)",
+                                  "exactly one strut%s (trusses: only `truss` and `check "
+                                  "--allow-impure` take them)",
                                   i, s->n_nodes % 2 ? ", so it needs an even node count" : "");
         free(owner);
         if (st) return st;

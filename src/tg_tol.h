@@ -84,6 +84,13 @@
  * stress leaves 5-10 % of them under 1 %), a warning, not an error. */
 #define TG_TOL_LOW_TENSION 0.01
 
+/* Truss variant (truss.c, Sec. 6.2): a candidate cable that comes closer than this fraction
+ * of the bounding-box diagonal to a strut or a node it does not end at is not proposed: it
+ * would cross the tube (on a planar braced panel the second diagonal meets the strut one
+ * exactly) or run through a joint. --clearance replaces it with an absolute distance, e.g.
+ * the tube radius plus the cable radius. */
+#define TG_TOL_TRUSS_CLEARANCE 1e-3
+
 /* ---- fabrication (fabrication/fab.h): physical lengths in metres, angles in radians -- */
 
 /* A tube's reference line is the design's +z projected on the plane normal to the axis;

@@ -267,3 +267,39 @@ double tg_now(void)
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
+
+tg_status tg_knn(const double *pts, int n, int k, int *nb, tg_error *err)
+{
+    double *d = malloc(sizeof(double) * (size_t)n);
+    int *ord = malloc(sizeof(int) * (size_t)n);
+    if (!d || !ord) {
+        free(d);
+        free(ord);
+        return tg_error_set(err, TG_ERR_NOMEM, "out of memory (nearest neighbours of %d points)",
+                            n);
+    }
+    for (int i = 0; i < n; i++) {
+        int m = 0;
+        for (int j = 0; j < n; j++)
+            if (j != i) {
+                double x = pts[3 * i] - pts[3 * j], y = pts[3 * i + 1] - pts[3 * j + 1],
+                       z = pts[3 * i + 2] - pts[3 * j + 2];
+                d[j] = sqrt(x * x + y * y + z * z);
+                ord[m++] = j;
+            }
+        /* partial selection sort: k is small */
+        for (int a = 0; a < k; a++) {
+            int best = a;
+            for (int b = a + 1; b < m; b++)
+                if (d[ord[b]] < d[ord[best]] || (d[ord[b]] == d[ord[best]] && ord[b] < ord[best]))
+                    best = b;
+            int t = ord[a];
+            ord[a] = ord[best];
+            ord[best] = t;
+            nb[(size_t)i * k + a] = ord[a];
+        }
+    }
+    free(d);
+    free(ord);
+    return TG_OK;
+}

@@ -56,6 +56,11 @@ void tg_buf_printf(tg_buf *b, const char *fmt, ...)
 void tg_buf_append(tg_buf *b, const char *s, size_t n);
 void tg_buf_free(tg_buf *b);
 
+/* The k nearest other points of each of n points (pts[3n]), brute force O(n^2 k): fine up
+ * to ~1e4 points. nb[i*k + a] is point i's a-th nearest; ties go to the lower index, so
+ * the lists do not depend on the platform's sort. k must be in 1..n-1. TG_ERR_NOMEM only. */
+tg_status tg_knn(const double *pts, int n, int k, int *nb, tg_error *err);
+
 /* Seconds from an arbitrary origin (CLOCK_MONOTONIC). */
 double tg_now(void);
 

@@ -1,4 +1,5 @@
-/* cmd_gen.c: `tensegrity gen prism|icosahedron|random` - classic and test structures. */
+/* cmd_gen.c: `tensegrity gen prism|icosahedron|bridge|random` - classic and test
+ * structures. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,23 +12,26 @@ void cmd_gen_usage(void)
 {
     puts("usage: tensegrity gen prism --struts N [--twist DEG] [--height H] [--radius R]\n"
          "       tensegrity gen icosahedron [--strut-length L] [--gap G]\n"
+         "       tensegrity gen bridge [--panels N] [--span L] [--height H] [--width W]\n"
          "       tensegrity gen random --nodes N [--knn K]\n"
          "  common: -o FILE.json (default: standard output) [--perturb EPS] [--seed N]\n"
          "Prism convention: struts b_i-t_i, top ring rotated by the twist about +z, vertical\n"
          "cables b_i-t_{i-1}; stable exactly at twist = 90 + 180/N degrees (the default).\n"
          "Icosahedron: three pairs of parallel struts; stable at gap = L/2 (the default).\n"
+         "Bridge: a truss of struts only (two Warren side trusses joined by cross struts;\n"
+         "defaults 6 panels, span 6, height 1, width 1), input for `tensegrity truss`.\n"
          "--perturb moves every coordinate by up to EPS times the bounding-box diagonal.");
 }
 
 int cmd_gen(int argc, char **argv)
 {
     if (argc < 2) {
-        cli_error("gen: which structure? prism, icosahedron or random");
+        cli_error("gen: which structure? prism, icosahedron, bridge or random");
         return EXIT_BAD;
     }
     const char *kind = argv[1], *out = NULL;
-    int n = 0, nodes = 0, knn = 8, have_twist = 0;
-    double twist = 0, height = 1, radius = 1, len = 1, gap = 0, eps = 0;
+    int n = 0, nodes = 0, knn = 8, have_twist = 0, panels = 6;
+    double twist = 0, height = 1, radius = 1, len = 1, gap = 0, eps = 0, span = 6, width = 1;
     uint64_t seed = 1;
     for (int i = 2; i < argc; i++) {
         int r;
@@ -35,6 +39,9 @@ int cmd_gen(int argc, char **argv)
         if ((r = cli_int(argc, argv, &i, "--struts", &n)) ||
             (r = cli_int(argc, argv, &i, "--nodes", &nodes)) ||
             (r = cli_int(argc, argv, &i, "--knn", &knn)) ||
+            (r = cli_int(argc, argv, &i, "--panels", &panels)) ||
+            (r = cli_double(argc, argv, &i, "--span", &span)) ||
+            (r = cli_double(argc, argv, &i, "--width", &width)) ||
             (r = cli_double(argc, argv, &i, "--height", &height)) ||
             (r = cli_double(argc, argv, &i, "--radius", &radius)) ||
             (r = cli_double(argc, argv, &i, "--strut-length", &len)) ||
@@ -79,6 +86,12 @@ int cmd_gen(int argc, char **argv)
                  "{\"generator\":\"icosahedron\",\"strut_length\":%.17g,\"gap\":%.17g,"
                  "\"perturb\":%.17g,\"seed\":%llu}",
                  len, gap > 0 ? gap : len / 2, eps, (unsigned long long)seed);
+    } else if (!strcmp(kind, "bridge")) {
+        st = tg_gen_bridge(&s, panels, span, height, width, &err);
+        snprintf(meta, sizeof meta,
+                 "{\"generator\":\"bridge\",\"panels\":%d,\"span\":%.17g,\"height\":%.17g,"
+                 "\"width\":%.17g,\"perturb\":%.17g,\"seed\":%llu}",
+                 panels, span, height, width, eps, (unsigned long long)seed);
     } else if (!strcmp(kind, "random")) {
         st = tg_gen_random(&s, nodes, knn, seed, &err);
         snprintf(
@@ -86,7 +99,7 @@ int cmd_gen(int argc, char **argv)
             "{\"generator\":\"random\",\"nodes\":%d,\"knn\":%d,\"perturb\":%.17g,\"seed\":%llu}",
             nodes, knn, eps, (unsigned long long)seed);
     } else {
-        cli_error("gen: unknown structure '%s' (prism, icosahedron, random)", kind);
+        cli_error("gen: unknown structure '%s' (prism, icosahedron, bridge, random)", kind);
         return EXIT_BAD;
     }
     if (st) return cli_fail(&err);
