@@ -59,8 +59,15 @@ static double clamp01(double x)
     return x < 0 ? 0 : x > 1 ? 1 : x;
 }
 
-/* Closest points of two segments (Ericson, Real-Time Collision Detection, 5.1.9). */
 double tg_segment_distance(const double *p0, const double *p1, const double *q0, const double *q1)
+{
+    double s, t;
+    return tg_segment_closest(p0, p1, q0, q1, &s, &t);
+}
+
+/* Closest points of two segments (Ericson, Real-Time Collision Detection, 5.1.9). */
+double tg_segment_closest(const double *p0, const double *p1, const double *q0, const double *q1,
+                          double *s_out, double *t_out)
 {
     double d1[3], d2[3], r[3];
     for (int k = 0; k < 3; k++) {
@@ -101,6 +108,8 @@ double tg_segment_distance(const double *p0, const double *p1, const double *q0,
         double x = p0[k] + d1[k] * s - (q0[k] + d2[k] * t);
         d2s += x * x;
     }
+    *s_out = s;
+    *t_out = t;
     return sqrt(d2s);
 }
 

@@ -138,6 +138,9 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
 int tg_connect_uncrossed_planes(const tg_structure *s, int samples, uint64_t seed);
 /* Distance between segments [p0,p1] and [q0,q1]. */
 double tg_segment_distance(const double *p0, const double *p1, const double *q0, const double *q1);
+/* The same, with the closest points' parameters: p0 + s (p1 - p0) and q0 + t (q1 - q0). */
+double tg_segment_closest(const double *p0, const double *p1, const double *q0, const double *q1,
+                          double *s, double *t);
 
 const char *tg_likelihood_name(tg_likelihood l);
 

@@ -130,6 +130,18 @@ extern "C" tg_status tg_geom_distance(const tg_geom_tree *t, const double p[3], 
     });
 }
 
+extern "C" tg_status tg_geom_closest_point(const tg_geom_tree *t, const double p[3], double q[3],
+                                           tg_error *err)
+{
+    return guarded("closest point", err, [&]() -> tg_status {
+        Point c = t->tree->closest_point(Point(p[0], p[1], p[2]));
+        q[0] = c.x();
+        q[1] = c.y();
+        q[2] = c.z();
+        return TG_OK;
+    });
+}
+
 extern "C" double tg_geom_tree_diagonal(const tg_geom_tree *t)
 {
     return t->diag;
@@ -184,6 +196,38 @@ extern "C" tg_status tg_geom_segment_hits(const tg_geom_tree *t, const double p[
             if ((*t->side)(mid) == CGAL::ON_BOUNDED_SIDE &&
                 std::sqrt(t->tree->squared_distance(mid)) > TG_TOL_SURFACE * t->diag)
                 *hits = 1;
+        }
+        return TG_OK;
+    });
+}
+
+extern "C" tg_status tg_geom_segment_deepest(const tg_geom_tree *t, const double p[3],
+                                             const double q[3], int samples, double *depth,
+                                             double *u, tg_error *err)
+{
+    return guarded("segment depth", err, [&]() -> tg_status {
+        if (!t->side)
+            return tg_error_set(err, TG_ERR_INVALID, "segment depth: the mesh is not closed");
+        Point a(p[0], p[1], p[2]), b(q[0], q[1], q[2]);
+        *depth = 0;
+        *u = 0.5;
+        if (a == b || !t->tree->do_intersect(Segment(a, b))) return TG_OK;
+        K::Vector_3 d = b - a;
+        std::vector<double> ts = surface_params(t, a, b);
+        // each piece between surface crossings is wholly inside or outside; inside ones
+        // are sampled on their own length, so a short piece is not missed
+        for (size_t k = 0; k + 1 < ts.size(); k++) {
+            double lo = ts[k], hi = ts[k + 1];
+            if (hi - lo <= 0) continue;
+            if ((*t->side)(a + (0.5 * (lo + hi)) * d) != CGAL::ON_BOUNDED_SIDE) continue;
+            for (int j = 1; j <= samples; j++) {
+                double x = lo + (hi - lo) * j / (samples + 1);
+                double dep = std::sqrt(t->tree->squared_distance(a + x * d));
+                if (dep > *depth) {
+                    *depth = dep;
+                    *u = x;
+                }
+            }
         }
         return TG_OK;
     });

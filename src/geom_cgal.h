@@ -1,6 +1,7 @@
-/* geom_cgal.h: the geometric services connectivity finding needs from CGAL, behind a C
- * interface. geom_cgal.cpp is the only file that includes CGAL; it catches every exception
- * and turns it into TG_ERR_SOLVER (CGAL precondition failures) or TG_ERR_NOMEM.
+/* geom_cgal.h: the geometric services connectivity finding, the truss variant and the
+ * geometric constraints need from CGAL, behind a C interface. geom_cgal.cpp is the only file that
+ * includes CGAL; it catches every exception and turns it into TG_ERR_SOLVER (CGAL precondition
+ * failures) or TG_ERR_NOMEM.
  *
  * In:  flat arrays (v[3*nv] coordinates, tri[3*nt] 0-based vertex indices), copied.
  * Out: verdicts in int fields; arrays the shim returns are malloc'd and owned by the caller.
@@ -40,12 +41,20 @@ tg_status tg_geom_segment_inside(const tg_geom_tree *t, const double p[3], const
  * point (a seed on the obstacle) or lying along a face is no hit. */
 tg_status tg_geom_segment_hits(const tg_geom_tree *t, const double p[3], const double q[3],
                                int *hits, tg_error *err);
+/* The deepest point of segment pq inside the closed solid: *depth its distance to the
+ * surface (0 when no piece is inside) at parameter *u (p + u (q - p)). Each inside piece
+ * between surface crossings is sampled at `samples` interior points of its own. */
+tg_status tg_geom_segment_deepest(const tg_geom_tree *t, const double p[3], const double q[3],
+                                  int samples, double *depth, double *u, tg_error *err);
 /* *side = 1 inside, 0 on the surface, -1 outside. */
 tg_status tg_geom_point_side(const tg_geom_tree *t, const double p[3], int *side, tg_error *err);
 
 /* Distance from p to the surface, and the mesh's bounding-box diagonal. */
 tg_status tg_geom_distance(const tg_geom_tree *t, const double p[3], double *d, tg_error *err);
 double tg_geom_tree_diagonal(const tg_geom_tree *t);
+/* The point q of the surface closest to p (geometric constraints: moving out of a zone). */
+tg_status tg_geom_closest_point(const tg_geom_tree *t, const double p[3], double q[3],
+                                tg_error *err);
 
 /* Convex hull (CGAL::convex_hull_3) of n >= 4 non-coplanar points: *planes gets 4 doubles
  * (unit normal a,b,c pointing out, offset d: a x + b y + c z + d = 0) per hull facet.

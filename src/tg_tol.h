@@ -91,6 +91,13 @@
  * the tube radius plus the cable radius. */
 #define TG_TOL_TRUSS_CLEARANCE 1e-3
 
+/* Geometric constraints (constrain.c, Sec. 5.4): a constraint counts as met when its
+ * residual (strut distance shortfall, distance from the group's plane, from the aligned
+ * input shape, depth inside the zone) is at most this fraction of the bounding-box diagonal
+ * (0.2 mm on a 2 m structure, under a workshop's drilling and cutting accuracy);
+ * --tolerance replaces it. */
+#define TG_TOL_CONSTRAINT 1e-4
+
 /* ---- fabrication (fabrication/fab.h): physical lengths in metres, angles in radians -- */
 
 /* A tube's reference line is the design's +z projected on the plane normal to the axis;

@@ -1,0 +1,129 @@
+/* constrain.h: geometric constraints, paper Sec. 5.4: make a stable tensegrity adhere to
+ * auxiliary geometric conditions while keeping it stable.
+ *
+ * In:  a validated tg_structure (normally stable), tg_constraint_set and options (not
+ *      modified; the caller owns them).
+ * Out: tg_constrain_result: the final shape (owned by the result, tg_constrain_result_free),
+ *      the verdicts, the residuals before and after, the rounds.
+ *
+ * Constraints (every length in model units; residuals as fractions of l_0, the input's
+ * bounding-box diagonal):
+ *  - min_strut_distance D: every two struts at least D apart (segment distance);
+ *  - planar groups: the nodes of each group (>= 4) on one plane (their least-squares plane);
+ *  - shape groups: the nodes of each group (>= 2) keep the shape they have in the reference
+ *    (shape_ref, e.g. the original mesh before form-finding; default the input), up to a
+ *    rigid motion (the best rigid alignment of the reference group, Horn's quaternion);
+ *  - forbidden: a closed mesh no node and no member may enter (the zones of Sec. 5.1).
+ * Algorithm (Sec. 5.4): alternate
+ *  1. constraint projection, local-global in the manner of ShapeUp (Bouaziz et al. 2012):
+ *     local: each constraint proposes target positions for its nodes (the projection of the
+ *     nodes onto the group's plane; the aligned input shape; the two struts' closest points
+ *     pushed apart to D, the push shared by the end points by their barycentric weights;
+ *     a node inside the zone moved to the closest surface point, a member through it moved
+ *     by the push that takes its deepest sample out); global: every node moves to the mean
+ *     of its targets and its current position (a proximal step, so a node no constraint
+ *     names stays, and the moves are small). Repeated until every residual is under half
+ *     the tolerance or max_projection_iterations;
+ *  2. the first-order test (Sec. 5.2) of the projected shape: rigid and every residual
+ *     within the tolerance: done. Otherwise form-finding (formfind.h, Sec. 5.3) from the
+ *     projected shape recovers stability and the next round projects its result;
+ *  until done or max_rounds (the paper: fewer than 5 rounds in all its experiments; not
+ *  guaranteed to converge). Not done: result.satisfied or result.stable is 0 (an answer,
+ *  status TG_OK) and the shape is the last stable one found (or the input).
+ * A structure that already satisfies every constraint and is rigid comes back bit for bit
+ * after 0 rounds. A member's depth in the zone: the deepest of TG_CONSTRAIN_SAMPLES points
+ * of every piece of it between surface crossings (tg_geom_segment_deepest), so that a
+ * member clipping a corner is seen however short the clipped piece.
+ * Status: TG_ERR_INVALID for bad constraints (index out of range, a group too small, a
+ * negative or non-finite distance, an open mesh as zone); solver/interrupt statuses pass.
+ */
+#ifndef TG_CONSTRAIN_H
+#define TG_CONSTRAIN_H
+
+#include <stdint.h>
+#include "formfind.h"
+#include "mesh.h"
+#include "structure.h"
+
+/* Sample points per inside piece of a member (forbidden zone). */
+#define TG_CONSTRAIN_SAMPLES 15
+
+typedef struct tg_node_groups {
+    int n_groups;
+    const int *start; /* group g is nodes[start[g] .. start[g+1]-1] */
+    const int *nodes;
+} tg_node_groups;
+
+typedef struct tg_constraint_set {
+    double min_strut_distance; /* 0 = none */
+    tg_node_groups planar;
+    tg_node_groups shape;
+    const double *shape_ref;  /* 3n positions the shape groups keep; NULL = the input's */
+    const tg_mesh *forbidden; /* closed mesh, or NULL */
+} tg_constraint_set;
+
+typedef struct tg_constrain_progress {
+    int round;
+    const char *step; /* "projection" or "formfind" */
+    double residual;  /* worst residual after the step (fraction of l_0) */
+    int rigid;        /* projection: the projected shape is first-order rigid */
+    int iterations;   /* projection iterations or form-finding steps */
+} tg_constrain_progress;
+
+typedef struct tg_constrain_options {
+    double tolerance;              /* residual allowed, fraction of l_0; 0 = TG_TOL_CONSTRAINT */
+    int max_rounds;                /* 0 = 10 */
+    int max_projection_iterations; /* 0 = 2000 */
+    tg_formfind_options formfind;  /* the form-finding steps; its seed is replaced by seed */
+    uint64_t seed;
+    tg_interrupt_flag *interrupt;
+    void (*progress)(void *ctx, const tg_constrain_progress *p); /* may be NULL */
+    void *progress_ctx;
+} tg_constrain_options;
+
+typedef struct tg_constraint_residuals {
+    double strut_gap;          /* max(0, D - smallest strut distance) / l_0 */
+    double min_strut_distance; /* smallest strut-to-strut distance / l_0 (NaN: < 2 struts) */
+    double planarity;          /* largest distance of a node from its group's plane / l_0 */
+    double shape;      /* largest distance of a node from its aligned input position / l_0 */
+    double zone_depth; /* deepest node or member sample inside the zone / l_0 */
+    int zone_members;  /* members whose deepest point in the zone is deeper than the tolerance */
+    int zone_nodes;    /* nodes deeper inside it than the tolerance */
+    double worst;      /* max of strut_gap, planarity, shape, zone_depth */
+} tg_constraint_residuals;
+
+typedef enum tg_constrain_reason {
+    TG_CONSTRAIN_DONE,           /* satisfied and stable */
+    TG_CONSTRAIN_MAX_ROUNDS,     /* rounds exhausted */
+    TG_CONSTRAIN_FORMFIND_FAILED /* form-finding found no stable shape within its tolerance */
+} tg_constrain_reason;
+
+const char *tg_constrain_reason_name(tg_constrain_reason r);
+
+typedef struct tg_constrain_result {
+    int satisfied; /* every residual within the tolerance */
+    int stable;    /* first-order rigid (Sec. 5.2) */
+    tg_constrain_reason reason;
+    tg_structure shape;
+    tg_constraint_residuals before, after;
+    int rounds, projection_iterations, formfind_iterations;
+    double delta, Delta; /* mean and max node displacement from the input / l_0 */
+    double seconds;
+} tg_constrain_result;
+
+tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
+                       const tg_constrain_options *opt, tg_constrain_result *out, tg_error *err);
+void tg_constrain_result_free(tg_constrain_result *r);
+
+/* The residuals of shape p (3n, the structure's numbering) against c (shape groups against
+ * c->shape_ref, or s's own positions without one; zone counts at TG_TOL_CONSTRAINT). For
+ * tests. */
+tg_status tg_constraint_residuals_of(const tg_structure *s, const double *p,
+                                     const tg_constraint_set *c, tg_constraint_residuals *out,
+                                     tg_error *err);
+
+/* meta.constrain as JSON text (malloc'd). */
+char *tg_constrain_meta_json(const tg_constrain_result *r, const tg_constraint_set *c,
+                             const tg_constrain_options *opt);
+
+#endif
