@@ -189,7 +189,8 @@ tg_status tg_fab_run_checks(tg_fab_plan *p, tg_error *err)
                        -1, c->tension, TG_TOL_LOW_TENSION * tmax, err,
                        "%s (%s-%c to %s-%c) carries %.2g %% of the largest cable tension (%.3g N "
                        "of %.4g N) in the most even self-stress: expect it slack after hand "
-                       "tensioning, and the structure soft where it braces",
+                       "tensioning, and the structure soft where it braces (`tensegrity balance` "
+                       "raises it by moving the nodes a little)",
                        c->label, p->struts[c->strut[0]].label, c->end[0] ? 'B' : 'A',
                        p->struts[c->strut[1]].label, c->end[1] ? 'B' : 'A', 100 * c->tension / tmax,
                        c->tension, tmax)))

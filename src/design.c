@@ -24,6 +24,7 @@ void tg_design_result_free(tg_design_result *r)
     if (!r) return;
     tg_structure_free(&r->structure);
     tg_connect_result_free(&r->connect);
+    tg_constrain_result_free(&r->constrain);
     memset(r, 0, sizeof *r);
 }
 
@@ -421,8 +422,60 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
     r->formfind_iterations = fr.iterations;
     r->delta = fr.delta;
     r->Delta = fr.Delta;
+    /* geometric constraints (Sec. 5.4) */
+    tg_structure *pre = &fr.shape;
+    const tg_constraint_set *cs0 = &opt->constraints;
+    if (cs0->min_strut_distance > 0 || cs0->planar.n_groups || cs0->shape.n_groups ||
+        cs0->forbidden || opt->keep_strut_distance) {
+        double t0 = tg_now();
+        tg_constraint_set cs = *cs0;
+        if (!(cs.min_strut_distance > 0) && opt->keep_strut_distance)
+            cs.min_strut_distance = cr.conflict_distance;
+        if (!cs.shape_ref) cs.shape_ref = cr.structure.nodes;
+        r->constrain_distance = cs.min_strut_distance;
+        tg_constrain_options ko = opt->constrain;
+        ko.seed = opt->seed;
+        ko.formfind = opt->formfind;
+        ko.interrupt = opt->interrupt;
+        ko.progress = NULL;
+        say(&c, "constrain",
+            "geometric constraints: strut distance %.4g, %d planar, %d shape "
+            "group(s)%s",
+            cs.min_strut_distance, cs.planar.n_groups, cs.shape.n_groups,
+            cs.forbidden ? ", a forbidden zone" : "");
+        if ((st = tg_constrain(&fr.shape, &cs, &ko, &r->constrain, err))) {
+            st = solver_gave_up(r, "constrain", st, err);
+            goto done;
+        }
+        r->constrained = 1;
+        r->seconds_constrain = tg_now() - t0;
+        say(&c, "constrain",
+            "%s after %d round(s): worst residual %.3g of the diagonal, Delta %.3g",
+            r->constrain.satisfied && r->constrain.stable ? "met" : "not met", r->constrain.rounds,
+            r->constrain.after.worst, r->constrain.Delta);
+        if (!(r->constrain.satisfied && r->constrain.stable)) {
+            r->failed_stage = "constrain";
+            snprintf(r->why, sizeof r->why,
+                     "the geometric constraints were not met with a stable shape after %d "
+                     "round(s) (%s; worst residual %.3g of the diagonal)",
+                     r->constrain.rounds, tg_constrain_reason_name(r->constrain.reason),
+                     r->constrain.after.worst);
+            /* the last shape: the constrained attempt if it is stable, else form-finding's */
+            st = tg_structure_copy(&r->structure,
+                                   r->constrain.stable ? &r->constrain.shape : &fr.shape, err);
+            if (!st) {
+                free(r->structure.meta);
+                r->structure.meta = NULL;
+                char *m = tg_constrain_meta_json(&r->constrain, &cs, &opt->constrain);
+                if (m) st = tg_structure_meta_set(&r->structure, "constrain", m, err);
+                free(m);
+            }
+            goto done;
+        }
+        pre = &r->constrain.shape;
+    }
     /* simplification */
-    tg_structure *final = &fr.shape;
+    tg_structure *final = pre;
     tg_simplify_result sr = {0};
     int have_sr = 0;
     if (!opt->no_simplify) {
@@ -433,12 +486,12 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         /* simplification verifies with the objective of the check of record too */
         so.verify_check_seed = 1;
         so.check_seed = opt->seed;
-        say(&c, "simplify", "removing redundant cables (%d cables)%s", fr.shape.n_cables,
-            fr.shape.n_cables >= TG_SIMPLIFY_LARGE && !so.max_tests && !so.time_limit
+        say(&c, "simplify", "removing redundant cables (%d cables)%s", pre->n_cables,
+            pre->n_cables >= TG_SIMPLIFY_LARGE && !so.max_tests && !so.time_limit
                 ? "; a large input: --simplify-time-limit S or --simplify-max-tests N bound "
                   "this stage"
                 : "");
-        if ((st = tg_simplify(&fr.shape, &so, &sr, err))) {
+        if ((st = tg_simplify(pre, &so, &sr, err))) {
             st = solver_gave_up(r, "simplify", st, err);
             goto done;
         }
@@ -454,6 +507,40 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
                 tg_simplify_stop_name(sr.stopped), sr.untested_kept);
     }
     r->cables_final = final->n_cables;
+    /* balancing: small moves that raise the smallest cable tension */
+    tg_balance_result br = {0};
+    int have_br = 0;
+    if (opt->balance) {
+        tg_balance_options bo = opt->balance_options;
+        bo.seed = opt->seed;
+        bo.interrupt = opt->interrupt;
+        bo.progress = NULL;
+        say(&c, "balance", "raising the smallest cable tension (budget %.3g of the diagonal)",
+            bo.budget > 0 ? bo.budget : 0.02);
+        st = tg_balance(final, &bo, &br, err);
+        if (st == TG_ERR_INVALID) {
+            /* no tension stress above TG_TOL_STRESS_MARGIN to start from: the design stands
+             * as it is, unbalanced, and the summary says so */
+            say(&c, "balance", "skipped: %s", err->msg);
+            snprintf(r->balance_skipped, sizeof r->balance_skipped, "%.250s", err->msg);
+            st = TG_OK;
+        } else if (st) {
+            if (have_sr) tg_simplify_result_free(&sr);
+            st = solver_gave_up(r, "balance", st, err);
+            goto done;
+        }
+    }
+    if (opt->balance && !r->balance_skipped[0]) {
+        have_br = 1;
+        final = &br.shape;
+        r->balanced = 1;
+        r->ratio_before = br.ratio_before;
+        r->ratio_after = br.ratio_after;
+        r->balance_Delta = br.Delta;
+        r->seconds_balance = br.seconds;
+        say(&c, "balance", "smallest cable tension %.3g %% -> %.3g %% of the largest, Delta %.3g",
+            100 * br.ratio_before, 100 * br.ratio_after, br.Delta);
+    }
     /* the verdict of record */
     {
         double t0 = tg_now();
@@ -464,6 +551,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         st = tg_stability_check(final, &ko, &chk, err);
         if (st) {
             if (have_sr) tg_simplify_result_free(&sr);
+            if (have_br) tg_balance_result_free(&br);
             st = solver_gave_up(r, "check", st, err);
             goto done;
         }
@@ -492,9 +580,24 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         free(m);
         tg_simplify_result_free(&sr);
     }
+    if (have_br) {
+        tg_balance_options bo = opt->balance_options;
+        bo.seed = opt->seed;
+        char *m = tg_balance_meta_json(&br, &bo);
+        if (!st && m) st = tg_structure_meta_set(&r->structure, "balance", m, err);
+        free(m);
+        tg_balance_result_free(&br);
+    }
     if (!st) {
         char *m = tg_formfind_meta_json(&fr, &opt->formfind);
         if (m) st = tg_structure_meta_set(&r->structure, "formfind", m, err);
+        free(m);
+    }
+    if (!st && r->constrained) {
+        tg_constraint_set cs = opt->constraints;
+        cs.min_strut_distance = r->constrain_distance;
+        char *m = tg_constrain_meta_json(&r->constrain, &cs, &opt->constrain);
+        if (m) st = tg_structure_meta_set(&r->structure, "constrain", m, err);
         free(m);
     }
 done:
@@ -548,6 +651,20 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddStringToObject(p, "revision_order",
                             o->revision_order == TG_REVISION_RANDOM ? "random" : "flex");
     cJSON_AddNumberToObject(p, "max_revisions", o->max_revisions > 0 ? o->max_revisions : 20);
+    /* Sec. 5.4: the groups themselves are in meta.constrain */
+    cJSON_AddBoolToObject(p, "balance", o->balance);
+    cJSON_AddNumberToObject(p, "balance_budget",
+                            o->balance_options.budget > 0 ? o->balance_options.budget : 0.02);
+    cJSON_AddBoolToObject(p, "keep_strut_distance", o->keep_strut_distance);
+    cJSON_AddNumberToObject(p, "constraint_min_strut_distance", o->constraints.min_strut_distance);
+    cJSON_AddNumberToObject(p, "planar_groups", o->constraints.planar.n_groups);
+    cJSON_AddNumberToObject(p, "shape_groups", o->constraints.shape.n_groups);
+    cJSON_AddBoolToObject(p, "forbidden_zone", o->constraints.forbidden != NULL);
+    cJSON_AddNumberToObject(p, "constrain_tolerance",
+                            o->constrain.tolerance > 0 ? o->constrain.tolerance
+                                                       : TG_TOL_CONSTRAINT);
+    cJSON_AddNumberToObject(p, "constrain_max_rounds",
+                            o->constrain.max_rounds > 0 ? o->constrain.max_rounds : 10);
     cJSON_AddNumberToObject(p, "seed", (double)o->seed);
     cJSON_AddBoolToObject(m, "stable", r->stable);
     if (r->failed_stage) {
@@ -576,6 +693,8 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(sec, "connect", r->seconds_connect);
     cJSON_AddNumberToObject(sec, "formfind", r->seconds_formfind);
     cJSON_AddNumberToObject(sec, "revise", r->seconds_revise);
+    cJSON_AddNumberToObject(sec, "constrain", r->seconds_constrain);
+    cJSON_AddNumberToObject(sec, "balance", r->seconds_balance);
     cJSON_AddNumberToObject(sec, "simplify", r->seconds_simplify);
     cJSON_AddNumberToObject(sec, "check", r->seconds_check);
     cJSON_AddNumberToObject(sec, "total", r->seconds_total);

@@ -1,6 +1,10 @@
 /* design.h: the whole pipeline of paper Sec. 4: connectivity finding (Sec. 5.1) ->
  * form-finding (Sec. 5.3), with connectivity revision when it fails (Sec. 5.3) ->
- * simplification (Sec. 5.5).
+ * geometric constraints when any are given (Sec. 5.4, constrain.h) -> simplification
+ * (Sec. 5.5) -> when asked, balancing (balance.h: the smallest cable tension raised by
+ * small node moves; after simplification, since removals change the stresses). Constraints come
+ * before simplification, as in the paper's Fig. 10: a simplified structure is barely rigid and
+ * form-finding has few cables left to work with.
  *
  * In:  a mesh or point cloud (tg_mesh, as tg_connect takes it) and tg_design_options (the
  *      options of every stage; valid when set by tg_design_options_default).
@@ -49,7 +53,9 @@
 #define TG_DESIGN_H
 
 #include <stdint.h>
+#include "balance.h"
 #include "connect.h"
+#include "constrain.h"
 #include "formfind.h"
 #include "simplify.h"
 #include "stability.h"
@@ -63,12 +69,24 @@ typedef struct tg_design_options {
     tg_connect_options connect;
     tg_formfind_options formfind;
     tg_simplify_options simplify;
-    int max_revisions; /* macro iterations of the revision: 0 = 20, < 0 = none */
+    /* Sec. 5.4 (none when the set is empty and keep_strut_distance is 0). Node indices are
+     * the design's, i.e. the seeds of connect (a mesh's vertices in order, after the
+     * odd-count repair). keep_strut_distance: the minimal strut distance connect used
+     * (its resolved threshold) is enforced again on the form-found shape, unless
+     * constraints.min_strut_distance is set. Shape groups without a shape_ref keep the
+     * seeds' shape (the input before form-finding). constrain.seed is replaced by seed. */
+    tg_constraint_set constraints;
+    int keep_strut_distance;
+    tg_constrain_options constrain;
+    int balance;                        /* run balance.h after simplification */
+    tg_balance_options balance_options; /* its seed is replaced by seed */
+    int max_revisions;                  /* macro iterations of the revision: 0 = 20, < 0 = none */
     int no_simplify;
     tg_revision_order revision_order; /* which dummies go first (default random) */
     uint64_t seed; /* the revision's removal order (the stages keep their own seeds) */
     tg_interrupt_flag *interrupt;
-    /* stage: "connect", "formfind", "revise", "simplify", "check"; the library never prints */
+    /* stage: "connect", "formfind", "revise", "constrain", "simplify", "balance", "check";
+     * the library never prints */
     void (*progress)(void *ctx, const char *stage, const char *message);
     void *progress_ctx;
 } tg_design_options;
@@ -77,7 +95,8 @@ void tg_design_options_default(tg_design_options *o);
 
 typedef struct tg_design_result {
     int stable;
-    const char *failed_stage; /* NULL on success: "connect", "formfind", "revise" */
+    const char *failed_stage; /* NULL on success: "connect", "formfind", "revise", "constrain",
+                                 "simplify", "check" */
     char why[768];
     tg_structure structure; /* the final design (on failure: the last shape reached) */
     /* connect (of the accepted strut choice) */
@@ -90,13 +109,22 @@ typedef struct tg_design_result {
     int revisions;          /* macro iterations done */
     int revision_formfinds; /* probes over all macro iterations */
     int cover_sizes[64];    /* |T_R| of the first 64 macro iterations */
+    /* geometric constraints (when asked for) */
+    int constrained;               /* the stage ran */
+    tg_constrain_result constrain; /* its figures (the shape is not kept: see structure) */
+    double constrain_distance;     /* the minimal strut distance enforced (model units), 0 none */
+    /* balancing (when asked) */
+    int balanced;
+    char balance_skipped[256]; /* why balancing was skipped (no tension stress to start from) */
+    double ratio_before, ratio_after, balance_Delta;
     /* simplification */
     int cables_final;
     tg_simplify_stop simplify_stopped; /* its budget fired (simplify.h) */
     int simplify_untested;             /* cables it kept untested because of that */
     int checked; /* the final check ran: cls is its verdict (else cls means nothing) */
     tg_stability_class cls;
-    double seconds_connect, seconds_formfind, seconds_revise, seconds_simplify, seconds_check;
+    double seconds_connect, seconds_formfind, seconds_revise, seconds_constrain, seconds_simplify,
+        seconds_balance, seconds_check;
     double seconds_total;
     /* the connectivity result of the accepted (or last) strut choice, owned */
     tg_connect_result connect;

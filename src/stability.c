@@ -855,9 +855,10 @@ done:
 }
 
 /* Fabrication's stress: maximise the smallest cable tension with every cable tension in
- * [t, 1] and struts compressed (<= 0). Tensions are forces, on the unit-direction rows. */
-static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag *intr, double *w,
-                            int *feasible, tg_stability *r, tg_error *err)
+ * [t, 1] and struts compressed (<= 0). Tensions are forces, on the unit-direction rows.
+ * *feasible: optimal with t > min_t. */
+static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag *intr, double min_t,
+                            double *w, int *feasible, tg_stability *r, tg_error *err)
 {
     int n = g->n, m = g->m;
     int nc = m - g->n_struts;
@@ -903,7 +904,7 @@ static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag 
     st = stress_solve(lp, &prm, &res, x, r, err);
     if (!st && res.outcome == TG_LP_HIT_LIMIT)
         st = tg_error_set(err, TG_ERR_LIMIT, "tension LP: time or iteration limit reached");
-    *feasible = !st && res.outcome == TG_LP_OPTIMAL && res.objective > TG_TOL_STRESS_MARGIN;
+    *feasible = !st && res.outcome == TG_LP_OPTIMAL && res.objective > min_t;
     if (*feasible) memcpy(w, x, sizeof(double) * (size_t)m);
     free(x);
 done:
@@ -911,6 +912,34 @@ done:
     free(ci);
     free(v);
     tg_lp_free(lp);
+    return st;
+}
+
+tg_status tg_tension_lp(const tg_structure *s, const double *pos, double time_limit,
+                        tg_interrupt_flag *interrupt, double *t, double *w, int *feasible,
+                        tg_error *err)
+{
+    geom g;
+    *t = 0;
+    *feasible = 0;
+    tg_status st = geom_build(&g, s, pos, err);
+    if (st) return st;
+    double *x = malloc(sizeof(double) * (size_t)(g.m + 1));
+    tg_stability count = {0};
+    if (!x) {
+        geom_free(&g);
+        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    }
+    st = tension_lp(&g, time_limit, interrupt, -1.0, x, feasible, &count, err);
+    if (!st && *feasible) {
+        double lo = INFINITY;
+        for (int k = g.n_struts; k < g.m; k++)
+            lo = fmin(lo, x[k]);
+        *t = g.m > g.n_struts ? lo : 0;
+        if (w) memcpy(w, x, sizeof(double) * (size_t)g.m);
+    }
+    free(x);
+    geom_free(&g);
     return st;
 }
 
@@ -1216,7 +1245,9 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
         r->flex_dim = best.flex_dim;
         /* Item 4: fabrication's stress when cables can all be kept taut. */
         int f3 = 0;
-        if ((st = tension_lp(&g, opt->lp_time_limit, opt->interrupt, w, &f3, r, err))) goto fail;
+        if ((st = tension_lp(&g, opt->lp_time_limit, opt->interrupt, TG_TOL_STRESS_MARGIN, w, &f3,
+                             r, err)))
+            goto fail;
         const double *src = f3 ? w : best_w;
         r->stress = malloc(sizeof(double) * (size_t)(m + 1));
         if (!r->stress) {

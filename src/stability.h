@@ -95,6 +95,16 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
                              tg_stability *out, tg_error *err);
 void tg_stability_free(tg_stability *r);
 
+/* Item 4 alone, at positions pos (3n; NULL = s->nodes): the largest t such that a
+ * self-stress has every cable force in [t, 1] and every strut force <= 0 (forces on the
+ * unit directions; the ratio check reports as tension_ratio). w (m entries, may be NULL)
+ * gets those forces. *feasible = 0 (and *t = 0) when the LP has no solution (no
+ * self-stress with struts compressed and cables in [0, 1] but 0); unlike item 4, a t of 0
+ * or just above it is returned as it is. Balancing (balance.h) starts from it. */
+tg_status tg_tension_lp(const tg_structure *s, const double *pos, double time_limit,
+                        tg_interrupt_flag *interrupt, double *t, double *w, int *feasible,
+                        tg_error *err);
+
 /* ---- the first-order LP as a reusable object (form-finding, simplification) ---------- */
 
 typedef struct tg_flex_lp tg_flex_lp;

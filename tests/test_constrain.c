@@ -2,6 +2,7 @@
  * ones, and constrain returns a stable structure that meets the constraints, or says it
  * could not. */
 #include "test_util.h"
+#include "test_rigid.h"
 
 #include "connect.h"
 #include "constrain.h"
@@ -10,22 +11,6 @@
 #include "geom_cgal.h"
 #include "stability.h"
 #include "structure.h"
-
-static int rigid3(const tg_structure *s)
-{
-    for (uint64_t seed = 21; seed < 24; seed++) {
-        tg_stability_options so = {0};
-        so.seed = seed;
-        so.first_order_only = 1;
-        tg_stability r;
-        tg_error err = {0};
-        assert_int_equal(tg_stability_check(s, &so, &r, &err), TG_OK);
-        int ok = r.rigid;
-        tg_stability_free(&r);
-        if (!ok) return 0;
-    }
-    return 1;
-}
 
 /* A stable, over-braced structure: a random kNN one after form-finding (30 nodes). */
 static void stable_structure(tg_structure *out)
@@ -139,7 +124,7 @@ static void test_min_strut_distance(void **state)
     assert_true(r.rounds >= 1);
     assert_true(r.before.strut_gap > 0.4 * d0 / l0);
     assert_true(min_strut_distance(&r.shape) >= c.min_strut_distance - 1e-4 * l0);
-    assert_true(rigid3(&r.shape));
+    assert_true(tu_rigid3(&r.shape, 21));
     assert_int_equal(r.shape.n_cables, s.n_cables);
     assert_memory_equal(r.shape.struts, s.struts, sizeof(tg_pair) * (size_t)s.n_struts);
     /* Delta as reported */
@@ -187,7 +172,7 @@ static void test_planar_and_shape(void **state)
     assert_int_equal(tg_constraint_residuals_of(&r.shape, r.shape.nodes, &cs, &q, &err), TG_OK);
     assert_true(q.planarity <= 1e-4);
     assert_true(q.shape <= 1e-4);
-    assert_true(rigid3(&r.shape));
+    assert_true(tu_rigid3(&r.shape, 21));
     tg_constrain_result_free(&r);
     tg_structure_free(&s);
 }
@@ -233,7 +218,7 @@ static void test_forbidden_zone(void **state)
         assert_true(dep <= 1e-4 * l0);
     }
     tg_geom_tree_free(t);
-    assert_true(rigid3(&r.shape));
+    assert_true(tu_rigid3(&r.shape, 21));
     tg_constrain_result_free(&r);
     tg_structure_free(&s);
 }
@@ -253,7 +238,7 @@ static void test_impossible(void **state)
     assert_int_equal(tg_constrain(&s, &c, &o, &r, &err), TG_OK);
     assert_false(r.satisfied);
     assert_true(r.reason != TG_CONSTRAIN_DONE);
-    if (r.stable) assert_true(rigid3(&r.shape));
+    if (r.stable) assert_true(tu_rigid3(&r.shape, 21));
     tg_constrain_result_free(&r);
     tg_structure_free(&s);
 }

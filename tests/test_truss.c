@@ -2,6 +2,7 @@
  * header says, the candidates are the pairs the options define minus the unbuildable
  * ones, and the result is a stable truss whose every cable is needed. */
 #include "test_util.h"
+#include "test_rigid.h"
 
 #include "connect.h"
 #include "gen.h"
@@ -9,23 +10,6 @@
 #include "stability.h"
 #include "structure.h"
 #include "truss.h"
-
-/* First-order rigid by `check`'s own test for three objective seeds. */
-static int rigid3(const tg_structure *s)
-{
-    for (uint64_t seed = 11; seed < 14; seed++) {
-        tg_stability_options so = {0};
-        so.seed = seed;
-        so.first_order_only = 1;
-        tg_stability r;
-        tg_error err = {0};
-        assert_int_equal(tg_stability_check(s, &so, &r, &err), TG_OK);
-        int ok = r.rigid;
-        tg_stability_free(&r);
-        if (!ok) return 0;
-    }
-    return 1;
-}
 
 static void bridge(tg_structure *s, int panels)
 {
@@ -56,7 +40,7 @@ static void test_bridge_generator(void **state)
     assert_int_equal(tg_structure_validate(&s, &vo, &err), TG_OK);
     assert_false(tg_structure_is_pure(&s));
     /* struts only: a mechanism (no cable resists any stretching) */
-    assert_false(rigid3(&s));
+    assert_false(tu_rigid3(&s, 11));
     assert_int_equal(tg_gen_bridge(&s, 0, 8, 2, 3, &err), TG_ERR_INVALID);
     assert_int_equal(tg_gen_bridge(&s, 3, NAN, 2, 3, &err), TG_ERR_INVALID);
     tg_structure_free(&s);
@@ -81,7 +65,7 @@ static void test_bridge_truss(void **state)
     assert_memory_equal(t->nodes, s.nodes, sizeof(double) * 3 * (size_t)s.n_nodes);
     assert_memory_equal(t->struts, s.struts, sizeof(tg_pair) * (size_t)s.n_struts);
     assert_true(t->n_cables > 0 && t->n_cables < r.cables_tested);
-    assert_true(rigid3(t));
+    assert_true(tu_rigid3(t, 11));
     double diag = tg_structure_diagonal(&s);
     assert_true(fabs(r.clearance - 1e-3 * diag) < 1e-15 * diag);
     for (int c = 0; c < t->n_cables; c++) {
@@ -258,7 +242,7 @@ static void test_collision(void **state)
         assert_false(hit);
     }
     tg_geom_tree_free(t);
-    assert_true(rigid3(u));
+    assert_true(tu_rigid3(u, 11));
     tg_truss_result_free(&r);
     tg_structure_free(&s);
 }

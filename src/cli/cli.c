@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../tg_json.h"
 #include "../util.h"
 
 tg_interrupt_flag cli_interrupted = 0;
@@ -168,4 +169,68 @@ int cli_positional(const char *cmd, const char *arg, const char **in)
     }
     *in = arg;
     return 0;
+}
+
+int cli_group_add(cli_groups *g, const char *opt, const char *text)
+{
+    if (g->n + 2 > g->cap_g) {
+        g->cap_g = 2 * g->cap_g + 8;
+        int *s = realloc(g->start, sizeof(int) * (size_t)g->cap_g);
+        if (!s) return -1;
+        g->start = s;
+    }
+    if (g->n == 0) g->start[0] = 0;
+    const char *p = text;
+    while (*p) {
+        char *end = NULL;
+        errno = 0;
+        long v = strtol(p, &end, 10);
+        if (end == p || errno || v < 0 || v > 2147483647L || (*end && *end != ',')) {
+            cli_error("option %s: '%s' is not a list of node indices (I,J,K,...)", opt, text);
+            return -1;
+        }
+        if (g->len + 1 > g->cap_n) {
+            g->cap_n = 2 * g->cap_n + 16;
+            int *q = realloc(g->nodes, sizeof(int) * (size_t)g->cap_n);
+            if (!q) {
+                cli_error("out of memory");
+                return -1;
+            }
+            g->nodes = q;
+        }
+        g->nodes[g->len++] = (int)v;
+        p = *end ? end + 1 : end;
+    }
+    g->start[++g->n] = g->len;
+    return 0;
+}
+
+void cli_groups_free(cli_groups *g)
+{
+    free(g->start);
+    free(g->nodes);
+    memset(g, 0, sizeof *g);
+}
+
+int cli_need_in_out(const char *cmd, const char *in, const char *out)
+{
+    if (in && out) return 0;
+    cli_error("%s: %s", cmd, !in ? "no input file given" : "no output file given (-o OUT.json)");
+    return 1;
+}
+
+void cli_print_meta_json(const char *meta, const char *in, const char *out, double seconds)
+{
+    cJSON *j = cJSON_Parse(meta);
+    if (!j) return;
+    cJSON_AddStringToObject(j, "input", in);
+    if (out)
+        cJSON_AddStringToObject(j, "output", out);
+    else
+        cJSON_AddNullToObject(j, "output");
+    if (seconds >= 0) cJSON_AddNumberToObject(j, "seconds", seconds);
+    char *t = cJSON_Print(j);
+    if (t) puts(t);
+    free(t);
+    cJSON_Delete(j);
 }

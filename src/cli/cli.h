@@ -45,4 +45,21 @@ int cli_string(int argc, char **argv, int *i, const char *name, const char **out
  * file (printing why, returns -1), else stores arg in *in and returns 0. */
 int cli_positional(const char *cmd, const char *arg, const char **in);
 
+/* 1 (after printing which is missing) when a command was given no input or no -o. */
+int cli_need_in_out(const char *cmd, const char *in, const char *out);
+/* --json output of a command whose result is one meta object (JSON text): that object
+ * with "input", "output" (null when nothing was written) and, when seconds >= 0,
+ * "seconds", printed on stdout. */
+void cli_print_meta_json(const char *meta, const char *in, const char *out, double seconds);
+
+/* Node groups given as repeated options "I,J,K,..." (--planar, --keep-shape): group k is
+ * nodes[start[k] .. start[k+1]-1]. Zero-initialise; cli_groups_free releases it. */
+typedef struct cli_groups {
+    int n, cap_g, cap_n, len;
+    int *start, *nodes;
+} cli_groups;
+/* Append the group in `text` (option `opt`, for messages); -1 after printing why. */
+int cli_group_add(cli_groups *g, const char *opt, const char *text);
+void cli_groups_free(cli_groups *g);
+
 #endif

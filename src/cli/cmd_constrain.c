@@ -31,43 +31,6 @@ void cmd_constrain_usage(void)
          "false); 2 invalid input.");
 }
 
-typedef struct groups {
-    int n, cap_g, cap_n, len;
-    int *start, *nodes;
-} groups;
-
-/* Append the group "I,J,K" to g; -1 after printing why on a malformed list. */
-static int parse_group(groups *g, const char *opt, const char *text)
-{
-    if (g->n + 2 > g->cap_g) {
-        g->cap_g = 2 * g->cap_g + 8;
-        int *s = realloc(g->start, sizeof(int) * (size_t)g->cap_g);
-        if (!s) return -1;
-        g->start = s;
-    }
-    if (g->n == 0) g->start[0] = 0;
-    const char *p = text;
-    while (*p) {
-        char *end = NULL;
-        errno = 0;
-        long v = strtol(p, &end, 10);
-        if (end == p || errno || v < 0 || v > 2147483647L || (*end && *end != ',')) {
-            cli_error("option %s: '%s' is not a list of node indices (I,J,K,...)", opt, text);
-            return -1;
-        }
-        if (g->len + 1 > g->cap_n) {
-            g->cap_n = 2 * g->cap_n + 16;
-            int *q = realloc(g->nodes, sizeof(int) * (size_t)g->cap_n);
-            if (!q) return -1;
-            g->nodes = q;
-        }
-        g->nodes[g->len++] = (int)v;
-        p = *end ? end + 1 : end;
-    }
-    g->start[++g->n] = g->len;
-    return 0;
-}
-
 /* The reference positions: a design file (.json) or a mesh/point file, n points. */
 static int read_reference(const char *path, int n, double **out)
 {
@@ -126,7 +89,7 @@ int cmd_constrain(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL, *forbidden = NULL, *reference = NULL;
     int json = 0, quiet = 0, keep_failed = 0, rc = EXIT_BAD;
-    groups planar = {0}, shape = {0};
+    cli_groups planar = {0}, shape = {0};
     tg_constraint_set c = {0};
     tg_constrain_options o = {0};
     o.seed = 1;
@@ -148,20 +111,16 @@ int cmd_constrain(int argc, char **argv)
             continue;
         }
         if ((r = cli_string(argc, argv, &i, "--planar", &list))) {
-            if (r < 0 || parse_group(&planar, "--planar", list)) goto done;
+            if (r < 0 || cli_group_add(&planar, "--planar", list)) goto done;
             continue;
         }
         if ((r = cli_string(argc, argv, &i, "--keep-shape", &list))) {
-            if (r < 0 || parse_group(&shape, "--keep-shape", list)) goto done;
+            if (r < 0 || cli_group_add(&shape, "--keep-shape", list)) goto done;
             continue;
         }
         if (cli_positional("constrain", argv[i], &in)) goto done;
     }
-    if (!in || !out) {
-        cli_error("constrain: %s",
-                  !in ? "no input file given" : "no output file given (-o OUT.json)");
-        goto done;
-    }
+    if (cli_need_in_out("constrain", in, out)) goto done;
     if (o.tolerance < 0 || o.max_rounds < 0 || c.min_strut_distance < 0 ||
         o.formfind.tolerance < 0 || o.formfind.step < 0) {
         cli_error("constrain: --tolerance, --max-rounds, --min-strut-distance, --ff-tolerance "
@@ -233,19 +192,7 @@ int cmd_constrain(int argc, char **argv)
             written = 1;
     }
     if (json && meta) {
-        cJSON *j = cJSON_Parse(meta);
-        if (j) {
-            cJSON_AddStringToObject(j, "input", in);
-            if (written)
-                cJSON_AddStringToObject(j, "output", out);
-            else
-                cJSON_AddNullToObject(j, "output");
-            cJSON_AddNumberToObject(j, "seconds", r.seconds);
-            char *t = cJSON_Print(j);
-            if (t) puts(t);
-            free(t);
-            cJSON_Delete(j);
-        }
+        cli_print_meta_json(meta, in, written ? out : NULL, r.seconds);
     } else if (meta) {
         printf("%s: %d nodes, %d struts, %d cables\n", in, s.n_nodes, s.n_struts, s.n_cables);
         print_residuals("before", &r.before, forbidden != NULL);
@@ -269,9 +216,7 @@ int cmd_constrain(int argc, char **argv)
     tg_mesh_free(&zone);
     free(ref);
 done:
-    free(planar.start);
-    free(planar.nodes);
-    free(shape.start);
-    free(shape.nodes);
+    cli_groups_free(&planar);
+    cli_groups_free(&shape);
     return rc;
 }

@@ -1,5 +1,5 @@
 /* cmd_design.c: `tensegrity design INPUT -o OUT.json` - the whole pipeline of Sec. 4:
- * connect -> form-find (-> connectivity revision) -> simplify. */
+ * connect -> form-find (-> connectivity revision) -> constrain (when asked) -> simplify. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,6 +25,15 @@ void cmd_design_usage(void)
          "Revision: --max-revisions N (default 20), --revision-order random|flex (which\n"
          "  dummy struts are removed first; default random; flex: those on the cables a\n"
          "  flex of the failed choice slackens)\n"
+         "Geometric constraints (Sec. 5.4, as `tensegrity constrain`; applied after\n"
+         "  form-finding, before simplification): --keep-strut-distance (enforce connect's\n"
+         "  minimal strut distance again on the form-found shape), --planar I,J,K,L...,\n"
+         "  --keep-shape I,J,... (the input's shape of those vertices), --forbidden MESH,\n"
+         "  --constrain-tolerance T (1e-4), --constrain-max-rounds N (10). Node indices are\n"
+         "  the input's vertex indices (after the odd-count repair, which is reported).\n"
+         "Balancing (after simplification): --balance moves the nodes a little so that the\n"
+         "  smallest cable tension rises (see `tensegrity help balance`), --balance-budget B\n"
+         "  (0.02 of the diagonal per coordinate)\n"
          "Simplification: --simplify-criterion rigid|prestress (default rigid), --no-batch,\n"
          "  --no-simplify, --simplify-max-tests N, --simplify-time-limit S (a budget: the\n"
          "  cables not tested by then are kept; see `tensegrity help simplify`)\n"
@@ -82,7 +91,10 @@ int cmd_design(int argc, char **argv)
     int json = 0, quiet = 0, keep_failed = 0, no_affine = 0, no_batch = 0, no_simplify = 0;
     int samples = 4, max_it = 0, max_rev = 20;
     double tol = 0.2, step = 0.002, stime = 0;
-    int smax = 0;
+    int smax = 0, keep_dist = 0, crounds = 0, balance = 0;
+    double ctol = 0, bbudget = 0;
+    const char *forbidden = NULL;
+    cli_groups planar = {0}, shape = {0};
     cli_connect_args a;
     cli_connect_args_init(&a);
     for (int i = 1; i < argc; i++) {
@@ -102,38 +114,61 @@ int cmd_design(int argc, char **argv)
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
             (r = cli_flag(argv, &i, "--no-simplify", &no_simplify)) ||
             (r = cli_flag(argv, &i, "--keep-failed", &keep_failed)) ||
+            (r = cli_flag(argv, &i, "--keep-strut-distance", &keep_dist)) ||
+            (r = cli_flag(argv, &i, "--balance", &balance)) ||
+            (r = cli_double(argc, argv, &i, "--balance-budget", &bbudget)) ||
+            (r = cli_string(argc, argv, &i, "--forbidden", &forbidden)) ||
+            (r = cli_double(argc, argv, &i, "--constrain-tolerance", &ctol)) ||
+            (r = cli_int(argc, argv, &i, "--constrain-max-rounds", &crounds)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
-            if (r < 0) return EXIT_BAD;
+            if (r < 0) goto bad;
             continue;
         }
-        if (cli_positional("design", argv[i], &in)) return EXIT_BAD;
+        const char *list = NULL;
+        if ((r = cli_string(argc, argv, &i, "--planar", &list))) {
+            if (r < 0 || cli_group_add(&planar, "--planar", list)) goto bad;
+            continue;
+        }
+        if ((r = cli_string(argc, argv, &i, "--keep-shape", &list))) {
+            if (r < 0 || cli_group_add(&shape, "--keep-shape", list)) goto bad;
+            continue;
+        }
+        if (cli_positional("design", argv[i], &in)) goto bad;
+    }
+    if (ctol < 0 || crounds < 0) {
+        cli_error("design: --constrain-tolerance and --constrain-max-rounds must be >= 0");
+        goto bad;
+    }
+    if (bbudget < 0 || bbudget > 1) {
+        cli_error("design: --balance-budget must be in [0, 1] (a fraction of the diagonal)");
+        goto bad;
     }
     if (!in || !out) {
         cli_error("design: %s",
                   !in ? "no input mesh or point cloud given" : "no output given (-o OUT.json)");
-        return EXIT_BAD;
+        goto bad;
     }
     if (!(tol > 0) || !(step > 0) || step > tol || tol > 10) {
         cli_error("design: need 0 < --step <= --tolerance <= 10 (got step %g, tolerance %g)", step,
                   tol);
-        return EXIT_BAD;
+        goto bad;
     }
     if (samples < 1 || samples > 1000 || max_it < 0 || max_rev < 0 || max_rev > 1000) {
         cli_error("design: out of range: --samples 1..1000, --max-iterations >= 0, "
                   "--max-revisions 0..1000");
-        return EXIT_BAD;
+        goto bad;
     }
     if (smax < 0 || stime < 0) {
         cli_error("design: --simplify-max-tests and --simplify-time-limit must be >= 0");
-        return EXIT_BAD;
+        goto bad;
     }
     if (strcmp(crit, "rigid") && strcmp(crit, "prestress")) {
         cli_error("design: --simplify-criterion must be rigid or prestress (got '%s')", crit);
-        return EXIT_BAD;
+        goto bad;
     }
     if (strcmp(rorder, "flex") && strcmp(rorder, "random")) {
         cli_error("design: --revision-order must be flex or random (got '%s')", rorder);
-        return EXIT_BAD;
+        goto bad;
     }
     tg_design_options o;
     tg_design_options_default(&o);
@@ -142,7 +177,34 @@ int cmd_design(int argc, char **argv)
     tg_mesh_report rep;
     int decimated_from = 0;
     int rc = cli_connect_setup(&a, in, quiet, &m, &col, &rep, &decimated_from, &o.connect);
-    if (rc) return rc;
+    if (rc) {
+        cli_groups_free(&planar);
+        cli_groups_free(&shape);
+        return rc;
+    }
+    tg_mesh zone = {0};
+    if (forbidden) {
+        tg_error zerr = {0};
+        if (tg_mesh_read(&zone, forbidden, TG_MESH_AUTO, NULL, &zerr) ||
+            (zone.n_tris == 0 && tg_error_set(&zerr, TG_ERR_INVALID,
+                                              "%s: the forbidden zone has no faces", forbidden))) {
+            rc = cli_fail(&zerr);
+            tg_mesh_free(&zone);
+            tg_mesh_free(&m);
+            tg_mesh_free(&col);
+            cli_groups_free(&planar);
+            cli_groups_free(&shape);
+            return rc;
+        }
+        o.constraints.forbidden = &zone;
+    }
+    o.constraints.planar = (tg_node_groups){planar.n, planar.start, planar.nodes};
+    o.constraints.shape = (tg_node_groups){shape.n, shape.start, shape.nodes};
+    o.keep_strut_distance = keep_dist;
+    o.balance = balance || bbudget > 0;
+    o.balance_options.budget = bbudget;
+    o.constrain.tolerance = ctol;
+    o.constrain.max_rounds = crounds;
     o.formfind.tolerance = tol;
     o.formfind.step = step;
     o.formfind.samples = samples;
@@ -164,7 +226,12 @@ int cmd_design(int argc, char **argv)
 
     tg_error err = {0};
     tg_design_result r;
-    if (tg_design(&m, &o, &r, &err)) return cli_connect_fail(in, &err, &m, &col);
+    if (tg_design(&m, &o, &r, &err)) {
+        tg_mesh_free(&zone);
+        cli_groups_free(&planar);
+        cli_groups_free(&shape);
+        return cli_connect_fail(in, &err, &m, &col);
+    }
     if (r.connect.notes[0]) cli_warn("%s", r.connect.notes);
     rc = 0;
     if (!r.stable) {
@@ -214,12 +281,24 @@ int cmd_design(int argc, char **argv)
                r.formfind_iterations, r.delta, r.Delta, tol);
         printf("  connectivity revisions: %d (%d form-finding probes)\n", r.revisions,
                r.revision_formfinds);
+        if (r.constrained)
+            printf("  geometric constraints: %s after %d round(s); worst residual %.3g -> %.3g, "
+                   "Delta %.4f from the form-found shape\n",
+                   r.constrain.satisfied && r.constrain.stable ? "met" : "NOT met",
+                   r.constrain.rounds, r.constrain.before.worst, r.constrain.after.worst,
+                   r.constrain.Delta);
+        if (r.balanced)
+            printf("  balanced: smallest cable tension %.4g %% -> %.4g %% of the largest, nodes "
+                   "moved up to %.4f of the diagonal\n",
+                   100 * r.ratio_before, 100 * r.ratio_after, r.balance_Delta);
+        else if (r.balance_skipped[0])
+            printf("  balancing skipped: %s\n", r.balance_skipped);
         printf("  stability class: %s\n",
                r.checked ? tg_stability_class_name(r.cls) : "none (no final check)");
-        printf("  seconds: connect %.2f, formfind %.2f, revise %.2f, simplify %.2f, check %.2f, "
-               "total %.2f\n",
-               r.seconds_connect, r.seconds_formfind, r.seconds_revise, r.seconds_simplify,
-               r.seconds_check, r.seconds_total);
+        printf("  seconds: connect %.2f, formfind %.2f, revise %.2f, constrain %.2f, simplify "
+               "%.2f, balance %.2f, check %.2f, total %.2f\n",
+               r.seconds_connect, r.seconds_formfind, r.seconds_revise, r.seconds_constrain,
+               r.seconds_simplify, r.seconds_balance, r.seconds_check, r.seconds_total);
         if (written)
             printf("  written: %s%s\n", out, r.stable ? "" : " (meta.design.stable = false)");
     }
@@ -229,5 +308,12 @@ int cmd_design(int argc, char **argv)
     tg_design_result_free(&r);
     tg_mesh_free(&m);
     tg_mesh_free(&col);
+    tg_mesh_free(&zone);
+    cli_groups_free(&planar);
+    cli_groups_free(&shape);
     return rc;
+bad:
+    cli_groups_free(&planar);
+    cli_groups_free(&shape);
+    return EXIT_BAD;
 }

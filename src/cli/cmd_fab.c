@@ -180,8 +180,7 @@ int cmd_fab(int argc, char **argv)
             if (r < 0) return EXIT_BAD;
             continue;
         }
-        if (cli_positional("fab", argv[i], &path))
-            return EXIT_BAD;
+        if (cli_positional("fab", argv[i], &path)) return EXIT_BAD;
     }
     if (!path) {
         cli_error("fab: no design file given");

@@ -63,14 +63,9 @@ int cmd_formfind(int argc, char **argv)
             if (r < 0) return EXIT_BAD;
             continue;
         }
-        if (cli_positional("formfind", argv[i], &in))
-            return EXIT_BAD;
+        if (cli_positional("formfind", argv[i], &in)) return EXIT_BAD;
     }
-    if (!in || !out) {
-        cli_error("formfind: %s",
-                  !in ? "no input file given" : "no output file given (-o OUT.json)");
-        return EXIT_BAD;
-    }
+    if (cli_need_in_out("formfind", in, out)) return EXIT_BAD;
     if (!(o.tolerance > 0) || !(o.step > 0) || o.step > o.tolerance) {
         cli_error("formfind: need 0 < --step <= --tolerance (got step %g, tolerance %g)", o.step,
                   o.tolerance);

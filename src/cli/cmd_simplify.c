@@ -67,11 +67,7 @@ int cmd_simplify(int argc, char **argv)
         }
         if (cli_positional("simplify", argv[i], &in)) return EXIT_BAD;
     }
-    if (!in || !out) {
-        cli_error("simplify: %s",
-                  !in ? "no input file given" : "no output file given (-o OUT.json)");
-        return EXIT_BAD;
-    }
+    if (cli_need_in_out("simplify", in, out)) return EXIT_BAD;
     if (!strcmp(criterion, "rigid"))
         o.criterion = TG_SIMPLIFY_RIGID;
     else if (!strcmp(criterion, "prestress"))
@@ -118,18 +114,7 @@ int cmd_simplify(int argc, char **argv)
         rc = cli_fail(&err);
     }
     if (json && meta) {
-        cJSON *j = cJSON_Parse(meta);
-        if (j) {
-            cJSON_AddStringToObject(j, "input", in);
-            if (rc == 0)
-                cJSON_AddStringToObject(j, "output", out);
-            else
-                cJSON_AddNullToObject(j, "output");
-            char *t = cJSON_Print(j);
-            if (t) puts(t);
-            free(t);
-            cJSON_Delete(j);
-        }
+        cli_print_meta_json(meta, in, rc == 0 ? out : NULL, -1);
     } else if (meta) {
         printf("%s: %d nodes, %d struts\n", in, s.n_nodes, s.n_struts);
         printf("  cables %d -> %d (criterion %s)\n", r.cables_before, r.cables_after, criterion);

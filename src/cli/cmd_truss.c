@@ -73,10 +73,7 @@ int cmd_truss(int argc, char **argv)
         }
         if (cli_positional("truss", argv[i], &in)) return EXIT_BAD;
     }
-    if (!in || !out) {
-        cli_error("truss: %s", !in ? "no input file given" : "no output file given (-o OUT.json)");
-        return EXIT_BAD;
-    }
+    if (cli_need_in_out("truss", in, out)) return EXIT_BAD;
     if (o.knn < 1 || o.hops < 0) {
         cli_error("truss: %s", o.knn < 1 ? "--knn must be at least 1" : "--hops must be >= 0");
         return EXIT_BAD;

@@ -18,6 +18,8 @@ int cmd_formfind(int argc, char **argv);
 void cmd_formfind_usage(void);
 int cmd_simplify(int argc, char **argv);
 void cmd_simplify_usage(void);
+int cmd_balance(int argc, char **argv);
+void cmd_balance_usage(void);
 int cmd_constrain(int argc, char **argv);
 void cmd_constrain_usage(void);
 int cmd_truss(int argc, char **argv);
@@ -38,6 +40,8 @@ static const cli_cmd commands[] = {
      cmd_formfind_usage},
     {"simplify", "remove redundant cables, keeping the structure stable (Sec. 5.5)", cmd_simplify,
      cmd_simplify_usage},
+    {"balance", "raise the smallest cable tension by moving nodes a little, keeping stability",
+     cmd_balance, cmd_balance_usage},
     {"constrain", "geometric constraints on a stable structure, keeping it stable (Sec. 5.4)",
      cmd_constrain, cmd_constrain_usage},
     {"truss", "cables that let a truss's struts carry compression only (Sec. 6.2)", cmd_truss,

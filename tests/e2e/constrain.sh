@@ -90,3 +90,23 @@ expect_in "says closed" "$W/err" "closed"
 check "negative distance" 2 "$TG" constrain "$W/h.json" -o "$W/y.json" --min-strut-distance -1 -q
 check "missing input" 2 "$TG" constrain "$W/none.json" -o "$W/y.json" --min-strut-distance 1 -q
 if [ ! -e "$W/y.json" ]; then pass "nothing written on bad input"; else fail "nothing written on bad input" "y.json exists"; fi
+
+# inside `design`: after form-finding, before simplification
+# shellcheck disable=SC2086
+check "design with constraints" 0 "$TG" design examples/hypercube.off -o "$W/dc.json" --keep-strut-distance $P -q
+if jq -e '.meta.constrain.satisfied and .meta.constrain.after.planarity <= 1e-4 and
+        .meta.design.parameters.keep_strut_distance and .meta.design.parameters.planar_groups == 18 and
+        (.meta.constrain.min_strut_distance > 0) and (.cables | length) < .meta.design.cables_connect' \
+        "$W/dc.json" >/dev/null
+then pass "design: constrained, then simplified"
+else fail "design: constrained, then simplified" "$(jq -c '.meta.constrain, .meta.design.parameters' "$W/dc.json")"; fi
+check "design result rigid" 0 "$TG" check "$W/dc.json" --criterion rigid -q --seed 9
+check "design: still planar after simplification" 0 "$TG" constrain "$W/dc.json" -o "$W/dc2.json" $P -q --json
+if jq -e '.rounds == 0' "$W/out" >/dev/null; then pass "design: planarity survived simplification"
+else fail "design: planarity survived simplification" "$(head -c 200 "$W/out")"; fi
+KS=$(echo "$P" | sed 's/--planar/--keep-shape/g')
+# shellcheck disable=SC2086
+check "design: every face in the mesh's shape is impossible" 1 "$TG" design examples/hypercube.off -o "$W/dx.json" $KS --constrain-max-rounds 2 -q
+expect_in "names the stage" "$W/err" "stage constrain"
+check "design: bad group" 2 "$TG" design examples/hypercube.off -o "$W/dx.json" --planar 0,1,2 -q
+expect_in "design: says at least 4" "$W/err" "at least 4"

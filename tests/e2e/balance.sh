@@ -1,0 +1,46 @@
+# balance.sh: `tensegrity balance` and `design --balance` end to end: the smallest cable
+# tension rises (as `check` and `fab` see it), the result stays rigid, bad input exits 2.
+. tests/e2e_lib.sh
+
+"$TG" design examples/arch.obj -o "$W/a.json" -q >/dev/null 2>&1
+check "balance" 0 "$TG" balance "$W/a.json" -o "$W/b.json" -q
+check "balanced design rigid (another seed)" 0 "$TG" check "$W/b.json" --criterion rigid -q --seed 5
+"$TG" check "$W/a.json" --json -q > "$W/ca.json" 2>/dev/null
+"$TG" check "$W/b.json" --json -q > "$W/cb.json" 2>/dev/null
+if jq -e --slurpfile ca "$W/ca.json" --slurpfile cb "$W/cb.json" '.meta.balance as $b |
+        ($b.tension_ratio_after - $cb[0].tension_ratio | fabs) < 1e-6 and
+        ($b.tension_ratio_before - $ca[0].tension_ratio | fabs) < 1e-6 and
+        $b.tension_ratio_after > 0.05 and $b.tension_ratio_before < 0.001 and $b.rigid and
+        $b.Delta <= 0.02 * 1.7321' "$W/b.json" >/dev/null
+then pass "check sees the raised ratio (meta.balance agrees)"
+else fail "check sees the raised ratio" "$(jq -c .meta.balance "$W/b.json") check: $(jq -c .tension_ratio "$W/ca.json") $(jq -c .tension_ratio "$W/cb.json")"; fi
+if jq -e --slurpfile a "$W/a.json" '.struts == $a[0].struts and .cables == $a[0].cables' "$W/b.json" >/dev/null
+then pass "members unchanged"; else fail "members unchanged" "they differ"; fi
+check "same input, same bytes" 0 "$TG" balance "$W/a.json" -o "$W/b2.json" -q
+if cmp -s "$W/b.json" "$W/b2.json"; then pass "deterministic"; else fail "deterministic" "outputs differ"; fi
+# fab's low_tension warnings: present before, gone after
+"$TG" fab "$W/a.json" -o "$W/fa" --height 2m --force -q >/dev/null 2>&1
+"$TG" fab "$W/b.json" -o "$W/fb" --height 2m --force -q >/dev/null 2>&1
+na=$(grep -c low_tension "$W/fa/report.txt"); nb=$(grep -c low_tension "$W/fb/report.txt")
+if [ "$na" -gt 0 ] && [ "$nb" -eq 0 ]; then pass "low_tension warnings $na -> $nb"
+else fail "low_tension warnings" "$na -> $nb"; fi
+expect_in "the warning points at balance" "$W/fa/report.txt" "tensegrity balance"
+check "a small budget" 0 "$TG" balance "$W/a.json" -o "$W/s.json" --budget 0.004 -q --json
+if jq -e '.Delta <= 0.004 * 1.7321 and .tension_ratio_after >= .tension_ratio_before' "$W/out" >/dev/null
+then pass "budget respected"; else fail "budget respected" "$(head -c 300 "$W/out")"; fi
+
+check "design --balance" 0 "$TG" design examples/arch.obj -o "$W/d.json" --balance -q
+if jq -e '.meta.balance.tension_ratio_after > 0.05 and .meta.design.parameters.balance' "$W/d.json" >/dev/null
+then pass "design records meta.balance"; else fail "design records meta.balance" "$(jq -c .meta.balance "$W/d.json")"; fi
+check "design --balance result rigid" 0 "$TG" check "$W/d.json" --criterion rigid -q --seed 2
+
+# refused: not first-order rigid, bad options, missing file; nothing written
+"$TG" gen prism --struts 3 -o "$W/p.json"
+check "prestress-stable prism refused" 2 "$TG" balance "$W/p.json" -o "$W/x.json" -q
+expect_in "says not first-order rigid" "$W/err" "not first-order rigid"
+check "--budget 2" 2 "$TG" balance "$W/a.json" -o "$W/x.json" --budget 2 -q
+check "--target -1" 2 "$TG" balance "$W/a.json" -o "$W/x.json" --target -1 -q
+check "--budget nan" 2 "$TG" balance "$W/a.json" -o "$W/x.json" --budget nan -q
+check "missing input" 2 "$TG" balance "$W/none.json" -o "$W/x.json" -q
+check "design --balance-budget 3" 2 "$TG" design examples/arch.obj -o "$W/x.json" --balance-budget 3 -q
+if [ ! -e "$W/x.json" ]; then pass "nothing written"; else fail "nothing written" "x.json exists"; fi
