@@ -241,6 +241,18 @@ int cmd_design(int argc, char **argv)
         rc = r.failed_stage && !strcmp(r.failed_stage, "connect") ? EXIT_BAD : EXIT_NO;
     }
     char *dm = tg_design_meta_json(&r, &o);
+    if (dm && forbidden) {
+        /* the library knows the zone as a mesh; the file that held it is the CLI's */
+        cJSON *dj = cJSON_Parse(dm);
+        cJSON *par = dj ? cJSON_GetObjectItem(dj, "parameters") : NULL;
+        if (par) cJSON_AddStringToObject(par, "forbidden_mesh", forbidden);
+        char *t = par ? tg_json_print(dj) : NULL;
+        if (t) {
+            free(dm);
+            dm = t;
+        }
+        cJSON_Delete(dj);
+    }
     cJSON *cm = r.connect.structure.nodes
                     ? cli_connect_meta(&a, in, &rep, decimated_from, &o.connect, &r.connect)
                     : NULL;

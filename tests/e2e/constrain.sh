@@ -110,3 +110,8 @@ check "design: every face in the mesh's shape is impossible" 1 "$TG" design exam
 expect_in "names the stage" "$W/err" "stage constrain"
 check "design: bad group" 2 "$TG" design examples/hypercube.off -o "$W/dx.json" --planar 0,1,2 -q
 expect_in "design: says at least 4" "$W/err" "at least 4"
+check "design --forbidden" 0 "$TG" design examples/hypercube.off -o "$W/dz.json" --forbidden "$W/box.off" -q
+if jq -e '.meta.constrain.after.zone_members == 0 and .meta.constrain.before.zone_members > 0 and
+        (.meta.design.parameters.forbidden_mesh | endswith("box.off"))' "$W/dz.json" >/dev/null
+then pass "design: zone emptied, its file recorded"
+else fail "design: zone emptied, its file recorded" "$(jq -c '.meta.constrain.after, .meta.design.parameters' "$W/dz.json")"; fi
