@@ -425,6 +425,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
     /* geometric constraints (Sec. 5.4) */
     tg_structure *pre = &fr.shape;
     const tg_constraint_set *cs0 = &opt->constraints;
+    tg_constraint_set cs_used = {0}; /* as the constrain stage applied them */
     if (cs0->min_strut_distance > 0 || cs0->planar.n_groups || cs0->shape.n_groups ||
         cs0->forbidden || opt->keep_strut_distance) {
         double t0 = tg_now();
@@ -433,6 +434,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
             cs.min_strut_distance = cr.conflict_distance;
         if (!cs.shape_ref) cs.shape_ref = cr.structure.nodes;
         r->constrain_distance = cs.min_strut_distance;
+        cs_used = cs;
         tg_constrain_options ko = opt->constrain;
         ko.seed = opt->seed;
         ko.formfind = opt->formfind;
@@ -528,6 +530,26 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
             if (have_sr) tg_simplify_result_free(&sr);
             st = solver_gave_up(r, "balance", st, err);
             goto done;
+        }
+    }
+    if (opt->balance && !r->balance_skipped[0] && r->constrained) {
+        /* balancing knows nothing of the geometric constraints: a balanced shape that
+         * breaks them is not kept */
+        tg_constraint_residuals kr;
+        double tol = opt->constrain.tolerance > 0 ? opt->constrain.tolerance : TG_TOL_CONSTRAINT;
+        if ((st = tg_constraint_residuals_of(&br.shape, br.shape.nodes, &cs_used, &kr, err))) {
+            tg_balance_result_free(&br);
+            if (have_sr) tg_simplify_result_free(&sr);
+            goto done;
+        }
+        if (kr.worst > tol) {
+            snprintf(r->balance_skipped, sizeof r->balance_skipped,
+                     "the balanced shape broke the geometric constraints (worst residual %.3g "
+                     "of the diagonal, tolerance %.3g; it would have raised the smallest "
+                     "cable tension from %.3g %% to %.3g %%)",
+                     kr.worst, tol, 100 * br.ratio_before, 100 * br.ratio_after);
+            say(&c, "balance", "not kept: %s", r->balance_skipped);
+            tg_balance_result_free(&br);
         }
     }
     if (opt->balance && !r->balance_skipped[0]) {

@@ -115,7 +115,8 @@ typedef struct tg_design_result {
     double constrain_distance;     /* the minimal strut distance enforced (model units), 0 none */
     /* balancing (when asked) */
     int balanced;
-    char balance_skipped[256]; /* why balancing was skipped (no tension stress to start from) */
+    char balance_skipped[320]; /* why balancing was skipped or not kept (no tension stress to
+                                  start from; the balanced shape broke the constraints) */
     double ratio_before, ratio_after, balance_Delta;
     /* simplification */
     int cables_final;

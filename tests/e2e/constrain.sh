@@ -115,3 +115,11 @@ if jq -e '.meta.constrain.after.zone_members == 0 and .meta.constrain.before.zon
         (.meta.design.parameters.forbidden_mesh | endswith("box.off"))' "$W/dz.json" >/dev/null
 then pass "design: zone emptied, its file recorded"
 else fail "design: zone emptied, its file recorded" "$(jq -c '.meta.constrain.after, .meta.design.parameters' "$W/dz.json")"; fi
+# balancing does not know the constraints: a balanced shape that breaks them is not kept
+# shellcheck disable=SC2086
+check "design with constraints and --balance" 0 "$TG" design examples/hypercube.off -o "$W/db.json" $P --balance
+expect_in "says the balanced shape was not kept" "$W/out" "broke the geometric constraints"
+# shellcheck disable=SC2086
+check "the faces are still planar" 0 "$TG" constrain "$W/db.json" -o "$W/db2.json" $P -q --json
+if jq -e '.rounds == 0' "$W/out" >/dev/null; then pass "planarity kept over --balance"
+else fail "planarity kept over --balance" "$(head -c 200 "$W/out")"; fi
