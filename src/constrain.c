@@ -22,6 +22,8 @@ const char *tg_constrain_reason_name(tg_constrain_reason r)
         return "max_rounds";
     case TG_CONSTRAIN_FORMFIND_FAILED:
         return "formfind_failed";
+    case TG_CONSTRAIN_STALLED:
+        return "stalled";
     }
     return "?";
 }
@@ -416,7 +418,7 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
     memset(out, 0, sizeof *out);
     double t0 = tg_now();
     double tol = opt->tolerance > 0 ? opt->tolerance : TG_TOL_CONSTRAINT;
-    int max_rounds = opt->max_rounds > 0 ? opt->max_rounds : 10;
+    int max_rounds = opt->max_rounds > 0 ? opt->max_rounds : TG_CONSTRAIN_ROUNDS;
     int max_it = opt->max_projection_iterations > 0 ? opt->max_projection_iterations : 2000;
     if (!(opt->tolerance >= 0) || !isfinite(opt->tolerance) || opt->max_rounds < 0 ||
         opt->max_projection_iterations < 0)
@@ -471,6 +473,8 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
     if (rigid && satisfied(&out->before, tol)) {
         out->reason = TG_CONSTRAIN_DONE;
     } else {
+        double best_after = INFINITY;
+        int best_round = 0;
         for (int round = 1; round <= max_rounds; round++) {
             if (opt->interrupt && *opt->interrupt) {
                 st = tg_error_set(err, TG_ERR_INTERRUPTED, "constrain: interrupted");
@@ -511,6 +515,14 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
             have_stable = 1;
             if ((st = residuals(&cx, p, &r))) goto out;
             report(opt, round, "formfind", r.worst, 1, ff.iterations);
+            /* stalled: the rounds no longer close the gap form-finding reopens */
+            if (r.worst < best_after * (1 - TG_CONSTRAIN_PROGRESS)) {
+                best_after = r.worst;
+                best_round = round;
+            } else if (round - best_round >= TG_CONSTRAIN_STALL_ROUNDS) {
+                out->reason = TG_CONSTRAIN_STALLED;
+                break;
+            }
         }
     }
     if ((st = tg_structure_copy(&out->shape, s, err))) goto out;
@@ -600,7 +612,8 @@ char *tg_constrain_meta_json(const tg_constrain_result *r, const tg_constraint_s
     cJSON_AddBoolToObject(j, "forbidden_zone", c->forbidden != NULL);
     cJSON_AddBoolToObject(j, "shape_reference", c->shape_ref != NULL);
     cJSON_AddNumberToObject(j, "tolerance", o->tolerance > 0 ? o->tolerance : TG_TOL_CONSTRAINT);
-    cJSON_AddNumberToObject(j, "max_rounds", o->max_rounds > 0 ? o->max_rounds : 10);
+    cJSON_AddNumberToObject(j, "max_rounds",
+                            o->max_rounds > 0 ? o->max_rounds : TG_CONSTRAIN_ROUNDS);
     cJSON_AddNumberToObject(j, "seed", (double)o->seed);
     cJSON_AddBoolToObject(j, "satisfied", r->satisfied);
     cJSON_AddBoolToObject(j, "stable", r->stable);

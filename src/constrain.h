@@ -45,6 +45,16 @@
 #include "mesh.h"
 #include "structure.h"
 
+/* Default rounds. The paper needed fewer than 5; here a form-found 56-seed arch (478
+ * cables) with struts pushed from 5e-5 to 0.015 of the diagonal apart took 24 (each round's
+ * form-finding gives back part of the gap: 0.0116, 0.0093 at round 5, 0.0050 at 10, 0.0024
+ * at 20), the shipped examples 1 to 10. */
+#define TG_CONSTRAIN_ROUNDS 40
+/* Stop early when the worst residual after form-finding has not fallen by this fraction
+ * in this many rounds (constraints that contradict stability: every face of the hypercube
+ * in the mesh's shape, the mesh itself being unstable). */
+#define TG_CONSTRAIN_PROGRESS 0.01
+#define TG_CONSTRAIN_STALL_ROUNDS 5
 /* Sample points per inside piece of a member (forbidden zone). */
 #define TG_CONSTRAIN_SAMPLES 15
 
@@ -72,7 +82,7 @@ typedef struct tg_constrain_progress {
 
 typedef struct tg_constrain_options {
     double tolerance;              /* residual allowed, fraction of l_0; 0 = TG_TOL_CONSTRAINT */
-    int max_rounds;                /* 0 = 10 */
+    int max_rounds;                /* 0 = TG_CONSTRAIN_ROUNDS */
     int max_projection_iterations; /* 0 = 2000 */
     tg_formfind_options formfind;  /* the form-finding steps; its seed is replaced by seed */
     uint64_t seed;
@@ -93,9 +103,10 @@ typedef struct tg_constraint_residuals {
 } tg_constraint_residuals;
 
 typedef enum tg_constrain_reason {
-    TG_CONSTRAIN_DONE,           /* satisfied and stable */
-    TG_CONSTRAIN_MAX_ROUNDS,     /* rounds exhausted */
-    TG_CONSTRAIN_FORMFIND_FAILED /* form-finding found no stable shape within its tolerance */
+    TG_CONSTRAIN_DONE,            /* satisfied and stable */
+    TG_CONSTRAIN_MAX_ROUNDS,      /* rounds exhausted */
+    TG_CONSTRAIN_FORMFIND_FAILED, /* form-finding found no stable shape within its tolerance */
+    TG_CONSTRAIN_STALLED /* TG_CONSTRAIN_STALL_ROUNDS rounds without TG_CONSTRAIN_PROGRESS */
 } tg_constrain_reason;
 
 const char *tg_constrain_reason_name(tg_constrain_reason r);

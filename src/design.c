@@ -686,7 +686,8 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
                             o->constrain.tolerance > 0 ? o->constrain.tolerance
                                                        : TG_TOL_CONSTRAINT);
     cJSON_AddNumberToObject(p, "constrain_max_rounds",
-                            o->constrain.max_rounds > 0 ? o->constrain.max_rounds : 10);
+                            o->constrain.max_rounds > 0 ? o->constrain.max_rounds
+                                                        : TG_CONSTRAIN_ROUNDS);
     cJSON_AddNumberToObject(p, "seed", (double)o->seed);
     cJSON_AddBoolToObject(m, "stable", r->stable);
     if (r->failed_stage) {

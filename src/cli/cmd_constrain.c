@@ -24,7 +24,7 @@ void cmd_constrain_usage(void)
          "member inside the closed mesh --forbidden.\n"
          "Rounds of constraint projection (local-global) and form-finding (Sec. 5.3) alternate\n"
          "until the projected shape is first-order rigid and every residual is at most T times\n"
-         "the bounding-box diagonal (default 1e-4), at most --max-rounds (default 10).\n"
+         "the bounding-box diagonal (default 1e-4), at most --max-rounds (default 40).\n"
          "--ff-tolerance and --step are form-finding's --tolerance and --step.\n"
          "Exit 0 written; 1 not achieved (the residuals are printed; nothing is written unless\n"
          "--keep-failed, which writes the last stable shape with meta.constrain.satisfied\n"
@@ -203,6 +203,10 @@ int cmd_constrain(int argc, char **argv)
                r.satisfied ? "constraints met" : "constraints not met",
                r.stable ? "first-order rigid" : "not rigid", r.rounds, r.projection_iterations,
                r.formfind_iterations, r.seconds);
+        if (!ok && r.reason == TG_CONSTRAIN_STALLED)
+            printf("  stalled: %d rounds without progress (form-finding gives back what the "
+                   "projection gains: the constraints may contradict stability)\n",
+                   TG_CONSTRAIN_STALL_ROUNDS);
         if (!ok && r.reason == TG_CONSTRAIN_FORMFIND_FAILED)
             printf("  form-finding found no stable shape near the projected one (raise "
                    "--ff-tolerance, or loosen the constraints)\n");

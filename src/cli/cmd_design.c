@@ -29,7 +29,7 @@ void cmd_design_usage(void)
          "  form-finding, before simplification): --keep-strut-distance (enforce connect's\n"
          "  minimal strut distance again on the form-found shape), --planar I,J,K,L...,\n"
          "  --keep-shape I,J,... (the input's shape of those vertices), --forbidden MESH,\n"
-         "  --constrain-tolerance T (1e-4), --constrain-max-rounds N (10). Node indices are\n"
+         "  --constrain-tolerance T (1e-4), --constrain-max-rounds N (40). Node indices are\n"
          "  the input's vertex indices (after the odd-count repair, which is reported).\n"
          "Balancing (after simplification): --balance moves the nodes a little so that the\n"
          "  smallest cable tension rises (see `tensegrity help balance`), --balance-budget B\n"

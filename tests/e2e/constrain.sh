@@ -123,3 +123,9 @@ expect_in "says the balanced shape was not kept" "$W/out" "broke the geometric c
 check "the faces are still planar" 0 "$TG" constrain "$W/db.json" -o "$W/db2.json" $P -q --json
 if jq -e '.rounds == 0' "$W/out" >/dev/null; then pass "planarity kept over --balance"
 else fail "planarity kept over --balance" "$(head -c 200 "$W/out")"; fi
+# constraints that contradict stability (every face in the unstable mesh's shape) stall
+KS2=$(echo "$P" | sed 's/--planar/--keep-shape/g')
+# shellcheck disable=SC2086
+check "contradicting constraints stall" 1 "$TG" constrain "$W/h.json" -o "$W/st.json" $KS2 --reference examples/hypercube.off -q --json
+if jq -e '.reason == "stalled" and .rounds < 40 and .satisfied == false' "$W/out" >/dev/null
+then pass "stalled before the round limit"; else fail "stalled before the round limit" "$(jq -c '[.reason, .rounds]' "$W/out")"; fi
