@@ -159,24 +159,6 @@ done:
     return st;
 }
 
-static tg_status rigid_at(const tg_structure *s, const double *p, const tg_balance_options *o,
-                          int *rigid, tg_error *err)
-{
-    tg_structure q = *s;
-    q.nodes = (double *)p; /* read only */
-    tg_stability_options so = {0};
-    so.seed = o->seed;
-    so.first_order_only = 1;
-    so.lp_time_limit = o->lp_time_limit;
-    so.interrupt = o->interrupt;
-    tg_stability r;
-    tg_status st = tg_stability_check(&q, &so, &r, err);
-    if (st) return st;
-    *rigid = r.rigid;
-    tg_stability_free(&r);
-    return TG_OK;
-}
-
 tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_balance_result *out,
                      tg_error *err)
 {
@@ -242,7 +224,9 @@ tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_ba
     out->ratio_before = t;
     {
         int rigid = 0;
-        if ((st = rigid_at(s, s->nodes, opt, &rigid, err))) goto done;
+        if ((st = tg_first_order_rigid_at(s, s->nodes, opt->seed, opt->lp_time_limit,
+                                          opt->interrupt, &rigid, err)))
+            goto done;
         if (!rigid) {
             st = tg_error_set(err, TG_ERR_INVALID,
                               "balance: the input is not first-order rigid (check it; balance "
@@ -323,7 +307,9 @@ tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_ba
     int good = -1, k = out->accepted - 1;
     if (k >= 0) {
         int rigid = 0;
-        if ((st = rigid_at(s, hist + (size_t)k * n3, opt, &rigid, err))) goto done;
+        if ((st = tg_first_order_rigid_at(s, hist + (size_t)k * n3, opt->seed, opt->lp_time_limit,
+                                          opt->interrupt, &rigid, err)))
+            goto done;
         if (rigid) {
             good = k;
         } else {
@@ -331,7 +317,9 @@ tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_ba
             int a = -1, b = k; /* a rigid (-1: the input), b not */
             while (b - a > 1) {
                 int mid = (a + b) / 2;
-                if ((st = rigid_at(s, hist + (size_t)mid * n3, opt, &rigid, err))) goto done;
+                if ((st = tg_first_order_rigid_at(s, hist + (size_t)mid * n3, opt->seed,
+                                                  opt->lp_time_limit, opt->interrupt, &rigid, err)))
+                    goto done;
                 if (rigid)
                     a = mid;
                 else
@@ -349,7 +337,9 @@ tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_ba
     } else {
         out->ratio_after = out->ratio_before;
     }
-    if ((st = rigid_at(s, out->shape.nodes, opt, &out->rigid, err))) goto done;
+    if ((st = tg_first_order_rigid_at(s, out->shape.nodes, opt->seed, opt->lp_time_limit,
+                                      opt->interrupt, &out->rigid, err)))
+        goto done;
     {
         double sum = 0, mx = 0;
         for (int i = 0; i < c.n; i++) {

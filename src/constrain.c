@@ -360,23 +360,6 @@ static tg_status project(ctx *cx, double *p, double tol, int max_it, int *iterat
     return st;
 }
 
-static tg_status rigid_test(const tg_structure *s, const double *p, uint64_t seed,
-                            tg_interrupt_flag *intr, int *rigid, tg_error *err)
-{
-    tg_structure q = *s;
-    q.nodes = (double *)p; /* read only: tg_stability_check does not modify its input */
-    tg_stability_options so = {0};
-    so.seed = seed;
-    so.first_order_only = 1;
-    so.interrupt = intr;
-    tg_stability r;
-    tg_status st = tg_stability_check(&q, &so, &r, err);
-    if (st) return st;
-    *rigid = r.rigid;
-    tg_stability_free(&r);
-    return TG_OK;
-}
-
 static tg_status check_groups(const tg_node_groups *g, int n, int min_size, const char *what,
                               tg_error *err)
 {
@@ -464,7 +447,7 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
     }
     if ((st = residuals(&cx, p, &out->before))) goto out;
     int rigid = 0, have_stable = 0;
-    if ((st = rigid_test(s, p, opt->seed, opt->interrupt, &rigid, err))) goto out;
+    if ((st = tg_first_order_rigid_at(s, p, opt->seed, 0, opt->interrupt, &rigid, err))) goto out;
     if (rigid) {
         memcpy(stable_p, p, sizeof(double) * (size_t)n3);
         have_stable = 1;
@@ -486,7 +469,7 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
             out->projection_iterations += its;
             tg_constraint_residuals r;
             if ((st = residuals(&cx, p, &r)) ||
-                (st = rigid_test(s, p, opt->seed, opt->interrupt, &rigid, err)))
+                (st = tg_first_order_rigid_at(s, p, opt->seed, 0, opt->interrupt, &rigid, err)))
                 goto out;
             report(opt, round, "projection", r.worst, rigid, its);
             if (rigid && satisfied(&r, tol)) {

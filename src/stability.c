@@ -915,6 +915,25 @@ done:
     return st;
 }
 
+tg_status tg_first_order_rigid_at(const tg_structure *s, const double *pos, uint64_t seed,
+                                  double lp_time_limit, tg_interrupt_flag *interrupt, int *rigid,
+                                  tg_error *err)
+{
+    tg_structure q = *s;
+    if (pos) q.nodes = (double *)pos; /* read only */
+    tg_stability_options so = {0};
+    so.seed = seed;
+    so.first_order_only = 1;
+    so.lp_time_limit = lp_time_limit;
+    so.interrupt = interrupt;
+    tg_stability r;
+    tg_status st = tg_stability_check(&q, &so, &r, err);
+    if (st) return st;
+    *rigid = r.rigid;
+    tg_stability_free(&r);
+    return TG_OK;
+}
+
 tg_status tg_tension_lp(const tg_structure *s, const double *pos, double time_limit,
                         tg_interrupt_flag *interrupt, double *t, double *w, int *feasible,
                         tg_error *err)

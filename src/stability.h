@@ -95,6 +95,13 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
                              tg_stability *out, tg_error *err);
 void tg_stability_free(tg_stability *r);
 
+/* Item 1 alone at positions pos (3n; NULL = s->nodes), objective seed `seed`: *rigid as
+ * tg_stability_check's `rigid` with first_order_only. For stages that move nodes and must
+ * keep the structure rigid (constrain.h, balance.h). */
+tg_status tg_first_order_rigid_at(const tg_structure *s, const double *pos, uint64_t seed,
+                                  double lp_time_limit, tg_interrupt_flag *interrupt, int *rigid,
+                                  tg_error *err);
+
 /* Item 4 alone, at positions pos (3n; NULL = s->nodes): the largest t such that a
  * self-stress has every cable force in [t, 1] and every strut force <= 0 (forces on the
  * unit directions; the ratio check reports as tension_ratio). w (m entries, may be NULL)

@@ -16,4 +16,12 @@ expect_in() {
         echo "FAIL $1: '$3' not in $2"; head -5 "$2"; fi
 }
 pass() { echo "PASS $1"; }
+# box_off FILE X0 X1 Y0 Y1 Z0 Z1: a closed, outward-oriented box as an OFF mesh
+box_off() {
+    f=$1; shift
+    printf 'OFF\n8 12 0\n%s %s %s\n%s %s %s\n%s %s %s\n%s %s %s\n%s %s %s\n%s %s %s\n%s %s %s\n%s %s %s\n' \
+        "$1" "$3" "$5" "$2" "$3" "$5" "$2" "$4" "$5" "$1" "$4" "$5" \
+        "$1" "$3" "$6" "$2" "$3" "$6" "$2" "$4" "$6" "$1" "$4" "$6" > "$f"
+    printf '3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n' >> "$f"
+}
 fail() { echo "FAIL $1: $2"; }

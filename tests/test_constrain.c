@@ -187,13 +187,9 @@ static void test_forbidden_zone(void **state)
     tg_structure_centroid(&s, b);
     double h = 0.06 * tg_structure_diagonal(&s);
     double v[24];
-    for (int i = 0; i < 8; i++) {
-        v[3 * i] = b[0] + ((i == 1 || i == 2 || i == 5 || i == 6) ? h : -h);
-        v[3 * i + 1] = b[1] + ((i == 2 || i == 3 || i == 6 || i == 7) ? h : -h);
-        v[3 * i + 2] = b[2] + (i >= 4 ? h : -h);
-    }
-    const int tri[36] = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
-                         1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
+    const double lo[3] = {b[0] - h, b[1] - h, b[2] - h}, hi[3] = {b[0] + h, b[1] + h, b[2] + h};
+    tu_box(v, lo, hi);
+    const int *tri = tu_box_tri;
     tg_mesh box = {8, v, 12, (int *)tri};
     tg_constraint_set c = {0};
     c.forbidden = &box;

@@ -217,10 +217,10 @@ static void test_collision(void **state)
     (void)state;
     tg_structure s = {0};
     bridge(&s, 6);
-    const double v[24] = {2.7, 0.4, 0.4, 3.3, 0.4, 0.4, 3.3, 0.6, 0.4, 2.7, 0.6, 0.4,
-                          2.7, 0.4, 0.6, 3.3, 0.4, 0.6, 3.3, 0.6, 0.6, 2.7, 0.6, 0.6};
-    const int tri[36] = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
-                         1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
+    double v[24];
+    const double lo[3] = {2.7, 0.4, 0.4}, hi[3] = {3.3, 0.6, 0.6};
+    tu_box(v, lo, hi);
+    const int *tri = tu_box_tri;
     tg_mesh box = {8, (double *)v, 12, (int *)tri};
     tg_truss_options o;
     tg_truss_options_default(&o);

@@ -234,3 +234,40 @@ void cli_print_meta_json(const char *meta, const char *in, const char *out, doub
     free(t);
     cJSON_Delete(j);
 }
+
+/* Measured times differ from run to run; a design file keeps everything else, so that
+ * the same input and seed give the same bytes (times go to --json and the summary). */
+static void strip_timings(cJSON *o)
+{
+    if (!cJSON_IsObject(o) && !cJSON_IsArray(o)) return;
+    cJSON *c = o->child;
+    while (c) {
+        cJSON *next = c->next;
+        size_t n = c->string ? strlen(c->string) : 0;
+        if (c->string &&
+            (!strcmp(c->string, "seconds") || (n > 8 && !strcmp(c->string + n - 8, "_seconds"))))
+            cJSON_Delete(cJSON_DetachItemViaPointer(o, c));
+        else
+            strip_timings(c);
+        c = next;
+    }
+}
+
+static int strip_meta_timings(tg_structure *s, tg_error *err)
+{
+    if (!s->meta) return 0;
+    cJSON *m = cJSON_Parse(s->meta);
+    if (!m) return tg_error_set(err, TG_ERR_INTERNAL, "meta is not JSON");
+    strip_timings(m);
+    char *t = tg_json_print(m);
+    cJSON_Delete(m);
+    if (!t) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    free(s->meta);
+    s->meta = t;
+    return 0;
+}
+
+int cli_write_design(tg_structure *s, const char *path, tg_error *err)
+{
+    return strip_meta_timings(s, err) || tg_structure_write(s, path, err);
+}

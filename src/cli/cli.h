@@ -6,6 +6,7 @@
 #define TG_CLI_H
 
 #include <stdint.h>
+#include "../structure.h"
 #include "../tg_status.h"
 
 enum { EXIT_NO = 1, EXIT_BAD = 2, EXIT_INTERRUPTED = 130 };
@@ -51,6 +52,10 @@ int cli_need_in_out(const char *cmd, const char *in, const char *out);
  * with "input", "output" (null when nothing was written) and, when seconds >= 0,
  * "seconds", printed on stdout. */
 void cli_print_meta_json(const char *meta, const char *in, const char *out, double seconds);
+
+/* Write a design file without the measured times in its meta (keys "seconds" and
+ * "*_seconds", at any depth): same input and seed, same bytes. Nonzero on failure (err). */
+int cli_write_design(tg_structure *s, const char *path, tg_error *err);
 
 /* Node groups given as repeated options "I,J,K,..." (--planar, --keep-shape): group k is
  * nodes[start[k] .. start[k+1]-1]. Zero-initialise; cli_groups_free releases it. */

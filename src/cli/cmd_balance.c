@@ -5,7 +5,6 @@
 #include <string.h>
 
 #include "../balance.h"
-#include "../tg_json.h"
 #include "cli.h"
 
 void cmd_balance_usage(void)
@@ -74,15 +73,9 @@ int cmd_balance(int argc, char **argv)
         cli_error("balance: out of memory");
         rc = EXIT_BAD;
     } else {
-        /* the measured time stays out of the file: same input and seed, same bytes */
-        cJSON *j = cJSON_Parse(meta);
-        if (j) cJSON_DeleteItemFromObject(j, "seconds");
-        char *fm = j ? cJSON_PrintUnformatted(j) : NULL;
-        cJSON_Delete(j);
-        if (!fm || tg_structure_meta_set(&r.shape, "balance", fm, &err) ||
-            tg_structure_write(&r.shape, out, &err))
-            rc = fm ? cli_fail(&err) : EXIT_BAD;
-        free(fm);
+        if (tg_structure_meta_set(&r.shape, "balance", meta, &err) ||
+            cli_write_design(&r.shape, out, &err))
+            rc = cli_fail(&err);
     }
     if (json && meta) {
         cli_print_meta_json(meta, in, rc == 0 ? out : NULL, -1);

@@ -105,7 +105,7 @@ int cmd_connect(int argc, char **argv)
     char *mt = tg_json_print(mc);
     int rc = 0;
     if (!mt || tg_structure_meta_set(&r.structure, "connect", mt, &err) ||
-        tg_structure_write(&r.structure, out, &err)) {
+        cli_write_design(&r.structure, out, &err)) {
         if (!mt) tg_error_set(&err, TG_ERR_NOMEM, "connect: out of memory");
         rc = cli_fail(&err);
     }

@@ -186,7 +186,7 @@ int cmd_constrain(int argc, char **argv)
         rc = EXIT_BAD;
     } else if (ok || keep_failed) {
         if (tg_structure_meta_set(&r.shape, "constrain", meta, &err) ||
-            tg_structure_write(&r.shape, out, &err))
+            cli_write_design(&r.shape, out, &err))
             rc = cli_fail(&err);
         else
             written = 1;

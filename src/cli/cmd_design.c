@@ -43,38 +43,6 @@ void cmd_design_usage(void)
          "printed), 2 invalid input, 130 interrupted.");
 }
 
-/* Measured times differ from run to run; the design file keeps everything else, so that
- * the same input and seed give the same bytes (times go to --json and the summary). */
-static void strip_timings(cJSON *o)
-{
-    if (!cJSON_IsObject(o) && !cJSON_IsArray(o)) return;
-    cJSON *c = o->child;
-    while (c) {
-        cJSON *next = c->next;
-        size_t n = c->string ? strlen(c->string) : 0;
-        if (c->string &&
-            (!strcmp(c->string, "seconds") || (n > 8 && !strcmp(c->string + n - 8, "_seconds"))))
-            cJSON_Delete(cJSON_DetachItemViaPointer(o, c));
-        else
-            strip_timings(c);
-        c = next;
-    }
-}
-
-static int strip_meta_timings(tg_structure *s, tg_error *err)
-{
-    if (!s->meta) return 0;
-    cJSON *m = cJSON_Parse(s->meta);
-    if (!m) return tg_error_set(err, TG_ERR_INTERNAL, "design: meta is not JSON");
-    strip_timings(m);
-    char *t = tg_json_print(m);
-    cJSON_Delete(m);
-    if (!t) return tg_error_set(err, TG_ERR_NOMEM, "design: out of memory");
-    free(s->meta);
-    s->meta = t;
-    return 0;
-}
-
 typedef struct pctx {
     int quiet;
 } pctx;
@@ -261,7 +229,7 @@ int cmd_design(int argc, char **argv)
     if (r.structure.nodes && (r.stable || keep_failed)) {
         if (!dm || (cmt && tg_structure_meta_set(&r.structure, "connect", cmt, &err)) ||
             tg_structure_meta_set(&r.structure, "design", dm, &err) ||
-            strip_meta_timings(&r.structure, &err) || tg_structure_write(&r.structure, out, &err)) {
+            cli_write_design(&r.structure, out, &err)) {
             if (!dm) tg_error_set(&err, TG_ERR_NOMEM, "design: out of memory");
             rc = cli_fail(&err);
         } else {

@@ -104,7 +104,7 @@ int cmd_formfind(int argc, char **argv)
         rc = EXIT_BAD;
     } else if (r.stable || keep_failed) {
         if (tg_structure_meta_set(&r.shape, "formfind", meta, &err) ||
-            tg_structure_write(&r.shape, out, &err)) {
+            cli_write_design(&r.shape, out, &err)) {
             rc = cli_fail(&err);
         } else {
             wrote = 1;

@@ -110,7 +110,7 @@ int cmd_simplify(int argc, char **argv)
         cli_error("simplify: out of memory");
         rc = EXIT_BAD;
     } else if (tg_structure_meta_set(&r.shape, "simplify", meta, &err) ||
-               tg_structure_write(&r.shape, out, &err)) {
+               cli_write_design(&r.shape, out, &err)) {
         rc = cli_fail(&err);
     }
     if (json && meta) {

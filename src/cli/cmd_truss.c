@@ -130,7 +130,7 @@ int cmd_truss(int argc, char **argv)
         rc = EXIT_NO;
     } else if (tg_structure_meta_set(&r.simplify.shape, "truss", tmeta, &err) ||
                tg_structure_meta_set(&r.simplify.shape, "simplify", smeta, &err) ||
-               tg_structure_write(&r.simplify.shape, out, &err)) {
+               cli_write_design(&r.simplify.shape, out, &err)) {
         rc = cli_fail(&err);
     }
     if (json && tmeta) {

@@ -38,30 +38,7 @@ if jq -e '.meta.constrain.before.shape > 1e-3 and .meta.constrain.after.shape <=
 then pass "face shape restored"; else fail "face shape restored" "$(jq -c .meta.constrain "$W/k.json")"; fi
 
 # a forbidden box in the middle: every strut crosses it before, none after
-cat > "$W/box.off" <<'EOT'
-OFF
-8 12 0
--0.15 -0.15 -0.15
-0.15 -0.15 -0.15
-0.15 0.15 -0.15
--0.15 0.15 -0.15
--0.15 -0.15 0.15
-0.15 -0.15 0.15
-0.15 0.15 0.15
--0.15 0.15 0.15
-3 0 2 1
-3 0 3 2
-3 4 5 6
-3 4 6 7
-3 0 1 5
-3 0 5 4
-3 1 2 6
-3 1 6 5
-3 2 3 7
-3 2 7 6
-3 3 0 4
-3 3 4 7
-EOT
+box_off "$W/box.off" -0.15 0.15 -0.15 0.15 -0.15 0.15
 check "forbidden zone" 0 "$TG" constrain "$W/h.json" -o "$W/z.json" --forbidden "$W/box.off" -q
 if jq -e '.meta.constrain.before.zone_members > 0 and .meta.constrain.after.zone_members == 0 and
         .meta.constrain.after.zone_nodes == 0' "$W/z.json" >/dev/null

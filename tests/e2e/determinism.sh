@@ -38,3 +38,21 @@ for run in "torus.off --seed 5 --likelihood random" "sphere.off --cloud --seed 3
     fi
     rm -f "$W/design1.json" "$W/design2.json"
 done
+# every command that writes a design file leaves the measured times out of it
+"$TG" gen bridge --panels 4 -o "$W/br.json"
+"$TG" gen random --nodes 24 --knn 8 --seed 2 -o "$W/r24.json"
+"$TG" formfind "$W/r24.json" -o "$W/f1.json" -q > /dev/null 2>&1
+"$TG" formfind "$W/r24.json" -o "$W/f2.json" -q > /dev/null 2>&1
+for run in "truss $W/br.json" "simplify $W/f1.json"; do
+    set -- $run
+    "$TG" "$@" -o "$W/o1.json" -q > /dev/null 2>&1
+    "$TG" "$@" -o "$W/o2.json" -q > /dev/null 2>&1
+    if [ -s "$W/o1.json" ] && cmp -s "$W/o1.json" "$W/o2.json" && ! grep -q '"seconds"' "$W/o1.json"; then
+        pass "$1 twice: identical files, no timings"
+    else
+        fail "$1 twice: identical files, no timings" "$(cmp "$W/o1.json" "$W/o2.json" 2>&1 | head -1)"
+    fi
+done
+if cmp -s "$W/f1.json" "$W/f2.json" && ! grep -q 'seconds"' "$W/f1.json"; then
+    pass "formfind twice: identical files, no timings"
+else fail "formfind twice: identical files, no timings" "they differ or keep timings"; fi

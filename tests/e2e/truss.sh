@@ -38,30 +38,7 @@ then pass "--json report"; else fail "--json report" "$(head -c 300 "$W/out")"; 
 check "--hops result stable" 0 "$TG" check "$W/h.json" --allow-impure -q
 
 # a box in the middle of the bridge: cables through it are pruned, the rest still hold it
-cat > "$W/box.off" <<'EOT'
-OFF
-8 12 0
-2.7 0.4 0.4
-3.3 0.4 0.4
-3.3 0.6 0.4
-2.7 0.6 0.4
-2.7 0.4 0.6
-3.3 0.4 0.6
-3.3 0.6 0.6
-2.7 0.6 0.6
-3 0 2 1
-3 0 3 2
-3 4 5 6
-3 4 6 7
-3 0 1 5
-3 0 5 4
-3 1 2 6
-3 1 6 5
-3 2 3 7
-3 2 7 6
-3 3 0 4
-3 3 4 7
-EOT
+box_off "$W/box.off" 2.7 3.3 0.4 0.6 0.4 0.6
 check "truss --collision" 0 "$TG" truss "$W/b.json" -o "$W/c.json" --knn 24 --collision "$W/box.off" -q
 if jq -e '.meta.truss.pruned_collision > 0 and .meta.truss.collision' "$W/c.json" >/dev/null
 then pass "collision pruning recorded"; else fail "collision pruning recorded" "$(jq -c .meta.truss "$W/c.json")"; fi
