@@ -128,22 +128,34 @@ static tg_status local_planar(ctx *cx, const double *p, targets *t, double *wors
     return TG_OK;
 }
 
-/* Rotation R (row-major) minimising sum |R a_i - b_i|^2 over centred point sets (Horn 1987:
- * the unit quaternion is the eigenvector of the largest eigenvalue of a 4x4 matrix). */
-static tg_status best_rotation(ctx *cx, const double *a, const double *b, int m, double R[9])
+/* Horn 1987: the rotation minimising sum |R a_i - b_i|^2 over the centred point sets is
+ * given by the unit quaternion that is the eigenvector of the largest eigenvalue of a 4x4
+ * matrix built from their cross-covariance. */
+tg_status tg_rigid_align(const double *ref, const double *cur, int m, const int *idx,
+                         double R[9], double t[3], double *rms, tg_error *err)
 {
-    double S[9] = {0};
-    for (int i = 0; i < m; i++)
+    if (m < 1) return tg_error_set(err, TG_ERR_INVALID, "rigid alignment of an empty group");
+    double ca[3] = {0}, cb[3] = {0}, S[9] = {0};
+    for (int i = 0; i < m; i++) {
+        int v = idx ? idx[i] : i;
+        for (int k = 0; k < 3; k++) {
+            ca[k] += ref[3 * v + k] / m;
+            cb[k] += cur[3 * v + k] / m;
+        }
+    }
+    for (int i = 0; i < m; i++) {
+        int v = idx ? idx[i] : i;
         for (int r = 0; r < 3; r++)
             for (int q = 0; q < 3; q++)
-                S[3 * r + q] += a[3 * i + r] * b[3 * i + q];
+                S[3 * r + q] += (ref[3 * v + r] - ca[r]) * (cur[3 * v + q] - cb[q]);
+    }
     double xx = S[0], xy = S[1], xz = S[2], yx = S[3], yy = S[4], yz = S[5], zx = S[6], zy = S[7],
            zz = S[8];
     double N[16] = {xx + yy + zz, yz - zy, zx - xz, xy - yx,      yz - zy,       xx - yy - zz,
                     xy + yx,      zx + xz, zx - xz, xy + yx,      -xx + yy - zz, yz + zy,
                     xy - yx,      zx + xz, yz + zy, -xx - yy + zz};
     double w[4];
-    tg_status st = tg_la_sym_eig(4, N, 1, w, cx->err);
+    tg_status st = tg_la_sym_eig(4, N, 1, w, err);
     if (st) return st;
     const double *q = N + 12; /* column 3: the largest eigenvalue */
     double q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
@@ -156,45 +168,43 @@ static tg_status best_rotation(ctx *cx, const double *a, const double *b, int m,
     R[6] = 2 * (q1 * q3 - q0 * q2);
     R[7] = 2 * (q2 * q3 + q0 * q1);
     R[8] = q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3;
+    for (int r = 0; r < 3; r++)
+        t[r] = cb[r] - (R[3 * r] * ca[0] + R[3 * r + 1] * ca[1] + R[3 * r + 2] * ca[2]);
+    if (rms) {
+        double e2 = 0;
+        for (int i = 0; i < m; i++) {
+            int v = idx ? idx[i] : i;
+            for (int r = 0; r < 3; r++) {
+                double y = t[r] + R[3 * r] * ref[3 * v] + R[3 * r + 1] * ref[3 * v + 1] +
+                           R[3 * r + 2] * ref[3 * v + 2];
+                e2 += (y - cur[3 * v + r]) * (y - cur[3 * v + r]);
+            }
+        }
+        *rms = sqrt(e2 / m);
+    }
     return TG_OK;
 }
 
 static tg_status local_shape(ctx *cx, const double *p, targets *t, double *worst)
 {
     const tg_node_groups *g = &cx->c->shape;
-    int maxm = 0;
-    for (int q = 0; q < g->n_groups; q++)
-        if (g->start[q + 1] - g->start[q] > maxm) maxm = g->start[q + 1] - g->start[q];
-    double *a = malloc(sizeof(double) * 6 * (size_t)(maxm + 1)), *b = a + 3 * (maxm + 1);
-    if (!a) return tg_error_set(cx->err, TG_ERR_NOMEM, "constrain: out of memory");
     tg_status st = TG_OK;
     for (int q = 0; q < g->n_groups && !st; q++) {
         const int *nodes = g->nodes + g->start[q];
         int m = g->start[q + 1] - g->start[q];
-        double ca[3] = {0}, cb[3] = {0}, R[9];
-        for (int i = 0; i < m; i++)
-            for (int k = 0; k < 3; k++) {
-                ca[k] += cx->ref[3 * nodes[i] + k] / m;
-                cb[k] += p[3 * nodes[i] + k] / m;
-            }
-        for (int i = 0; i < m; i++)
-            for (int k = 0; k < 3; k++) {
-                a[3 * i + k] = cx->ref[3 * nodes[i] + k] - ca[k];
-                b[3 * i + k] = p[3 * nodes[i] + k] - cb[k];
-            }
-        if ((st = best_rotation(cx, a, b, m, R))) break;
+        double R[9], tr[3];
+        if ((st = tg_rigid_align(cx->ref, p, m, nodes, R, tr, NULL, cx->err))) break;
         for (int i = 0; i < m; i++) {
+            const double *a = cx->ref + 3 * nodes[i];
             double y[3], d[3];
             for (int r = 0; r < 3; r++) {
-                y[r] = cb[r] + R[3 * r] * a[3 * i] + R[3 * r + 1] * a[3 * i + 1] +
-                       R[3 * r + 2] * a[3 * i + 2];
+                y[r] = tr[r] + R[3 * r] * a[0] + R[3 * r + 1] * a[1] + R[3 * r + 2] * a[2];
                 d[r] = y[r] - p[3 * nodes[i] + r];
             }
             if (norm3(d) > *worst) *worst = norm3(d);
             add_target(t, nodes[i], y);
         }
     }
-    free(a);
     return st;
 }
 
@@ -222,8 +232,10 @@ static void local_struts(ctx *cx, const double *p, targets *t, double *worst, do
 {
     const tg_structure *s = cx->s;
     double D = cx->c->min_strut_distance;
-    for (int k = 0; k < s->n_struts; k++)
-        for (int l = k + 1; l < s->n_struts; l++) {
+    int ns = cx->c->strut_count > 0 && cx->c->strut_count < s->n_struts ? cx->c->strut_count
+                                                                          : s->n_struts;
+    for (int k = 0; k < ns; k++)
+        for (int l = k + 1; l < ns; l++) {
             tg_pair a = s->struts[k], b = s->struts[l];
             if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
             const double *p0 = p + 3 * a.a, *p1 = p + 3 * a.b, *q0 = p + 3 * b.a, *q1 = p + 3 * b.b;

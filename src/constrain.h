@@ -66,6 +66,7 @@ typedef struct tg_node_groups {
 
 typedef struct tg_constraint_set {
     double min_strut_distance; /* 0 = none */
+    int strut_count;           /* it applies to struts 0..strut_count-1; 0 = to all */
     tg_node_groups planar;
     tg_node_groups shape;
     const double *shape_ref;  /* 3n positions the shape groups keep; NULL = the input's */
@@ -132,6 +133,12 @@ void tg_constrain_result_free(tg_constrain_result *r);
 tg_status tg_constraint_residuals_of(const tg_structure *s, const double *p,
                                      const tg_constraint_set *c, tg_constraint_residuals *out,
                                      tg_error *err);
+
+/* The best rigid motion y = R x + t (R row-major) taking the reference points onto the
+ * current ones (least squares, Horn's quaternion): points idx[0..m-1] of ref and cur (3 per
+ * point; idx NULL = 0..m-1). rms (may be NULL) gets the root-mean-square residual. */
+tg_status tg_rigid_align(const double *ref, const double *cur, int m, const int *idx,
+                         double R[9], double t[3], double *rms, tg_error *err);
 
 /* meta.constrain as JSON text (malloc'd). */
 char *tg_constrain_meta_json(const tg_constrain_result *r, const tg_constraint_set *c,

@@ -515,6 +515,14 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         }
         len[j] = sqrt(d2);
     }
+    int n_fixed = 0;
+    for (int j = 0; o.keep && j < nc; j++)
+        if (o.keep[j]) {
+            state[j] = INDISPENSABLE;
+            ptested[j] = 1; /* nor tried by the prestress pass */
+            n_fixed++;
+        }
+    r->fixed_kept = n_fixed;
     /* Is the input stable by the criterion? */
     tg_stability_options so = {0};
     so.interrupt = o.interrupt;
@@ -550,7 +558,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         tg_flex_lp_set_exact_fallback(c.f, 0);
         tg_flex_lp_set_certify(c.f, threshold(&c));
         tg_flex_lp_set_short_chain(c.f, 1);
-        int k = 1, untested = nc, in_lp = nc, freed = 0;
+        int k = 1, untested = nc - n_fixed, in_lp = nc, freed = 0;
         c.row = malloc(sizeof(int) * ((size_t)nc + 1));
         if (!c.row) {
             st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
@@ -865,6 +873,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "time_limit", o ? o->time_limit : 0);
     cJSON_AddStringToObject(j, "stopped", tg_simplify_stop_name(r->stopped));
     cJSON_AddNumberToObject(j, "untested_kept", r->untested_kept);
+    if (r->fixed_kept) cJSON_AddNumberToObject(j, "fixed_kept", r->fixed_kept);
     cJSON_AddNumberToObject(j, "seconds", r->seconds);
     cJSON_AddNumberToObject(j, "lp_seconds", r->lp_seconds);
     char *t = tg_json_print(j);

@@ -113,6 +113,9 @@ typedef struct tg_simplify_options {
      * does not. stopped says whether either fired. */
     int max_tests;
     double time_limit;
+    /* keep: NULL, or one flag per input cable; a flagged cable is never tested nor removed
+     * (the virtual cables that make an object rigid, support.h). Counted in fixed_kept. */
+    const unsigned char *keep;
     tg_interrupt_flag *interrupt;
     void (*progress)(void *ctx, const tg_simplify_progress *p); /* may be NULL */
     void *progress_ctx;
@@ -153,6 +156,7 @@ typedef struct tg_simplify_result {
                                  near-flex (TG_TOL_NEAR_FLEX_SLACK) chose the cable to put back */
     tg_simplify_stop stopped; /* the budget of tg_simplify_options fired */
     int untested_kept;        /* cables kept untested because it did */
+    int fixed_kept;           /* cables options.keep flagged (never tested) */
     double lp_seconds, seconds;
 } tg_simplify_result;
 

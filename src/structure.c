@@ -199,6 +199,8 @@ tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options
             if (kp[k].lo == kp[k - 1].lo && kp[k].hi == kp[k - 1].hi) {
                 int a = kp[k - 1].member, b = kp[k].member;
                 tg_status st;
+                if ((a < s->n_struts) != (b < s->n_struts) && allow_impure)
+                    continue; /* a bar: strut and cable on one pair carry either sign */
                 if ((a < s->n_struts) != (b < s->n_struts))
                     st = tg_error_set(err, TG_ERR_INVALID,
                                       "nodes [%d, %d] are both strut %d and cable %d", kp[k].lo,

@@ -7,7 +7,9 @@
  *      a tg_structure before first use ({0}). Functions that fill one free what it held.
  * Paper Sec. 4.1: a pure tensegrity has every node in exactly one strut and at most one
  * member per node pair; tg_structure_validate checks this unless allow_impure is set
- * (the truss variant of Sec. 6.2 needs nodes shared by struts).
+ * (the variants of Sec. 6.2 need nodes shared by struts, nodes in no strut and "bars": a
+ * strut and a cable on the same pair, which together carry either sign, the paper's
+ * virtual members that make an object rigid).
  */
 #ifndef TG_STRUCTURE_H
 #define TG_STRUCTURE_H
@@ -30,7 +32,8 @@ typedef struct tg_structure {
 } tg_structure;
 
 typedef struct tg_validate_options {
-    int allow_impure; /* accept nodes in zero or several struts */
+    int allow_impure; /* accept nodes in zero or several struts, and bars (a pair that is
+                         both a strut and a cable) */
 } tg_validate_options;
 
 /* Members are numbered struts first, then cables: member k < n_struts is struts[k],
@@ -49,7 +52,8 @@ tg_status tg_structure_copy(tg_structure *dst, const tg_structure *src, tg_error
 
 /* Strict checks of Sec. 4.1 plus sanity: finite coordinates, indices in range, no
  * self-loop, no zero-length member (TG_TOL_ZERO_LENGTH of the bbox diagonal), no pair
- * twice, no pair both strut and cable, each node in exactly one strut (unless impure). */
+ * twice, no pair both strut and cable and each node in exactly one strut (both unless
+ * impure). */
 tg_status tg_structure_validate(const tg_structure *s, const tg_validate_options *opt,
                                 tg_error *err);
 

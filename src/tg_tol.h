@@ -91,6 +91,17 @@
  * the tube radius plus the cable radius. */
 #define TG_TOL_TRUSS_CLEARANCE 1e-3
 
+/* Support structures (support.c, Sec. 6.2): an object whose attachment points all lie
+ * within this fraction of their extent from one line could turn about that line whatever
+ * cables hold it (to first order), so the scene is refused. 1e-3 is a 1 mm offset on a 1 m
+ * object: far above rounding, under anything one would call a triangle of attachments. */
+#define TG_TOL_SUPPORT_COLLINEAR 1e-3
+/* ... and an object whose attachment points' smallest spread (standard deviation across
+ * their best plane) is under this fraction of their largest counts as flat: its bars get a
+ * virtual node off the plane (support.c, flat_object). A tenth keeps the bar framework of
+ * a nearly flat object from being nearly flexible (ill-conditioned) as well. */
+#define TG_TOL_SUPPORT_FLAT 0.1
+
 /* Geometric constraints (constrain.c, Sec. 5.4): a constraint counts as met when its
  * residual (strut distance shortfall, distance from the group's plane, from the aligned
  * input shape, depth inside the zone) is at most this fraction of the bounding-box diagonal

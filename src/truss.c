@@ -175,14 +175,12 @@ static int in_sorted(const tg_pair *sorted, int n, tg_pair e)
     return bsearch(&e, sorted, (size_t)n, sizeof e, cmp_pair) != NULL;
 }
 
-/* Step 2: 1 when candidate e is shorter than max(r, min_len) or comes within r of a strut
- * or node it does not end at. */
-static int too_close(const tg_structure *s, tg_pair e, double r, double min_len)
+int tg_cable_too_close(const tg_structure *s, int n_struts, tg_pair e, double r, double min_len)
 {
     const double *p = s->nodes + 3 * e.a, *q = s->nodes + 3 * e.b;
     double len = tg_segment_distance(p, p, q, q);
     if (len < r || len <= min_len) return 1;
-    for (int k = 0; k < s->n_struts; k++) {
+    for (int k = 0; k < n_struts; k++) {
         tg_pair t = s->struts[k];
         if (t.a == e.a || t.a == e.b || t.b == e.a || t.b == e.b) continue;
         if (tg_segment_distance(p, q, s->nodes + 3 * t.a, s->nodes + 3 * t.b) < r) return 1;
@@ -258,7 +256,8 @@ tg_status tg_truss(const tg_structure *truss, const tg_truss_options *opt, tg_tr
         int m = 0;
         for (int k = 0; k < nc; k++) {
             int keep = in_sorted(given, truss->n_cables, cand[k]);
-            if (!keep && too_close(truss, cand[k], res->clearance, TG_TOL_ZERO_LENGTH * diag)) {
+            if (!keep && tg_cable_too_close(truss, truss->n_struts, cand[k], res->clearance,
+                                                    TG_TOL_ZERO_LENGTH * diag)) {
                 res->pruned_clearance++;
                 continue;
             }

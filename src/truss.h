@@ -71,6 +71,11 @@ tg_status tg_truss(const tg_structure *truss, const tg_truss_options *opt, tg_tr
                    tg_error *err);
 void tg_truss_result_free(tg_truss_result *r);
 
+/* Step 2's test, shared with support.h: 1 when candidate cable e is shorter than
+ * max(r, min_len) or comes within r of one of the first n_struts struts of s or of a node
+ * it does not end at (struts and nodes sharing an end with e do not count). */
+int tg_cable_too_close(const tg_structure *s, int n_struts, tg_pair e, double r, double min_len);
+
 /* meta.truss as JSON text (malloc'd): the parameters and the counts above. */
 char *tg_truss_meta_json(const tg_truss_result *r, const tg_truss_options *opt);
 

@@ -253,6 +253,47 @@ BENCH = {
 }
 
 
+def plane_mesh(length=0.5, span=0.45, height=0.05):
+    """A toy plane as a flat octahedron: nose, right wing tip, tail, left wing tip around,
+    a top and a bottom apex. The first four vertices are its attachment points."""
+    v = [(length / 2, 0.0, 0.0), (-length / 10, -span / 2, 0.0), (-length / 2, 0.0, 0.0),
+         (-length / 10, span / 2, 0.0), (0.0, 0.0, height), (0.0, 0.0, -height)]
+    f = []
+    for i in range(4):
+        a, b = i, (i + 1) % 4
+        f.append((a, b, 4))
+        f.append((b, a, 5))
+    return v, _orient_outward(v, f)
+
+
+def planes_scene(count=6, ring=1.2, rise=0.5):
+    """A dogfight like the paper's Fig. 16: `count` planes on a rising ring, each heading
+    along the ring and banked, as a support scene (format tensegrity-support)."""
+    import json
+    v0, f = plane_mesh()
+    objs = []
+    for k in range(count):
+        a = 2 * math.pi * k / count
+        bank = 0.35 * (1 if k % 2 else -1)
+        pitch = 0.15 * math.sin(3 * a)
+        # local frame: x heading (tangent), y outward-ish banked, z up-ish
+        hx = (-math.sin(a), math.cos(a), 0.0)
+        ox = (math.cos(a), math.sin(a), 0.0)
+        up = (0.0, 0.0, 1.0)
+        hx = tuple(hx[i] * math.cos(pitch) + up[i] * math.sin(pitch) for i in range(3))
+        up = _unit(_cross(ox, hx))
+        cy, sy = math.cos(bank), math.sin(bank)
+        yv = tuple(ox[i] * cy + up[i] * sy for i in range(3))
+        zv = tuple(-ox[i] * sy + up[i] * cy for i in range(3))
+        c = (ring * math.cos(a), ring * math.sin(a), rise * math.sin(2 * a) + 0.4 * k / count)
+        w = [tuple(round(c[i] + p[0] * hx[i] + p[1] * yv[i] + p[2] * zv[i], 6) for i in range(3))
+             for p in v0]
+        objs.append({"name": "plane %d" % (k + 1), "attachments": [list(w[i]) for i in range(4)],
+                     "mesh": {"vertices": [list(p) for p in w], "triangles": [list(t) for t in f]}})
+    return json.dumps({"format": "tensegrity-support", "version": 1, "units": "m",
+                       "objects": objs}, indent=1) + "\n"
+
+
 def fmt(x):
     s = "%.15g" % x
     return "0" if s == "-0" else s
@@ -290,12 +331,19 @@ def main():
         for name in sys.argv[3:] or sorted(BENCH):
             write_off(os.path.join(sys.argv[2], name + ".off"), *BENCH[name]())
         return
+    if len(sys.argv) > 1 and sys.argv[1] == "planes":
+        # gen_examples.py planes N FILE: a support scene of N toy planes
+        with open(sys.argv[3], "w") as o:
+            o.write(planes_scene(int(sys.argv[2])))
+        return
     out = sys.argv[1] if len(sys.argv) > 1 else "examples"
     os.makedirs(out, exist_ok=True)
     write_obj(os.path.join(out, "arch.obj"), *arch())
     write_off(os.path.join(out, "torus.off"), *torus())
     write_off(os.path.join(out, "hypercube.off"), *rhombicuboctahedron())
     write_off(os.path.join(out, "sphere.off"), *cube_sphere())
+    with open(os.path.join(out, "planes.json"), "w") as o:
+        o.write(planes_scene())
 
 
 if __name__ == "__main__":

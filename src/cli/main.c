@@ -24,6 +24,8 @@ int cmd_constrain(int argc, char **argv);
 void cmd_constrain_usage(void);
 int cmd_truss(int argc, char **argv);
 void cmd_truss_usage(void);
+int cmd_support(int argc, char **argv);
+void cmd_support_usage(void);
 
 static const cli_cmd commands[] = {
     {"check", "test stability (first-order LP, Roth-Whiteley, prestress, super)", cmd_check,
@@ -46,6 +48,8 @@ static const cli_cmd commands[] = {
      cmd_constrain, cmd_constrain_usage},
     {"truss", "cables that let a truss's struts carry compression only (Sec. 6.2)", cmd_truss,
      cmd_truss_usage},
+    {"support", "struts and cables that hold rigid objects in mid-air (Sec. 6.2)", cmd_support,
+     cmd_support_usage},
 };
 
 static void usage(void)
