@@ -587,6 +587,7 @@ static tg_status attempt(ctx *c, int ns, double *ends, int *gstart, int *gnodes,
     r->rigid_as_placed = r->constrain_rounds = r->formfind_iterations = 0;
     r->Delta = 0;
     r->dropped_through = 0;
+    r->no_layout = 0;
     r->why[0] = 0;
     tg_structure_free(full);
     tg_constrain_result_free(cr);
@@ -599,7 +600,10 @@ static tg_status attempt(ctx *c, int ns, double *ends, int *gstart, int *gnodes,
     say(o, "struts", "%d struts on a sphere of radius %.4g about (%.4g, %.4g, %.4g): %s after %d draws",
         ns, r->radius, r->centre[0], r->centre[1], r->centre[2],
         placed ? "placed" : "not placed", r->strut_draws);
-    if (!placed) return TG_OK;
+    if (!placed) {
+        r->no_layout = 1; /* more struts would need the same ones first */
+        return TG_OK;
+    }
 
     /* 2. nodes, real struts, bars */
     if ((st = tg_structure_alloc(full, n, ns + nv, 0, err))) return st;
@@ -825,6 +829,7 @@ tg_status tg_support(const tg_support_scene *sc, const tg_support_options *opt,
     int ok = 0;
     for (int ns = o.n_struts; ns <= maxs && !ok; ns++) {
         if ((st = attempt(&c, ns, ends, gstart, gnodes, &full, &cr, &ok))) goto out;
+        if (!ok && res->no_layout) break;
         if (!ok && ns < maxs) say(&o, "retry", "%d struts: %s; trying %d", ns, res->why, ns + 1);
     }
     if (!ok) goto out;

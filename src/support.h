@@ -115,7 +115,8 @@ typedef struct tg_support_result {
     int n_attach, n_struts, n_virtual; /* nodes of objects; real struts; bars */
     int n_apex;                        /* virtual nodes (one per flat object) */
     int *flat;                         /* per object: 1 when it has one */
-    int strut_draws;                   /* chords drawn in step 1 */
+    int strut_draws;                   /* chords drawn in step 1 (the last attempt) */
+    int no_layout;                     /* step 1 found no chord for some strut */
     double centre[3], radius, strut_gap, clearance, diagonal;
     int candidates, pruned_clearance, pruned_collision, cables_tested;
     int rigid_as_placed;   /* step 4 needed no form-finding */

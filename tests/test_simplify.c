@@ -217,6 +217,61 @@ static void test_budget(void **state)
 
 /* The fast single-cable test and the plain two-LP test give the same verdict on every
  * cable of a stable structure, and both verdicts occur. */
+/* options.keep: the flagged cables survive even when the unflagged run removes them, the
+ * result is still rigid and only unflagged cables are gone; the prestress pass too. */
+static void test_keep(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    stable_input(&s, 20, 3);
+    tg_error err = {0};
+    tg_simplify_result free_run, kept, pre;
+    tg_simplify_options o = {0};
+    o.seed = 8;
+    assert_int_equal(tg_simplify(&s, &o, &free_run, &err), TG_OK);
+    unsigned char *keep = calloc((size_t)s.n_cables, 1);
+    int flagged = 0;
+    for (int j = 0; j < s.n_cables && flagged < 5; j++) { /* five the free run removed */
+        int gone = 1;
+        for (int q = 0; q < free_run.shape.n_cables; q++)
+            if (free_run.shape.cables[q].a == s.cables[j].a &&
+                free_run.shape.cables[q].b == s.cables[j].b)
+                gone = 0;
+        if (gone) {
+            keep[j] = 1;
+            flagged++;
+        }
+    }
+    assert_int_equal(flagged, 5);
+    o.keep = keep;
+    assert_int_equal(tg_simplify(&s, &o, &kept, &err), TG_OK);
+    assert_int_equal(kept.fixed_kept, 5);
+    for (int j = 0; j < s.n_cables; j++) {
+        if (!keep[j]) continue;
+        int found = 0;
+        for (int q = 0; q < kept.shape.n_cables; q++)
+            found |= kept.shape.cables[q].a == s.cables[j].a && kept.shape.cables[q].b == s.cables[j].b;
+        assert_true(found);
+    }
+    assert_true(kept.shape.n_cables < s.n_cables);
+    assert_true(cables_within(&kept.shape, &s));
+    assert_true(rigid(&kept.shape));
+    o.criterion = TG_SIMPLIFY_PRESTRESS;
+    assert_int_equal(tg_simplify(&s, &o, &pre, &err), TG_OK);
+    for (int j = 0; j < s.n_cables; j++) {
+        if (!keep[j]) continue;
+        int found = 0;
+        for (int q = 0; q < pre.shape.n_cables; q++)
+            found |= pre.shape.cables[q].a == s.cables[j].a && pre.shape.cables[q].b == s.cables[j].b;
+        assert_true(found);
+    }
+    free(keep);
+    tg_simplify_result_free(&free_run);
+    tg_simplify_result_free(&kept);
+    tg_simplify_result_free(&pre);
+    tg_structure_free(&s);
+}
+
 static void test_fast_equals_plain(void **state)
 {
     (void)state;
@@ -413,6 +468,7 @@ int main(void)
         cmocka_unit_test(test_batch_and_plain),
         cmocka_unit_test(test_same_seed_same_result),
         cmocka_unit_test(test_budget),
+        cmocka_unit_test(test_keep),
         cmocka_unit_test(test_fast_equals_plain),
         cmocka_unit_test(test_verify_check_seed),
         cmocka_unit_test(test_cable_back_never_raises_lp_value),

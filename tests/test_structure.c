@@ -56,6 +56,21 @@ static void test_invalid_members(void **state)
     expect_bad(b, "appears twice");
     snprintf(b, sizeof b, "%s\"struts\": [[0,1],[2,3]], \"cables\": [[1,0]]}", nodes4);
     expect_bad(b, "both strut 0 and cable 0");
+    {
+        /* impure, a strut and a cable on one pair are a bar (support.h's virtual members);
+         * the same pair twice among the cables stays an error */
+        tg_structure t = {0};
+        tg_error e2 = {0};
+        tg_validate_options vo = {1};
+        snprintf(b, sizeof b, "{\"format\": \"tensegrity-design\", \"version\": 1, %s"
+                 "\"struts\": [[0,1],[2,3]], \"cables\": [[1,0]]}", nodes4);
+        assert_int_equal(tg_structure_parse(&t, b, strlen(b), "bar", &vo, &e2), TG_OK);
+        tg_structure_free(&t);
+        snprintf(b, sizeof b, "{\"format\": \"tensegrity-design\", \"version\": 1, %s"
+                 "\"struts\": [[0,1],[2,3]], \"cables\": [[1,0],[0,1]]}", nodes4);
+        assert_int_equal(tg_structure_parse(&t, b, strlen(b), "bar", &vo, &e2), TG_ERR_INVALID);
+        assert_non_null(strstr(e2.msg, "appears twice"));
+    }
     snprintf(b, sizeof b, "%s\"struts\": [[0,1],[1,3]]}", nodes4);
     expect_bad(b, "node 1 is in two struts");
     snprintf(b, sizeof b, "%s\"struts\": [[0,1]]}", nodes4);
