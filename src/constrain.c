@@ -131,8 +131,8 @@ static tg_status local_planar(ctx *cx, const double *p, targets *t, double *wors
 /* Horn 1987: the rotation minimising sum |R a_i - b_i|^2 over the centred point sets is
  * given by the unit quaternion that is the eigenvector of the largest eigenvalue of a 4x4
  * matrix built from their cross-covariance. */
-tg_status tg_rigid_align(const double *ref, const double *cur, int m, const int *idx,
-                         double R[9], double t[3], double *rms, tg_error *err)
+tg_status tg_rigid_align(const double *ref, const double *cur, int m, const int *idx, double R[9],
+                         double t[3], double *rms, tg_error *err)
 {
     if (m < 1) return tg_error_set(err, TG_ERR_INVALID, "rigid alignment of an empty group");
     double ca[3] = {0}, cb[3] = {0}, S[9] = {0};
@@ -233,7 +233,7 @@ static void local_struts(ctx *cx, const double *p, targets *t, double *worst, do
     const tg_structure *s = cx->s;
     double D = cx->c->min_strut_distance;
     int ns = cx->c->strut_count > 0 && cx->c->strut_count < s->n_struts ? cx->c->strut_count
-                                                                          : s->n_struts;
+                                                                        : s->n_struts;
     for (int k = 0; k < ns; k++)
         for (int l = k + 1; l < ns; l++) {
             tg_pair a = s->struts[k], b = s->struts[l];

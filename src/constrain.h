@@ -137,8 +137,8 @@ tg_status tg_constraint_residuals_of(const tg_structure *s, const double *p,
 /* The best rigid motion y = R x + t (R row-major) taking the reference points onto the
  * current ones (least squares, Horn's quaternion): points idx[0..m-1] of ref and cur (3 per
  * point; idx NULL = 0..m-1). rms (may be NULL) gets the root-mean-square residual. */
-tg_status tg_rigid_align(const double *ref, const double *cur, int m, const int *idx,
-                         double R[9], double t[3], double *rms, tg_error *err);
+tg_status tg_rigid_align(const double *ref, const double *cur, int m, const int *idx, double R[9],
+                         double t[3], double *rms, tg_error *err);
 
 /* meta.constrain as JSON text (malloc'd). */
 char *tg_constrain_meta_json(const tg_constrain_result *r, const tg_constraint_set *c,

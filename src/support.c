@@ -31,8 +31,7 @@ void tg_support_scene_free(tg_support_scene *sc)
 }
 
 /* An array of [x, y, z] (finite) into *out (malloc'd, 3 per point). */
-static tg_status read_points(const cJSON *a, const char *what, double **out, int *n,
-                             tg_error *err)
+static tg_status read_points(const cJSON *a, const char *what, double **out, int *n, tg_error *err)
 {
     if (!cJSON_IsArray(a))
         return tg_error_set(err, TG_ERR_INVALID, "%s must be an array of [x, y, z]", what);
@@ -49,8 +48,9 @@ static tg_status read_points(const cJSON *a, const char *what, double **out, int
         for (const cJSON *x = e->child; x; x = x->next, c++) {
             if (!cJSON_IsNumber(x) || !isfinite(x->valuedouble)) {
                 free(p);
-                return tg_error_set(err, TG_ERR_INVALID, "%s[%d]: coordinate %c is not a finite number",
-                                    what, i, "xyz"[c]);
+                return tg_error_set(err, TG_ERR_INVALID,
+                                    "%s[%d]: coordinate %c is not a finite number", what, i,
+                                    "xyz"[c]);
             }
             p[3 * i + c] = x->valuedouble;
         }
@@ -69,8 +69,8 @@ static tg_status read_inline_mesh(const cJSON *m, const char *what, tg_mesh *mes
     if (st) return st;
     const cJSON *t = cJSON_GetObjectItemCaseSensitive(m, "triangles");
     if (!cJSON_IsArray(t) || cJSON_GetArraySize(t) < 1)
-        return tg_error_set(err, TG_ERR_INVALID, "%s.triangles must be a non-empty array of [i, j, k]",
-                            what);
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "%s.triangles must be a non-empty array of [i, j, k]", what);
     mesh->n_tris = cJSON_GetArraySize(t);
     if (!(mesh->tri = malloc(sizeof(int) * 3 * (size_t)mesh->n_tris)))
         return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
@@ -339,8 +339,7 @@ typedef struct ctx {
  * framework rigid in its plane). It sits on the plane's normal through the centroid, half
  * the object's extent away, and no real cable ends at it. Flat: the points' smallest
  * spread (standard deviation) under TG_TOL_SUPPORT_FLAT of their largest. */
-static tg_status flat_object(const tg_support_object *ob, int *flat, double apex[3],
-                             tg_error *err)
+static tg_status flat_object(const tg_support_object *ob, int *flat, double apex[3], tg_error *err)
 {
     double m[3] = {0}, C[9] = {0}, w[3];
     int n = ob->n_attach;
@@ -521,8 +520,9 @@ static double min_strut_distance(const tg_structure *s, int ns)
     double d = INFINITY;
     for (int a = 0; a < ns; a++)
         for (int b = a + 1; b < ns; b++) {
-            double x = tg_segment_distance(s->nodes + 3 * s->struts[a].a, s->nodes + 3 * s->struts[a].b,
-                                           s->nodes + 3 * s->struts[b].a, s->nodes + 3 * s->struts[b].b);
+            double x =
+                tg_segment_distance(s->nodes + 3 * s->struts[a].a, s->nodes + 3 * s->struts[a].b,
+                                    s->nodes + 3 * s->struts[b].a, s->nodes + 3 * s->struts[b].b);
             if (x < d) d = x;
         }
     return d;
@@ -572,8 +572,8 @@ static tg_status members_through_objects(ctx *c, const tg_structure *s, unsigned
 
 /* Steps 1 to 4 with ns struts: *ok = 1 when full (allocated here) is stable, its nodes
  * form-found; otherwise r->why says why. */
-static tg_status attempt(ctx *c, int ns, double *ends, int *gstart, int *gnodes,
-                         tg_structure *full, tg_constrain_result *cr, int *ok)
+static tg_status attempt(ctx *c, int ns, double *ends, int *gstart, int *gnodes, tg_structure *full,
+                         tg_constrain_result *cr, int *ok)
 {
     const tg_support_scene *sc = c->sc;
     const tg_support_options *o = c->o;
@@ -597,9 +597,10 @@ static tg_status attempt(ctx *c, int ns, double *ends, int *gstart, int *gnodes,
     tg_status st = place_struts(c, ends, &placed);
     if (st) return st;
     r->seconds_layout += tg_now() - t0;
-    say(o, "struts", "%d struts on a sphere of radius %.4g about (%.4g, %.4g, %.4g): %s after %d draws",
-        ns, r->radius, r->centre[0], r->centre[1], r->centre[2],
-        placed ? "placed" : "not placed", r->strut_draws);
+    say(o, "struts",
+        "%d struts on a sphere of radius %.4g about (%.4g, %.4g, %.4g): %s after %d draws", ns,
+        r->radius, r->centre[0], r->centre[1], r->centre[2], placed ? "placed" : "not placed",
+        r->strut_draws);
     if (!placed) {
         r->no_layout = 1; /* more struts would need the same ones first */
         return TG_OK;
@@ -664,7 +665,8 @@ static tg_status attempt(ctx *c, int ns, double *ends, int *gstart, int *gnodes,
             return st;
         r->seconds_check += tg_now() - t1;
         r->rigid_as_placed = rigid;
-        say(o, "check", "with every candidate, as placed: %s", rigid ? "first-order rigid" : "flexible");
+        say(o, "check", "with every candidate, as placed: %s",
+            rigid ? "first-order rigid" : "flexible");
         if (!rigid) {
             tg_constraint_set cs = {0};
             cs.shape.n_groups = sc->n_objects;
@@ -682,9 +684,11 @@ static tg_status attempt(ctx *c, int ns, double *ends, int *gstart, int *gnodes,
             r->constrain_rounds = cr->rounds;
             r->formfind_iterations = cr->formfind_iterations;
             r->Delta = cr->Delta;
-            say(o, "formfind", "%d rounds, %d form-finding steps: %s (largest move %.3g of the diagonal)",
+            say(o, "formfind",
+                "%d rounds, %d form-finding steps: %s (largest move %.3g of the diagonal)",
                 cr->rounds, cr->formfind_iterations,
-                cr->satisfied && cr->stable ? "stable, objects rigid" : tg_constrain_reason_name(cr->reason),
+                cr->satisfied && cr->stable ? "stable, objects rigid"
+                                            : tg_constrain_reason_name(cr->reason),
                 cr->Delta);
             if (!(cr->satisfied && cr->stable)) {
                 snprintf(r->why, sizeof r->why,
@@ -729,8 +733,8 @@ static tg_status attempt(ctx *c, int ns, double *ends, int *gstart, int *gnodes,
                              through);
                 through = !rigid2;
             } else if (struts_through) {
-                snprintf(r->why, sizeof r->why,
-                         "form-finding moved %d strut(s) into an object", struts_through);
+                snprintf(r->why, sizeof r->why, "form-finding moved %d strut(s) into an object",
+                         struts_through);
             }
             free(hit);
             if (through) return TG_OK;
@@ -753,8 +757,8 @@ tg_status tg_support(const tg_support_scene *sc, const tg_support_options *opt,
     if (o.n_struts == 0) o.n_struts = TG_SUPPORT_STRUTS;
     if (o.knn == 0) o.knn = TG_SUPPORT_KNN;
     if (o.sphere_scale == 0) o.sphere_scale = TG_SUPPORT_SPHERE_SCALE;
-    if (o.n_struts < 1 || o.n_struts > 10000 || o.max_struts > 10000 || o.knn < 1 || !(o.sphere_scale >= 1) ||
-        !isfinite(o.sphere_scale) || !(o.strut_gap == o.strut_gap) ||
+    if (o.n_struts < 1 || o.n_struts > 10000 || o.max_struts > 10000 || o.knn < 1 ||
+        !(o.sphere_scale >= 1) || !isfinite(o.sphere_scale) || !(o.strut_gap == o.strut_gap) ||
         !(o.clearance == o.clearance) || isinf(o.strut_gap) || isinf(o.clearance))
         return tg_error_set(err, TG_ERR_INVALID,
                             "support: --struts and --knn must be >= 1, --sphere-scale >= 1, "
@@ -910,7 +914,8 @@ char *tg_support_meta_json(const tg_support_result *r, const tg_support_scene *s
     if (!j) return NULL;
     cJSON_AddNumberToObject(j, "struts", r->n_struts);
     cJSON_AddNumberToObject(j, "knn", o->knn ? o->knn : TG_SUPPORT_KNN);
-    cJSON_AddNumberToObject(j, "sphere_scale", o->sphere_scale ? o->sphere_scale : TG_SUPPORT_SPHERE_SCALE);
+    cJSON_AddNumberToObject(j, "sphere_scale",
+                            o->sphere_scale ? o->sphere_scale : TG_SUPPORT_SPHERE_SCALE);
     cJSON_AddItemToObject(j, "sphere_centre", numbers(r->centre, 3));
     cJSON_AddNumberToObject(j, "sphere_radius", r->radius);
     cJSON_AddNumberToObject(j, "strut_gap", r->strut_gap);

@@ -7,11 +7,11 @@
  *      modified). The caller owns both.
  * Out: tg_support_result (owns its arrays; tg_support_result_free): the verdict and, when
  *      stable, the design: nodes are every object's attachment points, object by object,
- *      then the two ends of each strut, then the virtual nodes (below); struts are the n_struts real ones first, then one
- *      virtual strut per pair of attachment points of an object; cables are the virtual
- *      cables on those same pairs first, then the real cables. A virtual strut and cable
- *      on one pair are a bar (they carry either sign): the paper's way to make an object
- *      rigid. Also: each object's rigid motion, the strut layout, the counts.
+ *      then the two ends of each strut, then the virtual nodes (below); struts are the n_struts
+ * real ones first, then one virtual strut per pair of attachment points of an object; cables are
+ * the virtual cables on those same pairs first, then the real cables. A virtual strut and cable on
+ * one pair are a bar (they carry either sign): the paper's way to make an object rigid. Also: each
+ * object's rigid motion, the strut layout, the counts.
  *
  * Method (the paper's, steps numbered as in support.c):
  *  1. n_struts struts (default 5) join random points (options.seed) of a sphere around the
@@ -119,13 +119,13 @@ typedef struct tg_support_result {
     int no_layout;                     /* step 1 found no chord for some strut */
     double centre[3], radius, strut_gap, clearance, diagonal;
     int candidates, pruned_clearance, pruned_collision, cables_tested;
-    int rigid_as_placed;   /* step 4 needed no form-finding */
-    int constrain_rounds;  /* step 4 */
+    int rigid_as_placed;  /* step 4 needed no form-finding */
+    int constrain_rounds; /* step 4 */
     int formfind_iterations;
-    double Delta;          /* largest node displacement / diagonal */
-    int dropped_through;   /* cables form-finding moved into an object, dropped */
-    double min_strut_distance; /* between real struts in the design, model units */
-    tg_support_pose *poses;    /* n_objects, when stable */
+    double Delta;                    /* largest node displacement / diagonal */
+    int dropped_through;             /* cables form-finding moved into an object, dropped */
+    double min_strut_distance;       /* between real struts in the design, model units */
+    tg_support_pose *poses;          /* n_objects, when stable */
     int cables_before, cables_after; /* real cables */
     tg_simplify_result simplify;
     double seconds_layout, seconds_check, seconds_formfind, seconds;

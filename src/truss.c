@@ -257,7 +257,7 @@ tg_status tg_truss(const tg_structure *truss, const tg_truss_options *opt, tg_tr
         for (int k = 0; k < nc; k++) {
             int keep = in_sorted(given, truss->n_cables, cand[k]);
             if (!keep && tg_cable_too_close(truss, truss->n_struts, cand[k], res->clearance,
-                                                    TG_TOL_ZERO_LENGTH * diag)) {
+                                            TG_TOL_ZERO_LENGTH * diag)) {
                 res->pruned_clearance++;
                 continue;
             }

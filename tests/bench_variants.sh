@@ -1,7 +1,8 @@
 #!/bin/sh
 # bench_variants.sh BUILD: the truss variant (Sec. 6.2) on generated bridges, the
 # geometric constraints (Sec. 5.4) on the hyper-cube design, balancing on the shipped
-# examples' designs; prints seconds and counts.
+# examples' designs, support structures (Sec. 6.2) for the shipped planes; prints seconds
+# and counts.
 B=${1:-build}
 TG="$B/tensegrity"
 W=$(mktemp -d)
@@ -31,5 +32,13 @@ for e in arch.obj hypercube.off torus.off sphere.off; do
     "$TG" balance "$W/d.json" -o "$W/b.json" -q --json > "$W/j"
     echo "bench balance $e: exit $? tension ratio $(j .tension_ratio_before) -> \
 $(j .tension_ratio_after) iterations $(j .iterations) Delta $(j .Delta) seconds $(j .seconds)"
+done
+echo "== support (Sec. 6.2): examples/planes.json (6 planes, 24 attachment points), defaults"
+for seed in 1 2 3; do
+    "$TG" support examples/planes.json -o "$W/s.json" -q --json --seed $seed > "$W/j"
+    echo "bench support planes seed $seed: exit $? struts $(j .support.struts) \
+candidates $(j .support.cables_tested) -> cables $(j .support.real_cables) \
+largest move $(j '[.support.objects[].moved] | max') seconds $(j .support.seconds) \
+(simplify $(j .simplify.seconds))"
 done
 exit 0

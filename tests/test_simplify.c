@@ -250,7 +250,8 @@ static void test_keep(void **state)
         if (!keep[j]) continue;
         int found = 0;
         for (int q = 0; q < kept.shape.n_cables; q++)
-            found |= kept.shape.cables[q].a == s.cables[j].a && kept.shape.cables[q].b == s.cables[j].b;
+            found |=
+                kept.shape.cables[q].a == s.cables[j].a && kept.shape.cables[q].b == s.cables[j].b;
         assert_true(found);
     }
     assert_true(kept.shape.n_cables < s.n_cables);
@@ -262,7 +263,8 @@ static void test_keep(void **state)
         if (!keep[j]) continue;
         int found = 0;
         for (int q = 0; q < pre.shape.n_cables; q++)
-            found |= pre.shape.cables[q].a == s.cables[j].a && pre.shape.cables[q].b == s.cables[j].b;
+            found |=
+                pre.shape.cables[q].a == s.cables[j].a && pre.shape.cables[q].b == s.cables[j].b;
         assert_true(found);
     }
     free(keep);

@@ -26,7 +26,8 @@ static void test_malformed(void **state)
     (void)state;
     tg_structure s = {0};
     tg_error err = {0};
-    const char *t = "{\"format\": \"tensegrity-design\",\n \"version\": 1,\n \"nodes\": [[0,0,0],, ]}";
+    const char *t =
+        "{\"format\": \"tensegrity-design\",\n \"version\": 1,\n \"nodes\": [[0,0,0],, ]}";
     assert_int_equal(tg_structure_parse(&s, t, strlen(t), "x.json", NULL, &err), TG_ERR_INVALID);
     assert_non_null(strstr(err.msg, "x.json:3:"));
     assert_non_null(strstr(err.msg, "not valid JSON"));
@@ -62,12 +63,16 @@ static void test_invalid_members(void **state)
         tg_structure t = {0};
         tg_error e2 = {0};
         tg_validate_options vo = {1};
-        snprintf(b, sizeof b, "{\"format\": \"tensegrity-design\", \"version\": 1, %s"
-                 "\"struts\": [[0,1],[2,3]], \"cables\": [[1,0]]}", nodes4);
+        snprintf(b, sizeof b,
+                 "{\"format\": \"tensegrity-design\", \"version\": 1, %s"
+                 "\"struts\": [[0,1],[2,3]], \"cables\": [[1,0]]}",
+                 nodes4);
         assert_int_equal(tg_structure_parse(&t, b, strlen(b), "bar", &vo, &e2), TG_OK);
         tg_structure_free(&t);
-        snprintf(b, sizeof b, "{\"format\": \"tensegrity-design\", \"version\": 1, %s"
-                 "\"struts\": [[0,1],[2,3]], \"cables\": [[1,0],[0,1]]}", nodes4);
+        snprintf(b, sizeof b,
+                 "{\"format\": \"tensegrity-design\", \"version\": 1, %s"
+                 "\"struts\": [[0,1],[2,3]], \"cables\": [[1,0],[0,1]]}",
+                 nodes4);
         assert_int_equal(tg_structure_parse(&t, b, strlen(b), "bar", &vo, &e2), TG_ERR_INVALID);
         assert_non_null(strstr(e2.msg, "appears twice"));
     }

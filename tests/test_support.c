@@ -46,9 +46,10 @@ static void test_scene_checks(void **state)
     (void)state;
     tg_support_scene sc = {0};
     tg_error err = {0};
-    assert_int_equal(parse(&sc, "{\"name\": \"a\", \"attachments\": " TRI "}, {\"attachments\": " TET
-                                ", \"mesh\": {\"vertices\": " TET ", \"triangles\": "
-                                "[[0,2,1],[0,1,3],[0,3,2],[1,2,3]]}}",
+    assert_int_equal(parse(&sc,
+                           "{\"name\": \"a\", \"attachments\": " TRI "}, {\"attachments\": " TET
+                           ", \"mesh\": {\"vertices\": " TET ", \"triangles\": "
+                           "[[0,2,1],[0,1,3],[0,3,2],[1,2,3]]}}",
                            &err),
                      TG_OK);
     assert_int_equal(sc.n_objects, 2);
@@ -164,8 +165,8 @@ static void test_planes(void **state)
     const tg_structure *d = &r.design;
     int ns = r.n_struts, nv = r.n_virtual, na = r.n_attach;
     assert_int_equal(na, 16);
-    assert_int_equal(r.n_apex, 4);          /* the planes' four attachments are coplanar */
-    assert_int_equal(nv, 4 * (6 + 4));      /* K4 plus the cone to the virtual node */
+    assert_int_equal(r.n_apex, 4);     /* the planes' four attachments are coplanar */
+    assert_int_equal(nv, 4 * (6 + 4)); /* K4 plus the cone to the virtual node */
     assert_int_equal(d->n_nodes, na + 2 * ns + 4);
     assert_int_equal(d->n_struts, ns + nv);
     assert_true(ns >= TG_SUPPORT_STRUTS && ns <= TG_SUPPORT_MAX_STRUTS);
@@ -231,7 +232,8 @@ static void test_planes(void **state)
             const double *x = ob->attach + 3 * a;
             double y[3];
             for (int k = 0; k < 3; k++)
-                y[k] = p->t[k] + p->R[3 * k] * x[0] + p->R[3 * k + 1] * x[1] + p->R[3 * k + 2] * x[2];
+                y[k] =
+                    p->t[k] + p->R[3 * k] * x[0] + p->R[3 * k + 1] * x[1] + p->R[3 * k + 2] * x[2];
             assert_true(dist(y, d->nodes + 3 * (4 * i + a)) <= tol);
         }
         /* no real member through the plane's mesh where it now is */
@@ -243,9 +245,9 @@ static void test_planes(void **state)
                     p->t[k] + p->R[3 * k] * x[0] + p->R[3 * k + 1] * x[1] + p->R[3 * k + 2] * x[2];
             }
         tg_geom_tree *tree = NULL;
-        assert_int_equal(tg_geom_tree_new(mv, ob->mesh.n_verts, ob->mesh.tri, ob->mesh.n_tris,
-                                          &tree, &err),
-                         TG_OK);
+        assert_int_equal(
+            tg_geom_tree_new(mv, ob->mesh.n_verts, ob->mesh.tri, ob->mesh.n_tris, &tree, &err),
+            TG_OK);
         for (int k = 0; k < d->n_struts + d->n_cables; k++) {
             if (k >= ns && k < d->n_struts + nv) continue;
             tg_pair e = tg_structure_member(d, k);
