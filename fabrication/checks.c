@@ -16,6 +16,8 @@
  *  - tube_tube (error): two tube axes (physical extents) closer than 2r + clearance.
  *  - low_tension (warning): a stressed cable whose tension is under TG_TOL_LOW_TENSION of
  *    the largest cable tension.
+ *  - strut_buckling (error): a tube's compression times buckling_factor exceeds its Euler
+ *    load (fab.h).
  */
 #include <math.h>
 #include <stdarg.h>
@@ -48,6 +50,8 @@ const char *tg_fab_hazard_name(tg_fab_hazard_kind k)
         return "tube_tube";
     case TG_FAB_LOW_TENSION:
         return "low_tension";
+    case TG_FAB_STRUT_BUCKLING:
+        return "strut_buckling";
     }
     return "unknown";
 }
@@ -213,6 +217,15 @@ tg_status tg_fab_run_checks(tg_fab_plan *p, tg_error *err)
     }
     for (int k = 0; k < p->n_struts; k++) {
         const tg_fab_strut *t = &p->struts[k];
+        if (t->force * q->buckling_factor > t->buckling_load &&
+            (st = push(&L, TG_FAB_STRUT_BUCKLING, TG_FAB_ERROR, k, -1, -1, -1, -1, -1, t->force,
+                       t->buckling_load / q->buckling_factor, err,
+                       "%s: compression %.4g N, but the %.1f mm long tube (%.1f x %.1f mm, E %.3g "
+                       "GPa) buckles at %.4g N, under the safety factor %.3g (a larger diameter, a "
+                       "thicker wall or a lower --pretension)",
+                       t->label, t->force, MM(t->cut), MM(q->tube_od), MM(q->tube_wall),
+                       q->tube_modulus / 1e9, t->buckling_load, q->buckling_factor)))
+            return st;
         int h0 = p->strut_first_hole[k], h1 = p->strut_first_hole[k + 1];
         for (int a = h0; a < h1; a++) {
             const tg_fab_hole *x = &p->holes[a];

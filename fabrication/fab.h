@@ -42,7 +42,10 @@
  *    in place. Tension T = force density x node-to-node length, scaled so the most loaded
  *    cable carries `pretension`. Rest length of the wire (L - 2a) / (1 + T / (E A)); cut
  *    length = rest + 2 loop_allowance. A workshop must never cut the in-situ length.
- *  - Struts carry compression F = -force density x length, same scale.
+ *  - Struts carry compression F = -force density x length, same scale. A tube buckles
+ *    at the Euler load of a pin-ended column, P = pi^2 E I / l^2 with l its cut length
+ *    and I = pi (D^4 - (D - 2 w)^4) / 64 (outer diameter D, wall w): the bent bolts at
+ *    its ends hold it like pins, and the cut length is the longer, safe choice.
  *
  * Labels: struts S01.. and cables C001.. in the design file's order (index k gets k + 1;
  * the width grows with the count), strut ends A (struts[k].a) and B (struts[k].b); each
@@ -61,8 +64,10 @@
 typedef struct tg_fab_parts {
     double scale;              /* metres per design unit (> 0) */
     double tube_od;            /* m, outer diameter */
-    double tube_wall;          /* m, wall thickness (mass only) */
+    double tube_wall;          /* m, wall thickness (mass and buckling) */
     double tube_density;       /* kg/m^3 */
+    double tube_modulus;       /* Pa, Young's modulus of the tube (buckling) */
+    double buckling_factor;    /* required Euler load / compression (>= 1) */
     double cable_d;            /* m, nominal cable diameter */
     double cable_modulus;      /* Pa, effective modulus of the cable */
     double cable_area;         /* m^2 metallic area; 0 = TG_FAB_FILL_FACTOR pi d^2 / 4 */
@@ -84,8 +89,12 @@ typedef struct tg_fab_parts {
  * tubes with 2 mm wall (8000 kg/m^3), 4 mm 7x19 stainless wire rope (effective modulus
  * 120 GPa), 6.5 mm holes for M6 bent bolts, 40 mm of terminal per end, no crimped loop,
  * 10 mm edge distance, 6 mm ligament, 20 degree minimum insertion, 5 mm clearance,
- * 1000 N pretension, 2 mm length bins. scale is set to 1 (metres). */
+ * 1000 N pretension, 2 mm length bins, tube modulus 193 GPa (stainless steel), a safety
+ * factor of 3 against buckling. scale is set to 1 (metres). */
 void tg_fab_parts_default(tg_fab_parts *p);
+
+/* Euler buckling load (N) of a pin-ended tube of the given length (m): pi^2 E I / l^2. */
+double tg_fab_euler_load(const tg_fab_parts *p, double length);
 
 /* The metallic area in use (cable_area, or the fill-factor estimate when it is 0). */
 double tg_fab_cable_area(const tg_fab_parts *p);
@@ -138,6 +147,7 @@ typedef struct tg_fab_strut {
     double ext[2];        /* m, extension beyond each node */
     double cut;           /* m */
     double force;         /* N, compression (> 0 when compressed) */
+    double buckling_load; /* N, Euler load of the tube (pin-ended, cut length) */
     double ref[3];        /* unit reference-line direction (normal to the axis) */
     double end_pos[2][3]; /* physical tube ends, m */
     int n_holes[2];
@@ -173,9 +183,10 @@ typedef enum tg_fab_hazard_kind {
     TG_FAB_LOW_INSERTION,   /* insertion angle below the minimum */
     TG_FAB_CABLE_TUBE,      /* a cable too close to a tube it does not attach to */
     TG_FAB_TUBE_TUBE,       /* two tubes closer than 2r + clearance */
-    TG_FAB_LOW_TENSION      /* tension under TG_TOL_LOW_TENSION of the largest (warning) */
+    TG_FAB_LOW_TENSION,     /* tension under TG_TOL_LOW_TENSION of the largest (warning) */
+    TG_FAB_STRUT_BUCKLING   /* compression x buckling_factor above the tube's Euler load */
 } tg_fab_hazard_kind;
-#define TG_FAB_N_HAZARD_KINDS 9
+#define TG_FAB_N_HAZARD_KINDS 10
 
 typedef enum tg_fab_severity { TG_FAB_WARNING, TG_FAB_ERROR } tg_fab_severity;
 

@@ -91,6 +91,8 @@ tg_status tg_fab_render_json(const tg_fab_plan *p, const tg_fab_source *src, cha
     cJSON_AddNumberToObject(pa, "tube_od_mm", MM(q->tube_od));
     cJSON_AddNumberToObject(pa, "tube_wall_mm", MM(q->tube_wall));
     cJSON_AddNumberToObject(pa, "tube_density_kg_m3", q->tube_density);
+    cJSON_AddNumberToObject(pa, "tube_modulus_pa", q->tube_modulus);
+    cJSON_AddNumberToObject(pa, "buckling_factor", q->buckling_factor);
     cJSON_AddNumberToObject(pa, "cable_d_mm", MM(q->cable_d));
     cJSON_AddNumberToObject(pa, "cable_modulus_pa", q->cable_modulus);
     cJSON_AddNumberToObject(pa, "cable_area_m2", tg_fab_cable_area(q));
@@ -134,6 +136,7 @@ tg_status tg_fab_render_json(const tg_fab_plan *p, const tg_fab_source *src, cha
         cJSON_AddItemToObject(x, "extension_mm", num_array2(MM(t->ext[0]), MM(t->ext[1])));
         cJSON_AddNumberToObject(x, "cut_mm", MM(t->cut));
         cJSON_AddNumberToObject(x, "compression_n", t->force);
+        cJSON_AddNumberToObject(x, "buckling_load_n", t->buckling_load);
         cJSON_AddItemToObject(x, "reference_direction", vec_plain(t->ref));
         cJSON_AddItemToObject(x, "tube_end_a_mm", vec_mm(t->end_pos[0]));
         cJSON_AddItemToObject(x, "tube_end_b_mm", vec_mm(t->end_pos[1]));

@@ -137,6 +137,8 @@ void tg_fab_parts_default(tg_fab_parts *p)
     p->tube_od = 0.060;
     p->tube_wall = 0.002;
     p->tube_density = 8000;
+    p->tube_modulus = 193e9;
+    p->buckling_factor = 3;
     p->cable_d = 0.004;
     p->cable_modulus = 120e9;
     p->cable_area = 0;
@@ -149,6 +151,13 @@ void tg_fab_parts_default(tg_fab_parts *p)
     p->clearance = 0.005;
     p->pretension = 1000;
     p->length_bin = 0.002;
+}
+
+double tg_fab_euler_load(const tg_fab_parts *p, double length)
+{
+    double D = p->tube_od, d = p->tube_od - 2 * p->tube_wall;
+    double I = M_PI * (D * D * D * D - d * d * d * d) / 64;
+    return M_PI * M_PI * p->tube_modulus * I / (length * length);
 }
 
 double tg_fab_cable_area(const tg_fab_parts *p)
@@ -173,6 +182,8 @@ tg_status tg_fab_parts_validate(const tg_fab_parts *p, tg_error *err)
     NEED(p->tube_wall > 0 && p->tube_wall <= p->tube_od / 2,
          "--tube-wall must be positive and at most half the outer diameter", p->tube_wall);
     NEED(p->tube_density > 0, "--tube-density must be positive (kg/m^3)", p->tube_density);
+    NEED(p->tube_modulus > 0, "--tube-modulus must be positive (Pa)", p->tube_modulus);
+    NEED(p->buckling_factor >= 1, "--buckling-factor must be at least 1", p->buckling_factor);
     NEED(p->cable_d > 0, "--cable-d must be positive", p->cable_d);
     NEED(p->cable_modulus > 0, "--cable-modulus must be positive (Pa)", p->cable_modulus);
     NEED(p->cable_area >= 0 && p->cable_area <= M_PI * p->cable_d * p->cable_d / 4,

@@ -258,6 +258,7 @@ tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int cer
                 out->holes[q].from_tube_end = need_ext + out->holes[q].from_node;
         }
         t->cut = t->axis_len + t->ext[0] + t->ext[1];
+        t->buckling_load = tg_fab_euler_load(parts, t->cut);
         v3_axpy(t->end_pos[0], pa, -t->ext[0], u);
         v3_axpy(t->end_pos[1], pb, t->ext[1], u);
     }

@@ -304,6 +304,39 @@ static void test_hazards(void **state)
     p = plan_of(&s, wk, 1, &parts);
     assert_int_equal(p.n_hazards, 0);
     tg_fab_plan_free(&p);
+    /* buckling: both 1 m struts carry the 1000 N of the pretension; a 20 x 2 mm tube has
+     * I = pi (0.02^4 - 0.016^4) / 64 = 4.637e-9 m^4, so an Euler load of about 8.4 kN at
+     * E = 193 GPa: enough for the factor 3, not for 9 */
+    {
+        tg_fab_parts b = parts;
+        b.tube_od = 0.020;
+        b.tube_wall = 0.002;
+        p = plan_of(&s, w, 1, &b);
+        double I = M_PI * (pow(0.020, 4) - pow(0.016, 4)) / 64, L = p.struts[0].cut;
+        assert_true(L > 1 && L < 1.05);
+        assert_true(fabs(p.struts[0].buckling_load - M_PI * M_PI * 193e9 * I / (L * L)) < 1e-6);
+        assert_true(fabs(p.struts[0].force - 1000) < 1e-9);
+        assert_int_equal(count_kind(&p, TG_FAB_STRUT_BUCKLING), 0);
+        tg_fab_plan_free(&p);
+        b.buckling_factor = 9;
+        p = plan_of(&s, w, 1, &b);
+        assert_int_equal(count_kind(&p, TG_FAB_STRUT_BUCKLING), 2);
+        const tg_fab_hazard *h = find_kind(&p, TG_FAB_STRUT_BUCKLING);
+        assert_int_equal(h->severity, TG_FAB_ERROR);
+        assert_true(fabs(h->value - 1000) < 1e-9);
+        assert_true(fabs(h->limit - p.struts[h->struts[0]].buckling_load / 9) < 1e-9);
+        assert_non_null(strstr(h->message, "S01"));
+        assert_string_equal(tg_fab_hazard_name(TG_FAB_STRUT_BUCKLING), "strut_buckling");
+        tg_fab_plan_free(&p);
+        b.buckling_factor = 0.5; /* refused: a factor under 1 is no safety */
+        tg_error e = {0};
+        assert_int_equal(tg_fab_parts_validate(&b, &e), TG_ERR_INVALID);
+        assert_non_null(strstr(e.msg, "--buckling-factor"));
+        b.buckling_factor = 3;
+        b.tube_modulus = 0;
+        assert_int_equal(tg_fab_parts_validate(&b, &e), TG_ERR_INVALID);
+        assert_non_null(strstr(e.msg, "--tube-modulus"));
+    }
     /* too short: terminals longer than the cable */
     tg_fab_parts q = parts;
     q.terminal_allowance = 0.5;

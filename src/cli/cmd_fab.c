@@ -30,8 +30,10 @@ void cmd_fab_usage(void)
         "  --scale L            length of one design unit (default: the design's \"units\")\n"
         "  --height H           scale so the design's z extent is H (instead of --scale)\n"
         "  --tube-od L          tube outer diameter (%gmm)\n"
-        "  --tube-wall L        tube wall thickness, for the mass (%gmm)\n"
+        "  --tube-wall L        tube wall thickness, for the mass and buckling (%gmm)\n"
         "  --tube-density X     kg/m^3 (%g, stainless steel)\n"
+        "  --tube-modulus X     Young's modulus of the tube, Pa (%g, stainless steel)\n"
+        "  --buckling-factor F  required Euler load / strut compression (%g)\n"
         "  --cable-d L          cable diameter (%gmm)\n"
         "  --cable-modulus X    effective modulus of the cable, Pa (%g)\n"
         "  --cable-area X       metallic area, m^2 (default %.2f x pi d^2/4, 7x19 rope)\n"
@@ -53,10 +55,11 @@ void cmd_fab_usage(void)
         "  --max-nodes N        refuse (exit 2) a design with more than N nodes\n"
         "Exit 0 no hazard, 1 hazards (outputs written, hazards listed first), 2 invalid\n"
         "input or a design not certified stable without --force (nothing written).\n",
-        d.tube_od * 1e3, d.tube_wall * 1e3, d.tube_density, d.cable_d * 1e3, d.cable_modulus,
-        TG_FAB_FILL_FACTOR, d.hole_d * 1e3, d.terminal_allowance * 1e3, d.loop_allowance * 1e3,
-        d.edge_distance * 1e3, d.min_ligament * 1e3, d.min_insertion_deg, d.clearance * 1e3,
-        d.pretension, d.length_bin * 1e3);
+        d.tube_od * 1e3, d.tube_wall * 1e3, d.tube_density, d.tube_modulus, d.buckling_factor,
+        d.cable_d * 1e3, d.cable_modulus, TG_FAB_FILL_FACTOR, d.hole_d * 1e3,
+        d.terminal_allowance * 1e3, d.loop_allowance * 1e3, d.edge_distance * 1e3,
+        d.min_ligament * 1e3, d.min_insertion_deg, d.clearance * 1e3, d.pretension,
+        d.length_bin * 1e3);
 }
 
 /* A length option: 1 on a match, -1 on a bad value (printed), 0 otherwise. */
@@ -157,6 +160,8 @@ int cmd_fab(int argc, char **argv)
             (r = opt_length(argc, argv, &i, "--tube-od", &parts.tube_od, NULL)) ||
             (r = opt_length(argc, argv, &i, "--tube-wall", &parts.tube_wall, NULL)) ||
             (r = cli_double(argc, argv, &i, "--tube-density", &parts.tube_density)) ||
+            (r = cli_double(argc, argv, &i, "--tube-modulus", &parts.tube_modulus)) ||
+            (r = cli_double(argc, argv, &i, "--buckling-factor", &parts.buckling_factor)) ||
             (r = opt_length(argc, argv, &i, "--cable-d", &parts.cable_d, NULL)) ||
             (r = cli_double(argc, argv, &i, "--cable-modulus", &parts.cable_modulus)) ||
             (r = cli_double(argc, argv, &i, "--cable-area", &parts.cable_area)) ||

@@ -21,6 +21,20 @@ expect_in fab_ring_length "$W/fab/cables.csv" "0,C001,B,#e31a1c,S01-A,S02-A,0,1,
 check fab_pretension 0 "$TG" fab "$W/p3.json" -o "$W/fab" -q --pretension 2500
 expect_in fab_pretension_value "$W/fab/cables.csv" ",2500.0$"
 
+# Buckling: the prism's struts carry about 2.9 kN at 2500 N pretension; a 12 x 1 mm tube of
+# about 2.1 m buckles at a few hundred N (Euler), the default 60 x 2 mm one at about 16 kN
+check fab_buckling 1 "$TG" fab "$W/p3.json" -o "$W/buck" -q --pretension 2500 --tube-od 12mm \
+    --tube-wall 1mm --hole-d 6.5mm
+if jq -e '[.hazards[] | select(.kind == "strut_buckling")] | length == 3' \
+        "$W/buck/fabrication.json" >/dev/null &&
+   jq -e '[.struts[] | .buckling_load_n > 0 and .buckling_load_n < .compression_n] | all' \
+        "$W/buck/fabrication.json" >/dev/null
+then pass "fab_buckling_hazards"; else fail "fab_buckling_hazards" "$(jq -c '[.hazards[].kind]' "$W/buck/fabrication.json")"; fi
+if jq -e '[.struts[] | .buckling_load_n > 3 * .compression_n] | all' "$W/fab/fabrication.json" >/dev/null
+then pass "fab_default_tubes_do_not_buckle"; else fail "fab_default_tubes_do_not_buckle" "they would"; fi
+check fab_bad_buckling_factor 2 "$TG" fab "$W/p3.json" -o "$W/x" -q --buckling-factor 0.9
+expect_in fab_bad_buckling_factor_says "$W/err" "buckling-factor"
+
 # --json summary on stdout
 "$TG" fab "$W/p3.json" -o "$W/fab" -q --json > "$W/j" 2>/dev/null
 expect_in fab_json_hazards "$W/j" '"n_hazards":	0'
