@@ -26,6 +26,8 @@ int cmd_truss(int argc, char **argv);
 void cmd_truss_usage(void);
 int cmd_support(int argc, char **argv);
 void cmd_support_usage(void);
+int cmd_simulate(int argc, char **argv);
+void cmd_simulate_usage(void);
 
 static const cli_cmd commands[] = {
     {"check", "test stability (first-order LP, Roth-Whiteley, prestress, super)", cmd_check,
@@ -50,6 +52,8 @@ static const cli_cmd commands[] = {
      cmd_truss_usage},
     {"support", "struts and cables that hold rigid objects in mid-air (Sec. 6.2)", cmd_support,
      cmd_support_usage},
+    {"simulate", "physical simulation: a random load and a drop (Sec. 6.1, PBD)", cmd_simulate,
+     cmd_simulate_usage},
 };
 
 static void usage(void)
