@@ -24,8 +24,8 @@
  *    lowest node) under gravity onto the ground and settles for the rest of `duration`.
  * Deformation at a time: the largest distance of a node from the rest shape after the best
  * rigid alignment (Horn, constrain.h), in units of l. The verdict: rigid when the peak
- * deformation is at most `rigid_tol` (default TG_SIM_RIGID, a deformation one would
- * barely see), collapsed when the final one exceeds TG_SIM_COLLAPSE.
+ * deformation is at most `rigid_tol` (default TG_SIM_RIGID, calibrated below), collapsed
+ * when the final one exceeds TG_SIM_COLLAPSE.
  * Deterministic: same input, options and seed, same numbers.
  * Status: TG_ERR_INVALID for bad options (non-positive dt, iterations, duration; negative
  * load or height), TG_ERR_INTERRUPTED; the verdict is a field, not a status.
@@ -37,14 +37,19 @@
 #include "structure.h"
 
 #define TG_SIM_DT 0.005      /* time step, units of sqrt(l / g) */
-#define TG_SIM_ITERATIONS 50 /* constraint sweeps per step */
+#define TG_SIM_ITERATIONS 200 /* constraint sweeps per step */
 #define TG_SIM_DURATION 4.0  /* a drop from 0.5 l lands at t = 1 */
 #define TG_SIM_DAMPING 0.01  /* fraction of the velocity lost per step */
 #define TG_SIM_LOAD 1.0      /* largest nodal force, in node weights */
 #define TG_SIM_HEIGHT 0.5    /* drop height of the lowest node, units of l */
-#define TG_SIM_RIGID 0.01    /* peak deformation of a structure that "behaves rigidly" */
 #define TG_SIM_COLLAPSE 0.1  /* final deformation of one that collapsed */
 #define TG_SIM_SLACK 1e-3    /* a cable shorter than (1 - this) x rest length is slack */
+/* Peak deformation of a structure that "behaves rigidly". Every structure deforms a little
+ * under PBD (finite sweeps act as a finite stiffness: the deformation falls slowly as the
+ * sweeps grow, about as K^-1/3 on the 3-prism), so the bound is calibrated on the classic
+ * super-stable structures at these settings: the prisms of 3 to 10 struts and the
+ * icosahedron peak at 0.001-0.019 (the 10-prism's drop), flexible prisms at 0.15-0.4. */
+#define TG_SIM_RIGID 0.02
 
 typedef struct tg_simulate_options {
     double dt, duration, damping; /* 0 = the defaults above */
