@@ -36,14 +36,14 @@
 #include <stdint.h>
 #include "structure.h"
 
-#define TG_SIM_DT 0.005      /* time step, units of sqrt(l / g) */
+#define TG_SIM_DT 0.005       /* time step, units of sqrt(l / g) */
 #define TG_SIM_ITERATIONS 200 /* constraint sweeps per step */
-#define TG_SIM_DURATION 4.0  /* a drop from 0.5 l lands at t = 1 */
-#define TG_SIM_DAMPING 0.01  /* fraction of the velocity lost per step */
-#define TG_SIM_LOAD 1.0      /* largest nodal force, in node weights */
-#define TG_SIM_HEIGHT 0.5    /* drop height of the lowest node, units of l */
-#define TG_SIM_COLLAPSE 0.1  /* final deformation of one that collapsed */
-#define TG_SIM_SLACK 1e-3    /* a cable shorter than (1 - this) x rest length is slack */
+#define TG_SIM_DURATION 4.0   /* a drop from 0.5 l lands at t = 1 */
+#define TG_SIM_DAMPING 0.01   /* fraction of the velocity lost per step */
+#define TG_SIM_LOAD 1.0       /* largest nodal force, in node weights */
+#define TG_SIM_HEIGHT 0.5     /* drop height of the lowest node, units of l */
+#define TG_SIM_COLLAPSE 0.1   /* final deformation of one that collapsed */
+#define TG_SIM_SLACK 1e-3     /* a cable shorter than (1 - this) x rest length is slack */
 /* Peak deformation of a structure that "behaves rigidly". Every structure deforms a little
  * under PBD (finite sweeps act as a finite stiffness: the deformation falls slowly as the
  * sweeps grow, about as K^-1/3 on the 3-prism), so the bound is calibrated on the classic

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "../design.h"
+#include "../simulate.h"
 #include "../tg_json.h"
 #include "cli.h"
 #include "connect_args.h"
@@ -34,6 +35,9 @@ void cmd_design_usage(void)
          "Balancing (after simplification): --balance moves the nodes a little so that the\n"
          "  smallest cable tension rises (see `tensegrity help balance`), --balance-budget B\n"
          "  (0.02 of the diagonal per coordinate)\n"
+         "Validation: --simulate runs `tensegrity simulate` (Sec. 6.1: a random load and a\n"
+         "  drop, defaults, the design's seed) on the result: meta.simulate and the summary\n"
+         "  give the verdicts (information only: the exit code stays that of the design)\n"
          "Simplification: --simplify-criterion rigid|prestress (default rigid), --no-batch,\n"
          "  --no-simplify, --simplify-max-tests N, --simplify-time-limit S (a budget: the\n"
          "  cables not tested by then are kept; see `tensegrity help simplify`)\n"
@@ -59,7 +63,7 @@ int cmd_design(int argc, char **argv)
     int json = 0, quiet = 0, keep_failed = 0, no_affine = 0, no_batch = 0, no_simplify = 0;
     int samples = 4, max_it = 0, max_rev = 20;
     double tol = 0.2, step = 0.002, stime = 0;
-    int smax = 0, keep_dist = 0, crounds = 0, balance = 0;
+    int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0;
     double ctol = 0, bbudget = 0;
     const char *forbidden = NULL;
     cli_groups planar = {0}, shape = {0};
@@ -84,6 +88,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_flag(argv, &i, "--keep-failed", &keep_failed)) ||
             (r = cli_flag(argv, &i, "--keep-strut-distance", &keep_dist)) ||
             (r = cli_flag(argv, &i, "--balance", &balance)) ||
+            (r = cli_flag(argv, &i, "--simulate", &simulate)) ||
             (r = cli_double(argc, argv, &i, "--balance-budget", &bbudget)) ||
             (r = cli_string(argc, argv, &i, "--forbidden", &forbidden)) ||
             (r = cli_double(argc, argv, &i, "--constrain-tolerance", &ctol)) ||
@@ -226,8 +231,23 @@ int cmd_design(int argc, char **argv)
                     : NULL;
     char *cmt = cm ? tg_json_print(cm) : NULL;
     int written = 0;
+    /* Sec. 6.1's simulation of the result, when asked */
+    tg_simulate_result sim = {0};
+    char *smj = NULL;
+    if (simulate && r.stable && r.structure.nodes) {
+        tg_simulate_options so;
+        tg_simulate_options_default(&so);
+        so.seed = o.seed;
+        so.interrupt = &cli_interrupted;
+        cli_progress(quiet, "design: simulate: a random load and a drop (Sec. 6.1)");
+        if (tg_simulate(&r.structure, &so, &sim, &err) || !(smj = tg_simulate_json(&sim, &so))) {
+            rc = cli_fail(&err);
+            goto cleanup;
+        }
+    }
     if (r.structure.nodes && (r.stable || keep_failed)) {
         if (!dm || (cmt && tg_structure_meta_set(&r.structure, "connect", cmt, &err)) ||
+            (smj && tg_structure_meta_set(&r.structure, "simulate", smj, &err)) ||
             tg_structure_meta_set(&r.structure, "design", dm, &err) ||
             cli_write_design(&r.structure, out, &err)) {
             if (!dm) tg_error_set(&err, TG_ERR_NOMEM, "design: out of memory");
@@ -242,6 +262,7 @@ int cmd_design(int argc, char **argv)
             cJSON_AddStringToObject(j, "input", in);
             cJSON_AddStringToObject(j, "output", written ? out : "");
             cJSON_AddBoolToObject(j, "written", written);
+            if (smj) cJSON_AddItemToObject(j, "simulate", cJSON_Parse(smj));
             char *t = cJSON_Print(j);
             if (t) puts(t);
             free(t);
@@ -275,6 +296,13 @@ int cmd_design(int argc, char **argv)
             printf("  balancing skipped: %s\n", r.balance_skipped);
         printf("  stability class: %s\n",
                r.checked ? tg_stability_class_name(r.cls) : "none (no final check)");
+        if (smj)
+            printf("  simulation (Sec. 6.1): random load %s (peak deformation %.3g), drop %s "
+                   "(%.3g): %s\n",
+                   tg_sim_verdict_name(sim.load.verdict), sim.load.peak,
+                   tg_sim_verdict_name(sim.drop.verdict), sim.drop.peak,
+                   sim.rigid ? "behaves rigidly"
+                             : "does not behave rigidly (`tensegrity balance` may help)");
         printf("  seconds: connect %.2f, formfind %.2f, revise %.2f, constrain %.2f, simplify "
                "%.2f, balance %.2f, check %.2f, total %.2f\n",
                r.seconds_connect, r.seconds_formfind, r.seconds_revise, r.seconds_constrain,
@@ -282,6 +310,8 @@ int cmd_design(int argc, char **argv)
         if (written)
             printf("  written: %s%s\n", out, r.stable ? "" : " (meta.design.stable = false)");
     }
+cleanup:
+    free(smj);
     free(dm);
     free(cmt);
     cJSON_Delete(cm);

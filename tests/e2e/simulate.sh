@@ -10,7 +10,7 @@ check "flexible prism does not" 1 "$TG" simulate "$W/flex.json" -q
 expect_in "says collapses" "$W/out" "collapses"
 check "--json" 0 "$TG" simulate "$W/p3.json" -q --json
 if jq -e '.rigid and .load.verdict == "rigid" and .drop.verdict == "rigid" and
-        .load.peak_deformation < 0.01 and .drop.slack_cables == 0 and .iterations == 50' \
+        .load.peak_deformation < 0.01 and .drop.slack_cables == 0 and .iterations == 200' \
         "$W/out" >/dev/null
 then pass "--json report"; else fail "--json report" "$(head -c 300 "$W/out")"; fi
 "$TG" simulate "$W/flex.json" -q --json --seed 5 | jq -c 'del(.seconds)' > "$W/a"
@@ -40,3 +40,13 @@ check "the bare truss (no cables) collapses" 1 "$TG" simulate "$W/bridge.json" -
 # the paper's Fig. 15(d): the compression-only truss survives the drop
 "$TG" truss "$W/bridge.json" -o "$W/truss.json" -q >/dev/null 2>&1
 check "the truss with its cables behaves rigidly" 0 "$TG" simulate "$W/truss.json" --allow-impure -q
+
+# design --simulate: the verdict in meta.simulate; balancing makes the torus behave rigidly
+check "design --simulate" 0 "$TG" design examples/torus.off -o "$W/t.json" -q --simulate
+if jq -e '.meta.simulate.rigid == false and .meta.simulate.load.verdict == "deforms" and
+        (.meta.simulate | has("seconds") | not)' "$W/t.json" >/dev/null
+then pass "meta.simulate: the torus deforms"; else fail "meta.simulate" "$(jq -c .meta.simulate "$W/t.json")"; fi
+check "design --simulate --balance" 0 "$TG" design examples/torus.off -o "$W/tb.json" -q --simulate --balance
+if jq -e '.meta.simulate.rigid == true' "$W/tb.json" >/dev/null
+then pass "the balanced torus behaves rigidly"; else fail "balanced torus" "$(jq -c .meta.simulate "$W/tb.json")"; fi
+expect_in "summary line" "$W/out" "simulation (Sec. 6.1)"
