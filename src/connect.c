@@ -1611,6 +1611,7 @@ static tg_status diagnose(ctx *c, double *proj)
         deg[c->ea[e]]++, deg[c->eb[e]]++;
     for (int i = 0; i < c->n; i++)
         if (deg[i] == 0) {
+            res->infeasible_stage = 0;
             snprintf(res->why, sizeof res->why,
                      "Eq. 2 (the matching) alone is infeasible: seed %d (%g, %g, %g) has no edge "
                      "left after pruning; try a larger %s",
@@ -1620,6 +1621,7 @@ static tg_status diagnose(ctx *c, double *proj)
             return TG_OK;
         }
     free(deg);
+    res->infeasible_stage = -1;
     static const char *stage[] = {"Eq. 2 (the matching) alone",
                                   "the matching plus 'no strut on a convex-hull edge'",
                                   "plus the minimal strut-to-strut distance",
@@ -1645,6 +1647,7 @@ static tg_status diagnose(ctx *c, double *proj)
         if (st) return st;
         if (r.outcome == TG_ILP_INFEASIBLE) {
             const char *hint = c->o->cloud ? "--knn" : "--hops";
+            res->infeasible_stage = s;
             if (s == 0)
                 snprintf(res->why, sizeof res->why,
                          "%s is infeasible: the pruned graph (%d edges) has no perfect matching; "
@@ -1906,6 +1909,7 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
                      tg_error *err)
 {
     memset(res, 0, sizeof *res);
+    res->infeasible_stage = -1;
     tg_connect_options def;
     if (!opt) {
         tg_connect_options_default(&def);

@@ -99,8 +99,12 @@ typedef struct tg_connect_options {
 void tg_connect_options_default(tg_connect_options *o);
 
 typedef struct tg_connect_result {
-    int feasible;     /* 1: struts found; 0: no admissible matching (see why) */
-    char why[768];    /* the diagnosis when infeasible or when no solution was found */
+    int feasible;  /* 1: struts found; 0: no admissible matching (see why) */
+    char why[768]; /* the diagnosis when infeasible or when no solution was found */
+    /* When infeasible: the first constraint group that made it so (0 the matching, 1 the
+     * hull edges, 2 the minimal strut distance, 3 the symmetry classes, 4 the cutting
+     * planes; -1 undiagnosed). design.h's distance fallback acts on 2. */
+    int infeasible_stage;
     char notes[1024]; /* repairs and deviations said out loud (odd fix, scaled distance) */
     int input_points; /* before the odd fix */
     int n_seeds;

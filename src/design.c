@@ -327,8 +327,9 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
     if (!cstart) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     cstart[0] = 0;
     uint64_t rev_seed = opt->seed;
+    tg_connect_options co0 = opt->connect; /* the distance fallback changes it */
     for (int macro = 0;; macro++) {
-        tg_connect_options co = opt->connect;
+        tg_connect_options co = co0;
         co.interrupt = opt->interrupt;
         co.n_covers = ncov;
         co.cover_start = cstart;
@@ -339,6 +340,22 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
             ncov);
         if ((st = tg_connect(in, &co, &cr, err))) goto done;
         r->seconds_connect += tg_now() - t0;
+        if (!cr.feasible && macro == 0 && !r->distance_fallback && !opt->no_distance_fallback &&
+            cr.infeasible_stage == 2 && cr.conflict_distance > 0) {
+            /* The minimal strut distance alone makes the ILP infeasible (grid-like seeds:
+             * admissible struts cross exactly). Choose the struts without it, and push
+             * them apart to it as a geometric constraint (Sec. 5.4) after form-finding,
+             * where the shape is free to move (measured: a 3x2x1 box of unit squares). */
+            r->distance_fallback = 1;
+            r->fallback_distance = cr.conflict_distance;
+            co0.min_strut_distance = 0;
+            say(&c, "connect",
+                "the minimal strut distance %.4g makes the strut ILP infeasible: struts "
+                "chosen without it, then pushed %.4g apart by a geometric constraint",
+                cr.conflict_distance, cr.conflict_distance);
+            macro--;
+            continue;
+        }
         if (!cr.feasible) {
             r->failed_stage = macro == 0 ? "connect" : "revise";
             snprintf(r->why, sizeof r->why, "%s%.700s",
@@ -427,11 +444,13 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
     const tg_constraint_set *cs0 = &opt->constraints;
     tg_constraint_set cs_used = {0}; /* as the constrain stage applied them */
     if (cs0->min_strut_distance > 0 || cs0->planar.n_groups || cs0->shape.n_groups ||
-        cs0->forbidden || opt->keep_strut_distance) {
+        cs0->forbidden || opt->keep_strut_distance || r->distance_fallback) {
         double t0 = tg_now();
         tg_constraint_set cs = *cs0;
         if (!(cs.min_strut_distance > 0) && opt->keep_strut_distance)
             cs.min_strut_distance = cr.conflict_distance;
+        if (r->distance_fallback && !(cs.min_strut_distance >= r->fallback_distance))
+            cs.min_strut_distance = r->fallback_distance;
         if (!cs.shape_ref) cs.shape_ref = cr.structure.nodes;
         r->constrain_distance = cs.min_strut_distance;
         cs_used = cs;
@@ -678,6 +697,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(p, "balance_budget",
                             o->balance_options.budget > 0 ? o->balance_options.budget : 0.02);
     cJSON_AddBoolToObject(p, "keep_strut_distance", o->keep_strut_distance);
+    cJSON_AddBoolToObject(p, "distance_fallback", !o->no_distance_fallback);
     cJSON_AddNumberToObject(p, "constraint_min_strut_distance", o->constraints.min_strut_distance);
     cJSON_AddNumberToObject(p, "planar_groups", o->constraints.planar.n_groups);
     cJSON_AddNumberToObject(p, "shape_groups", o->constraints.shape.n_groups);
@@ -708,6 +728,8 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(m, "delta", r->delta);
     cJSON_AddNumberToObject(m, "Delta", r->Delta);
     cJSON_AddNumberToObject(m, "revisions", r->revisions);
+    if (r->distance_fallback) /* connect ran without the distance; constrain enforced it */
+        cJSON_AddNumberToObject(m, "fallback_strut_distance", r->fallback_distance);
     cJSON_AddNumberToObject(m, "revision_formfinds", r->revision_formfinds);
     cJSON *cs = cJSON_AddArrayToObject(m, "revision_cover_sizes");
     for (int k = 0; k < r->revisions && k < 64; k++)

@@ -77,6 +77,12 @@ typedef struct tg_design_options {
      * seeds' shape (the input before form-finding). constrain.seed is replaced by seed. */
     tg_constraint_set constraints;
     int keep_strut_distance;
+    /* Distance fallback (default on; no_distance_fallback = 1 turns it off): when connect
+     * finds the ILP infeasible because of the minimal strut distance alone (its
+     * infeasible_stage 2, typical of grid-like seeds whose admissible struts cross
+     * exactly), the struts are chosen without it and form-finding is followed by the
+     * constrain stage with that distance (result.distance_fallback says so). */
+    int no_distance_fallback;
     tg_constrain_options constrain;
     int balance;                        /* run balance.h after simplification */
     tg_balance_options balance_options; /* its seed is replaced by seed */
@@ -110,6 +116,8 @@ typedef struct tg_design_result {
     int revision_formfinds; /* probes over all macro iterations */
     int cover_sizes[64];    /* |T_R| of the first 64 macro iterations */
     /* geometric constraints (when asked for) */
+    int distance_fallback;         /* connect ran again without the minimal strut distance */
+    double fallback_distance;      /* that distance (model units), enforced by constrain */
     int constrained;               /* the stage ran */
     tg_constrain_result constrain; /* its figures (the shape is not kept: see structure) */
     double constrain_distance;     /* the minimal strut distance enforced (model units), 0 none */

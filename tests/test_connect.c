@@ -541,6 +541,23 @@ static void test_infeasible_explained(void **state)
     assert_false(r.feasible);
     assert_null(r.structure.nodes);
     if (!strstr(r.why, "convex-hull edge' makes it infeasible")) fail_msg("why: %s", r.why);
+    assert_int_equal(r.infeasible_stage, 1);
+    tg_connect_result_free(&r);
+    tg_mesh_free(&m);
+    /* a 3x2x1 box of unit squares: admissible struts cross exactly, so the distance alone
+     * is in the way (stage 2, design.h's distance fallback); without it, struts exist */
+    assert_int_equal(tg_mesh_read(&m, "tests/data/box3x2x1.off", TG_MESH_AUTO, NULL, &err), TG_OK);
+    o = opts();
+    run(&m, &o, &r);
+    assert_false(r.feasible);
+    assert_int_equal(r.infeasible_stage, 2);
+    assert_true(r.conflict_distance > 0);
+    tg_connect_result_free(&r);
+    o.min_strut_distance = 0;
+    run(&m, &o, &r);
+    assert_true(r.feasible);
+    assert_int_equal(r.infeasible_stage, -1);
+    assert_int_equal(r.structure.n_struts, 12);
     tg_connect_result_free(&r);
     tg_mesh_free(&m);
     /* a cloud whose 1-nearest-neighbour graph is a star plus a pair: no perfect matching */
@@ -555,6 +572,7 @@ static void test_infeasible_explained(void **state)
     assert_false(r.feasible);
     if (!strstr(r.why, "Eq. 2 (the matching) alone is infeasible") || !strstr(r.why, "--knn"))
         fail_msg("why: %s", r.why);
+    assert_int_equal(r.infeasible_stage, 0);
     tg_connect_result_free(&r);
     o.knn = 5;
     o.no_planes = 1; /* 3 struts, one far away: a plane always separates it */

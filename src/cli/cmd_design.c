@@ -26,6 +26,10 @@ void cmd_design_usage(void)
          "Revision: --max-revisions N (default 20), --revision-order random|flex (which\n"
          "  dummy struts are removed first; default random; flex: those on the cables a\n"
          "  flex of the failed choice slackens)\n"
+         "Distance fallback: when the minimal strut distance alone makes the strut ILP\n"
+         "  infeasible (grid-like seeds), the struts are chosen without it and pushed apart\n"
+         "  to it after form-finding (a geometric constraint); --no-distance-fallback fails\n"
+         "  (exit 2) instead\n"
          "Geometric constraints (Sec. 5.4, as `tensegrity constrain`; applied after\n"
          "  form-finding, before simplification): --keep-strut-distance (enforce connect's\n"
          "  minimal strut distance again on the form-found shape), --planar I,J,K,L...,\n"
@@ -63,7 +67,7 @@ int cmd_design(int argc, char **argv)
     int json = 0, quiet = 0, keep_failed = 0, no_affine = 0, no_batch = 0, no_simplify = 0;
     int samples = 4, max_it = 0, max_rev = 20;
     double tol = 0.2, step = 0.002, stime = 0;
-    int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0;
+    int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
     double ctol = 0, bbudget = 0;
     const char *forbidden = NULL;
     cli_groups planar = {0}, shape = {0};
@@ -89,6 +93,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_flag(argv, &i, "--keep-strut-distance", &keep_dist)) ||
             (r = cli_flag(argv, &i, "--balance", &balance)) ||
             (r = cli_flag(argv, &i, "--simulate", &simulate)) ||
+            (r = cli_flag(argv, &i, "--no-distance-fallback", &no_fallback)) ||
             (r = cli_double(argc, argv, &i, "--balance-budget", &bbudget)) ||
             (r = cli_string(argc, argv, &i, "--forbidden", &forbidden)) ||
             (r = cli_double(argc, argv, &i, "--constrain-tolerance", &ctol)) ||
@@ -175,6 +180,7 @@ int cmd_design(int argc, char **argv)
     o.constraints.shape = (tg_node_groups){shape.n, shape.start, shape.nodes};
     o.keep_strut_distance = keep_dist;
     o.balance = balance || bbudget > 0;
+    o.no_distance_fallback = no_fallback;
     o.balance_options.budget = bbudget;
     o.constrain.tolerance = ctol;
     o.constrain.max_rounds = crounds;
@@ -282,6 +288,11 @@ int cmd_design(int argc, char **argv)
                r.formfind_iterations, r.delta, r.Delta, tol);
         printf("  connectivity revisions: %d (%d form-finding probes)\n", r.revisions,
                r.revision_formfinds);
+        if (r.distance_fallback)
+            printf("  connect: the minimal strut distance %.4g alone made the strut ILP "
+                   "infeasible; struts chosen without it, then pushed apart to it by the "
+                   "constrain stage (--no-distance-fallback: fail instead)\n",
+                   r.fallback_distance);
         if (r.constrained)
             printf("  geometric constraints: %s after %d round(s); worst residual %.3g -> %.3g, "
                    "Delta %.4f from the form-found shape\n",

@@ -45,3 +45,16 @@ check "design: bad criterion -> 2" 2 "$TG" design examples/arch.obj -o "$W/x.jso
 "$TG" design examples/torus.off -o "$W/t.json" -q --json > "$W/j.json"
 ok=$(jget "$W/j.json" "d['stable'] and d['written'] and 'seconds' in d and d['struts'] == 16")
 [ "$ok" = True ] && pass "design --json" || fail "design --json" "$ok"
+
+# Grid-like seeds (a 3x2x1 box of unit squares): every admissible strut crosses another
+# one exactly, so the minimal strut distance alone makes the strut ILP infeasible. The
+# distance fallback chooses the struts without it and pushes them apart afterwards.
+check "box: distance fallback" 0 "$TG" design tests/data/box3x2x1.off -o "$W/box.json" -q
+if jq -e '.meta.design.fallback_strut_distance > 0 and .meta.design.stable and
+        (.meta.design.fallback_strut_distance / 3.7416573867739413) as $d |
+        .meta.constrain.after.min_strut_distance >= $d - 1e-4' "$W/box.json" >/dev/null
+then pass "box: struts at least the distance apart"
+else fail "box: struts apart" "$(jq -c '[.meta.design.fallback_strut_distance, .meta.constrain.after]' "$W/box.json")"; fi
+check "box: result rigid by check" 0 "$TG" check "$W/box.json" -q
+check "box: --no-distance-fallback" 2 "$TG" design tests/data/box3x2x1.off -o "$W/box2.json" -q --no-distance-fallback
+expect_in "box: says the distance" "$W/err" "minimal strut-to-strut distance makes it infeasible"
