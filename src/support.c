@@ -363,12 +363,29 @@ static tg_status flat_object(const tg_support_object *ob, int *flat, double apex
 }
 
 /* 1 when segment pq goes through any object's mesh. */
+/* Segment pq through the mesh of `tree`, its first and last eps left out: an attachment
+ * point up to TG_TOL_SUPPORT_INSIDE inside its object counts as on the surface, so the
+ * cables that start there are not all taken for collisions. */
+static tg_status trimmed_hits(const tg_geom_tree *tree, const double *p, const double *q,
+                              double eps, int *hit, tg_error *err)
+{
+    double d = dist3(p, q), a[3], b[3];
+    *hit = 0;
+    if (!(d > 2 * eps)) return TG_OK;
+    for (int k = 0; k < 3; k++) {
+        a[k] = p[k] + eps / d * (q[k] - p[k]);
+        b[k] = q[k] - eps / d * (q[k] - p[k]);
+    }
+    return tg_geom_segment_hits(tree, a, b, hit, err);
+}
+
 static tg_status hits_object(ctx *c, const double *p, const double *q, int *hit)
 {
     *hit = 0;
+    double eps = TG_TOL_SUPPORT_INSIDE * c->r->diagonal;
     for (int i = 0; i < c->sc->n_objects && !*hit; i++) {
         if (!c->trees[i]) continue;
-        tg_status st = tg_geom_segment_hits(c->trees[i], p, q, hit, c->err);
+        tg_status st = trimmed_hits(c->trees[i], p, q, eps, hit, c->err);
         if (st) return st;
     }
     return TG_OK;
@@ -558,7 +575,8 @@ static tg_status members_through_objects(ctx *c, const tg_structure *s, unsigned
             if (k >= r->n_struts && k < s->n_struts + r->n_virtual) continue; /* bars */
             tg_pair e = tg_structure_member(s, k);
             int hit = 0;
-            st = tg_geom_segment_hits(tree, s->nodes + 3 * e.a, s->nodes + 3 * e.b, &hit, c->err);
+            st = trimmed_hits(tree, s->nodes + 3 * e.a, s->nodes + 3 * e.b,
+                              TG_TOL_SUPPORT_INSIDE * r->diagonal, &hit, c->err);
             if (hit && !hit_member[k]) {
                 hit_member[k] = 1;
                 (*count)++;
@@ -824,6 +842,23 @@ tg_status tg_support(const tg_support_scene *sc, const tg_support_options *opt,
             (st = tg_geom_tree_new(m->v, m->n_verts, m->tri, m->n_tris, &c.trees[i], err))) {
             tg_error_prefix(err, "object %d (%s): mesh", i, sc->objects[i].name);
             goto out;
+        }
+        /* an attachment point deep inside its own object: no cable could leave it */
+        for (int j = 0; c.trees[i] && j < sc->objects[i].n_attach; j++) {
+            const double *x = sc->objects[i].attach + 3 * j;
+            int side = 0;
+            double depth = 0;
+            if ((st = tg_geom_point_side(c.trees[i], x, &side, err)) ||
+                (side > 0 && (st = tg_geom_distance(c.trees[i], x, &depth, err))))
+                goto out;
+            if (side > 0 && depth > TG_TOL_SUPPORT_INSIDE * res->diagonal) {
+                st = tg_error_set(err, TG_ERR_INVALID,
+                                  "object %d (%s): attachment point %d (%g, %g, %g) lies %.3g "
+                                  "inside its mesh: a cable could not leave it (put it on the "
+                                  "surface)",
+                                  i, sc->objects[i].name, j, x[0], x[1], x[2], depth);
+                goto out;
+            }
         }
     }
 

@@ -101,6 +101,10 @@
  * virtual node off the plane (support.c, flat_object). A tenth keeps the bar framework of
  * a nearly flat object from being nearly flexible (ill-conditioned) as well. */
 #define TG_TOL_SUPPORT_FLAT 0.1
+/* ... and an attachment point up to this fraction of the scene's diagonal inside its
+ * object's mesh counts as on its surface (rounding of hand-typed or exported points): the
+ * collision tests leave out that much of each end of a member. Deeper is refused. */
+#define TG_TOL_SUPPORT_INSIDE 1e-4
 
 /* Geometric constraints (constrain.c, Sec. 5.4): a constraint counts as met when its
  * residual (strut distance shortfall, distance from the group's plane, from the aligned

@@ -83,4 +83,16 @@ check "no -o" 2 "$TG" support "$S"
 if [ ! -e "$W/x.json" ]; then pass "nothing written on bad input"
 else fail "nothing written on bad input" "x.json exists"; fi
 
+# an attachment point moved 3 % of the way to its plane's centre is inside the mesh: refused;
+# moved by 1e-5 of the way (rounding) it counts as on the surface
+inside() {
+    jq --argjson t "$1" '.objects[0] as $o |
+        ([range(3) as $k | ($o.mesh.vertices | map(.[$k]) | add / length)]) as $c |
+        .objects[0].attachments[0] |= [range(3) as $k | .[$k] + $t * ($c[$k] - .[$k])]' "$S"
+}
+inside 0.03 > "$W/in.json"
+check "attachment point inside its mesh" 2 "$TG" support "$W/in.json" -o "$W/x.json" -q
+expect_in "says inside" "$W/err" "inside its mesh"
+inside 0.00001 > "$W/in2.json"
+check "attachment point a rounding inside" 0 "$TG" support "$W/in2.json" -o "$W/in2d.json" -q --seed 3
 check "fab refuses a support structure" 2 "$TG" fab "$W/s.json" -o "$W/fab"
