@@ -157,17 +157,7 @@ tg_status tg_rigid_align(const double *ref, const double *cur, int m, const int 
     double w[4];
     tg_status st = tg_la_sym_eig(4, N, 1, w, err);
     if (st) return st;
-    const double *q = N + 12; /* column 3: the largest eigenvalue */
-    double q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
-    R[0] = q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3;
-    R[1] = 2 * (q1 * q2 - q0 * q3);
-    R[2] = 2 * (q1 * q3 + q0 * q2);
-    R[3] = 2 * (q1 * q2 + q0 * q3);
-    R[4] = q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3;
-    R[5] = 2 * (q2 * q3 - q0 * q1);
-    R[6] = 2 * (q1 * q3 - q0 * q2);
-    R[7] = 2 * (q2 * q3 + q0 * q1);
-    R[8] = q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3;
+    tg_quat_rotation(N + 12, R); /* column 3: the largest eigenvalue's unit vector */
     for (int r = 0; r < 3; r++)
         t[r] = cb[r] - (R[3 * r] * ca[0] + R[3 * r + 1] * ca[1] + R[3 * r + 2] * ca[2]);
     if (rms) {

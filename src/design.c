@@ -2,7 +2,6 @@
 #include "design.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,18 +33,7 @@ typedef struct ctx {
     tg_error *err;
 } ctx;
 
-static void say(ctx *c, const char *stage, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void say(ctx *c, const char *stage, const char *fmt, ...)
-{
-    if (!c->o->progress) return;
-    char msg[512];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    c->o->progress(c->o->progress_ctx, stage, msg);
-}
+#define say(c, stage, ...) tg_say((c)->o->progress, (c)->o->progress_ctx, (stage), __VA_ARGS__)
 
 /* A stage whose LP solvers all gave up (limits, numerical failure) ends the run with "no
  * stable design found" at that stage, as issue 5 asks of design (exit 1), rather than as

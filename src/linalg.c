@@ -91,3 +91,17 @@ tg_status tg_la_solve(int n, int nrhs, double *a, double *b, tg_error *err)
         return tg_error_set(err, TG_ERR_SOLVER, "LAPACK dgesv failed (info %d)", (int)info);
     return TG_OK;
 }
+
+void tg_quat_rotation(const double q[4], double R[9])
+{
+    double a = q[0], b = q[1], c = q[2], d = q[3];
+    R[0] = a * a + b * b - c * c - d * d;
+    R[1] = 2 * (b * c - a * d);
+    R[2] = 2 * (b * d + a * c);
+    R[3] = 2 * (b * c + a * d);
+    R[4] = a * a - b * b + c * c - d * d;
+    R[5] = 2 * (c * d - a * b);
+    R[6] = 2 * (b * d - a * c);
+    R[7] = 2 * (c * d + a * b);
+    R[8] = a * a - b * b - c * c + d * d;
+}

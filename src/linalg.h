@@ -14,6 +14,9 @@
  * want_vectors the columns of a become the orthonormal eigenvectors). dsyevd. */
 tg_status tg_la_sym_eig(int n, double *a, int want_vectors, double *w, tg_error *err);
 
+/* The rotation matrix R (row-major) of the unit quaternion q = (w, x, y, z). */
+void tg_quat_rotation(const double q[4], double R[9]);
+
 /* The eigenpairs of symmetric a with eigenvalue <= vu (overwrites a). On return
  * *count pairs: w[0..count-1] ascending and z (n x count, column-major; the caller gives
  * room for n*n). dsyevr with RANGE='V'. */

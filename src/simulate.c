@@ -247,16 +247,9 @@ tg_status tg_simulate(const tg_structure *s, const tg_simulate_options *opt,
             qn += qv[k] * qv[k];
         }
         qn = sqrt(qn);
-        double a = qv[0] / qn, b = qv[1] / qn, c = qv[2] / qn, d = qv[3] / qn;
-        R[0] = a * a + b * b - c * c - d * d;
-        R[1] = 2 * (b * c - a * d);
-        R[2] = 2 * (b * d + a * c);
-        R[3] = 2 * (b * c + a * d);
-        R[4] = a * a - b * b + c * c - d * d;
-        R[5] = 2 * (c * d - a * b);
-        R[6] = 2 * (b * d - a * c);
-        R[7] = 2 * (c * d + a * b);
-        R[8] = a * a - b * b - c * c + d * d;
+        for (int k = 0; k < 4; k++)
+            qv[k] /= qn; /* uniform on the sphere of unit quaternions: a uniform rotation */
+        tg_quat_rotation(qv, R);
         double zmin = INFINITY;
         for (int i = 0; i < n; i++) {
             const double *x = S.rest + 3 * i;

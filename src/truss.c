@@ -2,7 +2,6 @@
 #include "truss.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,18 +28,7 @@ void tg_truss_result_free(tg_truss_result *r)
     memset(r, 0, sizeof *r);
 }
 
-static void say(const tg_truss_options *o, const char *stage, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void say(const tg_truss_options *o, const char *stage, const char *fmt, ...)
-{
-    if (!o->progress) return;
-    char msg[512];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    o->progress(o->progress_ctx, stage, msg);
-}
+#define say(o, stage, ...) tg_say((o)->progress, (o)->progress_ctx, (stage), __VA_ARGS__)
 
 static tg_pair ordered(int a, int b)
 {

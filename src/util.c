@@ -303,3 +303,14 @@ tg_status tg_knn(const double *pts, int n, int k, int *nb, tg_error *err)
     free(ord);
     return TG_OK;
 }
+
+void tg_say(tg_stage_progress fn, void *ctx, const char *stage, const char *fmt, ...)
+{
+    if (!fn) return;
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    fn(ctx, stage, msg);
+}

@@ -64,4 +64,10 @@ tg_status tg_knn(const double *pts, int n, int k, int *nb, tg_error *err);
 /* Seconds from an arbitrary origin (CLOCK_MONOTONIC). */
 double tg_now(void);
 
+/* A library stage's progress message: formats it and hands it to fn (nothing when fn is
+ * NULL). The library never prints; the CLI's fn does. */
+typedef void (*tg_stage_progress)(void *ctx, const char *stage, const char *message);
+void tg_say(tg_stage_progress fn, void *ctx, const char *stage, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
 #endif
