@@ -191,21 +191,19 @@ tg_status tg_fab_run_checks(tg_fab_plan *p, tg_error *err)
         if (c->force_density > TG_TOL_STRESS_ZERO && c->tension < TG_TOL_LOW_TENSION * tmax &&
             (st = push(&L, TG_FAB_LOW_TENSION, TG_FAB_WARNING, c->strut[0], c->strut[1], k, -1, -1,
                        -1, c->tension, TG_TOL_LOW_TENSION * tmax, err,
-                       "%s (%s-%c to %s-%c) carries %.2g %% of the largest cable tension (%.3g N "
+                       "%s (%s to %s) carries %.2g %% of the largest cable tension (%.3g N "
                        "of %.4g N) in the most even self-stress: expect it slack after hand "
                        "tensioning, and the structure soft where it braces (`tensegrity balance` "
                        "raises it by moving the nodes a little)",
-                       c->label, p->struts[c->strut[0]].label, c->end[0] ? 'B' : 'A',
-                       p->struts[c->strut[1]].label, c->end[1] ? 'B' : 'A', 100 * c->tension / tmax,
+                       c->label, c->end_name[0], c->end_name[1], 100 * c->tension / tmax,
                        c->tension, tmax)))
             return st;
         if (c->force_density <= TG_TOL_STRESS_ZERO &&
             (st = push(&L, TG_FAB_SLACK_CABLE, TG_FAB_ERROR, c->strut[0], c->strut[1], k, -1, -1,
                        -1, c->tension, 0, err,
-                       "%s (%s-%c to %s-%c) carries no tension in the self-stress (force "
+                       "%s (%s to %s) carries no tension in the self-stress (force "
                        "density %.3g): the design is wrong for fabrication",
-                       c->label, p->struts[c->strut[0]].label, c->end[0] ? 'B' : 'A',
-                       p->struts[c->strut[1]].label, c->end[1] ? 'B' : 'A', c->force_density)))
+                       c->label, c->end_name[0], c->end_name[1], c->force_density)))
             return st;
         if (c->wire <= 0 &&
             (st = push(&L, TG_FAB_CABLE_TOO_SHORT, TG_FAB_ERROR, c->strut[0], c->strut[1], k, -1,
@@ -263,7 +261,7 @@ tg_status tg_fab_run_checks(tg_fab_plan *p, tg_error *err)
     const double ct = q->cable_d / 2 + r + q->clearance;
     for (int k = 0; k < p->n_cables; k++) {
         const tg_fab_cable *c = &p->cables[k];
-        const double *a0 = p->holes[c->hole[0]].pos, *a1 = p->holes[c->hole[1]].pos;
+        const double *a0 = c->end_pos[0], *a1 = c->end_pos[1];
         for (int j = 0; j < p->n_struts; j++) {
             if (j == c->strut[0] || j == c->strut[1]) continue;
             const tg_fab_strut *t = &p->struts[j];

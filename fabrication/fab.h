@@ -155,15 +155,17 @@ typedef struct tg_fab_strut {
 
 typedef struct tg_fab_cable {
     char label[16];
-    char end_label[2][48]; /* "C017 → S03-A" for the ends at node[0], node[1] */
-    int node[2], strut[2], end[2], hole[2];
-    double length;        /* m, node to node */
-    double in_situ;       /* m, hole to hole: L */
-    double wire;          /* m, L - 2a */
-    double rest;          /* m, (L - 2a) / (1 + T/(EA)) */
-    double cut;           /* m, rest + 2 loop allowance */
-    double tension;       /* N */
-    double force_density; /* the self-stress value (largest cable 1) */
+    char end_label[2][48];                  /* "C017 → S03-A" for the ends at node[0], node[1] */
+    char end_name[2][40];                   /* "S03-A", or an anchor's label */
+    int node[2], strut[2], end[2], hole[2]; /* -1 for an end at an anchor */
+    double end_pos[2][3];                   /* m: the hole, or the anchor point */
+    double length;                          /* m, node to node */
+    double in_situ;                         /* m, hole to hole: L */
+    double wire;                            /* m, L - 2a */
+    double rest;                            /* m, (L - 2a) / (1 + T/(EA)) */
+    double cut;                             /* m, rest + 2 loop allowance */
+    double tension;                         /* N */
+    double force_density;                   /* the self-stress value (largest cable 1) */
     int group;
 } tg_fab_cable;
 
@@ -229,6 +231,13 @@ typedef struct tg_fab_plan {
  * impure design or bad parts; hazards are results, not failures. */
 tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int certified,
                             const tg_fab_parts *parts, tg_fab_plan *out, tg_error *err);
+/* The same with anchors: anchors[i] non-NULL names node i as a fixed attachment point off
+ * the tubes (an object's, support.h), in no strut; a cable end there gets no hole: its
+ * in-situ length runs to the point itself, its terminal allowance applies as at a hole.
+ * Every other node must be the end of exactly one strut. NULL = no anchors (pure). */
+tg_status tg_fab_plan_build_anchored(const tg_structure *s, const double *stress, int certified,
+                                     const tg_fab_parts *parts, const char *const *anchors,
+                                     tg_fab_plan *out, tg_error *err);
 void tg_fab_plan_free(tg_fab_plan *p);
 
 /* Number of hazards of severity error. */

@@ -153,8 +153,7 @@ static void structure_view(pdfctx *c, const tg_fab_plan *p, int drop, double bx,
      * highlighted strut and cost most of the file on large designs */
     rgb_stroke(c, 0.2, 0.4, 0.8);
     for (int k = 0; k < p->n_cables && hi < 0; k++) {
-        const double *q0 = p->holes[p->cables[k].hole[0]].pos,
-                     *q1 = p->holes[p->cables[k].hole[1]].pos;
+        const double *q0 = p->cables[k].end_pos[0], *q1 = p->cables[k].end_pos[1];
         line(c, PX(q0), PY(q0), PX(q1), PY(q1), 0.3);
     }
     for (int k = 0; k < p->n_struts; k++) {
@@ -234,7 +233,7 @@ static const char *other_end(const tg_fab_plan *p, const tg_fab_hole *h, char *b
 {
     const tg_fab_cable *c = &p->cables[h->cable];
     int e = c->hole[0] == (int)(h - p->holes) ? 1 : 0;
-    snprintf(buf, n, "%s-%s", p->struts[c->strut[e]].label, end_name(c->end[e]));
+    snprintf(buf, n, "%s", c->end_name[e]);
     return buf;
 }
 
@@ -481,10 +480,8 @@ static void cable_pages(pdfctx *c, const tg_fab_plan *p, double pw, double ph)
                 text_at(c, col[4], y, 7.5, 0, "%.1f mm", cb->rest * 1000);
                 text_at(c, col[5], y, 7.5, 0, "%.1f mm", cb->wire * 1000);
                 text_at(c, col[6], y, 7.5, 0, "%.1f mm", cb->in_situ * 1000);
-                text_at(c, col[7], y, 7.5, 0, "%s -> %s-%s", cb->label,
-                        p->struts[cb->strut[0]].label, end_name(cb->end[0]));
-                text_at(c, col[8], y, 7.5, 0, "%s -> %s-%s", cb->label,
-                        p->struts[cb->strut[1]].label, end_name(cb->end[1]));
+                text_at(c, col[7], y, 7.5, 0, "%s -> %s", cb->label, cb->end_name[0]);
+                text_at(c, col[8], y, 7.5, 0, "%s -> %s", cb->label, cb->end_name[1]);
             }
             y += 6.8;
             row++;
@@ -608,12 +605,10 @@ tg_status tg_fab_render_labels(const tg_fab_plan *p, const tg_label_template *t,
             rgb_fill(&c, 0, 0, 0);
             text_at(&c, x + t->label_w - pad - sw + 1, y + pad + sw + small * 0.4, small, 1, "%s",
                     G->letter);
-            text_at(&c, x + pad, l1, big * 0.85, 1, "%s -> %s-%s", cb->label,
-                    p->struts[cb->strut[e]].label, end_name(cb->end[e]));
+            text_at(&c, x + pad, l1, big * 0.85, 1, "%s -> %s", cb->label, cb->end_name[e]);
             text_at(&c, x + pad, l1 + small * 0.45, small, 0, "cut %.1f mm, group %s",
                     cb->cut * 1000, G->letter);
-            text_at(&c, x + pad, l1 + small * 0.9, small, 0, "other end %s-%s",
-                    p->struts[cb->strut[1 - e]].label, end_name(cb->end[1 - e]));
+            text_at(&c, x + pad, l1 + small * 0.9, small, 0, "other end %s", cb->end_name[1 - e]);
         }
     }
     return close_doc(&c, "labels.pdf", out, len, err);

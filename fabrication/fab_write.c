@@ -180,6 +180,9 @@ tg_status tg_fab_render_json(const tg_fab_plan *p, const tg_fab_source *src, cha
         cJSON_AddItemToArray(el, cJSON_CreateString(c->end_label[0]));
         cJSON_AddItemToArray(el, cJSON_CreateString(c->end_label[1]));
         cJSON_AddItemToObject(x, "holes", num_array2(c->hole[0], c->hole[1]));
+        cJSON *en = cJSON_AddArrayToObject(x, "ends");
+        for (int e = 0; en && e < 2; e++)
+            cJSON_AddItemToArray(en, cJSON_CreateString(c->end_name[e]));
         cJSON_AddNumberToObject(x, "node_to_node_mm", MM(c->length));
         cJSON_AddNumberToObject(x, "in_situ_mm", MM(c->in_situ));
         cJSON_AddNumberToObject(x, "wire_in_situ_mm", MM(c->wire));
@@ -260,11 +263,10 @@ tg_status tg_fab_render_cables_csv(const tg_fab_plan *p, char **out, tg_error *e
     for (int k = 0; k < p->n_cables; k++) {
         const tg_fab_cable *c = &p->cables[k];
         const tg_fab_group *g = &p->groups[c->group];
-        tg_buf_printf(&b, "%d,%s,%s,%s,%s-%s,%s-%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f\n", k,
-                      c->label, g->letter, g->colour, p->struts[c->strut[0]].label,
-                      end_name(c->end[0]), p->struts[c->strut[1]].label, end_name(c->end[1]),
-                      c->node[0], c->node[1], MM(c->length), MM(c->in_situ), MM(c->wire),
-                      MM(c->rest), MM(c->cut), c->tension);
+        tg_buf_printf(&b, "%d,%s,%s,%s,%s,%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f\n", k, c->label,
+                      g->letter, g->colour, c->end_name[0], c->end_name[1], c->node[0], c->node[1],
+                      MM(c->length), MM(c->in_situ), MM(c->wire), MM(c->rest), MM(c->cut),
+                      c->tension);
     }
     return buf_done(&b, out, err, "cables.csv");
 }
@@ -367,10 +369,9 @@ tg_status tg_fab_render_report(const tg_fab_plan *p, const tg_fab_source *src, c
                       "tension  ends\n");
     for (int k = 0; k < p->n_cables; k++) {
         const tg_fab_cable *c = &p->cables[k];
-        tg_buf_printf(&b, "  %-6s %-6s %-9.1f %-13.1f %-9.1f %-8.1f %s-%s, %s-%s\n", c->label,
+        tg_buf_printf(&b, "  %-6s %-6s %-9.1f %-13.1f %-9.1f %-8.1f %s, %s\n", c->label,
                       p->groups[c->group].letter, MM(c->cut), MM(c->wire), MM(c->in_situ),
-                      c->tension, p->struts[c->strut[0]].label, end_name(c->end[0]),
-                      p->struts[c->strut[1]].label, end_name(c->end[1]));
+                      c->tension, c->end_name[0], c->end_name[1]);
     }
     tg_buf_printf(&b, "\nAngles are measured around each tube from its reference line (see "
                       "README), clockwise\nlooking from end A towards end B; distances from the "

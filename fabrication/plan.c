@@ -119,15 +119,44 @@ static void reference_line(const double u[3], double ref[3])
 tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int certified,
                             const tg_fab_parts *parts, tg_fab_plan *out, tg_error *err)
 {
+    return tg_fab_plan_build_anchored(s, stress, certified, parts, NULL, out, err);
+}
+
+/* Pure, or every anchor in no strut and every other node in exactly one. */
+static tg_status check_nodes(const tg_structure *s, const char *const *anchors, tg_error *err)
+{
+    if (!anchors) {
+        if (tg_structure_is_pure(s)) return TG_OK;
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "fabrication needs a pure tensegrity (every node the end of exactly "
+                            "one strut): a hole is placed on the tube of the cable's node");
+    }
+    int *count = calloc((size_t)s->n_nodes + 1, sizeof(int));
+    if (!count) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    for (int k = 0; k < s->n_struts; k++) {
+        count[s->struts[k].a]++;
+        count[s->struts[k].b]++;
+    }
+    tg_status st = TG_OK;
+    for (int i = 0; i < s->n_nodes && !st; i++)
+        if (anchors[i] ? count[i] != 0 : count[i] != 1)
+            st = tg_error_set(err, TG_ERR_INVALID, "node %d is in %d strut(s): %s", i, count[i],
+                              anchors[i] ? "an anchor (an object's attachment point) is in none"
+                                         : "a tube node is the end of exactly one strut");
+    free(count);
+    return st;
+}
+
+tg_status tg_fab_plan_build_anchored(const tg_structure *s, const double *stress, int certified,
+                                     const tg_fab_parts *parts, const char *const *anchors,
+                                     tg_fab_plan *out, tg_error *err)
+{
     memset(out, 0, sizeof *out);
     tg_status st = tg_fab_parts_validate(parts, err);
     if (st) return st;
     if (s->n_struts < 1)
         return tg_error_set(err, TG_ERR_INVALID, "the design has no strut: nothing to fabricate");
-    if (!tg_structure_is_pure(s))
-        return tg_error_set(err, TG_ERR_INVALID,
-                            "fabrication needs a pure tensegrity (every node the end of exactly "
-                            "one strut): a hole is placed on the tube of the cable's node");
+    if ((st = check_nodes(s, anchors, err))) return st;
     out->parts = *parts;
     out->certified = certified;
     const int n = s->n_nodes, ns = s->n_struts, nc = s->n_cables;
@@ -152,6 +181,10 @@ tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int cer
     }
     for (int i = 0; i < 3 * n; i++)
         P[i] = s->nodes[i] * sc;
+    for (int i = 0; i < n; i++)
+        node_strut[i] = node_end[i] = -1; /* anchors stay so */
+    for (int k = 0; k < nc; k++)
+        out->cables[k].hole[0] = out->cables[k].hole[1] = -1;
     for (int k = 0; k < ns; k++) {
         node_strut[s->struts[k].a] = k;
         node_end[s->struts[k].a] = 0;
@@ -263,6 +296,7 @@ tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int cer
         v3_axpy(t->end_pos[1], pb, t->ext[1], u);
     }
     out->strut_first_hole[ns] = h;
+    out->n_holes = h; /* one per cable end at a tube: 2 nc without anchors */
 
     const double EA = parts->cable_modulus * tg_fab_cable_area(parts);
     for (int k = 0; k < nc; k++) {
@@ -278,12 +312,19 @@ tg_status tg_fab_plan_build(const tg_structure *s, const double *stress, int cer
         for (int e = 0; e < 2; e++) {
             c->strut[e] = node_strut[c->node[e]];
             c->end[e] = node_end[c->node[e]];
-            const tg_fab_hole *hl = &out->holes[c->hole[e]];
-            /* Distance from the node to its hole along the cable: r / sin(theta). */
-            off += v3_dist(hl->pos, &P[3 * c->node[e]]);
+            if (c->strut[e] < 0) { /* an anchor: the wire runs to the point itself */
+                memcpy(c->end_pos[e], &P[3 * c->node[e]], sizeof c->end_pos[e]);
+                snprintf(c->end_name[e], sizeof c->end_name[e], "%s", anchors[c->node[e]]);
+            } else {
+                const tg_fab_hole *hl = &out->holes[c->hole[e]];
+                /* Distance from the node to its hole along the cable: r / sin(theta). */
+                off += v3_dist(hl->pos, &P[3 * c->node[e]]);
+                memcpy(c->end_pos[e], hl->pos, sizeof c->end_pos[e]);
+                snprintf(c->end_name[e], sizeof c->end_name[e], "%s-%c",
+                         out->struts[c->strut[e]].label, c->end[e] ? 'B' : 'A');
+            }
             char lab[sizeof c->end_label[e]];
-            snprintf(lab, sizeof lab, "%s \xe2\x86\x92 %s-%c", out->cables[k].label,
-                     out->struts[c->strut[e]].label, c->end[e] ? 'B' : 'A');
+            snprintf(lab, sizeof lab, "%s \xe2\x86\x92 %s", out->cables[k].label, c->end_name[e]);
             memcpy(c->end_label[e], lab, sizeof lab);
         }
         /* Signed: holes that would pass each other give a negative length (a hazard). */

@@ -142,8 +142,8 @@ tg_status tg_fab_render_glb(const tg_fab_plan *p, unsigned char **out, size_t *l
     for (int k = 0; k < p->n_cables; k++, q++) {
         const tg_fab_cable *c = &p->cables[k];
         double a[3], b[3];
-        to_gltf(p->holes[c->hole[0]].pos, a);
-        to_gltf(p->holes[c->hole[1]].pos, b);
+        to_gltf(c->end_pos[0], a);
+        to_gltf(c->end_pos[1], b);
         place(&nodes[q], a, b, p->parts.cable_d / 2);
         snprintf(names[q], sizeof names[q], "%s", c->label);
         nodes[q].name = names[q];

@@ -703,18 +703,70 @@ static void test_write_dir(void **state)
     tu_system("rm -rf '%s'", base);
 }
 
+/* Anchors (a support structure's attachment points, support.h): one vertical 1 m strut,
+ * two horizontal 1 m cables from its ends to two anchors. A hole at each tube end only;
+ * in situ = 1 - r / sin 90 = 0.97 m (nothing is taken off at the anchor), wire = in situ
+ * - 2 x 40 mm of terminals; the end names say where each end goes. */
+static void test_anchors(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_structure_alloc(&s, 4, 1, 2, &err), TG_OK);
+    const double xyz[12] = {0, 0, 0, 0, 0, 1, 1, 0, 0, 1, 0, 1};
+    memcpy(s.nodes, xyz, sizeof xyz);
+    s.struts[0] = (tg_pair){0, 1};
+    s.cables[0] = (tg_pair){0, 2};
+    s.cables[1] = (tg_pair){3, 1};
+    tg_fab_parts parts;
+    tg_fab_parts_default(&parts);
+    const char *anchors[4] = {NULL, NULL, "hook #1", "hook #2"};
+    double w[3] = {-1, 1, 1};
+    tg_fab_plan p;
+    assert_int_equal(tg_fab_plan_build_anchored(&s, w, 1, &parts, anchors, &p, &err), TG_OK);
+    assert_int_equal(p.n_holes, 2);
+    assert_int_equal(p.bom.holes, 2);
+    for (int k = 0; k < 2; k++) {
+        const tg_fab_cable *c = &p.cables[k];
+        int a =
+            k == 0 ? 1 : 0; /* the anchor end: node 2 is cable 0's end 1, node 3 cable 1's end 0 */
+        assert_int_equal(c->strut[a], -1);
+        assert_int_equal(c->hole[a], -1);
+        assert_int_equal(c->strut[1 - a], 0);
+        assert_true(c->hole[1 - a] >= 0);
+        assert_true(fabs(c->in_situ - 0.97) < 1e-12);
+        assert_true(fabs(c->wire - 0.89) < 1e-12);
+        assert_true(fabs(c->end_pos[a][0] - 1) < 1e-15);
+    }
+    assert_string_equal(p.cables[0].end_name[0], "S01-A");
+    assert_string_equal(p.cables[0].end_name[1], "hook #1");
+    assert_non_null(strstr(p.cables[1].end_label[0], "C002"));
+    assert_non_null(strstr(p.cables[1].end_label[0], "hook #2"));
+    assert_int_equal(p.n_hazards, 0);
+    tg_fab_plan_free(&p);
+    /* without the anchors the design is impure: refused; an anchor that is a tube end too */
+    assert_int_equal(tg_fab_plan_build(&s, w, 1, &parts, &p, &err), TG_ERR_INVALID);
+    tg_fab_plan_free(&p);
+    const char *wrong[4] = {"hook #0", NULL, "hook #1", "hook #2"};
+    assert_int_equal(tg_fab_plan_build_anchored(&s, w, 1, &parts, wrong, &p, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "node 0 is in 1 strut(s)"));
+    tg_fab_plan_free(&p);
+    const char *missing[4] = {NULL, NULL, "hook #1", NULL};
+    assert_int_equal(tg_fab_plan_build_anchored(&s, w, 1, &parts, missing, &p, &err),
+                     TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "node 3 is in 0 strut(s)"));
+    tg_fab_plan_free(&p);
+    tg_structure_free(&s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_hand_holes),
-        cmocka_unit_test(test_rotation_invariance),
-        cmocka_unit_test(test_cut_length),
-        cmocka_unit_test(test_hazards),
-        cmocka_unit_test(test_classics),
-        cmocka_unit_test(test_labels_width),
-        cmocka_unit_test(test_units),
-        cmocka_unit_test(test_parts_invalid),
-        cmocka_unit_test(test_segment_distance),
+        cmocka_unit_test(test_hand_holes),    cmocka_unit_test(test_rotation_invariance),
+        cmocka_unit_test(test_cut_length),    cmocka_unit_test(test_hazards),
+        cmocka_unit_test(test_anchors),       cmocka_unit_test(test_classics),
+        cmocka_unit_test(test_labels_width),  cmocka_unit_test(test_units),
+        cmocka_unit_test(test_parts_invalid), cmocka_unit_test(test_segment_distance),
         cmocka_unit_test(test_write_dir),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -62,6 +62,75 @@ void cmd_fab_usage(void)
         d.length_bin * 1e3);
 }
 
+/* A support structure (support.h, meta.support) as fab sees it: the real struts and cables
+ * of s in `view`, the self-stress mapped onto them (*vstress, malloc'd), and one anchor label
+ * per node that is no tube end (*anchors, n entries, malloc'd; the strings in *text): each
+ * object's attachment points, "<name> #k", ASCII without separators (CSV, PDF fonts). The
+ * bars that make the objects rigid stay in s for the stability check only. */
+static int support_view(const tg_structure *s, const double *stress, tg_structure *view,
+                        double **vstress, const char ***anchors, char **text, tg_error *err)
+{
+    char *mj = tg_structure_meta_get(s, "support");
+    cJSON *m = mj ? cJSON_Parse(mj) : NULL;
+    free(mj);
+    const cJSON *jns = cJSON_GetObjectItem(m, "struts"),
+                *jnv = cJSON_GetObjectItem(m, "virtual_bars"),
+                *objs = cJSON_GetObjectItem(m, "objects");
+    int ns = cJSON_IsNumber(jns) ? (int)jns->valuedouble : -1,
+        nv = cJSON_IsNumber(jnv) ? (int)jnv->valuedouble : -1;
+    int ok = m && ns >= 1 && nv >= 0 && cJSON_IsArray(objs) && s->n_struts == ns + nv &&
+             s->n_cables >= nv;
+    for (int k = 0; ok && k < nv; k++)
+        ok = s->cables[k].a == s->struts[ns + k].a && s->cables[k].b == s->struts[ns + k].b;
+    if (!ok) {
+        cJSON_Delete(m);
+        tg_error_set(err, TG_ERR_INVALID,
+                     "meta.support does not match the design's members (the first "
+                     "virtual_bars cables must be the virtual struts after the real ones)");
+        return -1;
+    }
+    int n = s->n_nodes, nc = s->n_cables - nv, nobj = cJSON_GetArraySize(objs);
+    *anchors = calloc((size_t)n + 1, sizeof **anchors);
+    *text = calloc((size_t)n + 1, 48);
+    *vstress = stress ? malloc(sizeof(double) * ((size_t)(ns + nc) + 1)) : NULL;
+    if (!*anchors || !*text || (stress && !*vstress) || tg_structure_alloc(view, n, ns, nc, err)) {
+        cJSON_Delete(m);
+        tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        return -1;
+    }
+    memcpy(view->nodes, s->nodes, sizeof(double) * 3 * (size_t)n);
+    memcpy(view->struts, s->struts, sizeof(tg_pair) * (size_t)ns);
+    memcpy(view->cables, s->cables + nv, sizeof(tg_pair) * (size_t)nc);
+    memcpy(view->units, s->units, sizeof view->units);
+    for (int k = 0; stress && k < ns; k++)
+        (*vstress)[k] = stress[k];
+    for (int q = 0; stress && q < nc; q++)
+        (*vstress)[ns + q] = stress[s->n_struts + nv + q];
+    for (int i = 0; i < nobj; i++) {
+        const cJSON *o = cJSON_GetArrayItem(objs, i);
+        const cJSON *nm = cJSON_GetObjectItem(o, "name"),
+                    *fn = cJSON_GetObjectItem(o, "first_node"),
+                    *cnt = cJSON_GetObjectItem(o, "nodes"),
+                    *vn = cJSON_GetObjectItem(o, "virtual_node");
+        int first = cJSON_IsNumber(fn) ? (int)fn->valuedouble : -1,
+            c = cJSON_IsNumber(cnt) ? (int)cnt->valuedouble : -1;
+        if (first < 0 || c < 0 || first + c > n) continue;
+        for (int j = 0; j < c; j++) {
+            char *t = *text + 48 * (size_t)(first + j);
+            snprintf(t, 48, "%.30s #%d", cJSON_IsString(nm) ? nm->valuestring : "object", j + 1);
+            for (char *x = t; *x; x++)
+                if (*x == ',' || *x == ';' || *x == '"' || (unsigned char)*x < 32 ||
+                    (unsigned char)*x > 126)
+                    *x = ' ';
+            (*anchors)[first + j] = t;
+        }
+        if (cJSON_IsNumber(vn) && vn->valuedouble >= 0 && vn->valuedouble < n)
+            (*anchors)[(int)vn->valuedouble] = "virtual node";
+    }
+    cJSON_Delete(m);
+    return 0;
+}
+
 /* A length option: 1 on a match, -1 on a bad value (printed), 0 otherwise. */
 static int opt_length(int argc, char **argv, int *i, const char *name, double *out, int *seen)
 {
@@ -220,7 +289,21 @@ int cmd_fab(int argc, char **argv)
         return EXIT_BAD;
     tg_error err = {0};
     tg_structure s = {0};
-    if (tg_structure_read(&s, path, NULL, &err)) return cli_fail(&err);
+    tg_validate_options impure = {1};
+    if (tg_structure_read(&s, path, &impure, &err)) return cli_fail(&err);
+    /* a support structure (its objects' attachment points are anchors, support.h) or a pure
+     * tensegrity; anything else is refused with the pure check's message */
+    char *smeta = tg_structure_meta_get(&s, "support");
+    int is_support = smeta != NULL;
+    free(smeta);
+    if (!is_support && tg_structure_validate(&s, NULL, &err)) {
+        tg_structure_free(&s);
+        return cli_fail(&err);
+    }
+    tg_structure view = {0};
+    double *vstress = NULL;
+    const char **anchors = NULL;
+    char *anchor_text = NULL;
     if (cli_too_many_nodes(path, s.n_nodes, max_nodes)) {
         tg_structure_free(&s);
         return EXIT_BAD;
@@ -278,7 +361,18 @@ int cmd_fab(int argc, char **argv)
     cli_progress(quiet, "fab: %s (%.2fs); planning holes and lengths",
                  tg_stability_class_name(r.cls), t_stab);
     t0 = tg_now();
-    if (tg_fab_plan_build(&s, r.stress, certified, &parts, &plan, &err)) {
+    if (is_support) {
+        if (support_view(&s, r.stress, &view, &vstress, &anchors, &anchor_text, &err)) {
+            rc = cli_fail(&err);
+            goto out;
+        }
+        cli_progress(quiet,
+                     "fab: a support structure: %d real struts, %d real cables (the "
+                     "objects' bars are not built)",
+                     view.n_struts, view.n_cables);
+    }
+    if (tg_fab_plan_build_anchored(is_support ? &view : &s, is_support ? vstress : r.stress,
+                                   certified, &parts, is_support ? anchors : NULL, &plan, &err)) {
         rc = cli_fail(&err);
         goto out;
     }
@@ -355,6 +449,10 @@ out:
     tg_fab_plan_free(&plan);
     tg_stability_free(&r);
     tg_structure_free(&s);
+    tg_structure_free(&view);
+    free(vstress);
+    free(anchors);
+    free(anchor_text);
     free(name);
     return rc;
 }

@@ -95,4 +95,30 @@ check "attachment point inside its mesh" 2 "$TG" support "$W/in.json" -o "$W/x.j
 expect_in "says inside" "$W/err" "inside its mesh"
 inside 0.00001 > "$W/in2.json"
 check "attachment point a rounding inside" 0 "$TG" support "$W/in2.json" -o "$W/in2d.json" -q --seed 3
-check "fab refuses a support structure" 2 "$TG" fab "$W/s.json" -o "$W/fab"
+# fab builds the real struts and cables; the objects' attachment points are anchors (no
+# holes there, the wire runs to the point), the bars are not built
+check "fab of a support structure (hazards: exit 1)" 1 "$TG" fab "$W/s.json" -o "$W/fab" -q
+if jq -e --slurpfile d "$W/s.json" '$d[0].meta.support as $m |
+        (.struts | length) == $m.struts and (.cables | length) == $m.real_cables and
+        ([.cables[].ends[] | select(test("^plane [0-9] #[1-4]$"))] | length) as $a |
+        (.holes | length) == 2 * $m.real_cables - $a and $a > 0 and
+        ([.cables[] | select((.ends[0] | test("#")) and (.ends[1] | test("#"))) |
+          (.in_situ_mm - .node_to_node_mm) | fabs] | all(. < 1e-6)) and
+        ([.cables[] | select(.ends | map(test("#")) | any | not) |
+          .in_situ_mm < .node_to_node_mm] | all)' "$W/fab/fabrication.json" >/dev/null
+then pass "fab: real members only, anchors without holes"
+else fail "fab: real members" "$(jq -c '[(.struts|length), (.cables|length), (.holes|length)]' "$W/fab/fabrication.json")"; fi
+expect_in "fab: cables.csv names the anchors" "$W/fab/cables.csv" ",plane 1 #"
+for f in cut-sheets.pdf labels.pdf; do
+    if qpdf --check "$W/fab/$f" >/dev/null 2>&1; then pass "fab: qpdf $f"
+    else fail "fab: qpdf $f" "$(qpdf --check "$W/fab/$f" 2>&1 | tail -2)"; fi
+done
+VAL="$(pwd)/build/npm/node_modules/gltf-validator"
+if [ -d "$VAL" ]; then
+    node -e '
+        const v = require(process.argv[1]), fs = require("fs");
+        v.validateBytes(new Uint8Array(fs.readFileSync(process.argv[2]))).then(r =>
+            console.log(r.issues.numErrors === 0 ? "PASS fab: gltf_validator" :
+                "FAIL fab: gltf_validator: " + JSON.stringify(r.issues.messages.slice(0, 3))))
+        .catch(e => console.log("FAIL fab: gltf_validator: " + e));' "$VAL" "$W/fab/preview.glb"
+else fail "fab: gltf_validator" "npm gltf-validator not installed in build/npm (make deps)"; fi
