@@ -41,4 +41,11 @@ candidates $(j .support.cables_tested) -> cables $(j .support.real_cables) \
 largest move $(j '[.support.objects[].moved] | max') seconds $(j .support.seconds) \
 (simplify $(j .simplify.seconds))"
 done
+echo "== simulate (Sec. 6.1): the shipped examples' designs, defaults (load and drop), seed 1"
+for e in arch.obj hypercube.off torus.off sphere.off; do
+    "$TG" design "examples/$e" -o "$W/d.json" -q >/dev/null 2>&1
+    "$TG" simulate "$W/d.json" -q --json > "$W/j"
+    echo "bench simulate $e: exit $? load $(j .load.verdict) $(j .load.peak_deformation) \
+drop $(j .drop.verdict) $(j .drop.peak_deformation) seconds $(j .seconds)"
+done
 exit 0
