@@ -13,6 +13,12 @@ echo
 echo "== check the result"
 "$TG" check "$OUT/arch.json" -q
 echo
+echo "== physical simulation (paper Sec. 6.1): a random load and a drop"
+"$TG" simulate "$OUT/arch.json" -q || true
+echo "   ... and of the design with its cable tensions balanced (tensegrity balance):"
+"$TG" balance "$OUT/arch.json" -o "$OUT/arch-balanced.json" -q > /dev/null
+"$TG" simulate "$OUT/arch-balanced.json" -q || true
+echo
 echo "== fabrication package: 2.5 m tall, 60 mm steel tubes, 4 mm steel cable"
 rc=0
 "$TG" fab "$OUT/arch.json" -o "$OUT/arch-fab" --height 2.5m -q > "$OUT/fab.log" 2>&1 || rc=$?
@@ -20,5 +26,6 @@ if [ $rc -gt 1 ]; then cat "$OUT/fab.log"; exit $rc; fi
 tail -2 "$OUT/fab.log"
 [ $rc -eq 1 ] && echo "hazards were found ($(grep -c '^error\|^warning' "$OUT/fab.log") listed in $OUT/arch-fab/report.txt): read it before drilling"
 echo
-echo "demo outputs are in $OUT/: the design $OUT/arch.json and its fabrication package"
+echo "demo outputs are in $OUT/: the design $OUT/arch.json (balanced: $OUT/arch-balanced.json)"
+echo "and the fabrication package of the design"
 echo "$OUT/arch-fab/ (report.txt first, then cut-sheets.pdf, labels.pdf, preview.glb)"
