@@ -1853,8 +1853,12 @@ static tg_status strut_ilp(ctx *c)
         res->feasible = 0;
         snprintf(res->why, sizeof res->why,
                  "the ILP found no solution within --ilp-time-limit %g s (and the greedy "
-                 "matching was incomplete); raise the limit or try --ilp-solver %s",
-                 c->o->time_limit, res->backend == TG_ILP_CBC ? "glpk" : "cbc");
+                 "matching was incomplete); raise the limit or try --ilp-solver %s%s",
+                 c->o->time_limit, res->backend == TG_ILP_CBC ? "glpk" : "cbc",
+                 c->n > TG_CONNECT_SCALE_SEEDS && !c->o->cloud
+                     ? ", or decimate the mesh to fewer seeds first (--seeds N; the paper's "
+                       "inputs have 14 to 240)"
+                     : "");
         goto out;
     }
     res->feasible = 1;

@@ -205,6 +205,28 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
             tg_mesh_free(col);
             return cli_fail(&err);
         }
+        /* Edge collapse stops near the target, not on it: an odd count (measured: --seeds
+         * 100 on a 488-vertex sphere gave 101) would be refused although the user never
+         * chose the vertices. Decimate again to a target up to 3 lower until the count is
+         * even; --odd still applies if it never is. */
+        for (int less = 1;
+             less <= 3 && d.n_verts % 2 && o->odd == TG_ODD_REFUSE && a->seeds - less >= 4;
+             less++) {
+            tg_mesh e = {0};
+            if (tg_geom_decimate(m->v, m->n_verts, m->tri, m->n_tris, a->seeds - less, &e.v,
+                                 &e.n_verts, &e.tri, &e.n_tris, &err)) {
+                tg_mesh_free(&d);
+                tg_mesh_free(m);
+                tg_mesh_free(col);
+                return cli_fail(&err);
+            }
+            if (e.n_verts % 2 == 0) {
+                tg_mesh_free(&d);
+                d = e;
+            } else {
+                tg_mesh_free(&e);
+            }
+        }
         *decimated_from = m->n_verts;
         cli_progress(quiet, "connect: decimated %d -> %d vertices (--seeds %d)", m->n_verts,
                      d.n_verts, a->seeds);

@@ -88,6 +88,14 @@ check "XYZ cloud input" 0 "$TG" connect "$W/t.xyz" -o "$W/x.json" -q
 expect_in "cloud kind" "$W/x.json" '"input_kind":[[:space:]]*"point cloud"'
 check "--seeds decimates" 0 "$TG" connect examples/torus.off --seeds 24 --odd drop -o "$W/d.json"
 expect_in "decimation reported" "$W/err" "decimated 32 ->"
+# edge collapse stops near the target: an odd result is decimated again, never refused
+bad=""
+for n in 19 20 21 22 23 24 25 26 27; do
+    "$TG" connect examples/torus.off --seeds $n -o "$W/d.json" -q 2>/dev/null || bad="$bad $n"
+    [ $(($(jq '.nodes | length' "$W/d.json") % 2)) -eq 0 ] || bad="$bad $n(odd)"
+done
+if [ -z "$bad" ]; then pass "--seeds N always gives an even count"
+else fail "--seeds N always gives an even count" "failed for$bad"; fi
 
 # bad input: message and exit 2, and no output file created or touched
 echo "old" > "$W/keep.json"
