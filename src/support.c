@@ -902,10 +902,13 @@ tg_status tg_support(const tg_support_scene *sc, const tg_support_options *opt,
     }
 out:
     res->seconds = tg_now() - t0;
-    if (st) {
+    if (st) { /* a failed call leaves nothing to free */
         tg_structure_free(&res->design);
+        tg_simplify_result_free(&res->simplify);
         free(res->poses);
+        free(res->flat);
         res->poses = NULL;
+        res->flat = NULL;
         res->stable = 0;
     }
     for (int i = 0; c.trees && i < sc->n_objects; i++)

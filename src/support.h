@@ -5,7 +5,8 @@
  * In:  a tg_support_scene (objects, each with the attachment points where cables can be
  *      secured and, optionally, a triangle mesh of its volume), tg_support_options (not
  *      modified). The caller owns both.
- * Out: tg_support_result (owns its arrays; tg_support_result_free): the verdict and, when
+ * Out: tg_support_result (owns its arrays; tg_support_result_free, needed only after
+ *      TG_OK: a failed call leaves nothing allocated): the verdict and, when
  *      stable, the design: nodes are every object's attachment points, object by object,
  *      then the two ends of each strut, then the virtual nodes (below); struts are the n_struts
  * real ones first, then one virtual strut per pair of attachment points of an object; cables are
