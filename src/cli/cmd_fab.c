@@ -297,6 +297,7 @@ int cmd_fab(int argc, char **argv)
     int is_support = smeta != NULL;
     free(smeta);
     if (!is_support && tg_structure_validate(&s, NULL, &err)) {
+        tg_error_prefix(&err, "%s", path); /* as tg_structure_read names the file */
         tg_structure_free(&s);
         return cli_fail(&err);
     }

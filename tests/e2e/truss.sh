@@ -68,3 +68,4 @@ else fail "nothing written on bad input" "x.json exists"; fi
 # other commands refuse a truss and say which ones take it
 check "fab refuses a truss" 2 "$TG" fab "$W/t.json" -o "$W/fab"
 expect_in "names the commands that take trusses" "$W/err" "truss"
+expect_in "names the file" "$W/err" "$W/t.json: node"
