@@ -670,6 +670,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                     p.indispensable += state[j] == INDISPENSABLE;
                 }
                 p.untested = untested;
+                p.indispensable -= r->fixed_kept; /* never tested: not a verdict */
                 p.tested = p.removed + p.indispensable;
                 p.batch = nb;
                 p.lp_solves = r->lp_solves + tg_flex_lp_solves(c.f);
@@ -794,6 +795,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                     p.indispensable += state[q] == INDISPENSABLE && ptested[q];
                     p.untested += state[q] == INDISPENSABLE && !ptested[q];
                 }
+                p.indispensable -= r->fixed_kept; /* never tested: not a verdict */
                 p.tested = p.removed + p.indispensable;
                 p.batch = 1;
                 p.lp_solves = r->lp_solves;

@@ -271,3 +271,22 @@ int cli_write_design(tg_structure *s, const char *path, tg_error *err)
 {
     return strip_meta_timings(s, err) || tg_structure_write(s, path, err);
 }
+
+void cli_on_simplify(void *ctx, const tg_simplify_progress *p)
+{
+    cli_simplify_ctx *c = ctx;
+    /* One line per 25 verdicts keeps the log readable at thousands of cables. */
+    if (p->tested / 25 == c->last / 25 && p->untested > 0) return;
+    c->last = p->tested;
+    cli_progress(c->quiet,
+                 "%s%d cables tried, %d removed, %d indispensable, %d left (batch %d), %d LP "
+                 "solves",
+                 c->prefix, p->tested, p->removed, p->indispensable, p->untested, p->batch,
+                 p->lp_solves);
+}
+
+void cli_on_stage(void *ctx, const char *stage, const char *message)
+{
+    const cli_stage_ctx *c = ctx;
+    cli_progress(c->quiet, "%s: %s: %s", c->cmd, stage, message);
+}

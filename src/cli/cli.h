@@ -6,6 +6,7 @@
 #define TG_CLI_H
 
 #include <stdint.h>
+#include "../simplify.h"
 #include "../structure.h"
 #include "../tg_status.h"
 
@@ -56,6 +57,21 @@ void cli_print_meta_json(const char *meta, const char *in, const char *out, doub
 /* Write a design file without the measured times in its meta (keys "seconds" and
  * "*_seconds", at any depth): same input and seed, same bytes. Nonzero on failure (err). */
 int cli_write_design(tg_structure *s, const char *path, tg_error *err);
+
+/* Progress callbacks shared by the commands. cli_on_simplify (simplify.h's callback): one
+ * line per 25 verdicts, "<prefix>N cables tried, ..."; ctx is a cli_simplify_ctx with
+ * last = -1. cli_on_stage (a library's tg_stage_progress): "<cmd>: <stage>: <message>";
+ * ctx is a cli_stage_ctx. */
+typedef struct cli_simplify_ctx {
+    const char *prefix;
+    int quiet, last;
+} cli_simplify_ctx;
+void cli_on_simplify(void *ctx, const tg_simplify_progress *p);
+typedef struct cli_stage_ctx {
+    const char *cmd;
+    int quiet;
+} cli_stage_ctx;
+void cli_on_stage(void *ctx, const char *stage, const char *message);
 
 /* Node groups given as repeated options "I,J,K,..." (--planar, --keep-shape): group k is
  * nodes[start[k] .. start[k+1]-1]. Zero-initialise; cli_groups_free releases it. */

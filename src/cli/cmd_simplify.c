@@ -30,22 +30,6 @@ void cmd_simplify_usage(void)
          "an input that is not stable by the criterion).");
 }
 
-typedef struct pctx {
-    int quiet, last;
-} pctx;
-
-static void on_progress(void *ctx, const tg_simplify_progress *p)
-{
-    pctx *c = ctx;
-    /* One line per 25 verdicts keeps the log readable at thousands of cables. */
-    if (p->tested / 25 == c->last / 25 && p->untested > 0) return;
-    c->last = p->tested;
-    cli_progress(
-        c->quiet,
-        "simplify: %d cables tried, %d removed, %d indispensable, %d left (batch %d), %d LP solves",
-        p->tested, p->removed, p->indispensable, p->untested, p->batch, p->lp_solves);
-}
-
 int cmd_simplify(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL, *criterion = "rigid";
@@ -88,8 +72,8 @@ int cmd_simplify(int argc, char **argv)
     }
     o.no_batch = no_batch;
     o.interrupt = &cli_interrupted;
-    pctx pc = {quiet, -1};
-    o.progress = on_progress;
+    cli_simplify_ctx pc = {"simplify: ", quiet, -1};
+    o.progress = cli_on_simplify;
     o.progress_ctx = &pc;
     tg_error err = {0};
     tg_structure s = {0};

@@ -38,24 +38,6 @@ void cmd_support_usage(void)
          "written), 2 invalid input.");
 }
 
-static void on_stage(void *ctx, const char *stage, const char *message)
-{
-    cli_progress(*(int *)ctx, "support: %s: %s", stage, message);
-}
-
-typedef struct pctx {
-    int quiet, last;
-} pctx;
-
-static void on_simplify(void *ctx, const tg_simplify_progress *p)
-{
-    pctx *c = ctx;
-    if (p->tested / 25 == c->last / 25 && p->untested > 0) return;
-    c->last = p->tested;
-    cli_progress(c->quiet, "support: simplify: %d cables tried, %d removed, %d left", p->tested,
-                 p->removed, p->untested);
-}
-
 static void on_constrain(void *ctx, const tg_constrain_progress *p)
 {
     cli_progress(*(int *)ctx, "support: formfind: round %d, %s: residual %.3g, %d iterations",
@@ -118,13 +100,14 @@ int cmd_support(int argc, char **argv)
     o.simplify.seed = o.seed;
     o.simplify.interrupt = &cli_interrupted;
     o.constrain.interrupt = &cli_interrupted;
-    pctx pc = {quiet, -1};
-    o.simplify.progress = on_simplify;
+    cli_simplify_ctx pc = {"support: simplify: ", quiet, -1};
+    o.simplify.progress = cli_on_simplify;
     o.simplify.progress_ctx = &pc;
     o.constrain.progress = on_constrain;
     o.constrain.progress_ctx = &quiet;
-    o.progress = on_stage;
-    o.progress_ctx = &quiet;
+    cli_stage_ctx sc_ctx = {"support", quiet};
+    o.progress = cli_on_stage;
+    o.progress_ctx = &sc_ctx;
 
     tg_error err = {0};
     tg_support_scene sc = {0};

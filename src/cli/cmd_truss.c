@@ -28,26 +28,6 @@ void cmd_truss_usage(void)
          "leaves it flexible (nothing written), 2 invalid input.");
 }
 
-static void on_stage(void *ctx, const char *stage, const char *message)
-{
-    cli_progress(*(int *)ctx, "truss: %s: %s", stage, message);
-}
-
-typedef struct pctx {
-    int quiet, last;
-} pctx;
-
-static void on_simplify(void *ctx, const tg_simplify_progress *p)
-{
-    pctx *c = ctx;
-    if (p->tested / 25 == c->last / 25 && p->untested > 0) return;
-    c->last = p->tested;
-    cli_progress(c->quiet,
-                 "truss: simplify: %d cables tried, %d removed, %d indispensable, %d left, %d "
-                 "LP solves",
-                 p->tested, p->removed, p->indispensable, p->untested, p->lp_solves);
-}
-
 int cmd_truss(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL, *collision = NULL;
@@ -92,11 +72,12 @@ int cmd_truss(int argc, char **argv)
     o.simplify.no_batch = no_batch;
     o.simplify.seed = o.seed; /* what tg_truss uses; meta.simplify records it */
     o.simplify.interrupt = &cli_interrupted;
-    pctx pc = {quiet, -1};
-    o.simplify.progress = on_simplify;
+    cli_simplify_ctx pc = {"truss: simplify: ", quiet, -1};
+    o.simplify.progress = cli_on_simplify;
     o.simplify.progress_ctx = &pc;
-    o.progress = on_stage;
-    o.progress_ctx = &quiet;
+    cli_stage_ctx sc_ctx = {"truss", quiet};
+    o.progress = cli_on_stage;
+    o.progress_ctx = &sc_ctx;
 
     tg_error err = {0};
     tg_structure s = {0};
