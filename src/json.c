@@ -62,3 +62,21 @@ char *tg_json_print(const cJSON *v)
 {
     return cJSON_PrintUnformatted(v);
 }
+
+tg_status tg_json_point(const cJSON *e, const char *what, int i, double p[3], tg_error *err)
+{
+    if (!cJSON_IsArray(e) || cJSON_GetArraySize(e) != 3)
+        return tg_error_set(err, TG_ERR_INVALID, "%s[%d] must be [x, y, z]", what, i);
+    for (int c = 0; c < 3; c++) {
+        const cJSON *x = cJSON_GetArrayItem(e, c);
+        if (!cJSON_IsNumber(x))
+            return tg_error_set(err, TG_ERR_INVALID, "%s[%d][%d] is not a number (coordinate %c)",
+                                what, i, c, "xyz"[c]);
+        if (!isfinite(x->valuedouble))
+            return tg_error_set(err, TG_ERR_INVALID,
+                                "%s[%d][%d]: non-finite coordinate %c (overflows a double)", what,
+                                i, c, "xyz"[c]);
+        p[c] = x->valuedouble;
+    }
+    return TG_OK;
+}

@@ -359,27 +359,11 @@ tg_status tg_structure_parse(tg_structure *s, const char *text, size_t len, cons
     t.n_cables = nc;
     int i = 0;
     const cJSON *e;
+    char what[600];
+    snprintf(what, sizeof what, "%.512s: nodes", name);
     cJSON_ArrayForEach(e, nodes)
     {
-        if (!cJSON_IsArray(e) || cJSON_GetArraySize(e) != 3) {
-            st = tg_error_set(err, TG_ERR_INVALID, "%s: nodes[%d] must be [x, y, z]", name, i);
-            goto done;
-        }
-        for (int c = 0; c < 3; c++) {
-            const cJSON *x = cJSON_GetArrayItem(e, c);
-            if (!cJSON_IsNumber(x)) {
-                st = tg_error_set(err, TG_ERR_INVALID, "%s: nodes[%d][%d] is not a number", name, i,
-                                  c);
-                goto done;
-            }
-            if (!isfinite(x->valuedouble)) {
-                st = tg_error_set(err, TG_ERR_INVALID,
-                                  "%s: nodes[%d][%d]: non-finite coordinate (overflows a double)",
-                                  name, i, c);
-                goto done;
-            }
-            t.nodes[3 * i + c] = x->valuedouble;
-        }
+        if ((st = tg_json_point(e, what, i, t.nodes + 3 * i, err))) goto done;
         i++;
     }
     if (units) snprintf(t.units, sizeof t.units, "%s", units->valuestring);

@@ -39,19 +39,10 @@ static tg_status read_points(const cJSON *a, const char *what, double **out, int
     if (!p) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     int i = 0;
     for (const cJSON *e = a->child; e; e = e->next, i++) {
-        if (!cJSON_IsArray(e) || cJSON_GetArraySize(e) != 3) {
+        tg_status st = tg_json_point(e, what, i, p + 3 * i, err);
+        if (st) {
             free(p);
-            return tg_error_set(err, TG_ERR_INVALID, "%s[%d] must be [x, y, z]", what, i);
-        }
-        int c = 0;
-        for (const cJSON *x = e->child; x; x = x->next, c++) {
-            if (!cJSON_IsNumber(x) || !isfinite(x->valuedouble)) {
-                free(p);
-                return tg_error_set(err, TG_ERR_INVALID,
-                                    "%s[%d]: coordinate %c is not a finite number", what, i,
-                                    "xyz"[c]);
-            }
-            p[3 * i + c] = x->valuedouble;
+            return st;
         }
     }
     *out = p;

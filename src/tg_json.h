@@ -17,6 +17,11 @@ tg_status tg_json_parse(const char *text, size_t len, const char *name, cJSON **
 /* buf must hold at least 32 bytes. Non-finite values are written as null. */
 void tg_json_fmt_double(char *buf, double v);
 
+/* One point [x, y, z] of finite numbers (element i of the array named `what`, for the
+ * messages: "<what>[i] must be [x, y, z]", "<what>[i][c] is not a number (coordinate y)",
+ * "<what>[i][c]: non-finite coordinate y (overflows a double)") into p. */
+tg_status tg_json_point(const cJSON *e, const char *what, int i, double p[3], tg_error *err);
+
 /* Print a tree as compact JSON (malloc'd, caller frees) or NULL on allocation failure. */
 char *tg_json_print(const cJSON *v);
 

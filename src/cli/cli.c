@@ -290,3 +290,29 @@ void cli_on_stage(void *ctx, const char *stage, const char *message)
     const cli_stage_ctx *c = ctx;
     cli_progress(c->quiet, "%s: %s: %s", c->cmd, stage, message);
 }
+
+int cli_write_variant(tg_structure *s, const char *path, const char *key, const char *meta,
+                      const char *smeta, tg_error *err)
+{
+    return tg_structure_meta_set(s, key, meta, err) ||
+           tg_structure_meta_set(s, "simplify", smeta, err) || cli_write_design(s, path, err);
+}
+
+void cli_print_variant_json(const char *in, const char *out, const char *key, const char *meta,
+                            const char *smeta, const char *why)
+{
+    cJSON *j = cJSON_CreateObject();
+    if (!j) return;
+    cJSON_AddStringToObject(j, "input", in);
+    cJSON_AddItemToObject(j, key, cJSON_Parse(meta));
+    if (smeta) cJSON_AddItemToObject(j, "simplify", cJSON_Parse(smeta));
+    if (why) cJSON_AddStringToObject(j, "why", why);
+    if (out)
+        cJSON_AddStringToObject(j, "output", out);
+    else
+        cJSON_AddNullToObject(j, "output");
+    char *t = cJSON_Print(j);
+    if (t) puts(t);
+    free(t);
+    cJSON_Delete(j);
+}

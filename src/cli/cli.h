@@ -54,6 +54,15 @@ int cli_need_in_out(const char *cmd, const char *in, const char *out);
  * "seconds", printed on stdout. */
 void cli_print_meta_json(const char *meta, const char *in, const char *out, double seconds);
 
+/* The result of a command that makes a design and simplifies it (truss, support): set
+ * meta[key] = meta and meta.simplify = smeta, then cli_write_design. Nonzero on failure. */
+int cli_write_variant(tg_structure *s, const char *path, const char *key, const char *meta,
+                      const char *smeta, tg_error *err);
+/* Their --json report: {"input", key: meta, "simplify": smeta (when given), "why" (when
+ * given), "output": the path or null}, printed on stdout. */
+void cli_print_variant_json(const char *in, const char *out, const char *key, const char *meta,
+                            const char *smeta, const char *why);
+
 /* Write a design file without the measured times in its meta (keys "seconds" and
  * "*_seconds", at any depth): same input and seed, same bytes. Nonzero on failure (err). */
 int cli_write_design(tg_structure *s, const char *path, tg_error *err);

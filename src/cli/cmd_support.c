@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "../support.h"
-#include "../tg_json.h"
 #include "cli.h"
 
 void cmd_support_usage(void)
@@ -130,27 +129,12 @@ int cmd_support(int argc, char **argv)
         rc = EXIT_BAD;
     } else if (!r.stable) {
         rc = EXIT_NO;
-    } else if (tg_structure_meta_set(&r.design, "support", meta, &err) ||
-               tg_structure_meta_set(&r.design, "simplify", smeta, &err) ||
-               cli_write_design(&r.design, out, &err)) {
+    } else if (cli_write_variant(&r.design, out, "support", meta, smeta, &err)) {
         rc = cli_fail(&err);
     }
     if (json && meta) {
-        cJSON *j = cJSON_CreateObject();
-        if (j) {
-            cJSON_AddStringToObject(j, "input", in);
-            cJSON_AddItemToObject(j, "support", cJSON_Parse(meta));
-            if (smeta) cJSON_AddItemToObject(j, "simplify", cJSON_Parse(smeta));
-            if (!r.stable) cJSON_AddStringToObject(j, "why", r.why);
-            if (rc == 0)
-                cJSON_AddStringToObject(j, "output", out);
-            else
-                cJSON_AddNullToObject(j, "output");
-            char *t = cJSON_Print(j);
-            if (t) puts(t);
-            free(t);
-            cJSON_Delete(j);
-        }
+        cli_print_variant_json(in, rc == 0 ? out : NULL, "support", meta, smeta,
+                               r.stable ? NULL : r.why);
     } else if (meta) {
         printf("%s: %d objects, %d attachment points; %d struts on a sphere of radius %.4g\n", in,
                sc.n_objects, na, r.n_struts, r.radius);

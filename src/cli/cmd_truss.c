@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "../truss.h"
-#include "../tg_json.h"
 #include "cli.h"
 
 void cmd_truss_usage(void)
@@ -109,27 +108,12 @@ int cmd_truss(int argc, char **argv)
         rc = EXIT_BAD;
     } else if (!r.stable) {
         rc = EXIT_NO;
-    } else if (tg_structure_meta_set(&r.simplify.shape, "truss", tmeta, &err) ||
-               tg_structure_meta_set(&r.simplify.shape, "simplify", smeta, &err) ||
-               cli_write_design(&r.simplify.shape, out, &err)) {
+    } else if (cli_write_variant(&r.simplify.shape, out, "truss", tmeta, smeta, &err)) {
         rc = cli_fail(&err);
     }
     if (json && tmeta) {
-        cJSON *j = cJSON_CreateObject();
-        if (j) {
-            cJSON_AddStringToObject(j, "input", in);
-            cJSON_AddItemToObject(j, "truss", cJSON_Parse(tmeta));
-            if (smeta) cJSON_AddItemToObject(j, "simplify", cJSON_Parse(smeta));
-            if (!r.stable) cJSON_AddStringToObject(j, "why", r.why);
-            if (rc == 0)
-                cJSON_AddStringToObject(j, "output", out);
-            else
-                cJSON_AddNullToObject(j, "output");
-            char *t = cJSON_Print(j);
-            if (t) puts(t);
-            free(t);
-            cJSON_Delete(j);
-        }
+        cli_print_variant_json(in, rc == 0 ? out : NULL, "truss", tmeta, smeta,
+                               r.stable ? NULL : r.why);
     } else if (tmeta) {
         printf("%s: %d nodes, %d struts\n", in, s.n_nodes, s.n_struts);
         printf("  candidate cables: %d (%s %d; %d given), %d too close to a strut or node "
