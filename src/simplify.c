@@ -33,6 +33,7 @@ typedef struct ctx {
     int plain_fallbacks;  /* fast tests decided by the plain test instead */
     int *row;             /* per cable: its member in the LP, -1 when left out; NULL: all */
     tg_structure lpshape; /* what the LP was built from after a compaction */
+    tg_stress_lp *sp;     /* the stress certificate (stability.h), NULL once it cannot help */
 } ctx;
 
 /* One warm solve with the fallbacks of tg_flex_lp_maximise_retry (stability.h). */
@@ -558,6 +559,21 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         tg_flex_lp_set_exact_fallback(c.f, 0);
         tg_flex_lp_set_certify(c.f, threshold(&c));
         tg_flex_lp_set_short_chain(c.f, 1);
+        if (!o.no_stress) {
+            int proper = 0;
+            if ((st = tg_stress_lp_new(&c.sp, s, err)) ||
+                (st = tg_stress_lp_certify(c.sp, c.time_limit, &proper, err)))
+                goto done;
+            if (proper <= 0) {
+                /* the input itself has no certified stress (a cable at 1e-9 of the largest
+                 * tension, as after form-finding on the bench's 56- and 84-seed arches):
+                 * the LP decides every removal, as without the certificate */
+                r->stress_solves += tg_stress_lp_solves(c.sp);
+                r->stress_seconds += tg_stress_lp_seconds(c.sp);
+                tg_stress_lp_free(c.sp);
+                c.sp = NULL;
+            }
+        }
         int k = 1, untested = nc - n_fixed, in_lp = nc, freed = 0;
         c.row = malloc(sizeof(int) * ((size_t)nc + 1));
         if (!c.row) {
@@ -612,17 +628,52 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             if (nb == 0) break;
             for (int q = 0; q < nb; q++)
                 if ((st = set_on(&c, batch[q], 0, err))) goto done;
-            int ok = 0;
+            int ok = 0, verdict = 0;
             double value = 0;
-            c.d = nb > 1 ? flexd : NULL;
-            if (nb == 1) {
-                st = single_test(&c, batch[0], &ok, &value, err);
-                r->single_tests++;
-            } else {
-                st = pair_test(&c, &ok, &value, err);
-                r->batch_tests++;
+            if (c.sp) {
+                /* The stress certificate first (stability.h, tg_stress_lp): a few pivots where
+                 * the first-order LP needs hundreds. While it has vouched for every removal
+                 * so far, its "no strictly proper stress" rejects a batch or a cable on its
+                 * own (a wrong one only keeps a cable); when it has no answer either way, a
+                 * single cable goes to the LP's fast test, a batch is split. */
+                for (int q = 0; q < nb && !st; q++)
+                    st = tg_stress_lp_set_member_active(c.sp, s->n_struts + batch[q], 0, err);
+                if (!st) st = tg_stress_lp_certify(c.sp, c.time_limit, &verdict, err);
+                if (st) goto done;
+                r->stress_tests++;
             }
-            c.d = NULL;
+            if (nb > 1)
+                r->batch_tests++;
+            else
+                r->single_tests++;
+            if (verdict > 0) {
+                ok = 1;
+                r->stress_certified += nb;
+            } else if (verdict < 0 || (c.sp && nb > 1)) {
+                ok = 0;
+                if (verdict < 0) r->stress_refuted++;
+            } else {
+                c.d = nb > 1 ? flexd : NULL;
+                st = nb == 1 ? single_test(&c, batch[0], &ok, &value, err)
+                             : pair_test(&c, &ok, &value, err);
+                c.d = NULL;
+            }
+            if (c.sp && verdict <= 0 && !st) {
+                if (ok) {
+                    /* removed on the LP's word alone (its margin is looser: it passes
+                     * structures whose every proper stress leaves some cable under
+                     * TG_TOL_STRESS_CERT of the largest): removing more members only takes
+                     * stresses away, so the certificate has nothing to say from here on */
+                    r->stress_solves += tg_stress_lp_solves(c.sp);
+                    r->stress_seconds += tg_stress_lp_seconds(c.sp);
+                    tg_stress_lp_free(c.sp);
+                    c.sp = NULL;
+                } else {
+                    for (int q = 0; q < nb && !st; q++)
+                        st = tg_stress_lp_set_member_active(c.sp, s->n_struts + batch[q], 1, err);
+                    if (st) goto done;
+                }
+            }
             if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
                 /* every solver of the retry chain failed on this LP: undecided, and keeping
                  * the cables never costs stability */
@@ -681,6 +732,12 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         r->lp_seconds += tg_flex_lp_seconds(c.f);
         tg_flex_lp_free(c.f);
         c.f = NULL;
+        if (c.sp) {
+            r->stress_solves += tg_stress_lp_solves(c.sp);
+            r->stress_seconds += tg_stress_lp_seconds(c.sp);
+            tg_stress_lp_free(c.sp);
+            c.sp = NULL;
+        }
         free(c.row);
         c.row = NULL;
         tg_structure_free(&c.lpshape);
@@ -814,6 +871,7 @@ done:
         r->lp_seconds += tg_flex_lp_seconds(c.f);
         tg_flex_lp_free(c.f);
     }
+    tg_stress_lp_free(c.sp);
     r->cold_fallbacks += c.cold;
     r->loose_solves += c.loose;
     r->plain_fallbacks = c.plain_fallbacks;
@@ -850,6 +908,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddStringToObject(j, "criterion",
                             o && o->criterion == TG_SIMPLIFY_PRESTRESS ? "prestress" : "rigid");
     cJSON_AddBoolToObject(j, "batch", !(o && o->no_batch));
+    cJSON_AddBoolToObject(j, "stress_certificate", !(o && o->no_stress));
     cJSON_AddNumberToObject(j, "seed", o ? (double)o->seed : 0.0);
     cJSON_AddNumberToObject(j, "cables_before", r->cables_before);
     cJSON_AddNumberToObject(j, "cables_after", r->cables_after);
@@ -861,6 +920,11 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "single_tests", r->single_tests);
     cJSON_AddNumberToObject(j, "batch_tests", r->batch_tests);
     cJSON_AddNumberToObject(j, "batch_failures", r->batch_failures);
+    cJSON_AddNumberToObject(j, "stress_tests", r->stress_tests);
+    cJSON_AddNumberToObject(j, "stress_certified", r->stress_certified);
+    cJSON_AddNumberToObject(j, "stress_refuted", r->stress_refuted);
+    cJSON_AddNumberToObject(j, "stress_solves", r->stress_solves);
+    cJSON_AddNumberToObject(j, "stress_seconds", r->stress_seconds);
     cJSON_AddNumberToObject(j, "lp_solves", r->lp_solves);
     cJSON_AddNumberToObject(j, "cold_fallbacks", r->cold_fallbacks);
     cJSON_AddNumberToObject(j, "loose_solves", r->loose_solves);

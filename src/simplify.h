@@ -30,6 +30,21 @@
  *  - Witnesses: the flex a rejected batch found marks a cable indispensable, without an
  *    LP of its own, once it is the only cable still present that the flex lengthens (the
  *    single-cable test's own verdict; indispensable_witness counts them).
+ *  - The stress certificate (stability.h, tg_stress_lp) is asked first: a strictly proper
+ *    self-stress of what remains, every cable tension within TG_TOL_STRESS_CERT of the
+ *    largest, certifies the removal first-order rigid (Roth-Whiteley) in a few dual simplex
+ *    pivots; its LP finding no strictly proper stress at all rejects the batch or cable
+ *    (Roth-Whiteley again: not rigid; a wrong "none" from the solver only keeps a cable).
+ *    When it answers neither way, a batch is rejected (split, as after any rejection) and
+ *    a single cable goes to the fast test above. Once a removal passes that LP test alone
+ *    (a structure whose every proper stress leaves some cable under TG_TOL_STRESS_CERT of
+ *    the largest: the LP's margin is looser), the certificate is dropped for the rest of
+ *    the run (removing members only takes stresses away), and when the input itself has
+ *    no certified stress it is never used: the LP decides everything, as before. Measured
+ *    on the bench's arch30, hypercube24 and torus32 after form-finding: the same cables
+ *    kept as by the LP alone, simplification 2.5-4x faster (stress_tests,
+ *    stress_certified, stress_refuted count it). The final verification below checks its
+ *    removals as all others. no_stress turns it off.
  *  - Every "no flex" answer must be certified by the solver's duals (stability.h,
  *    tg_flex_lp_set_certify); a test without a certified answer keeps its cables.
  *  - One LP object for the whole run: every solve starts from the previous basis. Each
@@ -97,7 +112,8 @@ typedef struct tg_simplify_progress {
 
 typedef struct tg_simplify_options {
     tg_simplify_criterion criterion;
-    int no_batch; /* k = 1 always (the plain paper order, one LP per cable) */
+    int no_batch;  /* k = 1 always (the plain paper order, one LP per cable) */
+    int no_stress; /* no stress certificate: the first-order LP decides every removal */
     uint64_t seed;
     double lp_time_limit; /* seconds per warm solve before the cold fallback; 0 = 5 s */
     /* verify_check_seed: the final verification also tests the objective that
@@ -144,16 +160,21 @@ typedef struct tg_simplify_result {
     int tests;                 /* stability tests (batches and single cables) */
     int batch_tests, batch_failures, single_tests;
     int lp_solves, cold_fallbacks;
-    int loose_solves;         /* decided at TG_TOL_LP_FEAS_RETRY (tg_tol.h) */
-    int plain_fallbacks;      /* fast tests GLPK could not solve, decided by the plain test */
-    int check_failures;       /* prestress pass: checks that failed (the cable was kept) */
-    int restored;             /* removals undone because the final verification refuted them */
-    int repaired;             /* of those, put back one by one after the flex each refuting LP
-                                 found (the rest by bisection) */
-    int undecided;            /* tests no solver of the retry chain could answer: cables kept */
-    int compactions;          /* times the LP was rebuilt without the removed cables */
-    int near_flexes;          /* verification objectives without a certified answer whose
-                                 near-flex (TG_TOL_NEAR_FLEX_SLACK) chose the cable to put back */
+    int loose_solves;     /* decided at TG_TOL_LP_FEAS_RETRY (tg_tol.h) */
+    int plain_fallbacks;  /* fast tests GLPK could not solve, decided by the plain test */
+    int check_failures;   /* prestress pass: checks that failed (the cable was kept) */
+    int restored;         /* removals undone because the final verification refuted them */
+    int repaired;         /* of those, put back one by one after the flex each refuting LP
+                             found (the rest by bisection) */
+    int undecided;        /* tests no solver of the retry chain could answer: cables kept */
+    int compactions;      /* times the LP was rebuilt without the removed cables */
+    int near_flexes;      /* verification objectives without a certified answer whose
+                             near-flex (TG_TOL_NEAR_FLEX_SLACK) chose the cable to put back */
+    int stress_tests;     /* removal tests the stress certificate was asked first */
+    int stress_certified; /* cables whose removal it certified (no first-order LP) */
+    int stress_refuted;   /* tests it rejected (no strictly proper stress left) */
+    int stress_solves;    /* its LP solves, and their time (stress_seconds) */
+    double stress_seconds;
     tg_simplify_stop stopped; /* the budget of tg_simplify_options fired */
     int untested_kept;        /* cables kept untested because it did */
     int fixed_kept;           /* cables options.keep flagged (never tested) */

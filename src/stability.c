@@ -962,6 +962,163 @@ tg_status tg_tension_lp(const tg_structure *s, const double *pos, double time_li
     return st;
 }
 
+/* ---- item 2's stress LP as a reusable object (stability.h) ------------------------ */
+
+struct tg_stress_lp {
+    geom g;
+    tg_lp *lp;
+    int *basis; /* the basis of the last certified solve */
+    int have_basis;
+    double *w;    /* m: the last solution */
+    double *res;  /* 3n: its equilibrium residual */
+    char *active; /* m */
+    int solves;
+    double seconds;
+};
+
+void tg_stress_lp_free(tg_stress_lp *sp)
+{
+    if (!sp) return;
+    tg_lp_free(sp->lp);
+    geom_free(&sp->g);
+    free(sp->basis);
+    free(sp->w);
+    free(sp->res);
+    free(sp->active);
+    free(sp);
+}
+
+/* Member k's bounds when active: cables w >= 1, struts w <= -1. */
+static tg_status stress_bounds(tg_stress_lp *sp, int k, tg_error *err)
+{
+    if (!sp->active[k]) return tg_lp_set_col_bounds(sp->lp, k, TG_LP_FIXED, 0.0, 0.0, err);
+    return k < sp->g.n_struts ? tg_lp_set_col_bounds(sp->lp, k, TG_LP_UPPER, 0.0, -1.0, err)
+                              : tg_lp_set_col_bounds(sp->lp, k, TG_LP_LOWER, 1.0, 0.0, err);
+}
+
+tg_status tg_stress_lp_new(tg_stress_lp **out, const tg_structure *s, tg_error *err)
+{
+    *out = NULL;
+    tg_stress_lp *sp = calloc(1, sizeof *sp);
+    if (!sp) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    tg_status st = geom_build(&sp->g, s, NULL, err);
+    if (st) {
+        free(sp);
+        return st;
+    }
+    int n = sp->g.n, m = sp->g.m;
+    size_t nnz = (size_t)6 * m;
+    int *ri = malloc(sizeof(int) * (nnz + 1)), *ci = malloc(sizeof(int) * (nnz + 1));
+    double *v = malloc(sizeof(double) * (nnz + 1));
+    sp->basis = malloc(sizeof(int) * (size_t)(3 * n + m + 1));
+    sp->w = malloc(sizeof(double) * (size_t)(m + 1));
+    sp->res = malloc(sizeof(double) * (size_t)(3 * n + 1));
+    sp->active = malloc((size_t)m + 1);
+    if (!ri || !ci || !v || !sp->basis || !sp->w || !sp->res || !sp->active) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    memset(sp->active, 1, (size_t)m + 1);
+    if ((st = tg_lp_new(&sp->lp, 3 * n, m, 0, err))) goto done;
+    int nz = 0;
+    for (int k = 0; k < m && !st; k++) {
+        nz = equilibrium_column(&sp->g, k, nz, ri, ci, v);
+        if (!(st = stress_bounds(sp, k, err)))
+            st = tg_lp_set_obj(sp->lp, k, k < sp->g.n_struts ? -1.0 : 1.0, err);
+    }
+    for (int i = 0; i < 3 * n && !st; i++)
+        st = tg_lp_set_row_bounds(sp->lp, i, TG_LP_FIXED, 0.0, 0.0, err);
+    if (!st) st = tg_lp_load_matrix(sp->lp, nz, ri, ci, v, err);
+done:
+    free(ri);
+    free(ci);
+    free(v);
+    if (st) {
+        tg_stress_lp_free(sp);
+        return st;
+    }
+    *out = sp;
+    return TG_OK;
+}
+
+tg_status tg_stress_lp_set_member_active(tg_stress_lp *sp, int member, int active, tg_error *err)
+{
+    if (member < 0 || member >= sp->g.m)
+        return tg_error_set(err, TG_ERR_INTERNAL, "stress LP: member %d out of range", member);
+    sp->active[member] = (char)(active != 0);
+    return tg_lp_is_dead(sp->lp) ? TG_OK : stress_bounds(sp, member, err);
+}
+
+tg_status tg_stress_lp_certify(tg_stress_lp *sp, double time_limit, int *proper, tg_error *err)
+{
+    *proper = 0;
+    if (tg_lp_is_dead(sp->lp)) return TG_OK; /* a GLPK internal error earlier: no answers */
+    int n = sp->g.n, m = sp->g.m;
+    tg_lp_params prm = {0};
+    prm.time_limit = time_limit;
+    prm.use_dual = 1; /* a bound change keeps the basis dual feasible */
+    prm.iteration_limit = TG_FLEX_ITERATIONS * (3 * n + m);
+    /* GLPK's own tolerance: at TG_TOL_LP_FEAS its dual simplex called the stress LP of a
+     * balanced 84-seed arch (smallest tension 2.6e-4 of the largest) infeasible; the
+     * certificate is checked below in this file's arithmetic, whatever the tolerance */
+    prm.feas_tol = TG_TOL_LP_FEAS_RETRY;
+    tg_lp_result res;
+    tg_error e1 = {0};
+    tg_status st = tg_lp_solve(sp->lp, &prm, &res, &e1);
+    sp->solves++;
+    sp->seconds += res.seconds;
+    if (st == TG_ERR_NOMEM || st == TG_ERR_INTERRUPTED || st == TG_ERR_INTERNAL ||
+        st == TG_ERR_INVALID) {
+        if (err) *err = e1;
+        return st;
+    }
+    int ok = 0;
+    if (!st && res.outcome == TG_LP_OPTIMAL) {
+        tg_lp_get_primal(sp->lp, sp->w);
+        /* The certificate, checked in this file's own arithmetic: signs and the bound on
+         * the largest force from the solution itself, and the equilibrium recomputed from
+         * the member directions (the LP's rows hold the same numbers). */
+        double wmax = 0;
+        ok = 1;
+        for (int k = 0; k < m; k++) {
+            double w = sp->w[k];
+            if (!sp->active[k])
+                w = sp->w[k] = 0.0;
+            else if (k < sp->g.n_struts ? !(w <= -0.5) : !(w >= 0.5))
+                ok = 0;
+            if (fabs(w) > wmax) wmax = fabs(w);
+        }
+        if (!(wmax * TG_TOL_STRESS_CERT <= 1.0)) ok = 0;
+        memset(sp->res, 0, sizeof(double) * 3 * (size_t)n);
+        for (int k = 0; ok && k < m; k++) {
+            const double *e = sp->g.e + 3 * k;
+            for (int c = 0; c < 3; c++) {
+                sp->res[3 * sp->g.mem[k].a + c] -= sp->w[k] * e[c];
+                sp->res[3 * sp->g.mem[k].b + c] += sp->w[k] * e[c];
+            }
+        }
+        for (int i = 0; ok && i < 3 * n; i++)
+            if (!(fabs(sp->res[i]) <= TG_TOL_STRESS_CERT_RESIDUAL)) ok = 0;
+    }
+    if (ok) {
+        tg_lp_get_basis(sp->lp, sp->basis);
+        sp->have_basis = 1;
+    } else if (sp->have_basis && !tg_lp_is_dead(sp->lp)) {
+        tg_lp_set_basis(sp->lp, sp->basis);
+    }
+    *proper = ok ? 1 : !st && res.outcome == TG_LP_INFEASIBLE ? -1 : 0;
+    return TG_OK;
+}
+
+int tg_stress_lp_solves(const tg_stress_lp *sp)
+{
+    return sp->solves;
+}
+double tg_stress_lp_seconds(const tg_stress_lp *sp)
+{
+    return sp->seconds;
+}
+
 /* ---- item 3: certificates of one stress ------------------------------------------ */
 
 /* Force density of member k from force w_k on the unit-direction row: w / length. */

@@ -112,6 +112,35 @@ tg_status tg_tension_lp(const tg_structure *s, const double *pos, double time_li
                         tg_interrupt_flag *interrupt, double *t, double *w, int *feasible,
                         tg_error *err);
 
+/* ---- item 2's stress LP as a reusable object (simplification's fast certificate) ----- */
+
+/* Roth-Whiteley in the form a removal test needs: the members' forces w (struts first),
+ * R^T w = 0 at every node (normalised coordinates), cables w >= 1, struts w <= -1,
+ * minimise sum |w|. A structure with a strictly proper self-stress has a solution; taking
+ * a cable out fixes its w at 0, a change of one column's bounds after which the dual
+ * simplex goes on from the last basis in a few pivots (measured: 2-3 on the bench's
+ * arches, 0.3 ms a test at 84 seeds, where a warm first-order LP takes 40 ms). Removing a
+ * cable keeps the rigidity matrix's rank when the cable carried a non-zero force in some
+ * self-stress (its row is then a combination of the others), so a strictly proper stress
+ * of what remains, found after the removal of cables that were all in a first-order rigid
+ * structure, certifies the result first-order rigid (Roth & Whiteley 1981).
+ * Memory: tg_stress_lp_new allocates, tg_stress_lp_free releases; s is read only. */
+typedef struct tg_stress_lp tg_stress_lp;
+
+tg_status tg_stress_lp_new(tg_stress_lp **out, const tg_structure *s, tg_error *err);
+void tg_stress_lp_free(tg_stress_lp *sp);
+/* Member k (struts first) left out (w_k = 0) or back in. */
+tg_status tg_stress_lp_set_member_active(tg_stress_lp *sp, int member, int active, tg_error *err);
+/* *proper = 1: a strictly proper self-stress of the active members within
+ * TG_TOL_STRESS_CERT and TG_TOL_STRESS_CERT_RESIDUAL (tg_tol.h) was found and checked here;
+ * -1: the LP has no solution (no strictly proper stress: not first-order rigid, unless
+ * the solver is wrong); 0: neither shown (a ratio or residual beyond the bounds, or no
+ * answer within time_limit seconds, 0 = none). A try that does not certify goes back to
+ * the basis of the last one that did, so the next starts warm. TG_OK in all these cases. */
+tg_status tg_stress_lp_certify(tg_stress_lp *sp, double time_limit, int *proper, tg_error *err);
+int tg_stress_lp_solves(const tg_stress_lp *sp);
+double tg_stress_lp_seconds(const tg_stress_lp *sp);
+
 /* ---- the first-order LP as a reusable object (form-finding, simplification) ---------- */
 
 typedef struct tg_flex_lp tg_flex_lp;

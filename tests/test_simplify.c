@@ -94,6 +94,7 @@ static void test_batch_and_plain(void **state)
     tg_simplify_result a, b;
     tg_simplify_options o = {0};
     o.seed = 3;
+    o.no_stress = 1; /* the LP's batches and witnesses (the certificate's: next test) */
     assert_int_equal(tg_simplify(&s, &o, &a, &err), TG_OK);
     expect_good(&s, &a);
     assert_true(a.batch_tests > 0);
@@ -464,10 +465,48 @@ static void test_verify_check_seed(void **state)
     tg_structure_free(&s);
 }
 
+/* The stress certificate (simplify.h) decides most removals without the first-order LP and
+ * gives the LP's verdicts: the same cables kept as with no_stress, batched or not, and
+ * each run's result good (rigid, every cable indispensable: expect_good). */
+static void test_stress_certificate_same_cables(void **state)
+{
+    (void)state;
+    tg_error err = {0};
+    for (uint64_t seed = 2; seed <= 3; seed++) {
+        tg_structure s = {0};
+        stable_input(&s, 30, seed);
+        for (int nb = 0; nb < 2; nb++) {
+            tg_simplify_result a, b;
+            tg_simplify_options o = {0};
+            o.seed = 3;
+            o.no_batch = nb;
+            assert_int_equal(tg_simplify(&s, &o, &a, &err), TG_OK);
+            o.no_stress = 1;
+            assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
+            expect_good(&s, &a);
+            assert_int_equal(b.stress_tests, 0);
+            assert_int_equal(b.stress_certified, 0);
+            /* used: most removals certified, rejections refuted, far fewer LP solves */
+            if (!(2 * a.stress_certified > s.n_cables - a.cables_after))
+                fail_msg("seed %d: %d of %d removals certified", (int)seed, a.stress_certified,
+                         s.n_cables - a.cables_after);
+            assert_true(a.stress_refuted > 0);
+            assert_true(2 * a.lp_solves < b.lp_solves);
+            assert_int_equal(a.shape.n_cables, b.shape.n_cables);
+            assert_memory_equal(a.shape.cables, b.shape.cables,
+                                sizeof(tg_pair) * (size_t)a.shape.n_cables);
+            tg_simplify_result_free(&a);
+            tg_simplify_result_free(&b);
+        }
+        tg_structure_free(&s);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_batch_and_plain),
+        cmocka_unit_test(test_stress_certificate_same_cables),
         cmocka_unit_test(test_same_seed_same_result),
         cmocka_unit_test(test_budget),
         cmocka_unit_test(test_keep),

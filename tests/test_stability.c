@@ -15,8 +15,7 @@ static void check(const tg_structure *s, tg_stability *r)
     tg_error err = {0};
     tg_stability_options o = {0};
     o.seed = 42;
-    if (tg_stability_check(s, &o, r, &err) != TG_OK)
-        fail_msg("check failed: %s", err.msg);
+    if (tg_stability_check(s, &o, r, &err) != TG_OK) fail_msg("check failed: %s", err.msg);
 }
 
 static void test_prism_stable_twist_is_super_stable(void **state)
@@ -138,8 +137,7 @@ static void make_octahedron(tg_structure *s)
     int c = 0;
     for (int i = 0; i < 6; i++)
         for (int j = i + 1; j < 6; j++)
-            if (i / 2 != j / 2)
-                s->cables[c++] = (tg_pair){i, j};
+            if (i / 2 != j / 2) s->cables[c++] = (tg_pair){i, j};
     assert_int_equal(c, 12);
     assert_int_equal(tg_structure_validate(s, NULL, &err), TG_OK);
 }
@@ -159,7 +157,8 @@ static void assert_flex_valid(const tg_structure *s, const tg_stability *r)
         tg_pair p = tg_structure_member(s, k);
         double dot = 0;
         for (int c = 0; c < 3; c++)
-            dot += (s->nodes[3 * p.a + c] - s->nodes[3 * p.b + c]) / l * (d[3 * p.a + c] - d[3 * p.b + c]);
+            dot += (s->nodes[3 * p.a + c] - s->nodes[3 * p.b + c]) / l *
+                   (d[3 * p.a + c] - d[3 * p.b + c]);
         if (k < s->n_struts)
             assert_true(dot >= -1e-7);
         else
@@ -307,8 +306,7 @@ static void test_slack_scales_the_near_flex(void **state)
     const double slack[3] = {1e-7, 2e-7, 0};
     for (int t = 0; t < 3; t++) {
         assert_int_equal(tg_flex_lp_set_slack(f, slack[t], &err), TG_OK);
-        assert_int_equal(tg_flex_lp_maximise_retry(f, g, 0, &v[t], NULL, NULL, NULL, &err),
-                         TG_OK);
+        assert_int_equal(tg_flex_lp_maximise_retry(f, g, 0, &v[t], NULL, NULL, NULL, &err), TG_OK);
     }
     assert_true(v[0] > 1e-9);
     assert_true(fabs(v[1] / v[0] - 2.0) < 1e-6);
@@ -334,7 +332,8 @@ static void test_affine_invariance(void **state)
     tg_error err = {0};
     make_octahedron(&base[0]);
     assert_int_equal(tg_gen_prism(&base[1], 4, tg_gen_prism_stable_twist(4), 1, 1, &err), TG_OK);
-    assert_int_equal(tg_gen_prism(&base[2], 4, tg_gen_prism_stable_twist(4) + 0.1, 1, 1, &err), TG_OK);
+    assert_int_equal(tg_gen_prism(&base[2], 4, tg_gen_prism_stable_twist(4) + 0.1, 1, 1, &err),
+                     TG_OK);
     tg_rng rng;
     tg_rng_seed(&rng, 11);
     const double c = cos(0.7), sn = sin(0.7);
@@ -415,10 +414,68 @@ static void test_seed_reproducible(void **state)
     check(&s, &b);
     assert_int_equal(a.rigid, b.rigid);
     assert_true(a.lp_value == b.lp_value);
-    if (a.flex)
-        assert_memory_equal(a.flex, b.flex, sizeof(double) * 3 * 30);
+    if (a.flex) assert_memory_equal(a.flex, b.flex, sizeof(double) * 3 * 30);
     tg_stability_free(&a);
     tg_stability_free(&b);
+    tg_structure_free(&s);
+}
+
+/* The stress certificate (tg_stress_lp): on the prism, the LP finds a strictly proper
+ * self-stress exactly at the stable twist (the known 90 - 180/n degrees) and none 10
+ * degrees off (no self-stress at all there); on the over-braced octahedron, with any one
+ * cable out, it certifies exactly when check calls the rest rigid and refutes otherwise,
+ * and each cable back restores the certificate (warm, from the last basis). */
+static void test_stress_certificate(void **state)
+{
+    (void)state;
+    tg_error err = {0};
+    for (int n = 3; n <= 6; n++) {
+        for (int off = 0; off < 2; off++) {
+            tg_structure s = {0};
+            double tw = tg_gen_prism_stable_twist(n) + (off ? 10 * DEG : 0);
+            assert_int_equal(tg_gen_prism(&s, n, tw, 1.0, 1.0, &err), TG_OK);
+            tg_stress_lp *sp = NULL;
+            assert_int_equal(tg_stress_lp_new(&sp, &s, &err), TG_OK);
+            int v = 0;
+            assert_int_equal(tg_stress_lp_certify(sp, 0, &v, &err), TG_OK);
+            if (v != (off ? -1 : 1))
+                fail_msg("prism %d, twist %+d deg: verdict %d", n, off * 10, v);
+            tg_stress_lp_free(sp);
+            tg_structure_free(&s);
+        }
+    }
+    tg_structure s = {0};
+    make_octahedron(&s);
+    tg_stress_lp *sp = NULL;
+    assert_int_equal(tg_stress_lp_new(&sp, &s, &err), TG_OK);
+    int v = 0, certified = 0, refuted = 0;
+    assert_int_equal(tg_stress_lp_certify(sp, 0, &v, &err), TG_OK);
+    assert_int_equal(v, 1);
+    for (int drop = 0; drop < s.n_cables; drop++) {
+        tg_structure t = {0};
+        assert_int_equal(tg_structure_copy(&t, &s, &err), TG_OK);
+        t.cables[drop] = t.cables[t.n_cables - 1];
+        t.n_cables--;
+        tg_stability r;
+        check(&t, &r);
+        assert_int_equal(tg_stress_lp_set_member_active(sp, s.n_struts + drop, 0, &err), TG_OK);
+        assert_int_equal(tg_stress_lp_certify(sp, 0, &v, &err), TG_OK);
+        if (v != (r.rigid ? 1 : -1))
+            fail_msg("octahedron without cable %d: check says %s, certificate %d", drop,
+                     r.rigid ? "rigid" : "flexible", v);
+        certified += v > 0;
+        refuted += v < 0;
+        assert_int_equal(tg_stress_lp_set_member_active(sp, s.n_struts + drop, 1, &err), TG_OK);
+        assert_int_equal(tg_stress_lp_certify(sp, 0, &v, &err), TG_OK);
+        assert_int_equal(v, 1);
+        tg_stability_free(&r);
+        tg_structure_free(&t);
+    }
+    assert_true(certified > 0 && refuted > 0); /* both answers were exercised */
+    assert_true(tg_stress_lp_solves(sp) == 1 + 2 * s.n_cables);
+    assert_int_equal(tg_stress_lp_set_member_active(sp, s.n_struts + s.n_cables, 0, &err),
+                     TG_ERR_INTERNAL);
+    tg_stress_lp_free(sp);
     tg_structure_free(&s);
 }
 
@@ -433,6 +490,7 @@ int main(void)
         cmocka_unit_test(test_affine_invariance),
         cmocka_unit_test(test_icosahedron_condition),
         cmocka_unit_test(test_seed_reproducible),
+        cmocka_unit_test(test_stress_certificate),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -43,6 +43,7 @@ void cmd_design_usage(void)
          "  drop, defaults, the design's seed) on the result: meta.simulate and the summary\n"
          "  give the verdicts (information only: the exit code stays that of the design)\n"
          "Simplification: --simplify-criterion rigid|prestress (default rigid), --no-batch,\n"
+         "  --no-stress (no stress certificate: the LP decides every removal),\n"
          "  --no-simplify, --simplify-max-tests N, --simplify-time-limit S (a budget: the\n"
          "  cables not tested by then are kept; see `tensegrity help simplify`)\n"
          "--seed N seeds every stage (default 1); --keep-failed writes the last shape when no\n"
@@ -64,7 +65,8 @@ static void on_progress(void *ctx, const char *stage, const char *msg)
 int cmd_design(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL, *crit = "rigid", *rorder = "random";
-    int json = 0, quiet = 0, keep_failed = 0, no_affine = 0, no_batch = 0, no_simplify = 0;
+    int json = 0, quiet = 0, keep_failed = 0, no_affine = 0, no_batch = 0, no_stress = 0,
+        no_simplify = 0;
     int samples = 4, max_it = 0, max_rev = 20;
     double tol = 0.2, step = 0.002, stime = 0;
     int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
@@ -88,6 +90,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_string(argc, argv, &i, "--revision-order", &rorder)) ||
             (r = cli_flag(argv, &i, "--no-affine", &no_affine)) ||
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
+            (r = cli_flag(argv, &i, "--no-stress", &no_stress)) ||
             (r = cli_flag(argv, &i, "--no-simplify", &no_simplify)) ||
             (r = cli_flag(argv, &i, "--keep-failed", &keep_failed)) ||
             (r = cli_flag(argv, &i, "--keep-strut-distance", &keep_dist)) ||
@@ -192,6 +195,7 @@ int cmd_design(int argc, char **argv)
     o.formfind.seed = a.seed;
     o.simplify.criterion = !strcmp(crit, "prestress") ? TG_SIMPLIFY_PRESTRESS : TG_SIMPLIFY_RIGID;
     o.simplify.no_batch = no_batch;
+    o.simplify.no_stress = no_stress;
     o.simplify.max_tests = smax;
     o.simplify.time_limit = stime;
     o.simplify.seed = a.seed;

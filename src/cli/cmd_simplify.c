@@ -11,13 +11,17 @@
 void cmd_simplify_usage(void)
 {
     puts("usage: tensegrity simplify IN.json -o OUT.json [--criterion rigid|prestress]\n"
-         "         [--no-batch] [--seed N] [--lp-time-limit S] [--max-tests N]\n"
+         "         [--no-batch] [--no-stress] [--seed N] [--lp-time-limit S] [--max-tests N]\n"
          "         [--time-limit S] [--json] [-q]\n"
          "Removes every redundant cable of a stable structure, keeping it stable (paper\n"
          "Sec. 5.5): cables are tried in order of most surviving adjacent cables (ties: the\n"
          "longer), a cable found indispensable is never tried again. Removals are tested in\n"
          "adaptive batches (k = 1, x4 after a success, /4 after a failure; --no-batch keeps\n"
          "k = 1), a single cable by one LP (can the others still pull its ends apart?).\n"
+         "Each test first asks for a strictly proper self-stress of what remains (Roth-\n"
+         "Whiteley: one is a certificate of rigidity, none a refutation; a few simplex pivots\n"
+         "instead of an LP), as long as every removal so far was certified; --no-stress\n"
+         "leaves every verdict to the LP.\n"
          "--criterion rigid (default) keeps first-order rigidity; prestress then also\n"
          "removes cables while `check` still certifies prestress stability (slower).\n"
          "--lp-time-limit: seconds per warm LP solve before a cold re-solve (default 5).\n"
@@ -33,7 +37,7 @@ void cmd_simplify_usage(void)
 int cmd_simplify(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL, *criterion = "rigid";
-    int json = 0, quiet = 0, no_batch = 0;
+    int json = 0, quiet = 0, no_batch = 0, no_stress = 0;
     tg_simplify_options o = {0};
     o.seed = 1;
     for (int i = 1; i < argc; i++) {
@@ -45,6 +49,7 @@ int cmd_simplify(int argc, char **argv)
             (r = cli_int(argc, argv, &i, "--max-tests", &o.max_tests)) ||
             (r = cli_double(argc, argv, &i, "--time-limit", &o.time_limit)) ||
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
+            (r = cli_flag(argv, &i, "--no-stress", &no_stress)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
             if (r < 0) return EXIT_BAD;
             continue;
@@ -71,6 +76,7 @@ int cmd_simplify(int argc, char **argv)
         return EXIT_BAD;
     }
     o.no_batch = no_batch;
+    o.no_stress = no_stress;
     o.interrupt = &cli_interrupted;
     cli_simplify_ctx pc = {"simplify: ", quiet, -1};
     o.progress = cli_on_simplify;
