@@ -632,10 +632,13 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             double value = 0;
             if (c.sp) {
                 /* The stress certificate first (stability.h, tg_stress_lp): a few pivots where
-                 * the first-order LP needs hundreds. While it has vouched for every removal
-                 * so far, its "no strictly proper stress" rejects a batch or a cable on its
-                 * own (a wrong one only keeps a cable); when it has no answer either way, a
-                 * single cable goes to the LP's fast test, a batch is split. */
+                 * the first-order LP needs hundreds. A certified stress removes the batch or
+                 * cable. Anything else rejects a batch (it is split, as after any rejection:
+                 * its cables come back one by one) and leaves a single cable to the LP's
+                 * fast test, even when the certificate found no strictly proper stress at
+                 * all: the LP's margin is looser and its verdict is the one kept
+                 * (measured: on a balanced 84-seed arch, trusting those refutations kept
+                 * 667 cables where the LP keeps 213). */
                 for (int q = 0; q < nb && !st; q++)
                     st = tg_stress_lp_set_member_active(c.sp, s->n_struts + batch[q], 0, err);
                 if (!st) st = tg_stress_lp_certify(c.sp, c.time_limit, &verdict, err);
@@ -646,12 +649,12 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 r->batch_tests++;
             else
                 r->single_tests++;
+            r->stress_refuted += verdict < 0;
             if (verdict > 0) {
                 ok = 1;
                 r->stress_certified += nb;
-            } else if (verdict < 0 || (c.sp && nb > 1)) {
+            } else if (c.sp && nb > 1) {
                 ok = 0;
-                if (verdict < 0) r->stress_refuted++;
             } else {
                 c.d = nb > 1 ? flexd : NULL;
                 st = nb == 1 ? single_test(&c, batch[0], &ok, &value, err)

@@ -33,18 +33,18 @@
  *  - The stress certificate (stability.h, tg_stress_lp) is asked first: a strictly proper
  *    self-stress of what remains, every cable tension within TG_TOL_STRESS_CERT of the
  *    largest, certifies the removal first-order rigid (Roth-Whiteley) in a few dual simplex
- *    pivots; its LP finding no strictly proper stress at all rejects the batch or cable
- *    (Roth-Whiteley again: not rigid; a wrong "none" from the solver only keeps a cable).
- *    When it answers neither way, a batch is rejected (split, as after any rejection) and
- *    a single cable goes to the fast test above. Once a removal passes that LP test alone
- *    (a structure whose every proper stress leaves some cable under TG_TOL_STRESS_CERT of
- *    the largest: the LP's margin is looser), the certificate is dropped for the rest of
- *    the run (removing members only takes stresses away), and when the input itself has
- *    no certified stress it is never used: the LP decides everything, as before. Measured
- *    on the bench's arch30, hypercube24 and torus32 after form-finding: the same cables
- *    kept as by the LP alone, simplification 2.5-4x faster (stress_tests,
- *    stress_certified, stress_refuted count it). The final verification below checks its
- *    removals as all others. no_stress turns it off.
+ *    pivots. Without a certificate a batch is rejected (split, as after any rejection) and
+ *    a single cable goes to the fast test above, even when the certificate's LP has no
+ *    solution at all: the LP's margin is looser (it passes structures whose every proper
+ *    stress leaves some cable under TG_TOL_STRESS_CERT of the largest) and its verdict is
+ *    the one kept (trusting the certificate's "none" kept 667 cables of a balanced 84-seed
+ *    arch where the LP keeps 213). Once a removal passes the LP alone, the certificate is
+ *    dropped for the rest of the run (removing members only takes stresses away), and when
+ *    the input itself has no certified stress it is never used. So every verdict is the
+ *    LP's, or a certificate the LP could only confirm: on the bench's arch30, hypercube24
+ *    and torus32 after form-finding the same cables are kept as by the LP alone (tested),
+ *    1.3-2x faster (stress_tests, stress_certified, stress_refuted count it). The final
+ *    verification below checks its removals as all others. no_stress turns it off.
  *  - Every "no flex" answer must be certified by the solver's duals (stability.h,
  *    tg_flex_lp_set_certify); a test without a certified answer keeps its cables.
  *  - One LP object for the whole run: every solve starts from the previous basis. Each
