@@ -671,9 +671,12 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(p, "formfind_seed", (double)o->formfind.seed);
     cJSON_AddBoolToObject(p, "affine", !o->formfind.no_affine);
     cJSON_AddStringToObject(p, "simplify_criterion",
-                            o->no_simplify                                   ? "none"
-                            : o->simplify.criterion == TG_SIMPLIFY_PRESTRESS ? "prestress"
-                                                                             : "rigid");
+                            o->no_simplify ? "none"
+                                           : tg_simplify_criterion_name(o->simplify.criterion));
+    if (o->simplify.criterion == TG_SIMPLIFY_STRESS)
+        cJSON_AddNumberToObject(p, "simplify_min_tension_ratio",
+                                o->simplify.min_tension_ratio > 0 ? o->simplify.min_tension_ratio
+                                                                  : TG_TOL_STRESS_CERT);
     cJSON_AddNumberToObject(p, "simplify_seed", (double)o->simplify.seed);
     cJSON_AddBoolToObject(p, "simplify_batch", !o->simplify.no_batch);
     cJSON_AddBoolToObject(p, "simplify_stress", !o->simplify.no_stress);

@@ -473,6 +473,12 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
     if (opt_in) o = *opt_in;
     if (o.lp_time_limit < 0)
         return tg_error_set(err, TG_ERR_INVALID, "simplify: LP time limit must be >= 0");
+    int by_stress = o.criterion == TG_SIMPLIFY_STRESS;
+    if (o.min_tension_ratio != 0 &&
+        !(o.min_tension_ratio >= TG_TOL_STRESS_CERT && o.min_tension_ratio <= 1))
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "simplify: the minimal tension ratio must be in [%g, 1] (got %g)",
+                            TG_TOL_STRESS_CERT, o.min_tension_ratio);
     double t0 = tg_now();
     int n = s->n_nodes, nc = s->n_cables;
     r->cables_before = nc;
@@ -543,7 +549,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                           "simplify: the input is not %s (first-order LP value %.3g > %g); "
                           "simplification keeps stability but cannot create it (run formfind "
                           "first)",
-                          o.criterion == TG_SIMPLIFY_RIGID
+                          o.criterion != TG_SIMPLIFY_PRESTRESS
                               ? "first-order rigid"
                               : "first-order rigid nor prestress stable",
                           value, TG_TOL_FLEX);
@@ -559,11 +565,21 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         tg_flex_lp_set_exact_fallback(c.f, 0);
         tg_flex_lp_set_certify(c.f, threshold(&c));
         tg_flex_lp_set_short_chain(c.f, 1);
-        if (!o.no_stress) {
+        if (!o.no_stress || by_stress) {
             int proper = 0;
-            if ((st = tg_stress_lp_new(&c.sp, s, err)) ||
-                (st = tg_stress_lp_certify(c.sp, c.time_limit, &proper, err)))
+            if ((st = tg_stress_lp_new(&c.sp, s, err))) goto done;
+            if (by_stress) tg_stress_lp_set_min_ratio(c.sp, o.min_tension_ratio);
+            if ((st = tg_stress_lp_certify(c.sp, c.time_limit, &proper, err))) goto done;
+            if (proper <= 0 && by_stress) {
+                st = tg_error_set(
+                    err, TG_ERR_INVALID,
+                    "simplify: the input has no certified strictly proper self-stress with "
+                    "every cable tension at least %g of the largest (criterion stress keeps "
+                    "one, so it cannot start: use --criterion rigid, or `tensegrity balance` "
+                    "first)",
+                    o.min_tension_ratio > 0 ? o.min_tension_ratio : TG_TOL_STRESS_CERT);
                 goto done;
+            }
             if (proper <= 0) {
                 /* the input itself has no certified stress (a cable at 1e-9 of the largest
                  * tension, as after form-finding on the bench's 56- and 84-seed arches):
@@ -653,6 +669,9 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             if (verdict > 0) {
                 ok = 1;
                 r->stress_certified += nb;
+            } else if (by_stress) {
+                ok = 0; /* the criterion itself: no certified stress without them */
+                r->indispensable_stress += nb == 1;
             } else if (c.sp && nb > 1) {
                 ok = 0;
             } else {
@@ -662,7 +681,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 c.d = NULL;
             }
             if (c.sp && verdict <= 0 && !st) {
-                if (ok) {
+                if (ok) { /* never under criterion stress: ok only by a certificate there */
                     /* removed on the LP's word alone (its margin is looser: it passes
                      * structures whose every proper stress leaves some cable under
                      * TG_TOL_STRESS_CERT of the largest): removing more members only takes
@@ -702,7 +721,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 }
                 if (nb == 1) {
                     state[batch[0]] = INDISPENSABLE;
-                    r->indispensable_lp++;
+                    r->indispensable_lp += !by_stress;
                     untested--;
                 } else {
                     r->batch_failures++;
@@ -897,6 +916,11 @@ done:
     return st;
 }
 
+const char *tg_simplify_criterion_name(tg_simplify_criterion c)
+{
+    return c == TG_SIMPLIFY_PRESTRESS ? "prestress" : c == TG_SIMPLIFY_STRESS ? "stress" : "rigid";
+}
+
 const char *tg_simplify_stop_name(tg_simplify_stop s)
 {
     return s == TG_SIMPLIFY_MAX_TESTS    ? "max_tests"
@@ -908,8 +932,11 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
 {
     cJSON *j = cJSON_CreateObject();
     if (!j) return NULL;
-    cJSON_AddStringToObject(j, "criterion",
-                            o && o->criterion == TG_SIMPLIFY_PRESTRESS ? "prestress" : "rigid");
+    cJSON_AddStringToObject(j, "criterion", tg_simplify_criterion_name(o ? o->criterion : 0));
+    if (o && o->criterion == TG_SIMPLIFY_STRESS)
+        cJSON_AddNumberToObject(j, "min_tension_ratio",
+                                o->min_tension_ratio > 0 ? o->min_tension_ratio
+                                                         : TG_TOL_STRESS_CERT);
     cJSON_AddBoolToObject(j, "batch", !(o && o->no_batch));
     cJSON_AddBoolToObject(j, "stress_certificate", !(o && o->no_stress));
     cJSON_AddNumberToObject(j, "seed", o ? (double)o->seed : 0.0);
@@ -926,6 +953,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "stress_tests", r->stress_tests);
     cJSON_AddNumberToObject(j, "stress_certified", r->stress_certified);
     cJSON_AddNumberToObject(j, "stress_refuted", r->stress_refuted);
+    cJSON_AddNumberToObject(j, "indispensable_stress", r->indispensable_stress);
     cJSON_AddNumberToObject(j, "stress_solves", r->stress_solves);
     cJSON_AddNumberToObject(j, "stress_seconds", r->stress_seconds);
     cJSON_AddNumberToObject(j, "lp_solves", r->lp_solves);

@@ -71,7 +71,17 @@
  *  runs again, up to TG_SIMPLIFY_REPAIRS times (repaired counts them); if it still fails,
  *  the longest prefix of the removals (in the order they were made) that passes it is
  *  found by bisection and the later removals are undone (restored counts all undone); an input that
- * fails it (rigid, but not with the margin) comes back with every cable. Criterion "prestress": the
+ * fails it (rigid, but not with the margin) comes back with every cable.
+ * Criterion "stress": the same order, degree rule and adaptive batches, but the stress
+ * certificate alone decides: a removal is kept only when a strictly proper self-stress of
+ * what remains is certified with every cable tension at least min_tension_ratio of the
+ * largest (in the stress the LP finds: a sufficient test). The result is first-order
+ * rigid and prestressable (Roth-Whiteley certified: check's rigid_rw), every cable
+ * indispensable in that sense; it keeps more cables than "rigid" where the LP's looser
+ * margin passes structures with no such stress (a balanced 84-seed arch: 667 against
+ * 213), the same where it does not (the bench's 24-32 seed meshes), and it costs no
+ * first-order LP but the final verification (2 s at 84 seeds against 50-170 s). An input
+ * without such a stress is refused (TG_ERR_INVALID). Criterion "prestress": the
  * rigid pass first, then every remaining cable (same order) is tried once more by the full
  * tg_stability_check of the structure without it, and removed when the check still certifies it:
  * first-order rigid, or prestress stable, i.e. some proper self-stress found by stability.c (item
@@ -94,7 +104,8 @@
 
 typedef enum tg_simplify_criterion {
     TG_SIMPLIFY_RIGID,
-    TG_SIMPLIFY_PRESTRESS
+    TG_SIMPLIFY_PRESTRESS,
+    TG_SIMPLIFY_STRESS
 } tg_simplify_criterion;
 
 typedef enum tg_simplify_stop {
@@ -114,6 +125,9 @@ typedef struct tg_simplify_options {
     tg_simplify_criterion criterion;
     int no_batch;  /* k = 1 always (the plain paper order, one LP per cable) */
     int no_stress; /* no stress certificate: the first-order LP decides every removal */
+    /* criterion stress: the smallest cable tension of the certified stress, as a fraction
+     * of the largest (0 = TG_TOL_STRESS_CERT; at least that, at most 1) */
+    double min_tension_ratio;
     uint64_t seed;
     double lp_time_limit; /* seconds per warm solve before the cold fallback; 0 = 5 s */
     /* verify_check_seed: the final verification also tests the objective that
@@ -160,20 +174,22 @@ typedef struct tg_simplify_result {
     int tests;                 /* stability tests (batches and single cables) */
     int batch_tests, batch_failures, single_tests;
     int lp_solves, cold_fallbacks;
-    int loose_solves;     /* decided at TG_TOL_LP_FEAS_RETRY (tg_tol.h) */
-    int plain_fallbacks;  /* fast tests GLPK could not solve, decided by the plain test */
-    int check_failures;   /* prestress pass: checks that failed (the cable was kept) */
-    int restored;         /* removals undone because the final verification refuted them */
-    int repaired;         /* of those, put back one by one after the flex each refuting LP
-                             found (the rest by bisection) */
-    int undecided;        /* tests no solver of the retry chain could answer: cables kept */
-    int compactions;      /* times the LP was rebuilt without the removed cables */
-    int near_flexes;      /* verification objectives without a certified answer whose
-                             near-flex (TG_TOL_NEAR_FLEX_SLACK) chose the cable to put back */
-    int stress_tests;     /* removal tests the stress certificate was asked first */
-    int stress_certified; /* cables whose removal it certified (no first-order LP) */
-    int stress_refuted;   /* tests it rejected (no strictly proper stress left) */
-    int stress_solves;    /* its LP solves, and their time (stress_seconds) */
+    int loose_solves;         /* decided at TG_TOL_LP_FEAS_RETRY (tg_tol.h) */
+    int plain_fallbacks;      /* fast tests GLPK could not solve, decided by the plain test */
+    int check_failures;       /* prestress pass: checks that failed (the cable was kept) */
+    int restored;             /* removals undone because the final verification refuted them */
+    int repaired;             /* of those, put back one by one after the flex each refuting LP
+                                 found (the rest by bisection) */
+    int undecided;            /* tests no solver of the retry chain could answer: cables kept */
+    int compactions;          /* times the LP was rebuilt without the removed cables */
+    int near_flexes;          /* verification objectives without a certified answer whose
+                                 near-flex (TG_TOL_NEAR_FLEX_SLACK) chose the cable to put back */
+    int stress_tests;         /* removal tests the stress certificate was asked first */
+    int stress_certified;     /* cables whose removal it certified (no first-order LP) */
+    int stress_refuted;       /* tests it rejected (no strictly proper stress left) */
+    int indispensable_stress; /* criterion stress: cables kept because no certified stress
+                                 remains without them */
+    int stress_solves;        /* its LP solves, and their time (stress_seconds) */
     double stress_seconds;
     tg_simplify_stop stopped; /* the budget of tg_simplify_options fired */
     int untested_kept;        /* cables kept untested because it did */
@@ -185,6 +201,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt,
                       tg_simplify_result *out, tg_error *err);
 void tg_simplify_result_free(tg_simplify_result *r);
 
+/* "rigid", "prestress", "stress" (meta.simplify.criterion). */
+const char *tg_simplify_criterion_name(tg_simplify_criterion c);
 /* "done", "max_tests", "time_limit" (meta.simplify.stopped). */
 const char *tg_simplify_stop_name(tg_simplify_stop s);
 

@@ -972,6 +972,7 @@ struct tg_stress_lp {
     double *w;    /* m: the last solution */
     double *res;  /* 3n: its equilibrium residual */
     char *active; /* m */
+    double ratio; /* tg_stress_lp_set_min_ratio */
     int solves;
     double seconds;
 };
@@ -1019,6 +1020,7 @@ tg_status tg_stress_lp_new(tg_stress_lp **out, const tg_structure *s, tg_error *
         goto done;
     }
     memset(sp->active, 1, (size_t)m + 1);
+    sp->ratio = TG_TOL_STRESS_CERT;
     if ((st = tg_lp_new(&sp->lp, 3 * n, m, 0, err))) goto done;
     int nz = 0;
     for (int k = 0; k < m && !st; k++) {
@@ -1088,7 +1090,7 @@ tg_status tg_stress_lp_certify(tg_stress_lp *sp, double time_limit, int *proper,
                 ok = 0;
             if (fabs(w) > wmax) wmax = fabs(w);
         }
-        if (!(wmax * TG_TOL_STRESS_CERT <= 1.0)) ok = 0;
+        if (!(wmax * sp->ratio <= 1.0)) ok = 0;
         memset(sp->res, 0, sizeof(double) * 3 * (size_t)n);
         for (int k = 0; ok && k < m; k++) {
             const double *e = sp->g.e + 3 * k;
@@ -1108,6 +1110,11 @@ tg_status tg_stress_lp_certify(tg_stress_lp *sp, double time_limit, int *proper,
     }
     *proper = ok ? 1 : !st && res.outcome == TG_LP_INFEASIBLE ? -1 : 0;
     return TG_OK;
+}
+
+void tg_stress_lp_set_min_ratio(tg_stress_lp *sp, double ratio)
+{
+    sp->ratio = ratio > TG_TOL_STRESS_CERT ? ratio : TG_TOL_STRESS_CERT;
 }
 
 int tg_stress_lp_solves(const tg_stress_lp *sp)

@@ -138,6 +138,9 @@ tg_status tg_stress_lp_set_member_active(tg_stress_lp *sp, int member, int activ
  * answer within time_limit seconds, 0 = none). A try that does not certify goes back to
  * the basis of the last one that did, so the next starts warm. TG_OK in all these cases. */
 tg_status tg_stress_lp_certify(tg_stress_lp *sp, double time_limit, int *proper, tg_error *err);
+/* The certificate's ratio bound (smallest force over largest; default TG_TOL_STRESS_CERT;
+ * values under it are taken as it). */
+void tg_stress_lp_set_min_ratio(tg_stress_lp *sp, double ratio);
 int tg_stress_lp_solves(const tg_stress_lp *sp);
 double tg_stress_lp_seconds(const tg_stress_lp *sp);
 

@@ -505,11 +505,75 @@ static void test_stress_certificate_same_cables(void **state)
     }
 }
 
+/* Criterion stress (simplify.h): what remains keeps a certified strictly proper stress,
+ * so it is rigid by the LP and by Roth-Whiteley; every kept cable is indispensable in that
+ * sense (a fresh certificate without it fails); a stricter ratio keeps at least as many
+ * cables and certifies at that ratio; no first-order LP in the removal pass; an input
+ * without such a stress and a ratio outside [TG_TOL_STRESS_CERT, 1] are refused. */
+static void test_stress_criterion(void **state)
+{
+    (void)state;
+    tg_error err = {0};
+    tg_structure s = {0};
+    stable_input(&s, 30, 2);
+    tg_simplify_options o = {0};
+    o.seed = 3;
+    tg_simplify_result rig, a, b;
+    assert_int_equal(tg_simplify(&s, &o, &rig, &err), TG_OK);
+    o.criterion = TG_SIMPLIFY_STRESS;
+    assert_int_equal(tg_simplify(&s, &o, &a, &err), TG_OK);
+    o.min_tension_ratio = 1e-6;
+    assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
+    assert_true(a.cables_after < s.n_cables);
+    assert_true(a.cables_after >= rig.cables_after);
+    assert_true(b.cables_after >= a.cables_after);
+    /* the first-order LP ran only for the input test and the final verification */
+    assert_true(a.lp_solves <= 2 * (TG_SIMPLIFY_VERIFY_OBJECTIVES + 2));
+    assert_true(rigid(&a.shape));
+    tg_stability c;
+    tg_stability_options so = {0};
+    so.seed = 1;
+    assert_int_equal(tg_stability_check(&a.shape, &so, &c, &err), TG_OK);
+    assert_true(c.rigid_rw);
+    tg_stability_free(&c);
+    const tg_simplify_result *res[2] = {&a, &b};
+    double ratio[2] = {0, 1e-6};
+    for (int t = 0; t < 2; t++) {
+        const tg_structure *u = &res[t]->shape;
+        tg_stress_lp *sp = NULL;
+        assert_int_equal(tg_stress_lp_new(&sp, u, &err), TG_OK);
+        tg_stress_lp_set_min_ratio(sp, ratio[t]);
+        int v = 0;
+        assert_int_equal(tg_stress_lp_certify(sp, 0, &v, &err), TG_OK);
+        assert_int_equal(v, 1);
+        for (int j = 0; j < u->n_cables; j++) {
+            assert_int_equal(tg_stress_lp_set_member_active(sp, u->n_struts + j, 0, &err), TG_OK);
+            assert_int_equal(tg_stress_lp_certify(sp, 0, &v, &err), TG_OK);
+            if (v == 1) fail_msg("ratio %g: cable %d is not needed for the stress", ratio[t], j);
+            assert_int_equal(tg_stress_lp_set_member_active(sp, u->n_struts + j, 1, &err), TG_OK);
+        }
+        tg_stress_lp_free(sp);
+    }
+    tg_simplify_result bad;
+    o.min_tension_ratio = 0.5; /* no form-found structure is that even */
+    assert_int_equal(tg_simplify(&s, &o, &bad, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "no certified strictly proper self-stress"));
+    o.min_tension_ratio = 2;
+    assert_int_equal(tg_simplify(&s, &o, &bad, &err), TG_ERR_INVALID);
+    o.min_tension_ratio = 1e-12;
+    assert_int_equal(tg_simplify(&s, &o, &bad, &err), TG_ERR_INVALID);
+    tg_simplify_result_free(&rig);
+    tg_simplify_result_free(&a);
+    tg_simplify_result_free(&b);
+    tg_structure_free(&s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_batch_and_plain),
         cmocka_unit_test(test_stress_certificate_same_cables),
+        cmocka_unit_test(test_stress_criterion),
         cmocka_unit_test(test_same_seed_same_result),
         cmocka_unit_test(test_budget),
         cmocka_unit_test(test_keep),

@@ -42,7 +42,8 @@ void cmd_design_usage(void)
          "Validation: --simulate runs `tensegrity simulate` (Sec. 6.1: a random load and a\n"
          "  drop, defaults, the design's seed) on the result: meta.simulate and the summary\n"
          "  give the verdicts (information only: the exit code stays that of the design)\n"
-         "Simplification: --simplify-criterion rigid|prestress (default rigid), --no-batch,\n"
+         "Simplification: --simplify-criterion rigid|prestress|stress (default rigid; stress\n"
+         "  with --simplify-min-tension-ratio R, see `tensegrity help simplify`), --no-batch,\n"
          "  --no-stress (no stress certificate: the LP decides every removal),\n"
          "  --no-simplify, --simplify-max-tests N, --simplify-time-limit S (a budget: the\n"
          "  cables not tested by then are kept; see `tensegrity help simplify`)\n"
@@ -68,7 +69,7 @@ int cmd_design(int argc, char **argv)
     int json = 0, quiet = 0, keep_failed = 0, no_affine = 0, no_batch = 0, no_stress = 0,
         no_simplify = 0;
     int samples = 4, max_it = 0, max_rev = 20;
-    double tol = 0.2, step = 0.002, stime = 0;
+    double tol = 0.2, step = 0.002, stime = 0, smin_ratio = 0;
     int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
     double ctol = 0, bbudget = 0;
     const char *forbidden = NULL;
@@ -87,6 +88,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_string(argc, argv, &i, "--simplify-criterion", &crit)) ||
             (r = cli_int(argc, argv, &i, "--simplify-max-tests", &smax)) ||
             (r = cli_double(argc, argv, &i, "--simplify-time-limit", &stime)) ||
+            (r = cli_double(argc, argv, &i, "--simplify-min-tension-ratio", &smin_ratio)) ||
             (r = cli_string(argc, argv, &i, "--revision-order", &rorder)) ||
             (r = cli_flag(argv, &i, "--no-affine", &no_affine)) ||
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
@@ -143,8 +145,13 @@ int cmd_design(int argc, char **argv)
         cli_error("design: --simplify-max-tests and --simplify-time-limit must be >= 0");
         goto bad;
     }
-    if (strcmp(crit, "rigid") && strcmp(crit, "prestress")) {
-        cli_error("design: --simplify-criterion must be rigid or prestress (got '%s')", crit);
+    if (smin_ratio != 0 && strcmp(crit, "stress")) {
+        cli_error("design: --simplify-min-tension-ratio is for --simplify-criterion stress");
+        return EXIT_BAD;
+    }
+    if (strcmp(crit, "rigid") && strcmp(crit, "prestress") && strcmp(crit, "stress")) {
+        cli_error("design: --simplify-criterion must be rigid, prestress or stress (got '%s')",
+                  crit);
         goto bad;
     }
     if (strcmp(rorder, "flex") && strcmp(rorder, "random")) {
@@ -193,7 +200,10 @@ int cmd_design(int argc, char **argv)
     o.formfind.max_iterations = max_it;
     o.formfind.no_affine = no_affine;
     o.formfind.seed = a.seed;
-    o.simplify.criterion = !strcmp(crit, "prestress") ? TG_SIMPLIFY_PRESTRESS : TG_SIMPLIFY_RIGID;
+    o.simplify.criterion = !strcmp(crit, "prestress") ? TG_SIMPLIFY_PRESTRESS
+                           : !strcmp(crit, "stress")  ? TG_SIMPLIFY_STRESS
+                                                      : TG_SIMPLIFY_RIGID;
+    o.simplify.min_tension_ratio = smin_ratio;
     o.simplify.no_batch = no_batch;
     o.simplify.no_stress = no_stress;
     o.simplify.max_tests = smax;

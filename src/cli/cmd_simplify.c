@@ -10,9 +10,9 @@
 
 void cmd_simplify_usage(void)
 {
-    puts("usage: tensegrity simplify IN.json -o OUT.json [--criterion rigid|prestress]\n"
+    puts("usage: tensegrity simplify IN.json -o OUT.json [--criterion rigid|prestress|stress]\n"
          "         [--no-batch] [--no-stress] [--seed N] [--lp-time-limit S] [--max-tests N]\n"
-         "         [--time-limit S] [--json] [-q]\n"
+         "         [--min-tension-ratio R] [--time-limit S] [--json] [-q]\n"
          "Removes every redundant cable of a stable structure, keeping it stable (paper\n"
          "Sec. 5.5): cables are tried in order of most surviving adjacent cables (ties: the\n"
          "longer), a cable found indispensable is never tried again. Removals are tested in\n"
@@ -23,7 +23,10 @@ void cmd_simplify_usage(void)
          "one the LP decides), as long as every removal so far was certified; --no-stress\n"
          "leaves every verdict to the LP.\n"
          "--criterion rigid (default) keeps first-order rigidity; prestress then also\n"
-         "removes cables while `check` still certifies prestress stability (slower).\n"
+         "removes cables while `check` still certifies prestress stability (slower); stress\n"
+         "keeps a certified strictly proper self-stress with every cable tension at least R\n"
+         "of the largest (--min-tension-ratio, default 1e-8): rigid and prestressable\n"
+         "(check's Roth-Whiteley verdict too), no first-order LP, maybe more cables.\n"
          "--lp-time-limit: seconds per warm LP solve before a cold re-solve (default 5).\n"
          "--max-tests N / --time-limit S: stop testing after N removal tests / S seconds\n"
          "(checked between tests; default: no limit) and keep the cables not yet tested;\n"
@@ -48,6 +51,7 @@ int cmd_simplify(int argc, char **argv)
             (r = cli_double(argc, argv, &i, "--lp-time-limit", &o.lp_time_limit)) ||
             (r = cli_int(argc, argv, &i, "--max-tests", &o.max_tests)) ||
             (r = cli_double(argc, argv, &i, "--time-limit", &o.time_limit)) ||
+            (r = cli_double(argc, argv, &i, "--min-tension-ratio", &o.min_tension_ratio)) ||
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
             (r = cli_flag(argv, &i, "--no-stress", &no_stress)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
@@ -61,8 +65,14 @@ int cmd_simplify(int argc, char **argv)
         o.criterion = TG_SIMPLIFY_RIGID;
     else if (!strcmp(criterion, "prestress"))
         o.criterion = TG_SIMPLIFY_PRESTRESS;
+    else if (!strcmp(criterion, "stress"))
+        o.criterion = TG_SIMPLIFY_STRESS;
     else {
-        cli_error("simplify: --criterion must be rigid or prestress (got '%s')", criterion);
+        cli_error("simplify: --criterion must be rigid, prestress or stress (got '%s')", criterion);
+        return EXIT_BAD;
+    }
+    if (o.min_tension_ratio != 0 && o.criterion != TG_SIMPLIFY_STRESS) {
+        cli_error("simplify: --min-tension-ratio is for --criterion stress");
         return EXIT_BAD;
     }
     if (o.lp_time_limit < 0) {

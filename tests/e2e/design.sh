@@ -58,3 +58,17 @@ else fail "box: struts apart" "$(jq -c '[.meta.design.fallback_strut_distance, .
 check "box: result rigid by check" 0 "$TG" check "$W/box.json" -q
 check "box: --no-distance-fallback" 2 "$TG" design tests/data/box3x2x1.off -o "$W/box2.json" -q --no-distance-fallback
 expect_in "box: says the distance" "$W/err" "minimal strut-to-strut distance makes it infeasible"
+
+# --simplify-criterion stress inside the pipeline: recorded, and the result is rigid by
+# check's LP and by Roth-Whiteley; the ratio option needs that criterion.
+check "design --simplify-criterion stress" 0 "$TG" design examples/arch.obj -o "$W/st.json" -q \
+    --simplify-criterion stress
+"$TG" check "$W/st.json" --json -q > "$W/stc.json" 2>/dev/null
+if jq -e '.rigid and .rigid_rw' "$W/stc.json" >/dev/null &&
+    jq -e '.meta.design.parameters.simplify_criterion == "stress" and
+        .meta.design.parameters.simplify_min_tension_ratio == 1e-8 and
+        .meta.simplify.criterion == "stress"' "$W/st.json" >/dev/null
+then pass "design, criterion stress: recorded, rigid and RW-certified"
+else fail "design, criterion stress: recorded, rigid and RW-certified" "$(jq -c '{rigid,rigid_rw}' "$W/stc.json")"; fi
+check "design: --simplify-min-tension-ratio without criterion stress -> 2" 2 "$TG" design \
+    examples/arch.obj -o "$W/x3.json" --simplify-min-tension-ratio 1e-6

@@ -78,3 +78,26 @@ cp=$(jq '.meta.simplify.compactions' "$W/a56.json")
 if [ "${cp:-0}" -ge 1 ]; then pass "arch56 LP compacted ($cp)"; else fail "arch56 LP compacted" "compactions $cp"; fi
 if [ "$(jq -c '[.nodes, .struts]' "$W/a56.json")" = "$(jq -c '[.nodes, .struts]' tests/data/arch56_formfound.json)" ]
 then pass "arch56 nodes and struts unchanged"; else fail "arch56 nodes and struts unchanged" "differ"; fi
+
+# Criterion stress: a certified strictly proper self-stress is kept, so check's
+# Roth-Whiteley verdict agrees with its LP on the result (the rigid criterion's arch56
+# result above has rigid_rw false: its LP margin passes structures no stress certifies).
+check "simplify --criterion stress arch56" 0 "$TG" simplify tests/data/arch56_formfound.json \
+    -o "$W/st56.json" -q --criterion stress
+"$TG" check "$W/st56.json" --json -q > "$W/st56c.json" 2>/dev/null
+if jq -e '.rigid and .rigid_rw and (.disagree | not)' "$W/st56c.json" >/dev/null
+then pass "criterion stress: rigid by the LP and by Roth-Whiteley"
+else fail "criterion stress: rigid by the LP and by Roth-Whiteley" "$(jq -c '{rigid,rigid_rw}' "$W/st56c.json")"; fi
+if jq -e '.meta.simplify.criterion == "stress" and .meta.simplify.stress_certified > 0 and
+        .meta.simplify.indispensable_stress > 0 and .meta.simplify.indispensable_lp == 0 and
+        .meta.simplify.min_tension_ratio == 1e-8' "$W/st56.json" >/dev/null
+then pass "criterion stress: meta.simplify"
+else fail "criterion stress: meta.simplify" "$(jq -c .meta.simplify "$W/st56.json")"; fi
+check "--min-tension-ratio needs criterion stress" 2 "$TG" simplify "$W/f.json" -o "$W/x.json" \
+    --min-tension-ratio 1e-6
+expect_in "names the option" "$W/err" "min-tension-ratio"
+check "--min-tension-ratio out of range" 2 "$TG" simplify "$W/f.json" -o "$W/x.json" \
+    --criterion stress --min-tension-ratio 1.5
+check "criterion stress: an input without such a stress" 2 "$TG" simplify "$W/f.json" \
+    -o "$W/x.json" --criterion stress --min-tension-ratio 0.5
+expect_in "refusal names the problem" "$W/err" "no certified strictly proper self-stress"
