@@ -47,6 +47,18 @@ static tg_status solver_gave_up(tg_design_result *r, const char *stage, tg_statu
     return TG_OK;
 }
 
+/* *v as tg_stress_lp_certify (stability.h) for s at the given ratio bound. */
+static tg_status stress_certified(const tg_structure *s, double ratio, int *v, tg_error *err)
+{
+    tg_stress_lp *sp = NULL;
+    tg_status st = tg_stress_lp_new(&sp, s, err);
+    if (st) return st;
+    tg_stress_lp_set_min_ratio(sp, ratio);
+    st = tg_stress_lp_certify(sp, 0, v, err);
+    tg_stress_lp_free(sp);
+    return st;
+}
+
 static tg_formfind_options ff_options(const ctx *c)
 {
     tg_formfind_options f = c->o->formfind;
@@ -483,6 +495,73 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         }
         pre = &r->constrain.shape;
     }
+    /* criterion stress: a certified stress to start from, by balancing when needed */
+    tg_balance_result pb = {0};
+    int have_pb = 0;
+    if (!opt->no_simplify && opt->simplify.criterion == TG_SIMPLIFY_STRESS) {
+        double ratio = opt->simplify.min_tension_ratio > 0 ? opt->simplify.min_tension_ratio
+                                                           : TG_TOL_STRESS_CERT;
+        int v = 0;
+        if ((st = stress_certified(pre, ratio, &v, err))) goto done;
+        if (v != 1 && r->constrained) {
+            r->failed_stage = "simplify";
+            snprintf(r->why, sizeof r->why,
+                     "criterion stress: the constrained shape has no certified strictly proper "
+                     "stress (smallest cable tension at least %g of the largest), and balancing "
+                     "it would break the geometric constraints; use --simplify-criterion rigid",
+                     ratio);
+            goto done;
+        }
+        if (v != 1) {
+            double t0 = tg_now();
+            tg_balance_options bo = opt->balance_options;
+            bo.seed = opt->seed;
+            bo.interrupt = opt->interrupt;
+            bo.progress = NULL;
+            bo.target = fmin(1.0, fmax(TG_DESIGN_PREBALANCE_TARGET, 100 * ratio));
+            say(&c, "balance",
+                "criterion stress: no certified stress in the form-found shape; balancing to a "
+                "smallest cable tension of %.3g of the largest first",
+                bo.target);
+            st = tg_balance(pre, &bo, &pb, err);
+            if (st == TG_ERR_INVALID) {
+                r->failed_stage = "simplify";
+                snprintf(r->why, sizeof r->why,
+                         "criterion stress: no certified strictly proper stress to start from, "
+                         "and balancing could not start: %.500s",
+                         err->msg);
+                st = TG_OK;
+                goto done;
+            }
+            if (st) {
+                st = solver_gave_up(r, "balance", st, err);
+                goto done;
+            }
+            have_pb = 1;
+            r->seconds_balance += tg_now() - t0;
+            if ((st = stress_certified(&pb.shape, ratio, &v, err))) {
+                tg_balance_result_free(&pb);
+                goto done;
+            }
+            if (v != 1) {
+                r->failed_stage = "simplify";
+                snprintf(r->why, sizeof r->why,
+                         "criterion stress: no certified strictly proper stress (smallest cable "
+                         "tension at least %g of the largest) even after balancing (most even "
+                         "stress: %.3g of the largest)",
+                         ratio, pb.ratio_after);
+                tg_balance_result_free(&pb);
+                goto done;
+            }
+            r->prebalanced = 1;
+            r->pre_ratio_before = pb.ratio_before;
+            r->pre_ratio_after = pb.ratio_after;
+            r->pre_Delta = pb.Delta;
+            say(&c, "balance", "smallest cable tension %.3g -> %.3g of the largest, Delta %.3g",
+                pb.ratio_before, pb.ratio_after, pb.Delta);
+            pre = &pb.shape;
+        }
+    }
     /* simplification */
     tg_structure *final = pre;
     tg_simplify_result sr = {0};
@@ -500,7 +579,9 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
                 ? "; a large input: --simplify-time-limit S or --simplify-max-tests N bound "
                   "this stage"
                 : "");
-        if ((st = tg_simplify(pre, &so, &sr, err))) {
+        st = tg_simplify(pre, &so, &sr, err);
+        if (have_pb) tg_balance_result_free(&pb); /* the result holds its own copy */
+        if (st) {
             st = solver_gave_up(r, "simplify", st, err);
             goto done;
         }
@@ -720,6 +801,12 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(m, "formfind_iterations", r->formfind_iterations);
     cJSON_AddNumberToObject(m, "delta", r->delta);
     cJSON_AddNumberToObject(m, "Delta", r->Delta);
+    if (r->prebalanced) {
+        cJSON *pb = cJSON_AddObjectToObject(m, "prebalance");
+        cJSON_AddNumberToObject(pb, "ratio_before", r->pre_ratio_before);
+        cJSON_AddNumberToObject(pb, "ratio_after", r->pre_ratio_after);
+        cJSON_AddNumberToObject(pb, "Delta", r->pre_Delta);
+    }
     cJSON_AddNumberToObject(m, "revisions", r->revisions);
     if (r->distance_fallback) /* connect ran without the distance; constrain enforced it */
         cJSON_AddNumberToObject(m, "fallback_strut_distance", r->fallback_distance);

@@ -1,10 +1,11 @@
 /* design.h: the whole pipeline of paper Sec. 4: connectivity finding (Sec. 5.1) ->
  * form-finding (Sec. 5.3), with connectivity revision when it fails (Sec. 5.3) ->
  * geometric constraints when any are given (Sec. 5.4, constrain.h) -> simplification
- * (Sec. 5.5) -> when asked, balancing (balance.h: the smallest cable tension raised by
- * small node moves; after simplification, since removals change the stresses). Constraints come
- * before simplification, as in the paper's Fig. 10: a simplified structure is barely rigid and
- * form-finding has few cables left to work with.
+ * (Sec. 5.5; by criterion stress, a shape without a certified stress is balanced first:
+ * TG_DESIGN_PREBALANCE_TARGET) -> when asked, balancing (balance.h: the smallest cable tension
+ * raised by small node moves; after simplification, since removals change the stresses).
+ * Constraints come before simplification, as in the paper's Fig. 10: a simplified structure is
+ * barely rigid and form-finding has few cables left to work with.
  *
  * In:  a mesh or point cloud (tg_mesh, as tg_connect takes it) and tg_design_options (the
  *      options of every stage; valid when set by tg_design_options_default).
@@ -64,6 +65,15 @@ typedef enum tg_revision_order {
     TG_REVISION_RANDOM,    /* a seeded random order (the paper leaves the order open) */
     TG_REVISION_FLEX_FIRST /* first the cables a sparse flex of the failed choice slackens */
 } tg_revision_order;
+
+/* Simplification by criterion stress needs a certified strictly proper stress to start
+ * from; a form-found shape just inside the rigid region often has none (the bench's
+ * 84-seed arch: smallest tension 6e-9 of the largest). design then balances it first
+ * (balance.h, the design's budget) to this smallest-tension ratio, or to 100 times the
+ * criterion's own ratio when that is more: the certificate uses the stress of least total
+ * force, less even than balance's, and measured on that arch a balanced ratio of 2.6e-4
+ * (5 s) gave a certified stress at 1e-8. */
+#define TG_DESIGN_PREBALANCE_TARGET 1e-4
 
 typedef struct tg_design_options {
     tg_connect_options connect;
@@ -126,6 +136,10 @@ typedef struct tg_design_result {
     char balance_skipped[320]; /* why balancing was skipped or not kept (no tension stress to
                                   start from; the balanced shape broke the constraints) */
     double ratio_before, ratio_after, balance_Delta;
+    /* criterion stress (simplify.h) without a certified stress in the form-found shape:
+     * balanced first, to TG_DESIGN_PREBALANCE_TARGET (its time counts as balance's) */
+    int prebalanced;
+    double pre_ratio_before, pre_ratio_after, pre_Delta;
     /* simplification */
     int cables_final;
     tg_simplify_stop simplify_stopped; /* its budget fired (simplify.h) */

@@ -313,6 +313,10 @@ int cmd_design(int argc, char **argv)
                    r.constrain.satisfied && r.constrain.stable ? "met" : "NOT met",
                    r.constrain.rounds, r.constrain.before.worst, r.constrain.after.worst,
                    r.constrain.Delta);
+        if (r.prebalanced)
+            printf("  balanced before simplification (criterion stress): smallest cable tension "
+                   "%.3g -> %.3g of the largest, nodes moved up to %.4f of the diagonal\n",
+                   r.pre_ratio_before, r.pre_ratio_after, r.pre_Delta);
         if (r.balanced)
             printf("  balanced: smallest cable tension %.4g %% -> %.4g %% of the largest, nodes "
                    "moved up to %.4f of the diagonal\n",

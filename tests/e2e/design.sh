@@ -72,3 +72,15 @@ then pass "design, criterion stress: recorded, rigid and RW-certified"
 else fail "design, criterion stress: recorded, rigid and RW-certified" "$(jq -c '{rigid,rigid_rw}' "$W/stc.json")"; fi
 check "design: --simplify-min-tension-ratio without criterion stress -> 2" 2 "$TG" design \
     examples/arch.obj -o "$W/x3.json" --simplify-min-tension-ratio 1e-6
+# A ratio the form-found shape does not reach: design balances first (recorded), and the
+# result's most even stress (check's tension_ratio) keeps every cable at R of the largest.
+check "design, criterion stress, ratio 1e-4 (balances first)" 0 "$TG" design examples/arch.obj \
+    -o "$W/st4.json" -q --simplify-criterion stress --simplify-min-tension-ratio 1e-4
+"$TG" check "$W/st4.json" --json -q > "$W/st4c.json" 2>/dev/null
+if jq -e '.rigid and .rigid_rw and .tension_ratio >= 1e-4' "$W/st4c.json" >/dev/null &&
+    jq -e '.meta.design.prebalance.ratio_after >= 0.01 and
+        .meta.design.prebalance.Delta > 0' \
+        "$W/st4.json" >/dev/null
+then pass "design, criterion stress 1e-4: balanced first, every cable at 1e-4 or more"
+else fail "design, criterion stress 1e-4: balanced first, every cable at 1e-4 or more" \
+    "$(jq -c '{rigid_rw,tension_ratio}' "$W/st4c.json") $(jq -c .meta.design.prebalance "$W/st4.json")"; fi
