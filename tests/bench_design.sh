@@ -14,6 +14,8 @@
 #   BENCH_DESIGN_MODELS     the models to run (default: all but twirl124 and knot240)
 #   BENCH_DESIGN_TIMEOUT    seconds allowed per model (default 900); a model that runs out
 #                           is reported as such
+#   BENCH_DESIGN_STRESS_MODELS  the models of the second table, --simplify-criterion stress
+#                           (default "arch56 arch84"; twirl124 and knot240 may be named)
 B=${1:-build}
 here=$(cd "$(dirname "$0")/.." && pwd)
 case $B in /*) TG="$B/tensegrity" ;; *) TG="$here/$B/tensegrity" ;; esac
@@ -30,35 +32,50 @@ paper() {
     knot240) echo "4920 knot" ;; *) echo "- -" ;;
     esac
 }
-echo "design (tensegrity design --json -q, defaults, seed 1; seconds per stage)"
-fmt='%-12s %5s %6s %12s %15s %4s %8s %8s %8s %8s %8s %8s | %-11s %7s %8s\n'
-printf "$fmt" model seeds struts "cables c->s" "delta/Delta" rev connect formfind revise simplify check total "paper row" paper_s speedup
-for m in $models; do
-    set -- $(paper $m)
-    ps=$1; pr=$2
-    timeout "$tmo" "$TG" design "$W/$m.off" -o "$W/$m.json" --json -q > "$W/j" 2> "$W/e"
+fmt='%-12s %5s %6s %12s %15s %4s %8s %8s %8s %8s %8s %8s %8s | %-11s %7s %8s\n'
+# run_model MODEL [extra design options]: one row
+run_model() {
+    m=$1; shift
+    extra="$*"
+    pp=$(paper $m); ps=${pp%% *}; pr=${pp#* }
+    timeout "$tmo" "$TG" design "$W/$m.off" -o "$W/$m.json" --json -q $extra > "$W/j" 2> "$W/e"
     rc=$?
     if [ $rc -eq 124 ]; then
         printf '%-12s TIMED OUT after %s s (BENCH_DESIGN_TIMEOUT) | %-11s %7s\n' "$m" "$tmo" "$pr" "$ps"
-        continue
+        return
     fi
     row=$(jq -r --arg m "$m" --arg ps "$ps" --arg pr "$pr" '
         def r(x): if x == null then "-" else x * 100 | round / 100 end;
         def d(x): if x == null then "-" else x * 1000 | round / 1000 end;
         [$m, .seeds, .struts, "\(.cables_connect)->\(.cables_final)",
          "\(d(.delta))/\(d(.Delta))", .revisions,
-         r(.seconds.connect), r(.seconds.formfind), r(.seconds.revise), r(.seconds.simplify),
-         r(.seconds.check), r(.seconds.total), $pr, $ps,
+         r(.seconds.connect), r(.seconds.formfind), r(.seconds.revise), r(.seconds.balance),
+         r(.seconds.simplify), r(.seconds.check), r(.seconds.total), $pr, $ps,
          (if .stable then "\(($ps|tonumber) / .seconds.total * 10 | round / 10)x"
           else "FAILED" end)] | @tsv' "$W/j" 2>/dev/null)
     if [ -n "$row" ]; then
         printf '%s\n' "$row" | awk -F'\t' -v f="$fmt" \
-            '{printf f,$1,$2,$3,$4,$5,$6,$7,$8,$9,$10,$11,$12,$13,$14,$15}'
+            '{printf f,$1,$2,$3,$4,$5,$6,$7,$8,$9,$10,$11,$12,$13,$14,$15,$16}'
     fi
     if [ $rc -ne 0 ] || [ -z "$row" ]; then
         echo "  $m: no stable design (exit $rc): $(grep -v '^\[' "$W/e" | tail -1 | cut -c1-160)"
     fi
-done
+}
+header() {
+    printf "$fmt" model seeds struts "cables c->s" "delta/Delta" rev connect formfind revise balance simplify check total "paper row" paper_s speedup
+}
+echo "design (tensegrity design --json -q, defaults, seed 1; seconds per stage)"
+header
+for m in $models; do run_model $m; done
+# The simplification criterion that keeps a certified stress (simplify.h, criterion
+# stress; design balances a shape without one first): the larger rows, where the rigid
+# criterion's simplification dominates.
+smodels=${BENCH_DESIGN_STRESS_MODELS:-"arch56 arch84"}
+echo
+echo "design --simplify-criterion stress (seed 1)"
+python3 "$here/tools/gen_examples.py" bench "$W" $smodels || exit 1
+header
+for m in $smodels; do run_model $m --simplify-criterion stress; done
 for big in "twirl124 124 seeds, the paper's 12 min twirl" "knot240 240 seeds, the paper's 82 min knot"; do
     case " $models " in
     *" ${big%% *} "*) ;;
