@@ -389,6 +389,15 @@ static tg_status check_groups(const tg_node_groups *g, int n, int min_size, cons
     return TG_OK;
 }
 
+tg_status tg_constraint_set_check(const tg_constraint_set *c, int n_nodes, tg_error *err)
+{
+    if (!(c->min_strut_distance >= 0) || !isfinite(c->min_strut_distance))
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "constrain: the minimal strut distance must be a distance >= 0");
+    tg_status st = check_groups(&c->planar, n_nodes, 4, "planar", err);
+    return st ? st : check_groups(&c->shape, n_nodes, 2, "shape", err);
+}
+
 static void report(const tg_constrain_options *o, int round, const char *step, double res,
                    int rigid, int iterations)
 {
@@ -409,13 +418,8 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
         opt->max_projection_iterations < 0)
         return tg_error_set(err, TG_ERR_INVALID,
                             "constrain: tolerance, rounds and iterations must be >= 0");
-    if (!(c->min_strut_distance >= 0) || !isfinite(c->min_strut_distance))
-        return tg_error_set(err, TG_ERR_INVALID,
-                            "constrain: the minimal strut distance must be a distance >= 0");
-    tg_status st;
-    if ((st = check_groups(&c->planar, s->n_nodes, 4, "planar", err)) ||
-        (st = check_groups(&c->shape, s->n_nodes, 2, "shape", err)))
-        return st;
+    tg_status st = tg_constraint_set_check(c, s->n_nodes, err);
+    if (st) return st;
     ctx cx = {s, c, NULL, NULL, tg_structure_diagonal(s), 0, 0, err};
     if (!(cx.l0 > 0)) return tg_error_set(err, TG_ERR_INVALID, "constrain: a structure of no size");
     cx.push = 0.25 * tol * cx.l0;

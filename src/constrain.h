@@ -127,6 +127,11 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
                        const tg_constrain_options *opt, tg_constrain_result *out, tg_error *err);
 void tg_constrain_result_free(tg_constrain_result *r);
 
+/* The checks tg_constrain makes of c alone (distance, group sizes, node indices in
+ * 0..n_nodes-1, no node twice; TG_ERR_INVALID with the same messages), for a caller that
+ * knows the node count before it has the structure (design, before connect). */
+tg_status tg_constraint_set_check(const tg_constraint_set *c, int n_nodes, tg_error *err);
+
 /* The residuals of shape p (3n, the structure's numbering) against c (shape groups against
  * c->shape_ref, or s's own positions without one; zone counts at TG_TOL_CONSTRAINT). For
  * tests. */

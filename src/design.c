@@ -326,6 +326,13 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
     tg_status st = TG_OK;
     if (!cstart) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     cstart[0] = 0;
+    /* bad constraint groups are bad input: say so now, not after connect and form-finding
+     * (an odd count's repair may add a node; the exact count is checked again by the
+     * constrain stage) */
+    if ((st = tg_constraint_set_check(&opt->constraints, in->n_verts + in->n_verts % 2, err))) {
+        free(cstart);
+        return st;
+    }
     uint64_t rev_seed = opt->seed;
     tg_connect_options co0 = opt->connect; /* the distance fallback changes it */
     for (int macro = 0;; macro++) {

@@ -87,6 +87,11 @@ check "design: every face in the mesh's shape is impossible" 1 "$TG" design exam
 expect_in "names the stage" "$W/err" "stage constrain"
 check "design: bad group" 2 "$TG" design examples/hypercube.off -o "$W/dx.json" --planar 0,1,2 -q
 expect_in "design: says at least 4" "$W/err" "at least 4"
+# ... and before any stage ran (with progress on, no stage reported a line)
+check "design: out-of-range node refused up front" 2 "$TG" design examples/hypercube.off -o "$W/dx.json" --planar 0,1,2,24
+if grep -q "macro iteration" "$W/err"; then fail "design: refused before connect" "$(head -3 "$W/err")"
+else pass "design: refused before connect"; fi
+expect_in "design: names the node" "$W/err" "names node 24"
 check "design --forbidden" 0 "$TG" design examples/hypercube.off -o "$W/dz.json" --forbidden "$W/box.off" -q
 if jq -e '.meta.constrain.after.zone_members == 0 and .meta.constrain.before.zone_members > 0 and
         (.meta.design.parameters.forbidden_mesh | endswith("box.off"))' "$W/dz.json" >/dev/null
