@@ -47,6 +47,16 @@ static tg_status solver_gave_up(tg_design_result *r, const char *stage, tg_statu
     return TG_OK;
 }
 
+/* meta.constrain of r->structure: the constrain stage's figures, with the set it applied. */
+static tg_status constrain_meta(tg_design_result *r, const tg_constraint_set *applied,
+                                const tg_design_options *opt, tg_error *err)
+{
+    char *m = tg_constrain_meta_json(&r->constrain, applied, &opt->constrain);
+    tg_status st = m ? tg_structure_meta_set(&r->structure, "constrain", m, err) : TG_OK;
+    free(m);
+    return st;
+}
+
 /* *v as tg_stress_lp_certify (stability.h) for s at the given ratio bound. */
 static tg_status stress_certified(const tg_structure *s, double ratio, int *v, tg_error *err)
 {
@@ -494,9 +504,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
             if (!st) {
                 free(r->structure.meta);
                 r->structure.meta = NULL;
-                char *m = tg_constrain_meta_json(&r->constrain, &cs, &opt->constrain);
-                if (m) st = tg_structure_meta_set(&r->structure, "constrain", m, err);
-                free(m);
+                st = constrain_meta(r, &cs, opt, err);
             }
             goto done;
         }
@@ -710,13 +718,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         if (m) st = tg_structure_meta_set(&r->structure, "formfind", m, err);
         free(m);
     }
-    if (!st && r->constrained) {
-        tg_constraint_set cs = opt->constraints;
-        cs.min_strut_distance = r->constrain_distance;
-        char *m = tg_constrain_meta_json(&r->constrain, &cs, &opt->constrain);
-        if (m) st = tg_structure_meta_set(&r->structure, "constrain", m, err);
-        free(m);
-    }
+    if (!st && r->constrained) st = constrain_meta(r, &cs_used, opt, err);
 done:
     if (r->failed_stage && !r->structure.nodes && st == TG_OK) {
         /* keep the last shape reached so the caller can show or keep it */
