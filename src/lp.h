@@ -32,6 +32,11 @@ typedef enum tg_lp_outcome {
     TG_LP_HIT_LIMIT /* time or iteration limit: no verdict */
 } tg_lp_outcome;
 
+/* Simplex iterations between two polls of tg_lp_params.interrupt (lp_glpk.c): a count,
+ * not a time, so that every run cuts a long solve at the same points (and gets the same
+ * answer); 0.05-1 s here, from 30 to 1000 nodes. */
+#define TG_LP_SLICE_ITERATIONS 5000
+
 typedef struct tg_lp_params {
     double time_limit;            /* seconds, 0 = none */
     int iteration_limit;          /* 0 = none */
@@ -43,7 +48,8 @@ typedef struct tg_lp_params {
                                      from the current basis: slow, the last resort when the
                                      floating-point solver contradicts what is known (a
                                      feasible LP called infeasible); no time slicing */
-    tg_interrupt_flag *interrupt; /* polled about every 0.25 s; raised -> TG_ERR_INTERRUPTED */
+    tg_interrupt_flag *interrupt; /* polled every TG_LP_SLICE_ITERATIONS simplex iterations;
+                                     raised -> TG_ERR_INTERRUPTED */
 } tg_lp_params;
 
 typedef struct tg_lp_result {

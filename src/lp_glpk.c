@@ -449,34 +449,39 @@ static tg_status guarded_simplex(tg_lp *lp, const glp_smcp *parm, int *ret, tg_e
     return guarded(lp, call_simplex, parm, ret, err);
 }
 
-/* One simplex solve under params' time limit; with an interrupt flag in slices of a
- * quarter second: GLPK resumes from the basis it stopped at, so a slice costs one
- * refactorisation and nothing else. */
+/* One simplex solve under params' limits; with an interrupt flag in slices of
+ * TG_LP_SLICE_ITERATIONS simplex iterations, polling the flag between them: GLPK resumes
+ * from the basis it stopped at (a slice costs one refactorisation). The slices were a
+ * quarter of a second of wall-clock time once, so where a long solve was cut depended on
+ * the machine's load, and so did its answer in the last digits (check's stress margin of
+ * an 84-seed arch differed between two runs; balance's result with it): slices by
+ * iteration count cut every run at the same points. */
 static tg_status sliced_simplex(tg_lp *lp, glp_smcp *parm, const tg_lp_params *params, double t0,
                                 int it0, int *ret, tg_error *err)
 {
     for (;;) {
-        if (params->iteration_limit > 0) {
+        int left = params->iteration_limit > 0
+                       ? params->iteration_limit - (glp_get_it_cnt(lp->p) - it0)
+                       : INT_MAX;
+        if (left <= 0) {
             /* GLPK counts it_lim per call: the limit is on the whole solve, over its slices
              * and restarts */
-            int left = params->iteration_limit - (glp_get_it_cnt(lp->p) - it0);
-            if (left <= 0) {
-                *ret = GLP_EITLIM;
-                return TG_OK;
-            }
-            parm->it_lim = left;
+            *ret = GLP_EITLIM;
+            return TG_OK;
         }
-        if (params->interrupt) {
-            double left = params->time_limit > 0 ? params->time_limit - (tg_now() - t0) : 1e9;
-            if (left <= 0) {
+        int slice = params->interrupt && left > TG_LP_SLICE_ITERATIONS;
+        parm->it_lim = slice ? TG_LP_SLICE_ITERATIONS : left < INT_MAX ? left : INT_MAX;
+        if (params->time_limit > 0) {
+            double tl = params->time_limit - (tg_now() - t0);
+            if (tl <= 0) {
                 *ret = GLP_ETMLIM;
                 return TG_OK;
             }
-            parm->tm_lim = left < 0.25 ? (int)(left * 1000.0) + 1 : 250;
+            parm->tm_lim = tl > 2e6 ? 2000000000 : (int)(tl * 1000.0) + 1;
         }
         tg_status st = guarded_simplex(lp, parm, ret, err);
         if (st) return st;
-        if (!params->interrupt || *ret != GLP_ETMLIM) return TG_OK;
+        if (!slice || *ret != GLP_EITLIM) return TG_OK;
         if (*params->interrupt)
             return tg_error_set(err, TG_ERR_INTERRUPTED, "interrupted during an LP solve");
         /* later slices continue from the current basis, never from a presolved copy */
@@ -499,8 +504,6 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
     double tol = params->feas_tol > 0 ? params->feas_tol : TG_TOL_LP_FEAS;
     parm.tol_bnd = tol;
     parm.tol_dj = tol;
-    if (params->time_limit > 0)
-        parm.tm_lim = params->time_limit > 2e6 ? 2000000000 : (int)(params->time_limit * 1000.0);
     int it0 = glp_get_it_cnt(lp->p);
     double t0 = tg_now();
     int ret = 0;
