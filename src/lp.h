@@ -50,6 +50,7 @@ typedef struct tg_lp_params {
                                      feasible LP called infeasible); no time slicing */
     tg_interrupt_flag *interrupt; /* polled every TG_LP_SLICE_ITERATIONS simplex iterations;
                                      raised -> TG_ERR_INTERRUPTED */
+    int slice_iterations;         /* 0 = TG_LP_SLICE_ITERATIONS (tests cut smaller slices) */
 } tg_lp_params;
 
 typedef struct tg_lp_result {

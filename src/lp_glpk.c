@@ -469,8 +469,9 @@ static tg_status sliced_simplex(tg_lp *lp, glp_smcp *parm, const tg_lp_params *p
             *ret = GLP_EITLIM;
             return TG_OK;
         }
-        int slice = params->interrupt && left > TG_LP_SLICE_ITERATIONS;
-        parm->it_lim = slice ? TG_LP_SLICE_ITERATIONS : left < INT_MAX ? left : INT_MAX;
+        int per = params->slice_iterations > 0 ? params->slice_iterations : TG_LP_SLICE_ITERATIONS;
+        int slice = params->interrupt && left > per;
+        parm->it_lim = slice ? per : left;
         if (params->time_limit > 0) {
             double tl = params->time_limit - (tg_now() - t0);
             if (tl <= 0) {

@@ -97,7 +97,8 @@ static void test_lp_three_solvers_agree(void **state)
         assert_int_equal(d.cols, 2);
         assert_true(d.maximise);
         assert_int_equal(d.start[2], 4 + 2 * inf);
-        assert_true(isinf(d.row_lo[0]) && d.row_hi[0] == 4 && d.col_lo[1] == 0 && d.col_hi[1] == 10);
+        assert_true(isinf(d.row_lo[0]) && d.row_hi[0] == 4 && d.col_lo[1] == 0 &&
+                    d.col_hi[1] == 10);
         x[0] = x[1] = -1;
         y[0] = y[1] = -1;
         assert_int_equal(tg_lp_solve_clp(&d, 10, &res, x, y, &err), TG_OK);
@@ -222,21 +223,38 @@ static void test_lp_numerical_trouble(void **state)
 }
 
 /* The iteration limit holds for the whole solve: the sliced path (interrupt flag set)
- * calls GLPK once per quarter second, and GLPK's it_lim counts per call. */
+ * calls GLPK once per slice of simplex iterations, and GLPK's it_lim counts per call.
+ * Sliced solves reach the unsliced optimum, and the slices fall at the same iterations
+ * every run, so two sliced solves agree to the last bit (with wall-clock slices they
+ * did not: lp.h, TG_LP_SLICE_ITERATIONS). */
 static void test_lp_iteration_limit_whole_solve(void **state)
 {
     (void)state;
-    /* big enough that the solve spans several slices (about 0.7 s here, 2 s under ASan) */
-    tg_lp *lp = dense_lp(500, 5);
+    tg_lp *lp = dense_lp(200, 5);
     tg_error err = {0};
     tg_interrupt_flag flag = 0;
     tg_lp_params prm = {0};
-    prm.interrupt = &flag;
     tg_lp_result res;
-    assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
+    assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK); /* unsliced */
     assert_int_equal(res.outcome, TG_LP_OPTIMAL);
-    int full = res.iterations;
-    assert_true(full > 20);
+    double whole = res.objective;
+    prm.interrupt = &flag;
+    prm.slice_iterations = 7;
+    double x[2][200], obj[2];
+    int its[2];
+    for (int run = 0; run < 2; run++) {
+        tg_lp_reset_basis(lp);
+        assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
+        assert_int_equal(res.outcome, TG_LP_OPTIMAL);
+        tg_lp_get_primal(lp, x[run]);
+        obj[run] = res.objective;
+        its[run] = res.iterations;
+    }
+    assert_true(its[0] > 5 * prm.slice_iterations); /* several slices */
+    assert_int_equal(its[0], its[1]);
+    assert_memory_equal(x[0], x[1], sizeof x[0]);
+    assert_true(fabs(obj[0] - whole) <= 1e-9 * fmax(1.0, fabs(whole)));
+    int full = its[0];
     tg_lp_reset_basis(lp);
     prm.iteration_limit = full * 3 / 4;
     assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
