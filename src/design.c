@@ -514,8 +514,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
     tg_balance_result pb = {0};
     int have_pb = 0;
     if (!opt->no_simplify && opt->simplify.criterion == TG_SIMPLIFY_STRESS) {
-        double ratio = opt->simplify.min_tension_ratio > 0 ? opt->simplify.min_tension_ratio
-                                                           : TG_TOL_STRESS_CERT;
+        double ratio = tg_simplify_min_tension_ratio(&opt->simplify);
         int v = 0;
         if ((st = stress_certified(pre, ratio, &v, err))) goto done;
         if (v != 1 && r->constrained) {
@@ -765,8 +764,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
                                            : tg_simplify_criterion_name(o->simplify.criterion));
     if (o->simplify.criterion == TG_SIMPLIFY_STRESS)
         cJSON_AddNumberToObject(p, "simplify_min_tension_ratio",
-                                o->simplify.min_tension_ratio > 0 ? o->simplify.min_tension_ratio
-                                                                  : TG_TOL_STRESS_CERT);
+                                tg_simplify_min_tension_ratio(&o->simplify));
     cJSON_AddNumberToObject(p, "simplify_seed", (double)o->simplify.seed);
     cJSON_AddBoolToObject(p, "simplify_batch", !o->simplify.no_batch);
     cJSON_AddBoolToObject(p, "simplify_stress", !o->simplify.no_stress);

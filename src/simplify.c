@@ -36,6 +36,16 @@ typedef struct ctx {
     tg_stress_lp *sp;     /* the stress certificate (stability.h), NULL once it cannot help */
 } ctx;
 
+/* The stress certificate is done with: its cost goes to r, the object away. */
+static void stress_drop(ctx *c, tg_simplify_result *r)
+{
+    if (!c->sp) return;
+    r->stress_solves += tg_stress_lp_solves(c->sp);
+    r->stress_seconds += tg_stress_lp_seconds(c->sp);
+    tg_stress_lp_free(c->sp);
+    c->sp = NULL;
+}
+
 /* One warm solve with the fallbacks of tg_flex_lp_maximise_retry (stability.h). */
 static tg_status solve(ctx *c, double *value, tg_error *err)
 {
@@ -577,17 +587,14 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                     "every cable tension at least %g of the largest (criterion stress keeps "
                     "one, so it cannot start: use --criterion rigid, or `tensegrity balance` "
                     "first)",
-                    o.min_tension_ratio > 0 ? o.min_tension_ratio : TG_TOL_STRESS_CERT);
+                    tg_simplify_min_tension_ratio(&o));
                 goto done;
             }
             if (proper <= 0) {
                 /* the input itself has no certified stress (a cable at 1e-9 of the largest
                  * tension, as after form-finding on the bench's 56- and 84-seed arches):
                  * the LP decides every removal, as without the certificate */
-                r->stress_solves += tg_stress_lp_solves(c.sp);
-                r->stress_seconds += tg_stress_lp_seconds(c.sp);
-                tg_stress_lp_free(c.sp);
-                c.sp = NULL;
+                stress_drop(&c, r);
             }
         }
         int k = 1, untested = nc - n_fixed, in_lp = nc, freed = 0;
@@ -686,10 +693,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                      * structures whose every proper stress leaves some cable under
                      * TG_TOL_STRESS_CERT of the largest): removing more members only takes
                      * stresses away, so the certificate has nothing to say from here on */
-                    r->stress_solves += tg_stress_lp_solves(c.sp);
-                    r->stress_seconds += tg_stress_lp_seconds(c.sp);
-                    tg_stress_lp_free(c.sp);
-                    c.sp = NULL;
+                    stress_drop(&c, r);
                 } else {
                     for (int q = 0; q < nb && !st; q++)
                         st = tg_stress_lp_set_member_active(c.sp, s->n_struts + batch[q], 1, err);
@@ -755,10 +759,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         tg_flex_lp_free(c.f);
         c.f = NULL;
         if (c.sp) {
-            r->stress_solves += tg_stress_lp_solves(c.sp);
-            r->stress_seconds += tg_stress_lp_seconds(c.sp);
-            tg_stress_lp_free(c.sp);
-            c.sp = NULL;
+            stress_drop(&c, r);
         }
         free(c.row);
         c.row = NULL;
@@ -916,6 +917,11 @@ done:
     return st;
 }
 
+double tg_simplify_min_tension_ratio(const tg_simplify_options *o)
+{
+    return o->min_tension_ratio > 0 ? o->min_tension_ratio : TG_TOL_STRESS_CERT;
+}
+
 const char *tg_simplify_criterion_name(tg_simplify_criterion c)
 {
     return c == TG_SIMPLIFY_PRESTRESS ? "prestress" : c == TG_SIMPLIFY_STRESS ? "stress" : "rigid";
@@ -934,9 +940,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     if (!j) return NULL;
     cJSON_AddStringToObject(j, "criterion", tg_simplify_criterion_name(o ? o->criterion : 0));
     if (o && o->criterion == TG_SIMPLIFY_STRESS)
-        cJSON_AddNumberToObject(j, "min_tension_ratio",
-                                o->min_tension_ratio > 0 ? o->min_tension_ratio
-                                                         : TG_TOL_STRESS_CERT);
+        cJSON_AddNumberToObject(j, "min_tension_ratio", tg_simplify_min_tension_ratio(o));
     cJSON_AddBoolToObject(j, "batch", !(o && o->no_batch));
     cJSON_AddBoolToObject(j, "stress_certificate", !(o && o->no_stress));
     cJSON_AddNumberToObject(j, "seed", o ? (double)o->seed : 0.0);
