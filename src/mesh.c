@@ -18,8 +18,7 @@
 
 void tg_mesh_free(tg_mesh *m)
 {
-    if (!m)
-        return;
+    if (!m) return;
     free(m->v);
     free(m->tri);
     memset(m, 0, sizeof *m);
@@ -37,16 +36,13 @@ typedef struct acc {
 
 static int grow(void **p, int *cap, int need, size_t elem)
 {
-    if (need <= *cap)
-        return 0;
-    if (need > MESH_MAX_COUNT)
-        return -1;
+    if (need <= *cap) return 0;
+    if (need > MESH_MAX_COUNT) return -1;
     int nc = *cap ? *cap : 64;
     while (nc < need)
         nc = nc > MESH_MAX_COUNT / 2 ? MESH_MAX_COUNT : nc * 2;
     void *q = realloc(*p, (size_t)nc * elem);
-    if (!q)
-        return -1;
+    if (!q) return -1;
     *p = q;
     *cap = nc;
     return 0;
@@ -54,8 +50,7 @@ static int grow(void **p, int *cap, int need, size_t elem)
 
 static int acc_vert(acc *a, double x, double y, double z)
 {
-    if (grow((void **)&a->v, &a->cv, a->nv + 1, 3 * sizeof(double)))
-        return -1;
+    if (grow((void **)&a->v, &a->cv, a->nv + 1, 3 * sizeof(double))) return -1;
     a->v[3 * a->nv] = x;
     a->v[3 * a->nv + 1] = y;
     a->v[3 * a->nv + 2] = z;
@@ -65,8 +60,7 @@ static int acc_vert(acc *a, double x, double y, double z)
 
 static int acc_tri(acc *a, int i, int j, int k)
 {
-    if (grow((void **)&a->t, &a->ct, a->nt + 1, 3 * sizeof(int)))
-        return -1;
+    if (grow((void **)&a->t, &a->ct, a->nt + 1, 3 * sizeof(int))) return -1;
     a->t[3 * a->nt] = i;
     a->t[3 * a->nt + 1] = j;
     a->t[3 * a->nt + 2] = k;
@@ -134,20 +128,16 @@ static tg_status parse_double(cur *c, double *out, const char *what)
 {
     size_t n;
     const char *s = token(c, &n);
-    if (n == 0)
-        return bad(c, "missing number (%s)", what);
+    if (n == 0) return bad(c, "missing number (%s)", what);
     char buf[64];
-    if (n >= sizeof buf)
-        return bad(c, "number too long (%s)", what);
+    if (n >= sizeof buf) return bad(c, "number too long (%s)", what);
     memcpy(buf, s, n);
     buf[n] = 0;
     char *e;
     errno = 0;
     double d = strtod(buf, &e);
-    if (e != buf + n)
-        return bad(c, "not a number (%s)", what);
-    if (!isfinite(d))
-        return bad(c, "non-finite value (%s)", what);
+    if (e != buf + n) return bad(c, "not a number (%s)", what);
+    if (!isfinite(d)) return bad(c, "non-finite value (%s)", what);
     *out = d;
     return TG_OK;
 }
@@ -157,27 +147,23 @@ static tg_status parse_long(cur *c, long *out, const char *what, int slash_ok)
 {
     size_t n;
     const char *s = token(c, &n);
-    if (n == 0)
-        return bad(c, "missing integer (%s)", what);
+    if (n == 0) return bad(c, "missing integer (%s)", what);
     size_t k = n;
     if (slash_ok) {
         const char *sl = memchr(s, '/', n);
-        if (sl)
-            k = (size_t)(sl - s);
+        if (sl) k = (size_t)(sl - s);
     }
     char buf[32];
-    if (k == 0 || k >= sizeof buf)
-        return bad(c, "bad integer (%s)", what);
+    if (k == 0 || k >= sizeof buf) return bad(c, "bad integer (%s)", what);
     memcpy(buf, s, k);
     buf[k] = 0;
     char *e;
     errno = 0;
     long v = strtol(buf, &e, 10);
-    if (e != buf + k)
-        return bad(c, "bad integer (%s)", what);
+    if (e != buf + k) return bad(c, "bad integer (%s)", what);
     if (errno == ERANGE || v > MESH_MAX_COUNT || v < -MESH_MAX_COUNT)
-        return tg_error_set(c->err, TG_ERR_INVALID, "%s:%d: %s %s beyond the limit of %d",
-                            c->name, c->line, what, buf, MESH_MAX_COUNT);
+        return tg_error_set(c->err, TG_ERR_INVALID, "%s:%d: %s %s beyond the limit of %d", c->name,
+                            c->line, what, buf, MESH_MAX_COUNT);
     *out = v;
     return TG_OK;
 }
@@ -203,18 +189,18 @@ static tg_status read_obj(cur *c, acc *a)
         if (n == 1 && kw[0] == 'v') {
             double x[3];
             for (int k = 0; k < 3; k++) {
-                tg_status st = parse_double(c, &x[k], k == 0 ? "vertex x" : k == 1 ? "vertex y" : "vertex z");
-                if (st)
-                    return st;
+                tg_status st = parse_double(c, &x[k],
+                                            k == 0   ? "vertex x"
+                                            : k == 1 ? "vertex y"
+                                                     : "vertex z");
+                if (st) return st;
             }
-            if (acc_vert(a, x[0], x[1], x[2]))
-                return nomem(c);
+            if (acc_vert(a, x[0], x[1], x[2])) return nomem(c);
             /* optional w or per-vertex colour: numbers only */
             while (!at_eol(c)) {
                 double d;
                 tg_status st = parse_double(c, &d, "vertex extra value");
-                if (st)
-                    return st;
+                if (st) return st;
             }
         } else if (n == 1 && kw[0] == 'f') {
             int k = 0;
@@ -222,8 +208,7 @@ static tg_status read_obj(cur *c, acc *a)
                 if (k == (int)(sizeof idx / sizeof idx[0]))
                     return bad(c, "face with more than %s vertices", "4096");
                 tg_status st = parse_long(c, &idx[k], "face vertex index", 1);
-                if (st)
-                    return st;
+                if (st) return st;
                 if (idx[k] == 0)
                     return bad(c, "face vertex index 0 (OBJ indices start at 1)%s", "");
                 /* negative: relative to the vertices read so far */
@@ -235,14 +220,12 @@ static tg_status read_obj(cur *c, acc *a)
                                         c->name, c->line, idx[k], a->nv);
                 idx[k++] = v;
             }
-            if (k < 3)
-                return bad(c, "face with fewer than 3 vertices%s", "");
+            if (k < 3) return bad(c, "face with fewer than 3 vertices%s", "");
             a->faces++;
             for (int q = 1; q + 1 < k; q++)
-                if (acc_tri(a, (int)idx[0], (int)idx[q], (int)idx[q + 1]))
-                    return nomem(c);
-        } else if ((n == 2 && (!memcmp(kw, "vn", 2) || !memcmp(kw, "vt", 2) ||
-                               !memcmp(kw, "vp", 2))) ||
+                if (acc_tri(a, (int)idx[0], (int)idx[q], (int)idx[q + 1])) return nomem(c);
+        } else if ((n == 2 &&
+                    (!memcmp(kw, "vn", 2) || !memcmp(kw, "vt", 2) || !memcmp(kw, "vp", 2))) ||
                    (n == 1 && (kw[0] == 'g' || kw[0] == 'o' || kw[0] == 's' || kw[0] == 'l' ||
                                kw[0] == 'p')) ||
                    (n == 6 && (!memcmp(kw, "usemtl", 6) || !memcmp(kw, "mtllib", 6)))) {
@@ -271,19 +254,44 @@ static tg_status read_off(cur *c, acc *a)
     skip_empty(c);
     size_t n;
     const char *kw = token(c, &n);
-    if (!(n == 3 && !memcmp(kw, "OFF", 3)))
-        return bad(c, "not an OFF file: the first word must be OFF%s", "");
+    /* The header keyword is [ST][C][N][4][n]OFF (Geomview): texture coordinates, colours or
+     * normals follow a vertex's x y z on its line, and are skipped with the rest of the line;
+     * a colour after a face's indices likewise. 4OFF (homogeneous) and nOFF (any dimension)
+     * are not 3-D point lists. */
+    if (!(n >= 3 && !memcmp(kw + n - 3, "OFF", 3)))
+        return bad(c, "not an OFF file: the first word must be OFF (or COFF, NOFF, STOFF...)%s",
+                   "");
+    {
+        size_t q = 0;
+        if (q + 2 <= n - 3 && !memcmp(kw + q, "ST", 2)) q += 2;
+        if (q < n - 3 && kw[q] == 'C') q++;
+        if (q < n - 3 && kw[q] == 'N') q++;
+        if (q < n - 3 && (kw[q] == '4' || kw[q] == 'n'))
+            return bad(c, "%s files (4-D or n-D vertices) are not supported: give 3-D OFF",
+                       kw[q] == '4' ? "4OFF" : "nOFF");
+        if (q != n - 3) {
+            char k[40];
+            snprintf(k, sizeof k, "%.*s", (int)(n < 30 ? n : 30), kw);
+            return bad(c, "not an OFF file: unknown header keyword '%s'", k);
+        }
+    }
+    if (!at_eol(c)) {
+        size_t bn;
+        const char *b = token(c, &bn);
+        if (bn == 6 && !memcmp(b, "BINARY", 6))
+            return bad(c, "binary OFF is not supported: convert it to text OFF%s", "");
+        c->p = b; /* the counts on the header line */
+    }
     if (at_eol(c)) {
         next_line(c);
         skip_empty(c);
     }
     long nv, nf, ne;
     tg_status st;
-    if ((st = parse_long(c, &nv, "vertex count", 0)) || (st = parse_long(c, &nf, "face count", 0)) ||
-        (st = parse_long(c, &ne, "edge count", 0)))
+    if ((st = parse_long(c, &nv, "vertex count", 0)) ||
+        (st = parse_long(c, &nf, "face count", 0)) || (st = parse_long(c, &ne, "edge count", 0)))
         return st;
-    if (nv < 0 || nf < 0)
-        return bad(c, "negative vertex or face count%s", "");
+    if (nv < 0 || nf < 0) return bad(c, "negative vertex or face count%s", "");
     /* each vertex needs at least 6 bytes ("0 0 0\n"), each face 8: refuse absurd counts
      * before allocating anything */
     size_t left = (size_t)(c->end - c->p);
@@ -293,14 +301,13 @@ static tg_status read_off(cur *c, acc *a)
     for (long i = 0; i < nv; i++) {
         skip_empty(c);
         if (c->p >= c->end)
-            return tg_error_set(c->err, TG_ERR_INVALID, "%s:%d: truncated: vertex %ld of %ld missing",
-                                c->name, c->line, i, nv);
+            return tg_error_set(c->err, TG_ERR_INVALID,
+                                "%s:%d: truncated: vertex %ld of %ld missing", c->name, c->line, i,
+                                nv);
         double x[3];
         for (int k = 0; k < 3; k++)
-            if ((st = parse_double(c, &x[k], "vertex coordinate")))
-                return st;
-        if (acc_vert(a, x[0], x[1], x[2]))
-            return nomem(c);
+            if ((st = parse_double(c, &x[k], "vertex coordinate"))) return st;
+        if (acc_vert(a, x[0], x[1], x[2])) return nomem(c);
         next_line(c);
     }
     for (long f = 0; f < nf; f++) {
@@ -309,8 +316,7 @@ static tg_status read_off(cur *c, acc *a)
             return tg_error_set(c->err, TG_ERR_INVALID, "%s:%d: truncated: face %ld of %ld missing",
                                 c->name, c->line, f, nf);
         long k;
-        if ((st = parse_long(c, &k, "face vertex count", 0)))
-            return st;
+        if ((st = parse_long(c, &k, "face vertex count", 0))) return st;
         if (k < 3)
             return tg_error_set(c->err, TG_ERR_INVALID, "%s:%d: face %ld has %ld vertices (< 3)",
                                 c->name, c->line, f, k);
@@ -320,8 +326,7 @@ static tg_status read_off(cur *c, acc *a)
         long first = 0, prev = 0;
         for (long q = 0; q < k; q++) {
             long v;
-            if ((st = parse_long(c, &v, "face vertex index", 0)))
-                return st;
+            if ((st = parse_long(c, &v, "face vertex index", 0))) return st;
             if (v < 0 || v >= nv)
                 return tg_error_set(c->err, TG_ERR_INVALID,
                                     "%s:%d: face %ld: vertex index %ld out of range (0..%ld)",
@@ -350,19 +355,16 @@ static tg_status read_xyz(cur *c, acc *a)
         double x[3];
         tg_status st;
         for (int k = 0; k < 3; k++)
-            if ((st = parse_double(c, &x[k], "point coordinate")))
-                return st;
+            if ((st = parse_double(c, &x[k], "point coordinate"))) return st;
         int extra = 0;
         while (!at_eol(c)) {
             double d;
-            if ((st = parse_double(c, &d, "point normal")))
-                return st;
+            if ((st = parse_double(c, &d, "point normal"))) return st;
             extra++;
         }
         if (extra != 0 && extra != 3)
             return bad(c, "a point line has 3 numbers (x y z) or 6 (x y z nx ny nz)%s", "");
-        if (acc_vert(a, x[0], x[1], x[2]))
-            return nomem(c);
+        if (acc_vert(a, x[0], x[1], x[2])) return nomem(c);
         next_line(c);
     }
     return TG_OK;
@@ -381,18 +383,21 @@ static float rd_f32le(const unsigned char *p)
 static tg_status read_stl_binary(const unsigned char *d, size_t len, const char *name, acc *a,
                                  tg_error *err)
 {
-    uint32_t n = (uint32_t)d[80] | (uint32_t)d[81] << 8 | (uint32_t)d[82] << 16 | (uint32_t)d[83] << 24;
+    uint32_t n =
+        (uint32_t)d[80] | (uint32_t)d[81] << 8 | (uint32_t)d[82] << 16 | (uint32_t)d[83] << 24;
     if (n > MESH_MAX_COUNT / 3)
-        return tg_error_set(err, TG_ERR_INVALID, "%s: binary STL with %u triangles (limit %d)", name,
-                            n, MESH_MAX_COUNT / 3);
+        return tg_error_set(err, TG_ERR_INVALID, "%s: binary STL with %u triangles (limit %d)",
+                            name, n, MESH_MAX_COUNT / 3);
     if (len < 84 + 50 * (size_t)n)
-        return tg_error_set(err, TG_ERR_INVALID,
-                            "%s: truncated binary STL: header says %u triangles, the file holds %zu",
-                            name, n, (len - 84) / 50);
+        return tg_error_set(
+            err, TG_ERR_INVALID,
+            "%s: truncated binary STL: header says %u triangles, the file holds %zu", name, n,
+            (len - 84) / 50);
     for (uint32_t t = 0; t < n; t++) {
         const unsigned char *p = d + 84 + 50 * (size_t)t + 12;
         for (int k = 0; k < 3; k++) {
-            double x = rd_f32le(p + 12 * k), y = rd_f32le(p + 12 * k + 4), z = rd_f32le(p + 12 * k + 8);
+            double x = rd_f32le(p + 12 * k), y = rd_f32le(p + 12 * k + 4),
+                   z = rd_f32le(p + 12 * k + 8);
             if (!isfinite(x) || !isfinite(y) || !isfinite(z))
                 return tg_error_set(err, TG_ERR_INVALID, "%s: triangle %u: non-finite coordinate",
                                     name, t);
@@ -411,8 +416,7 @@ static int word_is(cur *c, const char *w)
     size_t n;
     const char *save = c->p;
     const char *s = token(c, &n);
-    if (n == strlen(w) && !memcmp(s, w, n))
-        return 1;
+    if (n == strlen(w) && !memcmp(s, w, n)) return 1;
     c->p = save;
     return 0;
 }
@@ -420,42 +424,31 @@ static int word_is(cur *c, const char *w)
 static tg_status expect_word(cur *c, const char *w)
 {
     skip_empty(c);
-    if (!word_is(c, w))
-        return bad(c, "expected '%s'", w);
+    if (!word_is(c, w)) return bad(c, "expected '%s'", w);
     return TG_OK;
 }
 
 static tg_status read_stl_ascii(cur *c, acc *a)
 {
     tg_status st;
-    if ((st = expect_word(c, "solid")))
-        return st;
+    if ((st = expect_word(c, "solid"))) return st;
     next_line(c);
     for (;;) {
         skip_empty(c);
-        if (c->p >= c->end)
-            return bad(c, "truncated ASCII STL: no 'endsolid'%s", "");
-        if (word_is(c, "endsolid"))
-            break;
-        if ((st = expect_word(c, "facet")))
-            return st;
+        if (c->p >= c->end) return bad(c, "truncated ASCII STL: no 'endsolid'%s", "");
+        if (word_is(c, "endsolid")) break;
+        if ((st = expect_word(c, "facet"))) return st;
         next_line(c); /* normal: recomputed, not trusted */
-        if ((st = expect_word(c, "outer")) || (st = expect_word(c, "loop")))
-            return st;
+        if ((st = expect_word(c, "outer")) || (st = expect_word(c, "loop"))) return st;
         for (int k = 0; k < 3; k++) {
-            if ((st = expect_word(c, "vertex")))
-                return st;
+            if ((st = expect_word(c, "vertex"))) return st;
             double x[3];
             for (int q = 0; q < 3; q++)
-                if ((st = parse_double(c, &x[q], "vertex coordinate")))
-                    return st;
-            if (acc_vert(a, x[0], x[1], x[2]))
-                return nomem(c);
+                if ((st = parse_double(c, &x[q], "vertex coordinate"))) return st;
+            if (acc_vert(a, x[0], x[1], x[2])) return nomem(c);
         }
-        if ((st = expect_word(c, "endloop")) || (st = expect_word(c, "endfacet")))
-            return st;
-        if (acc_tri(a, a->nv - 3, a->nv - 2, a->nv - 1))
-            return nomem(c);
+        if ((st = expect_word(c, "endloop")) || (st = expect_word(c, "endfacet"))) return st;
+        if (acc_tri(a, a->nv - 3, a->nv - 2, a->nv - 1)) return nomem(c);
         a->faces++;
     }
     return TG_OK;
@@ -470,13 +463,12 @@ static ptype ply_type(const char *s, size_t n)
     static const struct {
         const char *name;
         ptype t;
-    } T[] = {{"char", P_CHAR},     {"int8", P_CHAR},     {"uchar", P_UCHAR},   {"uint8", P_UCHAR},
-             {"short", P_SHORT},   {"int16", P_SHORT},   {"ushort", P_USHORT}, {"uint16", P_USHORT},
-             {"int", P_INT},       {"int32", P_INT},     {"uint", P_UINT},     {"uint32", P_UINT},
-             {"float", P_FLOAT},   {"float32", P_FLOAT}, {"double", P_DOUBLE}, {"float64", P_DOUBLE}};
+    } T[] = {{"char", P_CHAR},   {"int8", P_CHAR},     {"uchar", P_UCHAR},   {"uint8", P_UCHAR},
+             {"short", P_SHORT}, {"int16", P_SHORT},   {"ushort", P_USHORT}, {"uint16", P_USHORT},
+             {"int", P_INT},     {"int32", P_INT},     {"uint", P_UINT},     {"uint32", P_UINT},
+             {"float", P_FLOAT}, {"float32", P_FLOAT}, {"double", P_DOUBLE}, {"float64", P_DOUBLE}};
     for (size_t k = 0; k < sizeof T / sizeof T[0]; k++)
-        if (strlen(T[k].name) == n && !memcmp(T[k].name, s, n))
-            return T[k].t;
+        if (strlen(T[k].name) == n && !memcmp(T[k].name, s, n)) return T[k].t;
     return P_BAD;
 }
 
@@ -502,8 +494,10 @@ static double ply_bin(const unsigned char *p, ptype t, int big)
     for (int k = 0; k < n; k++)
         b[k] = big ? p[n - 1 - k] : p[k];
     switch (t) {
-    case P_CHAR: return (double)(int8_t)b[0];
-    case P_UCHAR: return (double)b[0];
+    case P_CHAR:
+        return (double)(int8_t)b[0];
+    case P_UCHAR:
+        return (double)b[0];
     case P_SHORT: {
         int16_t v;
         memcpy(&v, b, 2);
@@ -534,24 +528,26 @@ static double ply_bin(const unsigned char *p, ptype t, int big)
         memcpy(&v, b, 8);
         return v;
     }
-    default: return NAN;
+    default:
+        return NAN;
     }
 }
 
-static int is_int_type(ptype t) { return t != P_FLOAT && t != P_DOUBLE; }
+static int is_int_type(ptype t)
+{
+    return t != P_FLOAT && t != P_DOUBLE;
+}
 
 static tg_status read_ply(cur *c, acc *a, size_t total_len, const char *base)
 {
     tg_status st;
-    if (!word_is(c, "ply"))
-        return bad(c, "not a PLY file: the first line must be 'ply'%s", "");
+    if (!word_is(c, "ply")) return bad(c, "not a PLY file: the first line must be 'ply'%s", "");
     next_line(c);
     int format = -1; /* 0 ascii, 1 binary LE, 2 binary BE */
     pelem el[16];
     int ne = 0;
     for (;;) {
-        if (c->p >= c->end)
-            return bad(c, "truncated PLY header: no 'end_header'%s", "");
+        if (c->p >= c->end) return bad(c, "truncated PLY header: no 'end_header'%s", "");
         size_t n;
         const char *kw = token(c, &n);
         if (n == 10 && !memcmp(kw, "end_header", 10)) {
@@ -572,10 +568,10 @@ static tg_status read_ply(cur *c, acc *a, size_t total_len, const char *base)
             else if (word_is(c, "binary_big_endian"))
                 format = 2;
             else
-                return bad(c, "unknown PLY format (ascii, binary_little_endian, binary_big_endian)%s", "");
+                return bad(
+                    c, "unknown PLY format (ascii, binary_little_endian, binary_big_endian)%s", "");
         } else if (n == 7 && !memcmp(kw, "element", 7)) {
-            if (ne == 16)
-                return bad(c, "more than 16 PLY elements%s", "");
+            if (ne == 16) return bad(c, "more than 16 PLY elements%s", "");
             pelem *e = &el[ne++];
             memset(e, 0, sizeof *e);
             if (word_is(c, "vertex"))
@@ -584,16 +580,12 @@ static tg_status read_ply(cur *c, acc *a, size_t total_len, const char *base)
                 e->kind = 2;
             else
                 token(c, &n);
-            if ((st = parse_long(c, &e->count, "element count", 0)))
-                return st;
-            if (e->count < 0)
-                return bad(c, "negative element count%s", "");
+            if ((st = parse_long(c, &e->count, "element count", 0))) return st;
+            if (e->count < 0) return bad(c, "negative element count%s", "");
         } else if (n == 8 && !memcmp(kw, "property", 8)) {
-            if (ne == 0)
-                return bad(c, "property before any element%s", "");
+            if (ne == 0) return bad(c, "property before any element%s", "");
             pelem *e = &el[ne - 1];
-            if (e->np == 32)
-                return bad(c, "more than 32 properties in one element%s", "");
+            if (e->np == 32) return bad(c, "more than 32 properties in one element%s", "");
             pprop *p = &e->p[e->np++];
             memset(p, 0, sizeof *p);
             p->count_type = P_BAD;
@@ -606,8 +598,7 @@ static tg_status read_ply(cur *c, acc *a, size_t total_len, const char *base)
                 t = token(c, &n);
             }
             p->type = ply_type(t, n);
-            if (p->type == P_BAD)
-                return bad(c, "unknown property type%s", "");
+            if (p->type == P_BAD) return bad(c, "unknown property type%s", "");
             const char *pn = token(c, &n);
             if (e->kind == 1 && p->count_type == P_BAD && n == 1 && pn[0] >= 'x' && pn[0] <= 'z')
                 p->role = 1 + (pn[0] - 'x');
@@ -618,15 +609,14 @@ static tg_status read_ply(cur *c, acc *a, size_t total_len, const char *base)
                     return bad(c, "face indices must have an integer type%s", "");
                 p->role = 4;
             }
-        } else if ((n == 7 && !memcmp(kw, "comment", 7)) || (n == 8 && !memcmp(kw, "obj_info", 8)) ||
-                   n == 0) {
+        } else if ((n == 7 && !memcmp(kw, "comment", 7)) ||
+                   (n == 8 && !memcmp(kw, "obj_info", 8)) || n == 0) {
         } else {
             return bad(c, "unknown PLY header line%s", "");
         }
         next_line(c);
     }
-    if (format < 0)
-        return bad(c, "PLY header has no 'format' line%s", "");
+    if (format < 0) return bad(c, "PLY header has no 'format' line%s", "");
     long nverts = 0;
     int have_xyz = 0;
     for (int k = 0; k < ne; k++)
@@ -637,12 +627,12 @@ static tg_status read_ply(cur *c, acc *a, size_t total_len, const char *base)
                 m |= el[k].p[q].role >= 1 && el[k].p[q].role <= 3 ? 1 << el[k].p[q].role : 0;
             have_xyz = m == 14;
         }
-    if (!have_xyz)
-        return bad(c, "PLY has no vertex element with x, y, z properties%s", "");
+    if (!have_xyz) return bad(c, "PLY has no vertex element with x, y, z properties%s", "");
     size_t left = (size_t)(c->end - c->p);
     for (int k = 0; k < ne; k++)
         if ((size_t)el[k].count > left + 1)
-            return bad(c, "element count larger than the file can hold (truncated or corrupt)%s", "");
+            return bad(c, "element count larger than the file can hold (truncated or corrupt)%s",
+                       "");
     long idx[4096];
     for (int k = 0; k < ne; k++) {
         pelem *e = &el[k];
@@ -662,11 +652,9 @@ static tg_status read_ply(cur *c, acc *a, size_t total_len, const char *base)
                 if (p->count_type != P_BAD) {
                     double dc;
                     if (format == 0) {
-                        if ((st = parse_double(c, &dc, "list count")))
-                            return st;
+                        if ((st = parse_double(c, &dc, "list count"))) return st;
                     } else {
-                        if ((size_t)(c->end - c->p) < (size_t)ply_size[p->count_type])
-                            goto trunc;
+                        if ((size_t)(c->end - c->p) < (size_t)ply_size[p->count_type]) goto trunc;
                         dc = ply_bin((const unsigned char *)c->p, p->count_type, format == 2);
                         c->p += ply_size[p->count_type];
                     }
@@ -675,24 +663,22 @@ static tg_status read_ply(cur *c, acc *a, size_t total_len, const char *base)
                                             "%s: PLY element %d row %ld: bad list length %g",
                                             c->name, k, r, dc);
                     cnt = (long)dc;
-                    if (p->role == 4)
-                        nidx = (int)cnt;
+                    if (p->role == 4) nidx = (int)cnt;
                 }
                 for (long j = 0; j < cnt; j++) {
                     double v;
                     if (format == 0) {
-                        if ((st = parse_double(c, &v, "property value")))
-                            return st;
+                        if ((st = parse_double(c, &v, "property value"))) return st;
                     } else {
-                        if ((size_t)(c->end - c->p) < (size_t)ply_size[p->type])
-                            goto trunc;
+                        if ((size_t)(c->end - c->p) < (size_t)ply_size[p->type]) goto trunc;
                         v = ply_bin((const unsigned char *)c->p, p->type, format == 2);
                         c->p += ply_size[p->type];
                     }
                     if (p->role >= 1 && p->role <= 3) {
                         if (!isfinite(v))
                             return tg_error_set(c->err, TG_ERR_INVALID,
-                                                "%s: PLY vertex %ld: non-finite coordinate", c->name, r);
+                                                "%s: PLY vertex %ld: non-finite coordinate",
+                                                c->name, r);
                         xyz[p->role - 1] = v;
                     } else if (p->role == 4) {
                         if (v < 0 || v >= (double)nverts || v != floor(v))
@@ -712,15 +698,13 @@ static tg_status read_ply(cur *c, acc *a, size_t total_len, const char *base)
                 next_line(c);
             }
             if (e->kind == 1) {
-                if (acc_vert(a, xyz[0], xyz[1], xyz[2]))
-                    return nomem(c);
+                if (acc_vert(a, xyz[0], xyz[1], xyz[2])) return nomem(c);
             } else if (e->kind == 2 && nidx >= 0) {
                 if (nidx < 3)
                     return tg_error_set(c->err, TG_ERR_INVALID,
                                         "%s: PLY face %ld has %d vertices (< 3)", c->name, r, nidx);
                 for (int q = 1; q + 1 < nidx; q++)
-                    if (acc_tri(a, (int)idx[0], (int)idx[q], (int)idx[q + 1]))
-                        return nomem(c);
+                    if (acc_tri(a, (int)idx[0], (int)idx[q], (int)idx[q + 1])) return nomem(c);
                 a->faces++;
             }
         }
@@ -744,15 +728,13 @@ static int cmp_vkey(const void *x, const void *y)
 {
     const vkey *a = x, *b = y;
     for (int k = 0; k < 3; k++)
-        if (a->q[k] != b->q[k])
-            return a->q[k] < b->q[k] ? -1 : 1;
+        if (a->q[k] != b->q[k]) return a->q[k] < b->q[k] ? -1 : 1;
     return a->id - b->id;
 }
 
 double tg_mesh_diagonal(const tg_mesh *m)
 {
-    if (m->n_verts < 1)
-        return 0;
+    if (m->n_verts < 1) return 0;
     double lo[3], hi[3];
     for (int k = 0; k < 3; k++)
         lo[k] = hi[k] = m->v[k];
@@ -785,8 +767,7 @@ static tg_status clean(acc *a, tg_mesh *m, tg_mesh_report *rep, const char *name
     double lo[3] = {0, 0, 0};
     for (int i = 0; i < a->nv; i++)
         for (int k = 0; k < 3; k++)
-            if (i == 0 || a->v[3 * i + k] < lo[k])
-                lo[k] = a->v[3 * i + k];
+            if (i == 0 || a->v[3 * i + k] < lo[k]) lo[k] = a->v[3 * i + k];
     int *map = malloc(sizeof(int) * (size_t)(a->nv ? a->nv : 1));
     vkey *keys = malloc(sizeof(vkey) * (size_t)(a->nv ? a->nv : 1));
     if (!map || !keys) {
@@ -807,8 +788,7 @@ static tg_status clean(acc *a, tg_mesh *m, tg_mesh_report *rep, const char *name
      * planar or gridded input. */
     for (int s = 0; s < a->nv; s++) {
         int i = keys[s].id;
-        if (map[i] >= 0)
-            continue;
+        if (map[i] >= 0) continue;
         map[i] = i;
         for (int d0 = -1; d0 <= 1; d0++)
             for (int d1 = -1; d1 <= 1; d1++) {
@@ -825,8 +805,7 @@ static tg_status clean(acc *a, tg_mesh *m, tg_mesh_report *rep, const char *name
                                 keys[t].q[2] <= keys[s].q[2] + 1;
                      t++) {
                     int j = keys[t].id;
-                    if (map[j] >= 0)
-                        continue;
+                    if (map[j] >= 0) continue;
                     double d2 = 0;
                     for (int k = 0; k < 3; k++) {
                         double d = a->v[3 * i + k] - a->v[3 * j + k];
@@ -863,8 +842,7 @@ static tg_status clean(acc *a, tg_mesh *m, tg_mesh_report *rep, const char *name
         return tg_error_set(err, TG_ERR_NOMEM, "%s: out of memory", name);
     }
     for (int i = 0; i < a->nv; i++)
-        if (newid[i] >= 0)
-            memcpy(m->v + 3 * newid[i], a->v + 3 * i, 3 * sizeof(double));
+        if (newid[i] >= 0) memcpy(m->v + 3 * newid[i], a->v + 3 * i, 3 * sizeof(double));
     int dropped = 0;
     double amin = TG_TOL_DEGENERATE_AREA * diag * diag;
     m->n_tris = 0;
@@ -914,36 +892,35 @@ static tg_status clean(acc *a, tg_mesh *m, tg_mesh_report *rep, const char *name
 const char *tg_mesh_format_name(tg_mesh_format f)
 {
     switch (f) {
-    case TG_MESH_OBJ: return "OBJ";
-    case TG_MESH_OFF: return "OFF";
-    case TG_MESH_PLY: return "PLY";
-    case TG_MESH_STL: return "STL";
-    case TG_MESH_XYZ: return "XYZ";
-    default: return "unknown";
+    case TG_MESH_OBJ:
+        return "OBJ";
+    case TG_MESH_OFF:
+        return "OFF";
+    case TG_MESH_PLY:
+        return "PLY";
+    case TG_MESH_STL:
+        return "STL";
+    case TG_MESH_XYZ:
+        return "XYZ";
+    default:
+        return "unknown";
     }
 }
 
 tg_mesh_format tg_mesh_format_from_path(const char *path)
 {
     const char *dot = strrchr(path, '.');
-    if (!dot || strchr(dot, '/'))
-        return TG_MESH_AUTO;
+    if (!dot || strchr(dot, '/')) return TG_MESH_AUTO;
     char e[8];
     size_t n = strlen(dot + 1);
-    if (n >= sizeof e)
-        return TG_MESH_AUTO;
+    if (n >= sizeof e) return TG_MESH_AUTO;
     for (size_t k = 0; k <= n; k++)
         e[k] = (char)tolower((unsigned char)dot[1 + k]);
-    if (!strcmp(e, "obj"))
-        return TG_MESH_OBJ;
-    if (!strcmp(e, "off"))
-        return TG_MESH_OFF;
-    if (!strcmp(e, "ply"))
-        return TG_MESH_PLY;
-    if (!strcmp(e, "stl"))
-        return TG_MESH_STL;
-    if (!strcmp(e, "xyz") || !strcmp(e, "txt") || !strcmp(e, "pts"))
-        return TG_MESH_XYZ;
+    if (!strcmp(e, "obj")) return TG_MESH_OBJ;
+    if (!strcmp(e, "off")) return TG_MESH_OFF;
+    if (!strcmp(e, "ply")) return TG_MESH_PLY;
+    if (!strcmp(e, "stl")) return TG_MESH_STL;
+    if (!strcmp(e, "xyz") || !strcmp(e, "txt") || !strcmp(e, "pts")) return TG_MESH_XYZ;
     return TG_MESH_AUTO;
 }
 
@@ -954,10 +931,8 @@ tg_status tg_mesh_parse(tg_mesh *m, const char *data, size_t len, tg_mesh_format
     tg_mesh_report r0;
     memset(&r0, 0, sizeof r0);
     r0.example_edge[0] = r0.example_edge[1] = -1;
-    if (rep)
-        *rep = r0;
-    if (len == 0)
-        return tg_error_set(err, TG_ERR_INVALID, "%s: empty file", name);
+    if (rep) *rep = r0;
+    if (len == 0) return tg_error_set(err, TG_ERR_INVALID, "%s: empty file", name);
     acc a;
     memset(&a, 0, sizeof a);
     cur c = {data, data + len, 1, name, err};
@@ -967,10 +942,18 @@ tg_status tg_mesh_parse(tg_mesh *m, const char *data, size_t len, tg_mesh_format
         return tg_error_set(err, TG_ERR_INVALID, "%s: binary data (a NUL byte) in a %s text file",
                             name, tg_mesh_format_name(fmt));
     switch (fmt) {
-    case TG_MESH_OBJ: st = read_obj(&c, &a); break;
-    case TG_MESH_OFF: st = read_off(&c, &a); break;
-    case TG_MESH_XYZ: st = read_xyz(&c, &a); break;
-    case TG_MESH_PLY: st = read_ply(&c, &a, len, data); break;
+    case TG_MESH_OBJ:
+        st = read_obj(&c, &a);
+        break;
+    case TG_MESH_OFF:
+        st = read_off(&c, &a);
+        break;
+    case TG_MESH_XYZ:
+        st = read_xyz(&c, &a);
+        break;
+    case TG_MESH_PLY:
+        st = read_ply(&c, &a, len, data);
+        break;
     case TG_MESH_STL: {
         /* binary when the size matches the header's triangle count (binary files may start
          * with "solid" too) */
@@ -998,7 +981,8 @@ tg_status tg_mesh_parse(tg_mesh *m, const char *data, size_t len, tg_mesh_format
             st = read_stl_ascii(&c, &a);
         break;
     }
-    default: st = tg_error_set(err, TG_ERR_INVALID, "%s: unknown mesh format", name);
+    default:
+        st = tg_error_set(err, TG_ERR_INVALID, "%s: unknown mesh format", name);
     }
     if (st) {
         acc_free(&a);
@@ -1012,18 +996,15 @@ tg_status tg_mesh_parse(tg_mesh *m, const char *data, size_t len, tg_mesh_format
     r0.read_faces = a.faces;
     st = clean(&a, m, &r0, name, err);
     acc_free(&a);
-    if (st)
-        return st;
-    if (rep)
-        *rep = r0;
+    if (st) return st;
+    if (rep) *rep = r0;
     return TG_OK;
 }
 
 tg_status tg_mesh_read(tg_mesh *m, const char *path, tg_mesh_format fmt, tg_mesh_report *rep,
                        tg_error *err)
 {
-    if (fmt == TG_MESH_AUTO)
-        fmt = tg_mesh_format_from_path(path);
+    if (fmt == TG_MESH_AUTO) fmt = tg_mesh_format_from_path(path);
     if (fmt == TG_MESH_AUTO)
         return tg_error_set(err, TG_ERR_INVALID,
                             "%s: unknown mesh format (expected .obj, .off, .ply, .stl or .xyz)",
@@ -1031,8 +1012,7 @@ tg_status tg_mesh_read(tg_mesh *m, const char *path, tg_mesh_format fmt, tg_mesh
     char *data;
     size_t len;
     tg_status st = tg_read_file(path, 0, &data, &len, err);
-    if (st)
-        return st;
+    if (st) return st;
     st = tg_mesh_parse(m, data, len, fmt, path, rep, err);
     free(data);
     return st;
@@ -1048,10 +1028,8 @@ typedef struct hedge {
 static int cmp_hedge(const void *x, const void *y)
 {
     const hedge *p = x, *q = y;
-    if (p->a != q->a)
-        return p->a < q->a ? -1 : 1;
-    if (p->b != q->b)
-        return p->b < q->b ? -1 : 1;
+    if (p->a != q->a) return p->a < q->a ? -1 : 1;
+    if (p->b != q->b) return p->b < q->b ? -1 : 1;
     return p->dir - q->dir;
 }
 
@@ -1059,12 +1037,10 @@ tg_status tg_mesh_check(const tg_mesh *m, tg_mesh_report *rep, tg_error *err)
 {
     rep->open_edges = rep->nonmanifold_edges = rep->misoriented_edges = 0;
     rep->example_edge[0] = rep->example_edge[1] = -1;
-    if (m->n_tris == 0)
-        return TG_OK;
+    if (m->n_tris == 0) return TG_OK;
     size_t ne = 3 * (size_t)m->n_tris;
     hedge *h = malloc(sizeof *h * ne);
-    if (!h)
-        return tg_error_set(err, TG_ERR_NOMEM, "mesh check: out of memory");
+    if (!h) return tg_error_set(err, TG_ERR_NOMEM, "mesh check: out of memory");
     for (int t = 0; t < m->n_tris; t++)
         for (int k = 0; k < 3; k++) {
             int u = m->tri[3 * t + k], v = m->tri[3 * t + (k + 1) % 3];

@@ -7,8 +7,7 @@ static void parse_ok(const char *text, size_t len, tg_mesh_format f, tg_mesh *m,
 {
     tg_error err = {0};
     tg_status st = tg_mesh_parse(m, text, len, f, "t", r, &err);
-    if (st != TG_OK)
-        fail_msg("parse failed: %s", err.msg);
+    if (st != TG_OK) fail_msg("parse failed: %s", err.msg);
 }
 
 static void parse_bad(const char *text, size_t len, tg_mesh_format f, const char *frag)
@@ -43,7 +42,8 @@ static void test_obj(void **state)
     assert_int_equal(c.misoriented_edges, 0);
     assert_true(fabs(tg_mesh_diagonal(&m) - sqrt(3.0)) < 1e-12);
     tg_mesh_free(&m);
-    parse_bad(S("v 0 0 0\nv 1 0 0\nf 1 2 3\n"), TG_MESH_OBJ, "bad.x:3: face vertex index 3 out of range");
+    parse_bad(S("v 0 0 0\nv 1 0 0\nf 1 2 3\n"), TG_MESH_OBJ,
+              "bad.x:3: face vertex index 3 out of range");
     parse_bad(S("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n"), TG_MESH_OBJ, "fewer than 3");
     parse_bad(S("v 0 0 nan\n"), TG_MESH_OBJ, "non-finite");
     parse_bad(S("v 0 0 1e999\n"), TG_MESH_OBJ, "non-finite");
@@ -74,10 +74,31 @@ static void test_off_xyz(void **state)
     parse_bad(S("OFF\n4 1 0\n0 0 0\n1 0 0\n"), TG_MESH_OFF, "truncated");
     parse_bad(S("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 9\n"), TG_MESH_OFF,
               "face 0: vertex index 9 out of range");
-    parse_bad(S("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n2 0 1\n"), TG_MESH_OFF, "face 0 has 2 vertices");
+    parse_bad(S("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n2 0 1\n"), TG_MESH_OFF,
+              "face 0 has 2 vertices");
     parse_bad(S("OFF\n40000000 1 0\n0 0 0\n"), TG_MESH_OFF, "larger than the file can hold");
     parse_bad(S("OFF\n-1 0 0\n"), TG_MESH_OFF, "negative");
     parse_bad(S("PLY\n"), TG_MESH_OFF, "not an OFF file");
+    /* Geomview's header variants (CGAL's data has COFF files): the colours and normals after
+     * a vertex's x y z are skipped, the coordinates are the first three numbers. */
+    parse_ok(S("COFF\n3 1 0\n0 0 0 255 0 0 255\n2 0 0 0 255 0 255\n0 3 0 0 0 255 255\n"
+               "3 0 1 2\n"),
+             TG_MESH_OFF, &m, &r);
+    assert_int_equal(m.n_verts, 3);
+    assert_int_equal(m.n_tris, 1);
+    assert_true(m.v[3] == 2.0 && m.v[4] == 0.0 && m.v[7] == 3.0);
+    tg_mesh_free(&m);
+    parse_ok(S("STCNOFF 3 1 0\n0 0 0 1 1 1 1 0 0 1 0.5 0.5\n1 0 0 1 1 1 1 0 0 1 0 0\n"
+               "0 1 0 1 1 1 1 0 0 1 0 1\n3 0 1 2\n"),
+             TG_MESH_OFF, &m, &r);
+    assert_int_equal(m.n_verts, 3);
+    assert_true(m.v[3] == 1.0 && m.v[5] == 0.0 && m.v[7] == 1.0);
+    tg_mesh_free(&m);
+    parse_bad(S("4OFF\n1 0 0\n0 0 0 1\n"), TG_MESH_OFF, "4OFF files");
+    parse_bad(S("nOFF\n3\n1 0 0\n0 0 0\n"), TG_MESH_OFF, "nOFF files");
+    parse_bad(S("OFF BINARY\n"), TG_MESH_OFF, "binary OFF");
+    parse_bad(S("XOFF\n3 1 0\n"), TG_MESH_OFF, "unknown header keyword 'XOFF'");
+    parse_bad(S("CCOFF\n3 1 0\n"), TG_MESH_OFF, "unknown header keyword");
     parse_ok(S("# cloud\n0 0 0\n1 0 0 0 0 1\n\n0 1 0\n"), TG_MESH_XYZ, &m, &r);
     assert_int_equal(m.n_verts, 3);
     assert_int_equal(m.n_tris, 0);
@@ -183,19 +204,21 @@ static void test_stl(void **state)
     assert_int_equal(c.misoriented_edges, 0);
     tg_mesh_free(&m);
     parse_bad((const char *)buf, sizeof buf - 10, TG_MESH_STL, "truncated binary STL");
-    const char *asc = "solid t\n facet normal 0 0 -1\n  outer loop\n   vertex 0 0 0\n   vertex 0 1 0\n"
-                      "   vertex 1 0 0\n  endloop\n endfacet\n facet normal 0 0 0\n outer loop\n"
-                      " vertex 0 0 0\n vertex 1 0 0\n vertex 0 0 1\n endloop\n endfacet\n"
-                      "endsolid t\n";
+    const char *asc =
+        "solid t\n facet normal 0 0 -1\n  outer loop\n   vertex 0 0 0\n   vertex 0 1 0\n"
+        "   vertex 1 0 0\n  endloop\n endfacet\n facet normal 0 0 0\n outer loop\n"
+        " vertex 0 0 0\n vertex 1 0 0\n vertex 0 0 1\n endloop\n endfacet\n"
+        "endsolid t\n";
     parse_ok(S(asc), TG_MESH_STL, &m, &r);
     assert_int_equal(m.n_tris, 2);
     assert_int_equal(m.n_verts, 4);
     tg_mesh_check(&m, &c, NULL);
     assert_true(c.open_edges > 0); /* two triangles: open */
     tg_mesh_free(&m);
-    parse_bad(S("solid t\n facet normal 0 0 1\n outer loop\n vertex 0 0 0\n vertex 1 0\n"), TG_MESH_STL,
-              "bad.x:5: missing number");
-    parse_bad(S("solid t\n facet normal 0 0 1\n outer loop\n vertex 0 0 0\n"), TG_MESH_STL, "expected 'vertex'");
+    parse_bad(S("solid t\n facet normal 0 0 1\n outer loop\n vertex 0 0 0\n vertex 1 0\n"),
+              TG_MESH_STL, "bad.x:5: missing number");
+    parse_bad(S("solid t\n facet normal 0 0 1\n outer loop\n vertex 0 0 0\n"), TG_MESH_STL,
+              "expected 'vertex'");
     parse_bad(S("solid t\n"), TG_MESH_STL, "no 'endsolid'");
 }
 
@@ -216,7 +239,8 @@ static void test_repairs_and_checks(void **state)
     assert_true(tg_mesh_report_closed(&c));
     tg_mesh_free(&m);
     /* open: a tetrahedron without a face */
-    parse_ok(S("OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n"), TG_MESH_OFF, &m, &r);
+    parse_ok(S("OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n"), TG_MESH_OFF,
+             &m, &r);
     tg_mesh_check(&m, &c, NULL);
     assert_int_equal(c.open_edges, 3);
     assert_true(c.example_edge[0] >= 0);
@@ -273,7 +297,8 @@ static void test_read_files(void **state)
     assert_int_equal(m.n_verts, 32);
     tg_mesh_free(&m);
     assert_int_equal(tg_mesh_read(&m, "/nonexistent/x.off", TG_MESH_AUTO, &r, &err), TG_ERR_IO);
-    assert_int_equal(tg_mesh_read(&m, "examples/x.unknown", TG_MESH_AUTO, &r, &err), TG_ERR_INVALID);
+    assert_int_equal(tg_mesh_read(&m, "examples/x.unknown", TG_MESH_AUTO, &r, &err),
+                     TG_ERR_INVALID);
     assert_non_null(strstr(err.msg, "unknown mesh format"));
     assert_int_equal(tg_mesh_format_from_path("A.STL"), TG_MESH_STL);
 }
@@ -281,9 +306,12 @@ static void test_read_files(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_obj),         cmocka_unit_test(test_off_xyz),
-        cmocka_unit_test(test_ply),         cmocka_unit_test(test_stl),
-        cmocka_unit_test(test_repairs_and_checks), cmocka_unit_test(test_read_files),
+        cmocka_unit_test(test_obj),
+        cmocka_unit_test(test_off_xyz),
+        cmocka_unit_test(test_ply),
+        cmocka_unit_test(test_stl),
+        cmocka_unit_test(test_repairs_and_checks),
+        cmocka_unit_test(test_read_files),
         cmocka_unit_test(test_far_and_huge_coordinates),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
