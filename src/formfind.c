@@ -222,10 +222,31 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         memset(sum, 0, sizeof(double) * (size_t)n3);
         int nsol = 0, rigid = 0;
         double test_value = 0;
+        int attempt = 0;
+        tg_flex_lp_set_exact_fallback(f, 0);
         for (int j = 0; j < o.samples; j++) {
             tg_random_objective(&seed, n3, g);
             double v;
-            if ((st = test_pair(f, g, n3, o.lp_time_limit, &v, d, err))) goto done;
+            st = test_pair(f, g, n3, o.lp_time_limit, &v, d, err);
+            if ((st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) &&
+                attempt + 1 < TG_FIRST_ORDER_OBJECTIVES) {
+                /* As check does (stability.c): an objective whose LP no solver of the retry
+                 * chain answers (a 54-seed cow: GLPK, Clp, then a minute of exact arithmetic
+                 * in the first iteration) is replaced by the next of the sequence; any
+                 * random objective serves the test, and a sample only feeds the mean.
+                 * Exact arithmetic is kept for the last attempt. */
+                attempt++;
+                r->objectives_replaced++;
+                if (attempt + 1 == TG_FIRST_ORDER_OBJECTIVES) tg_flex_lp_set_exact_fallback(f, 1);
+                j--;
+                continue;
+            }
+            if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
+                if (j == 0) goto done; /* no objective answered: the test has no verdict */
+                st = TG_OK;            /* the mean of the samples that did answer */
+                break;
+            }
+            if (st) goto done;
             if (j == 0) test_value = v;
             if (!(v > TG_TOL_FLEX)) {
                 if (j == 0) {
@@ -348,6 +369,7 @@ char *tg_formfind_meta_json(const tg_formfind_result *r, const tg_formfind_optio
     cJSON_AddStringToObject(j, "reason", tg_formfind_reason_name(r->reason));
     cJSON_AddNumberToObject(j, "iterations", r->iterations);
     cJSON_AddNumberToObject(j, "lp_solves", r->lp_solves);
+    cJSON_AddNumberToObject(j, "objectives_replaced", r->objectives_replaced);
     cJSON_AddNumberToObject(j, "tolerance", o.tolerance > 0 ? o.tolerance : 0.2);
     cJSON_AddNumberToObject(j, "step", o.step > 0 ? o.step : 0.002);
     cJSON_AddNumberToObject(j, "samples", o.samples > 0 ? o.samples : 4);

@@ -89,6 +89,7 @@ typedef struct tg_formfind_result {
     tg_structure shape; /* final shape (on failure: the last one within tolerance) */
     int iterations;     /* steps taken */
     int lp_solves;
+    int objectives_replaced; /* test objectives no LP solver answered, replaced by the next */
     double lp_seconds, seconds;
     double lp_value_first, lp_value_last; /* test LP value at P_0 and at the last shape */
     double delta_raw, Delta_raw;          /* before the affine correction */

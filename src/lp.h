@@ -36,6 +36,8 @@ typedef enum tg_lp_outcome {
  * not a time, so that every run cuts a long solve at the same points (and gets the same
  * answer); 0.05-1 s here, from 30 to 1000 nodes. */
 #define TG_LP_SLICE_ITERATIONS 5000
+/* The same for GLPK's rational simplex (glp_exact), whose pivots cost far more. */
+#define TG_LP_EXACT_SLICE_ITERATIONS 50
 
 typedef struct tg_lp_params {
     double time_limit;            /* seconds, 0 = none */

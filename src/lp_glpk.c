@@ -449,6 +449,9 @@ static tg_status guarded_simplex(tg_lp *lp, const glp_smcp *parm, int *ret, tg_e
     return guarded(lp, call_simplex, parm, ret, err);
 }
 
+static tg_status sliced_simplex(tg_lp *lp, glp_smcp *parm, const tg_lp_params *params, double t0,
+                                int it0, int *ret, tg_error *err);
+
 /* One simplex solve under params' limits; with an interrupt flag in slices of
  * TG_LP_SLICE_ITERATIONS simplex iterations, polling the flag between them: GLPK resumes
  * from the basis it stopped at (a slice costs one refactorisation). The slices were a
@@ -456,8 +459,9 @@ static tg_status guarded_simplex(tg_lp *lp, const glp_smcp *parm, int *ret, tg_e
  * the machine's load, and so did its answer in the last digits (check's stress margin of
  * an 84-seed arch differed between two runs; balance's result with it): slices by
  * iteration count cut every run at the same points. */
-static tg_status sliced_simplex(tg_lp *lp, glp_smcp *parm, const tg_lp_params *params, double t0,
-                                int it0, int *ret, tg_error *err)
+static tg_status sliced_solve(tg_lp *lp, int (*fn)(glp_prob *, const void *), int per,
+                              glp_smcp *parm, const tg_lp_params *params, double t0, int it0,
+                              int *ret, tg_error *err)
 {
     for (;;) {
         int left = params->iteration_limit > 0
@@ -469,7 +473,6 @@ static tg_status sliced_simplex(tg_lp *lp, glp_smcp *parm, const tg_lp_params *p
             *ret = GLP_EITLIM;
             return TG_OK;
         }
-        int per = params->slice_iterations > 0 ? params->slice_iterations : TG_LP_SLICE_ITERATIONS;
         int slice = params->interrupt && left > per;
         parm->it_lim = slice ? per : left;
         if (params->time_limit > 0) {
@@ -480,7 +483,7 @@ static tg_status sliced_simplex(tg_lp *lp, glp_smcp *parm, const tg_lp_params *p
             }
             parm->tm_lim = tl > 2e6 ? 2000000000 : (int)(tl * 1000.0) + 1;
         }
-        tg_status st = guarded_simplex(lp, parm, ret, err);
+        tg_status st = guarded(lp, fn, parm, ret, err);
         if (st) return st;
         if (!slice || *ret != GLP_EITLIM) return TG_OK;
         if (*params->interrupt)
@@ -488,6 +491,13 @@ static tg_status sliced_simplex(tg_lp *lp, glp_smcp *parm, const tg_lp_params *p
         /* later slices continue from the current basis, never from a presolved copy */
         parm->presolve = GLP_OFF;
     }
+}
+
+static tg_status sliced_simplex(tg_lp *lp, glp_smcp *parm, const tg_lp_params *params, double t0,
+                                int it0, int *ret, tg_error *err)
+{
+    int per = params->slice_iterations > 0 ? params->slice_iterations : TG_LP_SLICE_ITERATIONS;
+    return sliced_solve(lp, call_simplex, per, parm, params, t0, it0, ret, err);
 }
 
 tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, tg_error *err)
@@ -512,7 +522,12 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
     if (params->exact) {
         /* glp_exact needs a valid basis to start from; the slack basis always is one */
         if (glp_warm_up(lp->p) != 0) glp_std_basis(lp->p);
-        if ((st = guarded(lp, call_exact, &parm, &ret, err))) return st;
+        /* Rational pivots can be slow (the GMP numbers of a 54-seed cow's degenerate LP
+         * grew for over ten minutes, deaf to SIGTERM): the same slices and limits as the
+         * floating-point simplex, with shorter slices */
+        if ((st = sliced_solve(lp, call_exact, TG_LP_EXACT_SLICE_ITERATIONS, &parm, params, t0, it0,
+                               &ret, err)))
+            return st;
     } else if ((st = sliced_simplex(lp, &parm, params, t0, it0, &ret, err))) {
         return st;
     }

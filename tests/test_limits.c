@@ -263,6 +263,48 @@ static void test_lp_iteration_limit_whole_solve(void **state)
     tg_lp_free(lp);
 }
 
+/* GLPK's rational simplex runs in slices too (TG_LP_EXACT_SLICE_ITERATIONS): it stops at a
+ * raised interrupt flag after the first slice, where glp_exact alone would have run to the
+ * end (a 54-seed cow's exact fallback ran for over ten minutes, deaf to SIGTERM); sliced, it
+ * reaches the floating-point optimum. */
+static void test_lp_exact_sliced(void **state)
+{
+    (void)state;
+    /* max sum x_i s.t. x_i + 2 x_{i+1} + x_{i+2} <= 3 + (i % 5), 0 <= x <= 2: small
+     * integers keep the rational numbers short; every column needs its pivot */
+    int n = 240;
+    tg_lp *lp = NULL;
+    tg_error err = {0};
+    assert_int_equal(tg_lp_new(&lp, n - 2, n, 1, &err), TG_OK);
+    for (int i = 0; i < n - 2; i++) {
+        int c[3] = {i, i + 1, i + 2};
+        double v[3] = {1, 2, 1};
+        assert_int_equal(tg_lp_set_row(lp, i, 3, c, v, &err), TG_OK);
+        assert_int_equal(tg_lp_set_row_bounds(lp, i, TG_LP_UPPER, 0, 3 + i % 5, &err), TG_OK);
+    }
+    for (int j = 0; j < n; j++) {
+        assert_int_equal(tg_lp_set_col_bounds(lp, j, TG_LP_BOTH, 0, 2, &err), TG_OK);
+        assert_int_equal(tg_lp_set_obj(lp, j, 1.0 + (j % 3) * 0.25, &err), TG_OK);
+    }
+    tg_lp_params prm = {0};
+    tg_lp_result res;
+    assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
+    assert_int_equal(res.outcome, TG_LP_OPTIMAL);
+    double fp = res.objective;
+    tg_interrupt_flag flag = 0;
+    prm.interrupt = &flag;
+    prm.exact = 1;
+    tg_lp_reset_basis(lp);
+    assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_OK);
+    assert_int_equal(res.outcome, TG_LP_OPTIMAL);
+    assert_true(fabs(res.objective - fp) <= 1e-9 * fmax(1.0, fabs(fp)));
+    assert_true(res.iterations > TG_LP_EXACT_SLICE_ITERATIONS); /* more than one slice */
+    flag = 1;
+    tg_lp_reset_basis(lp);
+    assert_int_equal(tg_lp_solve(lp, &prm, &res, &err), TG_ERR_INTERRUPTED);
+    tg_lp_free(lp);
+}
+
 /* A basis copied out and installed again: the re-solve starts at the optimum (no
  * iteration), also after the bounds changed type (a status that no longer fits is
  * mapped to one that does, else GLPK would refuse the basis). */
@@ -374,6 +416,7 @@ int main(void)
         cmocka_unit_test(test_lp_iteration_limit),
         cmocka_unit_test(test_lp_time_limit),
         cmocka_unit_test(test_lp_iteration_limit_whole_solve),
+        cmocka_unit_test(test_lp_exact_sliced),
         cmocka_unit_test(test_lp_basis_roundtrip),
         cmocka_unit_test(test_ilp_node_limit),
         cmocka_unit_test(test_ilp_auto_rule),
