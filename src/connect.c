@@ -1600,6 +1600,66 @@ static tg_status solve_model(ctx *c, model *m, double limit, int nodes, const do
     return tg_ilp_solve(&m->ilp, c->o->solver, &par, r, x, c->err);
 }
 
+/* The cutting planes make the model infeasible: find one plane that does so alone (beside
+ * the matching, hull and distance rows), first by counting (fewer admissible crossing edges
+ * than the row asks), then by a small ILP per plane within the budget. *k = -1 when no
+ * single plane is to blame (a combination is). *count = its admissible crossing edges. */
+static tg_status plane_culprit(ctx *c, double *proj, double budget, int *k, int *count)
+{
+    *k = -1;
+    *count = 0;
+    double until = tg_now() + budget;
+    for (int pass = 0; pass < 2 && *k < 0; pass++)
+        for (int q = 0; q < c->nplanes && *k < 0; q++) {
+            const plane *pl = &c->planes[q];
+            for (int i = 0; i < c->n; i++)
+                proj[i] = pl->n[0] * c->p[3 * i] + pl->n[1] * c->p[3 * i + 1] +
+                          pl->n[2] * c->p[3 * i + 2];
+            int cross = 0;
+            for (int e = 0; e < c->E; e++)
+                cross +=
+                    !(c->hull[e] && !c->o->no_hull) && crosses(proj, pl->off, c->ea[e], c->eb[e]);
+            if (pass == 0) {
+                if (cross < plane_rhs(proj, c->n, pl->off)) *k = q, *count = cross;
+                continue;
+            }
+            if (tg_now() > until) return TG_OK;
+            model m;
+            tg_status st = model_build(c, !c->o->no_hull, 1, 0, 1, &m);
+            int empty = 0;
+            if (!st) st = model_add_plane(c, &m, pl, proj, &empty);
+            double *x = st ? NULL : xcalloc((size_t)m.ncls, sizeof(double));
+            tg_ilp_result r;
+            if (!st && !x) st = nomem(c);
+            if (!st) st = solve_model(c, &m, fmax(0.1, until - tg_now()), 0, NULL, &r, x);
+            free(x);
+            model_free(&m);
+            if (st) return st;
+            if (r.outcome == TG_ILP_INFEASIBLE) *k = q, *count = cross;
+        }
+    return TG_OK;
+}
+
+/* A structure whose candidate graph falls apart cannot be rigid (each piece moves on its
+ * own), whatever the struts: say so before the ILP. The usual cause is a mesh of several
+ * separate parts (mesh paths never join them) or a point cloud with isolated clusters.
+ * Returns the number of pieces, *a and *b one seed in each of two of them. */
+static int graph_pieces(const ctx *c, int *up, int *a, int *b)
+{
+    for (int i = 0; i < c->n; i++)
+        up[i] = i;
+    int pieces = c->n;
+    for (int e = 0; e < c->E; e++) {
+        int x = uf_find(up, c->ea[e]), y = uf_find(up, c->eb[e]);
+        if (x != y) up[x] = y, pieces--;
+    }
+    *a = 0;
+    *b = -1;
+    for (int i = 1; i < c->n && *b < 0; i++)
+        if (uf_find(up, i) != uf_find(up, 0)) *b = i;
+    return pieces;
+}
+
 /* Which constraint makes the ILP infeasible: build the model stage by stage. */
 static tg_status diagnose(ctx *c, double *proj)
 {
@@ -1648,6 +1708,44 @@ static tg_status diagnose(ctx *c, double *proj)
         if (r.outcome == TG_ILP_INFEASIBLE) {
             const char *hint = c->o->cloud ? "--knn" : "--hops";
             res->infeasible_stage = s;
+            int q = -1, cross = 0;
+            if (s == 4 && (st = plane_culprit(c, proj, budget, &q, &cross))) return st;
+            if (q >= 0) {
+                /* name the smaller side: where the shape is too thin or curved for struts */
+                const plane *pl = &c->planes[q];
+                for (int i = 0; i < c->n; i++)
+                    proj[i] = pl->n[0] * c->p[3 * i] + pl->n[1] * c->p[3 * i + 1] +
+                              pl->n[2] * c->p[3 * i + 2];
+                int above = 0;
+                for (int i = 0; i < c->n; i++)
+                    above += proj[i] > pl->off;
+                int up = above <= c->n - above, cnt = 0, len = 0;
+                double ctr[3] = {0, 0, 0};
+                char list[160] = "";
+                for (int i = 0; i < c->n; i++) {
+                    if ((proj[i] > pl->off) != up) continue;
+                    for (int d = 0; d < 3; d++)
+                        ctr[d] += c->p[3 * i + d];
+                    if (cnt < 8 && len < (int)sizeof list - 16)
+                        len += snprintf(list + len, sizeof list - (size_t)len, "%s%d",
+                                        cnt ? ", " : "", i);
+                    cnt++;
+                }
+                if (cnt > 8) snprintf(list + len, sizeof list - (size_t)len, ", ...");
+                for (int d = 0; d < 3; d++)
+                    ctr[d] /= cnt ? cnt : 1;
+                snprintf(res->why, sizeof res->why,
+                         "%s is feasible, %s makes it infeasible: the %d seeds around (%.4g, "
+                         "%.4g, %.4g) (seeds %s) cannot be tied to the rest: a plane separates "
+                         "them that every strut-bearing solution must cross %s, and %d admissible "
+                         "edge%s cross%s it (struts must stay inside the mesh, so a thin or "
+                         "curved part with few seeds is the usual cause); try more seeds "
+                         "(--seeds), other seeds, or a larger %s",
+                         stage[s - (!c->sigma ? 2 : 1)], stage[s], cnt, ctr[0], ctr[1], ctr[2],
+                         list, plane_rhs(proj, c->n, pl->off) == 2 ? "twice" : "once", cross,
+                         cross == 1 ? "" : "s", cross == 1 ? "es" : "", hint);
+                return TG_OK;
+            }
             if (s == 0)
                 snprintf(res->why, sizeof res->why,
                          "%s is infeasible: the pruned graph (%d edges) has no perfect matching; "
@@ -1655,11 +1753,14 @@ static tg_status diagnose(ctx *c, double *proj)
                          stage[s], c->E, hint);
             else
                 snprintf(res->why, sizeof res->why,
-                         "%s is feasible, %s makes it infeasible%s; try a larger %s%s",
+                         "%s is feasible, %s makes it infeasible%s; try %sa larger %s%s",
                          stage[s - (s == 4 && !c->sigma ? 2 : 1)], stage[s],
                          empty ? " (a plane splitting the seeds is crossed by no admissible edge)"
-                               : "",
-                         hint,
+                         : s == 4
+                             ? " (no single plane alone: several parts of the shape compete for "
+                               "the few struts that can reach them inside the mesh)"
+                             : "",
+                         s == 4 ? "more seeds (--seeds), other seeds, or " : "", hint,
                          s == 2 ? ", other seeds, or a smaller --min-strut-distance (struts "
                                   "closer than it may touch: `tensegrity fab` reports tube "
                                   "clashes)"
@@ -1975,6 +2076,14 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
                 rep.example_edge[1]);
             goto out;
         }
+        if (rep.nonmanifold_verts) {
+            st = tg_error_set(err, TG_ERR_INVALID,
+                              "connect: the mesh has %d non-manifold vertices (two surface sheets "
+                              "meet at a point); the tensegrity must lie inside a closed, "
+                              "manifold mesh (or use --cloud)",
+                              rep.nonmanifold_verts);
+            goto out;
+        }
         c.nt = in->n_tris;
         c.tri = malloc(sizeof(int) * 3 * (size_t)c.nt);
         if (!c.tri) {
@@ -2006,6 +2115,32 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
     progress(&c, "constraints", "%d hull edges, %d conflicting pairs closer than %.3g%s",
              res->hull_edges, res->conflict_pairs, res->conflict_distance,
              res->distance_scaled ? " (scaled locally)" : "");
+    {
+        int *up = xcalloc((size_t)(c.n ? c.n : 1), sizeof(int)), a = 0, b = -1;
+        if (!up) {
+            st = nomem(&c);
+            goto out;
+        }
+        int pieces = c.n > 1 ? graph_pieces(&c, up, &a, &b) : 1;
+        free(up);
+        if (pieces > 1) {
+            res->feasible = 0;
+            res->infeasible_stage = 5;
+            res->ilp_outcome = TG_ILP_INFEASIBLE;
+            snprintf(res->why, sizeof res->why,
+                     "the candidate edges fall into %d separate pieces (e.g. seed %d at (%.4g, "
+                     "%.4g, %.4g) and seed %d at (%.4g, %.4g, %.4g) are joined by no path): a "
+                     "tensegrity is one connected structure; %s",
+                     pieces, a, c.p[3 * a], c.p[3 * a + 1], c.p[3 * a + 2], b, c.p[3 * b],
+                     c.p[3 * b + 1], c.p[3 * b + 2],
+                     opt->cloud ? "try a larger --knn, or a collision mesh that lets edges "
+                                  "through"
+                                : "the mesh has separate parts: keep one, or give its vertices "
+                                  "as a point cloud (--cloud, with --collision for the "
+                                  "boundary) so that cables may join them");
+            goto out;
+        }
+    }
     st = strut_ilp(&c);
 out:
     tg_geom_tree_free(tree);

@@ -103,7 +103,8 @@ typedef struct tg_connect_result {
     char why[768]; /* the diagnosis when infeasible or when no solution was found */
     /* When infeasible: the first constraint group that made it so (0 the matching, 1 the
      * hull edges, 2 the minimal strut distance, 3 the symmetry classes, 4 the cutting
-     * planes; -1 undiagnosed). design.h's distance fallback acts on 2. */
+     * planes; 5 no constraint at all: the candidate graph falls apart, found before the
+     * ILP; -1 undiagnosed). design.h's distance fallback acts on 2. */
     int infeasible_stage;
     char notes[1024]; /* repairs and deviations said out loud (odd fix, scaled distance) */
     int input_points; /* before the odd fix */

@@ -2,10 +2,13 @@
 #include "geom_cgal.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <map>
+#include <set>
 #include <new>
 #include <vector>
 
@@ -17,7 +20,11 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
-#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 
 #include "tg_tol.h"
 
@@ -50,6 +57,16 @@ tg_status build_mesh(const double *v, int nv, const int *tri, int nt, Mesh &m, t
     }
     return TG_OK;
 }
+
+// Edge collapse removes one vertex per collapse: stop when the mesh has target vertices.
+struct Vertex_count_stop {
+    std::size_t target;
+    template <class F, class Profile>
+    bool operator()(const F &, const Profile &profile, std::size_t, std::size_t) const
+    {
+        return profile.surface_mesh().number_of_vertices() <= target;
+    }
+};
 
 template <class F> tg_status guarded(const char *what, tg_error *err, F f)
 {
@@ -314,9 +331,10 @@ extern "C" tg_status tg_geom_decimate(const double *v, int nv, const int *tri, i
         if (st) return st;
         if (!CGAL::is_closed(m))
             return tg_error_set(err, TG_ERR_INVALID, "decimation: the mesh is not closed");
-        // A closed triangle mesh of genus g has E = 3V - 6 + 6g edges: stop at 3N edges.
+        // Stop on the vertex count itself: an edge-count target (E = 3V - 6 + 6g) missed
+        // by 2 - 2g vertices, 8 on CGAL's anchor.off (genus 5).
         namespace SMS = CGAL::Surface_mesh_simplification;
-        SMS::Count_stop_predicate<Mesh> stop((std::size_t)std::max(6, 3 * target_verts));
+        Vertex_count_stop stop{(std::size_t)std::max(4, target_verts)};
         SMS::edge_collapse(m, stop);
         m.collect_garbage();
         size_t nvo = m.number_of_vertices(), nto = m.number_of_faces();
@@ -341,6 +359,117 @@ extern "C" tg_status tg_geom_decimate(const double *v, int nv, const int *tri, i
                 if (j < 3) T[3 * k + j++] = (int)(size_t)x;
             k++;
         }
+        *ov = V;
+        *otri = T;
+        *onv = (int)nvo;
+        *ont = (int)k;
+        return TG_OK;
+    });
+}
+
+extern "C" tg_status tg_geom_repair(const double *v, int nv, const int *tri, int nt,
+                                    int allow_new_vertices, double **ov, int *onv, int **otri,
+                                    int *ont, tg_geom_repair_report *rep, tg_error *err)
+{
+    *ov = nullptr;
+    *otri = nullptr;
+    *onv = *ont = 0;
+    std::memset(rep, 0, sizeof *rep);
+    return guarded("mesh repair", err, [&]() -> tg_status {
+        namespace PMP = CGAL::Polygon_mesh_processing;
+        std::vector<Point> pts;
+        pts.reserve((size_t)nv);
+        for (int i = 0; i < nv; i++)
+            pts.emplace_back(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+        // A triangle given twice (either way round) makes its edges non-manifold: keep one.
+        std::vector<std::vector<std::size_t>> polys;
+        std::set<std::array<int, 3>> seen;
+        std::map<std::array<int, 3>, std::array<int, 3>> given; // sorted -> as given
+        for (int t = 0; t < nt; t++) {
+            std::array<int, 3> f = {tri[3 * t], tri[3 * t + 1], tri[3 * t + 2]};
+            for (int k = 0; k < 3; k++)
+                if (f[k] < 0 || f[k] >= nv)
+                    return tg_error_set(err, TG_ERR_INVALID,
+                                        "mesh repair: triangle %d: index out of range", t);
+            std::array<int, 3> key = f;
+            std::sort(key.begin(), key.end());
+            if (!seen.insert(key).second) {
+                rep->duplicate_faces++;
+                continue;
+            }
+            given[key] = f;
+            polys.push_back({(std::size_t)f[0], (std::size_t)f[1], (std::size_t)f[2]});
+        }
+        // Consistent orientation; a non-manifold vertex or edge is split into copies (the
+        // points are appended, so the original indices stay).
+        PMP::orient_polygon_soup(pts, polys);
+        rep->split_vertices = (int)pts.size() - nv;
+        if (rep->split_vertices > 0 && !allow_new_vertices)
+            return tg_error_set(err, TG_ERR_INVALID,
+                                "mesh repair: the mesh is non-manifold at %d vertices (an edge "
+                                "in more than two triangles, or two sheets meeting at a point); "
+                                "repairing would split them into coincident seeds: give --seeds "
+                                "N to decimate a repaired copy, or fix the mesh",
+                                rep->split_vertices);
+        Mesh m;
+        PMP::polygon_soup_to_polygon_mesh(pts, polys, m);
+        // Close every hole by triangulating its boundary (no new vertices).
+        std::vector<Mesh::Halfedge_index> borders;
+        PMP::extract_boundary_cycles(m, std::back_inserter(borders));
+        for (Mesh::Halfedge_index h : borders) {
+            int len = 0;
+            for (Mesh::Halfedge_index g : CGAL::halfedges_around_face(h, m)) {
+                (void)g;
+                len++;
+            }
+            std::vector<Mesh::Face_index> patch;
+            PMP::triangulate_hole(m, h, std::back_inserter(patch));
+            if (patch.empty()) {
+                rep->holes_unfilled++;
+            } else {
+                rep->holes_filled++;
+                rep->hole_edges += len;
+                rep->hole_faces += (int)patch.size();
+            }
+        }
+        if (CGAL::is_closed(m)) PMP::orient_to_bound_a_volume(m);
+        m.collect_garbage();
+        size_t nvo = m.number_of_vertices(), nto = m.number_of_faces();
+        double *V = static_cast<double *>(std::malloc(sizeof(double) * 3 * (nvo ? nvo : 1)));
+        int *T = static_cast<int *>(std::malloc(sizeof(int) * 3 * (nto ? nto : 1)));
+        if (!V || !T) {
+            std::free(V);
+            std::free(T);
+            return tg_error_set(err, TG_ERR_NOMEM, "mesh repair: out of memory");
+        }
+        for (Mesh::Vertex_index x : m.vertices()) {
+            const Point &p = m.point(x);
+            size_t i = (size_t)x;
+            V[3 * i] = p.x();
+            V[3 * i + 1] = p.y();
+            V[3 * i + 2] = p.z();
+        }
+        size_t k = 0;
+        for (Mesh::Face_index f : m.faces()) {
+            int j = 0;
+            for (Mesh::Vertex_index x : vertices_around_face(m.halfedge(f), m))
+                if (j < 3) T[3 * k + j++] = (int)(size_t)x;
+            // a triangle of the input turned round (the filled holes' are new)
+            std::array<int, 3> key = {T[3 * k], T[3 * k + 1], T[3 * k + 2]};
+            std::sort(key.begin(), key.end());
+            auto it = given.find(key);
+            if (it != given.end()) {
+                const std::array<int, 3> &g = it->second;
+                int r = 0;
+                while (r < 3 && g[r] != T[3 * k])
+                    r++;
+                if (r == 3 || g[(r + 1) % 3] != T[3 * k + 1]) rep->reoriented_faces++;
+            }
+            k++;
+        }
+        rep->open_edges_after = 0;
+        for (Mesh::Halfedge_index h : m.halfedges())
+            if (m.is_border(h)) rep->open_edges_after++;
         *ov = V;
         *otri = T;
         *onv = (int)nvo;

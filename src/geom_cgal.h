@@ -68,6 +68,27 @@ tg_status tg_geom_convex_hull_planes(const double *pts, int n, double **planes, 
 tg_status tg_geom_decimate(const double *v, int nv, const int *tri, int nt, int target_verts,
                            double **ov, int *onv, int **otri, int *ont, tg_error *err);
 
+/* Repair a triangle mesh so that it bounds a solid (CGAL Polygon Mesh Processing): a triangle
+ * given twice is kept once; the orientation is made consistent (orient_polygon_soup), which
+ * splits a non-manifold vertex or edge into copies appended after the input's vertices;
+ * every hole is closed by triangulating its boundary (triangulate_hole, no new vertex);
+ * a closed result is oriented outward (orient_to_bound_a_volume). The input's vertex indices
+ * stay. With allow_new_vertices = 0 a repair that would split vertices is refused
+ * (TG_ERR_INVALID: the copies would be coincident seeds). Output arrays malloc'd, owned by
+ * the caller; rep counts what was done. */
+typedef struct tg_geom_repair_report {
+    int duplicate_faces;  /* triangles given twice, dropped */
+    int split_vertices;   /* copies made of non-manifold vertices */
+    int reoriented_faces; /* input triangles turned round */
+    int holes_filled;     /* boundary cycles closed */
+    int hole_edges;       /* their boundary edges */
+    int hole_faces;       /* triangles added to close them */
+    int holes_unfilled;   /* cycles triangulate_hole could not close */
+    int open_edges_after; /* boundary edges left */
+} tg_geom_repair_report;
+tg_status tg_geom_repair(const double *v, int nv, const int *tri, int nt, int allow_new_vertices,
+                         double **ov, int *onv, int **otri, int *ont, tg_geom_repair_report *rep,
+                         tg_error *err);
 #ifdef __cplusplus
 }
 #endif

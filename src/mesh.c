@@ -1033,9 +1033,99 @@ static int cmp_hedge(const void *x, const void *y)
     return p->dir - q->dir;
 }
 
+static int cmp_int(const void *x, const void *y)
+{
+    int a = *(const int *)x, b = *(const int *)y;
+    return (a > b) - (a < b);
+}
+
+static int cmp_int2(const void *x, const void *y)
+{
+    const int *a = x, *b = y;
+    return a[0] != b[0] ? (a[0] < b[0] ? -1 : 1) : (a[1] > b[1]) - (a[1] < b[1]);
+}
+
+static int link_find(int *up, int a)
+{
+    while (up[a] != a)
+        a = up[a] = up[up[a]];
+    return a;
+}
+
+/* Vertices whose link (the opposite edges of their triangles) falls apart into more than one
+ * piece: two fans meet only at the vertex, which no halfedge structure (CGAL's Surface_mesh)
+ * can hold although every edge may be fine. */
+static tg_status count_nonmanifold_verts(const tg_mesh *m, int *count, tg_error *err)
+{
+    *count = 0;
+    size_t n = 3 * (size_t)m->n_tris;
+    int *vt = malloc(sizeof(int) * 2 * n);
+    if (!vt) return tg_error_set(err, TG_ERR_NOMEM, "mesh check: out of memory");
+    for (int t = 0; t < m->n_tris; t++)
+        for (int k = 0; k < 3; k++) {
+            vt[2 * (3 * (size_t)t + k)] = m->tri[3 * t + k];
+            vt[2 * (3 * (size_t)t + k) + 1] = t;
+        }
+    qsort(vt, n, 2 * sizeof(int), cmp_int2);
+    int *ids = NULL, *up = NULL;
+    size_t cap = 0;
+    tg_status st = TG_OK;
+    for (size_t s = 0; s < n;) {
+        size_t e = s;
+        while (e < n && vt[2 * e] == vt[2 * s])
+            e++;
+        size_t k = e - s;
+        if (2 * k > cap) {
+            cap = 2 * k;
+            int *ni = realloc(ids, sizeof(int) * cap),
+                *nu = ni ? realloc(up, sizeof(int) * cap) : NULL;
+            if (ni) ids = ni;
+            if (nu) up = nu;
+            if (!ni || !nu) {
+                st = tg_error_set(err, TG_ERR_NOMEM, "mesh check: out of memory");
+                break;
+            }
+        }
+        int v = vt[2 * s], nid = 0;
+        for (size_t q = s; q < e; q++) {
+            const int *f = m->tri + 3 * (size_t)vt[2 * q + 1];
+            for (int j = 0; j < 3; j++)
+                if (f[j] != v) ids[nid++] = f[j];
+        }
+        qsort(ids, (size_t)nid, sizeof(int), cmp_int);
+        int u = 0;
+        for (int j = 0; j < nid; j++)
+            if (j == 0 || ids[j] != ids[u - 1]) ids[u++] = ids[j];
+        for (int j = 0; j < u; j++)
+            up[j] = j;
+        int pieces = u;
+        for (size_t q = s; q < e; q++) {
+            const int *f = m->tri + 3 * (size_t)vt[2 * q + 1];
+            int w[2], c = 0;
+            for (int j = 0; j < 3 && c < 2; j++)
+                if (f[j] != v) w[c++] = f[j];
+            if (c < 2) continue;
+            int *a = bsearch(&w[0], ids, (size_t)u, sizeof(int), cmp_int);
+            int *b = bsearch(&w[1], ids, (size_t)u, sizeof(int), cmp_int);
+            int ra = link_find(up, (int)(a - ids)), rb = link_find(up, (int)(b - ids));
+            if (ra != rb) {
+                up[ra] = rb;
+                pieces--;
+            }
+        }
+        if (pieces > 1) (*count)++;
+        s = e;
+    }
+    free(ids);
+    free(up);
+    free(vt);
+    return st;
+}
+
 tg_status tg_mesh_check(const tg_mesh *m, tg_mesh_report *rep, tg_error *err)
 {
     rep->open_edges = rep->nonmanifold_edges = rep->misoriented_edges = 0;
+    rep->nonmanifold_verts = 0;
     rep->example_edge[0] = rep->example_edge[1] = -1;
     if (m->n_tris == 0) return TG_OK;
     size_t ne = 3 * (size_t)m->n_tris;
@@ -1072,7 +1162,7 @@ tg_status tg_mesh_check(const tg_mesh *m, tg_mesh_report *rep, tg_error *err)
         s = t;
     }
     free(h);
-    return TG_OK;
+    return count_nonmanifold_verts(m, &rep->nonmanifold_verts, err);
 }
 
 tg_status tg_mesh_to_off(const tg_mesh *m, char **out, size_t *len, tg_error *err)

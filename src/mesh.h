@@ -51,6 +51,7 @@ typedef struct tg_mesh_report {
     int open_edges;        /* edges in exactly one triangle */
     int nonmanifold_edges; /* edges in three or more triangles */
     int misoriented_edges; /* edges used twice in the same direction */
+    int nonmanifold_verts; /* vertices whose triangles form two or more fans (a "bow tie") */
     int example_edge[2];   /* one offending edge (vertex indices), -1 when none */
 } tg_mesh_report;
 
@@ -66,8 +67,9 @@ tg_status tg_mesh_read(tg_mesh *m, const char *path, tg_mesh_format fmt, tg_mesh
 tg_mesh_format tg_mesh_format_from_path(const char *path);
 const char *tg_mesh_format_name(tg_mesh_format f);
 
-/* Edge statistics of a triangle mesh into rep (open, non-manifold, misoriented edges).
- * Returns TG_OK; the answer is in rep (closed = all three counts zero). */
+/* Edge and vertex statistics of a triangle mesh into rep (open, non-manifold, misoriented
+ * edges; non-manifold vertices). Returns TG_OK; the answer is in rep (closed = no open and no
+ * non-manifold edge; a manifold surface has no non-manifold vertex either). */
 tg_status tg_mesh_check(const tg_mesh *m, tg_mesh_report *rep, tg_error *err);
 static inline int tg_mesh_report_closed(const tg_mesh_report *r)
 {

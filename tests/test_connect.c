@@ -526,6 +526,51 @@ static void test_broken_meshes(void **state)
     }
 }
 
+/* A bow tie (every edge fine, one vertex joining two fans) is refused by the library, which
+ * never repairs (the CLI does, see connect_args.c); two separate closed pieces are a verdict
+ * (no tensegrity is one connected structure there), found before any ILP. */
+static void test_bow_tie_and_pieces(void **state)
+{
+    (void)state;
+    const char *bow = "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
+                      "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 4 5\n3 0 5 6\n3 0 6 4\n"
+                      "3 4 6 5\n";
+    tg_mesh m = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_mesh_parse(&m, bow, strlen(bow), TG_MESH_OFF, "b.off", NULL, &err), TG_OK);
+    tg_connect_options o = opts();
+    tg_connect_result r;
+    assert_int_equal(tg_connect(&m, &o, &r, &err), TG_ERR_INVALID);
+    if (!strstr(err.msg, "1 non-manifold vertices")) fail_msg("message '%s'", err.msg);
+    tg_mesh_free(&m);
+    /* two octahedra 3 apart */
+    char txt[1024];
+    int len = snprintf(txt, sizeof txt, "OFF\n12 16 0\n");
+    for (int b = 0; b < 2; b++)
+        for (int k = 0; k < 6; k++)
+            len += snprintf(txt + len, sizeof txt - (size_t)len, "%d %d %d\n",
+                            (k == 0) - (k == 1) + 3 * b, (k == 2) - (k == 3), (k == 4) - (k == 5));
+    static const int F[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                                {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+    for (int b = 0; b < 2; b++)
+        for (int f = 0; f < 8; f++)
+            len += snprintf(txt + len, sizeof txt - (size_t)len, "3 %d %d %d\n", F[f][0] + 6 * b,
+                            F[f][1] + 6 * b, F[f][2] + 6 * b);
+    assert_int_equal(tg_mesh_parse(&m, txt, (size_t)len, TG_MESH_OFF, "two.off", NULL, &err),
+                     TG_OK);
+    tg_mesh_report c;
+    tg_mesh_check(&m, &c, NULL);
+    assert_int_equal(c.open_edges + c.misoriented_edges + c.nonmanifold_verts, 0);
+    o = opts();
+    o.hops = 8;
+    run(&m, &o, &r);
+    assert_int_equal(r.feasible, 0);
+    assert_int_equal(r.infeasible_stage, 5);
+    if (!strstr(r.why, "fall into 2 separate pieces")) fail_msg("why '%s'", r.why);
+    tg_connect_result_free(&r);
+    tg_mesh_free(&m);
+}
+
 static void test_infeasible_explained(void **state)
 {
     (void)state;
@@ -560,9 +605,9 @@ static void test_infeasible_explained(void **state)
     assert_int_equal(r.structure.n_struts, 12);
     tg_connect_result_free(&r);
     tg_mesh_free(&m);
-    /* a cloud whose 1-nearest-neighbour graph is a star plus a pair: no perfect matching */
-    const char *star = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 5 5\n5 5 5.5\n";
-    assert_int_equal(tg_mesh_parse(&m, star, strlen(star), TG_MESH_XYZ, "s.xyz", NULL, &err),
+    /* a cloud whose 1-nearest-neighbour graph is a star: connected, no perfect matching */
+    const char *star4 = "0 0 0\n1 0 0\n0 1.1 0\n0 0 1.2\n";
+    assert_int_equal(tg_mesh_parse(&m, star4, strlen(star4), TG_MESH_XYZ, "s.xyz", NULL, &err),
                      TG_OK);
     o = opts();
     o.cloud = 1;
@@ -570,9 +615,20 @@ static void test_infeasible_explained(void **state)
     o.no_hull = 1;
     run(&m, &o, &r);
     assert_false(r.feasible);
-    if (!strstr(r.why, "Eq. 2 (the matching) alone is infeasible") || !strstr(r.why, "--knn"))
+    if (!strstr(r.why, "has no perfect matching") || !strstr(r.why, "--knn"))
         fail_msg("why: %s", r.why);
     assert_int_equal(r.infeasible_stage, 0);
+    tg_connect_result_free(&r);
+    tg_mesh_free(&m);
+    /* the star plus a far pair: two pieces, said before any ILP */
+    const char *star = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 5 5\n5 5 5.5\n";
+    assert_int_equal(tg_mesh_parse(&m, star, strlen(star), TG_MESH_XYZ, "s.xyz", NULL, &err),
+                     TG_OK);
+    run(&m, &o, &r);
+    assert_false(r.feasible);
+    if (!strstr(r.why, "fall into 2 separate pieces") || !strstr(r.why, "--knn"))
+        fail_msg("why: %s", r.why);
+    assert_int_equal(r.infeasible_stage, 5);
     tg_connect_result_free(&r);
     o.knn = 5;
     o.no_planes = 1; /* 3 struts, one far away: a plane always separates it */
@@ -761,6 +817,7 @@ int main(void)
         cmocka_unit_test(test_odd),
         cmocka_unit_test(test_broken_meshes),
         cmocka_unit_test(test_infeasible_explained),
+        cmocka_unit_test(test_bow_tie_and_pieces),
         cmocka_unit_test(test_cloud_collision),
         cmocka_unit_test(test_collision_semantics),
         cmocka_unit_test(test_time_limit_keeps_incumbent),

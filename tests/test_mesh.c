@@ -1,6 +1,7 @@
 /* test_mesh.c: the strict mesh and point-cloud readers, repairs and checks. */
 #include "test_util.h"
 
+#include "geom_cgal.h"
 #include "mesh.h"
 
 static void parse_ok(const char *text, size_t len, tg_mesh_format f, tg_mesh *m, tg_mesh_report *r)
@@ -303,6 +304,124 @@ static void test_read_files(void **state)
     assert_int_equal(tg_mesh_format_from_path("A.STL"), TG_MESH_STL);
 }
 
+static const char *BOWTIE = "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
+                            "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 4 5\n3 0 5 6\n3 0 6 4\n"
+                            "3 4 6 5\n";
+/* the unit cube, outward, two triangles per face; the top face (z = 1) is the 3rd and 4th */
+static const char *CUBE_OFF = "OFF\n8 12 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n"
+                              "0 1 1\n3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n"
+                              "3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
+
+static double signed_volume(const double *v, const int *t, int nt)
+{
+    double vol = 0;
+    for (int k = 0; k < nt; k++) {
+        const double *a = v + 3 * t[3 * k], *b = v + 3 * t[3 * k + 1], *c = v + 3 * t[3 * k + 2];
+        vol += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                a[2] * (b[0] * c[1] - b[1] * c[0])) /
+               6.0;
+    }
+    return vol;
+}
+
+/* repair text with allow_new, expecting TG_OK; the result must be closed, manifold,
+ * consistently and outward oriented, with the input's vertices unchanged in place. */
+static void repaired(const char *text, int allow_new, tg_mesh *out, tg_geom_repair_report *rr)
+{
+    tg_mesh m = {0};
+    tg_mesh_report r;
+    parse_ok(text, strlen(text), TG_MESH_OFF, &m, &r);
+    tg_error err = {0};
+    memset(out, 0, sizeof *out);
+    if (tg_geom_repair(m.v, m.n_verts, m.tri, m.n_tris, allow_new, &out->v, &out->n_verts,
+                       &out->tri, &out->n_tris, rr, &err))
+        fail_msg("repair failed: %s", err.msg);
+    assert_true(out->n_verts >= m.n_verts);
+    for (int k = 0; k < 3 * m.n_verts; k++)
+        assert_true(out->v[k] == m.v[k]);
+    tg_mesh_report c;
+    assert_int_equal(tg_mesh_check(out, &c, NULL), TG_OK);
+    assert_int_equal(c.open_edges, 0);
+    assert_int_equal(c.nonmanifold_edges, 0);
+    assert_int_equal(c.misoriented_edges, 0);
+    assert_int_equal(c.nonmanifold_verts, 0);
+    assert_int_equal(rr->open_edges_after, 0);
+    assert_true(signed_volume(out->v, out->tri, out->n_tris) > 0);
+    tg_mesh_free(&m);
+}
+
+/* Non-manifold vertices (tg_mesh_check) and the repair of meshes that do not bound a solid
+ * (tg_geom_repair): holes, misoriented and inward triangles, duplicates, bow ties. */
+static void test_nonmanifold_and_repair(void **state)
+{
+    (void)state;
+    tg_mesh m = {0}, out;
+    tg_mesh_report r, c;
+    tg_geom_repair_report rr;
+    /* a bow tie: every edge is in two triangles, but vertex 0 joins two separate fans */
+    parse_ok(S(BOWTIE), TG_MESH_OFF, &m, &r);
+    assert_int_equal(tg_mesh_check(&m, &c, NULL), TG_OK);
+    assert_int_equal(c.open_edges + c.nonmanifold_edges + c.misoriented_edges, 0);
+    assert_int_equal(c.nonmanifold_verts, 1);
+    /* the vertices are the seeds: a split would make two coincident ones */
+    tg_error err = {0};
+    double *ov = NULL;
+    int *ot = NULL, onv = -1, ont = -1;
+    assert_int_equal(
+        tg_geom_repair(m.v, m.n_verts, m.tri, m.n_tris, 0, &ov, &onv, &ot, &ont, &rr, &err),
+        TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "non-manifold at 1 vertices"));
+    assert_null(ov);
+    assert_null(ot);
+    tg_mesh_free(&m);
+    repaired(BOWTIE, 1, &out, &rr);
+    assert_int_equal(rr.split_vertices, 1);
+    assert_int_equal(out.n_verts, 8);
+    assert_true(out.v[21] == 0 && out.v[22] == 0 && out.v[23] == 0); /* a copy of vertex 0 */
+    tg_mesh_free(&out);
+    /* a clean cube is left as it is */
+    parse_ok(S(CUBE_OFF), TG_MESH_OFF, &m, &r);
+    assert_int_equal(tg_mesh_check(&m, &c, NULL), TG_OK);
+    assert_int_equal(c.nonmanifold_verts, 0);
+    tg_mesh_free(&m);
+    repaired(CUBE_OFF, 0, &out, &rr);
+    assert_int_equal(rr.holes_filled + rr.reoriented_faces + rr.split_vertices + rr.duplicate_faces,
+                     0);
+    assert_int_equal(out.n_tris, 12);
+    tg_mesh_free(&out);
+    /* the cube without its top: one hole of 4 edges closed by 2 triangles, no new vertex */
+    char buf[512];
+    const char *top = strstr(CUBE_OFF, "3 4 5 6\n");
+    snprintf(buf, sizeof buf, "OFF\n8 10 0%.*s%s", (int)(top - strstr(CUBE_OFF, "\n0 0 0")),
+             strstr(CUBE_OFF, "\n0 0 0"), top + strlen("3 4 5 6\n3 4 6 7\n"));
+    repaired(buf, 0, &out, &rr);
+    assert_int_equal(rr.holes_filled, 1);
+    assert_int_equal(rr.hole_edges, 4);
+    assert_int_equal(rr.hole_faces, 2);
+    assert_int_equal(rr.holes_unfilled, 0);
+    assert_int_equal(out.n_verts, 8);
+    assert_int_equal(out.n_tris, 12);
+    assert_float_equal(signed_volume(out.v, out.tri, out.n_tris), 1.0, 1e-12);
+    tg_mesh_free(&out);
+    /* one triangle turned round, then all four (inward): turned back outward */
+    repaired("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 1 2 3\n3 0 3 2\n", 0,
+             &out, &rr);
+    assert_int_equal(rr.reoriented_faces, 1);
+    tg_mesh_free(&out);
+    repaired("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 3 1\n3 1 3 2\n3 0 2 3\n", 0,
+             &out, &rr);
+    assert_int_equal(rr.reoriented_faces, 4);
+    assert_float_equal(signed_volume(out.v, out.tri, out.n_tris), 1.0 / 6, 1e-12);
+    tg_mesh_free(&out);
+    /* a triangle given twice (the second time turned round): kept once */
+    repaired("OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"
+             "3 0 1 2\n",
+             0, &out, &rr);
+    assert_int_equal(rr.duplicate_faces, 1);
+    assert_int_equal(out.n_tris, 4);
+    tg_mesh_free(&out);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -313,6 +432,7 @@ int main(void)
         cmocka_unit_test(test_repairs_and_checks),
         cmocka_unit_test(test_read_files),
         cmocka_unit_test(test_far_and_huge_coordinates),
+        cmocka_unit_test(test_nonmanifold_and_repair),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

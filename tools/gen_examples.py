@@ -325,6 +325,12 @@ def main():
     if len(sys.argv) > 1 and sys.argv[1] == "sphere":
         write_off(sys.argv[3], *cube_sphere(int(sys.argv[2])))
         return
+    if len(sys.argv) > 1 and sys.argv[1] == "thin-arch":
+        # gen_examples.py thin-arch FILE: a thin, finely meshed arch (320 vertices); at 16-20
+        # seeds no strut choice stays inside it, at 22 and more one does (design's seed
+        # fallback, tests/e2e/design.sh)
+        write_off(sys.argv[2], *tube(arch_curve(), 40, 8, 0.12, False, up=(0.0, 1.0, 0.0)))
+        return
     if len(sys.argv) > 1 and sys.argv[1] == "bench":
         # gen_examples.py bench DIR [NAME...]: the bench shapes as DIR/NAME.off
         os.makedirs(sys.argv[2], exist_ok=True)

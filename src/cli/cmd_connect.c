@@ -73,8 +73,8 @@ int cmd_connect(int argc, char **argv)
     tg_connect_options o;
     tg_mesh m = {0}, col = {0};
     tg_mesh_report rep;
-    int decimated_from = 0;
-    int rc0 = cli_connect_setup(&a, in, quiet, &m, &col, &rep, &decimated_from, &o);
+    cli_connect_input info = {0};
+    int rc0 = cli_connect_setup(&a, in, quiet, &m, &col, &rep, &info, &o);
     if (rc0) return rc0;
     pctx pc = {quiet};
     o.progress = on_progress;
@@ -101,7 +101,7 @@ int cmd_connect(int argc, char **argv)
     }
     /* meta.connect: everything that determines the result, and its figures; measured times
      * go to --json and stderr only, so that the same input and seed give the same bytes */
-    cJSON *mc = cli_connect_meta(&a, in, &rep, decimated_from, &o, &r);
+    cJSON *mc = cli_connect_meta(&a, in, &rep, &info, &o, &r);
     char *mt = tg_json_print(mc);
     int rc = 0;
     if (!mt || tg_structure_meta_set(&r.structure, "connect", mt, &err) ||

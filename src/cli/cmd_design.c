@@ -71,6 +71,7 @@ int cmd_design(int argc, char **argv)
     int samples = 4, max_it = 0, max_rev = 20;
     double tol = 0.2, step = 0.002, stime = 0, smin_ratio = 0;
     int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
+    int no_seed_fallback = 0;
     double ctol = 0, bbudget = 0;
     const char *forbidden = NULL;
     cli_groups planar = {0}, shape = {0};
@@ -99,6 +100,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_flag(argv, &i, "--balance", &balance)) ||
             (r = cli_flag(argv, &i, "--simulate", &simulate)) ||
             (r = cli_flag(argv, &i, "--no-distance-fallback", &no_fallback)) ||
+            (r = cli_flag(argv, &i, "--no-seed-fallback", &no_seed_fallback)) ||
             (r = cli_double(argc, argv, &i, "--balance-budget", &bbudget)) ||
             (r = cli_string(argc, argv, &i, "--forbidden", &forbidden)) ||
             (r = cli_double(argc, argv, &i, "--constrain-tolerance", &ctol)) ||
@@ -163,8 +165,8 @@ int cmd_design(int argc, char **argv)
     o.revision_order = !strcmp(rorder, "flex") ? TG_REVISION_FLEX_FIRST : TG_REVISION_RANDOM;
     tg_mesh m = {0}, col = {0};
     tg_mesh_report rep;
-    int decimated_from = 0;
-    int rc = cli_connect_setup(&a, in, quiet, &m, &col, &rep, &decimated_from, &o.connect);
+    cli_connect_input info = {0};
+    int rc = cli_connect_setup(&a, in, quiet, &m, &col, &rep, &info, &o.connect);
     if (rc) {
         cli_groups_free(&planar);
         cli_groups_free(&shape);
@@ -219,7 +221,40 @@ int cmd_design(int argc, char **argv)
 
     tg_error err = {0};
     tg_design_result r;
-    if (tg_design(&m, &o, &r, &err)) {
+    tg_status dst = tg_design(&m, &o, &r, &err);
+    /* Seed fallback: at the density asked for, the shape may have parts no strut can reach
+     * inside the mesh (connect's diagnosis: the matching, the hull edges or a cutting plane
+     * cannot be met; measured on CGAL's sample meshes at 30 seeds: elk, anchor, pinion, cow).
+     * More seeds put more of them into those parts: decimate again to 4/3 as many, twice at
+     * most. Not with node groups (their indices are the decimated mesh's). */
+    int seeds_asked = a.seeds;
+    for (int tries = 0;
+         !dst && !r.stable && r.failed_stage && !strcmp(r.failed_stage, "connect") &&
+         (r.connect.infeasible_stage == 0 || r.connect.infeasible_stage == 1 ||
+          r.connect.infeasible_stage == 4) &&
+         info.decimated_from > 0 && !no_seed_fallback && planar.n == 0 && shape.n == 0 && tries < 2;
+         tries++) {
+        int next = (a.seeds * 4 + 2) / 3;
+        next += next % 2;
+        if (next >= info.decimated_from) break;
+        cli_warn("design: %s: no admissible struts with --seeds %d (%s); trying --seeds %d "
+                 "(--no-seed-fallback fails instead)",
+                 in, a.seeds, r.connect.why, next);
+        tg_design_result_free(&r);
+        tg_mesh_free(&m);
+        tg_mesh_free(&col);
+        a.seeds = next;
+        rc = cli_connect_setup(&a, in, quiet, &m, &col, &rep, &info, &o.connect);
+        if (rc) {
+            tg_mesh_free(&zone);
+            cli_groups_free(&planar);
+            cli_groups_free(&shape);
+            return rc;
+        }
+        dst = tg_design(&m, &o, &r, &err);
+    }
+    info.seeds_requested = seeds_asked;
+    if (dst) {
         tg_mesh_free(&zone);
         cli_groups_free(&planar);
         cli_groups_free(&shape);
@@ -247,7 +282,7 @@ int cmd_design(int argc, char **argv)
         cJSON_Delete(dj);
     }
     cJSON *cm = r.connect.structure.nodes
-                    ? cli_connect_meta(&a, in, &rep, decimated_from, &o.connect, &r.connect)
+                    ? cli_connect_meta(&a, in, &rep, &info, &o.connect, &r.connect)
                     : NULL;
     char *cmt = cm ? tg_json_print(cm) : NULL;
     int written = 0;

@@ -70,7 +70,8 @@ int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
         (r = cli_double(argc, argv, i, "--min-strut-distance", &a->mind)) ||
         (r = cli_double(argc, argv, i, "--ilp-time-limit", &a->tlim)) ||
         (r = cli_u64(argc, argv, i, "--seed", &a->seed)) ||
-        (r = cli_flag(argv, i, "--cloud", &a->cloud)))
+        (r = cli_flag(argv, i, "--cloud", &a->cloud)) ||
+        (r = cli_flag(argv, i, "--no-repair", &a->no_repair)))
         return r;
     return 0;
 }
@@ -83,8 +84,42 @@ int cli_connect_fail(const char *in, tg_error *err, tg_mesh *m, tg_mesh *col)
     return cli_fail(err);
 }
 
+/* A mesh that does not bound a solid (holes, misoriented or non-manifold triangles: common
+ * in scanned and exported meshes) is repaired (tg_geom_repair) and the repair reported; a
+ * clean mesh is not touched. The input's vertices stay (they are the seeds unless --seeds
+ * decimates), so a repair that must split vertices needs decimation. */
+static int repair_input(const char *in, int decimate, tg_mesh *m, cli_connect_input *info)
+{
+    tg_error err = {0};
+    tg_mesh_report cr;
+    if (tg_mesh_check(m, &cr, &err)) {
+        tg_mesh_free(m);
+        return cli_fail(&err);
+    }
+    if (!cr.open_edges && !cr.nonmanifold_edges && !cr.misoriented_edges && !cr.nonmanifold_verts)
+        return 0;
+    tg_mesh r = {0};
+    tg_geom_repair_report *rr = &info->repair;
+    if (tg_geom_repair(m->v, m->n_verts, m->tri, m->n_tris, decimate, &r.v, &r.n_verts, &r.tri,
+                       &r.n_tris, rr, &err))
+        return cli_connect_fail(in, &err, m, &r);
+    info->repaired = 1;
+    cli_warn("%s: the mesh does not bound a solid (%d open, %d non-manifold, %d misoriented "
+             "edges, %d non-manifold vertices); repaired: %d holes closed (%d boundary edges, %d "
+             "triangles added), %d triangles turned round, %d vertices split, %d duplicate "
+             "triangles dropped%s (--no-repair refuses instead)",
+             in, cr.open_edges, cr.nonmanifold_edges, cr.misoriented_edges, cr.nonmanifold_verts,
+             rr->holes_filled, rr->hole_edges, rr->hole_faces, rr->reoriented_faces,
+             rr->split_vertices, rr->duplicate_faces,
+             rr->holes_unfilled ? "; some holes could not be closed" : "");
+    tg_mesh_free(m);
+    *m = r;
+    return 0;
+}
+
 int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_mesh *m,
-                      tg_mesh *col, tg_mesh_report *rep, int *decimated_from, tg_connect_options *o)
+                      tg_mesh *col, tg_mesh_report *rep, cli_connect_input *info,
+                      tg_connect_options *o)
 {
     tg_connect_options_default(o);
     if (!strcmp(a->like, "min-length"))
@@ -186,14 +221,24 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
         }
         o->collision = col;
     }
-    *decimated_from = 0;
-    if (a->seeds > 0 && !o->cloud && m->n_verts > a->seeds) {
+    memset(info, 0, sizeof *info);
+    int decimate = a->seeds > 0 && !o->cloud && m->n_verts > a->seeds;
+    if (!o->cloud && !a->no_repair) {
+        int rc = repair_input(in, decimate, m, info);
+        if (rc) {
+            tg_mesh_free(col);
+            return rc;
+        }
+    }
+    if (decimate) {
         tg_mesh_report cr;
         tg_mesh_check(m, &cr, &err);
-        if (!tg_mesh_report_closed(&cr) || cr.misoriented_edges) {
-            cli_error("%s: --seeds needs a closed, consistently oriented mesh (%d open, %d "
-                      "non-manifold, %d misoriented edges)",
-                      in, cr.open_edges, cr.nonmanifold_edges, cr.misoriented_edges);
+        if (!tg_mesh_report_closed(&cr) || cr.misoriented_edges || cr.nonmanifold_verts) {
+            cli_error("%s: --seeds needs a closed, consistently oriented, manifold mesh (%d "
+                      "open, %d non-manifold, %d misoriented edges, %d non-manifold vertices)%s",
+                      in, cr.open_edges, cr.nonmanifold_edges, cr.misoriented_edges,
+                      cr.nonmanifold_verts,
+                      a->no_repair ? "; without --no-repair it is repaired first" : "");
             tg_mesh_free(m);
             tg_mesh_free(col);
             return EXIT_BAD;
@@ -227,7 +272,7 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
                 tg_mesh_free(&e);
             }
         }
-        *decimated_from = m->n_verts;
+        info->decimated_from = m->n_verts;
         cli_progress(quiet, "connect: decimated %d -> %d vertices (--seeds %d)", m->n_verts,
                      d.n_verts, a->seeds);
         tg_mesh_free(m);
@@ -246,7 +291,8 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
 }
 
 cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh_report *rep,
-                        int decimated_from, const tg_connect_options *o, const tg_connect_result *r)
+                        const cli_connect_input *info, const tg_connect_options *o,
+                        const tg_connect_result *r)
 {
     cJSON *mc = cJSON_CreateObject();
     cJSON_AddStringToObject(mc, "input", in);
@@ -254,7 +300,26 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     cJSON_AddNumberToObject(mc, "input_vertices", rep->read_verts);
     cJSON_AddNumberToObject(mc, "merged_duplicate_vertices", rep->merged_verts);
     cJSON_AddNumberToObject(mc, "dropped_degenerate_faces", rep->dropped_degenerate);
-    if (decimated_from) cJSON_AddNumberToObject(mc, "decimated_from", decimated_from);
+    if (info->repaired) {
+        const tg_geom_repair_report *rr = &info->repair;
+        cJSON *rp = cJSON_AddObjectToObject(mc, "repair");
+        cJSON_AddNumberToObject(rp, "holes_filled", rr->holes_filled);
+        cJSON_AddNumberToObject(rp, "hole_boundary_edges", rr->hole_edges);
+        cJSON_AddNumberToObject(rp, "hole_triangles_added", rr->hole_faces);
+        cJSON_AddNumberToObject(rp, "holes_unfilled", rr->holes_unfilled);
+        cJSON_AddNumberToObject(rp, "triangles_turned", rr->reoriented_faces);
+        cJSON_AddNumberToObject(rp, "vertices_split", rr->split_vertices);
+        cJSON_AddNumberToObject(rp, "duplicate_triangles_dropped", rr->duplicate_faces);
+        cJSON_AddNumberToObject(rp, "open_edges_left", rr->open_edges_after);
+    }
+    if (info->decimated_from) cJSON_AddNumberToObject(mc, "decimated_from", info->decimated_from);
+    if (a->seeds > 0) cJSON_AddNumberToObject(mc, "seeds_option", a->seeds);
+    if (info->seeds_requested && info->seeds_requested != a->seeds) {
+        /* design's seed fallback: --seeds a->seeds reproduces the design */
+        cJSON *sf = cJSON_AddObjectToObject(mc, "seed_fallback");
+        cJSON_AddNumberToObject(sf, "requested", info->seeds_requested);
+        cJSON_AddNumberToObject(sf, "used", a->seeds);
+    }
     cJSON_AddNumberToObject(mc, "seeds", r->n_seeds);
     cJSON_AddStringToObject(mc, "odd_fix",
                             r->odd_action == 1   ? "drop"

@@ -5,26 +5,37 @@
 #include <stdint.h>
 
 #include "../connect.h"
+#include "../geom_cgal.h"
 #include "../mesh.h"
 #include "../tg_json.h"
 
 typedef struct cli_connect_args {
     const char *like, *sym, *odd, *solver, *collision;
     int cloud, hops, knn, seeds, samples;
+    int no_repair; /* --no-repair: refuse a mesh that is not closed and manifold */
     int max_nodes; /* --max-nodes, NO_LIMIT when not given */
     double mind, tlim;
     int node_limit;
     uint64_t seed;
 } cli_connect_args;
 
+/* What reading the input did to it: the repair (cli_connect_setup) and the decimation. */
+typedef struct cli_connect_input {
+    int repaired;                 /* the mesh was repaired (tg_geom_repair) */
+    tg_geom_repair_report repair; /* what the repair did */
+    int decimated_from;           /* vertices before --seeds decimated it, 0 when it did not */
+    int seeds_requested;          /* design's seed fallback: the --seeds asked for (0: none) */
+} cli_connect_input;
+
 void cli_connect_args_init(cli_connect_args *a);
 /* 1 matched (and consumed), -1 bad value (printed), 0 not a connect option. */
 int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a);
 /* Validate the options into *o, read the input (and the collision mesh) into m/col,
- * decimate for --seeds. 0 on success, else the exit code (the problem printed). On
- * success the caller frees m and col (tg_mesh_free). */
+ * repair a mesh that is not closed and manifold (unless --no-repair), decimate for --seeds.
+ * 0 on success, else the exit code (the problem printed). On success the caller frees m and
+ * col (tg_mesh_free). */
 int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_mesh *m,
-                      tg_mesh *col, tg_mesh_report *rep, int *decimated_from,
+                      tg_mesh *col, tg_mesh_report *rep, cli_connect_input *info,
                       tg_connect_options *o);
 /* A library call on the meshes of cli_connect_setup failed: name the input when the input
  * is the problem (the library knows only its points), free m and col, print, and return
@@ -32,7 +43,7 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
 int cli_connect_fail(const char *in, tg_error *err, tg_mesh *m, tg_mesh *col);
 /* meta.connect: everything that determines the result and its figures (no timings). */
 cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh_report *rep,
-                        int decimated_from, const tg_connect_options *o,
+                        const cli_connect_input *info, const tg_connect_options *o,
                         const tg_connect_result *r);
 void cli_add_num(cJSON *o, const char *k, double v);
 

@@ -88,6 +88,10 @@ check "XYZ cloud input" 0 "$TG" connect "$W/t.xyz" -o "$W/x.json" -q
 expect_in "cloud kind" "$W/x.json" '"input_kind":[[:space:]]*"point cloud"'
 check "--seeds decimates" 0 "$TG" connect examples/torus.off --seeds 24 --odd drop -o "$W/d.json"
 expect_in "decimation reported" "$W/err" "decimated 32 ->"
+# the stop is on the vertex count itself: the genus-0 sphere (an edge-count stop gave N + 2)
+"$TG" connect examples/sphere.off --seeds 20 -o "$W/d20.json" -q 2>/dev/null
+[ "$(jq '.nodes | length' "$W/d20.json")" = 20 ] && pass "--seeds 20 on the sphere: 20 seeds" ||
+    fail "--seeds 20 on the sphere: 20 seeds" "$(jq '.nodes | length' "$W/d20.json")"
 # edge collapse stops near the target: an odd result is decimated again, never refused
 bad=""
 for n in 19 20 21 22 23 24 25 26 27; do
@@ -100,8 +104,35 @@ else fail "--seeds N always gives an even count" "failed for$bad"; fi
 # bad input: message and exit 2, and no output file created or touched
 echo "old" > "$W/keep.json"
 printf 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n' > "$W/open.off"
-check "open mesh" 2 "$TG" connect "$W/open.off" -o "$W/keep.json"
+check "open mesh, --no-repair" 2 "$TG" connect "$W/open.off" -o "$W/keep.json" --no-repair
 expect_in "open mesh message" "$W/err" "the mesh is open: 3 open (boundary) edges"
+# repaired by default: the hole closed, then the tetrahedron's struts are all hull edges
+check "open mesh, repaired" 2 "$TG" connect "$W/open.off" -o "$W/keep.json"
+expect_in "open mesh: repair said" "$W/err" "repaired: 1 holes closed (3 boundary edges, 1 triangles added)"
+expect_in "open mesh: then the hull edges" "$W/err" "'no strut on a convex-hull edge' makes it infeasible"
+# a bow tie (two tetrahedra sharing a vertex): non-manifold at one vertex; repairing would
+# split it into two coincident seeds, so without --seeds it is refused
+printf 'OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 4 5\n3 0 5 6\n3 0 6 4\n3 4 6 5\n' > "$W/bowtie.off"
+check "bow tie: refused" 2 "$TG" connect "$W/bowtie.off" -o "$W/keep.json"
+expect_in "bow tie: says non-manifold" "$W/err" "non-manifold at 1 vertices"
+check "bow tie, --no-repair: refused by connect" 2 "$TG" connect "$W/bowtie.off" -o "$W/keep.json" --no-repair
+expect_in "bow tie, --no-repair: says why" "$W/err" "1 non-manifold vertices"
+# two separate closed pieces: no path joins them, so no tensegrity (before any ILP)
+box_off "$W/b1.off" 0 1 0 1 0 1
+box_off "$W/b2.off" 3 4 0 1 0 1
+awk 'FNR==NR{if(FNR>2&&FNR<=10)v1=v1 $0 "\n"; if(FNR>10)f1=f1 $0 "\n"; next}
+     FNR>2&&FNR<=10{v2=v2 $0 "\n"} FNR>10{split($0,a," "); f2=f2 "3 " a[2]+8 " " a[3]+8 " " a[4]+8 "\n"}
+     END{printf "OFF\n16 24 0\n%s%s%s%s", v1, v2, f1, f2}' "$W/b1.off" "$W/b2.off" > "$W/two.off"
+check "two pieces: refused" 2 "$TG" connect "$W/two.off" -o "$W/keep.json"
+expect_in "two pieces: says why" "$W/err" "the candidate edges fall into 2 separate pieces"
+# Geomview's COFF (per-vertex colours), as in CGAL's sample data: the same structure as OFF
+awk 'NR==1{print "COFF"; next} NR>2&&NR<=28{print $0, "200 100 50 255"; next} {print}' \
+    examples/sphere.off > "$W/sphere_c.off"
+"$TG" connect examples/sphere.off -o "$W/s_off.json" -q 2>/dev/null
+check "COFF input" 0 "$TG" connect "$W/sphere_c.off" -o "$W/s_coff.json" -q
+if [ "$(jq -c '[.nodes, .members]' "$W/s_off.json")" = "$(jq -c '[.nodes, .members]' "$W/s_coff.json")" ]
+then pass "COFF and OFF give the same structure"
+else fail "COFF and OFF give the same structure" "differ"; fi
 printf 'OFF\n5 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 0.8\n3 0 2 1\n3 0 3 2\n3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n' > "$W/odd.off"
 check "odd seeds" 2 "$TG" connect "$W/odd.off" -o "$W/keep.json"
 expect_in "odd message" "$W/err" "5 seeds: a pure tensegrity needs an even number"

@@ -84,3 +84,41 @@ if jq -e '.rigid and .rigid_rw and .tension_ratio >= 1e-4' "$W/st4c.json" >/dev/
 then pass "design, criterion stress 1e-4: balanced first, every cable at 1e-4 or more"
 else fail "design, criterion stress 1e-4: balanced first, every cable at 1e-4 or more" \
     "$(jq -c '{rigid_rw,tension_ratio}' "$W/st4c.json") $(jq -c .meta.design.prebalance "$W/st4.json")"; fi
+
+# Seed fallback: a thin arch on which no strut choice stays inside the mesh at 16 seeds
+# (connect's cutting planes) designs with 4/3 as many seeds, said and recorded; the
+# recorded --seeds reproduces it; --no-seed-fallback fails as connect does.
+python3 tools/gen_examples.py thin-arch "$W/thin.off"
+check "thin arch at --seeds 16: connect alone fails" 2 "$TG" connect "$W/thin.off" --seeds 16 \
+    -o "$W/thin_c.json" -q
+expect_in "thin arch: connect names the seeds no strut reaches" "$W/err" "cannot be tied to the rest"
+check "thin arch: design falls back to more seeds" 0 "$TG" design "$W/thin.off" --seeds 16 \
+    -o "$W/thin.json" -q
+expect_in "thin arch: the fallback is said" "$W/err" "trying --seeds 22"
+if jq -e '.meta.connect.seed_fallback == {"requested": 16, "used": 22} and
+    .meta.connect.seeds_option == 22 and .meta.connect.seeds == 22 and .meta.design.stable' \
+    "$W/thin.json" >/dev/null
+then pass "thin arch: meta.connect.seed_fallback recorded"
+else fail "thin arch: meta.connect.seed_fallback recorded" "$(jq -c .meta.connect "$W/thin.json" | cut -c1-300)"; fi
+check "thin arch: the result is rigid by check" 0 "$TG" check "$W/thin.json" -q
+"$TG" design "$W/thin.off" --seeds 22 -o "$W/thin22.json" -q >/dev/null 2>&1
+if [ "$(jq -c '[.nodes, .members]' "$W/thin.json")" = "$(jq -c '[.nodes, .members]' "$W/thin22.json")" ]
+then pass "thin arch: --seeds 22 reproduces the fallback's design"
+else fail "thin arch: --seeds 22 reproduces the fallback's design" "nodes or members differ"; fi
+check "thin arch: --no-seed-fallback -> 2" 2 "$TG" design "$W/thin.off" --seeds 16 \
+    -o "$W/thin_n.json" -q --no-seed-fallback
+[ -e "$W/thin_n.json" ] && fail "thin arch: nothing written on failure" "file exists" ||
+    pass "thin arch: nothing written on failure"
+
+# A mesh with a hole (the sphere less one triangle) is repaired before design, said and
+# recorded in meta.connect.repair; --no-repair refuses it.
+awk 'NR==2{split($0,h," "); print h[1], h[2]-1, 0; next} NR>2+26 && !done {done=1; next} {print}' \
+    examples/sphere.off > "$W/holed.off"
+check "holed sphere: design repairs it" 0 "$TG" design "$W/holed.off" -o "$W/holed.json" -q
+expect_in "holed sphere: the repair is said" "$W/err" "repaired: 1 holes closed (3 boundary edges, 1 triangles added)"
+if jq -e '.meta.connect.repair.holes_filled == 1 and .meta.connect.repair.hole_triangles_added == 1 and
+    .meta.connect.repair.open_edges_left == 0 and (.nodes | length) == 26' "$W/holed.json" >/dev/null
+then pass "holed sphere: meta.connect.repair, every vertex a seed"
+else fail "holed sphere: meta.connect.repair, every vertex a seed" "$(jq -c .meta.connect.repair "$W/holed.json")"; fi
+check "holed sphere: --no-repair -> 2" 2 "$TG" design "$W/holed.off" -o "$W/holed2.json" -q --no-repair
+expect_in "holed sphere: --no-repair says open" "$W/err" "the mesh is open: 3 open (boundary) edges"
