@@ -1784,6 +1784,30 @@ static tg_status diagnose(ctx *c, double *proj)
                          cross == 1 ? "" : "s", cross == 1 ? "es" : "", hint);
                 return TG_OK;
             }
+            if (s == 1) {
+                /* a seed all of whose edges are hull edges can end no strut: name it */
+                int *ok = xcalloc((size_t)c->n, sizeof(int)), lone = -1, count = 0;
+                if (!ok) return nomem(c);
+                for (int e = 0; e < c->E; e++)
+                    if (!c->hull[e]) ok[c->ea[e]] = ok[c->eb[e]] = 1;
+                for (int i = 0; i < c->n; i++)
+                    if (!ok[i]) {
+                        if (lone < 0) lone = i;
+                        count++;
+                    }
+                free(ok);
+                if (lone >= 0) {
+                    snprintf(res->why, sizeof res->why,
+                             "%s is feasible, %s makes it infeasible: %d seed%s (e.g. seed %d at "
+                             "(%.4g, %.4g, %.4g)) ha%s no edge inside the mesh other than hull "
+                             "edges (a tip, or a flat face of the hull, whose seeds see only each "
+                             "other): no strut can end there; try other seeds (--seeds) or a "
+                             "larger %s",
+                             stage[0], stage[1], count, count == 1 ? "" : "s", lone, c->p[3 * lone],
+                             c->p[3 * lone + 1], c->p[3 * lone + 2], count == 1 ? "s" : "ve", hint);
+                    return TG_OK;
+                }
+            }
             if (s == 0)
                 snprintf(res->why, sizeof res->why,
                          "%s is infeasible: the pruned graph (%d edges) has no perfect matching; "

@@ -144,6 +144,7 @@ expect_in "odd message" "$W/err" "5 seeds: a pure tensegrity needs an even numbe
 printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > "$W/tet.off"
 check "infeasible" 2 "$TG" connect "$W/tet.off" -o "$W/keep.json"
 expect_in "infeasible says why" "$W/err" "no strut on a convex-hull edge' makes it infeasible"
+expect_in "infeasible names the seeds" "$W/err" "4 seeds (e.g. seed 0 at (0, 0, 0)) have no edge inside the mesh other than hull edges"
 printf 'OFF\n4 1 0\n0 0 0\n1 0 0\n' > "$W/trunc.off"
 check "truncated OFF" 2 "$TG" connect "$W/trunc.off" -o "$W/keep.json"
 expect_in "truncated message" "$W/err" "trunc.off:2: counts larger than the file can hold (truncated"
