@@ -12,6 +12,11 @@
 #include <new>
 #include <vector>
 
+// GCC's -Wmaybe-uninitialized fires inside CGAL's own headers (a boost::optional in
+// Side_of_triangle_mesh's ray cast) at -O1 with the sanitizers, once the Polygon Mesh
+// Processing headers change the inlining: not our code, so silenced for these headers only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -25,6 +30,7 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#pragma GCC diagnostic pop
 
 #include "tg_tol.h"
 
