@@ -201,7 +201,6 @@ typedef struct ctx {
     /* planes added so far */
     int nplanes, capplanes;
     plane *planes;
-    uint64_t *plane_keys; /* the seed partition of each plane (partition_key) */
 } ctx;
 
 static void progress(ctx *c, const char *stage, const char *fmt, ...)
@@ -1100,47 +1099,16 @@ static int plane_rhs(const double *proj, int n, double off)
     return on == 0 && above % 2 == 0 ? 2 : 1;
 }
 
-/* Two planes that split the seeds alike give the same row (an edge crosses a plane iff its
- * ends lie on different sides), so a plane is known by its partition: a hash of the side of
- * every seed, seed 0's side counted as "below" (FNV-1a over the packed bits). */
-static uint64_t partition_key(const ctx *c, const plane *pl)
-{
-    uint64_t h = 1469598103934665603ull;
-    int flip = -1;
-    unsigned byte = 0;
-    for (int i = 0; i < c->n; i++) {
-        int above =
-            pl->n[0] * c->p[3 * i] + pl->n[1] * c->p[3 * i + 1] + pl->n[2] * c->p[3 * i + 2] >
-            pl->off;
-        if (flip < 0) flip = above;
-        byte |= (unsigned)(above != flip) << (i % 8);
-        if (i % 8 == 7 || i == c->n - 1) {
-            h = (h ^ byte) * 1099511628211ull;
-            byte = 0;
-        }
-    }
-    return h;
-}
-
-/* Append pl to c->planes: 0 added, 1 a plane of the same partition is there already (the
- * row would be a copy: measured on CGAL's handle.off at 30 seeds, ILP rounds of 16 planes
- * held ...), -1 out of memory. */
+/* Append pl to c->planes; -1 when out of memory. */
 static int push_plane(ctx *c, const plane *pl)
 {
-    uint64_t key = partition_key(c, pl);
-    for (int k = 0; k < c->nplanes; k++)
-        if (c->plane_keys[k] == key) return 1;
     if (c->nplanes == c->capplanes) {
         int nc = c->capplanes ? 2 * c->capplanes : 64;
         plane *np = realloc(c->planes, sizeof *np * (size_t)nc);
         if (!np) return -1;
         c->planes = np;
-        uint64_t *nk = realloc(c->plane_keys, sizeof *nk * (size_t)nc);
-        if (!nk) return -1;
-        c->plane_keys = nk;
         c->capplanes = nc;
     }
-    c->plane_keys[c->nplanes] = key;
     c->planes[c->nplanes++] = *pl;
     return 0;
 }
@@ -1465,10 +1433,8 @@ static int separate(ctx *c, const unsigned char *strut, int want, double *proj)
             hit = strut[e] && crosses(proj, pl.off, c->ea[e], c->eb[e]);
         if (hit) continue;
         violated++;
-        if (want <= 0) continue;
-        int r = push_plane(c, &pl);
-        if (r < 0) return -1;
-        if (r == 0) want--;
+        if (want-- <= 0) continue;
+        if (push_plane(c, &pl)) return -1;
     }
     return violated;
 }
@@ -1604,18 +1570,14 @@ static tg_status lp_separate(ctx *c, model *m, double *proj, double deadline, in
             if (sum < rhs - TG_TOL_LP_CUT) cp[ncand++] = (cand_plane){pl, rhs - sum};
         }
         qsort(cp, (size_t)ncand, sizeof *cp, cmp_cand);
-        int planes_added = 0;
-        for (int q = 0; q < ncand && planes_added < want && !st; q++) {
-            int pr = push_plane(c, &cp[q].pl);
-            if (pr < 0) {
+        for (int q = 0; q < ncand && q < want && !st; q++) {
+            if (push_plane(c, &cp[q].pl)) {
                 st = nomem(c);
                 break;
             }
-            if (pr == 1) continue; /* its row is in already */
             int empty = 0;
             st = model_add_plane(c, m, &cp[q].pl, proj, &empty);
             added++;
-            planes_added++;
         }
         if (!st)
             progress(c, "ilp", "LP round %d: bound %.6g, %d rows added (%d planes so far), %.2f s",
@@ -2208,7 +2170,7 @@ out:
     tg_geom_tree_free(tree);
     tg_geom_tree_free(coll);
     free(c.v), free(c.tri), free(c.p), free(c.ea), free(c.eb), free(c.len), free(c.s), free(c.hull);
-    free(c.ca), free(c.cb), free(c.sigma), free(c.planes), free(c.plane_keys);
+    free(c.ca), free(c.cb), free(c.sigma), free(c.planes);
     if (st) tg_structure_free(&res->structure);
     return st;
 }

@@ -36,11 +36,6 @@ got=$(sed -n 's/.*"ilp_objective":[[:space:]]*\([-0-9.e]*\).*/\1/p' "$W/a30.json
 [ "$(printf '%.7f' "$got")" = "-4.4291841" ] && pass "bench arch30 optimum" ||
     fail "bench arch30 optimum" "got $got, expected -4.4291841"
 expect_in "bench arch30 optimal" "$W/a30.json" '"ilp_status":[[:space:]]*"optimal"'
-# a plane is kept once per seed partition (two planes that split the seeds alike give the
-# same row): the arch's 168 planes held 18 partitions, and the ILP needs 1 round, not 3
-jq -e '.meta.connect.rounds == 1 and .meta.connect.planes_used <= 30' "$W/a30.json" >/dev/null &&
-    pass "bench arch30: one plane per partition, one ILP round" ||
-    fail "bench arch30: one plane per partition, one ILP round" "$(jq -c '.meta.connect | [.rounds, .planes_used]' "$W/a30.json")"
 lr=$(sed -n 's/.*"lp_separation_rounds":[[:space:]]*\([0-9]*\).*/\1/p' "$W/a30.json")
 [ "${lr:-0}" -gt 0 ] && pass "bench arch30 LP separation" ||
     fail "bench arch30 LP separation" "lp_separation_rounds ${lr:-missing}"
