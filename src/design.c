@@ -400,9 +400,11 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
             r->failed_stage = "formfind";
             snprintf(r->why, sizeof r->why,
                      "form-finding cannot succeed: %s (%d members, at least %d needed; node %d "
-                     "has %d); use a larger --hops or --knn",
+                     "has %d); use a larger --hops or --knn, or more seeds (where a mesh is "
+                     "thin, few edges stay inside it)",
                      tg_formfind_reason_name(fr.reason), fr.n_members, fr.min_members,
                      fr.low_degree_node, fr.low_degree);
+            r->sparse_graph = 1;
             goto done;
         }
         if (macro >= max_rev) {
@@ -426,8 +428,9 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
             snprintf(r->why, sizeof r->why,
                      "form-finding failed (%s), and even the bare graph with every edge a bar "
                      "cannot be made first-order rigid within the tolerance: no strut choice "
-                     "can; use a larger --hops or --knn",
+                     "can; use a larger --hops or --knn, or more seeds",
                      tg_formfind_reason_name(fr.reason));
+            r->sparse_graph = 1;
             goto done;
         }
         tg_pair *np = realloc(cpairs, sizeof(tg_pair) * (size_t)(npairs + clen + 1));

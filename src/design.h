@@ -114,6 +114,11 @@ typedef struct tg_design_result {
     const char *failed_stage; /* NULL on success: "connect", "formfind", "revise", "constrain",
                                  "simplify", "check" */
     char why[768];
+    /* The failure lies in the graph, not in the strut choice (form-finding's too-few-members
+     * or low-degree verdict, or revision finding even the all-bar graph flexible): more
+     * seeds or a larger --hops/--knn, not more revisions, can help (the CLI's seed
+     * fallback acts on it). */
+    int sparse_graph;
     tg_structure structure; /* the final design (on failure: the last shape reached) */
     /* connect (of the accepted strut choice) */
     int seeds, edges_kept, struts, cables_connect;

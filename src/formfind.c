@@ -277,7 +277,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
             r->reason = TG_FF_STABLE;
             break;
         }
-        if (o.max_iterations && it >= o.max_iterations) {
+        if (it >= (o.max_iterations ? o.max_iterations : TG_FORMFIND_ITERATION_CAP)) {
             r->reason = TG_FF_MAX_ITERATIONS;
             break;
         }

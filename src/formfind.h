@@ -68,11 +68,18 @@ typedef struct tg_formfind_progress {
     int lp_solves;       /* LP solves of this iteration */
 } tg_formfind_progress;
 
+/* The default bound on iterations. Each step moves the largest node by step x l0, so a
+ * steady motion leaves the tolerance after tolerance / step = 100 steps by default, and the
+ * runs measured take 10-190; a flex that turns back and forth never does (CGAL's homer.off
+ * at 40 seeds ran 7525 iterations in two minutes without leaving it): 1000 ends that as
+ * "max-iterations". */
+#define TG_FORMFIND_ITERATION_CAP 1000
+
 typedef struct tg_formfind_options {
     double tolerance;   /* tau, fraction of l_0 (0 = 0.2, the paper's) */
     double step;        /* s, fraction of l_0 (0 = 0.002, the paper's) */
     int samples;        /* LP solutions averaged per step (0 = 4, the paper's) */
-    int max_iterations; /* 0 = no limit other than the tolerance */
+    int max_iterations; /* 0 = TG_FORMFIND_ITERATION_CAP */
     uint64_t seed;
     int no_affine;        /* skip Eq. 8 */
     int rebuild_lp;       /* 1: a fresh LP per iteration instead of moving one (benchmark) */

@@ -197,6 +197,17 @@ static void test_tolerance_too_small(void **state)
     assert_int_equal(r.iterations, 3);
     tg_formfind_result_free(&r);
     tg_structure_free(&s);
+    /* the default bound: steps too small ever to reach rigidity or the tolerance (as a flex
+     * that turns back and forth) stop at TG_FORMFIND_ITERATION_CAP, not never */
+    assert_int_equal(tg_gen_random(&s, 12, 8, 1, &err), TG_OK);
+    o.max_iterations = 0;
+    o.step = 1e-9;
+    assert_int_equal(tg_formfind(&s, &o, &r, &err), TG_OK);
+    assert_false(r.stable);
+    assert_int_equal(r.reason, TG_FF_MAX_ITERATIONS);
+    assert_int_equal(r.iterations, TG_FORMFIND_ITERATION_CAP);
+    tg_formfind_result_free(&r);
+    tg_structure_free(&s);
 }
 
 static void test_seeds(void **state)

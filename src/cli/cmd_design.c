@@ -224,22 +224,27 @@ int cmd_design(int argc, char **argv)
     tg_status dst = tg_design(&m, &o, &r, &err);
     /* Seed fallback: at the density asked for, the shape may have parts no strut can reach
      * inside the mesh (connect's diagnosis: the matching, the hull edges or a cutting plane
-     * cannot be met; measured on CGAL's sample meshes at 30 seeds: elk, anchor, pinion, cow).
+     * cannot be met; measured on CGAL's sample meshes at 30 seeds: elk, anchor, pinion, cow),
+     * or too few edges for rigidity there (form-finding's low-degree verdict: homer, pinion).
      * More seeds put more of them into those parts: decimate again to 4/3 as many, twice at
      * most. Not with node groups (their indices are the decimated mesh's). */
     int seeds_asked = a.seeds;
     for (int tries = 0;
-         !dst && !r.stable && r.failed_stage && !strcmp(r.failed_stage, "connect") &&
-         (r.connect.infeasible_stage == 0 || r.connect.infeasible_stage == 1 ||
-          r.connect.infeasible_stage == 4) &&
+         !dst && !r.stable && r.failed_stage &&
+         ((!strcmp(r.failed_stage, "connect") &&
+           (r.connect.infeasible_stage == 0 || r.connect.infeasible_stage == 1 ||
+            r.connect.infeasible_stage == 4)) ||
+          r.sparse_graph) &&
          info.decimated_from > 0 && !no_seed_fallback && planar.n == 0 && shape.n == 0 && tries < 2;
          tries++) {
         int next = (a.seeds * 4 + 2) / 3;
         next += next % 2;
         if (next >= info.decimated_from) break;
-        cli_warn("design: %s: no admissible struts with --seeds %d (%s); trying --seeds %d "
-                 "(--no-seed-fallback fails instead)",
-                 in, a.seeds, r.connect.why, next);
+        cli_warn("design: %s: %s with --seeds %d (%s); trying --seeds %d (--no-seed-fallback "
+                 "fails instead)",
+                 in,
+                 r.sparse_graph ? "too few edges for a rigid structure" : "no admissible struts",
+                 a.seeds, r.sparse_graph ? r.why : r.connect.why, next);
         tg_design_result_free(&r);
         tg_mesh_free(&m);
         tg_mesh_free(&col);
