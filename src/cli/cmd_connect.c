@@ -21,7 +21,11 @@ void cmd_connect_usage(void)
          "  --knn K               cloud graph: K nearest neighbours per point (default 16)\n"
          "  --cloud               treat the input as a point cloud (ignore its faces)\n"
          "  --collision MESH      cloud: prune edges that meet this mesh\n"
-         "  --seeds N             decimate a denser closed mesh to about N vertices first\n"
+         "  --seeds N             decimate a denser closed mesh to N vertices first\n"
+         "  --no-repair           refuse a mesh that does not bound a solid (holes, flipped\n"
+         "                        or doubled triangles, bow ties) instead of repairing it\n"
+         "  --units U             what the input's coordinates measure: mm, cm, m, in, ft\n"
+         "                        (written to the design; fab scales by it)\n"
          "  --likelihood L        min-length (default) | max-length | normal | random\n"
          "  --min-strut-distance D  in model units (default: 1/100 of the bbox diagonal; 0 off)\n"
          "  --symmetry S          mirror:x | mirror:y | mirror:z | rotate:z:K\n"
@@ -104,6 +108,8 @@ int cmd_connect(int argc, char **argv)
     cJSON *mc = cli_connect_meta(&a, in, &rep, &info, &o, &r);
     char *mt = tg_json_print(mc);
     int rc = 0;
+    /* --units: the file says what its coordinates measure (fab scales by it) */
+    if (a.units) snprintf(r.structure.units, sizeof r.structure.units, "%s", a.units);
     if (!mt || tg_structure_meta_set(&r.structure, "connect", mt, &err) ||
         cli_write_design(&r.structure, out, &err)) {
         if (!mt) tg_error_set(&err, TG_ERR_NOMEM, "connect: out of memory");

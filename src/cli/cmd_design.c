@@ -20,7 +20,11 @@ void cmd_design_usage(void)
          "  --collision MESH, --seeds N, --likelihood L, --min-strut-distance D,\n"
          "  --symmetry S, --odd drop|split, --ilp-solver auto|cbc|glpk, --ilp-time-limit T,\n"
          "  --ilp-node-limit N, --plane-samples N, --max-nodes N (refuse, exit 2, an input giving "
-         "more nodes)\n"
+         "more nodes),\n"
+         "  --no-repair, --units U (mm, cm, m, in, ft: what the coordinates measure)\n"
+         "Seed fallback: with --seeds N, when no strut choice fits inside the mesh or the\n"
+         "  graph is too sparse at N seeds, the mesh is decimated again to 4/3 as many,\n"
+         "  twice at most (said and recorded); --no-seed-fallback fails instead\n"
          "Form-finding options (as `tensegrity formfind`): --tolerance 0.2, --step 0.002,\n"
          "  --samples 4, --max-iterations N, --no-affine\n"
          "Revision: --max-revisions N (default 20), --revision-order random|flex (which\n"
@@ -306,6 +310,8 @@ int cmd_design(int argc, char **argv)
         }
     }
     if (r.structure.nodes && (r.stable || keep_failed)) {
+        /* --units: the file says what its coordinates measure (fab scales by it) */
+        if (a.units) snprintf(r.structure.units, sizeof r.structure.units, "%s", a.units);
         if (!dm || (cmt && tg_structure_meta_set(&r.structure, "connect", cmt, &err)) ||
             (smj && tg_structure_meta_set(&r.structure, "simulate", smj, &err)) ||
             tg_structure_meta_set(&r.structure, "design", dm, &err) ||

@@ -329,9 +329,16 @@ int cmd_fab(int argc, char **argv)
     } else if (!have_scale) {
         parts.scale = tg_fab_unit_metres(s.units);
         if (parts.scale <= 0) {
-            cli_error("fab: %s: design units '%s' are not a length unit (mm, cm, m, in, ft); "
-                      "give --scale or --height",
-                      path, s.units);
+            if (!s.units[0])
+                cli_error("fab: %s: the design has no length unit (a mesh carries none: "
+                          "`design --units mm` records it): give --height H (the built "
+                          "height, e.g. --height 1.5m) or --scale L (the length of one design "
+                          "unit, e.g. --scale 10mm)",
+                          path);
+            else
+                cli_error("fab: %s: design units '%s' are not a length unit (mm, cm, m, in, "
+                          "ft); give --scale or --height",
+                          path, s.units);
             goto out;
         }
     }

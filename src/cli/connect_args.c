@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../../fabrication/fab.h"
 #include "../geom_cgal.h"
 #include "cli.h"
 #include "connect_args.h"
@@ -61,6 +62,7 @@ int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
         (r = cli_string(argc, argv, i, "--odd", &a->odd)) ||
         (r = cli_string(argc, argv, i, "--ilp-solver", &a->solver)) ||
         (r = cli_string(argc, argv, i, "--collision", &a->collision)) ||
+        (r = cli_string(argc, argv, i, "--units", &a->units)) ||
         (r = cli_int(argc, argv, i, "--hops", &a->hops)) ||
         (r = cli_int(argc, argv, i, "--knn", &a->knn)) ||
         (r = cli_int(argc, argv, i, "--seeds", &a->seeds)) ||
@@ -164,6 +166,11 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
             "connect: out of range: --hops 1..64, --knn 1..1000, --plane-samples "
             "1..1e7, --seeds >= 0, --ilp-time-limit in (0, 1e6], --ilp-node-limit >= 0, finite "
             "--min-strut-distance");
+        return EXIT_BAD;
+    }
+    if (a->units && !(tg_fab_unit_metres(a->units) > 0)) {
+        cli_error("connect: --units must be a length unit: mm, cm, m, in or ft (got '%s')",
+                  a->units);
         return EXIT_BAD;
     }
     if (a->max_nodes != NO_LIMIT && a->max_nodes < 1) {

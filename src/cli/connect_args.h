@@ -11,6 +11,7 @@
 
 typedef struct cli_connect_args {
     const char *like, *sym, *odd, *solver, *collision;
+    const char *units; /* --units: the length unit of the input's coordinates (NULL: none) */
     int cloud, hops, knn, seeds, samples;
     int no_repair; /* --no-repair: refuse a mesh that is not closed and manifold */
     int max_nodes; /* --max-nodes, NO_LIMIT when not given */

@@ -122,3 +122,18 @@ then pass "holed sphere: meta.connect.repair, every vertex a seed"
 else fail "holed sphere: meta.connect.repair, every vertex a seed" "$(jq -c .meta.connect.repair "$W/holed.json")"; fi
 check "holed sphere: --no-repair -> 2" 2 "$TG" design "$W/holed.off" -o "$W/holed2.json" -q --no-repair
 expect_in "holed sphere: --no-repair says open" "$W/err" "the mesh is open: 3 open (boundary) edges"
+
+# --units: what the mesh's coordinates measure, written to the design (fab scales by it);
+# a design without units makes fab ask for --height or --scale
+check "design --units m" 0 "$TG" design examples/arch.obj -o "$W/um.json" -q --units m
+[ "$(jq -r .units "$W/um.json")" = m ] && pass "--units recorded in the design" ||
+    fail "--units recorded in the design" "$(jq -c .units "$W/um.json")"
+"$TG" fab "$W/um.json" -o "$W/umfab" -q --plan-only >/dev/null 2>&1
+jq -e '.parts.scale_mm_per_unit == 1000' "$W/umfab/fabrication.json" >/dev/null &&
+    pass "fab of a design in metres: 1000 mm per unit, no --height needed" ||
+    fail "fab of a design in metres: 1000 mm per unit, no --height needed" "$(jq -c .parts.scale_mm_per_unit "$W/umfab/fabrication.json" 2>&1)"
+check "design --units parsec -> 2" 2 "$TG" design examples/arch.obj -o "$W/up.json" -q --units parsec
+expect_in "--units names the units" "$W/err" "must be a length unit: mm, cm, m, in or ft (got 'parsec')"
+"$TG" design examples/arch.obj -o "$W/un.json" -q >/dev/null 2>&1
+check "fab of a design without units -> 2" 2 "$TG" fab "$W/un.json" -o "$W/unfab" -q
+expect_in "fab says how to give the size" "$W/err" "the design has no length unit"
