@@ -1089,6 +1089,13 @@ static tg_status model_build(ctx *c, int use_hull, int use_dist, int use_sym, in
 
 /* Right-hand side of a plane's row by the parity rule of model_add_plane: 2 when each side
  * holds an even number of seeds and none lies on the plane, else 1. */
+/* proj[i] = n . p_i: each seed's height above the plane's origin (its side: > off) */
+static void project(const ctx *c, const plane *pl, double *proj)
+{
+    for (int i = 0; i < c->n; i++)
+        proj[i] = pl->n[0] * c->p[3 * i] + pl->n[1] * c->p[3 * i + 1] + pl->n[2] * c->p[3 * i + 2];
+}
+
 static int plane_rhs(const double *proj, int n, double off)
 {
     int above = 0, on = 0;
@@ -1123,8 +1130,7 @@ static int push_plane(ctx *c, const plane *pl)
  * such planes; measured on arch30/56: fewer branch-and-bound nodes per round). */
 static tg_status model_add_plane(ctx *c, model *m, const plane *pl, double *proj, int *empty)
 {
-    for (int i = 0; i < c->n; i++)
-        proj[i] = pl->n[0] * c->p[3 * i] + pl->n[1] * c->p[3 * i + 1] + pl->n[2] * c->p[3 * i + 2];
+    project(c, pl, proj);
     int even = plane_rhs(proj, c->n, pl->off) == 2;
     int *cols = malloc(sizeof(int) * (size_t)(c->E ? c->E : 1));
     double *vals = malloc(sizeof(double) * (size_t)(c->E ? c->E : 1));
@@ -1612,9 +1618,7 @@ static tg_status plane_culprit(ctx *c, double *proj, double budget, int *k, int 
     for (int pass = 0; pass < 2 && *k < 0; pass++)
         for (int q = 0; q < c->nplanes && *k < 0; q++) {
             const plane *pl = &c->planes[q];
-            for (int i = 0; i < c->n; i++)
-                proj[i] = pl->n[0] * c->p[3 * i] + pl->n[1] * c->p[3 * i + 1] +
-                          pl->n[2] * c->p[3 * i + 2];
+            project(c, pl, proj);
             int cross = 0;
             for (int e = 0; e < c->E; e++)
                 cross +=
@@ -1713,9 +1717,7 @@ static tg_status diagnose(ctx *c, double *proj)
             if (q >= 0) {
                 /* name the smaller side: where the shape is too thin or curved for struts */
                 const plane *pl = &c->planes[q];
-                for (int i = 0; i < c->n; i++)
-                    proj[i] = pl->n[0] * c->p[3 * i] + pl->n[1] * c->p[3 * i + 1] +
-                              pl->n[2] * c->p[3 * i + 2];
+                project(c, pl, proj);
                 int above = 0;
                 for (int i = 0; i < c->n; i++)
                     above += proj[i] > pl->off;

@@ -74,6 +74,40 @@ struct Vertex_count_stop {
     }
 };
 
+// The mesh as flat arrays (malloc'd, the caller's): vertex i at V[3i..3i+2], triangle k's
+// vertices at T[3k..3k+2]. The mesh has no removed elements (collect_garbage first).
+tg_status mesh_arrays(const Mesh &m, const char *what, double **ov, int *onv, int **otri, int *ont,
+                      tg_error *err)
+{
+    size_t nvo = m.number_of_vertices(), nto = m.number_of_faces();
+    double *V = static_cast<double *>(std::malloc(sizeof(double) * 3 * (nvo ? nvo : 1)));
+    int *T = static_cast<int *>(std::malloc(sizeof(int) * 3 * (nto ? nto : 1)));
+    if (!V || !T) {
+        std::free(V);
+        std::free(T);
+        return tg_error_set(err, TG_ERR_NOMEM, "%s: out of memory", what);
+    }
+    for (Mesh::Vertex_index x : m.vertices()) {
+        const Point &p = m.point(x);
+        size_t i = (size_t)x;
+        V[3 * i] = p.x();
+        V[3 * i + 1] = p.y();
+        V[3 * i + 2] = p.z();
+    }
+    size_t k = 0;
+    for (Mesh::Face_index f : m.faces()) {
+        int j = 0;
+        for (Mesh::Vertex_index x : vertices_around_face(m.halfedge(f), m))
+            if (j < 3) T[3 * k + j++] = (int)(size_t)x;
+        k++;
+    }
+    *ov = V;
+    *otri = T;
+    *onv = (int)nvo;
+    *ont = (int)k;
+    return TG_OK;
+}
+
 template <class F> tg_status guarded(const char *what, tg_error *err, F f)
 {
     try {
@@ -343,33 +377,7 @@ extern "C" tg_status tg_geom_decimate(const double *v, int nv, const int *tri, i
         Vertex_count_stop stop{(std::size_t)std::max(4, target_verts)};
         SMS::edge_collapse(m, stop);
         m.collect_garbage();
-        size_t nvo = m.number_of_vertices(), nto = m.number_of_faces();
-        double *V = static_cast<double *>(std::malloc(sizeof(double) * 3 * (nvo ? nvo : 1)));
-        int *T = static_cast<int *>(std::malloc(sizeof(int) * 3 * (nto ? nto : 1)));
-        if (!V || !T) {
-            std::free(V);
-            std::free(T);
-            return tg_error_set(err, TG_ERR_NOMEM, "decimation: out of memory");
-        }
-        for (Mesh::Vertex_index x : m.vertices()) {
-            const Point &p = m.point(x);
-            size_t i = (size_t)x;
-            V[3 * i] = p.x();
-            V[3 * i + 1] = p.y();
-            V[3 * i + 2] = p.z();
-        }
-        size_t k = 0;
-        for (Mesh::Face_index f : m.faces()) {
-            int j = 0;
-            for (Mesh::Vertex_index x : vertices_around_face(m.halfedge(f), m))
-                if (j < 3) T[3 * k + j++] = (int)(size_t)x;
-            k++;
-        }
-        *ov = V;
-        *otri = T;
-        *onv = (int)nvo;
-        *ont = (int)k;
-        return TG_OK;
+        return mesh_arrays(m, "decimation", ov, onv, otri, ont, err);
     });
 }
 
@@ -440,46 +448,29 @@ extern "C" tg_status tg_geom_repair(const double *v, int nv, const int *tri, int
         }
         if (CGAL::is_closed(m)) PMP::orient_to_bound_a_volume(m);
         m.collect_garbage();
-        size_t nvo = m.number_of_vertices(), nto = m.number_of_faces();
-        double *V = static_cast<double *>(std::malloc(sizeof(double) * 3 * (nvo ? nvo : 1)));
-        int *T = static_cast<int *>(std::malloc(sizeof(int) * 3 * (nto ? nto : 1)));
-        if (!V || !T) {
-            std::free(V);
-            std::free(T);
-            return tg_error_set(err, TG_ERR_NOMEM, "mesh repair: out of memory");
-        }
-        for (Mesh::Vertex_index x : m.vertices()) {
-            const Point &p = m.point(x);
-            size_t i = (size_t)x;
-            V[3 * i] = p.x();
-            V[3 * i + 1] = p.y();
-            V[3 * i + 2] = p.z();
-        }
-        size_t k = 0;
-        for (Mesh::Face_index f : m.faces()) {
-            int j = 0;
-            for (Mesh::Vertex_index x : vertices_around_face(m.halfedge(f), m))
-                if (j < 3) T[3 * k + j++] = (int)(size_t)x;
-            // a triangle of the input turned round (the filled holes' are new)
-            std::array<int, 3> key = {T[3 * k], T[3 * k + 1], T[3 * k + 2]};
-            std::sort(key.begin(), key.end());
-            auto it = given.find(key);
-            if (it != given.end()) {
-                const std::array<int, 3> &g = it->second;
-                int r = 0;
-                while (r < 3 && g[r] != T[3 * k])
-                    r++;
-                if (r == 3 || g[(r + 1) % 3] != T[3 * k + 1]) rep->reoriented_faces++;
-            }
-            k++;
-        }
         rep->open_edges_after = 0;
         for (Mesh::Halfedge_index h : m.halfedges())
             if (m.is_border(h)) rep->open_edges_after++;
+        double *V = nullptr;
+        int *T = nullptr, nvo = 0, nto = 0;
+        tg_status st = mesh_arrays(m, "mesh repair", &V, &nvo, &T, &nto, err);
+        if (st) return st;
+        // the input's triangles turned round (the filled holes' are new)
+        for (int k = 0; k < nto; k++) {
+            std::array<int, 3> key = {T[3 * k], T[3 * k + 1], T[3 * k + 2]};
+            std::sort(key.begin(), key.end());
+            auto it = given.find(key);
+            if (it == given.end()) continue;
+            const std::array<int, 3> &g = it->second;
+            int r = 0;
+            while (r < 3 && g[r] != T[3 * k])
+                r++;
+            if (r == 3 || g[(r + 1) % 3] != T[3 * k + 1]) rep->reoriented_faces++;
+        }
         *ov = V;
         *otri = T;
-        *onv = (int)nvo;
-        *ont = (int)k;
+        *onv = nvo;
+        *ont = nto;
         return TG_OK;
     });
 }
