@@ -446,7 +446,30 @@ extern "C" tg_status tg_geom_repair(const double *v, int nv, const int *tri, int
                 rep->hole_faces += (int)patch.size();
             }
         }
-        if (CGAL::is_closed(m)) PMP::orient_to_bound_a_volume(m);
+        if (CGAL::is_closed(m)) {
+            // A sheet (CGAL's plane.off) closes into a surface around no volume, which
+            // orient_to_bound_a_volume cannot orient (a CGAL assertion): say what it is.
+            CGAL::Bbox_3 bb;
+            for (Mesh::Vertex_index x : m.vertices())
+                bb += m.point(x).bbox();
+            double d = std::sqrt((bb.xmax() - bb.xmin()) * (bb.xmax() - bb.xmin()) +
+                                 (bb.ymax() - bb.ymin()) * (bb.ymax() - bb.ymin()) +
+                                 (bb.zmax() - bb.zmin()) * (bb.zmax() - bb.zmin()));
+            double vol = 0;
+            for (Mesh::Face_index f : m.faces()) {
+                Mesh::Halfedge_index h = m.halfedge(f);
+                const Point &a = m.point(m.target(h)), &b = m.point(m.target(m.next(h))),
+                            &c = m.point(m.source(h));
+                vol += CGAL::scalar_product(
+                    a - CGAL::ORIGIN, CGAL::cross_product(b - CGAL::ORIGIN, c - CGAL::ORIGIN));
+            }
+            if (!(std::fabs(vol) / 6 > TG_TOL_REPAIR_VOLUME * d * d * d))
+                return tg_error_set(err, TG_ERR_INVALID,
+                                    "mesh repair: closing the mesh's holes encloses no volume (a "
+                                    "flat or nearly flat sheet): a tensegrity must lie inside a "
+                                    "solid; give its vertices as a point cloud (--cloud)");
+            PMP::orient_to_bound_a_volume(m);
+        }
         m.collect_garbage();
         rep->open_edges_after = 0;
         for (Mesh::Halfedge_index h : m.halfedges())

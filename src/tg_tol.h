@@ -177,4 +177,9 @@
  * edge counts as fractional when 1e-6 < x < 1 - 1e-6. */
 #define TG_TOL_LP_CUT 1e-6
 
+/* Mesh repair (geom_cgal.cpp): a closed repaired mesh must enclose more than this fraction
+ * of l^3 (l its bounding-box diagonal). A flat sheet closed over its boundary encloses
+ * ~1e-17 (rounding); the thinnest solid worth a tensegrity, a 1000:1 plate, ~1e-4. */
+#define TG_TOL_REPAIR_VOLUME 1e-9
+
 #endif

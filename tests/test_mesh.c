@@ -420,6 +420,18 @@ static void test_nonmanifold_and_repair(void **state)
     assert_int_equal(rr.duplicate_faces, 1);
     assert_int_equal(out.n_tris, 4);
     tg_mesh_free(&out);
+    /* a flat sheet (two triangles) closes over its boundary into no volume: refused by name
+     * (CGAL's orient_to_bound_a_volume asserted on CGAL's plane.off) */
+    const char *sheet = "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n";
+    parse_ok(S(sheet), TG_MESH_OFF, &m, &r);
+    ov = NULL;
+    ot = NULL;
+    assert_int_equal(
+        tg_geom_repair(m.v, m.n_verts, m.tri, m.n_tris, 1, &ov, &onv, &ot, &ont, &rr, &err),
+        TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "encloses no volume"));
+    assert_null(ov);
+    tg_mesh_free(&m);
 }
 
 int main(void)
