@@ -8,7 +8,6 @@
 #include <cstring>
 #include <exception>
 #include <map>
-#include <set>
 #include <new>
 #include <vector>
 
@@ -397,7 +396,6 @@ extern "C" tg_status tg_geom_repair(const double *v, int nv, const int *tri, int
             pts.emplace_back(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
         // A triangle given twice (either way round) makes its edges non-manifold: keep one.
         std::vector<std::vector<std::size_t>> polys;
-        std::set<std::array<int, 3>> seen;
         std::map<std::array<int, 3>, std::array<int, 3>> given; // sorted -> as given
         for (int t = 0; t < nt; t++) {
             std::array<int, 3> f = {tri[3 * t], tri[3 * t + 1], tri[3 * t + 2]};
@@ -407,11 +405,10 @@ extern "C" tg_status tg_geom_repair(const double *v, int nv, const int *tri, int
                                         "mesh repair: triangle %d: index out of range", t);
             std::array<int, 3> key = f;
             std::sort(key.begin(), key.end());
-            if (!seen.insert(key).second) {
+            if (!given.emplace(key, f).second) {
                 rep->duplicate_faces++;
                 continue;
             }
-            given[key] = f;
             polys.push_back({(std::size_t)f[0], (std::size_t)f[1], (std::size_t)f[2]});
         }
         // Consistent orientation; a non-manifold vertex or edge is split into copies (the
