@@ -34,7 +34,18 @@ typedef struct ctx {
     int *row;             /* per cable: its member in the LP, -1 when left out; NULL: all */
     tg_structure lpshape; /* what the LP was built from after a compaction */
     tg_stress_lp *sp;     /* the stress certificate (stability.h), NULL once it cannot help */
+    tg_stress_lp *dual;   /* the dual single-cable test (stability.h), NULL when off */
 } ctx;
+
+/* The dual single-cable test is done with: its cost goes to r, the object away. */
+static void dual_drop(ctx *c, tg_simplify_result *r)
+{
+    if (!c->dual) return;
+    r->dual_solves += tg_stress_lp_solves(c->dual);
+    r->dual_seconds += tg_stress_lp_seconds(c->dual);
+    tg_stress_lp_free(c->dual);
+    c->dual = NULL;
+}
 
 /* The stress certificate is done with: its cost goes to r, the object away. */
 static void stress_drop(ctx *c, tg_simplify_result *r)
@@ -53,12 +64,15 @@ static tg_status solve(ctx *c, double *value, tg_error *err)
                                      err);
 }
 
-/* Switch cable j's row off (on = 0) or on again. */
+/* Switch cable j's row off (on = 0) or on again (the dual test's LP is never compacted:
+ * it keeps the input's numbering). */
 static tg_status set_on(ctx *c, int j, int on, tg_error *err)
 {
     int k = c->row ? c->row[j] : c->s->n_struts + j;
     if (k < 0) return tg_error_set(err, TG_ERR_INTERNAL, "simplify: cable %d is not in the LP", j);
-    return tg_flex_lp_set_member_active(c->f, k, on, err);
+    tg_status st = tg_flex_lp_set_member_active(c->f, k, on, err);
+    if (!st && c->dual) st = tg_stress_lp_set_member_active(c->dual, c->s->n_struts + j, on, err);
+    return st;
 }
 
 /* g = the elongation of cable `cable`: e.(d_a - d_b), e its unit direction (the same in
@@ -133,7 +147,13 @@ tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_tes
     if (!st) tg_flex_lp_set_certify(c.f, threshold(&c));
     if (!st) st = tg_flex_lp_set_member_active(c.f, s->n_struts + cable, 0, err);
     if (!st) {
-        if (how == TG_REDUNDANT_FAST) {
+        if (how == TG_REDUNDANT_DUAL) {
+            tg_stress_lp *sp = NULL;
+            if (!(st = tg_stress_lp_new_redundancy(&sp, s, err)))
+                st = tg_stress_lp_test_cable(sp, s->n_struts + cable, threshold(&c), 0, redundant,
+                                             value, err);
+            tg_stress_lp_free(sp);
+        } else if (how == TG_REDUNDANT_FAST) {
             st = single_test(&c, cable, redundant, value, err);
         } else {
             int rigid = 0;
@@ -597,6 +617,9 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 stress_drop(&c, r);
             }
         }
+        if (!o.no_dual && !by_stress && (st = tg_stress_lp_new_redundancy(&c.dual, s, err)))
+            goto done;
+        if (c.dual) tg_stress_lp_set_interrupt(c.dual, o.interrupt);
         int k = 1, untested = nc - n_fixed, in_lp = nc, freed = 0;
         c.row = malloc(sizeof(int) * ((size_t)nc + 1));
         if (!c.row) {
@@ -682,9 +705,20 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             } else if (c.sp && nb > 1) {
                 ok = 0;
             } else {
+                if (nb == 1 && c.dual && !c.sp) {
+                    /* the dual test first: it only ever says "redundant", certified (not
+                     * after the stress certificate refused: measured on the bench's arch30,
+                     * the dual then found none of 66 cables redundant) */
+                    r->dual_tests++;
+                    st = tg_stress_lp_test_cable(c.dual, s->n_struts + batch[0], threshold(&c),
+                                                 c.time_limit, &ok, NULL, err);
+                    if (st) goto done;
+                    r->dual_redundant += ok;
+                }
                 c.d = nb > 1 ? flexd : NULL;
-                st = nb == 1 ? single_test(&c, batch[0], &ok, &value, err)
-                             : pair_test(&c, &ok, &value, err);
+                if (!ok)
+                    st = nb == 1 ? single_test(&c, batch[0], &ok, &value, err)
+                                 : pair_test(&c, &ok, &value, err);
                 c.d = NULL;
             }
             if (c.sp && verdict <= 0 && !st) {
@@ -758,6 +792,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         r->lp_seconds += tg_flex_lp_seconds(c.f);
         tg_flex_lp_free(c.f);
         c.f = NULL;
+        dual_drop(&c, r);
         if (c.sp) {
             stress_drop(&c, r);
         }
@@ -895,6 +930,7 @@ done:
         tg_flex_lp_free(c.f);
     }
     tg_stress_lp_free(c.sp);
+    dual_drop(&c, r);
     r->cold_fallbacks += c.cold;
     r->loose_solves += c.loose;
     r->plain_fallbacks = c.plain_fallbacks;
@@ -943,6 +979,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
         cJSON_AddNumberToObject(j, "min_tension_ratio", tg_simplify_min_tension_ratio(o));
     cJSON_AddBoolToObject(j, "batch", !(o && o->no_batch));
     cJSON_AddBoolToObject(j, "stress_certificate", !(o && o->no_stress));
+    cJSON_AddBoolToObject(j, "dual_test", !(o && o->no_dual));
     cJSON_AddNumberToObject(j, "seed", o ? (double)o->seed : 0.0);
     cJSON_AddNumberToObject(j, "cables_before", r->cables_before);
     cJSON_AddNumberToObject(j, "cables_after", r->cables_after);
@@ -960,6 +997,10 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "indispensable_stress", r->indispensable_stress);
     cJSON_AddNumberToObject(j, "stress_solves", r->stress_solves);
     cJSON_AddNumberToObject(j, "stress_seconds", r->stress_seconds);
+    cJSON_AddNumberToObject(j, "dual_tests", r->dual_tests);
+    cJSON_AddNumberToObject(j, "dual_redundant", r->dual_redundant);
+    cJSON_AddNumberToObject(j, "dual_solves", r->dual_solves);
+    cJSON_AddNumberToObject(j, "dual_seconds", r->dual_seconds);
     cJSON_AddNumberToObject(j, "lp_solves", r->lp_solves);
     cJSON_AddNumberToObject(j, "cold_fallbacks", r->cold_fallbacks);
     cJSON_AddNumberToObject(j, "loose_solves", r->loose_solves);

@@ -45,6 +45,15 @@
  *    and torus32 after form-finding the same cables are kept as by the LP alone (tested),
  *    1.3-2x faster (stress_tests, stress_certified, stress_refuted count it). The final
  *    verification below checks its removals as all others. no_stress turns it off.
+ *  - The dual single-cable test (stability.h, tg_stress_lp_new_redundancy) is asked before
+ *    the elongation LP: a self-stress in which the cable pushes and every other member
+ *    keeps its sign bounds the elongation LP's maximum by its equilibrium residual, so a
+ *    residual <= TG_TOL_FLEX_MARGIN is the fast test's "redundant", certified, in a few
+ *    warm pivots of an LP that is not degenerate (on the bench's 84-seed arch the
+ *    elongation LP took 70 ms a solve and left a third to Clp). Anything else goes on to
+ *    the elongation LP, whose verdict is kept: the verdicts are the fast test's (the dual
+ *    only answers "redundant", and only where the fast test must). dual_tests,
+ *    dual_redundant count it; no_dual turns it off.
  *  - Every "no flex" answer must be certified by the solver's duals (stability.h,
  *    tg_flex_lp_set_certify); a test without a certified answer keeps its cables.
  *  - One LP object for the whole run: every solve starts from the previous basis. Each
@@ -125,6 +134,7 @@ typedef struct tg_simplify_options {
     tg_simplify_criterion criterion;
     int no_batch;  /* k = 1 always (the plain paper order, one LP per cable) */
     int no_stress; /* no stress certificate: the first-order LP decides every removal */
+    int no_dual;   /* no dual single-cable test: the elongation LP decides every cable */
     /* criterion stress: the smallest cable tension of the certified stress, as a fraction
      * of the largest (0 = TG_TOL_STRESS_CERT; at least that, at most 1) */
     double min_tension_ratio;
@@ -191,6 +201,10 @@ typedef struct tg_simplify_result {
                                  remains without them */
     int stress_solves;        /* its LP solves, and their time (stress_seconds) */
     double stress_seconds;
+    int dual_tests;     /* single-cable tests the dual test was asked first */
+    int dual_redundant; /* cables it certified redundant (no elongation LP) */
+    int dual_solves;    /* its LP solves, and their time (dual_seconds) */
+    double dual_seconds;
     tg_simplify_stop stopped; /* the budget of tg_simplify_options fired */
     int untested_kept;        /* cables kept untested because it did */
     int fixed_kept;           /* cables options.keep flagged (never tested) */
@@ -211,12 +225,18 @@ const char *tg_simplify_stop_name(tg_simplify_stop s);
 /* meta.simplify as JSON text (malloc'd). Measured times are "seconds" and "lp_seconds". */
 char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_options *opt);
 
-/* The two ways to ask "is cable c redundant in the first-order rigid structure s?", for
- * testing one against the other: FAST is the single elongation LP above, PLAIN removes the
+/* The ways to ask "is cable c redundant in the first-order rigid structure s?", for
+ * testing one against another: FAST is the single elongation LP above, PLAIN removes the
  * cable and runs the two LPs of Sec. 5.2 with objective seed `seed`. Both answer as the
  * removal pass does, at TG_TOL_FLEX_MARGIN. *value is the LP value the verdict came from.
- * Builds its own LP (cold). */
-typedef enum tg_redundancy_test { TG_REDUNDANT_FAST, TG_REDUNDANT_PLAIN } tg_redundancy_test;
+ * DUAL is the dual test alone: *redundant = 1 only when certified, *value its residual
+ * (the certified bound on FAST's value; +inf without a solution). Each builds its own LP
+ * (cold). */
+typedef enum tg_redundancy_test {
+    TG_REDUNDANT_FAST,
+    TG_REDUNDANT_PLAIN,
+    TG_REDUNDANT_DUAL
+} tg_redundancy_test;
 tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_test how,
                              uint64_t seed, int *redundant, double *value, tg_error *err);
 

@@ -975,6 +975,9 @@ struct tg_stress_lp {
     double ratio; /* tg_stress_lp_set_min_ratio */
     int solves;
     double seconds;
+    int redundancy; /* built by tg_stress_lp_new_redundancy: the signs without margins */
+    int tested;     /* the member whose force is fixed at -1, or -1 */
+    tg_interrupt_flag *interrupt;
 };
 
 void tg_stress_lp_free(tg_stress_lp *sp)
@@ -989,15 +992,19 @@ void tg_stress_lp_free(tg_stress_lp *sp)
     free(sp);
 }
 
-/* Member k's bounds when active: cables w >= 1, struts w <= -1. */
+/* Member k's bounds when active: cables w >= 1, struts w <= -1 (the redundancy LP: w >= 0,
+ * w <= 0, and -1 for the member under test). */
 static tg_status stress_bounds(tg_stress_lp *sp, int k, tg_error *err)
 {
+    if (k == sp->tested) return tg_lp_set_col_bounds(sp->lp, k, TG_LP_FIXED, -1.0, -1.0, err);
     if (!sp->active[k]) return tg_lp_set_col_bounds(sp->lp, k, TG_LP_FIXED, 0.0, 0.0, err);
-    return k < sp->g.n_struts ? tg_lp_set_col_bounds(sp->lp, k, TG_LP_UPPER, 0.0, -1.0, err)
-                              : tg_lp_set_col_bounds(sp->lp, k, TG_LP_LOWER, 1.0, 0.0, err);
+    double margin = sp->redundancy ? 0.0 : 1.0;
+    return k < sp->g.n_struts ? tg_lp_set_col_bounds(sp->lp, k, TG_LP_UPPER, 0.0, -margin, err)
+                              : tg_lp_set_col_bounds(sp->lp, k, TG_LP_LOWER, margin, 0.0, err);
 }
 
-tg_status tg_stress_lp_new(tg_stress_lp **out, const tg_structure *s, tg_error *err)
+static tg_status stress_lp_build(tg_stress_lp **out, const tg_structure *s, int redundancy,
+                                 tg_error *err)
 {
     *out = NULL;
     tg_stress_lp *sp = calloc(1, sizeof *sp);
@@ -1021,6 +1028,8 @@ tg_status tg_stress_lp_new(tg_stress_lp **out, const tg_structure *s, tg_error *
     }
     memset(sp->active, 1, (size_t)m + 1);
     sp->ratio = TG_TOL_STRESS_CERT;
+    sp->redundancy = redundancy;
+    sp->tested = -1;
     if ((st = tg_lp_new(&sp->lp, 3 * n, m, 0, err))) goto done;
     int nz = 0;
     for (int k = 0; k < m && !st; k++) {
@@ -1043,6 +1052,16 @@ done:
     return TG_OK;
 }
 
+tg_status tg_stress_lp_new(tg_stress_lp **out, const tg_structure *s, tg_error *err)
+{
+    return stress_lp_build(out, s, 0, err);
+}
+
+tg_status tg_stress_lp_new_redundancy(tg_stress_lp **out, const tg_structure *s, tg_error *err)
+{
+    return stress_lp_build(out, s, 1, err);
+}
+
 tg_status tg_stress_lp_set_member_active(tg_stress_lp *sp, int member, int active, tg_error *err)
 {
     if (member < 0 || member >= sp->g.m)
@@ -1051,14 +1070,93 @@ tg_status tg_stress_lp_set_member_active(tg_stress_lp *sp, int member, int activ
     return tg_lp_is_dead(sp->lp) ? TG_OK : stress_bounds(sp, member, err);
 }
 
+/* sp->res = the equilibrium residual of the forces sp->w, from the member directions (the
+ * LP's rows hold the same numbers). */
+static void stress_residual(tg_stress_lp *sp)
+{
+    memset(sp->res, 0, sizeof(double) * 3 * (size_t)sp->g.n);
+    for (int k = 0; k < sp->g.m; k++) {
+        const double *e = sp->g.e + 3 * k;
+        for (int c = 0; c < 3; c++) {
+            sp->res[3 * sp->g.mem[k].a + c] -= sp->w[k] * e[c];
+            sp->res[3 * sp->g.mem[k].b + c] += sp->w[k] * e[c];
+        }
+    }
+}
+
+/* The errors a stress LP passes on; any other failure of the solver is "no answer". */
+static int stress_fatal(tg_status st)
+{
+    return st == TG_ERR_NOMEM || st == TG_ERR_INTERRUPTED || st == TG_ERR_INTERNAL ||
+           st == TG_ERR_INVALID;
+}
+
+tg_status tg_stress_lp_test_cable(tg_stress_lp *sp, int member, double bound, double time_limit,
+                                  int *redundant, double *residual, tg_error *err)
+{
+    *redundant = 0;
+    if (residual) *residual = INFINITY;
+    if (!sp->redundancy || member < sp->g.n_struts || member >= sp->g.m)
+        return tg_error_set(err, TG_ERR_INTERNAL,
+                            "redundancy LP: member %d is not a cable of a redundancy LP", member);
+    if (tg_lp_is_dead(sp->lp)) return TG_OK;
+    int n = sp->g.n, m = sp->g.m;
+    sp->tested = member;
+    tg_status st = stress_bounds(sp, member, err);
+    if (st) {
+        sp->tested = -1;
+        return st;
+    }
+    tg_lp_params prm = {0};
+    prm.time_limit = time_limit;
+    prm.use_dual = 1; /* only bounds changed since the last solve: the basis stays dual feasible */
+    prm.interrupt = sp->interrupt;
+    prm.iteration_limit = TG_FLEX_ITERATIONS * (3 * n + m);
+    tg_lp_result res;
+    tg_error e1 = {0};
+    st = tg_lp_solve(sp->lp, &prm, &res, &e1);
+    sp->solves++;
+    sp->seconds += res.seconds;
+    if (!st && res.outcome == TG_LP_OPTIMAL) {
+        tg_lp_get_primal(sp->lp, sp->w);
+        /* A force of the wrong sign (solver tolerance) is taken as 0: the bound below then
+         * holds for the forces as used, whatever the solver did. */
+        for (int k = 0; k < m; k++) {
+            if ((!sp->active[k] && k != member) ||
+                (k < sp->g.n_struts ? !(sp->w[k] <= 0) : !(sp->w[k] >= 0)))
+                sp->w[k] = 0.0;
+        }
+        sp->w[member] = -1.0;
+        stress_residual(sp);
+        double l1 = 0;
+        for (int i = 0; i < 3 * n; i++)
+            l1 += fabs(sp->res[i]);
+        *redundant = l1 <= bound;
+        if (residual) *residual = l1;
+        tg_lp_get_basis(sp->lp, sp->basis);
+        sp->have_basis = 1;
+    } else if (sp->have_basis && !tg_lp_is_dead(sp->lp)) {
+        tg_lp_set_basis(sp->lp, sp->basis);
+    }
+    sp->tested = -1;
+    if (stress_fatal(st)) {
+        if (err) *err = e1;
+        return st;
+    }
+    return tg_lp_is_dead(sp->lp) ? TG_OK : stress_bounds(sp, member, err);
+}
+
 tg_status tg_stress_lp_certify(tg_stress_lp *sp, double time_limit, int *proper, tg_error *err)
 {
     *proper = 0;
+    if (sp->redundancy)
+        return tg_error_set(err, TG_ERR_INTERNAL, "stress LP: a redundancy LP certifies nothing");
     if (tg_lp_is_dead(sp->lp)) return TG_OK; /* a GLPK internal error earlier: no answers */
     int n = sp->g.n, m = sp->g.m;
     tg_lp_params prm = {0};
     prm.time_limit = time_limit;
     prm.use_dual = 1; /* a bound change keeps the basis dual feasible */
+    prm.interrupt = sp->interrupt;
     prm.iteration_limit = TG_FLEX_ITERATIONS * (3 * n + m);
     /* GLPK's own tolerance: at TG_TOL_LP_FEAS its dual simplex called the stress LP of a
      * balanced 84-seed arch (smallest tension 2.6e-4 of the largest) infeasible; the
@@ -1069,8 +1167,7 @@ tg_status tg_stress_lp_certify(tg_stress_lp *sp, double time_limit, int *proper,
     tg_status st = tg_lp_solve(sp->lp, &prm, &res, &e1);
     sp->solves++;
     sp->seconds += res.seconds;
-    if (st == TG_ERR_NOMEM || st == TG_ERR_INTERRUPTED || st == TG_ERR_INTERNAL ||
-        st == TG_ERR_INVALID) {
+    if (stress_fatal(st)) {
         if (err) *err = e1;
         return st;
     }
@@ -1091,14 +1188,7 @@ tg_status tg_stress_lp_certify(tg_stress_lp *sp, double time_limit, int *proper,
             if (fabs(w) > wmax) wmax = fabs(w);
         }
         if (!(wmax * sp->ratio <= 1.0)) ok = 0;
-        memset(sp->res, 0, sizeof(double) * 3 * (size_t)n);
-        for (int k = 0; ok && k < m; k++) {
-            const double *e = sp->g.e + 3 * k;
-            for (int c = 0; c < 3; c++) {
-                sp->res[3 * sp->g.mem[k].a + c] -= sp->w[k] * e[c];
-                sp->res[3 * sp->g.mem[k].b + c] += sp->w[k] * e[c];
-            }
-        }
+        if (ok) stress_residual(sp);
         for (int i = 0; ok && i < 3 * n; i++)
             if (!(fabs(sp->res[i]) <= TG_TOL_STRESS_CERT_RESIDUAL)) ok = 0;
     }
@@ -1110,6 +1200,11 @@ tg_status tg_stress_lp_certify(tg_stress_lp *sp, double time_limit, int *proper,
     }
     *proper = ok ? 1 : !st && res.outcome == TG_LP_INFEASIBLE ? -1 : 0;
     return TG_OK;
+}
+
+void tg_stress_lp_set_interrupt(tg_stress_lp *sp, tg_interrupt_flag *flag)
+{
+    sp->interrupt = flag;
 }
 
 void tg_stress_lp_set_min_ratio(tg_stress_lp *sp, double ratio)

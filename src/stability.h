@@ -141,8 +141,36 @@ tg_status tg_stress_lp_certify(tg_stress_lp *sp, double time_limit, int *proper,
 /* The certificate's ratio bound (smallest force over largest; default TG_TOL_STRESS_CERT;
  * values under it are taken as it). */
 void tg_stress_lp_set_min_ratio(tg_stress_lp *sp, double ratio);
+/* Poll `flag` during solves (NULL: never interrupted; TG_ERR_INTERRUPTED when raised). */
+void tg_stress_lp_set_interrupt(tg_stress_lp *sp, tg_interrupt_flag *flag);
 int tg_stress_lp_solves(const tg_stress_lp *sp);
 double tg_stress_lp_seconds(const tg_stress_lp *sp);
+
+/* The same object as the Farkas dual of the single-cable test (simplify.h): the fast test
+ * maximises cable c's elongation over the flexes of the structure without c, and that
+ * maximum is 0 exactly when c's row is a combination of the other rows with the signs of
+ * their constraints, i.e. when a self-stress has w_c = -1 (c pushed, as a strut would be),
+ * every other active cable w >= 0 and every strut w <= 0. tg_stress_lp_new_redundancy
+ * builds the LP with those bounds (no member under test yet: every cable w >= 0, which
+ * w = 0 solves); tg_stress_lp_test_cable fixes member c's force at -1 (active or not: the
+ * question is about the others), solves (dual simplex from the last basis: only bounds
+ * change between tests), and puts c's bounds back as its active flag says.
+ * *redundant = 1 when a solution's equilibrium residual rho, recomputed here from the
+ * member directions with any wrong-signed force taken as 0, has |rho|_1 <= bound: then
+ * every flex d (|d_j| <= 1, normalised coordinates) of the structure without c has
+ * e_c.(d_a - d_b) <= |rho|_1 (the other rows' terms are <= 0 by their signs), so the fast
+ * test's maximum is at most bound: its verdict, certified. *redundant = 0: not shown (no
+ * such stress, a larger residual, or no answer): the fast test decides (its tolerance
+ * passes cables no exact stress frees: on the bench's 84-seed arch a third of the tests).
+ * *residual (may be NULL) gets |rho|_1, or +inf without a solution. On rigid structures
+ * the fast test's feasible set is the single point d = 0, a degenerate LP that GLPK solves
+ * slowly and now and then not at all (84-seed arch: 70 ms a solve, a third of them passed
+ * on to Clp); this LP has a right-hand side that is not 0 and answers in 13 ms there.
+ * (Minimising |rho|_1 instead, with residual columns, would answer every test as the fast
+ * test does, but was as degenerate: 45 ms a solve there, a third without an answer.) */
+tg_status tg_stress_lp_new_redundancy(tg_stress_lp **out, const tg_structure *s, tg_error *err);
+tg_status tg_stress_lp_test_cable(tg_stress_lp *sp, int member, double bound, double time_limit,
+                                  int *redundant, double *residual, tg_error *err);
 
 /* ---- the first-order LP as a reusable object (form-finding, simplification) ---------- */
 

@@ -32,15 +32,15 @@ for n in $sizes; do
 done
 echo
 echo "simplify --criterion rigid (the form-found structures above)"
-printf "%6s %18s %8s %6s %6s %9s %9s %9s %6s %9s\n" nodes variant before after tests lp_solves seconds "ms/LP" cold certified
+printf "%6s %18s %8s %6s %6s %9s %9s %9s %6s %9s %6s\n" nodes variant before after tests lp_solves seconds "ms/LP" cold certified dual
 for n in $sizes; do
     [ -s "$W/f$n.json" ] || continue
     [ "$n" -le 84 ] || [ "${BENCH_SIMPLIFY_ALL:-0}" = 1 ] || { echo "$n: skipped (BENCH_SIMPLIFY_ALL=1)"; continue; }
-    for b in "" --no-batch --no-stress "--no-batch --no-stress"; do
+    for b in "" --no-batch --no-stress "--no-batch --no-stress" --no-dual "--no-batch --no-dual"; do
         "$TG" simplify "$W/f$n.json" -o "$W/s.json" -q --json $b > "$W/sj.json" 2>/dev/null || continue
         jq -r --arg n $n --arg b "${b:-adaptive}" '[$n, ($b|gsub("--";"")|gsub(" ";",")), .cables_before, .cables_after,
             .tests, .lp_solves, (.seconds*1000|round/1000), (.lp_seconds/.lp_solves*1e4|round/10),
-            .cold_fallbacks, .stress_certified] | @tsv' "$W/sj.json" |
-            awk -F'\t' '{printf "%6s %18s %8s %6s %6s %9s %9s %9s %6s %9s\n",$1,$2,$3,$4,$5,$6,$7,$8,$9,$10}'
+            .cold_fallbacks, .stress_certified, .dual_redundant] | @tsv' "$W/sj.json" |
+            awk -F'\t' '{printf "%6s %18s %8s %6s %6s %9s %9s %9s %6s %9s %6s\n",$1,$2,$3,$4,$5,$6,$7,$8,$9,$10,$11}'
     done
 done

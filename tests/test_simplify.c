@@ -291,6 +291,16 @@ static void test_fast_equals_plain(void **state)
         if (f != p)
             fail_msg("cable %d: fast says %d (value %g), plain says %d (value %g)", j, f, vf, p,
                      vp);
+        /* the dual test says "redundant" only with a residual that bounds the fast test's
+         * value, and on this input (a generic form-found shape) it says so for every
+         * redundant cable: the fast test's tolerance adds none here */
+        int du = -1;
+        double vd;
+        assert_int_equal(tg_cable_redundant(&s, j, TG_REDUNDANT_DUAL, 1, &du, &vd, &err), TG_OK);
+        if (du != f)
+            fail_msg("cable %d: dual says %d (residual %g), fast says %d (value %g)", j, du, vd, f,
+                     vf);
+        if (du) assert_true(vd <= 1e-6 && vf <= vd + 1e-9);
         /* and both agree with removing it and testing from scratch */
         tg_structure u = {0};
         without(&s, j, &u);
@@ -480,6 +490,7 @@ static void test_stress_certificate_same_cables(void **state)
             tg_simplify_options o = {0};
             o.seed = 3;
             o.no_batch = nb;
+            o.no_dual = 1; /* the certificate against the elongation LP alone */
             assert_int_equal(tg_simplify(&s, &o, &a, &err), TG_OK);
             o.no_stress = 1;
             assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
@@ -495,6 +506,44 @@ static void test_stress_certificate_same_cables(void **state)
             if (!(a.lp_solves < b.lp_solves))
                 fail_msg("seed %d batch %d: %d LP solves with the certificate, %d without",
                          (int)seed, !nb, a.lp_solves, b.lp_solves);
+            assert_int_equal(a.shape.n_cables, b.shape.n_cables);
+            assert_memory_equal(a.shape.cables, b.shape.cables,
+                                sizeof(tg_pair) * (size_t)a.shape.n_cables);
+            tg_simplify_result_free(&a);
+            tg_simplify_result_free(&b);
+        }
+        tg_structure_free(&s);
+    }
+}
+
+/* The dual single-cable test (simplify.h) gives the elongation LP's verdicts: the same
+ * cables kept with and without it, batched or not, each result good; it is used (most
+ * single-cable removals certified by it) and saves elongation LP solves. The certificate
+ * is off (no_stress) so that single cables reach it. */
+static void test_dual_same_cables(void **state)
+{
+    (void)state;
+    tg_error err = {0};
+    for (uint64_t seed = 2; seed <= 3; seed++) {
+        tg_structure s = {0};
+        stable_input(&s, 30, seed);
+        for (int nb = 0; nb < 2; nb++) {
+            tg_simplify_result a, b;
+            tg_simplify_options o = {0};
+            o.seed = 3;
+            o.no_batch = nb;
+            o.no_stress = 1;
+            assert_int_equal(tg_simplify(&s, &o, &a, &err), TG_OK);
+            o.no_dual = 1;
+            assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
+            expect_good(&s, &a);
+            assert_int_equal(b.dual_tests, 0);
+            assert_int_equal(b.dual_redundant, 0);
+            assert_true(a.dual_tests > 0 && a.dual_tests == a.single_tests);
+            if (!(a.dual_redundant > 0 && a.lp_solves < b.lp_solves))
+                fail_msg("seed %d batch %d: %d of %d single tests certified by the dual, %d LP "
+                         "solves with it, %d without",
+                         (int)seed, !nb, a.dual_redundant, a.dual_tests, a.lp_solves, b.lp_solves);
             assert_int_equal(a.shape.n_cables, b.shape.n_cables);
             assert_memory_equal(a.shape.cables, b.shape.cables,
                                 sizeof(tg_pair) * (size_t)a.shape.n_cables);
@@ -573,6 +622,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_batch_and_plain),
         cmocka_unit_test(test_stress_certificate_same_cables),
+        cmocka_unit_test(test_dual_same_cables),
         cmocka_unit_test(test_stress_criterion),
         cmocka_unit_test(test_same_seed_same_result),
         cmocka_unit_test(test_budget),

@@ -48,7 +48,8 @@ void cmd_design_usage(void)
          "  give the verdicts (information only: the exit code stays that of the design)\n"
          "Simplification: --simplify-criterion rigid|prestress|stress (default rigid; stress\n"
          "  with --simplify-min-tension-ratio R, see `tensegrity help simplify`), --no-batch,\n"
-         "  --no-stress (no stress certificate: the LP decides every removal),\n"
+         "  --no-stress (no stress certificate: the LP decides every removal), --no-dual\n"
+         "  (no dual single-cable test: the LP decides every single cable),\n"
          "  --no-simplify, --simplify-max-tests N, --simplify-time-limit S (a budget: the\n"
          "  cables not tested by then are kept; see `tensegrity help simplify`)\n"
          "--seed N seeds every stage (default 1); --keep-failed writes the last shape when no\n"
@@ -71,7 +72,7 @@ int cmd_design(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL, *crit = "rigid", *rorder = "random";
     int json = 0, quiet = 0, keep_failed = 0, no_affine = 0, no_batch = 0, no_stress = 0,
-        no_simplify = 0;
+        no_dual = 0, no_simplify = 0;
     int samples = 4, max_it = 0, max_rev = 20;
     double tol = 0.2, step = 0.002, stime = 0, smin_ratio = 0;
     int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
@@ -98,6 +99,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_flag(argv, &i, "--no-affine", &no_affine)) ||
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
             (r = cli_flag(argv, &i, "--no-stress", &no_stress)) ||
+            (r = cli_flag(argv, &i, "--no-dual", &no_dual)) ||
             (r = cli_flag(argv, &i, "--no-simplify", &no_simplify)) ||
             (r = cli_flag(argv, &i, "--keep-failed", &keep_failed)) ||
             (r = cli_flag(argv, &i, "--keep-strut-distance", &keep_dist)) ||
@@ -212,6 +214,7 @@ int cmd_design(int argc, char **argv)
     o.simplify.min_tension_ratio = smin_ratio;
     o.simplify.no_batch = no_batch;
     o.simplify.no_stress = no_stress;
+    o.simplify.no_dual = no_dual;
     o.simplify.max_tests = smax;
     o.simplify.time_limit = stime;
     o.simplify.seed = a.seed;

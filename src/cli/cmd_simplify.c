@@ -11,8 +11,8 @@
 void cmd_simplify_usage(void)
 {
     puts("usage: tensegrity simplify IN.json -o OUT.json [--criterion rigid|prestress|stress]\n"
-         "         [--no-batch] [--no-stress] [--seed N] [--lp-time-limit S] [--max-tests N]\n"
-         "         [--min-tension-ratio R] [--time-limit S] [--json] [-q]\n"
+         "         [--no-batch] [--no-stress] [--no-dual] [--seed N] [--lp-time-limit S]\n"
+         "         [--max-tests N] [--min-tension-ratio R] [--time-limit S] [--json] [-q]\n"
          "Removes every redundant cable of a stable structure, keeping it stable (paper\n"
          "Sec. 5.5): cables are tried in order of most surviving adjacent cables (ties: the\n"
          "longer), a cable found indispensable is never tried again. Removals are tested in\n"
@@ -21,7 +21,9 @@ void cmd_simplify_usage(void)
          "Each test first asks for a strictly proper self-stress of what remains (Roth-\n"
          "Whiteley: one certifies rigidity in a few simplex pivots instead of an LP; without\n"
          "one the LP decides), as long as every removal so far was certified; --no-stress\n"
-         "leaves every verdict to the LP.\n"
+         "leaves every verdict to the LP. A single cable is first asked of the LP's dual (a\n"
+         "self-stress in which it pushes, its residual certifying the LP's answer \"redundant\");\n"
+         "--no-dual leaves that to the LP too.\n"
          "--criterion rigid (default) keeps first-order rigidity; prestress then also\n"
          "removes cables while `check` still certifies prestress stability (slower); stress\n"
          "keeps a certified strictly proper self-stress with every cable tension at least R\n"
@@ -40,7 +42,7 @@ void cmd_simplify_usage(void)
 int cmd_simplify(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL, *criterion = "rigid";
-    int json = 0, quiet = 0, no_batch = 0, no_stress = 0;
+    int json = 0, quiet = 0, no_batch = 0, no_stress = 0, no_dual = 0;
     tg_simplify_options o = {0};
     o.seed = 1;
     for (int i = 1; i < argc; i++) {
@@ -54,6 +56,7 @@ int cmd_simplify(int argc, char **argv)
             (r = cli_double(argc, argv, &i, "--min-tension-ratio", &o.min_tension_ratio)) ||
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
             (r = cli_flag(argv, &i, "--no-stress", &no_stress)) ||
+            (r = cli_flag(argv, &i, "--no-dual", &no_dual)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
             if (r < 0) return EXIT_BAD;
             continue;
@@ -87,6 +90,7 @@ int cmd_simplify(int argc, char **argv)
     }
     o.no_batch = no_batch;
     o.no_stress = no_stress;
+    o.no_dual = no_dual;
     o.interrupt = &cli_interrupted;
     cli_simplify_ctx pc = {"simplify: ", quiet, -1};
     o.progress = cli_on_simplify;
