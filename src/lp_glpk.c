@@ -21,6 +21,7 @@ struct tg_lp {
     glp_prob *p;
     int rows, cols;
     int dead;        /* a GLPK error happened: the object can only be freed */
+    unsigned gen;    /* g_env_gen when the object was made */
     int *ind;        /* 1-based scratch index buffer (cols + 1) */
     double *val;     /* scratch values (cols + 1) */
     int scratch_cap; /* capacity of ind/val */
@@ -32,6 +33,17 @@ struct tg_lp {
 };
 
 static jmp_buf *g_jump; /* set only around a guarded GLPK call */
+/* GLPK keeps one environment per thread, and glp_free_env (after an internal error) frees
+ * every problem object in it, not only the one that failed: every tg_lp made before is
+ * dead from then on (a simplification's flex LP failing took its stress LPs with it,
+ * and the next bound change on them aborted in GLPK). Counted here, per thread as GLPK's
+ * environment is. */
+static _Thread_local unsigned g_env_gen;
+
+static int dead(const tg_lp *lp)
+{
+    return lp->dead || lp->gen != g_env_gen;
+}
 
 static void glpk_error_hook(void *info)
 {
@@ -48,7 +60,7 @@ static int term_hook(void *info, const char *s)
 
 static tg_status check_row(const tg_lp *lp, int row, tg_error *err)
 {
-    if (lp->dead)
+    if (dead(lp))
         return tg_error_set(err, TG_ERR_SOLVER,
                             "LP: the solver failed earlier; rebuild the problem");
     if (row < 0 || row >= lp->rows)
@@ -59,7 +71,7 @@ static tg_status check_row(const tg_lp *lp, int row, tg_error *err)
 
 static tg_status check_col(const tg_lp *lp, int col, tg_error *err)
 {
-    if (lp->dead)
+    if (dead(lp))
         return tg_error_set(err, TG_ERR_SOLVER,
                             "LP: the solver failed earlier; rebuild the problem");
     if (col < 0 || col >= lp->cols)
@@ -89,6 +101,7 @@ tg_status tg_lp_new(tg_lp **out, int n_rows, int n_cols, int maximise, tg_error 
         return tg_error_set(err, TG_ERR_INVALID, "LP: bad size %d x %d", n_rows, n_cols);
     tg_lp *lp = calloc(1, sizeof *lp);
     if (!lp) return tg_error_set(err, TG_ERR_NOMEM, "LP: out of memory");
+    lp->gen = g_env_gen;
     glp_term_hook(term_hook, NULL);
     glp_term_out(GLP_OFF);
     lp->p = glp_create_prob();
@@ -111,7 +124,7 @@ tg_status tg_lp_new(tg_lp **out, int n_rows, int n_cols, int maximise, tg_error 
 void tg_lp_free(tg_lp *lp)
 {
     if (!lp) return;
-    if (lp->p && !lp->dead) glp_delete_prob(lp->p);
+    if (lp->p && !dead(lp)) glp_delete_prob(lp->p);
     free(lp->ind);
     free(lp->val);
     free(lp);
@@ -119,7 +132,7 @@ void tg_lp_free(tg_lp *lp)
 
 int tg_lp_is_dead(const tg_lp *lp)
 {
-    return lp->dead;
+    return dead(lp);
 }
 
 int tg_lp_rows(const tg_lp *lp)
@@ -133,7 +146,7 @@ int tg_lp_cols(const tg_lp *lp)
 
 tg_status tg_lp_add_rows(tg_lp *lp, int count, int *first, tg_error *err)
 {
-    if (lp->dead || count < 0)
+    if (dead(lp) || count < 0)
         return tg_error_set(err, TG_ERR_INTERNAL, "LP: cannot add %d rows", count);
     if (first) *first = lp->rows;
     if (count > 0) glp_add_rows(lp->p, count);
@@ -143,7 +156,7 @@ tg_status tg_lp_add_rows(tg_lp *lp, int count, int *first, tg_error *err)
 
 tg_status tg_lp_add_cols(tg_lp *lp, int count, int *first, tg_error *err)
 {
-    if (lp->dead || count < 0)
+    if (dead(lp) || count < 0)
         return tg_error_set(err, TG_ERR_INTERNAL, "LP: cannot add %d columns", count);
     if (first) *first = lp->cols;
     if (count > 0) {
@@ -227,7 +240,7 @@ tg_status tg_lp_set_obj_all(tg_lp *lp, const double *c, tg_error *err)
 
 tg_status tg_lp_set_direction(tg_lp *lp, int maximise, tg_error *err)
 {
-    if (lp->dead) return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
+    if (dead(lp)) return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
     glp_set_obj_dir(lp->p, maximise ? GLP_MAX : GLP_MIN);
     return TG_OK;
 }
@@ -270,7 +283,7 @@ static int cmp_trip(const void *x, const void *y)
 tg_status tg_lp_load_matrix(tg_lp *lp, int nnz, const int *rows, const int *cols,
                             const double *vals, tg_error *err)
 {
-    if (lp->dead) return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
+    if (dead(lp)) return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
     if (nnz < 0) return tg_error_set(err, TG_ERR_INTERNAL, "LP: negative entry count");
     int *ia = malloc(sizeof(int) * (size_t)(nnz + 1));
     int *ja = malloc(sizeof(int) * (size_t)(nnz + 1));
@@ -312,15 +325,15 @@ done:
 
 void tg_lp_reset_basis(tg_lp *lp)
 {
-    if (!lp->dead) glp_std_basis(lp->p);
+    if (!dead(lp)) glp_std_basis(lp->p);
 }
 
 void tg_lp_get_basis(const tg_lp *lp, int *stat)
 {
     for (int i = 0; i < lp->rows; i++)
-        stat[i] = lp->dead ? GLP_BS : glp_get_row_stat(lp->p, i + 1);
+        stat[i] = dead(lp) ? GLP_BS : glp_get_row_stat(lp->p, i + 1);
     for (int j = 0; j < lp->cols; j++)
-        stat[lp->rows + j] = lp->dead ? GLP_NL : glp_get_col_stat(lp->p, j + 1);
+        stat[lp->rows + j] = dead(lp) ? GLP_NL : glp_get_col_stat(lp->p, j + 1);
 }
 
 /* A non-basic status must match the variable's current bounds (GLPK checks it when it
@@ -344,7 +357,7 @@ static int fit_status(int stat, int type)
 
 void tg_lp_set_basis(tg_lp *lp, const int *stat)
 {
-    if (lp->dead) return;
+    if (dead(lp)) return;
     for (int i = 0; i < lp->rows; i++)
         glp_set_row_stat(lp->p, i + 1, fit_status(stat[i], glp_get_row_type(lp->p, i + 1)));
     for (int j = 0; j < lp->cols; j++)
@@ -368,7 +381,7 @@ static void glpk_bounds(int type, double lb, double ub, double *lo, double *hi)
 tg_status tg_lp_export(const tg_lp *lp, tg_lp_data *d, tg_error *err)
 {
     memset(d, 0, sizeof *d);
-    if (lp->dead) return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
+    if (dead(lp)) return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
     int m = lp->rows, n = lp->cols, nnz = glp_get_num_nz(lp->p);
     d->rows = m;
     d->cols = n;
@@ -433,6 +446,7 @@ static tg_status guarded(tg_lp *lp, glpk_call fn, const void *parm, int *ret, tg
         g_jump = saved;
         glp_error_hook(NULL, NULL);
         lp->dead = 1;
+        g_env_gen++;
         glp_free_env();
         return tg_error_set(err, TG_ERR_SOLVER, "GLPK reported an internal error");
     }
@@ -503,7 +517,7 @@ static tg_status sliced_simplex(tg_lp *lp, glp_smcp *parm, const tg_lp_params *p
 tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, tg_error *err)
 {
     memset(res, 0, sizeof *res);
-    if (lp->dead) return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
+    if (dead(lp)) return tg_error_set(err, TG_ERR_SOLVER, "LP: the solver failed earlier");
     tg_lp_params def = {0};
     if (!params) params = &def;
     glp_smcp parm;
@@ -589,31 +603,31 @@ tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, 
 void tg_lp_get_primal(const tg_lp *lp, double *x)
 {
     for (int j = 0; j < lp->cols; j++)
-        x[j] = lp->dead ? 0.0 : glp_get_col_prim(lp->p, j + 1);
+        x[j] = dead(lp) ? 0.0 : glp_get_col_prim(lp->p, j + 1);
 }
 
 double tg_lp_get_col(const tg_lp *lp, int col)
 {
-    if (lp->dead || col < 0 || col >= lp->cols) return NAN;
+    if (dead(lp) || col < 0 || col >= lp->cols) return NAN;
     return glp_get_col_prim(lp->p, col + 1);
 }
 
 double tg_lp_get_row_activity(const tg_lp *lp, int row)
 {
-    if (lp->dead || row < 0 || row >= lp->rows) return NAN;
+    if (dead(lp) || row < 0 || row >= lp->rows) return NAN;
     return glp_get_row_prim(lp->p, row + 1);
 }
 
 void tg_lp_get_row_duals(const tg_lp *lp, double *y)
 {
     for (int i = 0; i < lp->rows; i++)
-        y[i] = lp->dead ? 0.0 : glp_get_row_dual(lp->p, i + 1);
+        y[i] = dead(lp) ? 0.0 : glp_get_row_dual(lp->p, i + 1);
 }
 
 tg_status tg_lp_get_row_duals_refined(tg_lp *lp, double *y, tg_error *err)
 {
     tg_lp_get_row_duals(lp, y);
-    if (lp->dead || lp->rows == 0) return TG_OK;
+    if (dead(lp) || lp->rows == 0) return TG_OK;
     /* GLPK's multipliers pi solve B^T pi = c_B for the basis columns of (I | -A); the row
      * dual of row i is -pi_i, so residual rho = c_B - B^T pi is: for a basic row i its dual
      * (0 when exact), for a basic column j its reduced cost c_j - A_j^T y. B^T delta = rho
@@ -691,7 +705,7 @@ static tg_status guarded_intopt(tg_lp *lp, const glp_iocp *parm, int *ret, tg_er
 tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result *res, tg_error *err)
 {
     memset(res, 0, sizeof *res);
-    if (lp->dead) return tg_error_set(err, TG_ERR_SOLVER, "ILP: the solver failed earlier");
+    if (dead(lp)) return tg_error_set(err, TG_ERR_SOLVER, "ILP: the solver failed earlier");
     tg_mip_params def = {0};
     if (!params) params = &def;
     double t0 = tg_now();
@@ -787,5 +801,5 @@ tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result 
 void tg_lp_get_mip(const tg_lp *lp, double *x)
 {
     for (int j = 0; j < lp->cols; j++)
-        x[j] = lp->dead ? 0.0 : glp_mip_col_val(lp->p, j + 1);
+        x[j] = dead(lp) ? 0.0 : glp_mip_col_val(lp->p, j + 1);
 }

@@ -340,6 +340,37 @@ static void test_lp_basis_roundtrip(void **state)
 /* A 0/1 knapsack that needs branching: a node limit stops both back-ends early (with the
  * greedy incumbent: FEASIBLE, never OPTIMAL), and without it they prove the optimum, which
  * a brute force over all 2^16 subsets confirms. */
+/* A GLPK internal error frees GLPK's whole environment, every problem object in it: the
+ * other LPs alive then must say dead and refuse every call, not touch freed memory (the
+ * next bound change on a simplification's stress LP aborted inside GLPK after its flex LP
+ * had failed), and a new LP must work. GLPK's own parameter check raises such an error:
+ * a feasibility tolerance outside (0, 1) reaches it unfiltered. */
+static void test_lp_internal_error_kills_all(void **state)
+{
+    (void)state;
+    tg_error err = {0};
+    tg_lp *a = dense_lp(4, 1), *b = dense_lp(4, 2);
+    tg_lp_params prm = {0};
+    tg_lp_result res;
+    assert_int_equal(tg_lp_solve(b, &prm, &res, &err), TG_OK);
+    assert_int_equal(res.outcome, TG_LP_OPTIMAL);
+    prm.feas_tol = 2.0;
+    assert_int_equal(tg_lp_solve(a, &prm, &res, &err), TG_ERR_SOLVER);
+    assert_true(tg_lp_is_dead(a));
+    assert_true(tg_lp_is_dead(b));
+    assert_int_equal(tg_lp_set_col_bounds(b, 0, TG_LP_BOTH, 0, 1, &err), TG_ERR_SOLVER);
+    assert_int_equal(tg_lp_set_obj(b, 0, 2.0, &err), TG_ERR_SOLVER);
+    prm.feas_tol = 0;
+    assert_int_equal(tg_lp_solve(b, &prm, &res, &err), TG_ERR_SOLVER);
+    tg_lp_free(a);
+    tg_lp_free(b);
+    tg_lp *c = dense_lp(4, 3);
+    assert_false(tg_lp_is_dead(c));
+    assert_int_equal(tg_lp_solve(c, &prm, &res, &err), TG_OK);
+    assert_int_equal(res.outcome, TG_LP_OPTIMAL);
+    tg_lp_free(c);
+}
+
 static void test_ilp_node_limit(void **state)
 {
     (void)state;
@@ -418,6 +449,7 @@ int main(void)
         cmocka_unit_test(test_lp_iteration_limit_whole_solve),
         cmocka_unit_test(test_lp_exact_sliced),
         cmocka_unit_test(test_lp_basis_roundtrip),
+        cmocka_unit_test(test_lp_internal_error_kills_all),
         cmocka_unit_test(test_ilp_node_limit),
         cmocka_unit_test(test_ilp_auto_rule),
         cmocka_unit_test(test_stability_limit_is_a_status),
