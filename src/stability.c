@@ -133,13 +133,14 @@ struct tg_flex_lp {
     int fallback;    /* the next solve is a GLPK fallback of the retry chain */
     int *basis;      /* the basis of the last first-try solve that succeeded */
     int have_basis;
-    int no_exact;    /* tg_flex_lp_set_exact_fallback(0) */
-    double certify;  /* optima at or under this must be certified (tg_flex_lp_set_certify) */
-    int short_chain; /* tg_flex_lp_set_short_chain */
-    double slack;    /* tg_flex_lp_set_slack */
-    double bound;    /* the last certificate's bound */
-    int uncertified; /* optima the duals did not certify (answered by the next solver) */
-    double *y;       /* m + 6 row duals */
+    int no_exact;           /* tg_flex_lp_set_exact_fallback(0) */
+    double certify;         /* optima at or under this must be certified (tg_flex_lp_set_certify) */
+    int short_chain;        /* tg_flex_lp_set_short_chain */
+    int claimed_infeasible; /* the last solve called the LP (always feasible) infeasible */
+    double slack;           /* tg_flex_lp_set_slack */
+    double bound;           /* the last certificate's bound */
+    int uncertified;        /* optima the duals did not certify (answered by the next solver) */
+    double *y;              /* m + 6 row duals */
     int *cols;
     double *vals;
     char *active;
@@ -442,6 +443,7 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
     if (st) return st;
     if (res.outcome == TG_LP_HIT_LIMIT)
         return tg_error_set(err, TG_ERR_LIMIT, "first-order LP: time or iteration limit reached");
+    f->claimed_infeasible = res.outcome == TG_LP_INFEASIBLE;
     if (res.outcome != TG_LP_OPTIMAL)
         /* d = 0 is always feasible and the box bounds the objective. */
         return tg_error_set(err, TG_ERR_SOLVER,
@@ -542,6 +544,23 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
 {
     tg_status st = tg_flex_lp_maximise(f, g, time_limit, value, d, err);
     if (st != TG_ERR_LIMIT && st != TG_ERR_SOLVER) return st;
+    if (st == TG_ERR_SOLVER && f->claimed_infeasible && f->have_basis && !tg_lp_is_dead(f->lp)) {
+        /* GLPK's warm primal simplex calls d = 0 infeasible now and then (at TG_TOL_LP_FEAS
+         * the rounding of a degenerate basis is enough): once more from the last good
+         * basis at TG_TOL_LP_FEAS_RETRY, before any cold solve (measured on the bench's
+         * form-found arch56: a third of all solves ended so, and this answered 68 of 150;
+         * simplification 8.9 s -> 7.2 s, undecided tests 12 -> 3; arch84 190 s -> 149 s).
+         * A "no flex" answer is certified by its duals as any other. */
+        double keep = f->feas_tol;
+        tg_lp_set_basis(f->lp, f->basis);
+        f->feas_tol = TG_TOL_LP_FEAS_RETRY;
+        st = tg_flex_lp_maximise(f, g, time_limit, value, d, err);
+        f->feas_tol = keep;
+        if (st != TG_ERR_LIMIT && st != TG_ERR_SOLVER) {
+            if (loose) (*loose)++;
+            return st;
+        }
+    }
     if (cold) (*cold)++;
     /* A second solver first: Clp, cold (a tenth of a second where a cold GLPK solve of the
      * same degenerate LP stalled for minutes). */
