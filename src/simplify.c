@@ -663,8 +663,10 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                     untested--;
                 }
             }
-            int nb = 0;
-            while (nb < k) {
+            /* With the dual test on (and no certificate), a batch would be tested by the pair
+             * of first-order LPs, which cost more than the dual's single tests (simplify.h) */
+            int nb = 0, kk = c.dual && !c.sp ? 1 : k;
+            while (nb < kk) {
                 int j = pick(s, state, UNTESTED, ncab, deg, len, 1);
                 if (j < 0) break;
                 state[j] = TENTATIVE;

@@ -53,7 +53,10 @@
  *    elongation LP took 70 ms a solve and left a third to Clp). Anything else goes on to
  *    the elongation LP, whose verdict is kept: the verdicts are the fast test's (the dual
  *    only answers "redundant", and only where the fast test must). dual_tests,
- *    dual_redundant count it; no_dual turns it off.
+ *    dual_redundant count it; no_dual turns it off. While it is on and the stress
+ *    certificate is not, k stays 1: a batch would go to the pair of LPs, which cost more
+ *    than the dual's single tests (measured, form-found bench shapes: arch56 4.2 s single
+ *    against 6.9 s batched, arch84 84 s against 126 s, about the same cables).
  *  - Every "no flex" answer must be certified by the solver's duals (stability.h,
  *    tg_flex_lp_set_certify); a test without a certified answer keeps its cables.
  *  - One LP object for the whole run: every solve starts from the previous basis. Each

@@ -1131,6 +1131,10 @@ tg_status tg_stress_lp_test_cable(tg_stress_lp *sp, int member, double bound, do
     prm.use_dual = 1; /* only bounds changed since the last solve: the basis stays dual feasible */
     prm.interrupt = sp->interrupt;
     prm.iteration_limit = TG_FLEX_ITERATIONS * (3 * n + m);
+    /* GLPK's looser tolerance: the residual is recomputed below, whatever GLPK allowed
+     * (measured on the bench's form-found arch56: 304 of 464 tests certified at 1e-7,
+     * 263 at TG_TOL_LP_FEAS, 287 at 1e-6) */
+    prm.feas_tol = TG_TOL_LP_FEAS_RETRY;
     tg_lp_result res;
     tg_error e1 = {0};
     st = tg_lp_solve(sp->lp, &prm, &res, &e1);

@@ -95,6 +95,7 @@ static void test_batch_and_plain(void **state)
     tg_simplify_options o = {0};
     o.seed = 3;
     o.no_stress = 1; /* the LP's batches and witnesses (the certificate's: next test) */
+    o.no_dual = 1;   /* with the dual test on, no batch goes to the LPs (simplify.h) */
     assert_int_equal(tg_simplify(&s, &o, &a, &err), TG_OK);
     expect_good(&s, &a);
     assert_true(a.batch_tests > 0);
@@ -537,6 +538,7 @@ static void test_dual_same_cables(void **state)
             o.no_dual = 1;
             assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
             expect_good(&s, &a);
+            assert_int_equal(a.batch_tests, 0); /* single tests only, with the dual on */
             assert_int_equal(b.dual_tests, 0);
             assert_int_equal(b.dual_redundant, 0);
             assert_true(a.dual_tests > 0 && a.dual_tests == a.single_tests);
