@@ -142,6 +142,13 @@ int cmd_simplify(int argc, char **argv)
                "(%.3fs, %d cold fallbacks, %d fast tests decided by the plain one), %.3fs in all\n",
                r.tests, r.single_tests, r.batch_tests, r.batch_failures, r.lp_solves, r.lp_seconds,
                r.cold_fallbacks, r.plain_fallbacks, r.seconds);
+        if (r.stress_tests)
+            printf("  stress certificate: %d test(s), %d cable(s) certified removable\n",
+                   r.stress_tests, r.stress_certified);
+        if (r.dual_tests)
+            printf("  dual single-cable test: %d test(s), %d cable(s) certified redundant, "
+                   "%d LP solves (%.3fs)\n",
+                   r.dual_tests, r.dual_redundant, r.dual_solves, r.dual_seconds);
         if (rc == 0) printf("  written: %s\n", out);
     }
     free(meta);

@@ -33,6 +33,18 @@ done
 if [ $bad -eq 0 ] && [ "$nc" -gt 0 ]; then pass "every remaining cable indispensable ($nc)"
 else fail "every remaining cable indispensable" "$bad of $nc cables could go"; fi
 
+# The dual single-cable test (without the stress certificate every single cable reaches
+# it): used, and the same cables kept as by the elongation LP alone.
+check "simplify --no-stress" 0 "$TG" simplify "$W/f.json" -o "$W/sd.json" -q --no-stress
+check "simplify --no-stress --no-dual" 0 "$TG" simplify "$W/f.json" -o "$W/sdn.json" -q \
+    --no-stress --no-dual
+if jq -e '.meta.simplify.dual_redundant > 0 and .meta.simplify.dual_test' "$W/sd.json" >/dev/null &&
+    jq -e '.meta.simplify.dual_tests == 0 and (.meta.simplify.dual_test | not)' "$W/sdn.json" \
+        >/dev/null &&
+    [ "$(jq -c .cables "$W/sd.json")" = "$(jq -c .cables "$W/sdn.json")" ]
+then pass "dual test used, same cables as without it"
+else fail "dual test used, same cables as without it" \
+    "$(jq -c '[.meta.simplify.dual_tests, .meta.simplify.dual_redundant, (.cables|length)]' "$W/sd.json" "$W/sdn.json" | tr '\n' ' ')"; fi
 check "simplify --no-batch" 0 "$TG" simplify "$W/f.json" -o "$W/sn.json" -q --no-batch
 check "no-batch result rigid" 0 "$TG" check "$W/sn.json" --criterion rigid -q
 check "simplify --criterion prestress" 0 "$TG" simplify "$W/f.json" -o "$W/sp.json" -q --criterion prestress
