@@ -37,24 +37,24 @@ typedef struct ctx {
     tg_stress_lp *dual;   /* the dual single-cable test (stability.h), NULL when off */
 } ctx;
 
-/* The dual single-cable test is done with: its cost goes to r, the object away. */
-static void dual_drop(ctx *c, tg_simplify_result *r)
+/* A stress LP is done with: its cost goes to *solves and *seconds, the object away. */
+static void lp_drop(tg_stress_lp **sp, int *solves, double *seconds)
 {
-    if (!c->dual) return;
-    r->dual_solves += tg_stress_lp_solves(c->dual);
-    r->dual_seconds += tg_stress_lp_seconds(c->dual);
-    tg_stress_lp_free(c->dual);
-    c->dual = NULL;
+    if (!*sp) return;
+    *solves += tg_stress_lp_solves(*sp);
+    *seconds += tg_stress_lp_seconds(*sp);
+    tg_stress_lp_free(*sp);
+    *sp = NULL;
 }
 
-/* The stress certificate is done with: its cost goes to r, the object away. */
+/* The stress certificate (or the dual test) is done with. */
 static void stress_drop(ctx *c, tg_simplify_result *r)
 {
-    if (!c->sp) return;
-    r->stress_solves += tg_stress_lp_solves(c->sp);
-    r->stress_seconds += tg_stress_lp_seconds(c->sp);
-    tg_stress_lp_free(c->sp);
-    c->sp = NULL;
+    lp_drop(&c->sp, &r->stress_solves, &r->stress_seconds);
+}
+static void dual_drop(ctx *c, tg_simplify_result *r)
+{
+    lp_drop(&c->dual, &r->dual_solves, &r->dual_seconds);
 }
 
 /* One warm solve with the fallbacks of tg_flex_lp_maximise_retry (stability.h). */

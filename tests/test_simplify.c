@@ -476,26 +476,38 @@ static void test_verify_check_seed(void **state)
     tg_structure_free(&s);
 }
 
+/* s simplified under oa and under ob: the first result good (expect_good), both with the
+ * same cables. */
+static void run_pair(const tg_structure *s, const tg_simplify_options *oa,
+                     const tg_simplify_options *ob, tg_simplify_result *a, tg_simplify_result *b)
+{
+    tg_error err = {0};
+    assert_int_equal(tg_simplify(s, oa, a, &err), TG_OK);
+    assert_int_equal(tg_simplify(s, ob, b, &err), TG_OK);
+    expect_good(s, a);
+    assert_int_equal(a->shape.n_cables, b->shape.n_cables);
+    assert_memory_equal(a->shape.cables, b->shape.cables,
+                        sizeof(tg_pair) * (size_t)a->shape.n_cables);
+}
+
 /* The stress certificate (simplify.h) decides most removals without the first-order LP and
  * gives the LP's verdicts: the same cables kept as with no_stress, batched or not, and
  * each run's result good (rigid, every cable indispensable: expect_good). */
 static void test_stress_certificate_same_cables(void **state)
 {
     (void)state;
-    tg_error err = {0};
     for (uint64_t seed = 2; seed <= 3; seed++) {
         tg_structure s = {0};
         stable_input(&s, 30, seed);
         for (int nb = 0; nb < 2; nb++) {
             tg_simplify_result a, b;
-            tg_simplify_options o = {0};
-            o.seed = 3;
-            o.no_batch = nb;
-            o.no_dual = 1; /* the certificate against the elongation LP alone */
-            assert_int_equal(tg_simplify(&s, &o, &a, &err), TG_OK);
-            o.no_stress = 1;
-            assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
-            expect_good(&s, &a);
+            tg_simplify_options oa = {0};
+            oa.seed = 3;
+            oa.no_batch = nb;
+            oa.no_dual = 1; /* the certificate against the elongation LP alone */
+            tg_simplify_options ob = oa;
+            ob.no_stress = 1;
+            run_pair(&s, &oa, &ob, &a, &b);
             assert_int_equal(b.stress_tests, 0);
             assert_int_equal(b.stress_certified, 0);
             /* used: most removals certified (measured: all), rejections refuted, fewer LP
@@ -507,9 +519,6 @@ static void test_stress_certificate_same_cables(void **state)
             if (!(a.lp_solves < b.lp_solves))
                 fail_msg("seed %d batch %d: %d LP solves with the certificate, %d without",
                          (int)seed, !nb, a.lp_solves, b.lp_solves);
-            assert_int_equal(a.shape.n_cables, b.shape.n_cables);
-            assert_memory_equal(a.shape.cables, b.shape.cables,
-                                sizeof(tg_pair) * (size_t)a.shape.n_cables);
             tg_simplify_result_free(&a);
             tg_simplify_result_free(&b);
         }
@@ -524,20 +533,18 @@ static void test_stress_certificate_same_cables(void **state)
 static void test_dual_same_cables(void **state)
 {
     (void)state;
-    tg_error err = {0};
     for (uint64_t seed = 2; seed <= 3; seed++) {
         tg_structure s = {0};
         stable_input(&s, 30, seed);
         for (int nb = 0; nb < 2; nb++) {
             tg_simplify_result a, b;
-            tg_simplify_options o = {0};
-            o.seed = 3;
-            o.no_batch = nb;
-            o.no_stress = 1;
-            assert_int_equal(tg_simplify(&s, &o, &a, &err), TG_OK);
-            o.no_dual = 1;
-            assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
-            expect_good(&s, &a);
+            tg_simplify_options oa = {0};
+            oa.seed = 3;
+            oa.no_batch = nb;
+            oa.no_stress = 1;
+            tg_simplify_options ob = oa;
+            ob.no_dual = 1;
+            run_pair(&s, &oa, &ob, &a, &b);
             assert_int_equal(a.batch_tests, 0); /* single tests only, with the dual on */
             assert_int_equal(b.dual_tests, 0);
             assert_int_equal(b.dual_redundant, 0);
@@ -546,9 +553,6 @@ static void test_dual_same_cables(void **state)
                 fail_msg("seed %d batch %d: %d of %d single tests certified by the dual, %d LP "
                          "solves with it, %d without",
                          (int)seed, !nb, a.dual_redundant, a.dual_tests, a.lp_solves, b.lp_solves);
-            assert_int_equal(a.shape.n_cables, b.shape.n_cables);
-            assert_memory_equal(a.shape.cables, b.shape.cables,
-                                sizeof(tg_pair) * (size_t)a.shape.n_cables);
             tg_simplify_result_free(&a);
             tg_simplify_result_free(&b);
         }
