@@ -198,12 +198,13 @@ void tg_flex_lp_set_interrupt(tg_flex_lp *lp, tg_interrupt_flag *flag);
 /* tg_flex_lp_maximise with fallbacks, for stages that must not stop on a solver hiccup:
  * a solve that reaches time_limit or fails (when the structure is rigid the feasible set
  * is the single point d = 0 and GLPK, warm or cold, now and then calls it infeasible,
- * fails with GLP_EFAIL or stalls) is solved again by COIN-OR Clp, cold (lp.h,
- * tg_lp_solve_clp); then by GLPK cold (slack basis, dual simplex); then cold at
- * TG_TOL_LP_FEAS_RETRY; last in exact rational arithmetic (glp_exact); each GLPK fallback
- * within TG_FLEX_FALLBACK_SECONDS. *cold counts
- * the solves that needed any fallback, *loose those that got past Clp and the cold GLPK
- * solve (both may be NULL). The basis is kept after a successful first try and reset
+ * fails with GLP_EFAIL or stalls) is solved again: when the first try called the LP
+ * infeasible, by GLPK warm from the last good basis at TG_TOL_LP_FEAS_RETRY (counted in
+ * *loose, not in *cold); then by COIN-OR Clp, cold (lp.h, tg_lp_solve_clp); then by GLPK
+ * cold (slack basis, dual simplex); then cold at TG_TOL_LP_FEAS_RETRY; last in exact
+ * rational arithmetic (glp_exact); each GLPK fallback within TG_FLEX_FALLBACK_SECONDS.
+ * *cold counts the solves that needed a cold fallback, *loose those decided at the looser
+ * tolerance (both may be NULL). The basis is kept after a successful first try and reset
  * otherwise. */
 /* Limit of each GLPK fallback solve (a cold GLPK solve ran for more than 10 minutes on an
  * 84-seed arch). */
