@@ -138,6 +138,15 @@ tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_tes
         return tg_error_set(err, TG_ERR_INVALID, "cable %d out of range (0..%d)", cable,
                             s->n_cables - 1);
     ctx c = {0};
+    if (how == TG_REDUNDANT_DUAL) { /* its own LP: no first-order LP needed */
+        tg_stress_lp *sp = NULL;
+        tg_status st = tg_stress_lp_new_redundancy(&sp, s, err);
+        if (!st)
+            st = tg_stress_lp_test_cable(sp, s->n_struts + cable, threshold(&c), 0, redundant,
+                                         value, err);
+        tg_stress_lp_free(sp);
+        return st;
+    }
     c.s = s;
     c.n3 = 3 * s->n_nodes;
     c.seed = seed;
@@ -147,13 +156,7 @@ tg_status tg_cable_redundant(const tg_structure *s, int cable, tg_redundancy_tes
     if (!st) tg_flex_lp_set_certify(c.f, threshold(&c));
     if (!st) st = tg_flex_lp_set_member_active(c.f, s->n_struts + cable, 0, err);
     if (!st) {
-        if (how == TG_REDUNDANT_DUAL) {
-            tg_stress_lp *sp = NULL;
-            if (!(st = tg_stress_lp_new_redundancy(&sp, s, err)))
-                st = tg_stress_lp_test_cable(sp, s->n_struts + cable, threshold(&c), 0, redundant,
-                                             value, err);
-            tg_stress_lp_free(sp);
-        } else if (how == TG_REDUNDANT_FAST) {
+        if (how == TG_REDUNDANT_FAST) {
             st = single_test(&c, cable, redundant, value, err);
         } else {
             int rigid = 0;

@@ -548,8 +548,8 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
         /* GLPK's warm primal simplex calls d = 0 infeasible now and then (at TG_TOL_LP_FEAS
          * the rounding of a degenerate basis is enough): once more from the last good
          * basis at TG_TOL_LP_FEAS_RETRY, before any cold solve (measured on the bench's
-         * form-found arch56: a third of all solves ended so, and this answered 68 of 150;
-         * simplification 8.9 s -> 7.2 s, undecided tests 12 -> 3; arch84 190 s -> 149 s).
+         * form-found arch56: a third of all solves ended so, and this answered 72 of 150;
+         * simplification 9.9 s -> 6.7 s, undecided tests 12 -> 3; arch84 190 s -> 149 s).
          * A "no flex" answer is certified by its duals as any other. */
         double keep = f->feas_tol;
         tg_lp_set_basis(f->lp, f->basis);
