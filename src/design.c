@@ -315,15 +315,11 @@ done:
     return st;
 }
 
-tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_result *r,
-                    tg_error *err)
+/* The pipeline on a prepared input. */
+static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg_design_result *r,
+                             tg_error *err)
 {
     memset(r, 0, sizeof *r);
-    tg_design_options def;
-    if (!opt) {
-        tg_design_options_default(&def);
-        opt = &def;
-    }
     ctx c = {opt, r, err};
     double t_start = tg_now();
     int max_rev = opt->max_revisions < 0 ? 0 : opt->max_revisions > 0 ? opt->max_revisions : 20;
@@ -736,6 +732,69 @@ done:
     return st;
 }
 
+/* The failure is one that more seeds may mend (tg_design_options, seed fallback). */
+static int seeds_may_help(const tg_design_result *r)
+{
+    if (r->stable || !r->failed_stage) return 0;
+    if (r->sparse_graph) return 1;
+    int s = r->connect.infeasible_stage;
+    return !strcmp(r->failed_stage, "connect") && (s == 0 || s == 1 || s == 4);
+}
+
+tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_result *r,
+                    tg_error *err)
+{
+    memset(r, 0, sizeof *r);
+    tg_design_options def;
+    if (!opt) {
+        tg_design_options_default(&def);
+        opt = &def;
+    }
+    double t0 = tg_now();
+    if (opt->connect.cloud) return design_once(in, opt, r, err);
+    tg_prepare_options po = opt->prepare;
+    po.even_count = opt->connect.odd == TG_ODD_REFUSE;
+    int groups = opt->constraints.planar.n_groups > 0 || opt->constraints.shape.n_groups > 0;
+    char why[sizeof r->seed_fallback_why] = "";
+    double prep = 0;
+    for (int tries = 0;; tries++) {
+        double tp = tg_now();
+        tg_mesh m = {0};
+        tg_prepare_report rep;
+        tg_status st = tg_mesh_prepare(in, &po, &m, &rep, err);
+        prep += tg_now() - tp;
+        if (st) return st;
+        if (rep.decimated_from)
+            tg_say(opt->progress, opt->progress_ctx, "connect",
+                   "decimated %d -> %d vertices (seeds %d)", rep.decimated_from, m.n_verts,
+                   po.seeds);
+        st = design_once(&m, opt, r, err);
+        tg_mesh_free(&m);
+        if (st) return st;
+        r->prepare = rep;
+        r->seeds_requested = opt->prepare.seeds;
+        r->seeds_used = po.seeds;
+        r->seed_tries = tries;
+        r->seconds_prepare = prep;
+        r->seconds_total = tg_now() - t0;
+        snprintf(r->seed_fallback_why, sizeof r->seed_fallback_why, "%s", why);
+        int next = (po.seeds * 4 + 2) / 3;
+        next += next % 2;
+        if (!seeds_may_help(r) || !rep.decimated_from || opt->no_seed_fallback || groups ||
+            tries >= 2 || next >= rep.decimated_from)
+            return TG_OK;
+        char cur[sizeof why];
+        snprintf(cur, sizeof cur, "%s with %d seeds (%.600s)",
+                 r->sparse_graph ? "too few edges for a rigid structure" : "no admissible struts",
+                 po.seeds, r->sparse_graph ? r->why : r->connect.why);
+        if (!why[0]) memcpy(why, cur, sizeof why);
+        tg_say(opt->progress, opt->progress_ctx, "connect", "seed fallback: trying %d seeds: %s",
+               next, cur);
+        tg_design_result_free(r);
+        po.seeds = next;
+    }
+}
+
 static const char *like_name(tg_likelihood l)
 {
     return tg_likelihood_name(l);
@@ -794,7 +853,22 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
                             o->constrain.max_rounds > 0 ? o->constrain.max_rounds
                                                         : TG_CONSTRAIN_ROUNDS);
     cJSON_AddNumberToObject(p, "seed", (double)o->seed);
+    if (!o->connect.cloud) {
+        cJSON_AddNumberToObject(p, "seeds", o->prepare.seeds);
+        cJSON_AddBoolToObject(p, "repair", !o->prepare.no_repair);
+        cJSON_AddBoolToObject(p, "seed_fallback", !o->no_seed_fallback);
+    }
     cJSON_AddBoolToObject(m, "stable", r->stable);
+    if (r->prepare.repaired) cJSON_AddBoolToObject(m, "repaired", 1);
+    if (r->prepare.decimated_from)
+        cJSON_AddNumberToObject(m, "decimated_from", r->prepare.decimated_from);
+    if (r->seed_tries) {
+        /* prepare.seeds = used reproduces the design without the fallback */
+        cJSON *sf = cJSON_AddObjectToObject(m, "seed_fallback");
+        cJSON_AddNumberToObject(sf, "requested", r->seeds_requested);
+        cJSON_AddNumberToObject(sf, "used", r->seeds_used);
+        cJSON_AddStringToObject(sf, "why", r->seed_fallback_why);
+    }
     if (r->failed_stage) {
         cJSON_AddStringToObject(m, "failed_stage", r->failed_stage);
         cJSON_AddStringToObject(m, "why", r->why);
@@ -826,6 +900,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     for (int k = 0; k < r->revisions && k < 64; k++)
         cJSON_AddItemToArray(cs, cJSON_CreateNumber(r->cover_sizes[k]));
     cJSON *sec = cJSON_AddObjectToObject(m, "seconds");
+    cJSON_AddNumberToObject(sec, "prepare", r->seconds_prepare);
     cJSON_AddNumberToObject(sec, "connect", r->seconds_connect);
     cJSON_AddNumberToObject(sec, "formfind", r->seconds_formfind);
     cJSON_AddNumberToObject(sec, "revise", r->seconds_revise);

@@ -58,6 +58,7 @@
 #include "connect.h"
 #include "constrain.h"
 #include "formfind.h"
+#include "prepare.h"
 #include "simplify.h"
 #include "stability.h"
 
@@ -76,6 +77,18 @@ typedef enum tg_revision_order {
 #define TG_DESIGN_PREBALANCE_TARGET 1e-4
 
 typedef struct tg_design_options {
+    /* A mesh input is prepared first (prepare.h: repaired unless prepare.no_repair, then
+     * decimated to prepare.seeds vertices when it has more; even_count follows connect.odd:
+     * set for TG_ODD_REFUSE). A point cloud (connect.cloud) is taken as it is.
+     * Seed fallback (unless no_seed_fallback; only when decimation ran and no node groups
+     * are given, their indices being the decimated mesh's): at the density asked for, the
+     * shape may have parts no strut can reach inside the mesh (connect finds no admissible
+     * matching: its infeasible_stage 0, 1 or 4, the matching, the hull edges or a cutting
+     * plane), or too few edges for rigidity there (sparse_graph). More seeds put more of them
+     * into those parts: the input is decimated again to 4/3 as many, twice at most (measured
+     * on CGAL's sample meshes at 30 seeds: elk, anchor, pinion, cow; homer, pinion). */
+    tg_prepare_options prepare;
+    int no_seed_fallback;
     tg_connect_options connect;
     tg_formfind_options formfind;
     tg_simplify_options simplify;
@@ -120,6 +133,12 @@ typedef struct tg_design_result {
      * fallback acts on it). */
     int sparse_graph;
     tg_structure structure; /* the final design (on failure: the last shape reached) */
+    /* input preparation (mesh inputs): the report of the try kept, the seeds asked for and
+     * used (prepare.seeds; they differ after a seed fallback), the fallback's tries and the
+     * first try's reason for it */
+    tg_prepare_report prepare;
+    int seeds_requested, seeds_used, seed_tries;
+    char seed_fallback_why[768];
     /* connect (of the accepted strut choice) */
     int seeds, edges_kept, struts, cables_connect;
     double ilp_gap;
@@ -151,6 +170,7 @@ typedef struct tg_design_result {
     int simplify_untested;             /* cables it kept untested because of that */
     int checked; /* the final check ran: cls is its verdict (else cls means nothing) */
     tg_stability_class cls;
+    double seconds_prepare; /* repair and decimation, every try */
     double seconds_connect, seconds_formfind, seconds_revise, seconds_constrain, seconds_simplify,
         seconds_balance, seconds_check;
     double seconds_total;

@@ -3,6 +3,7 @@
 
 #include "geom_cgal.h"
 #include "mesh.h"
+#include "prepare.h"
 
 static void parse_ok(const char *text, size_t len, tg_mesh_format f, tg_mesh *m, tg_mesh_report *r)
 {
@@ -434,6 +435,121 @@ static void test_nonmanifold_and_repair(void **state)
     tg_mesh_free(&m);
 }
 
+/* A closed latitude-longitude sphere: 2 poles and (lat - 1) rings of lon vertices. */
+static void uv_sphere(int lat, int lon, tg_mesh *m)
+{
+    m->n_verts = 2 + (lat - 1) * lon;
+    m->n_tris = 2 * lon * (lat - 1);
+    m->v = malloc(sizeof(double) * 3 * (size_t)m->n_verts);
+    m->tri = malloc(sizeof(int) * 3 * (size_t)m->n_tris);
+    assert_non_null(m->v);
+    assert_non_null(m->tri);
+    double pi = acos(-1.0);
+    m->v[0] = 0, m->v[1] = 0, m->v[2] = 1;
+    m->v[3] = 0, m->v[4] = 0, m->v[5] = -1;
+    for (int i = 1; i < lat; i++)
+        for (int j = 0; j < lon; j++) {
+            double th = pi * i / lat, ph = 2 * pi * j / lon;
+            double *p = m->v + 3 * (2 + (i - 1) * lon + j);
+            p[0] = sin(th) * cos(ph), p[1] = sin(th) * sin(ph), p[2] = cos(th);
+        }
+    int t = 0;
+#define RING(i, j) (2 + ((i)-1) * lon + ((j) % lon))
+    for (int j = 0; j < lon; j++) {
+        int *a = m->tri + 3 * t++;
+        a[0] = 0, a[1] = RING(1, j), a[2] = RING(1, j + 1);
+        int *b = m->tri + 3 * t++;
+        b[0] = 1, b[1] = RING(lat - 1, j + 1), b[2] = RING(lat - 1, j);
+    }
+    for (int i = 1; i < lat - 1; i++)
+        for (int j = 0; j < lon; j++) {
+            int *a = m->tri + 3 * t++;
+            a[0] = RING(i, j), a[1] = RING(i + 1, j), a[2] = RING(i + 1, j + 1);
+            int *b = m->tri + 3 * t++;
+            b[0] = RING(i, j), b[1] = RING(i + 1, j + 1), b[2] = RING(i, j + 1);
+        }
+#undef RING
+    assert_int_equal(t, m->n_tris);
+}
+
+static void test_prepare(void **state)
+{
+    (void)state;
+    tg_error err = {0};
+    tg_mesh m = {0}, out = {0};
+    tg_mesh_report r, c;
+    tg_prepare_report pr;
+    /* a clean cube, no seed target: an identical copy, nothing done */
+    parse_ok(S(CUBE_OFF), TG_MESH_OFF, &m, &r);
+    tg_prepare_options none = {0};
+    assert_int_equal(tg_mesh_prepare(&m, &none, &out, &pr, &err), TG_OK);
+    assert_int_equal(pr.repaired + pr.decimated_from, 0);
+    assert_int_equal(out.n_verts, m.n_verts);
+    assert_int_equal(out.n_tris, m.n_tris);
+    assert_memory_equal(out.v, m.v, sizeof(double) * 3 * (size_t)m.n_verts);
+    assert_memory_equal(out.tri, m.tri, sizeof(int) * 3 * (size_t)m.n_tris);
+    assert_true(out.v != m.v);
+    tg_mesh_free(&out);
+    tg_mesh_free(&m);
+    /* the cube without its top: repaired (one hole, 2 triangles), the input untouched */
+    char buf[512];
+    const char *top = strstr(CUBE_OFF, "3 4 5 6\n");
+    snprintf(buf, sizeof buf, "OFF\n8 10 0%.*s%s", (int)(top - strstr(CUBE_OFF, "\n0 0 0")),
+             strstr(CUBE_OFF, "\n0 0 0"), top + strlen("3 4 5 6\n3 4 6 7\n"));
+    parse_ok(S(buf), TG_MESH_OFF, &m, &r);
+    assert_int_equal(tg_mesh_prepare(&m, &none, &out, &pr, &err), TG_OK);
+    assert_int_equal(pr.repaired, 1);
+    assert_int_equal(pr.check.open_edges, 4);
+    assert_int_equal(pr.repair.holes_filled, 1);
+    assert_int_equal(pr.repair.hole_faces, 2);
+    assert_int_equal(m.n_tris, 10);
+    assert_int_equal(out.n_tris, 12);
+    assert_int_equal(tg_mesh_check(&out, &c, NULL), TG_OK);
+    assert_true(tg_mesh_report_closed(&c));
+    tg_mesh_free(&out);
+    /* repair off and a seed target: decimation refuses the open mesh, by name */
+    tg_prepare_options off = {1, 6, 1, 0};
+    assert_int_equal(tg_mesh_prepare(&m, &off, &out, &pr, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "needs a closed"));
+    assert_non_null(strstr(err.msg, "4 open"));
+    assert_non_null(strstr(err.msg, "repair is off"));
+    assert_null(out.v);
+    tg_mesh_free(&m);
+    /* a bow tie: the repair splits vertex 0, which only decimation may do (the vertices are
+     * the seeds otherwise): refused without a seed target, done with repair_only and one */
+    parse_ok(S(BOWTIE), TG_MESH_OFF, &m, &r);
+    assert_int_equal(tg_mesh_prepare(&m, &none, &out, &pr, &err), TG_ERR_INVALID);
+    tg_prepare_options later = {0, 4, 1, 1};
+    assert_int_equal(tg_mesh_prepare(&m, &later, &out, &pr, &err), TG_OK);
+    assert_int_equal(pr.repair.split_vertices, 1);
+    assert_int_equal(pr.decimated_from, 0);
+    assert_int_equal(out.n_verts, m.n_verts + 1);
+    tg_mesh_free(&out);
+    tg_mesh_free(&m);
+    /* decimation of an 86-vertex sphere to an odd target: even_count makes the count even
+     * (every seed is in one strut), the mesh stays closed */
+    uv_sphere(8, 12, &m);
+    assert_int_equal(m.n_verts, 86);
+    for (int target = 41; target <= 45; target += 2) {
+        tg_prepare_options dec = {0, target, 1, 0};
+        assert_int_equal(tg_mesh_prepare(&m, &dec, &out, &pr, &err), TG_OK);
+        assert_int_equal(pr.decimated_from, 86);
+        assert_int_equal(pr.repaired, 0);
+        assert_int_equal(out.n_verts % 2, 0);
+        assert_true(out.n_verts >= target - 6 && out.n_verts <= target + 3);
+        assert_int_equal(tg_mesh_check(&out, &c, NULL), TG_OK);
+        assert_true(tg_mesh_report_closed(&c) && !c.misoriented_edges && !c.nonmanifold_verts);
+        tg_mesh_free(&out);
+    }
+    /* a target at or above the vertex count: no decimation */
+    tg_prepare_options big = {0, 86, 1, 0};
+    assert_int_equal(tg_mesh_prepare(&m, &big, &out, &pr, &err), TG_OK);
+    assert_int_equal(pr.decimated_from, 0);
+    assert_int_equal(out.n_verts, 86);
+    tg_mesh_free(&out);
+    tg_mesh_free(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -445,6 +561,7 @@ int main(void)
         cmocka_unit_test(test_read_files),
         cmocka_unit_test(test_far_and_huge_coordinates),
         cmocka_unit_test(test_nonmanifold_and_repair),
+        cmocka_unit_test(test_prepare),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -78,7 +78,7 @@ int cmd_connect(int argc, char **argv)
     tg_mesh m = {0}, col = {0};
     tg_mesh_report rep;
     cli_connect_input info = {0};
-    int rc0 = cli_connect_setup(&a, in, quiet, &m, &col, &rep, &info, &o);
+    int rc0 = cli_connect_setup(&a, in, quiet, 1, &m, &col, &rep, &info, &o);
     if (rc0) return rc0;
     pctx pc = {quiet};
     o.progress = on_progress;

@@ -172,7 +172,7 @@ int cmd_design(int argc, char **argv)
     tg_mesh m = {0}, col = {0};
     tg_mesh_report rep;
     cli_connect_input info = {0};
-    int rc = cli_connect_setup(&a, in, quiet, &m, &col, &rep, &info, &o.connect);
+    int rc = cli_connect_setup(&a, in, quiet, 0, &m, &col, &rep, &info, &o.connect);
     if (rc) {
         cli_groups_free(&planar);
         cli_groups_free(&shape);
@@ -221,6 +221,9 @@ int cmd_design(int argc, char **argv)
     o.no_simplify = no_simplify;
     o.max_revisions = max_rev > 0 ? max_rev : -1; /* an explicit 0: no revision at all */
     o.seed = a.seed;
+    o.prepare.seeds = a.seeds;
+    o.prepare.no_repair = a.no_repair;
+    o.no_seed_fallback = no_seed_fallback;
     o.interrupt = &cli_interrupted;
     pctx pc = {quiet};
     o.progress = on_progress;
@@ -229,43 +232,12 @@ int cmd_design(int argc, char **argv)
     tg_error err = {0};
     tg_design_result r;
     tg_status dst = tg_design(&m, &o, &r, &err);
-    /* Seed fallback: at the density asked for, the shape may have parts no strut can reach
-     * inside the mesh (connect's diagnosis: the matching, the hull edges or a cutting plane
-     * cannot be met; measured on CGAL's sample meshes at 30 seeds: elk, anchor, pinion, cow),
-     * or too few edges for rigidity there (form-finding's low-degree verdict: homer, pinion).
-     * More seeds put more of them into those parts: decimate again to 4/3 as many, twice at
-     * most. Not with node groups (their indices are the decimated mesh's). */
-    int seeds_asked = a.seeds;
-    for (int tries = 0;
-         !dst && !r.stable && r.failed_stage &&
-         ((!strcmp(r.failed_stage, "connect") &&
-           (r.connect.infeasible_stage == 0 || r.connect.infeasible_stage == 1 ||
-            r.connect.infeasible_stage == 4)) ||
-          r.sparse_graph) &&
-         info.decimated_from > 0 && !no_seed_fallback && planar.n == 0 && shape.n == 0 && tries < 2;
-         tries++) {
-        int next = (a.seeds * 4 + 2) / 3;
-        next += next % 2;
-        if (next >= info.decimated_from) break;
-        cli_warn("design: %s: %s with --seeds %d (%s); trying --seeds %d (--no-seed-fallback "
-                 "fails instead)",
-                 in,
-                 r.sparse_graph ? "too few edges for a rigid structure" : "no admissible struts",
-                 a.seeds, r.sparse_graph ? r.why : r.connect.why, next);
-        tg_design_result_free(&r);
-        tg_mesh_free(&m);
-        tg_mesh_free(&col);
-        a.seeds = next;
-        rc = cli_connect_setup(&a, in, quiet, &m, &col, &rep, &info, &o.connect);
-        if (rc) {
-            tg_mesh_free(&zone);
-            cli_groups_free(&planar);
-            cli_groups_free(&shape);
-            return rc;
-        }
-        dst = tg_design(&m, &o, &r, &err);
-    }
-    info.seeds_requested = seeds_asked;
+    if (!dst && r.seed_tries)
+        cli_warn("design: %s: %s; used --seeds %d (--no-seed-fallback fails instead)", in,
+                 r.seed_fallback_why, r.seeds_used);
+    if (!dst && r.seed_tries) a.seeds = r.seeds_used; /* meta.connect: what reproduces it */
+    info.seeds_requested = r.seeds_requested;
+    info.decimated_from = r.prepare.decimated_from;
     if (dst) {
         tg_mesh_free(&zone);
         cli_groups_free(&planar);

@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "../../fabrication/fab.h"
-#include "../geom_cgal.h"
+#include "../prepare.h"
 #include "cli.h"
 #include "connect_args.h"
 
@@ -86,41 +86,8 @@ int cli_connect_fail(const char *in, tg_error *err, tg_mesh *m, tg_mesh *col)
     return cli_fail(err);
 }
 
-/* A mesh that does not bound a solid (holes, misoriented or non-manifold triangles: common
- * in scanned and exported meshes) is repaired (tg_geom_repair) and the repair reported; a
- * clean mesh is not touched. The input's vertices stay (they are the seeds unless --seeds
- * decimates), so a repair that must split vertices needs decimation. */
-static int repair_input(const char *in, int decimate, tg_mesh *m, cli_connect_input *info)
-{
-    tg_error err = {0};
-    tg_mesh_report cr;
-    if (tg_mesh_check(m, &cr, &err)) {
-        tg_mesh_free(m);
-        return cli_fail(&err);
-    }
-    if (!cr.open_edges && !cr.nonmanifold_edges && !cr.misoriented_edges && !cr.nonmanifold_verts)
-        return 0;
-    tg_mesh r = {0};
-    tg_geom_repair_report *rr = &info->repair;
-    if (tg_geom_repair(m->v, m->n_verts, m->tri, m->n_tris, decimate, &r.v, &r.n_verts, &r.tri,
-                       &r.n_tris, rr, &err))
-        return cli_connect_fail(in, &err, m, &r);
-    info->repaired = 1;
-    cli_warn("%s: the mesh does not bound a solid (%d open, %d non-manifold, %d misoriented "
-             "edges, %d non-manifold vertices); repaired: %d holes closed (%d boundary edges, %d "
-             "triangles added), %d triangles turned round, %d vertices split, %d duplicate "
-             "triangles dropped%s (--no-repair refuses instead)",
-             in, cr.open_edges, cr.nonmanifold_edges, cr.misoriented_edges, cr.nonmanifold_verts,
-             rr->holes_filled, rr->hole_edges, rr->hole_faces, rr->reoriented_faces,
-             rr->split_vertices, rr->duplicate_faces,
-             rr->holes_unfilled ? "; some holes could not be closed" : "");
-    tg_mesh_free(m);
-    *m = r;
-    return 0;
-}
-
-int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_mesh *m,
-                      tg_mesh *col, tg_mesh_report *rep, cli_connect_input *info,
+int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, int decimate,
+                      tg_mesh *m, tg_mesh *col, tg_mesh_report *rep, cli_connect_input *info,
                       tg_connect_options *o)
 {
     tg_connect_options_default(o);
@@ -229,66 +196,41 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_m
         o->collision = col;
     }
     memset(info, 0, sizeof *info);
-    int decimate = a->seeds > 0 && !o->cloud && m->n_verts > a->seeds;
-    if (!o->cloud && !a->no_repair) {
-        int rc = repair_input(in, decimate, m, info);
-        if (rc) {
-            tg_mesh_free(col);
-            return rc;
-        }
-    }
-    if (decimate) {
-        tg_mesh_report cr;
-        tg_mesh_check(m, &cr, &err);
-        if (!tg_mesh_report_closed(&cr) || cr.misoriented_edges || cr.nonmanifold_verts) {
-            cli_error("%s: --seeds needs a closed, consistently oriented, manifold mesh (%d "
-                      "open, %d non-manifold, %d misoriented edges, %d non-manifold vertices)%s",
-                      in, cr.open_edges, cr.nonmanifold_edges, cr.misoriented_edges,
-                      cr.nonmanifold_verts,
-                      a->no_repair ? "; without --no-repair it is repaired first" : "");
-            tg_mesh_free(m);
-            tg_mesh_free(col);
-            return EXIT_BAD;
-        }
+    if (!o->cloud) {
+        /* repair a mesh that does not bound a solid, decimate for --seeds (prepare.h) */
+        tg_prepare_options po = {a->no_repair, a->seeds, o->odd == TG_ODD_REFUSE, !decimate};
+        tg_prepare_report pr;
         tg_mesh d = {0};
-        if (tg_geom_decimate(m->v, m->n_verts, m->tri, m->n_tris, a->seeds, &d.v, &d.n_verts,
-                             &d.tri, &d.n_tris, &err)) {
-            tg_mesh_free(m);
-            tg_mesh_free(col);
-            return cli_fail(&err);
+        if (tg_mesh_prepare(m, &po, &d, &pr, &err)) {
+            if (err.status == TG_ERR_INVALID && a->no_repair)
+                snprintf(err.msg + strlen(err.msg), sizeof err.msg - strlen(err.msg),
+                         " (without --no-repair it is repaired first)");
+            return cli_connect_fail(in, &err, m, col);
         }
-        /* Edge collapse stops near the target, not on it: an odd count (measured: --seeds
-         * 100 on a 488-vertex sphere gave 101) would be refused although the user never
-         * chose the vertices. Decimate again to a target up to 3 lower until the count is
-         * even; --odd still applies if it never is. */
-        for (int less = 1;
-             less <= 3 && d.n_verts % 2 && o->odd == TG_ODD_REFUSE && a->seeds - less >= 4;
-             less++) {
-            tg_mesh e = {0};
-            if (tg_geom_decimate(m->v, m->n_verts, m->tri, m->n_tris, a->seeds - less, &e.v,
-                                 &e.n_verts, &e.tri, &e.n_tris, &err)) {
-                tg_mesh_free(&d);
-                tg_mesh_free(m);
-                tg_mesh_free(col);
-                return cli_fail(&err);
-            }
-            if (e.n_verts % 2 == 0) {
-                tg_mesh_free(&d);
-                d = e;
-            } else {
-                tg_mesh_free(&e);
-            }
-        }
-        info->decimated_from = m->n_verts;
-        cli_progress(quiet, "connect: decimated %d -> %d vertices (--seeds %d)", m->n_verts,
-                     d.n_verts, a->seeds);
+        const tg_mesh_report *cr = &pr.check;
+        const tg_geom_repair_report *rr = &pr.repair;
+        if (pr.repaired)
+            cli_warn("%s: the mesh does not bound a solid (%d open, %d non-manifold, %d "
+                     "misoriented edges, %d non-manifold vertices); repaired: %d holes closed (%d "
+                     "boundary edges, %d triangles added), %d triangles turned round, %d vertices "
+                     "split, %d duplicate triangles dropped%s (--no-repair refuses instead)",
+                     in, cr->open_edges, cr->nonmanifold_edges, cr->misoriented_edges,
+                     cr->nonmanifold_verts, rr->holes_filled, rr->hole_edges, rr->hole_faces,
+                     rr->reoriented_faces, rr->split_vertices, rr->duplicate_faces,
+                     rr->holes_unfilled ? "; some holes could not be closed" : "");
+        if (pr.decimated_from)
+            cli_progress(quiet, "connect: decimated %d -> %d vertices (--seeds %d)",
+                         pr.decimated_from, d.n_verts, a->seeds);
+        info->repaired = pr.repaired;
+        info->repair = pr.repair;
+        info->decimated_from = pr.decimated_from;
         tg_mesh_free(m);
         *m = d;
     }
     /* every seed becomes a node; --odd drop removes one, --odd split adds one. Checked
      * before the ILP, so a too-large input is refused at once. */
-    int nodes =
-        m->n_verts + (m->n_verts % 2 ? (o->odd == TG_ODD_SPLIT) - (o->odd == TG_ODD_DROP) : 0);
+    int nv = !decimate && a->seeds > 0 && a->seeds < m->n_verts ? a->seeds : m->n_verts;
+    int nodes = nv + (nv % 2 ? (o->odd == TG_ODD_SPLIT) - (o->odd == TG_ODD_DROP) : 0);
     if (cli_too_many_nodes(in, nodes, a->max_nodes)) {
         tg_mesh_free(m);
         tg_mesh_free(col);

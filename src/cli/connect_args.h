@@ -32,11 +32,12 @@ void cli_connect_args_init(cli_connect_args *a);
 /* 1 matched (and consumed), -1 bad value (printed), 0 not a connect option. */
 int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a);
 /* Validate the options into *o, read the input (and the collision mesh) into m/col,
- * repair a mesh that is not closed and manifold (unless --no-repair), decimate for --seeds.
+ * repair a mesh that is not closed and manifold (unless --no-repair), decimate for --seeds
+ * when `decimate` (design leaves that to tg_design, whose seed fallback decimates again).
  * 0 on success, else the exit code (the problem printed). On success the caller frees m and
  * col (tg_mesh_free). */
-int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, tg_mesh *m,
-                      tg_mesh *col, tg_mesh_report *rep, cli_connect_input *info,
+int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, int decimate,
+                      tg_mesh *m, tg_mesh *col, tg_mesh_report *rep, cli_connect_input *info,
                       tg_connect_options *o);
 /* A library call on the meshes of cli_connect_setup failed: name the input when the input
  * is the problem (the library knows only its points), free m and col, print, and return

@@ -94,9 +94,12 @@ check "thin arch at --seeds 16: connect alone fails" 2 "$TG" connect "$W/thin.of
 expect_in "thin arch: connect names the seeds no strut reaches" "$W/err" "cannot be tied to the rest"
 check "thin arch: design falls back to more seeds" 0 "$TG" design "$W/thin.off" --seeds 16 \
     -o "$W/thin.json" -q
-expect_in "thin arch: the fallback is said" "$W/err" "trying --seeds 22"
+expect_in "thin arch: the fallback is said" "$W/err" "used --seeds 22"
 if jq -e '.meta.connect.seed_fallback == {"requested": 16, "used": 22} and
-    .meta.connect.seeds_option == 22 and .meta.connect.seeds == 22 and .meta.design.stable' \
+    .meta.connect.seeds_option == 22 and .meta.connect.seeds == 22 and .meta.design.stable and
+    .meta.design.seed_fallback.requested == 16 and .meta.design.seed_fallback.used == 22 and
+    (.meta.design.seed_fallback.why | test("no admissible struts with 16 seeds")) and
+    .meta.design.decimated_from == 320 and .meta.design.parameters.seeds == 16' \
     "$W/thin.json" >/dev/null
 then pass "thin arch: meta.connect.seed_fallback recorded"
 else fail "thin arch: meta.connect.seed_fallback recorded" "$(jq -c .meta.connect "$W/thin.json" | cut -c1-300)"; fi

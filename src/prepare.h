@@ -1,0 +1,44 @@
+/* prepare.h: a triangle mesh made ready to be connect's input (mesh inputs, not clouds).
+ *
+ * In:  a mesh as read (tg_mesh_read) and tg_prepare_options (repair or refuse, a seed target).
+ * Out: a new mesh in the caller's zero-initialised tg_mesh (the caller frees it with
+ *      tg_mesh_free; the input is not touched) and a tg_prepare_report of what was done.
+ *  1. repair (tg_geom_repair) when the mesh does not bound a solid (tg_mesh_check: open,
+ *     non-manifold or misoriented edges, non-manifold vertices), unless no_repair. The
+ *     input's vertices stay (they are the seeds unless decimation follows), so a repair that
+ *     must split vertices is allowed only when decimation follows;
+ *  2. decimation to `seeds` vertices (tg_geom_decimate) when seeds > 0 and the mesh has
+ *     more; it needs a closed, consistently oriented, manifold mesh (TG_ERR_INVALID
+ *     otherwise). Edge collapse stops near the target, not on it (measured: a target of 100
+ *     on a 488-vertex sphere gave 101): with even_count, an odd count is decimated again to a
+ *     target up to 3 lower until it is even (every seed is in exactly one strut).
+ * A clean mesh without a seed target comes out as a copy. Failures are statuses with a
+ * message; the library prints nothing.
+ */
+#ifndef TG_PREPARE_H
+#define TG_PREPARE_H
+
+#include "geom_cgal.h"
+#include "mesh.h"
+#include "tg_status.h"
+
+typedef struct tg_prepare_options {
+    int no_repair;   /* refuse nothing here: leave a broken mesh as it is (decimation refuses) */
+    int seeds;       /* decimate to this many vertices; 0: keep every vertex */
+    int even_count;  /* retry an odd decimation result (see above) */
+    int repair_only; /* stop after the repair: the caller decimates later (tg_design's seed
+                        fallback decimates the repaired mesh again on each try); a repair may
+                        split vertices when seeds asks for decimation */
+} tg_prepare_options;
+
+typedef struct tg_prepare_report {
+    tg_mesh_report check;         /* tg_mesh_check of the input */
+    int repaired;                 /* the mesh was repaired */
+    tg_geom_repair_report repair; /* what the repair did */
+    int decimated_from;           /* vertices before decimation, 0 when it did not decimate */
+} tg_prepare_report;
+
+tg_status tg_mesh_prepare(const tg_mesh *in, const tg_prepare_options *o, tg_mesh *out,
+                          tg_prepare_report *rep, tg_error *err);
+
+#endif

@@ -1,0 +1,113 @@
+/* test_design.c: the whole pipeline as a library call (design.h): its input preparation
+ * and seed fallback, which the CLI only sets up. The stages themselves have their own tests;
+ * the pipeline's end-to-end runs are tests/e2e/design.sh. */
+#include "test_util.h"
+
+#include "design.h"
+
+/* tests/data/thin_arch320.off (tools/gen_examples.py thin-arch): at 16 seeds no strut choice
+ * stays inside the thin arch (connect's cutting planes cut 6 seeds off); at 4/3 as many
+ * (22) one does. */
+static void read_thin(tg_mesh *m)
+{
+    tg_error err = {0};
+    assert_int_equal(tg_mesh_read(m, "tests/data/thin_arch320.off", TG_MESH_AUTO, NULL, &err),
+                     TG_OK);
+    assert_int_equal(m->n_verts, 320);
+}
+
+static void test_seed_fallback(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    read_thin(&m);
+    tg_design_options o;
+    tg_design_options_default(&o);
+    o.prepare.seeds = 16;
+    tg_design_result r;
+    tg_error err = {0};
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_true(r.stable);
+    assert_int_equal(r.seed_tries, 1);
+    assert_int_equal(r.seeds_requested, 16);
+    assert_int_equal(r.seeds_used, 22);
+    assert_int_equal(r.seeds, 22);
+    assert_int_equal(r.structure.n_nodes, 22);
+    assert_int_equal(r.prepare.decimated_from, 320);
+    assert_non_null(strstr(r.seed_fallback_why, "no admissible struts with 16 seeds"));
+    assert_int_equal(m.n_verts, 320); /* the caller's mesh is not touched */
+    /* the same design from 22 seeds asked for at once */
+    tg_design_result r22;
+    o.prepare.seeds = 22;
+    assert_int_equal(tg_design(&m, &o, &r22, &err), TG_OK);
+    assert_true(r22.stable);
+    assert_int_equal(r22.seed_tries, 0);
+    assert_int_equal(r22.seed_fallback_why[0], 0);
+    assert_int_equal(r22.structure.n_nodes, r.structure.n_nodes);
+    assert_int_equal(r22.structure.n_struts, r.structure.n_struts);
+    assert_int_equal(r22.structure.n_cables, r.structure.n_cables);
+    assert_memory_equal(r22.structure.struts, r.structure.struts,
+                        sizeof(tg_pair) * (size_t)r.structure.n_struts);
+    assert_memory_equal(r22.structure.cables, r.structure.cables,
+                        sizeof(tg_pair) * (size_t)r.structure.n_cables);
+    assert_memory_equal(r22.structure.nodes, r.structure.nodes,
+                        sizeof(double) * 3 * (size_t)r.structure.n_nodes);
+    tg_design_result_free(&r22);
+    tg_design_result_free(&r);
+    /* without the fallback: connect's verdict stands (an answer, not a failure) */
+    o.prepare.seeds = 16;
+    o.no_seed_fallback = 1;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_false(r.stable);
+    assert_string_equal(r.failed_stage, "connect");
+    assert_int_equal(r.seed_tries, 0);
+    assert_int_equal(r.seeds_used, 16);
+    tg_design_result_free(&r);
+    /* node groups name vertices of the decimated mesh: no fallback either */
+    o.no_seed_fallback = 0;
+    int start[2] = {0, 4}, nodes[4] = {0, 1, 2, 3};
+    o.constraints.planar = (tg_node_groups){1, start, nodes};
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_false(r.stable);
+    assert_int_equal(r.seed_tries, 0);
+    tg_design_result_free(&r);
+    tg_mesh_free(&m);
+}
+
+/* The input is repaired first: the cube without its top designs as the closed cube (the
+ * repair adds no vertex), and a broken mesh with repair off and a seed target is bad input. */
+static void test_prepare_in_design(void **state)
+{
+    (void)state;
+    const char *open_box = "OFF\n8 10 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n"
+                           "0 1 1\n3 0 2 1\n3 0 3 2\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n"
+                           "3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
+    tg_mesh m = {0};
+    tg_error err = {0};
+    assert_int_equal(
+        tg_mesh_parse(&m, open_box, strlen(open_box), TG_MESH_OFF, "open box", NULL, &err), TG_OK);
+    tg_design_options o;
+    tg_design_options_default(&o);
+    o.no_simplify = 1;
+    tg_design_result r;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_int_equal(r.prepare.repaired, 1);
+    assert_int_equal(r.prepare.repair.holes_filled, 1);
+    assert_int_equal(r.prepare.decimated_from, 0);
+    assert_int_equal(r.seeds, 8);
+    tg_design_result_free(&r);
+    o.prepare.no_repair = 1;
+    o.prepare.seeds = 6;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "needs a closed"));
+    tg_mesh_free(&m);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_seed_fallback),
+        cmocka_unit_test(test_prepare_in_design),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
