@@ -1877,12 +1877,13 @@ static tg_status strut_ilp(ctx *c)
         st = solve_model(c, &m, left, nodes_left, start, &r, x);
         if (st) goto out;
         res->nodes += r.nodes;
+        res->escalations += r.escalated;
         if (c->o->node_limit > 0 && res->nodes >= c->o->node_limit && r.outcome != TG_ILP_OPTIMAL &&
             r.outcome != TG_ILP_INFEASIBLE)
             res->node_limit_hit = 1;
-        progress(c, "ilp", "round %d: %s, objective %.6g, gap %.3g, %.2f s, %d nodes, %d planes",
+        progress(c, "ilp", "round %d: %s, objective %.6g, gap %.3g, %.2f s, %d nodes, %d planes%s",
                  res->rounds, tg_ilp_outcome_name(r.outcome), r.objective, r.gap, r.seconds,
-                 r.nodes, c->nplanes);
+                 r.nodes, c->nplanes, r.escalated ? " (GLPK handed the solve on to Cbc)" : "");
         if (r.outcome == TG_ILP_INFEASIBLE) {
             infeasible = 1;
             break;

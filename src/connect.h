@@ -127,6 +127,7 @@ typedef struct tg_connect_result {
     int nodes;             /* branch-and-bound nodes used by the plane loop's solves */
     tg_ilp_solver backend; /* the back-end that solved the strut ILP (AUTO resolved) */
     int node_limit_hit;    /* the loop stopped on node_limit */
+    int escalations;       /* solves GLPK handed on to Cbc (ilp.h, TG_ILP_AUTO_GLPK_NODES) */
     tg_structure structure;
 } tg_connect_result;
 

@@ -100,11 +100,62 @@ const char *tg_ilp_outcome_name(tg_ilp_outcome o)
     }
 }
 
+/* AUTO on a model for GLPK: GLPK first, within TG_ILP_AUTO_GLPK_NODES nodes; a solve still
+ * open then goes on in Cbc, from GLPK's best solution (or the caller's incumbent), with what
+ * is left of the caller's time and node limits. */
+static tg_status solve_escalating(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_result *res,
+                                  double *x, tg_error *err)
+{
+    tg_ilp_params gp = par ? *par : (tg_ilp_params){0};
+    int cap = gp.auto_glpk_nodes > 0 ? gp.auto_glpk_nodes : TG_ILP_AUTO_GLPK_NODES;
+    int caller_nodes = gp.node_limit;
+    if (caller_nodes <= 0 || caller_nodes > cap) gp.node_limit = cap;
+    tg_status st = tg_ilp_solve_glpk(p, &gp, res, x, err);
+    if (st || res->outcome == TG_ILP_OPTIMAL || res->outcome == TG_ILP_INFEASIBLE ||
+        gp.node_limit == caller_nodes || res->nodes < gp.node_limit)
+        return st; /* settled, or the caller's node limit or the time limit stopped it */
+    tg_ilp_result g = *res;
+    tg_ilp_params cp = gp;
+    cp.node_limit = caller_nodes > 0 ? caller_nodes - g.nodes : 0;
+    if (cp.time_limit > 0) {
+        cp.time_limit -= g.seconds;
+        if (cp.time_limit <= 0) return TG_OK;
+    }
+    if (g.has_solution) cp.incumbent = x; /* GLPK's 0/1 point, as Cbc's MIP start */
+    double *cx = malloc(sizeof(double) * (size_t)(p->n_cols ? p->n_cols : 1));
+    if (!cx) return tg_error_set(err, TG_ERR_NOMEM, "ILP: out of memory");
+    st = tg_ilp_solve_cbc(p, &cp, res, cx, err);
+    if (!st && res->has_solution && (!g.has_solution || res->objective >= g.objective)) {
+        if (x) memcpy(x, cx, sizeof(double) * (size_t)p->n_cols);
+    } else if (!st && g.has_solution) {
+        /* Cbc ended without a better point: GLPK's stays, with the better of the bounds */
+        double bound = isfinite(res->bound) ? fmin(res->bound, g.bound) : g.bound;
+        tg_ilp_outcome out = res->outcome == TG_ILP_OPTIMAL ? TG_ILP_OPTIMAL : g.outcome;
+        int nodes = res->nodes;
+        double sec = res->seconds;
+        *res = g;
+        res->outcome = out;
+        res->bound = bound;
+        res->nodes = nodes;
+        res->seconds = sec;
+    }
+    free(cx);
+    if (st) return st;
+    res->nodes += g.nodes;
+    res->seconds += g.seconds;
+    res->escalated = 1;
+    if (res->has_solution && isfinite(res->bound))
+        res->gap = fabs(res->bound - res->objective) / fmax(1.0, fabs(res->objective));
+    if (res->outcome == TG_ILP_OPTIMAL) res->gap = 0;
+    return TG_OK;
+}
+
 tg_status tg_ilp_solve(const tg_ilp *p, tg_ilp_solver solver, const tg_ilp_params *par,
                        tg_ilp_result *res, double *x, tg_error *err)
 {
-    return tg_ilp_backend(p, solver) == TG_ILP_CBC ? tg_ilp_solve_cbc(p, par, res, x, err)
-                                                   : tg_ilp_solve_glpk(p, par, res, x, err);
+    if (tg_ilp_backend(p, solver) == TG_ILP_CBC) return tg_ilp_solve_cbc(p, par, res, x, err);
+    if (solver == TG_ILP_AUTO) return solve_escalating(p, par, res, x, err);
+    return tg_ilp_solve_glpk(p, par, res, x, err);
 }
 
 /* Bounds of model row r as a tg_lp_bound. */

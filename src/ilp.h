@@ -21,9 +21,14 @@
  * B&B starts at once where Cbc spends about a second on root cuts), Cbc as fast or faster
  * from ~500 edges on, and proves optima there that GLPK does not reach in 30 s (56- and
  * 84-seed arches: 22 s and 10 s against 30 s with a gap). A rule on size, not on time,
- * so the choice is the same on every machine. */
+ * so the choice is the same on every machine. Below the size rule a GLPK solve still open
+ * after TG_ILP_AUTO_GLPK_NODES nodes goes on in Cbc from GLPK's best point: a strut ILP
+ * round of GLPK took at most ~300 nodes on 22 meshes of 24-32 seeds, but CGAL's
+ * cylinder.off at 30 seeds ran 7700 nodes into the 30 s limit, which Cbc closes in 4.5 s
+ * (a node count, not time, so again the same on every machine). */
 typedef enum tg_ilp_solver { TG_ILP_GLPK, TG_ILP_CBC, TG_ILP_AUTO } tg_ilp_solver;
 #define TG_ILP_AUTO_CBC_COLUMNS 400
+#define TG_ILP_AUTO_GLPK_NODES 1000
 
 typedef struct tg_ilp {
     int n_cols;
@@ -58,6 +63,7 @@ typedef struct tg_ilp_params {
     int node_limit;          /* branch-and-bound nodes, 0 = none (a limit that, unlike
                                 time, stops at the same point on every machine) */
     tg_interrupt_flag *interrupt;
+    int auto_glpk_nodes; /* AUTO: GLPK's nodes before Cbc takes over; 0 = TG_ILP_AUTO_GLPK_NODES */
 } tg_ilp_params;
 
 typedef struct tg_ilp_result {
@@ -65,7 +71,8 @@ typedef struct tg_ilp_result {
     int has_solution;
     double objective, bound, gap; /* gap = |bound - obj| / max(1, |obj|); NAN when unknown */
     double seconds;
-    int nodes; /* branch-and-bound nodes the solve used */
+    int nodes;     /* branch-and-bound nodes the solve used */
+    int escalated; /* AUTO: GLPK handed the solve on to Cbc (TG_ILP_AUTO_GLPK_NODES) */
 } tg_ilp_result;
 
 /* Solve; on TG_OK with has_solution, x (n_cols, caller's) holds the 0/1 solution. */

@@ -371,11 +371,12 @@ static void test_lp_internal_error_kills_all(void **state)
     tg_lp_free(c);
 }
 
-static void test_ilp_node_limit(void **state)
+/* A 16-item knapsack (seeded): p, its optimum *best (by enumeration) and a greedy start. */
+enum { KN = 16 };
+static void knapsack(tg_ilp *p, double *best_out, double *inc, double *cap_out, double *w)
 {
-    (void)state;
-    enum { N = 16 };
-    double w[N], v[N];
+    enum { N = KN };
+    double v[N];
     tg_rng r;
     tg_rng_seed(&r, 21);
     for (int i = 0; i < N; i++) {
@@ -394,18 +395,30 @@ static void test_ilp_node_limit(void **state)
         if (ww <= cap && vv > best) best = vv;
     }
     tg_error err = {0};
-    tg_ilp p;
-    assert_int_equal(tg_ilp_init(&p, N, &err), TG_OK);
+    assert_int_equal(tg_ilp_init(p, N, &err), TG_OK);
     int cols[N];
     for (int i = 0; i < N; i++) {
         cols[i] = i;
-        p.obj[i] = v[i];
+        p->obj[i] = v[i];
     }
-    assert_int_equal(tg_ilp_add_row(&p, N, cols, w, -INFINITY, cap, &err), TG_OK);
-    double inc[N] = {0}, x[N];
+    assert_int_equal(tg_ilp_add_row(p, N, cols, w, -INFINITY, cap, &err), TG_OK);
     double load = 0;
-    for (int i = 0; i < N; i++)
+    for (int i = 0; i < N; i++) {
+        inc[i] = 0;
         if (load + w[i] <= cap) inc[i] = 1, load += w[i];
+    }
+    *best_out = best;
+    *cap_out = cap;
+}
+
+static void test_ilp_node_limit(void **state)
+{
+    (void)state;
+    enum { N = KN };
+    tg_error err = {0};
+    tg_ilp p;
+    double best, cap, w[N], inc[N], x[N];
+    knapsack(&p, &best, inc, &cap, w);
     for (int solver = TG_ILP_GLPK; solver <= TG_ILP_CBC; solver++) {
         tg_ilp_params par = {0};
         par.incumbent = inc;
@@ -424,6 +437,53 @@ static void test_ilp_node_limit(void **state)
 }
 
 /* --ilp-solver auto: the rule of ilp.h, by column count, nothing else */
+/* AUTO on a model below the size rule: GLPK, and a solve still open after auto_glpk_nodes
+ * nodes goes on in Cbc from GLPK's best point, to the same optimum. */
+static void test_ilp_escalation(void **state)
+{
+    (void)state;
+    enum { N = KN };
+    tg_error err = {0};
+    tg_ilp p;
+    double best, cap, w[N], inc[N], x[N];
+    knapsack(&p, &best, inc, &cap, w);
+    assert_int_equal(tg_ilp_backend(&p, TG_ILP_AUTO), TG_ILP_GLPK);
+    tg_ilp_params par = {0};
+    tg_ilp_result res;
+    assert_int_equal(tg_ilp_solve(&p, TG_ILP_AUTO, &par, &res, x, &err), TG_OK);
+    assert_int_equal(res.outcome, TG_ILP_OPTIMAL);
+    assert_int_equal(res.escalated, 0);
+    int glpk_nodes = res.nodes;
+    assert_true(glpk_nodes > 4); /* else nothing to hand on */
+    par.auto_glpk_nodes = 2;
+    for (int k = 0; k < N; k++)
+        x[k] = -1;
+    assert_int_equal(tg_ilp_solve(&p, TG_ILP_AUTO, &par, &res, x, &err), TG_OK);
+    assert_int_equal(res.escalated, 1);
+    assert_int_equal(res.outcome, TG_ILP_OPTIMAL);
+    assert_true(fabs(res.objective - best) < 1e-6);
+    assert_true(res.nodes >= 2);
+    double load = 0, val = 0;
+    for (int k = 0; k < N; k++) {
+        assert_true(x[k] == 0 || x[k] == 1);
+        load += w[k] * x[k];
+        val += p.obj[k] * x[k];
+    }
+    assert_true(load <= cap);
+    assert_true(fabs(val - best) < 1e-6);
+    /* an explicit back-end is not handed on; nor is a solve the caller's node limit stops */
+    assert_int_equal(tg_ilp_solve(&p, TG_ILP_GLPK, &par, &res, x, &err), TG_OK);
+    assert_int_equal(res.escalated, 0);
+    assert_int_equal(res.outcome, TG_ILP_OPTIMAL); /* auto_glpk_nodes is AUTO's alone */
+    assert_int_equal(res.nodes, glpk_nodes);
+    par.auto_glpk_nodes = 0;
+    par.node_limit = 2;
+    assert_int_equal(tg_ilp_solve(&p, TG_ILP_AUTO, &par, &res, x, &err), TG_OK);
+    assert_int_equal(res.escalated, 0);
+    assert_true(res.outcome == TG_ILP_FEASIBLE || res.outcome == TG_ILP_NO_ANSWER);
+    tg_ilp_free(&p);
+}
+
 static void test_ilp_auto_rule(void **state)
 {
     (void)state;
@@ -451,6 +511,7 @@ int main(void)
         cmocka_unit_test(test_lp_basis_roundtrip),
         cmocka_unit_test(test_lp_internal_error_kills_all),
         cmocka_unit_test(test_ilp_node_limit),
+        cmocka_unit_test(test_ilp_escalation),
         cmocka_unit_test(test_ilp_auto_rule),
         cmocka_unit_test(test_stability_limit_is_a_status),
         cmocka_unit_test(test_lp_numerical_trouble),

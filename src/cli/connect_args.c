@@ -304,6 +304,7 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     cJSON_AddNumberToObject(mc, "ilp_node_limit", o->node_limit);
     cJSON_AddNumberToObject(mc, "ilp_nodes", r->nodes);
     cJSON_AddBoolToObject(mc, "node_limit_hit", r->node_limit_hit);
+    cJSON_AddNumberToObject(mc, "ilp_escalations", r->escalations);
     cJSON_AddBoolToObject(mc, "greedy_incumbent", r->greedy_incumbent);
     cJSON_AddBoolToObject(mc, "repaired_solution", r->repaired);
     cJSON_AddBoolToObject(mc, "wall_guard_hit", r->wall_guard_hit);
