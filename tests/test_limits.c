@@ -436,7 +436,6 @@ static void test_ilp_node_limit(void **state)
     tg_ilp_free(&p);
 }
 
-/* --ilp-solver auto: the rule of ilp.h, by column count, nothing else */
 /* AUTO on a model below the size rule: GLPK, and a solve still open after auto_glpk_nodes
  * nodes goes on in Cbc from GLPK's best point, to the same optimum. */
 static void test_ilp_escalation(void **state)
@@ -484,6 +483,7 @@ static void test_ilp_escalation(void **state)
     tg_ilp_free(&p);
 }
 
+/* --ilp-solver auto: the rule of ilp.h, by column count, nothing else */
 static void test_ilp_auto_rule(void **state)
 {
     (void)state;
