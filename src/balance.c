@@ -280,6 +280,10 @@ tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_ba
         double t2 = 0;
         int f2 = 0;
         if (ok) {
+            /* the LP meets its bounds only to its feasibility tolerance: the budget is a
+             * promise (a node never ends farther than it from its input), so clamp */
+            for (int i = 0; i < n3; i++)
+                d[i] = fmin(fmax(d[i], lo[i]), hi[i]);
             for (int i = 0; i < n3; i++)
                 p[i] = (q[i] + d[i]) * c.l + c.b[i % 3];
             if ((st = tg_tension_lp(s, p, opt->lp_time_limit, opt->interrupt, &t2, w2, &f2, err)))

@@ -105,15 +105,40 @@ static tg_status affine_fit(int n, const double *p, const double *p0, double *q,
 /* The test of Sec. 5.2 for one objective (with the solver fallbacks of stability.h): maximise g.d,
  * and -g.d when that is not above the threshold. *v gets the larger value; d the solution of the
  * flex (when *v > TOL). */
-static tg_status test_pair(tg_flex_lp *f, double *g, int n3, double time_limit, double *v,
-                           double *d, tg_error *err)
+/* The kept bases of one objective (step 2 of formfind.h): for g and for -g. */
+typedef struct obj_basis {
+    int *stat[2];
+    int have[2];
+} obj_basis;
+
+/* One solve of test_pair, from the objective's own basis when it has one. */
+static tg_status solve_from(tg_flex_lp *f, const double *g, double time_limit, double *v, double *d,
+                            obj_basis *b, int sign, tg_error *err)
 {
+    if (b && b->have[sign]) tg_flex_lp_set_basis(f, b->stat[sign]);
     tg_status st = tg_flex_lp_maximise_retry(f, g, time_limit, v, d, NULL, NULL, err);
+    if (b && !st) {
+        tg_flex_lp_get_basis(f, b->stat[sign]);
+        b->have[sign] = 1;
+    }
+    return st;
+}
+
+/* The test of Sec. 5.2 for one objective (with the solver fallbacks of stability.h): maximise g.d,
+ * and -g.d when that is not above the threshold. *v gets the larger value; d the solution of the
+ * flex (when *v > TOL). b: the objective's kept bases, or NULL. */
+static tg_status test_pair(tg_flex_lp *f, double *g, int n3, double time_limit, double *v,
+                           double *d, obj_basis *b, tg_error *err)
+{
+    tg_status st = solve_from(f, g, time_limit, v, d, b, 0, err);
     if (st || *v > TG_TOL_FLEX) return st;
     for (int k = 0; k < n3; k++)
         g[k] = -g[k];
     double v2;
-    if ((st = tg_flex_lp_maximise_retry(f, g, time_limit, &v2, d, NULL, NULL, err))) return st;
+    st = solve_from(f, g, time_limit, &v2, d, b, 1, err);
+    for (int k = 0; k < n3; k++)
+        g[k] = -g[k];
+    if (st) return st;
     if (v2 > *v) *v = v2;
     return TG_OK;
 }
@@ -190,6 +215,8 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
     double *sum = malloc(sizeof(double) * (size_t)n3);
     double *cand = malloc(sizeof(double) * (size_t)n3);
     tg_flex_lp *f = NULL;
+    double *objs = NULL;     /* step 2's objectives, samples x n3 */
+    obj_basis *bases = NULL; /* their kept bases */
     if (!g || !d || !sum || !cand) {
         st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
         goto done;
@@ -199,6 +226,22 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
     uint64_t seed = o.seed;
     int solves0 = 0;
     double secs0 = 0;
+    /* step 2's objectives and their kept bases (formfind.h) */
+    int keep = !o.fresh_objectives && !o.rebuild_lp;
+    objs = calloc((size_t)o.samples * (size_t)n3, sizeof(double));
+    bases = calloc((size_t)o.samples, sizeof(obj_basis));
+    if (!objs || !bases) {
+        st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int j = 0; j < o.samples && keep; j++)
+        for (int sgn = 0; sgn < 2; sgn++) {
+            bases[j].stat[sgn] = malloc(sizeof(int) * (size_t)tg_flex_lp_basis_size(f));
+            if (!bases[j].stat[sgn]) {
+                st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+                goto done;
+            }
+        }
     for (int it = 0;; it++) {
         if (interrupted(&o)) {
             st = tg_error_set(err, TG_ERR_INTERRUPTED, "form-finding interrupted at iteration %d",
@@ -209,6 +252,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
             if (o.rebuild_lp) {
                 r->lp_solves += tg_flex_lp_solves(f);
                 r->lp_seconds += tg_flex_lp_seconds(f);
+                r->lp_iterations += tg_flex_lp_iterations(f);
                 tg_flex_lp_free(f);
                 f = NULL;
                 solves0 = 0;
@@ -224,10 +268,23 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         double test_value = 0;
         int attempt = 0;
         tg_flex_lp_set_exact_fallback(f, 0);
+        /* the objectives drawn anew in this iteration: all at first (and always with
+         * fresh_objectives), later one every TG_FORMFIND_REDRAW iterations in turn; a
+         * replaced one (below) is drawn anew too */
+        int redraw = !keep || it == 0          ? -1
+                     : it % TG_FORMFIND_REDRAW ? -2
+                                               : (it / TG_FORMFIND_REDRAW) % o.samples;
+        int replace = -1;
         for (int j = 0; j < o.samples; j++) {
-            tg_random_objective(&seed, n3, g);
+            double *gj = objs + (size_t)j * n3;
+            if (redraw == -1 || redraw == j || replace == j) {
+                tg_random_objective(&seed, n3, gj);
+                bases[j].have[0] = bases[j].have[1] = 0;
+                replace = -1;
+            }
+            memcpy(g, gj, sizeof(double) * (size_t)n3);
             double v;
-            st = test_pair(f, g, n3, o.lp_time_limit, &v, d, err);
+            st = test_pair(f, g, n3, o.lp_time_limit, &v, d, keep ? &bases[j] : NULL, err);
             if ((st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) &&
                 attempt + 1 < TG_FIRST_ORDER_OBJECTIVES) {
                 /* As check does (stability.c): an objective whose LP no solver of the retry
@@ -238,6 +295,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
                 attempt++;
                 r->objectives_replaced++;
                 if (attempt + 1 == TG_FIRST_ORDER_OBJECTIVES) tg_flex_lp_set_exact_fallback(f, 1);
+                replace = j; /* drawn anew, and kept from now on */
                 j--;
                 continue;
             }
@@ -324,7 +382,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
                 if ((st = tg_flex_lp_set_positions(f, cand, err))) goto done;
                 tg_random_objective(&seed, n3, g);
                 double v;
-                if ((st = test_pair(f, g, n3, o.lp_time_limit, &v, d, err))) goto done;
+                if ((st = test_pair(f, g, n3, o.lp_time_limit, &v, d, NULL, err))) goto done;
                 if (v > TG_TOL_FLEX)
                     r->affine_reason = "not applied: the corrected shape failed the re-test";
                 else if (dm > r->delta_raw)
@@ -348,7 +406,12 @@ done:
     if (f) {
         r->lp_solves += tg_flex_lp_solves(f);
         r->lp_seconds += tg_flex_lp_seconds(f);
+        r->lp_iterations += tg_flex_lp_iterations(f);
     }
+    for (int j = 0; bases && j < o.samples; j++)
+        free(bases[j].stat[0]), free(bases[j].stat[1]);
+    free(bases);
+    free(objs);
     tg_flex_lp_free(f);
     free(g);
     free(d);
@@ -369,10 +432,12 @@ char *tg_formfind_meta_json(const tg_formfind_result *r, const tg_formfind_optio
     cJSON_AddStringToObject(j, "reason", tg_formfind_reason_name(r->reason));
     cJSON_AddNumberToObject(j, "iterations", r->iterations);
     cJSON_AddNumberToObject(j, "lp_solves", r->lp_solves);
+    cJSON_AddNumberToObject(j, "lp_iterations", (double)r->lp_iterations);
     cJSON_AddNumberToObject(j, "objectives_replaced", r->objectives_replaced);
     cJSON_AddNumberToObject(j, "tolerance", o.tolerance > 0 ? o.tolerance : 0.2);
     cJSON_AddNumberToObject(j, "step", o.step > 0 ? o.step : 0.002);
     cJSON_AddNumberToObject(j, "samples", o.samples > 0 ? o.samples : 4);
+    cJSON_AddBoolToObject(j, "fresh_objectives", o.fresh_objectives);
     cJSON_AddNumberToObject(j, "max_iterations", o.max_iterations);
     cJSON_AddNumberToObject(j, "seed", (double)o.seed);
     cJSON_AddStringToObject(j, "displacement_norm", "max over nodes of |p - p0|_2 / l0");

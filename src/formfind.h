@@ -12,10 +12,18 @@
  *     for a seeded random unit objective g and for -g. Both values <= TG_TOL_FLEX: P_i is
  *     first-order rigid, stop with success. (Solves use tg_flex_lp_maximise_retry: a
  *     solve GLPK gets wrong is redone cold, then at a looser tolerance.)
- *  2. Otherwise draw `samples` objectives (the first is the test's), keep for each the LP
+ *  2. Otherwise take `samples` objectives (the first is the test's), keep for each the LP
  *     solution of g or -g whose value exceeds TG_TOL_FLEX, and average them: the flex
  *     cone is convex, so the mean D_i is a flex again and lies inside the cone rather than
- *     on its boundary.
+ *     on its boundary. The objectives are seeded random unit vectors, one of them drawn
+ *     anew every TG_FORMFIND_REDRAW iterations in turn (fresh_objectives: all of them every
+ *     iteration, the paper's literal reading); each keeps its own simplex basis from the
+ *     last iteration, from which the next solve at the moved shape is a few pivots
+ *     (stability.h, tg_flex_lp_set_basis). Any generic objective serves the test, so the
+ *     verdict does not depend on this; the redraws keep the mean direction from settling
+ *     on a few objectives (all kept for good: measured over 18 structures of 24-84 nodes,
+ *     8 % more Delta; redrawn in turn every 2 iterations: within 1 % of fresh objectives
+ *     in delta and Delta, 15 stable against 13, 3.1x faster; see README).
  *  3. Step: P_{i+1} = P_i + s l_0 D_i / max_j |D_i,j|, i.e. D_i is scaled so that the node
  *     that moves most moves by exactly s l_0 (the step is a length per iteration, a
  *     fraction s of the diagonal, whatever the LP's box did to the raw solution).
@@ -74,6 +82,8 @@ typedef struct tg_formfind_progress {
  * at 40 seeds ran 7525 iterations in two minutes without leaving it): 1000 ends that as
  * "max-iterations". */
 #define TG_FORMFIND_ITERATION_CAP 1000
+/* Every this many iterations one of the samples' objectives is drawn anew (step 2). */
+#define TG_FORMFIND_REDRAW 2
 
 typedef struct tg_formfind_options {
     double tolerance;   /* tau, fraction of l_0 (0 = 0.2, the paper's) */
@@ -83,6 +93,7 @@ typedef struct tg_formfind_options {
     uint64_t seed;
     int no_affine;        /* skip Eq. 8 */
     int rebuild_lp;       /* 1: a fresh LP per iteration instead of moving one (benchmark) */
+    int fresh_objectives; /* 1: new objectives every iteration (step 2; slower) */
     double lp_time_limit; /* seconds per LP solve, 0 = none */
     tg_interrupt_flag *interrupt;
     /* Called after each test of P_i (may be NULL); the library never prints. */
@@ -96,6 +107,7 @@ typedef struct tg_formfind_result {
     tg_structure shape; /* final shape (on failure: the last one within tolerance) */
     int iterations;     /* steps taken */
     int lp_solves;
+    long lp_iterations;      /* simplex iterations of those solves */
     int objectives_replaced; /* test objectives no LP solver answered, replaced by the next */
     double lp_seconds, seconds;
     double lp_value_first, lp_value_last; /* test LP value at P_0 and at the last shape */

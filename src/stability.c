@@ -121,6 +121,8 @@ static tg_status geom_build(geom *g, const tg_structure *s, const double *pos, t
 
 struct tg_flex_lp {
     tg_lp *lp;
+    int dual_next;   /* the next solve starts from a basis given by tg_flex_lp_set_basis */
+    long iterations; /* simplex iterations so far */
     tg_interrupt_flag *interrupt;
     const tg_structure *s;
     geom g;
@@ -435,9 +437,12 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
     if (!f->exact)
         prm.iteration_limit = (f->fallback ? TG_FLEX_ITERATIONS_FALLBACK : TG_FLEX_ITERATIONS) *
                               (f->g.m + 6 + 3 * f->g.n);
+    if (f->dual_next) prm.use_dual = 1;
+    f->dual_next = 0;
     f->cold = 0;
     tg_lp_result res;
     st = tg_lp_solve(f->lp, &prm, &res, err);
+    f->iterations += res.iterations;
     f->solves++;
     f->seconds += res.seconds;
     if (st) return st;
@@ -458,6 +463,29 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
         f->have_basis = 1;
     }
     return TG_OK;
+}
+
+int tg_flex_lp_basis_size(const tg_flex_lp *f)
+{
+    return tg_lp_rows(f->lp) + tg_lp_cols(f->lp);
+}
+
+void tg_flex_lp_get_basis(const tg_flex_lp *f, int *stat)
+{
+    tg_lp_get_basis(f->lp, stat);
+}
+
+void tg_flex_lp_set_basis(tg_flex_lp *f, const int *stat)
+{
+    if (tg_lp_is_dead(f->lp)) return; /* the retry chain rebuilds it */
+    tg_lp_set_basis(f->lp, stat);
+    f->cold = 0;
+    f->dual_next = 1;
+}
+
+long tg_flex_lp_iterations(const tg_flex_lp *f)
+{
+    return f->iterations;
 }
 
 void tg_flex_lp_reset_basis(tg_flex_lp *f)

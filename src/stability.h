@@ -260,6 +260,17 @@ void tg_flex_lp_set_feas_tol(tg_flex_lp *lp, double tol);
 /* Forget the simplex basis: the next solve starts cold (the fallback when a warm solve
  * hits its time limit). */
 void tg_flex_lp_reset_basis(tg_flex_lp *lp);
+/* The simplex basis, as tg_flex_lp_basis_size statuses: of the LP now (get), and one to start
+ * the next solve from (set), which that solve takes with the dual simplex. Form-finding keeps
+ * one basis per objective: after a step, the basis optimal for the same objective at the
+ * previous shape is close to optimal again, and the dual simplex gets there in fewer pivots
+ * than the primal (measured on a 240-node random structure: ~150 dual pivots, ~280 primal,
+ * ~1000 from the basis of another objective). */
+int tg_flex_lp_basis_size(const tg_flex_lp *lp);
+void tg_flex_lp_get_basis(const tg_flex_lp *lp, int *stat);
+void tg_flex_lp_set_basis(tg_flex_lp *lp, const int *stat);
+/* Simplex iterations of every solve so far (deterministic, unlike seconds). */
+long tg_flex_lp_iterations(const tg_flex_lp *lp);
 
 /* The normalisation used: q = (p - centroid) / scale. */
 void tg_flex_lp_normalisation(const tg_flex_lp *lp, double centroid[3], double *scale);

@@ -13,22 +13,26 @@ W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
 sizes=${BENCH_SIZES:-"30 84 240"}
 echo "formfind (random kNN k=8, seed 1; defaults)"
-printf "%6s %6s %6s %8s %9s %9s %10s %10s %9s %12s\n" nodes cables stable iters lp_solves seconds "s/iter" "lp s/iter" overhead rebuild_s
+printf "%6s %6s %6s %8s %9s %9s %10s %10s %9s %12s %9s %10s\n" nodes cables stable iters lp_solves seconds "s/iter" "lp s/iter" overhead rebuild_s fresh_s "pivots k/f"
 for n in $sizes; do
     "$TG" gen random --nodes $n --knn 8 --seed 1 -o "$W/r$n.json"
     "$TG" formfind "$W/r$n.json" -o "$W/f$n.json" -q --json > "$W/j$n.json" 2>/dev/null
+    # --fresh-objectives: new LP objectives every step (formfind.h step 2), for comparison
+    "$TG" formfind "$W/r$n.json" -o "$W/x.json" -q --json --fresh-objectives > "$W/q$n.json" 2>/dev/null
+    fr=$(jq '.seconds * 1000 | round / 1000' "$W/q$n.json")
+    pv="$(jq .lp_iterations "$W/j$n.json")/$(jq .lp_iterations "$W/q$n.json")"
     rb="-"
     if [ "$n" -le 84 ]; then
         "$TG" formfind "$W/r$n.json" -o "$W/x.json" -q --json --rebuild-lp > "$W/k$n.json" 2>/dev/null
         rb=$(jq '.seconds * 1000 | round / 1000' "$W/k$n.json")
     fi
-    jq -r --arg n $n --arg c "$(jq '.cables | length' "$W/r$n.json")" --arg rb "$rb" '
+    jq -r --arg n $n --arg c "$(jq '.cables | length' "$W/r$n.json")" --arg rb "$rb" --arg fr "$fr" --arg pv "$pv" '
         [$n, $c, .stable, .iterations, .lp_solves, (.seconds*1000|round/1000),
          (if .iterations > 0 then (.seconds/(.iterations+1)*1000|round/1000) else 0 end),
          (if .iterations > 0 then (.lp_seconds/(.iterations+1)*1000|round/1000) else 0 end),
          (if .lp_seconds > 0 then ((.seconds/.lp_seconds - 1)*1000|round/10|tostring + "%") else "-" end),
-         $rb] | @tsv' "$W/j$n.json" |
-        awk -F'\t' '{printf "%6s %6s %6s %8s %9s %9s %10s %10s %9s %12s\n",$1,$2,$3,$4,$5,$6,$7,$8,$9,$10}'
+         $rb, $fr, $pv] | @tsv' "$W/j$n.json" |
+        awk -F'\t' '{printf "%6s %6s %6s %8s %9s %9s %10s %10s %9s %12s %9s %10s\n",$1,$2,$3,$4,$5,$6,$7,$8,$9,$10,$11,$12}'
 done
 echo
 echo "simplify --criterion rigid (the form-found structures above)"

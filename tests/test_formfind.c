@@ -337,10 +337,47 @@ static void test_bad_options_and_interrupt(void **state)
     tg_structure_free(&s);
 }
 
+/* Step 2's kept objectives (formfind.h): each keeps its simplex basis from step to step, so
+ * the LP needs far fewer simplex iterations than with fresh objectives every step (a count,
+ * deterministic; measured on this 60-node structure: 6210 against 22487), and the shape is
+ * as good: stable, its delta within 10 % of the fresh run's (0.0206 against 0.0200). The
+ * fresh run takes the same steps as one that rebuilds the LP every step (no basis kept at
+ * all): the same iterations and delta to 1e-9. */
+static void test_kept_objectives(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_gen_random(&s, 60, 8, 2, &err), TG_OK);
+    tg_formfind_options o = {0};
+    o.seed = 2;
+    tg_formfind_result kept, fresh, rebuilt;
+    assert_int_equal(tg_formfind(&s, &o, &kept, &err), TG_OK);
+    o.fresh_objectives = 1;
+    assert_int_equal(tg_formfind(&s, &o, &fresh, &err), TG_OK);
+    o.fresh_objectives = 0;
+    o.rebuild_lp = 1;
+    assert_int_equal(tg_formfind(&s, &o, &rebuilt, &err), TG_OK);
+    assert_true(kept.stable && fresh.stable && rebuilt.stable);
+    assert_true(rigid(&kept.shape, 7));
+    assert_true(kept.lp_iterations > 0 && fresh.lp_iterations > 0);
+    assert_true(2 * kept.lp_iterations < fresh.lp_iterations);
+    assert_true(fresh.lp_iterations < rebuilt.lp_iterations);
+    assert_true(kept.delta <= 1.1 * fresh.delta);
+    assert_true(kept.Delta <= 0.2);
+    assert_int_equal(fresh.iterations, rebuilt.iterations);
+    assert_true(fabs(fresh.delta - rebuilt.delta) < 1e-9);
+    tg_formfind_result_free(&kept);
+    tg_formfind_result_free(&fresh);
+    tg_formfind_result_free(&rebuilt);
+    tg_structure_free(&s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_random_30),
+        cmocka_unit_test(test_kept_objectives),
         cmocka_unit_test(test_prism_extra_cables),
         cmocka_unit_test(test_icosahedron_extra_cables),
         cmocka_unit_test(test_stable_input_untouched),

@@ -581,7 +581,33 @@ static void test_stress_criterion(void **state)
     assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
     assert_true(a.cables_after < s.n_cables);
     assert_true(a.cables_after >= rig.cables_after);
-    assert_true(b.cables_after >= a.cables_after);
+    /* A stricter ratio is a stricter test, cable by cable: what the certificate can spare
+     * at 1e-6 it can spare at the default. (Not so for whole runs: the greedy order then
+     * differs and either run may end with fewer cables; on this input 71 at the default,
+     * 70 at 1e-6.) */
+    {
+        tg_stress_lp *lo = NULL, *hi = NULL;
+        assert_int_equal(tg_stress_lp_new(&lo, &s, &err), TG_OK);
+        assert_int_equal(tg_stress_lp_new(&hi, &s, &err), TG_OK);
+        tg_stress_lp_set_min_ratio(lo, tg_simplify_min_tension_ratio(&(tg_simplify_options){0}));
+        tg_stress_lp_set_min_ratio(hi, 1e-6);
+        int spare_hi = 0, spare_lo = 0;
+        for (int j = 0; j < s.n_cables; j++) {
+            int vl = 0, vh = 0;
+            assert_int_equal(tg_stress_lp_set_member_active(lo, s.n_struts + j, 0, &err), TG_OK);
+            assert_int_equal(tg_stress_lp_set_member_active(hi, s.n_struts + j, 0, &err), TG_OK);
+            assert_int_equal(tg_stress_lp_certify(lo, 0, &vl, &err), TG_OK);
+            assert_int_equal(tg_stress_lp_certify(hi, 0, &vh, &err), TG_OK);
+            if (vh == 1 && vl != 1) fail_msg("cable %d: spared at 1e-6, not at the default", j);
+            spare_hi += vh == 1;
+            spare_lo += vl == 1;
+            assert_int_equal(tg_stress_lp_set_member_active(lo, s.n_struts + j, 1, &err), TG_OK);
+            assert_int_equal(tg_stress_lp_set_member_active(hi, s.n_struts + j, 1, &err), TG_OK);
+        }
+        assert_true(spare_hi > 0);
+        tg_stress_lp_free(lo);
+        tg_stress_lp_free(hi);
+    }
     /* the first-order LP ran only for the input test and the final verification */
     assert_true(a.lp_solves <= 2 * (TG_SIMPLIFY_VERIFY_OBJECTIVES + 2));
     assert_true(rigid(&a.shape));
