@@ -102,9 +102,6 @@ static tg_status affine_fit(int n, const double *p, const double *p0, double *q,
     return TG_OK;
 }
 
-/* The test of Sec. 5.2 for one objective (with the solver fallbacks of stability.h): maximise g.d,
- * and -g.d when that is not above the threshold. *v gets the larger value; d the solution of the
- * flex (when *v > TOL). */
 /* The kept bases of one objective (step 2 of formfind.h): for g and for -g. */
 typedef struct obj_basis {
     int *stat[2];
