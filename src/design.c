@@ -821,7 +821,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(p, "samples", o->formfind.samples > 0 ? o->formfind.samples : 4);
     cJSON_AddNumberToObject(p, "formfind_seed", (double)o->formfind.seed);
     cJSON_AddBoolToObject(p, "affine", !o->formfind.no_affine);
-    cJSON_AddBoolToObject(p, "fresh_objectives", o->formfind.fresh_objectives);
+    cJSON_AddBoolToObject(p, "keep_objectives", o->formfind.keep_objectives);
     cJSON_AddStringToObject(p, "simplify_criterion",
                             o->no_simplify ? "none"
                                            : tg_simplify_criterion_name(o->simplify.criterion));

@@ -224,7 +224,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
     int solves0 = 0;
     double secs0 = 0;
     /* step 2's objectives and their kept bases (formfind.h) */
-    int keep = !o.fresh_objectives && !o.rebuild_lp;
+    int keep = o.keep_objectives && !o.rebuild_lp;
     objs = calloc((size_t)o.samples * (size_t)n3, sizeof(double));
     bases = calloc((size_t)o.samples, sizeof(obj_basis));
     if (!objs || !bases) {
@@ -266,7 +266,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         int attempt = 0;
         tg_flex_lp_set_exact_fallback(f, 0);
         /* the objectives drawn anew in this iteration: all at first (and always with
-         * fresh_objectives), later one every TG_FORMFIND_REDRAW iterations in turn; a
+         * without keep_objectives), later one every TG_FORMFIND_REDRAW iterations in turn; a
          * replaced one (below) is drawn anew too */
         int redraw = !keep || it == 0          ? -1
                      : it % TG_FORMFIND_REDRAW ? -2
@@ -434,7 +434,7 @@ char *tg_formfind_meta_json(const tg_formfind_result *r, const tg_formfind_optio
     cJSON_AddNumberToObject(j, "tolerance", o.tolerance > 0 ? o.tolerance : 0.2);
     cJSON_AddNumberToObject(j, "step", o.step > 0 ? o.step : 0.002);
     cJSON_AddNumberToObject(j, "samples", o.samples > 0 ? o.samples : 4);
-    cJSON_AddBoolToObject(j, "fresh_objectives", o.fresh_objectives);
+    cJSON_AddBoolToObject(j, "keep_objectives", o.keep_objectives);
     cJSON_AddNumberToObject(j, "max_iterations", o.max_iterations);
     cJSON_AddNumberToObject(j, "seed", (double)o.seed);
     cJSON_AddStringToObject(j, "displacement_norm", "max over nodes of |p - p0|_2 / l0");

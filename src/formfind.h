@@ -15,15 +15,17 @@
  *  2. Otherwise take `samples` objectives (the first is the test's), keep for each the LP
  *     solution of g or -g whose value exceeds TG_TOL_FLEX, and average them: the flex
  *     cone is convex, so the mean D_i is a flex again and lies inside the cone rather than
- *     on its boundary. The objectives are seeded random unit vectors, one of them drawn
- *     anew every TG_FORMFIND_REDRAW iterations in turn (fresh_objectives: all of them every
- *     iteration, the paper's literal reading); each keeps its own simplex basis from the
- *     last iteration, from which the next solve at the moved shape is a few pivots
- *     (stability.h, tg_flex_lp_set_basis). Any generic objective serves the test, so the
- *     verdict does not depend on this; the redraws keep the mean direction from settling
- *     on a few objectives (all kept for good: measured over 18 structures of 24-84 nodes,
- *     8 % more Delta; redrawn in turn every 2 iterations: within 1 % of fresh objectives
- *     in delta and Delta, 15 stable against 13, 3.1x faster; see README).
+ *     on its boundary. The objectives are seeded random unit vectors drawn anew every
+ *     iteration (the paper's reading). With keep_objectives they are kept instead, one of
+ *     them drawn anew every TG_FORMFIND_REDRAW iterations in turn, each with its own simplex
+ *     basis from the last iteration, from which the next solve at the moved shape takes a
+ *     few pivots (stability.h, tg_flex_lp_set_basis). Any generic objective serves the
+ *     test, so the verdict does not depend on this, and the redraws keep the direction from
+ *     settling on a few objectives. Measured (README): 3.3x faster over 18 structures of
+ *     24-84 nodes and 2.3x on a 240-node random one, delta and Delta within 1 %; but slower
+ *     on the bench's arches (84 seeds: 12.8 s against 9.5 s), where each change of basis
+ *     costs GLPK a refactorisation of a large LP that the saved pivots do not repay: so it
+ *     is an option, not the default.
  *  3. Step: P_{i+1} = P_i + s l_0 D_i / max_j |D_i,j|, i.e. D_i is scaled so that the node
  *     that moves most moves by exactly s l_0 (the step is a length per iteration, a
  *     fraction s of the diagonal, whatever the LP's box did to the raw solution).
@@ -93,7 +95,7 @@ typedef struct tg_formfind_options {
     uint64_t seed;
     int no_affine;        /* skip Eq. 8 */
     int rebuild_lp;       /* 1: a fresh LP per iteration instead of moving one (benchmark) */
-    int fresh_objectives; /* 1: new objectives every iteration (step 2; slower) */
+    int keep_objectives;  /* 1: objectives kept with their bases (step 2) */
     double lp_time_limit; /* seconds per LP solve, 0 = none */
     tg_interrupt_flag *interrupt;
     /* Called after each test of P_i (may be NULL); the library never prints. */

@@ -121,7 +121,7 @@ static tg_status geom_build(geom *g, const tg_structure *s, const double *pos, t
 
 struct tg_flex_lp {
     tg_lp *lp;
-    int dual_next;   /* the next solve starts from a basis given by tg_flex_lp_set_basis */
+    const int *kept; /* the next solve starts from this basis (tg_flex_lp_set_basis) */
     long iterations; /* simplex iterations so far */
     tg_interrupt_flag *interrupt;
     const tg_structure *s;
@@ -437,14 +437,28 @@ tg_status tg_flex_lp_maximise(tg_flex_lp *f, const double *g, double time_limit,
     if (!f->exact)
         prm.iteration_limit = (f->fallback ? TG_FLEX_ITERATIONS_FALLBACK : TG_FLEX_ITERATIONS) *
                               (f->g.m + 6 + 3 * f->g.n);
-    if (f->dual_next) prm.use_dual = 1;
-    f->dual_next = 0;
+    const int *kept = f->kept;
+    f->kept = NULL;
+    int limit = prm.iteration_limit;
+    if (kept && !f->exact) {
+        prm.use_dual = 1;
+        prm.iteration_limit = (int)(TG_FLEX_ITERATIONS_KEPT * (f->g.m + 6 + 3 * f->g.n)) + 1;
+    }
     f->cold = 0;
     tg_lp_result res;
     st = tg_lp_solve(f->lp, &prm, &res, err);
     f->iterations += res.iterations;
-    f->solves++;
     f->seconds += res.seconds;
+    if (!st && kept && !f->exact && res.outcome == TG_LP_HIT_LIMIT) {
+        /* the dual simplex stalled: the primal from the same basis */
+        tg_lp_set_basis(f->lp, kept);
+        prm.use_dual = 0;
+        prm.iteration_limit = limit;
+        st = tg_lp_solve(f->lp, &prm, &res, err);
+        f->iterations += res.iterations;
+        f->seconds += res.seconds;
+    }
+    f->solves++;
     if (st) return st;
     if (res.outcome == TG_LP_HIT_LIMIT)
         return tg_error_set(err, TG_ERR_LIMIT, "first-order LP: time or iteration limit reached");
@@ -480,7 +494,7 @@ void tg_flex_lp_set_basis(tg_flex_lp *f, const int *stat)
     if (tg_lp_is_dead(f->lp)) return; /* the retry chain rebuilds it */
     tg_lp_set_basis(f->lp, stat);
     f->cold = 0;
-    f->dual_next = 1;
+    f->kept = stat;
 }
 
 long tg_flex_lp_iterations(const tg_flex_lp *f)

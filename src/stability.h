@@ -217,6 +217,12 @@ void tg_flex_lp_set_interrupt(tg_flex_lp *lp, tg_interrupt_flag *flag);
  * machine. */
 #define TG_FLEX_ITERATIONS 5
 #define TG_FLEX_ITERATIONS_FALLBACK 20
+/* The dual simplex from a basis given by tg_flex_lp_set_basis: this many iterations per
+ * rows + columns, then the primal simplex from the same basis with the usual limit. Such a
+ * solve takes 2-300 pivots where it converges (56- and 240-node structures), but the dual
+ * simplex now and then stalls on the degenerate LP (a form-found 56-seed arch: 4 of 527
+ * solves ran into TG_FLEX_ITERATIONS, 2.2 s each, most of that form-finding's time). */
+#define TG_FLEX_ITERATIONS_KEPT 0.5
 tg_status tg_flex_lp_maximise_retry(tg_flex_lp *lp, const double *g, double time_limit,
                                     double *value, double *d, int *cold, int *loose, tg_error *err);
 
@@ -261,7 +267,8 @@ void tg_flex_lp_set_feas_tol(tg_flex_lp *lp, double tol);
  * hits its time limit). */
 void tg_flex_lp_reset_basis(tg_flex_lp *lp);
 /* The simplex basis, as tg_flex_lp_basis_size statuses: of the LP now (get), and one to start
- * the next solve from (set), which that solve takes with the dual simplex. Form-finding keeps
+ * the next solve from (set; stat must stay valid until that solve), which that solve takes
+ * with the dual simplex (TG_FLEX_ITERATIONS_KEPT). Form-finding keeps
  * one basis per objective: after a step, the basis optimal for the same objective at the
  * previous shape is close to optimal again, and the dual simplex gets there in fewer pivots
  * than the primal (measured on a 240-node random structure: ~150 dual pivots, ~280 primal,

@@ -13,14 +13,14 @@ W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
 sizes=${BENCH_SIZES:-"30 84 240"}
 echo "formfind (random kNN k=8, seed 1; defaults)"
-printf "%6s %6s %6s %8s %9s %9s %10s %10s %9s %12s %9s %10s\n" nodes cables stable iters lp_solves seconds "s/iter" "lp s/iter" overhead rebuild_s fresh_s "pivots k/f"
+printf "%6s %6s %6s %8s %9s %9s %10s %10s %9s %12s %9s %10s\n" nodes cables stable iters lp_solves seconds "s/iter" "lp s/iter" overhead rebuild_s keep_s "pivots d/k"
 for n in $sizes; do
     "$TG" gen random --nodes $n --knn 8 --seed 1 -o "$W/r$n.json"
     "$TG" formfind "$W/r$n.json" -o "$W/f$n.json" -q --json > "$W/j$n.json" 2>/dev/null
-    # --fresh-objectives: new LP objectives every step (formfind.h step 2), for comparison
-    "$TG" formfind "$W/r$n.json" -o "$W/x.json" -q --json --fresh-objectives > "$W/q$n.json" 2>/dev/null
+    # --keep-objectives: the LP objectives kept with their bases (formfind.h step 2)
+    "$TG" formfind "$W/r$n.json" -o "$W/x.json" -q --json --keep-objectives > "$W/q$n.json" 2>/dev/null
     fr=$(jq '.seconds * 1000 | round / 1000' "$W/q$n.json")
-    pv="$(jq .lp_iterations "$W/j$n.json")/$(jq .lp_iterations "$W/q$n.json")"
+    pv="$(jq .lp_iterations "$W/j$n.json")/$(jq .lp_iterations "$W/q$n.json")" # default / kept
     rb="-"
     if [ "$n" -le 84 ]; then
         "$TG" formfind "$W/r$n.json" -o "$W/x.json" -q --json --rebuild-lp > "$W/k$n.json" 2>/dev/null

@@ -352,10 +352,10 @@ static void test_kept_objectives(void **state)
     tg_formfind_options o = {0};
     o.seed = 2;
     tg_formfind_result kept, fresh, rebuilt;
-    assert_int_equal(tg_formfind(&s, &o, &kept, &err), TG_OK);
-    o.fresh_objectives = 1;
     assert_int_equal(tg_formfind(&s, &o, &fresh, &err), TG_OK);
-    o.fresh_objectives = 0;
+    o.keep_objectives = 1;
+    assert_int_equal(tg_formfind(&s, &o, &kept, &err), TG_OK);
+    o.keep_objectives = 0;
     o.rebuild_lp = 1;
     assert_int_equal(tg_formfind(&s, &o, &rebuilt, &err), TG_OK);
     assert_true(kept.stable && fresh.stable && rebuilt.stable);

@@ -581,10 +581,11 @@ static void test_stress_criterion(void **state)
     assert_int_equal(tg_simplify(&s, &o, &b, &err), TG_OK);
     assert_true(a.cables_after < s.n_cables);
     assert_true(a.cables_after >= rig.cables_after);
+    assert_true(b.cables_after >= a.cables_after);
     /* A stricter ratio is a stricter test, cable by cable: what the certificate can spare
-     * at 1e-6 it can spare at the default. (Not so for whole runs: the greedy order then
-     * differs and either run may end with fewer cables; on this input 71 at the default,
-     * 70 at 1e-6.) */
+     * at 1e-6 it can spare at the default. (A whole greedy run need not keep more cables:
+     * its order then differs; on the shape form-finding gives with kept objectives, 71 at
+     * the default against 70 at 1e-6. On this input it does.) */
     {
         tg_stress_lp *lo = NULL, *hi = NULL;
         assert_int_equal(tg_stress_lp_new(&lo, &s, &err), TG_OK);

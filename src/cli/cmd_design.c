@@ -26,7 +26,7 @@ void cmd_design_usage(void)
          "  graph is too sparse at N seeds, the mesh is decimated again to 4/3 as many,\n"
          "  twice at most (said and recorded); --no-seed-fallback fails instead\n"
          "Form-finding options (as `tensegrity formfind`): --tolerance 0.2, --step 0.002,\n"
-         "  --samples 4, --max-iterations N, --no-affine, --fresh-objectives\n"
+         "  --samples 4, --max-iterations N, --no-affine, --keep-objectives\n"
          "Revision: --max-revisions N (default 20), --revision-order random|flex (which\n"
          "  dummy struts are removed first; default random; flex: those on the cables a\n"
          "  flex of the failed choice slackens)\n"
@@ -76,7 +76,7 @@ int cmd_design(int argc, char **argv)
     int samples = 4, max_it = 0, max_rev = 20;
     double tol = 0.2, step = 0.002, stime = 0, smin_ratio = 0;
     int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
-    int no_seed_fallback = 0, fresh_obj = 0;
+    int no_seed_fallback = 0, keep_obj = 0;
     double ctol = 0, bbudget = 0;
     const char *forbidden = NULL;
     cli_groups planar = {0}, shape = {0};
@@ -97,7 +97,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_double(argc, argv, &i, "--simplify-min-tension-ratio", &smin_ratio)) ||
             (r = cli_string(argc, argv, &i, "--revision-order", &rorder)) ||
             (r = cli_flag(argv, &i, "--no-affine", &no_affine)) ||
-            (r = cli_flag(argv, &i, "--fresh-objectives", &fresh_obj)) ||
+            (r = cli_flag(argv, &i, "--keep-objectives", &keep_obj)) ||
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
             (r = cli_flag(argv, &i, "--no-stress", &no_stress)) ||
             (r = cli_flag(argv, &i, "--no-dual", &no_dual)) ||
@@ -208,7 +208,7 @@ int cmd_design(int argc, char **argv)
     o.formfind.samples = samples;
     o.formfind.max_iterations = max_it;
     o.formfind.no_affine = no_affine;
-    o.formfind.fresh_objectives = fresh_obj;
+    o.formfind.keep_objectives = keep_obj;
     o.formfind.seed = a.seed;
     o.simplify.criterion = !strcmp(crit, "prestress") ? TG_SIMPLIFY_PRESTRESS
                            : !strcmp(crit, "stress")  ? TG_SIMPLIFY_STRESS

@@ -11,7 +11,7 @@ void cmd_formfind_usage(void)
 {
     puts("usage: tensegrity formfind IN.json -o OUT.json [--tolerance 0.2] [--step 0.002]\n"
          "         [--samples 4] [--max-iterations N] [--seed N] [--no-affine] [--keep-failed]\n"
-         "         [--json] [-q] [--rebuild-lp] [--fresh-objectives]\n"
+         "         [--json] [-q] [--rebuild-lp] [--keep-objectives]\n"
          "Moves the nodes (connectivity fixed) until the structure is first-order rigid\n"
          "(paper Sec. 5.3): each step follows the mean of --samples LP flexes, scaled so the\n"
          "node that moves most moves --step times the bounding-box diagonal l; it fails when\n"
@@ -20,9 +20,9 @@ void cmd_formfind_usage(void)
          "--no-affine), re-tested. --max-iterations 0 (default) means 1000 (a flex that\n"
          "turns back and forth never leaves the tolerance). --rebuild-lp (for the benchmark) "
          "builds a fresh LP every iteration\n"
-         "instead of moving one and keeping its simplex basis. The LP objectives are kept\n"
-         "from step to step (each with its simplex basis), one drawn anew every 2 steps in\n"
-         "turn; --fresh-objectives draws all of them anew every step (about 3x slower).\n"
+         "instead of moving one and keeping its simplex basis. --keep-objectives keeps the\n"
+         "LP objectives from step to step (each with its simplex basis), one drawn anew\n"
+         "every 2 steps in turn (faster on sparse structures, slower on dense ones).\n"
          "Exit 0 stable shape written; 1 no stable shape within the tolerance (nothing is\n"
          "written unless --keep-failed, which writes the last shape with\n"
          "meta.formfind.stable = false); 2 invalid input.");
@@ -62,7 +62,7 @@ int cmd_formfind(int argc, char **argv)
             (r = cli_flag(argv, &i, "--no-affine", &no_affine)) ||
             (r = cli_flag(argv, &i, "--keep-failed", &keep_failed)) ||
             (r = cli_flag(argv, &i, "--rebuild-lp", &o.rebuild_lp)) ||
-            (r = cli_flag(argv, &i, "--fresh-objectives", &o.fresh_objectives)) ||
+            (r = cli_flag(argv, &i, "--keep-objectives", &o.keep_objectives)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
             if (r < 0) return EXIT_BAD;
             continue;

@@ -47,16 +47,18 @@ if jq -e '.meta.simulate.rigid == false and .meta.simulate.load.verdict == "defo
         (.meta.simulate | has("seconds") | not)' "$W/t.json" >/dev/null
 then pass "meta.simulate: the torus deforms"; else fail "meta.simulate" "$(jq -c .meta.simulate "$W/t.json")"; fi
 check "design --simulate --balance" 0 "$TG" design examples/torus.off -o "$W/tb.json" -q --simulate --balance
-if jq -e --slurpfile u "$W/t.json" '.meta.simulate.load.verdict == "rigid" and
+if jq -e '.meta.simulate.rigid == true' "$W/tb.json" >/dev/null
+then pass "the balanced torus behaves rigidly"; else fail "balanced torus" "$(jq -c .meta.simulate "$W/tb.json")"; fi
+# form-finding with kept objectives (formfind.h) gives another shape; balancing it makes
+# the load rigid and at least halves the drop's peak deformation (0.064 -> 0.024)
+check "design --simulate --keep-objectives" 0 "$TG" design examples/torus.off -o "$W/tk.json" \
+    -q --simulate --keep-objectives
+check "design --simulate --balance --keep-objectives" 0 "$TG" design examples/torus.off \
+    -o "$W/tkb.json" -q --simulate --balance --keep-objectives
+if jq -e --slurpfile u "$W/tk.json" '.meta.simulate.load.verdict == "rigid" and
+        .meta.design.parameters.keep_objectives and
         .meta.simulate.drop.peak_deformation < 0.5 * $u[0].meta.simulate.drop.peak_deformation' \
-        "$W/tb.json" >/dev/null
-then pass "balancing the torus: the load rigid, the drop's peak deformation at least halved"
-else fail "balanced torus" "$(jq -c .meta.simulate "$W/tb.json")"; fi
-# with the paper's form-finding (fresh objectives every step) the balanced torus behaves
-# rigidly under both; the default's shape ends its drop just above the rigid tolerance
-check "design --simulate --balance --fresh-objectives" 0 "$TG" design examples/torus.off \
-    -o "$W/tbf.json" -q --simulate --balance --fresh-objectives
-if jq -e '.meta.simulate.rigid == true and .meta.design.parameters.fresh_objectives' \
-        "$W/tbf.json" >/dev/null
-then pass "the balanced torus behaves rigidly"; else fail "balanced torus" "$(jq -c .meta.simulate "$W/tbf.json")"; fi
+        "$W/tkb.json" >/dev/null
+then pass "balancing the kept-objective torus: the load rigid, the drop's peak at least halved"
+else fail "balanced torus, kept objectives" "$(jq -c .meta.simulate "$W/tkb.json")"; fi
 expect_in "summary line" "$W/out" "simulation (Sec. 6.1)"
