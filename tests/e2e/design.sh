@@ -112,6 +112,12 @@ check "thin arch: --no-seed-fallback -> 2" 2 "$TG" design "$W/thin.off" --seeds 
     -o "$W/thin_n.json" -q --no-seed-fallback
 [ -e "$W/thin_n.json" ] && fail "thin arch: nothing written on failure" "file exists" ||
     pass "thin arch: nothing written on failure"
+# decimation needs a closed mesh: with --no-repair an open one is bad input, named, exit 2
+printf 'OFF\n8 10 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n3 0 2 1\n3 0 3 2\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n' > "$W/openbox.off"
+check "open box, --no-repair --seeds 6 -> 2" 2 "$TG" design "$W/openbox.off" --no-repair \
+    --seeds 6 -o "$W/ob.json" -q
+expect_in "open box: the decimation's refusal names the open edges" "$W/err" "4 open"
+[ -e "$W/ob.json" ] && fail "open box: nothing written" "file exists" || pass "open box: nothing written"
 
 # A mesh with a hole (the sphere less one triangle) is repaired before design, said and
 # recorded in meta.connect.repair; --no-repair refuses it.
