@@ -731,6 +731,13 @@ static tg_status conflicts(ctx *c)
     uint64_t *pk = NULL;
     size_t np = 0, pcap = 0;
     for (size_t s = 0; s < ne;) {
+        if (interrupted(c)) {
+            /* a dense input spends minutes here (26002 seeds: 2.5e7 pairs, 7 minutes) */
+            free(pk);
+            st = tg_error_set(c->err, TG_ERR_INTERRUPTED,
+                              "connect: interrupted while finding the strut-distance pairs");
+            goto out;
+        }
         size_t t = s;
         while (t < ne && ce[t].cell == ce[s].cell)
             t++;
@@ -763,6 +770,12 @@ static tg_status conflicts(ctx *c)
         goto out;
     }
     for (size_t q = 0; q < np; q++) {
+        if ((q & 0xffff) == 0 && interrupted(c)) {
+            free(pk);
+            st = tg_error_set(c->err, TG_ERR_INTERRUPTED,
+                              "connect: interrupted while finding the strut-distance pairs");
+            goto out;
+        }
         int a = (int)(pk[q] >> 32), b = (int)(pk[q] & 0xffffffffu);
         double thr = d;
         if (h) {

@@ -32,6 +32,11 @@ static tg_status decimate(const tg_mesh *m, int target, tg_mesh *out, tg_error *
                             &out->tri, &out->n_tris, err);
 }
 
+int tg_prepare_auto_seeds(int n_verts)
+{
+    return n_verts > TG_PREPARE_AUTO_ABOVE ? TG_PREPARE_AUTO_SEEDS : 0;
+}
+
 tg_status tg_mesh_prepare(const tg_mesh *in, const tg_prepare_options *o, tg_mesh *out,
                           tg_prepare_report *rep, tg_error *err)
 {

@@ -22,6 +22,19 @@
 #include "mesh.h"
 #include "tg_status.h"
 
+/* The seed count of a mesh given without one (callers' default, tg_prepare_auto_seeds): a
+ * mesh with more vertices than the paper's largest input (the 240-seed knot of Table 1) is
+ * decimated to TG_PREPARE_AUTO_SEEDS. Its vertices are rarely meant as seeds (a scan has
+ * thousands), and the pipeline is made for tens: CGAL's 26002-vertex armadillo spent 7
+ * minutes finding the strut-distance pairs before the ILP started; 30 seeds (the demo's, the
+ * sweep of CGAL's sample meshes) design in seconds to a minute. */
+#define TG_PREPARE_AUTO_ABOVE 240
+#define TG_PREPARE_AUTO_SEEDS 30
+
+/* The seeds option for a mesh of n_verts vertices given without one: TG_PREPARE_AUTO_SEEDS
+ * above TG_PREPARE_AUTO_ABOVE vertices, else 0 (every vertex a seed). */
+int tg_prepare_auto_seeds(int n_verts);
+
 typedef struct tg_prepare_options {
     int no_repair;   /* refuse nothing here: leave a broken mesh as it is (decimation refuses) */
     int seeds;       /* decimate to this many vertices; 0: keep every vertex */

@@ -479,6 +479,11 @@ static void test_prepare(void **state)
     tg_mesh m = {0}, out = {0};
     tg_mesh_report r, c;
     tg_prepare_report pr;
+    /* the automatic seed count: every vertex up to the paper's largest input, then 30 */
+    assert_int_equal(tg_prepare_auto_seeds(TG_PREPARE_AUTO_ABOVE), 0);
+    assert_int_equal(tg_prepare_auto_seeds(24), 0);
+    assert_int_equal(tg_prepare_auto_seeds(TG_PREPARE_AUTO_ABOVE + 1), TG_PREPARE_AUTO_SEEDS);
+    assert_int_equal(tg_prepare_auto_seeds(26002), 30);
     /* a clean cube, no seed target: an identical copy, nothing done */
     parse_ok(S(CUBE_OFF), TG_MESH_OFF, &m, &r);
     tg_prepare_options none = {0};

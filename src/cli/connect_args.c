@@ -54,6 +54,20 @@ void cli_connect_args_init(cli_connect_args *a)
     a->max_nodes = NO_LIMIT;
 }
 
+/* --seeds N or --seeds all */
+static int seeds_arg(int argc, char **argv, int *i, cli_connect_args *a)
+{
+    if (!strcmp(argv[*i], "--seeds") && *i + 1 < argc && !strcmp(argv[*i + 1], "all")) {
+        ++*i;
+        a->seeds_all = 1;
+        a->seeds = 0;
+        return 1;
+    }
+    int r = cli_int(argc, argv, i, "--seeds", &a->seeds);
+    if (r > 0) a->seeds_all = 0;
+    return r;
+}
+
 int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
 {
     int r;
@@ -64,8 +78,7 @@ int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
         (r = cli_string(argc, argv, i, "--collision", &a->collision)) ||
         (r = cli_string(argc, argv, i, "--units", &a->units)) ||
         (r = cli_int(argc, argv, i, "--hops", &a->hops)) ||
-        (r = cli_int(argc, argv, i, "--knn", &a->knn)) ||
-        (r = cli_int(argc, argv, i, "--seeds", &a->seeds)) ||
+        (r = cli_int(argc, argv, i, "--knn", &a->knn)) || (r = seeds_arg(argc, argv, i, a)) ||
         (r = cli_int(argc, argv, i, "--max-nodes", &a->max_nodes)) ||
         (r = cli_int(argc, argv, i, "--ilp-node-limit", &a->node_limit)) ||
         (r = cli_int(argc, argv, i, "--plane-samples", &a->samples)) ||
@@ -86,8 +99,8 @@ int cli_connect_fail(const char *in, tg_error *err, tg_mesh *m, tg_mesh *col)
     return cli_fail(err);
 }
 
-int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, int decimate,
-                      tg_mesh *m, tg_mesh *col, tg_mesh_report *rep, cli_connect_input *info,
+int cli_connect_setup(cli_connect_args *a, const char *in, int quiet, int decimate, tg_mesh *m,
+                      tg_mesh *col, tg_mesh_report *rep, cli_connect_input *info,
                       tg_connect_options *o)
 {
     tg_connect_options_default(o);
@@ -196,6 +209,13 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, int 
         o->collision = col;
     }
     memset(info, 0, sizeof *info);
+    if (!o->cloud && !a->seeds && !a->seeds_all &&
+        (a->seeds = tg_prepare_auto_seeds(m->n_verts)) > 0) {
+        a->seeds_auto = 1;
+        cli_warn("%s: %d vertices, more than %d (the paper's largest input): decimated to %d "
+                 "seeds (--seeds N asks for another count, --seeds all keeps every vertex)",
+                 in, m->n_verts, TG_PREPARE_AUTO_ABOVE, a->seeds);
+    }
     if (!o->cloud) {
         /* repair a mesh that does not bound a solid, decimate for --seeds (prepare.h) */
         tg_prepare_options po = {a->no_repair, a->seeds, o->odd == TG_ODD_REFUSE, !decimate};
@@ -219,8 +239,9 @@ int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, int 
                      rr->reoriented_faces, rr->split_vertices, rr->duplicate_faces,
                      rr->holes_unfilled ? "; some holes could not be closed" : "");
         if (pr.decimated_from)
-            cli_progress(quiet, "connect: decimated %d -> %d vertices (--seeds %d)",
-                         pr.decimated_from, d.n_verts, a->seeds);
+            cli_progress(quiet, "connect: decimated %d -> %d vertices (--seeds %d%s)",
+                         pr.decimated_from, d.n_verts, a->seeds,
+                         a->seeds_auto ? ", automatic" : "");
         info->repaired = pr.repaired;
         info->repair = pr.repair;
         info->decimated_from = pr.decimated_from;
@@ -263,6 +284,7 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     }
     if (info->decimated_from) cJSON_AddNumberToObject(mc, "decimated_from", info->decimated_from);
     if (a->seeds > 0) cJSON_AddNumberToObject(mc, "seeds_option", a->seeds);
+    if (a->seeds_auto) cJSON_AddBoolToObject(mc, "seeds_automatic", 1);
     if (info->seeds_requested && info->seeds_requested != a->seeds) {
         /* design's seed fallback: --seeds a->seeds reproduces the design */
         cJSON *sf = cJSON_AddObjectToObject(mc, "seed_fallback");

@@ -13,8 +13,10 @@ typedef struct cli_connect_args {
     const char *like, *sym, *odd, *solver, *collision;
     const char *units; /* --units: the length unit of the input's coordinates (NULL: none) */
     int cloud, hops, knn, seeds, samples;
-    int no_repair; /* --no-repair: refuse a mesh that is not closed and manifold */
-    int max_nodes; /* --max-nodes, NO_LIMIT when not given */
+    int no_repair;  /* --no-repair: refuse a mesh that is not closed and manifold */
+    int seeds_all;  /* --seeds all: every vertex a seed, however many */
+    int seeds_auto; /* set by cli_connect_setup: seeds came from tg_prepare_auto_seeds */
+    int max_nodes;  /* --max-nodes, NO_LIMIT when not given */
     double mind, tlim;
     int node_limit;
     uint64_t seed;
@@ -32,12 +34,13 @@ void cli_connect_args_init(cli_connect_args *a);
 /* 1 matched (and consumed), -1 bad value (printed), 0 not a connect option. */
 int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a);
 /* Validate the options into *o, read the input (and the collision mesh) into m/col,
+ * give a mesh without --seeds the automatic seed count (a->seeds, a->seeds_auto; prepare.h),
  * repair a mesh that is not closed and manifold (unless --no-repair), decimate for --seeds
  * when `decimate` (design leaves that to tg_design, whose seed fallback decimates again).
  * 0 on success, else the exit code (the problem printed). On success the caller frees m and
  * col (tg_mesh_free). */
-int cli_connect_setup(const cli_connect_args *a, const char *in, int quiet, int decimate,
-                      tg_mesh *m, tg_mesh *col, tg_mesh_report *rep, cli_connect_input *info,
+int cli_connect_setup(cli_connect_args *a, const char *in, int quiet, int decimate, tg_mesh *m,
+                      tg_mesh *col, tg_mesh_report *rep, cli_connect_input *info,
                       tg_connect_options *o);
 /* A library call on the meshes of cli_connect_setup failed: name the input when the input
  * is the problem (the library knows only its points), free m and col, print, and return

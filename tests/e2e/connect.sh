@@ -101,6 +101,27 @@ done
 if [ -z "$bad" ]; then pass "--seeds N always gives an even count"
 else fail "--seeds N always gives an even count" "failed for$bad"; fi
 
+# a mesh above the paper's sizes without --seeds is decimated to 30 seeds (prepare.h): a
+# 296-vertex sphere; --seeds all keeps every vertex (refused here by --max-nodes before the ILP)
+python3 tools/gen_examples.py sphere 7 "$W/big.off"
+check "a 296-vertex mesh without --seeds" 0 "$TG" connect "$W/big.off" -o "$W/big.json"
+expect_in "automatic seeds said" "$W/err" "296 vertices, more than 240 (the paper's largest input): decimated to 30 seeds"
+[ "$(jq '.nodes | length' "$W/big.json")" = 30 ] &&
+    [ "$(jq '.meta.connect.seeds_automatic' "$W/big.json")" = true ] &&
+    [ "$(jq '.meta.connect.seeds_option' "$W/big.json")" = 30 ] &&
+    pass "automatic seeds: 30 nodes, recorded in meta.connect" ||
+    fail "automatic seeds: 30 nodes, recorded in meta.connect" "$(jq -c '[(.nodes | length), .meta.connect.seeds_option]' "$W/big.json")"
+"$TG" connect "$W/big.off" --seeds 30 -o "$W/big30.json" -q 2>/dev/null
+jq -c 'del(.meta.connect.seeds_automatic)' "$W/big.json" > "$W/b1"
+jq -c . "$W/big30.json" > "$W/b2"
+cmp -s "$W/b1" "$W/b2" && pass "automatic seeds = --seeds 30" || fail "automatic seeds = --seeds 30" "differ"
+check "--seeds all keeps every vertex" 2 "$TG" connect "$W/big.off" --seeds all --max-nodes 100 -o "$W/big2.json"
+expect_in "--seeds all: 296 nodes" "$W/err" "the design has 296 nodes, more than --max-nodes 100"
+check "--seeds all on a small mesh" 0 "$TG" connect examples/torus.off --seeds all -o "$W/t_all.json" -q
+"$TG" connect examples/torus.off -o "$W/t_def.json" -q 2>/dev/null
+cmp -s "$W/t_all.json" "$W/t_def.json" && pass "--seeds all on a small mesh: as without" ||
+    fail "--seeds all on a small mesh: as without" "differ"
+
 # bad input: message and exit 2, and no output file created or touched
 echo "old" > "$W/keep.json"
 printf 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n' > "$W/open.off"

@@ -85,6 +85,17 @@ then pass "design, criterion stress 1e-4: balanced first, every cable at 1e-4 or
 else fail "design, criterion stress 1e-4: balanced first, every cable at 1e-4 or more" \
     "$(jq -c '{rigid_rw,tension_ratio}' "$W/st4c.json") $(jq -c .meta.design.prebalance "$W/st4.json")"; fi
 
+# A mesh far above the paper's sizes without --seeds: decimated to 30 seeds in the CLI, then
+# designed (the design path decimates in the library); recorded so that the file reproduces it
+python3 tools/gen_examples.py sphere 7 "$W/big.off"
+check "design of a 296-vertex mesh without --seeds" 0 "$TG" design "$W/big.off" -o "$W/big.json" -q
+expect_in "design: automatic seeds said" "$W/err" "decimated to 30 seeds (--seeds N asks"
+if jq -e '(.nodes | length) == 30 and .meta.connect.seeds_automatic and
+    .meta.design.parameters.seeds == 30 and .meta.design.decimated_from == 296 and .meta.design.stable' \
+    "$W/big.json" >/dev/null; then pass "design: automatic seeds, 30 nodes, recorded"
+else fail "design: automatic seeds, 30 nodes, recorded" \
+    "$(jq -c '[(.nodes | length), .meta.design.parameters.seeds, .meta.design.decimated_from]' "$W/big.json")"; fi
+
 # Seed fallback: a thin arch on which no strut choice stays inside the mesh at 16 seeds
 # (connect's cutting planes) designs with 4/3 as many seeds, said and recorded; the
 # recorded --seeds reproduces it; --no-seed-fallback fails as connect does.
