@@ -27,13 +27,62 @@ void tg_design_result_free(tg_design_result *r)
     memset(r, 0, sizeof *r);
 }
 
-typedef struct ctx {
+typedef struct ctx ctx;
+
+/* A long stage's own progress, passed on to design's one display at most once every
+ * TG_DESIGN_PROGRESS_SECONDS (a 240-seed form-finding runs 5 minutes, its simplification
+ * hours: without it the display stood still that long; short stages print nothing more). */
+typedef struct ticker {
+    const ctx *c;
+    const char *stage;
+    double next; /* tg_now() of the next line */
+} ticker;
+
+struct ctx {
     const tg_design_options *o;
     tg_design_result *r;
     tg_error *err;
-} ctx;
+    ticker tick;
+};
 
 #define say(c, stage, ...) tg_say((c)->o->progress, (c)->o->progress_ctx, (stage), __VA_ARGS__)
+
+static double tick_interval(const ctx *c)
+{
+    return c->o->progress_seconds > 0 ? c->o->progress_seconds : TG_DESIGN_PROGRESS_SECONDS;
+}
+
+static int tick_due(ticker *t)
+{
+    double now = tg_now();
+    if (now < t->next) return 0;
+    t->next = now + tick_interval(t->c);
+    return 1;
+}
+
+static void tick_start(ctx *c, const char *stage)
+{
+    c->tick = (ticker){c, stage, tg_now() + tick_interval(c)};
+}
+
+static void on_formfind(void *p, const tg_formfind_progress *f)
+{
+    ticker *t = p;
+    if (tick_due(t))
+        say(t->c, t->stage,
+            "iteration %d: Delta %.4f of the diagonal (tolerance %g), LP value %.3g", f->iteration,
+            f->displacement, f->tolerance, f->lp_value);
+}
+
+static void on_simplify(void *p, const tg_simplify_progress *s)
+{
+    ticker *t = p;
+    if (s->verifying)
+        say(t->c, t->stage, "verifying the result (%d cables removed)", s->removed);
+    else if (tick_due(t))
+        say(t->c, t->stage, "%d cables tried: %d removed, %d indispensable, %d left; %d LP solves",
+            s->tested, s->removed, s->indispensable, s->untested, s->lp_solves);
+}
 
 /* A stage whose LP solvers all gave up (limits, numerical failure) ends the run with "no
  * stable design found" at that stage, as issue 5 asks of design (exit 1), rather than as
@@ -69,12 +118,14 @@ static tg_status stress_certified(const tg_structure *s, double ratio, int *v, t
     return st;
 }
 
-static tg_formfind_options ff_options(const ctx *c)
+static tg_formfind_options ff_options(ctx *c)
 {
     tg_formfind_options f = c->o->formfind;
     f.interrupt = c->o->interrupt;
     /* the stages' own progress goes through design's one display */
-    f.progress = NULL;
+    f.progress = c->o->progress ? on_formfind : NULL;
+    f.progress_ctx = &c->tick;
+    tick_start(c, "formfind");
     return f;
 }
 
@@ -320,7 +371,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
                              tg_error *err)
 {
     memset(r, 0, sizeof *r);
-    ctx c = {opt, r, err};
+    ctx c = {opt, r, err, {0}};
     double t_start = tg_now();
     int max_rev = opt->max_revisions < 0 ? 0 : opt->max_revisions > 0 ? opt->max_revisions : 20;
     int *cstart = malloc(sizeof(int) * (size_t)(max_rev + 2));
@@ -583,7 +634,9 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         double t0 = tg_now();
         tg_simplify_options so = opt->simplify;
         so.interrupt = opt->interrupt;
-        so.progress = NULL;
+        so.progress = opt->progress ? on_simplify : NULL;
+        so.progress_ctx = &c.tick;
+        tick_start(&c, "simplify");
         /* simplification verifies with the objective of the check of record too */
         so.verify_check_seed = 1;
         so.check_seed = opt->seed;

@@ -75,6 +75,8 @@ typedef enum tg_revision_order {
  * force, less even than balance's, and measured on that arch a balanced ratio of 2.6e-4
  * (5 s) gave a certified stress at 1e-8. */
 #define TG_DESIGN_PREBALANCE_TARGET 1e-4
+/* A long form-finding or simplification reports through progress at most this often. */
+#define TG_DESIGN_PROGRESS_SECONDS 5.0
 
 typedef struct tg_design_options {
     /* A mesh input is prepared first (prepare.h: repaired unless prepare.no_repair, then
@@ -116,8 +118,11 @@ typedef struct tg_design_options {
     tg_interrupt_flag *interrupt;
     /* stage: "connect", "formfind", "revise", "constrain", "simplify", "balance", "check";
      * the library never prints */
+    /* stage lines, and a long stage's own progress at most once every
+     * TG_DESIGN_PROGRESS_SECONDS (may be NULL) */
     void (*progress)(void *ctx, const char *stage, const char *message);
     void *progress_ctx;
+    double progress_seconds; /* 0 = TG_DESIGN_PROGRESS_SECONDS */
 } tg_design_options;
 
 void tg_design_options_default(tg_design_options *o);

@@ -815,6 +815,22 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
             goto done;
         }
+        if (o.progress) {
+            /* the verification's pair tests take a tenth to a third of the stage at 84
+             * seeds (33 s on arch84): say that it runs */
+            tg_simplify_progress p = {0};
+            for (int j = 0; j < nc; j++) {
+                p.removed += state[j] == REMOVED;
+                p.indispensable += state[j] == INDISPENSABLE;
+                p.untested += state[j] == UNTESTED;
+            }
+            p.indispensable -= r->fixed_kept;
+            p.tested = p.removed + p.indispensable;
+            p.batch = 1;
+            p.lp_solves = r->lp_solves;
+            p.verifying = 1;
+            o.progress(o.progress_ctx, &p);
+        }
         verifier v = {c.seed, 0, 0, 0};
         st = verify(s, state, &o, &v, c.time_limit, &good, &value, flex, &have_flex, r, &tmp, err);
         for (int rep = 0; !st && !good && have_flex && rep < TG_SIMPLIFY_REPAIRS; rep++) {

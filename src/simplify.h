@@ -131,6 +131,7 @@ typedef struct tg_simplify_progress {
     int removed, indispensable, untested;
     int batch; /* k of the test just done */
     int lp_solves;
+    int verifying; /* 1 once: the final verification of the result starts (the counts stand) */
 } tg_simplify_progress;
 
 typedef struct tg_simplify_options {

@@ -103,11 +103,68 @@ static void test_prepare_in_design(void **state)
     tg_mesh_free(&m);
 }
 
+typedef struct lines {
+    int iterations, simplify, last_left, verifying;
+} lines;
+
+static void count_lines(void *ctx, const char *stage, const char *msg)
+{
+    lines *l = ctx;
+    if (!strcmp(stage, "formfind") && !strncmp(msg, "iteration ", 10)) l->iterations++;
+    if (!strcmp(stage, "simplify") && !strncmp(msg, "verifying the result", 20)) l->verifying++;
+    const char *t = strstr(msg, " indispensable, ");
+    if (!strcmp(stage, "simplify") && t) {
+        l->simplify++;
+        l->last_left = atoi(t + strlen(" indispensable, "));
+    }
+}
+
+/* A long stage's own progress reaches design's display at most once a progress_seconds:
+ * with a tiny interval every form-finding test and every simplification verdict is a line,
+ * with a long one none is (the stage lines stay). */
+static void test_progress(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    read_thin(&m);
+    tg_design_options o;
+    tg_design_options_default(&o);
+    o.prepare.seeds = 22;
+    lines l = {0};
+    o.progress = count_lines;
+    o.progress_ctx = &l;
+    o.progress_seconds = 1e-12;
+    tg_design_result r;
+    tg_error err = {0};
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_true(r.stable);
+    assert_int_equal(r.revisions, 0);
+    assert_true(r.formfind_iterations > 0);
+    /* one line per test of P_0 .. P_iterations */
+    assert_int_equal(l.iterations, r.formfind_iterations + 1);
+    assert_true(l.simplify >= 2);
+    assert_int_equal(l.last_left, 0);
+    assert_int_equal(l.verifying, 1); /* said whatever the interval */
+    int n_cables = r.structure.n_cables;
+    tg_design_result_free(&r);
+    lines quiet = {0};
+    o.progress_ctx = &quiet;
+    o.progress_seconds = 1e6;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_int_equal(quiet.iterations, 0);
+    assert_int_equal(quiet.simplify, 0);
+    assert_int_equal(quiet.verifying, 1);
+    assert_int_equal(r.structure.n_cables, n_cables); /* progress changes nothing else */
+    tg_design_result_free(&r);
+    tg_mesh_free(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_seed_fallback),
         cmocka_unit_test(test_prepare_in_design),
+        cmocka_unit_test(test_progress),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

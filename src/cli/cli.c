@@ -275,6 +275,10 @@ int cli_write_design(tg_structure *s, const char *path, tg_error *err)
 void cli_on_simplify(void *ctx, const tg_simplify_progress *p)
 {
     cli_simplify_ctx *c = ctx;
+    if (p->verifying) {
+        cli_progress(c->quiet, "%sverifying the result (%d cables removed)", c->prefix, p->removed);
+        return;
+    }
     /* One line per 25 verdicts keeps the log readable at thousands of cables. */
     if (p->tested / 25 == c->last / 25 && p->untested > 0) return;
     c->last = p->tested;
