@@ -118,21 +118,24 @@ static tg_status stress_certified(const tg_structure *s, double ratio, int *v, t
     return st;
 }
 
-static tg_formfind_options ff_options(ctx *c)
+/* stage: the display's name for this form-finding ("formfind", or "revise" for the
+ * revision's probes) */
+static tg_formfind_options ff_options(ctx *c, const char *stage)
 {
     tg_formfind_options f = c->o->formfind;
     f.interrupt = c->o->interrupt;
     /* the stages' own progress goes through design's one display */
     f.progress = c->o->progress ? on_formfind : NULL;
     f.progress_ctx = &c->tick;
-    tick_start(c, "formfind");
+    tick_start(c, stage);
     return f;
 }
 
-/* Form-find s (connectivity fixed); *stable and, when wanted, the result. */
+/* Form-find s (connectivity fixed) as a revision probe; *stable and, when wanted, the
+ * result. */
 static tg_status formfind(ctx *c, const tg_structure *s, int *stable, tg_formfind_result *keep)
 {
-    tg_formfind_options f = ff_options(c);
+    tg_formfind_options f = ff_options(c, "revise");
     tg_formfind_result fr;
     tg_status st = tg_formfind(s, &f, &fr, c->err);
     if (st) return st;
@@ -432,7 +435,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
             cr.edges_kept, cr.structure.n_struts, cr.structure.n_cables, cr.gap);
         t0 = tg_now();
         if (have_fr) tg_formfind_result_free(&fr);
-        tg_formfind_options fo = ff_options(&c);
+        tg_formfind_options fo = ff_options(&c, "formfind");
         if ((st = tg_formfind(&cr.structure, &fo, &fr, err))) {
             st = solver_gave_up(r, "formfind", st, err);
             goto done;
