@@ -23,7 +23,7 @@ void cmd_connect_usage(void)
          "  --collision MESH      cloud: prune edges that meet this mesh\n"
          "  --seeds N|all         decimate a denser closed mesh to N vertices first; without\n"
          "                        it a mesh of more than 240 vertices is decimated to 30,\n"
-         "                        --seeds all keeps every vertex\n"
+         "                        --seeds all (or 0) keeps every vertex\n"
          "  --no-repair           refuse a mesh that does not bound a solid (holes, flipped\n"
          "                        or doubled triangles, bow ties) instead of repairing it\n"
          "  --units U             what the input's coordinates measure: mm, cm, m, in, ft\n"

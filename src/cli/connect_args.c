@@ -64,7 +64,7 @@ static int seeds_arg(int argc, char **argv, int *i, cli_connect_args *a)
         return 1;
     }
     int r = cli_int(argc, argv, i, "--seeds", &a->seeds);
-    if (r > 0) a->seeds_all = 0;
+    if (r > 0) a->seeds_all = a->seeds == 0; /* 0: no decimation, as before "all" existed */
     return r;
 }
 

@@ -117,6 +117,8 @@ jq -c . "$W/big30.json" > "$W/b2"
 cmp -s "$W/b1" "$W/b2" && pass "automatic seeds = --seeds 30" || fail "automatic seeds = --seeds 30" "differ"
 check "--seeds all keeps every vertex" 2 "$TG" connect "$W/big.off" --seeds all --max-nodes 100 -o "$W/big2.json"
 expect_in "--seeds all: 296 nodes" "$W/err" "the design has 296 nodes, more than --max-nodes 100"
+check "--seeds 0 keeps every vertex" 2 "$TG" connect "$W/big.off" --seeds 0 --max-nodes 100 -o "$W/big2.json"
+expect_in "--seeds 0: 296 nodes" "$W/err" "the design has 296 nodes, more than --max-nodes 100"
 check "--seeds all on a small mesh" 0 "$TG" connect examples/torus.off --seeds all -o "$W/t_all.json" -q
 "$TG" connect examples/torus.off -o "$W/t_def.json" -q 2>/dev/null
 cmp -s "$W/t_all.json" "$W/t_def.json" && pass "--seeds all on a small mesh: as without" ||
