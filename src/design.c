@@ -807,7 +807,19 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         opt = &def;
     }
     double t0 = tg_now();
-    if (opt->connect.cloud) return design_once(in, opt, r, err);
+    if (opt->connect.cloud) {
+        /* a cloud is thinned to prepare.seeds by farthest-point sampling (prepare.h) */
+        tg_mesh m = {0};
+        int from = 0;
+        tg_status st = tg_cloud_subsample(in, opt->prepare.seeds, &m, &from, err);
+        if (!st) st = design_once(&m, opt, r, err);
+        tg_mesh_free(&m);
+        if (st) return st;
+        r->prepare.decimated_from = from;
+        r->seeds_requested = r->seeds_used = opt->prepare.seeds;
+        r->seconds_total = tg_now() - t0;
+        return TG_OK;
+    }
     tg_prepare_options po = opt->prepare;
     po.even_count = opt->connect.odd == TG_ODD_REFUSE;
     int groups = opt->constraints.planar.n_groups > 0 || opt->constraints.shape.n_groups > 0;
@@ -910,8 +922,8 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
                             o->constrain.max_rounds > 0 ? o->constrain.max_rounds
                                                         : TG_CONSTRAIN_ROUNDS);
     cJSON_AddNumberToObject(p, "seed", (double)o->seed);
+    cJSON_AddNumberToObject(p, "seeds", o->prepare.seeds);
     if (!o->connect.cloud) {
-        cJSON_AddNumberToObject(p, "seeds", o->prepare.seeds);
         cJSON_AddBoolToObject(p, "repair", !o->prepare.no_repair);
         cJSON_AddBoolToObject(p, "seed_fallback", !o->no_seed_fallback);
     }

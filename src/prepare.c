@@ -1,6 +1,7 @@
 /* prepare.c: repair and decimation of connect's mesh input (prepare.h). */
 #include "prepare.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -100,5 +101,60 @@ tg_status tg_mesh_prepare(const tg_mesh *in, const tg_prepare_options *o, tg_mes
     rep->decimated_from = cur.n_verts;
     tg_mesh_free(&cur);
     *out = d;
+    return TG_OK;
+}
+
+static double dist2(const double *a, const double *b)
+{
+    double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+    return x * x + y * y + z * z;
+}
+
+tg_status tg_cloud_subsample(const tg_mesh *in, int seeds, tg_mesh *out, int *from, tg_error *err)
+{
+    memset(out, 0, sizeof *out);
+    *from = 0;
+    int n = in->n_verts, k = seeds - seeds % 2;
+    if (seeds <= 0 || n <= seeds) {
+        out->v = malloc(sizeof(double) * 3 * (size_t)(n ? n : 1));
+        if (!out->v) return tg_error_set(err, TG_ERR_NOMEM, "cloud: out of memory");
+        memcpy(out->v, in->v, sizeof(double) * 3 * (size_t)n);
+        out->n_verts = n;
+        return TG_OK;
+    }
+    if (k < 2) return tg_error_set(err, TG_ERR_INVALID, "cloud: cannot thin to %d points", seeds);
+    double *d = malloc(sizeof(double) * (size_t)n);
+    unsigned char *taken = calloc((size_t)n, 1);
+    out->v = malloc(sizeof(double) * 3 * (size_t)k);
+    if (!d || !taken || !out->v) {
+        free(d), free(taken), free(out->v);
+        out->v = NULL;
+        return tg_error_set(err, TG_ERR_NOMEM, "cloud: out of memory");
+    }
+    double c[3] = {0, 0, 0};
+    for (int i = 0; i < n; i++)
+        for (int x = 0; x < 3; x++)
+            c[x] += in->v[3 * i + x] / n;
+    for (int i = 0; i < n; i++)
+        d[i] = dist2(in->v + 3 * i, c);
+    for (int t = 0; t < k; t++) {
+        int best = -1;
+        for (int i = 0; i < n; i++)
+            if (!taken[i] && (best < 0 || d[i] > d[best])) best = i;
+        if (best < 0) break; /* not reached: k < n */
+        taken[best] = 1;
+        /* the distance of every point to the set taken so far (the first pick's centroid
+         * distances are replaced by distances to it) */
+        for (int i = 0; i < n; i++) {
+            double e = dist2(in->v + 3 * i, in->v + 3 * best);
+            d[i] = t == 0 ? e : fmin(d[i], e);
+        }
+    }
+    for (int i = 0, w = 0; i < n; i++)
+        if (taken[i]) memcpy(out->v + 3 * w++, in->v + 3 * i, sizeof(double) * 3);
+    out->n_verts = k;
+    *from = n;
+    free(d);
+    free(taken);
     return TG_OK;
 }

@@ -22,10 +22,10 @@
 #include "mesh.h"
 #include "tg_status.h"
 
-/* The seed count of a mesh given without one (callers' default, tg_prepare_auto_seeds): a
- * mesh with more vertices than the paper's largest input (the 240-seed knot of Table 1) is
- * decimated to TG_PREPARE_AUTO_SEEDS. Its vertices are rarely meant as seeds (a scan has
- * thousands), and the pipeline is made for tens: CGAL's 26002-vertex armadillo spent 7
+/* The seed count of a mesh or cloud given without one (callers' default,
+ * tg_prepare_auto_seeds): an input with more vertices than the paper's largest input (the 240-seed
+ * knot of Table 1) is decimated to TG_PREPARE_AUTO_SEEDS. Its vertices are rarely meant as seeds (a
+ * scan has thousands), and the pipeline is made for tens: CGAL's 26002-vertex armadillo spent 7
  * minutes finding the strut-distance pairs before the ILP started; 30 seeds (the demo's, the
  * sweep of CGAL's sample meshes) design in seconds to a minute. */
 #define TG_PREPARE_AUTO_ABOVE 240
@@ -53,5 +53,16 @@ typedef struct tg_prepare_report {
 
 tg_status tg_mesh_prepare(const tg_mesh *in, const tg_prepare_options *o, tg_mesh *out,
                           tg_prepare_report *rep, tg_error *err);
+
+/* A point cloud thinned to `seeds` points (connect's cloud input; the faces of `in`, if any,
+ * are not used): the farthest-point sample, started at the point farthest from the
+ * centroid, each next point the one farthest from those taken (ties to the lower index), so
+ * the seeds spread evenly over the cloud; an odd `seeds` takes one less (every seed is in
+ * exactly one strut). The points keep their input order. A cloud of at most `seeds` points
+ * (or seeds <= 0) comes out as a copy. *out (zero-initialised, no faces) is the caller's to
+ * free; *from gets the input's point count when it thinned, else 0. Hand-written: no Debian
+ * library offers this sampling on its own (CGAL's point-set processing needs its point
+ * types and gives no such order guarantee). */
+tg_status tg_cloud_subsample(const tg_mesh *in, int seeds, tg_mesh *out, int *from, tg_error *err);
 
 #endif

@@ -555,6 +555,42 @@ static void test_prepare(void **state)
     tg_mesh_free(&m);
 }
 
+/* Farthest-point thinning of a cloud (prepare.h): on a line of points 0, 1, ..., 10 the
+ * sample is the two ends, then the middle, then the quarter points (hand-computed: each
+ * next point is the one farthest from those taken, ties to the lower index). */
+static void test_cloud_subsample(void **state)
+{
+    (void)state;
+    double v[33];
+    for (int i = 0; i <= 10; i++)
+        v[3 * i] = i, v[3 * i + 1] = 0, v[3 * i + 2] = 0;
+    tg_mesh in = {11, v, 0, NULL}, out = {0};
+    tg_error err = {0};
+    int from = -1;
+    /* 5 asks for an odd count: 4 are taken: the end farthest from the centroid 5 (0, the
+     * lower of 0 and 10), then 10, then 5 (distance 5 from both), then 2 (distance 2 from
+     * 0 and 3 from 5, as 3, 7 and 8 are: the lowest index) */
+    assert_int_equal(tg_cloud_subsample(&in, 5, &out, &from, &err), TG_OK);
+    assert_int_equal(from, 11);
+    assert_int_equal(out.n_verts, 4);
+    double want[4] = {0, 2, 5, 10}; /* input order kept */
+    for (int k = 0; k < 4; k++) {
+        assert_true(out.v[3 * k] == want[k]);
+        assert_true(out.v[3 * k + 1] == 0 && out.v[3 * k + 2] == 0);
+    }
+    tg_mesh_free(&out);
+    /* no thinning asked or needed: a copy */
+    assert_int_equal(tg_cloud_subsample(&in, 0, &out, &from, &err), TG_OK);
+    assert_int_equal(from, 0);
+    assert_int_equal(out.n_verts, 11);
+    assert_memory_equal(out.v, v, sizeof v);
+    tg_mesh_free(&out);
+    assert_int_equal(tg_cloud_subsample(&in, 11, &out, &from, &err), TG_OK);
+    assert_int_equal(out.n_verts, 11);
+    tg_mesh_free(&out);
+    assert_int_equal(tg_cloud_subsample(&in, 1, &out, &from, &err), TG_ERR_INVALID);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -567,6 +603,7 @@ int main(void)
         cmocka_unit_test(test_far_and_huge_coordinates),
         cmocka_unit_test(test_nonmanifold_and_repair),
         cmocka_unit_test(test_prepare),
+        cmocka_unit_test(test_cloud_subsample),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -209,12 +209,24 @@ int cli_connect_setup(cli_connect_args *a, const char *in, int quiet, int decima
         o->collision = col;
     }
     memset(info, 0, sizeof *info);
-    if (!o->cloud && !a->seeds && !a->seeds_all &&
-        (a->seeds = tg_prepare_auto_seeds(m->n_verts)) > 0) {
+    if (!a->seeds && !a->seeds_all && (a->seeds = tg_prepare_auto_seeds(m->n_verts)) > 0) {
         a->seeds_auto = 1;
-        cli_warn("%s: %d vertices, more than %d (the paper's largest input): decimated to %d "
-                 "seeds (--seeds N asks for another count, --seeds all keeps every vertex)",
-                 in, m->n_verts, TG_PREPARE_AUTO_ABOVE, a->seeds);
+        cli_warn("%s: %d %s, more than %d (the paper's largest input): %s to %d seeds (--seeds N "
+                 "asks for another count, --seeds all keeps every %s)",
+                 in, m->n_verts, o->cloud ? "points" : "vertices", TG_PREPARE_AUTO_ABOVE,
+                 o->cloud ? "thinned" : "decimated", a->seeds, o->cloud ? "point" : "vertex");
+    }
+    if (o->cloud && decimate && a->seeds > 0 && m->n_verts > a->seeds) {
+        /* a cloud is thinned by farthest-point sampling (prepare.h) */
+        tg_mesh d = {0};
+        int from = 0;
+        if (tg_cloud_subsample(m, a->seeds, &d, &from, &err))
+            return cli_connect_fail(in, &err, m, col);
+        cli_progress(quiet, "connect: thinned %d -> %d points (--seeds %d%s)", from, d.n_verts,
+                     a->seeds, a->seeds_auto ? ", automatic" : "");
+        info->decimated_from = from;
+        tg_mesh_free(m);
+        *m = d;
     }
     if (!o->cloud) {
         /* repair a mesh that does not bound a solid, decimate for --seeds (prepare.h) */

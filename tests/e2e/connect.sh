@@ -119,6 +119,21 @@ check "--seeds all keeps every vertex" 2 "$TG" connect "$W/big.off" --seeds all 
 expect_in "--seeds all: 296 nodes" "$W/err" "the design has 296 nodes, more than --max-nodes 100"
 check "--seeds 0 keeps every vertex" 2 "$TG" connect "$W/big.off" --seeds 0 --max-nodes 100 -o "$W/big2.json"
 expect_in "--seeds 0: 296 nodes" "$W/err" "the design has 296 nodes, more than --max-nodes 100"
+# a point cloud is thinned by farthest-point sampling (prepare.h): --seeds N, and the same
+# automatic 30 above 240 points
+awk 'NR==2{nv=$1} NR>2&&NR<=2+nv{print $1,$2,$3}' "$W/big.off" > "$W/big.xyz"
+check "a 296-point cloud without --seeds" 0 "$TG" connect "$W/big.xyz" -o "$W/bigc.json"
+expect_in "cloud: automatic thinning said" "$W/err" "296 points, more than 240 (the paper's largest input): thinned to 30 seeds"
+expect_in "cloud: thinning reported" "$W/err" "thinned 296 -> 30 points (--seeds 30, automatic)"
+[ "$(jq '.nodes | length' "$W/bigc.json")" = 30 ] && [ "$(jq '.meta.connect.decimated_from' "$W/bigc.json")" = 296 ] &&
+    pass "cloud: 30 nodes, meta.connect.decimated_from 296" ||
+    fail "cloud: 30 nodes, meta.connect.decimated_from 296" "$(jq -c '[(.nodes | length), .meta.connect.decimated_from]' "$W/bigc.json")"
+# every node is one of the cloud's points
+jq -r '.nodes[] | map(tostring) | join(" ")' "$W/bigc.json" > "$W/bigc.nodes"
+miss=$(awk 'NR==FNR{p[$1" "$2" "$3]=1; next} !(($1" "$2" "$3) in p){m++} END{print m+0}' "$W/big.xyz" "$W/bigc.nodes")
+[ "$miss" = 0 ] && pass "cloud: the seeds are points of the cloud" || fail "cloud: the seeds are points of the cloud" "$miss not found"
+check "cloud --seeds 21: 20 points (even)" 0 "$TG" connect "$W/big.xyz" --seeds 21 -o "$W/bigc21.json"
+expect_in "cloud --seeds 21 reported" "$W/err" "thinned 296 -> 20 points (--seeds 21)"
 check "--seeds all on a small mesh" 0 "$TG" connect examples/torus.off --seeds all -o "$W/t_all.json" -q
 "$TG" connect examples/torus.off -o "$W/t_def.json" -q 2>/dev/null
 cmp -s "$W/t_all.json" "$W/t_def.json" && pass "--seeds all on a small mesh: as without" ||

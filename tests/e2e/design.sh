@@ -96,6 +96,15 @@ if jq -e '(.nodes | length) == 30 and .meta.connect.seeds_automatic and
 else fail "design: automatic seeds, 30 nodes, recorded" \
     "$(jq -c '[(.nodes | length), .meta.design.parameters.seeds, .meta.design.decimated_from]' "$W/big.json")"; fi
 
+# the same as a point cloud: thinned to 30 points in the library (tg_design), recorded
+awk 'NR==2{nv=$1} NR>2&&NR<=2+nv{print $1,$2,$3}' "$W/big.off" > "$W/big.xyz"
+check "design of a 296-point cloud without --seeds" 0 "$TG" design "$W/big.xyz" -o "$W/bigc.json" -q
+if jq -e '(.nodes | length) == 30 and .meta.connect.seeds_automatic and
+    .meta.design.parameters.seeds == 30 and .meta.design.decimated_from == 296 and .meta.design.stable' \
+    "$W/bigc.json" >/dev/null; then pass "design: a cloud thinned to 30 points, recorded"
+else fail "design: a cloud thinned to 30 points, recorded" \
+    "$(jq -c '[(.nodes | length), .meta.design.parameters.seeds, .meta.design.decimated_from]' "$W/bigc.json")"; fi
+
 # Seed fallback: a thin arch on which no strut choice stays inside the mesh at 16 seeds
 # (connect's cutting planes) designs with 4/3 as many seeds, said and recorded; the
 # recorded --seeds reproduces it; --no-seed-fallback fails as connect does.
