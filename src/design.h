@@ -81,7 +81,9 @@ typedef enum tg_revision_order {
 typedef struct tg_design_options {
     /* A mesh input is prepared first (prepare.h: repaired unless prepare.no_repair, then
      * decimated to prepare.seeds vertices when it has more; even_count follows connect.odd:
-     * set for TG_ODD_REFUSE). A point cloud (connect.cloud) is taken as it is.
+     * set for TG_ODD_REFUSE). A point cloud (connect.cloud) is thinned to prepare.seeds
+     * points when it has more (tg_cloud_subsample; prepare.decimated_from in the result)
+     * and gets no seed fallback.
      * Seed fallback (unless no_seed_fallback; only when decimation ran and no node groups
      * are given, their indices being the decimated mesh's): at the density asked for, the
      * shape may have parts no strut can reach inside the mesh (connect finds no admissible
