@@ -3,6 +3,8 @@
 # 1000-seed probe), every likelihood, both ILP back-ends, every constraint on. Prints one
 # line per run: graph, pruning and ILP seconds, ILP status and gap, rounds and planes.
 # QUICK=1 (second argument) runs min-length and max-length only and skips the probe.
+# --seeds all: the seed counts as generated (without it the 1000-seed probe would be
+# decimated to the automatic 30, prepare.h).
 # Not a test: figures only (make bench).
 b=${1:-build}
 quick=${2:-0}
@@ -24,7 +26,7 @@ printf '%-14s %-5s %-10s %6s %6s %6s %5s %-10s %9s %6s %6s %6s\n' mesh ilp likel
 run() {
     m=$1; s=$2; l=$3
     t0=$(date +%s.%N)
-    "$TG" connect "$W/$m" -o "$W/out.json" -q --json --ilp-solver "$s" --likelihood "$l" \
+    "$TG" connect "$W/$m" -o "$W/out.json" -q --json --seeds all --ilp-solver "$s" --likelihood "$l" \
         --ilp-time-limit "$tl" >"$W/j" 2>"$W/e"
     rc=$?
     t1=$(date +%s.%N)
