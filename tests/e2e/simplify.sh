@@ -8,6 +8,14 @@ nodes_of() { sed -n '/"nodes": \[/,/^  \]/p' "$1"; }
 "$TG" formfind "$W/r.json" -o "$W/f.json" -q >/dev/null 2>&1
 check "formfound input rigid" 0 "$TG" check "$W/f.json" --criterion rigid -q
 check "simplify" 0 "$TG" simplify "$W/f.json" -o "$W/s.json" -q --json
+# progress: the verdicts so far, then the final verification, said once, with its count
+"$TG" simplify "$W/f.json" -o "$W/sv.json" 2>"$W/sv.err" >/dev/null
+removed=$(jq '.meta.simplify.cables_before - .meta.simplify.cables_after + .meta.simplify.restored' "$W/sv.json")
+if [ "$(grep -c 'simplify: verifying the result' "$W/sv.err")" = 1 ] &&
+    grep -q "simplify: verifying the result ($removed cables removed)" "$W/sv.err" &&
+    grep -q 'simplify: .* cables tried, .* removed, .* indispensable, 0 left' "$W/sv.err"
+then pass "simplify progress: the verdicts, then the verification said once"
+else fail "simplify progress" "$(grep -c verifying "$W/sv.err") verifying line(s), removed $removed"; fi
 check "simplified is first-order rigid by check" 0 "$TG" check "$W/s.json" --criterion rigid -q --seed 3
 if jq -e --slurpfile f "$W/f.json" '.meta.simplify as $m |
         $m.cables_before == ($f[0].cables | length) and $m.cables_after == (.cables | length) and
