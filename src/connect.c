@@ -655,6 +655,12 @@ static int cmp_cellent(const void *x, const void *y)
     return a->e - b->e;
 }
 
+static tg_status pairs_interrupted(ctx *c)
+{
+    return tg_error_set(c->err, TG_ERR_INTERRUPTED,
+                        "connect: interrupted while finding the strut-distance pairs");
+}
+
 /* (3) pairs of edges closer than the threshold, through a uniform grid whose cell is the
  * mean edge length (at least the threshold), so each edge covers a handful of cells. */
 static tg_status conflicts(ctx *c)
@@ -731,11 +737,10 @@ static tg_status conflicts(ctx *c)
     uint64_t *pk = NULL;
     size_t np = 0, pcap = 0;
     for (size_t s = 0; s < ne;) {
+        /* a dense input spends minutes here (26002 seeds: 2.5e7 pairs, 7 minutes) */
         if (interrupted(c)) {
-            /* a dense input spends minutes here (26002 seeds: 2.5e7 pairs, 7 minutes) */
             free(pk);
-            st = tg_error_set(c->err, TG_ERR_INTERRUPTED,
-                              "connect: interrupted while finding the strut-distance pairs");
+            st = pairs_interrupted(c);
             goto out;
         }
         size_t t = s;
@@ -772,8 +777,7 @@ static tg_status conflicts(ctx *c)
     for (size_t q = 0; q < np; q++) {
         if ((q & 0xffff) == 0 && interrupted(c)) {
             free(pk);
-            st = tg_error_set(c->err, TG_ERR_INTERRUPTED,
-                              "connect: interrupted while finding the strut-distance pairs");
+            st = pairs_interrupted(c);
             goto out;
         }
         int a = (int)(pk[q] >> 32), b = (int)(pk[q] & 0xffffffffu);

@@ -308,6 +308,27 @@ static void drop(const tg_structure *s, int j, int *ncab, int *deg, int dir)
     deg[b] += dir;
 }
 
+/* The removal pass's progress (simplify.h): the verdicts so far from state, the cables not
+ * yet tested, the batch size k of the test just done; verifying: the final verification
+ * starts. */
+static void report(const tg_simplify_options *o, const char *state, int nc, int fixed_kept,
+                   int untested, int batch, int lp_solves, int verifying)
+{
+    if (!o->progress) return;
+    tg_simplify_progress p = {0};
+    for (int j = 0; j < nc; j++) {
+        p.removed += state[j] == REMOVED;
+        p.indispensable += state[j] == INDISPENSABLE;
+    }
+    p.untested = untested;
+    p.indispensable -= fixed_kept; /* never tested: not a verdict */
+    p.tested = p.removed + p.indispensable;
+    p.batch = batch;
+    p.lp_solves = lp_solves;
+    p.verifying = verifying;
+    o->progress(o->progress_ctx, &p);
+}
+
 static int stop(const tg_simplify_options *o)
 {
     return o->interrupt && *o->interrupt;
@@ -779,19 +800,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 r->indispensable_witness += inf;
                 untested -= inf;
             }
-            if (o.progress) {
-                tg_simplify_progress p = {0};
-                for (int j = 0; j < nc; j++) {
-                    p.removed += state[j] == REMOVED;
-                    p.indispensable += state[j] == INDISPENSABLE;
-                }
-                p.untested = untested;
-                p.indispensable -= r->fixed_kept; /* never tested: not a verdict */
-                p.tested = p.removed + p.indispensable;
-                p.batch = nb;
-                p.lp_solves = r->lp_solves + tg_flex_lp_solves(c.f);
-                o.progress(o.progress_ctx, &p);
-            }
+            report(&o, state, nc, r->fixed_kept, untested, nb,
+                   r->lp_solves + tg_flex_lp_solves(c.f), 0);
         }
         r->lp_solves += tg_flex_lp_solves(c.f);
         r->lp_seconds += tg_flex_lp_seconds(c.f);
@@ -815,22 +825,12 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
             goto done;
         }
-        if (o.progress) {
-            /* the verification's pair tests take a tenth to a third of the stage at 84
-             * seeds (33 s on arch84): say that it runs */
-            tg_simplify_progress p = {0};
-            for (int j = 0; j < nc; j++) {
-                p.removed += state[j] == REMOVED;
-                p.indispensable += state[j] == INDISPENSABLE;
-                p.untested += state[j] == UNTESTED;
-            }
-            p.indispensable -= r->fixed_kept;
-            p.tested = p.removed + p.indispensable;
-            p.batch = 1;
-            p.lp_solves = r->lp_solves;
-            p.verifying = 1;
-            o.progress(o.progress_ctx, &p);
-        }
+        /* the verification's pair tests take a tenth to a third of the stage at 84 seeds
+         * (33 s on arch84): say that it runs */
+        int left = 0;
+        for (int j = 0; j < nc; j++)
+            left += state[j] == UNTESTED;
+        report(&o, state, nc, r->fixed_kept, left, 1, r->lp_solves, 1);
         verifier v = {c.seed, 0, 0, 0};
         st = verify(s, state, &o, &v, c.time_limit, &good, &value, flex, &have_flex, r, &tmp, err);
         for (int rep = 0; !st && !good && have_flex && rep < TG_SIMPLIFY_REPAIRS; rep++) {
