@@ -424,6 +424,8 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
             continue;
         }
         if (!cr.feasible) {
+            r->seeds = cr.n_seeds; /* the summary's seed count, also of a failure */
+            r->edges_kept = cr.edges_kept;
             r->failed_stage = macro == 0 ? "connect" : "revise";
             snprintf(r->why, sizeof r->why, "%s%.700s",
                      macro == 0 ? "no admissible strut assignment: "
@@ -788,13 +790,17 @@ done:
     return st;
 }
 
-/* The failure is one that more seeds may mend (tg_design_options, seed fallback). */
-static int seeds_may_help(const tg_design_result *r)
+/* The failure is one that more seeds (fewer = 0) or fewer seeds (fewer = 1) may mend
+ * (tg_design_options, seed fallback). */
+static int seeds_may_help(const tg_design_result *r, int fewer)
 {
     if (r->stable || !r->failed_stage) return 0;
-    if (r->sparse_graph) return 1;
+    if (r->sparse_graph) return !fewer;
+    if (strcmp(r->failed_stage, "connect")) return 0;
     int s = r->connect.infeasible_stage;
-    return !strcmp(r->failed_stage, "connect") && (s == 0 || s == 1 || s == 4);
+    if (s == 0 || s == 1 || s == 4) return 1;
+    /* no answer within the ILP's limits: a smaller ILP may give one, a larger one not */
+    return fewer && s == -1 && r->connect.ilp_outcome == TG_ILP_NO_ANSWER;
 }
 
 tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_result *r,
@@ -825,6 +831,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
     int groups = opt->constraints.planar.n_groups > 0 || opt->constraints.shape.n_groups > 0;
     char why[sizeof r->seed_fallback_why] = "";
     double prep = 0;
+    int fewer = 0; /* the direction, fixed by the first try: fewer when it used every vertex */
     for (int tries = 0;; tries++) {
         double tp = tg_now();
         tg_mesh m = {0};
@@ -836,6 +843,8 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
             tg_say(opt->progress, opt->progress_ctx, "connect",
                    "decimated %d -> %d vertices (seeds %d)", rep.decimated_from, m.n_verts,
                    po.seeds);
+        int count = m.n_verts;
+        if (tries == 0) fewer = !rep.decimated_from;
         st = design_once(&m, opt, r, err);
         tg_mesh_free(&m);
         if (st) return st;
@@ -843,18 +852,22 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         r->seeds_requested = opt->prepare.seeds;
         r->seeds_used = po.seeds;
         r->seed_tries = tries;
+        r->seed_fallback_fewer = tries && fewer;
         r->seconds_prepare = prep;
         r->seconds_total = tg_now() - t0;
         snprintf(r->seed_fallback_why, sizeof r->seed_fallback_why, "%s", why);
-        int next = (po.seeds * 4 + 2) / 3;
-        next += next % 2;
-        if (!seeds_may_help(r) || !rep.decimated_from || opt->no_seed_fallback || groups ||
-            tries >= 2 || next >= rep.decimated_from)
+        int next = fewer ? count * 3 / 4 : (po.seeds * 4 + 2) / 3;
+        next += fewer ? -(next % 2) : next % 2;
+        if (!seeds_may_help(r, fewer) || opt->no_seed_fallback || groups || tries >= 2 ||
+            (fewer ? next < TG_DESIGN_FALLBACK_MIN_SEEDS
+                   : !rep.decimated_from || next >= rep.decimated_from))
             return TG_OK;
         char cur[sizeof why];
         snprintf(cur, sizeof cur, "%s with %d seeds (%.600s)",
-                 r->sparse_graph ? "too few edges for a rigid structure" : "no admissible struts",
-                 po.seeds, r->sparse_graph ? r->why : r->connect.why);
+                 r->sparse_graph                     ? "too few edges for a rigid structure"
+                 : r->connect.infeasible_stage == -1 ? "no ILP solution within its limits"
+                                                     : "no admissible struts",
+                 count, r->sparse_graph ? r->why : r->connect.why);
         if (!why[0]) memcpy(why, cur, sizeof why);
         tg_say(opt->progress, opt->progress_ctx, "connect", "seed fallback: trying %d seeds: %s",
                next, cur);
@@ -934,8 +947,9 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     if (r->seed_tries) {
         /* prepare.seeds = used reproduces the design without the fallback */
         cJSON *sf = cJSON_AddObjectToObject(m, "seed_fallback");
-        cJSON_AddNumberToObject(sf, "requested", r->seeds_requested);
+        cJSON_AddNumberToObject(sf, "requested", r->seeds_requested); /* 0: every vertex */
         cJSON_AddNumberToObject(sf, "used", r->seeds_used);
+        cJSON_AddStringToObject(sf, "direction", r->seed_fallback_fewer ? "fewer" : "more");
         cJSON_AddStringToObject(sf, "why", r->seed_fallback_why);
     }
     if (r->failed_stage) {

@@ -75,6 +75,9 @@ typedef enum tg_revision_order {
  * force, less even than balance's, and measured on that arch a balanced ratio of 2.6e-4
  * (5 s) gave a certified stress at 1e-8. */
 #define TG_DESIGN_PREBALANCE_TARGET 1e-4
+/* The seed fallback to fewer seeds (tg_design_options) stops above this count. */
+#define TG_DESIGN_FALLBACK_MIN_SEEDS 8
+
 /* A long form-finding or simplification reports through progress at most this often. */
 #define TG_DESIGN_PROGRESS_SECONDS 5.0
 
@@ -90,7 +93,13 @@ typedef struct tg_design_options {
      * matching: its infeasible_stage 0, 1 or 4, the matching, the hull edges or a cutting
      * plane), or too few edges for rigidity there (sparse_graph). More seeds put more of them
      * into those parts: the input is decimated again to 4/3 as many, twice at most (measured
-     * on CGAL's sample meshes at 30 seeds: elk, anchor, pinion, cow; homer, pinion). */
+     * on CGAL's sample meshes at 30 seeds: elk, anchor, pinion, cow; homer, pinion).
+     * A mesh used at its full count (no decimation ran) cannot get more seeds; there the
+     * fallback goes the other way when connect finds no admissible struts (stage 0, 1 or 4)
+     * or no solution within its ILP limits: decimated to 3/4 as many, twice at most, never
+     * below TG_DESIGN_FALLBACK_MIN_SEEDS. Fewer seeds make every hop longer, so struts reach
+     * across more of the cutting planes, and the ILP is smaller (CGAL's blob and blob-closed,
+     * 138/140 vertices: stage 4 at the full count, struts found at 104). */
     tg_prepare_options prepare;
     int no_seed_fallback;
     tg_connect_options connect;
@@ -145,6 +154,7 @@ typedef struct tg_design_result {
      * first try's reason for it */
     tg_prepare_report prepare;
     int seeds_requested, seeds_used, seed_tries;
+    int seed_fallback_fewer; /* the fallback went to fewer seeds (the full count failed) */
     char seed_fallback_why[768];
     /* connect (of the accepted strut choice) */
     int seeds, edges_kept, struts, cables_connect;

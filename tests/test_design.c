@@ -4,6 +4,7 @@
 #include "test_util.h"
 
 #include "design.h"
+#include "tg_json.h"
 
 /* tests/data/thin_arch320.off (tools/gen_examples.py thin-arch): at 16 seeds no strut choice
  * stays inside the thin arch (connect's cutting planes cut 6 seeds off); at 4/3 as many
@@ -14,6 +15,20 @@ static void read_thin(tg_mesh *m)
     assert_int_equal(tg_mesh_read(m, "tests/data/thin_arch320.off", TG_MESH_AUTO, NULL, &err),
                      TG_OK);
     assert_int_equal(m->n_verts, 320);
+}
+
+/* Two designs with the same nodes (to the bit), struts and cables. */
+static void assert_same_design(const tg_design_result *a, const tg_design_result *b)
+{
+    assert_int_equal(a->structure.n_nodes, b->structure.n_nodes);
+    assert_int_equal(a->structure.n_struts, b->structure.n_struts);
+    assert_int_equal(a->structure.n_cables, b->structure.n_cables);
+    assert_memory_equal(a->structure.struts, b->structure.struts,
+                        sizeof(tg_pair) * (size_t)b->structure.n_struts);
+    assert_memory_equal(a->structure.cables, b->structure.cables,
+                        sizeof(tg_pair) * (size_t)b->structure.n_cables);
+    assert_memory_equal(a->structure.nodes, b->structure.nodes,
+                        sizeof(double) * 3 * (size_t)b->structure.n_nodes);
 }
 
 static void test_seed_fallback(void **state)
@@ -43,15 +58,7 @@ static void test_seed_fallback(void **state)
     assert_true(r22.stable);
     assert_int_equal(r22.seed_tries, 0);
     assert_int_equal(r22.seed_fallback_why[0], 0);
-    assert_int_equal(r22.structure.n_nodes, r.structure.n_nodes);
-    assert_int_equal(r22.structure.n_struts, r.structure.n_struts);
-    assert_int_equal(r22.structure.n_cables, r.structure.n_cables);
-    assert_memory_equal(r22.structure.struts, r.structure.struts,
-                        sizeof(tg_pair) * (size_t)r.structure.n_struts);
-    assert_memory_equal(r22.structure.cables, r.structure.cables,
-                        sizeof(tg_pair) * (size_t)r.structure.n_cables);
-    assert_memory_equal(r22.structure.nodes, r.structure.nodes,
-                        sizeof(double) * 3 * (size_t)r.structure.n_nodes);
+    assert_same_design(&r22, &r);
     tg_design_result_free(&r22);
     tg_design_result_free(&r);
     /* without the fallback: connect's verdict stands (an answer, not a failure) */
@@ -70,6 +77,61 @@ static void test_seed_fallback(void **state)
     assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
     assert_false(r.stable);
     assert_int_equal(r.seed_tries, 0);
+    tg_design_result_free(&r);
+    tg_mesh_free(&m);
+}
+
+/* tests/data/tri_tube42.off (tools/gen_examples.py tri-tube): a triangular tube along an
+ * arch, 14 rings of 3. At its full count the tips of its end triangles see each other only
+ * along hull edges (connect's stage 1); it cannot get more seeds, so the fallback goes to
+ * fewer: at 30 (3/4) the decimated tube designs. */
+static void test_seed_fallback_fewer(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_mesh_read(&m, "tests/data/tri_tube42.off", TG_MESH_AUTO, NULL, &err),
+                     TG_OK);
+    assert_int_equal(m.n_verts, 42);
+    tg_design_options o;
+    tg_design_options_default(&o);
+    tg_design_result r;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_true(r.stable);
+    assert_int_equal(r.seed_tries, 1);
+    assert_int_equal(r.seed_fallback_fewer, 1);
+    assert_int_equal(r.seeds_requested, 0); /* every vertex */
+    assert_int_equal(r.seeds_used, 30);
+    assert_int_equal(r.structure.n_nodes, 30);
+    assert_int_equal(r.prepare.decimated_from, 42);
+    assert_non_null(strstr(r.seed_fallback_why, "no admissible struts with 42 seeds"));
+    assert_non_null(strstr(r.seed_fallback_why, "convex-hull edge"));
+    char *meta = tg_design_meta_json(&r, &o);
+    assert_non_null(meta);
+    cJSON *mj = cJSON_Parse(meta);
+    const cJSON *sf = cJSON_GetObjectItem(mj, "seed_fallback");
+    assert_string_equal(cJSON_GetStringValue(cJSON_GetObjectItem(sf, "direction")), "fewer");
+    assert_int_equal(cJSON_GetNumberValue(cJSON_GetObjectItem(sf, "used")), 30);
+    cJSON_Delete(mj);
+    free(meta);
+    /* the same design from 30 seeds asked for at once */
+    tg_design_result r30;
+    o.prepare.seeds = 30;
+    assert_int_equal(tg_design(&m, &o, &r30, &err), TG_OK);
+    assert_true(r30.stable);
+    assert_int_equal(r30.seed_tries, 0);
+    assert_same_design(&r30, &r);
+    tg_design_result_free(&r30);
+    tg_design_result_free(&r);
+    /* without the fallback the full count's verdict stands */
+    o.prepare.seeds = 0;
+    o.no_seed_fallback = 1;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_false(r.stable);
+    assert_string_equal(r.failed_stage, "connect");
+    assert_int_equal(r.connect.infeasible_stage, 1);
+    assert_int_equal(r.seed_tries, 0);
+    assert_int_equal(r.seeds, 42);
     tg_design_result_free(&r);
     tg_mesh_free(&m);
 }
@@ -163,6 +225,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_seed_fallback),
+        cmocka_unit_test(test_seed_fallback_fewer),
         cmocka_unit_test(test_prepare_in_design),
         cmocka_unit_test(test_progress),
     };

@@ -331,6 +331,11 @@ def main():
         # fallback, tests/e2e/design.sh)
         write_off(sys.argv[2], *tube(arch_curve(), 40, 8, 0.12, False, up=(0.0, 1.0, 0.0)))
         return
+    if len(sys.argv) > 1 and sys.argv[1] == "tri-tube":
+        # tests/data/tri_tube42.off: at its full count connect finds no struts (stage 1), at
+        # fewer seeds it does (design's seed fallback to fewer seeds)
+        write_off(sys.argv[2], *tube(arch_curve(), 14, 3, 0.2, False, up=(0.0, 1.0, 0.0)))
+        return
     if len(sys.argv) > 1 and sys.argv[1] == "bench":
         # gen_examples.py bench DIR [NAME...]: the bench shapes as DIR/NAME.off
         os.makedirs(sys.argv[2], exist_ok=True)

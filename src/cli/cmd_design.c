@@ -240,6 +240,7 @@ int cmd_design(int argc, char **argv)
         cli_warn("design: %s: %s; used --seeds %d (--no-seed-fallback fails instead)", in,
                  r.seed_fallback_why, r.seeds_used);
     if (!dst && r.seed_tries) a.seeds = r.seeds_used; /* meta.connect: what reproduces it */
+    info.seed_fallback = !dst && r.seed_tries;
     info.seeds_requested = r.seeds_requested;
     info.decimated_from = r.prepare.decimated_from;
     if (dst) {

@@ -297,7 +297,7 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     if (info->decimated_from) cJSON_AddNumberToObject(mc, "decimated_from", info->decimated_from);
     if (a->seeds > 0) cJSON_AddNumberToObject(mc, "seeds_option", a->seeds);
     if (a->seeds_auto) cJSON_AddBoolToObject(mc, "seeds_automatic", 1);
-    if (info->seeds_requested && info->seeds_requested != a->seeds) {
+    if (info->seed_fallback) {
         /* design's seed fallback: --seeds a->seeds reproduces the design */
         cJSON *sf = cJSON_AddObjectToObject(mc, "seed_fallback");
         cJSON_AddNumberToObject(sf, "requested", info->seeds_requested);

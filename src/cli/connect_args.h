@@ -27,7 +27,8 @@ typedef struct cli_connect_input {
     int repaired;                 /* the mesh was repaired (tg_geom_repair) */
     tg_geom_repair_report repair; /* what the repair did */
     int decimated_from;           /* vertices before --seeds decimated it, 0 when it did not */
-    int seeds_requested;          /* design's seed fallback: the --seeds asked for (0: none) */
+    int seed_fallback;            /* design's seed fallback ran (--seeds used is a->seeds) */
+    int seeds_requested;          /* then the --seeds asked for (0: every vertex) */
 } cli_connect_input;
 
 void cli_connect_args_init(cli_connect_args *a);

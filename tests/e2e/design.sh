@@ -132,6 +132,24 @@ check "thin arch: --no-seed-fallback -> 2" 2 "$TG" design "$W/thin.off" --seeds 
     -o "$W/thin_n.json" -q --no-seed-fallback
 [ -e "$W/thin_n.json" ] && fail "thin arch: nothing written on failure" "file exists" ||
     pass "thin arch: nothing written on failure"
+# Seed fallback to fewer seeds: a triangular tube used at its full count (42 vertices, no
+# --seeds) has end tips that see only hull edges; more seeds do not exist, 3/4 as many design.
+check "triangular tube: design at the full count falls back to fewer seeds" 0 "$TG" design \
+    tests/data/tri_tube42.off -o "$W/tri.json" -q
+expect_in "triangular tube: the fallback is said" "$W/err" "no admissible struts with 42 seeds"
+expect_in "triangular tube: the seeds used are said" "$W/err" "used --seeds 30"
+if jq -e '.meta.connect.seed_fallback == {"requested": 0, "used": 30} and
+    .meta.connect.seeds_option == 30 and (.nodes | length) == 30 and
+    .meta.design.seed_fallback.direction == "fewer" and .meta.design.decimated_from == 42' \
+    "$W/tri.json" >/dev/null
+then pass "triangular tube: the fallback to fewer seeds recorded"
+else fail "triangular tube: the fallback to fewer seeds recorded" "$(jq -c .meta.design.seed_fallback "$W/tri.json" | cut -c1-300)"; fi
+check "triangular tube: the result is rigid by check" 0 "$TG" check "$W/tri.json" -q
+check "triangular tube: --no-seed-fallback -> 2" 2 "$TG" design tests/data/tri_tube42.off \
+    -o "$W/tri_n.json" -q --no-seed-fallback
+expect_in "triangular tube: the full count's verdict names the hull edges" "$W/err" "convex-hull edge"
+[ -e "$W/tri_n.json" ] && fail "triangular tube: nothing written on failure" "file exists" ||
+    pass "triangular tube: nothing written on failure"
 # decimation needs a closed mesh: with --no-repair an open one is bad input, named, exit 2
 printf 'OFF\n8 10 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n3 0 2 1\n3 0 3 2\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n' > "$W/openbox.off"
 check "open box, --no-repair --seeds 6 -> 2" 2 "$TG" design "$W/openbox.off" --no-repair \
