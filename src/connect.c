@@ -1996,6 +1996,7 @@ static tg_status strut_ilp(ctx *c)
     }
     if (!have_best) {
         res->feasible = 0;
+        res->ilp_outcome = TG_ILP_NO_ANSWER; /* also when the last round's solution broke (3) */
         snprintf(res->why, sizeof res->why,
                  "the ILP found no solution within --ilp-time-limit %g s (and the greedy "
                  "matching was incomplete); raise the limit or try --ilp-solver %s%s",

@@ -2,6 +2,7 @@
 #include "formfind.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -264,6 +265,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         int nsol = 0, rigid = 0;
         double test_value = 0;
         int attempt = 0;
+        char undecided[256] = ""; /* the test objective's solver failure, when it had one */
         tg_flex_lp_set_exact_fallback(f, 0);
         /* the objectives drawn anew in this iteration: all at first (and always with
          * without keep_objectives), later one every TG_FORMFIND_REDRAW iterations in turn; a
@@ -296,13 +298,24 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
                 j--;
                 continue;
             }
+            if ((st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) && j == 0 && o.samples > 1) {
+                /* No verdict from the test's objectives (a 104-seed blob, 2640 members, at
+                 * iteration 59: GLPK, Clp and a minute of exact arithmetic, three times).
+                 * A flex found by another sample is a feasible d, so it proves the structure
+                 * flexible and gives a step; only when none is found is there no verdict. */
+                snprintf(undecided, sizeof undecided, "%.200s", err ? err->msg : "");
+                st = TG_OK;
+                tg_flex_lp_set_exact_fallback(f, 0);
+                continue;
+            }
             if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
                 if (j == 0) goto done; /* no objective answered: the test has no verdict */
                 st = TG_OK;            /* the mean of the samples that did answer */
+                if (undecided[0] && !nsol) continue; /* the next sample may find a flex */
                 break;
             }
             if (st) goto done;
-            if (j == 0) test_value = v;
+            if (j == 0 || (undecided[0] && !nsol)) test_value = v;
             if (!(v > TG_TOL_FLEX)) {
                 if (j == 0) {
                     rigid = 1;
@@ -314,6 +327,15 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
                 sum[k] += d[k];
             nsol++;
             if (interrupted(&o)) break;
+        }
+        if (undecided[0] && !nsol && !interrupted(&o)) {
+            st = tg_error_set(err, TG_ERR_LIMIT,
+                              "form-finding, iteration %d: no LP solver decided the first-order "
+                              "test (%d objectives: GLPK, Clp, exact arithmetic within %g s), "
+                              "and no other sample found a flex (%.300s); a smaller LP (fewer "
+                              "seeds, a smaller --hops) or another --seed may help",
+                              it, TG_FIRST_ORDER_OBJECTIVES, TG_FLEX_FALLBACK_SECONDS, undecided);
+            goto done;
         }
         if (it == 0) r->lp_value_first = test_value;
         r->lp_value_last = test_value;
