@@ -400,9 +400,16 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
                 /* Re-test: affine invariance holds exactly, the LP's tolerances do not. */
                 if ((st = tg_flex_lp_set_positions(f, cand, err))) goto done;
                 tg_random_objective(&seed, n3, g);
-                double v;
-                if ((st = test_pair(f, g, n3, o.lp_time_limit, &v, d, NULL, err))) goto done;
-                if (v > TG_TOL_FLEX)
+                double v = 0;
+                st = test_pair(f, g, n3, o.lp_time_limit, &v, d, NULL, err);
+                if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
+                    /* the shape before the correction is the certified one: keep it (the
+                     * 104-seed blob: "not certified by its duals" here ended a stable run) */
+                    st = TG_OK;
+                    r->affine_reason = "not applied: no LP solver answered its re-test";
+                } else if (st) {
+                    goto done;
+                } else if (v > TG_TOL_FLEX)
                     r->affine_reason = "not applied: the corrected shape failed the re-test";
                 else if (dm > r->delta_raw)
                     r->affine_reason = "not applied: it would increase delta";
