@@ -25,6 +25,7 @@
 #include <CGAL/convex_hull_3.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -444,27 +445,47 @@ extern "C" tg_status tg_geom_repair(const double *v, int nv, const int *tri, int
             }
         }
         if (CGAL::is_closed(m)) {
-            // A sheet (CGAL's plane.off) closes into a surface around no volume, which
-            // orient_to_bound_a_volume cannot orient (a CGAL assertion): say what it is.
+            // A sheet (CGAL's plane.off) closes into a surface around no volume, and so does
+            // a stray triangle beside a solid (tetra_intersected_by_triangle.off): either
+            // makes orient_to_bound_a_volume fail a CGAL assertion. Each connected part must
+            // enclose a volume of its own: say which one does not.
             CGAL::Bbox_3 bb;
             for (Mesh::Vertex_index x : m.vertices())
                 bb += m.point(x).bbox();
             double d = std::sqrt((bb.xmax() - bb.xmin()) * (bb.xmax() - bb.xmin()) +
                                  (bb.ymax() - bb.ymin()) * (bb.ymax() - bb.ymin()) +
                                  (bb.zmax() - bb.zmin()) * (bb.zmax() - bb.zmin()));
-            double vol = 0;
+            auto comp = m.add_property_map<Mesh::Face_index, std::size_t>("f:tg_comp", 0).first;
+            std::size_t ncomp = PMP::connected_components(m, comp);
+            std::vector<double> vol(ncomp, 0.0);
+            std::vector<int> faces(ncomp, 0), vertex(ncomp, -1);
             for (Mesh::Face_index f : m.faces()) {
                 Mesh::Halfedge_index h = m.halfedge(f);
                 const Point &a = m.point(m.target(h)), &b = m.point(m.target(m.next(h))),
                             &c = m.point(m.source(h));
-                vol += CGAL::scalar_product(
+                std::size_t k = comp[f];
+                vol[k] += CGAL::scalar_product(
                     a - CGAL::ORIGIN, CGAL::cross_product(b - CGAL::ORIGIN, c - CGAL::ORIGIN));
+                faces[k]++;
+                int vi = (int)(std::size_t)m.target(h);
+                if (vi < nv && (vertex[k] < 0 || vi < vertex[k])) vertex[k] = vi;
             }
-            if (!(std::fabs(vol) / 6 > TG_TOL_REPAIR_VOLUME * d * d * d))
+            for (std::size_t k = 0; k < ncomp; k++) {
+                if (std::fabs(vol[k]) / 6 > TG_TOL_REPAIR_VOLUME * d * d * d) continue;
+                if (ncomp == 1)
+                    return tg_error_set(err, TG_ERR_INVALID,
+                                        "mesh repair: closing the mesh's holes encloses no "
+                                        "volume (a flat or nearly flat sheet): a tensegrity "
+                                        "must lie inside a solid; give its vertices as a point "
+                                        "cloud (--cloud)");
                 return tg_error_set(err, TG_ERR_INVALID,
-                                    "mesh repair: closing the mesh's holes encloses no volume (a "
-                                    "flat or nearly flat sheet): a tensegrity must lie inside a "
-                                    "solid; give its vertices as a point cloud (--cloud)");
+                                    "mesh repair: one of the mesh's %zu connected parts (%d "
+                                    "triangles once its holes are closed, at vertex %d) encloses "
+                                    "no volume: a flat sheet or a stray triangle; remove it from "
+                                    "the mesh, or give the vertices as a point cloud (--cloud)",
+                                    ncomp, faces[k], vertex[k]);
+            }
+            m.remove_property_map(comp);
             PMP::orient_to_bound_a_volume(m);
         }
         m.collect_garbage();

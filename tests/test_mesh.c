@@ -433,6 +433,19 @@ static void test_nonmanifold_and_repair(void **state)
     assert_non_null(strstr(err.msg, "encloses no volume"));
     assert_null(ov);
     tg_mesh_free(&m);
+    /* a closed tetrahedron and a stray triangle beside it (CGAL's
+     * tetra_intersected_by_triangle.off): the whole encloses a volume, the triangle's part
+     * none; refused by part, not by a CGAL assertion */
+    const char *stray = "OFF\n7 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0.2 0.2 0.1\n0.1 0.1 0.1\n"
+                        "0.1 0.1 0.3\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 4 5 6\n";
+    parse_ok(S(stray), TG_MESH_OFF, &m, &r);
+    assert_int_equal(
+        tg_geom_repair(m.v, m.n_verts, m.tri, m.n_tris, 1, &ov, &onv, &ot, &ont, &rr, &err),
+        TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "one of the mesh's 2 connected parts"));
+    assert_non_null(strstr(err.msg, "at vertex 4"));
+    assert_null(ov);
+    tg_mesh_free(&m);
 }
 
 /* A closed latitude-longitude sphere: 2 poles and (lat - 1) rings of lon vertices. */
