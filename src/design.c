@@ -435,6 +435,13 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         }
         say(&c, "connect", "%d seeds, %d edges, %d struts, %d cables, ILP gap %.3g", cr.n_seeds,
             cr.edges_kept, cr.structure.n_struts, cr.structure.n_cables, cr.gap);
+        /* the summary's counts, also of a failure further on (they were 0 after a
+         * low-degree verdict of form-finding) */
+        r->seeds = cr.n_seeds;
+        r->edges_kept = cr.edges_kept;
+        r->struts = cr.structure.n_struts;
+        r->cables_connect = cr.structure.n_cables;
+        r->ilp_gap = cr.gap;
         t0 = tg_now();
         if (have_fr) tg_formfind_result_free(&fr);
         tg_formfind_options fo = ff_options(&c, "formfind");
@@ -444,6 +451,9 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         }
         have_fr = 1;
         r->seconds_formfind += tg_now() - t0;
+        r->formfind_iterations = fr.iterations;
+        r->delta = fr.delta;
+        r->Delta = fr.Delta;
         say(&c, "formfind", "%s after %d iterations (Delta %.4f of the diagonal, %s)",
             fr.stable ? "stable" : "failed", fr.iterations, fr.Delta,
             tg_formfind_reason_name(fr.reason));
@@ -503,14 +513,6 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
             "form-finding failed; Eq. 7 constraint over them added (%d probes so far)",
             macro + 1, clen, cr.structure.n_cables, r->revision_formfinds);
     }
-    r->seeds = cr.n_seeds;
-    r->edges_kept = cr.edges_kept;
-    r->struts = cr.structure.n_struts;
-    r->cables_connect = cr.structure.n_cables;
-    r->ilp_gap = cr.gap;
-    r->formfind_iterations = fr.iterations;
-    r->delta = fr.delta;
-    r->Delta = fr.Delta;
     /* geometric constraints (Sec. 5.4) */
     tg_structure *pre = &fr.shape;
     const tg_constraint_set *cs0 = &opt->constraints;
@@ -795,7 +797,9 @@ done:
 static int seeds_may_help(const tg_design_result *r, int fewer)
 {
     if (r->stable || !r->failed_stage) return 0;
-    if (r->sparse_graph) return !fewer;
+    /* fewer seeds too: a decimated mesh has other vertex degrees and edges (CGAL's u.off,
+     * 86 vertices: a node with 3 members at the full count, designs at 64) */
+    if (r->sparse_graph) return 1;
     if (strcmp(r->failed_stage, "connect")) return 0;
     int s = r->connect.infeasible_stage;
     if (s == 0 || s == 1 || s == 4) return 1;

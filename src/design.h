@@ -96,7 +96,8 @@ typedef struct tg_design_options {
      * on CGAL's sample meshes at 30 seeds: elk, anchor, pinion, cow; homer, pinion).
      * A mesh used at its full count (no decimation ran) cannot get more seeds; there the
      * fallback goes the other way when connect finds no admissible struts (stage 0, 1 or 4)
-     * or no solution within its ILP limits: decimated to 3/4 as many, twice at most, never
+     * or no solution within its ILP limits, or the graph is too sparse (sparse_graph; CGAL's
+     * u.off, 86 vertices, a node with 3 members): decimated to 3/4 as many, twice at most, never
      * below TG_DESIGN_FALLBACK_MIN_SEEDS. Fewer seeds make every hop longer, so struts reach
      * across more of the cutting planes, and the ILP is smaller (CGAL's blob and blob-closed,
      * 138/140 vertices: stage 4 at the full count, struts found at 104). */

@@ -317,8 +317,11 @@ int cmd_design(int argc, char **argv)
     } else if (!quiet || written) {
         printf("design %s: %s\n", in, r.stable ? "stable" : "NO STABLE DESIGN");
         printf("  seeds %d, graph edges %d, struts %d\n", r.seeds, r.edges_kept, r.struts);
-        printf("  cables %d after connect -> %d after simplification\n", r.cables_connect,
-               r.cables_final);
+        if (r.stable || r.cables_final > 0)
+            printf("  cables %d after connect -> %d after simplification\n", r.cables_connect,
+                   r.cables_final);
+        else
+            printf("  cables %d after connect (simplification not reached)\n", r.cables_connect);
         if (r.simplify_stopped)
             printf("  simplification stopped by --simplify-%s: %d cable(s) kept untested\n",
                    r.simplify_stopped == TG_SIMPLIFY_MAX_TESTS ? "max-tests" : "time-limit",

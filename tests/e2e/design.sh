@@ -31,6 +31,10 @@ check "design: negative --simplify-time-limit -> 2" 2 "$TG" design examples/arch
 check "design: impossible tolerance -> 1" 1 "$TG" design examples/arch.obj -o "$W/none.json" --tolerance 0.004 --step 0.002 --max-revisions 0
 expect_in "design: failure names the stage" "$W/err" "no stable design found: stage"
 expect_in "design: no class claimed without a final check" "$W/out" "stability class: none"
+# the summary of a failure says what connect and form-finding did (it said seeds 0, struts 0)
+expect_in "design: failure summary, connect's counts" "$W/out" "seeds 32, graph edges 252, struts 16"
+expect_in "design: failure summary, no simplification" "$W/out" "cables 236 after connect (simplification not reached)"
+expect_in "design: failure summary, form-finding's" "$W/out" "form-finding: 2 iterations"
 [ -e "$W/none.json" ] && fail "design: nothing written on failure" "file exists" || pass "design: nothing written on failure"
 check "design --keep-failed" 1 "$TG" design examples/arch.obj -o "$W/kept.json" --tolerance 0.004 --step 0.002 --max-revisions 0 --keep-failed -q
 ok=$(jget "$W/kept.json" "d['meta']['design']['stable'] == False")
