@@ -15,6 +15,7 @@ void tg_connect_options_default(tg_connect_options *o)
 {
     memset(o, 0, sizeof *o);
     o->hops = 4;
+    o->max_edges_per_node = TG_CONNECT_MAX_EDGES_PER_NODE;
     o->knn = 16;
     o->likelihood = TG_LIKE_MIN_LENGTH;
     o->min_strut_distance = -1;
@@ -173,6 +174,7 @@ typedef struct plane {
 } plane;
 
 typedef struct ctx {
+    int hops; /* the mesh graph's hops (build_graph) */
     const tg_connect_options *o;
     tg_connect_result *res;
     tg_error *err;
@@ -436,7 +438,7 @@ static tg_status fix_odd(ctx *c, const tg_geom_tree *coll)
 
 /* ---- phase 1-2: graph and pruning ---------------------------------------------------- */
 
-static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tree *coll)
+static tg_status build_graph_at(ctx *c, const tg_geom_tree *tree, const tg_geom_tree *coll)
 {
     double t = tg_now();
     tg_status st;
@@ -489,7 +491,7 @@ static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tre
                     }
                     k[m++] = key(s, u);
                 }
-                if (depth[u] == c->o->hops) continue;
+                if (depth[u] == c->hops) continue;
                 for (int q = start[u]; q < start[u + 1]; q++) {
                     int w = nb[q];
                     if (stamp[w] != s + 1) {
@@ -564,6 +566,37 @@ static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tre
                     : "no pruning",
              c->res->seconds_prune);
     return TG_OK;
+}
+
+/* The mesh graph at c->o->hops, then (tg_connect_options.max_edges_per_node) with fewer
+ * hops while it is denser than the cap. Rebuilding is cheap: the pruning's segment tests
+ * of a 162-vertex sphere at 4 hops took 0.04 s. */
+static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tree *coll)
+{
+    c->hops = c->o->hops;
+    for (;;) {
+        tg_status st = build_graph_at(c, tree, coll);
+        if (st || c->o->cloud) return st;
+        double cap = c->o->max_edges_per_node;
+        c->res->hops_used = c->hops;
+        if (!(cap > 0) || c->hops <= 2 || !(c->E > cap * c->n)) {
+            if (c->hops < c->o->hops)
+                note(c,
+                     "%d candidate edges at %d hops, more than %g per node: the graph of %d "
+                     "hops (%d edges) was used (--hops %d keeps them).",
+                     c->res->hops_density_edges, c->o->hops, cap, c->hops, c->E, c->o->hops);
+            return TG_OK;
+        }
+        if (!c->res->hops_density_edges) c->res->hops_density_edges = c->E;
+        progress(c, "graph",
+                 "%.1f candidate edges per node at %d hops, more than %g: %d hops (--hops "
+                 "keeps them)",
+                 (double)c->E / c->n, c->hops, cap, c->hops - 1);
+        free(c->p), free(c->ea), free(c->eb);
+        c->p = NULL, c->ea = NULL, c->eb = NULL;
+        c->E = 0;
+        c->hops--;
+    }
 }
 
 /* ---- phase 3 setup: likelihood, hull, conflicts, symmetry ---------------------------- */
@@ -2055,8 +2088,34 @@ out:
 
 /* ---- entry --------------------------------------------------------------------------- */
 
+static tg_status connect_once(const tg_mesh *in, const tg_connect_options *opt,
+                              tg_connect_result *res, tg_error *err);
+
 tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connect_result *res,
                      tg_error *err)
+{
+    tg_status st = connect_once(in, opt, res, err);
+    if (st || res->feasible || !res->hops_density_edges) return st;
+    int s = res->infeasible_stage;
+    if (s != 0 && s != 1 && s != 4 && s != 5) return st;
+    /* The density cap's graph admits no struts (a thin part lost its few long edges):
+     * the graph at the hops asked for decides. */
+    int from = res->hops_used;
+    tg_connect_options full = *opt;
+    full.max_edges_per_node = 0;
+    tg_connect_result_free(res);
+    st = connect_once(in, &full, res, err);
+    if (!st) {
+        size_t l = strlen(res->notes);
+        snprintf(res->notes + l, sizeof res->notes - l,
+                 "%sthe graph at %d hops (the density cap) admitted no struts: %d hops used.",
+                 l ? " " : "", from, opt->hops);
+    }
+    return st;
+}
+
+static tg_status connect_once(const tg_mesh *in, const tg_connect_options *opt,
+                              tg_connect_result *res, tg_error *err)
 {
     memset(res, 0, sizeof *res);
     res->infeasible_stage = -1;

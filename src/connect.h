@@ -46,6 +46,10 @@
 /* At most this many LP-relaxation separation rounds before the first ILP solve. */
 #define TG_CONNECT_LP_ROUNDS 200
 
+/* The default of tg_connect_options.max_edges_per_node: the densest of the paper's h-path
+ * inputs (Table 1: twirl, 1980 edges for 124 nodes). */
+#define TG_CONNECT_MAX_EDGES_PER_NODE 16.0
+
 typedef enum tg_likelihood {
     TG_LIKE_MIN_LENGTH, /* s = -|p_i - p_j| (lighter designs) */
     TG_LIKE_MAX_LENGTH, /* s = +|p_i - p_j| */
@@ -69,7 +73,15 @@ typedef struct tg_connect_options {
     int cloud;                /* 1: the input is a point cloud (its triangles are ignored) */
     const tg_mesh *collision; /* cloud only: prune edges that meet it (NULL: no pruning) */
     int hops;                 /* mesh graph, default 4 */
-    int knn;                  /* cloud graph, default 16 */
+    /* Mesh graph density cap: when the pruned graph has more than this many candidate
+     * edges per node (E / n), it is built again with one hop fewer, down to 2; 0 = off
+     * (the CLI turns it off when --hops is given). The paper's inputs have 9-16 (Table 1);
+     * h = 4 on a fine mesh gives 27 (CGAL's 162-vertex sphere: 4350 edges), and every
+     * stage's cost grows with the cables. If the reduced graph admits no struts
+     * (infeasible_stage 0, 1, 4 or 5), connect runs again at hops. Default
+     * TG_CONNECT_MAX_EDGES_PER_NODE. */
+    double max_edges_per_node;
+    int knn; /* cloud graph, default 16 */
     tg_likelihood likelihood;
     double min_strut_distance; /* absolute; < 0: diag/100 (the paper's), 0: off */
     tg_symmetry symmetry;
@@ -112,6 +124,8 @@ typedef struct tg_connect_result {
     int odd_action; /* 0 none, 1 dropped odd_vertex, 2 split an edge (new seed odd_vertex) */
     int odd_vertex;
     int edges_graph, edges_pruned, edges_kept;
+    int hops_used; /* mesh graph: the hops of the graph used (< hops after the density cap) */
+    int hops_density_edges; /* the density cap acted: the pruned edges at hops, else 0 */
     int hull_edges, conflict_pairs, sym_classes;
     int conflict_rows;        /* conflict pairs that became ILP rows (added lazily) */
     double conflict_distance; /* the threshold d in model units */

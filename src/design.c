@@ -893,6 +893,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     const tg_connect_options *co = &o->connect;
     cJSON_AddStringToObject(p, "input_kind", co->cloud ? "point cloud" : "mesh");
     cJSON_AddNumberToObject(p, "hops", co->hops);
+    cJSON_AddNumberToObject(p, "max_edges_per_node", co->max_edges_per_node);
     cJSON_AddNumberToObject(p, "knn", co->knn);
     cJSON_AddStringToObject(p, "likelihood", like_name(co->likelihood));
     cJSON_AddNumberToObject(p, "min_strut_distance", co->min_strut_distance);

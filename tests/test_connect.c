@@ -256,6 +256,44 @@ static void test_thin_part_pruning(void **state)
     tg_mesh_free(&m);
 }
 
+/* The density cap (tg_connect_options.max_edges_per_node): a cube-sphere of 56 vertices
+ * (tools/gen_examples.py sphere 3) has 1194 candidate edges at 4 hops, 21 per node, more
+ * than the paper's densest input; at 3 hops 828 (14.8 per node) */
+static void test_density_cap(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    load("tests/data/cube_sphere56.off", &m);
+    tg_connect_options o = opts();
+    assert_true(o.max_edges_per_node == TG_CONNECT_MAX_EDGES_PER_NODE);
+    tg_connect_result r;
+    run(&m, &o, &r);
+    assert_true(r.feasible);
+    assert_int_equal(r.hops_used, 3);
+    assert_int_equal(r.hops_density_edges, 1194);
+    assert_int_equal(r.edges_kept, 828);
+    assert_true(r.edges_kept <= 16 * r.n_seeds);
+    assert_non_null(strstr(r.notes, "the graph of 3 hops (828 edges) was used"));
+    assert_matching(&r.structure);
+    assert_inside(&r.structure, &m);
+    tg_connect_result_free(&r);
+    /* off: the 4-hop graph */
+    o.max_edges_per_node = 0;
+    run(&m, &o, &r);
+    assert_int_equal(r.hops_used, 4);
+    assert_int_equal(r.hops_density_edges, 0);
+    assert_int_equal(r.edges_kept, 1194);
+    tg_connect_result_free(&r);
+    /* a lower cap goes on down, to 2 hops and no further */
+    o.max_edges_per_node = 1;
+    run(&m, &o, &r);
+    assert_int_equal(r.hops_used, 2);
+    assert_int_equal(r.hops_density_edges, 1194);
+    assert_true(r.edges_kept < 828);
+    tg_connect_result_free(&r);
+    tg_mesh_free(&m);
+}
+
 static void test_symmetry(void **state)
 {
     (void)state;
@@ -810,6 +848,7 @@ int main(void)
         cmocka_unit_test(test_segment_distance),
         cmocka_unit_test(test_examples_all_constraints),
         cmocka_unit_test(test_thin_part_pruning),
+        cmocka_unit_test(test_density_cap),
         cmocka_unit_test(test_symmetry),
         cmocka_unit_test(test_likelihoods),
         cmocka_unit_test(test_random_seeded),

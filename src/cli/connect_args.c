@@ -46,12 +46,21 @@ void cli_connect_args_init(cli_connect_args *a)
     a->sym = "none";
     a->solver = "auto";
     a->hops = 4;
+    a->max_epn = TG_CONNECT_MAX_EDGES_PER_NODE;
     a->knn = 16;
     a->samples = 20000;
     a->mind = -1;
     a->tlim = 30;
     a->seed = 1;
     a->max_nodes = NO_LIMIT;
+}
+
+/* --hops H: the graph of exactly H hops (the density cap off) */
+static int hops_arg(int argc, char **argv, int *i, cli_connect_args *a)
+{
+    int r = cli_int(argc, argv, i, "--hops", &a->hops);
+    if (r > 0) a->hops_given = 1;
+    return r;
 }
 
 /* --seeds N or --seeds all */
@@ -76,8 +85,8 @@ int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
         (r = cli_string(argc, argv, i, "--odd", &a->odd)) ||
         (r = cli_string(argc, argv, i, "--ilp-solver", &a->solver)) ||
         (r = cli_string(argc, argv, i, "--collision", &a->collision)) ||
-        (r = cli_string(argc, argv, i, "--units", &a->units)) ||
-        (r = cli_int(argc, argv, i, "--hops", &a->hops)) ||
+        (r = cli_string(argc, argv, i, "--units", &a->units)) || (r = hops_arg(argc, argv, i, a)) ||
+        (r = cli_double(argc, argv, i, "--max-edges-per-node", &a->max_epn)) ||
         (r = cli_int(argc, argv, i, "--knn", &a->knn)) || (r = seeds_arg(argc, argv, i, a)) ||
         (r = cli_int(argc, argv, i, "--max-nodes", &a->max_nodes)) ||
         (r = cli_int(argc, argv, i, "--ilp-node-limit", &a->node_limit)) ||
@@ -141,11 +150,11 @@ int cli_connect_setup(cli_connect_args *a, const char *in, int quiet, int decima
     }
     if (a->hops < 1 || a->hops > 64 || a->knn < 1 || a->knn > 1000 || a->samples < 1 ||
         a->samples > 10000000 || a->seeds < 0 || !(a->tlim > 0) || a->tlim > 1e6 ||
-        a->node_limit < 0 || !isfinite(a->mind)) {
+        a->node_limit < 0 || !isfinite(a->mind) || !(a->max_epn >= 0) || a->max_epn > 1e6) {
         cli_error(
             "connect: out of range: --hops 1..64, --knn 1..1000, --plane-samples "
             "1..1e7, --seeds >= 0, --ilp-time-limit in (0, 1e6], --ilp-node-limit >= 0, finite "
-            "--min-strut-distance");
+            "--min-strut-distance, --max-edges-per-node in [0, 1e6]");
         return EXIT_BAD;
     }
     if (a->units && !(tg_fab_unit_metres(a->units) > 0)) {
@@ -158,6 +167,7 @@ int cli_connect_setup(cli_connect_args *a, const char *in, int quiet, int decima
         return EXIT_BAD;
     }
     o->hops = a->hops;
+    o->max_edges_per_node = a->hops_given ? 0 : a->max_epn;
     o->knn = a->knn;
     o->min_strut_distance = a->mind < 0 ? -1 : a->mind;
     o->time_limit = a->tlim;
@@ -311,8 +321,16 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     if (r->odd_action) cJSON_AddNumberToObject(mc, "odd_vertex", r->odd_vertex);
     if (o->cloud)
         cJSON_AddNumberToObject(mc, "knn", a->knn);
-    else
-        cJSON_AddNumberToObject(mc, "hops", a->hops);
+    else {
+        /* the graph's hops: --hops hops_used reproduces it (with the cap off) */
+        cJSON_AddNumberToObject(mc, "hops", r->hops_used ? r->hops_used : a->hops);
+        if (r->hops_density_edges) {
+            cJSON *hd = cJSON_AddObjectToObject(mc, "hops_density_cap");
+            cJSON_AddNumberToObject(hd, "hops_requested", a->hops);
+            cJSON_AddNumberToObject(hd, "max_edges_per_node", o->max_edges_per_node);
+            cJSON_AddNumberToObject(hd, "edges_at_requested_hops", r->hops_density_edges);
+        }
+    }
     cJSON_AddNumberToObject(mc, "edges_before_pruning", r->edges_graph);
     cJSON_AddNumberToObject(mc, "edges_pruned", r->edges_pruned);
     cJSON_AddNumberToObject(mc, "edges_after_pruning", r->edges_kept);

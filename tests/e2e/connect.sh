@@ -197,6 +197,19 @@ check "bad symmetry" 2 "$TG" connect examples/torus.off -o "$W/keep.json" --symm
 check "asymmetric input" 2 "$TG" connect examples/arch.obj -o "$W/keep.json" --symmetry rotate:z:3
 expect_in "asymmetric message" "$W/err" "not symmetric"
 check "no output option" 2 "$TG" connect examples/torus.off
+# the density cap: 21 candidate edges per node at 4 hops -> 3 hops, said and recorded; an
+# explicit --hops is kept
+check "density cap" 0 "$TG" connect tests/data/cube_sphere56.off -o "$W/cap.json"
+expect_in "density cap: warned" "$W/err" "1194 candidate edges at 4 hops, more than 16 per node: the graph of 3 hops (828 edges) was used"
+ok=$(python3 -c "import json; c=json.load(open('$W/cap.json'))['meta']['connect']; print(c['hops'] == 3 and c['edges_after_pruning'] == 828 and c['hops_density_cap'] == {'hops_requested': 4, 'max_edges_per_node': 16, 'edges_at_requested_hops': 1194})")
+[ "$ok" = True ] && pass "density cap: meta" || fail "density cap: meta" "$ok"
+check "density cap: --hops 4 kept" 0 "$TG" connect tests/data/cube_sphere56.off -o "$W/cap4.json" --hops 4
+ok=$(python3 -c "import json; c=json.load(open('$W/cap4.json'))['meta']['connect']; print(c['hops'] == 4 and c['edges_after_pruning'] == 1194 and 'hops_density_cap' not in c)")
+[ "$ok" = True ] && pass "density cap: --hops 4 meta" || fail "density cap: --hops 4 meta" "$ok"
+check "density cap: --hops 3 reproduces it" 0 "$TG" connect tests/data/cube_sphere56.off -o "$W/cap3.json" --hops 3
+ok=$(python3 -c "import json; a=json.load(open('$W/cap.json')); b=json.load(open('$W/cap3.json')); print(a['struts'] == b['struts'] and a['cables'] == b['cables'])")
+[ "$ok" = True ] && pass "density cap: same structure at --hops 3" || fail "density cap: same structure at --hops 3" "$ok"
+check "density cap: negative -> 2" 2 "$TG" connect tests/data/cube_sphere56.off -o "$W/capx.json" --max-edges-per-node -1
 [ "$(cat "$W/keep.json")" = "old" ] && pass "failures leave the output untouched" ||
     fail "failures leave the output untouched" "changed"
 ls "$W" | grep -q '\.tmp' && fail "no temporary left" "$(ls "$W")" || pass "no temporary left"
