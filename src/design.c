@@ -370,6 +370,27 @@ done:
 }
 
 /* The pipeline on a prepared input. */
+/* The graph is too sparse for rigidity (form-finding's count verdicts, or revision's bare
+ * graph flexible) and connect's density cap took hops away (tg_connect_options
+ * .max_edges_per_node): the graph at the hops asked for is tried first, from the start
+ * (its revision constraints dropped: they were found on the other graph). Returns 1 when
+ * it will be; once per design. */
+static int full_hops(ctx *c, tg_connect_options *co0, const tg_connect_result *cr, int *ncov,
+                     int *npairs, tg_design_result *r)
+{
+    if (!cr->hops_density_edges || !(co0->max_edges_per_node > 0)) return 0;
+    say(c, "connect",
+        "the graph of %d hops (the density cap) is too sparse for a rigid structure: "
+        "the %d-hop graph (%d edges) instead",
+        cr->hops_used, co0->hops, cr->hops_density_edges);
+    co0->max_edges_per_node = 0;
+    *ncov = 0;
+    *npairs = 0;
+    r->revisions = 0;
+    r->density_cap_undone = 1;
+    return 1;
+}
+
 static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg_design_result *r,
                              tg_error *err)
 {
@@ -458,6 +479,11 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
             fr.stable ? "stable" : "failed", fr.iterations, fr.Delta,
             tg_formfind_reason_name(fr.reason));
         if (fr.stable) break;
+        if ((fr.reason == TG_FF_TOO_FEW_MEMBERS || fr.reason == TG_FF_LOW_DEGREE) &&
+            full_hops(&c, &co0, &cr, &ncov, &npairs, r)) {
+            macro = -1;
+            continue;
+        }
         if (fr.reason == TG_FF_TOO_FEW_MEMBERS || fr.reason == TG_FF_LOW_DEGREE) {
             r->failed_stage = "formfind";
             snprintf(r->why, sizeof r->why,
@@ -485,6 +511,10 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         rev_seed = rev_seed * 6364136223846793005ULL + 1442695040888963407ULL;
         r->seconds_revise += tg_now() - t0;
         if (st) goto done;
+        if (hopeless && full_hops(&c, &co0, &cr, &ncov, &npairs, r)) {
+            macro = -1;
+            continue;
+        }
         if (hopeless) {
             r->failed_stage = "revise";
             snprintf(r->why, sizeof r->why,
@@ -984,6 +1014,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     if (r->distance_fallback) /* connect ran without the distance; constrain enforced it */
         cJSON_AddNumberToObject(m, "fallback_strut_distance", r->fallback_distance);
     cJSON_AddNumberToObject(m, "revision_formfinds", r->revision_formfinds);
+    if (r->density_cap_undone) cJSON_AddBoolToObject(m, "density_cap_undone", 1);
     cJSON *cs = cJSON_AddArrayToObject(m, "revision_cover_sizes");
     for (int k = 0; k < r->revisions && k < 64; k++)
         cJSON_AddItemToArray(cs, cJSON_CreateNumber(r->cover_sizes[k]));

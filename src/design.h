@@ -149,6 +149,9 @@ typedef struct tg_design_result {
      * seeds or a larger --hops/--knn, not more revisions, can help (the CLI's seed
      * fallback acts on it). */
     int sparse_graph;
+    /* connect's density cap (tg_connect_options.max_edges_per_node) had reduced the hops and
+     * that graph was too sparse: the design was made again at the hops asked for */
+    int density_cap_undone;
     tg_structure structure; /* the final design (on failure: the last shape reached) */
     /* input preparation (mesh inputs): the report of the try kept, the seeds asked for and
      * used (prepare.seeds; they differ after a seed fallback), the fallback's tries and the
