@@ -317,7 +317,13 @@ int cmd_design(int argc, char **argv)
         }
     } else if (!quiet || written) {
         printf("design %s: %s\n", in, r.stable ? "stable" : "NO STABLE DESIGN");
-        printf("  seeds %d, graph edges %d, struts %d\n", r.seeds, r.edges_kept, r.struts);
+        if (r.connect.hops_density_edges)
+            printf("  seeds %d, graph edges %d (%d hops: %d edges at %d were over the density "
+                   "cap), struts %d\n",
+                   r.seeds, r.edges_kept, r.connect.hops_used, r.connect.hops_density_edges,
+                   o.connect.hops, r.struts);
+        else
+            printf("  seeds %d, graph edges %d, struts %d\n", r.seeds, r.edges_kept, r.struts);
         if (r.stable || r.cables_final > 0)
             printf("  cables %d after connect -> %d after simplification\n", r.cables_connect,
                    r.cables_final);

@@ -35,6 +35,11 @@ expect_in "design: no class claimed without a final check" "$W/out" "stability c
 expect_in "design: failure summary, connect's counts" "$W/out" "seeds 32, graph edges 252, struts 16"
 expect_in "design: failure summary, no simplification" "$W/out" "cables 236 after connect (simplification not reached)"
 expect_in "design: failure summary, form-finding's" "$W/out" "form-finding: 2 iterations"
+# connect's density cap in design: said in the summary, recorded, and the design stable
+check "design: density cap" 0 "$TG" design tests/data/cube_sphere56.off -o "$W/cap.json"
+expect_in "design: density cap in the summary" "$W/out" "graph edges 828 (3 hops: 1194 edges at 4 were over the density cap)"
+ok=$(jget "$W/cap.json" "d['meta']['connect']['hops'] == 3 and d['meta']['design']['parameters']['max_edges_per_node'] == 16 and d['meta']['design']['stable']")
+[ "$ok" = True ] && pass "design: density cap recorded" || fail "design: density cap recorded" "$ok"
 [ -e "$W/none.json" ] && fail "design: nothing written on failure" "file exists" || pass "design: nothing written on failure"
 check "design --keep-failed" 1 "$TG" design examples/arch.obj -o "$W/kept.json" --tolerance 0.004 --step 0.002 --max-revisions 0 --keep-failed -q
 ok=$(jget "$W/kept.json" "d['meta']['design']['stable'] == False")
