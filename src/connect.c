@@ -2096,10 +2096,10 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
 {
     tg_status st = connect_once(in, opt, res, err);
     if (st || res->feasible || !res->hops_density_edges) return st;
-    int s = res->infeasible_stage;
-    if (s != 0 && s != 1 && s != 4 && s != 5) return st;
-    /* The density cap's graph admits no struts (a thin part lost its few long edges):
-     * the graph at the hops asked for decides. */
+    /* The density cap's graph admits no struts (a thin part lost its few long edges, or
+     * its short edges cannot keep the strut distance): the graph at the hops asked for
+     * decides. Not after a run out of time (stage -1): the larger graph needs more. */
+    if (res->infeasible_stage < 0) return st;
     int from = res->hops_used;
     tg_connect_options full = *opt;
     full.max_edges_per_node = 0;

@@ -77,8 +77,8 @@ typedef struct tg_connect_options {
      * edges per node (E / n), it is built again with one hop fewer, down to 2; 0 = off
      * (the CLI turns it off when --hops is given). The paper's inputs have 9-16 (Table 1);
      * h = 4 on a fine mesh gives 27 (CGAL's 162-vertex sphere: 4350 edges), and every
-     * stage's cost grows with the cables. If the reduced graph admits no struts
-     * (infeasible_stage 0, 1, 4 or 5), connect runs again at hops. Default
+     * stage's cost grows with the cables. If the reduced graph admits no struts (any
+     * infeasible_stage >= 0), connect runs again at hops. Default
      * TG_CONNECT_MAX_EDGES_PER_NODE. */
     double max_edges_per_node;
     int knn; /* cloud graph, default 16 */
