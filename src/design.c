@@ -602,8 +602,18 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
     int have_pb = 0;
     if (!opt->no_simplify && opt->simplify.criterion == TG_SIMPLIFY_STRESS) {
         double ratio = tg_simplify_min_tension_ratio(&opt->simplify);
+        double target = fmin(1.0, fmax(TG_DESIGN_PREBALANCE_TARGET, 100 * ratio));
         int v = 0;
         if ((st = stress_certified(pre, ratio, &v, err))) goto done;
+        /* A stress certified at the criterion's ratio but not at the balancing target is
+         * balanced too: starting from a barely certified stress, few removals keep one (the
+         * bench's arch84 at 3 hops: 1105 -> 1003 cables unbalanced, 1105 -> 589 balanced).
+         * A constrained shape is not balanced (the moves would break the constraints). */
+        int barely = 0;
+        if (v == 1 && !r->constrained) {
+            if ((st = stress_certified(pre, target, &v, err))) goto done;
+            barely = v != 1;
+        }
         if (v != 1 && r->constrained) {
             r->failed_stage = "simplify";
             snprintf(r->why, sizeof r->why,
@@ -619,10 +629,12 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
             bo.seed = opt->seed;
             bo.interrupt = opt->interrupt;
             bo.progress = NULL;
-            bo.target = fmin(1.0, fmax(TG_DESIGN_PREBALANCE_TARGET, 100 * ratio));
+            bo.target = target;
             say(&c, "balance",
-                "criterion stress: no certified stress in the form-found shape; balancing to a "
-                "smallest cable tension of %.3g of the largest first",
+                "criterion stress: %s in the form-found shape; balancing to a smallest cable "
+                "tension of %.3g of the largest first",
+                barely ? "a certified stress only below the balancing target"
+                       : "no certified stress",
                 bo.target);
             st = tg_balance(pre, &bo, &pb, err);
             if (st == TG_ERR_INVALID) {

@@ -1,11 +1,11 @@
 /* design.h: the whole pipeline of paper Sec. 4: connectivity finding (Sec. 5.1) ->
  * form-finding (Sec. 5.3), with connectivity revision when it fails (Sec. 5.3) ->
  * geometric constraints when any are given (Sec. 5.4, constrain.h) -> simplification
- * (Sec. 5.5; by criterion stress, a shape without a certified stress is balanced first:
- * TG_DESIGN_PREBALANCE_TARGET) -> when asked, balancing (balance.h: the smallest cable tension
- * raised by small node moves; after simplification, since removals change the stresses).
- * Constraints come before simplification, as in the paper's Fig. 10: a simplified structure is
- * barely rigid and form-finding has few cables left to work with.
+ * (Sec. 5.5; by criterion stress, a shape without a certified stress at the balancing
+ * target is balanced first: TG_DESIGN_PREBALANCE_TARGET) -> when asked, balancing (balance.h: the
+ * smallest cable tension raised by small node moves; after simplification, since removals change
+ * the stresses). Constraints come before simplification, as in the paper's Fig. 10: a simplified
+ * structure is barely rigid and form-finding has few cables left to work with.
  *
  * In:  a mesh or point cloud (tg_mesh, as tg_connect takes it) and tg_design_options (the
  *      options of every stage; valid when set by tg_design_options_default).
@@ -181,8 +181,10 @@ typedef struct tg_design_result {
     char balance_skipped[320]; /* why balancing was skipped or not kept (no tension stress to
                                   start from; the balanced shape broke the constraints) */
     double ratio_before, ratio_after, balance_Delta;
-    /* criterion stress (simplify.h) without a certified stress in the form-found shape:
-     * balanced first, to TG_DESIGN_PREBALANCE_TARGET (its time counts as balance's) */
+    /* criterion stress (simplify.h) without a certified stress in the form-found shape, or
+     * with one only below the balancing target (TG_DESIGN_PREBALANCE_TARGET, or 100 times
+     * the criterion's ratio): balanced first, to that target (its time counts as
+     * balance's) */
     int prebalanced;
     double pre_ratio_before, pre_ratio_after, pre_Delta;
     /* simplification */

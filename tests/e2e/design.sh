@@ -94,6 +94,17 @@ then pass "design, criterion stress 1e-4: balanced first, every cable at 1e-4 or
 else fail "design, criterion stress 1e-4: balanced first, every cable at 1e-4 or more" \
     "$(jq -c '{rigid_rw,tension_ratio}' "$W/st4c.json") $(jq -c .meta.design.prebalance "$W/st4.json")"; fi
 
+# A certified stress only below the balancing target (the hypercube's form-found shape:
+# 3.3e-5 of the largest, certified at the default ratio 1e-8): balanced first too, since
+# few removals keep a barely certified stress
+check "design, criterion stress, barely certified (balances first)" 0 "$TG" design \
+    examples/hypercube.off -o "$W/sth.json" --simplify-criterion stress
+expect_in "design, criterion stress, barely certified: says why" "$W/err" "a certified stress only below the balancing target"
+if jq -e '.meta.design.prebalance.ratio_before < 1e-4 and .meta.design.prebalance.ratio_after >= 1e-4' \
+    "$W/sth.json" >/dev/null
+then pass "design, criterion stress, barely certified: balanced to the target"
+else fail "design, criterion stress, barely certified: balanced to the target" "$(jq -c .meta.design.prebalance "$W/sth.json")"; fi
+
 # A mesh far above the paper's sizes without --seeds: decimated to 30 seeds in the CLI, then
 # designed (the design path decimates in the library); recorded so that the file reproduces it
 python3 tools/gen_examples.py sphere 7 "$W/big.off"
