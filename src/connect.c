@@ -218,15 +218,15 @@ static void progress(ctx *c, const char *stage, const char *fmt, ...)
     c->o->progress(c->o->progress_ctx, stage, m);
 }
 
-static void note(ctx *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void note(ctx *c, const char *fmt, ...)
+static void note(tg_connect_result *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void note(tg_connect_result *r, const char *fmt, ...)
 {
-    size_t l = strlen(c->res->notes);
-    if (l + 2 >= sizeof c->res->notes) return;
-    if (l) c->res->notes[l++] = ' ';
+    size_t l = strlen(r->notes);
+    if (l + 2 >= sizeof r->notes) return;
+    if (l) r->notes[l++] = ' ';
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(c->res->notes + l, sizeof c->res->notes - l, fmt, ap);
+    vsnprintf(r->notes + l, sizeof r->notes - l, fmt, ap);
     va_end(ap);
 }
 
@@ -359,7 +359,7 @@ static tg_status fix_odd(ctx *c, const tg_geom_tree *coll)
         c->dropped = best;
         c->res->odd_action = 1;
         c->res->odd_vertex = best;
-        note(c,
+        note(c->res,
              "%d seeds is odd: dropped vertex %d (distance %.3g of the diagonal from its "
              "neighbours' centroid, the smallest; --odd drop).",
              c->nv, best, bs / c->diag);
@@ -429,7 +429,7 @@ static tg_status fix_odd(ctx *c, const tg_geom_tree *coll)
     }
     c->res->odd_action = 2;
     c->res->odd_vertex = m;
-    note(c,
+    note(c->res,
          "%d seeds is odd: split the longest edge %d-%d (length %.3g of the diagonal) at its "
          "midpoint, new seed %d (--odd split).",
          m, ba, bb, bl / c->diag, m);
@@ -581,7 +581,7 @@ static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tre
         c->res->hops_used = c->hops;
         if (!(cap > 0) || c->hops <= 2 || !(c->E > cap * c->n)) {
             if (c->hops < c->o->hops)
-                note(c,
+                note(c->res,
                      "%d candidate edges at %d hops, more than %g per node: the graph of %d "
                      "hops (%d edges) was used (--hops %d keeps them).",
                      c->res->hops_density_edges, c->o->hops, cap, c->hops, c->E, c->o->hops);
@@ -712,7 +712,7 @@ static tg_status conflicts(ctx *c)
             h[c->eb[e]] = fmin(h[c->eb[e]], c->len[e]);
         }
         c->res->distance_scaled = 1;
-        note(c,
+        note(c->res,
              "%d seeds (> %d): the strut-distance threshold of a pair is min(%.3g, half the "
              "shortest edge at its ends), not the paper's fixed diag/100, which makes large "
              "inputs infeasible.",
@@ -2055,7 +2055,7 @@ static tg_status strut_ilp(ctx *c)
         }
         res->planes_violated_final = viol;
         if (viol)
-            note(c,
+            note(c->res,
                  "the ILP stopped (%s) before every cutting plane was met: %d of %d "
                  "sampled planes are crossed by no strut.",
                  res->node_limit_hit ? "--ilp-node-limit" : "time limit", viol,
@@ -2105,12 +2105,9 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
     full.max_edges_per_node = 0;
     tg_connect_result_free(res);
     st = connect_once(in, &full, res, err);
-    if (!st) {
-        size_t l = strlen(res->notes);
-        snprintf(res->notes + l, sizeof res->notes - l,
-                 "%sthe graph at %d hops (the density cap) admitted no struts: %d hops used.",
-                 l ? " " : "", from, opt->hops);
-    }
+    if (!st)
+        note(res, "the graph at %d hops (the density cap) admitted no struts: %d hops used.", from,
+             opt->hops);
     return st;
 }
 

@@ -479,12 +479,11 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
             fr.stable ? "stable" : "failed", fr.iterations, fr.Delta,
             tg_formfind_reason_name(fr.reason));
         if (fr.stable) break;
-        if ((fr.reason == TG_FF_TOO_FEW_MEMBERS || fr.reason == TG_FF_LOW_DEGREE) &&
-            full_hops(&c, &co0, &cr, &ncov, &npairs, r)) {
-            macro = -1;
-            continue;
-        }
         if (fr.reason == TG_FF_TOO_FEW_MEMBERS || fr.reason == TG_FF_LOW_DEGREE) {
+            if (full_hops(&c, &co0, &cr, &ncov, &npairs, r)) {
+                macro = -1;
+                continue;
+            }
             r->failed_stage = "formfind";
             snprintf(r->why, sizeof r->why,
                      "form-finding cannot succeed: %s (%d members, at least %d needed; node %d "
@@ -511,11 +510,11 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         rev_seed = rev_seed * 6364136223846793005ULL + 1442695040888963407ULL;
         r->seconds_revise += tg_now() - t0;
         if (st) goto done;
-        if (hopeless && full_hops(&c, &co0, &cr, &ncov, &npairs, r)) {
-            macro = -1;
-            continue;
-        }
         if (hopeless) {
+            if (full_hops(&c, &co0, &cr, &ncov, &npairs, r)) {
+                macro = -1;
+                continue;
+            }
             r->failed_stage = "revise";
             snprintf(r->why, sizeof r->why,
                      "form-finding failed (%s), and even the bare graph with every edge a bar "
