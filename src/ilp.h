@@ -29,6 +29,9 @@
 typedef enum tg_ilp_solver { TG_ILP_GLPK, TG_ILP_CBC, TG_ILP_AUTO } tg_ilp_solver;
 #define TG_ILP_AUTO_CBC_COLUMNS 400
 #define TG_ILP_AUTO_GLPK_NODES 1000
+/* Cbc's cut generators (ilp_cbc.c): all off but the clique cuts (README, "ILP back-ends") */
+#define TG_ILP_CBC_CUTS "off"
+#define TG_ILP_CBC_CLIQUE "on"
 
 typedef struct tg_ilp {
     int n_cols;

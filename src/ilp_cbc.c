@@ -73,6 +73,14 @@ tg_status tg_ilp_solve_cbc(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_res
      * 240-seed torus, max-length, when the time limit struck during the search) with its
      * integer preprocessing on: keep it off */
     Cbc_setParameter(cm, "preprocess", "off");
+    /* Of Cbc's default cut generators only the clique cuts pay on the strut ILP: its rows
+     * are set-packing pairs (constraint 3), which clique cuts merge into much tighter rows,
+     * matching equalities (Eq. 2) and covering planes, where probing, Gomory and MIR cuts
+     * at every node cost more than they prune. Measured over the bench's arches and CGAL
+     * meshes at 56 and 84 seeds (README, "ILP back-ends"). The order matters: "cuts off"
+     * first turns every generator off. */
+    Cbc_setParameter(cm, "cuts", TG_ILP_CBC_CUTS);
+    Cbc_setParameter(cm, "clique", TG_ILP_CBC_CLIQUE);
     if (par && par->time_limit > 0) Cbc_setMaximumSeconds(cm, par->time_limit);
     if (par && par->mip_gap > 0) Cbc_setAllowableFractionGap(cm, par->mip_gap);
     if (par && par->node_limit > 0) Cbc_setMaximumNodes(cm, par->node_limit);
