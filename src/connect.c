@@ -1715,6 +1715,22 @@ static int graph_pieces(const ctx *c, int *up, int *a, int *b)
 }
 
 /* Which constraint makes the ILP infeasible: build the model stage by stage. */
+/* The closest two seeds (a < b) and their distance; brute force, as the diagnosis runs only
+ * after an infeasible ILP (a few hundred seeds take microseconds, 26000 about a second). */
+static double closest_seeds(const ctx *c, int *a, int *b)
+{
+    double best = INFINITY;
+    *a = *b = -1;
+    for (int i = 0; i < c->n; i++)
+        for (int j = i + 1; j < c->n; j++) {
+            const double *p = c->p + 3 * i, *q = c->p + 3 * j;
+            double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                        (p[2] - q[2]) * (p[2] - q[2]);
+            if (d2 < best) best = d2, *a = i, *b = j;
+        }
+    return sqrt(best);
+}
+
 static tg_status diagnose(ctx *c, double *proj)
 {
     tg_connect_result *res = c->res;
@@ -1797,6 +1813,30 @@ static tg_status diagnose(ctx *c, double *proj)
                          list, plane_rhs(proj, c->n, pl->off) == 2 ? "twice" : "once", cross,
                          cross == 1 ? "" : "s", cross == 1 ? "es" : "", hint);
                 return TG_OK;
+            }
+            if (s == 2) {
+                /* Two seeds closer than d: every seed ends a strut, so unless the two form
+                 * one strut, their struts pass closer than d whatever the assignment (CGAL's
+                 * blade.off at 30 seeds: seeds on both faces of the thin edge 0.07 apart,
+                 * d = 1.3). Name them: the remedy is a smaller distance or fewer seeds. */
+                int a, b;
+                double dd = closest_seeds(c, &a, &b);
+                if (a >= 0 && dd < res->conflict_distance) {
+                    res->close_seed_a = a;
+                    res->close_seed_b = b;
+                    res->close_seed_distance = dd;
+                    snprintf(res->why, sizeof res->why,
+                             "%s is feasible, %s makes it infeasible: seeds %d (%.4g, %.4g, %.4g) "
+                             "and %d are only %.4g apart, closer than the minimal strut distance "
+                             "%.4g (%.3g of the diagonal), and every seed ends a strut, so unless "
+                             "those two form one strut their struts pass closer than it (a thin "
+                             "part with seeds on both sides); try a --min-strut-distance below "
+                             "%.4g, fewer seeds (--seeds), or a larger %s",
+                             stage[1], stage[2], a, c->p[3 * a], c->p[3 * a + 1], c->p[3 * a + 2],
+                             b, dd, res->conflict_distance, res->conflict_distance / c->diag, dd,
+                             hint);
+                    return TG_OK;
+                }
             }
             if (s == 1) {
                 /* a seed all of whose edges are hull edges can end no strut: name it */
@@ -2116,6 +2156,7 @@ static tg_status connect_once(const tg_mesh *in, const tg_connect_options *opt,
 {
     memset(res, 0, sizeof *res);
     res->infeasible_stage = -1;
+    res->close_seed_a = res->close_seed_b = -1;
     tg_connect_options def;
     if (!opt) {
         tg_connect_options_default(&def);

@@ -129,6 +129,10 @@ typedef struct tg_connect_result {
     int hull_edges, conflict_pairs, sym_classes;
     int conflict_rows;        /* conflict pairs that became ILP rows (added lazily) */
     double conflict_distance; /* the threshold d in model units */
+    /* infeasible at stage 2 because two seeds lie closer than d (a thin part with seeds on
+     * both sides): the closest two seeds and their distance (model units); else -1, -1, 0 */
+    int close_seed_a, close_seed_b;
+    double close_seed_distance;
     int distance_scaled;
     int planes_used, rounds, planes_violated_final; /* violated in the last sample */
     int lp_rounds;        /* separation rounds on the LP relaxation before the first ILP solve */

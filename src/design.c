@@ -395,6 +395,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
                              tg_error *err)
 {
     memset(r, 0, sizeof *r);
+    r->fallback_close_a = r->fallback_close_b = -1;
     ctx c = {opt, r, err, {0}};
     double t_start = tg_now();
     int max_rev = opt->max_revisions < 0 ? 0 : opt->max_revisions > 0 ? opt->max_revisions : 20;
@@ -436,6 +437,9 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
              * where the shape is free to move (measured: a 3x2x1 box of unit squares). */
             r->distance_fallback = 1;
             r->fallback_distance = cr.conflict_distance;
+            r->fallback_close_a = cr.close_seed_a;
+            r->fallback_close_b = cr.close_seed_b;
+            r->fallback_close_distance = cr.close_seed_distance;
             co0.min_strut_distance = 0;
             say(&c, "connect",
                 "the minimal strut distance %.4g makes the strut ILP infeasible: struts "
@@ -579,11 +583,20 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
             r->constrain.after.worst, r->constrain.Delta);
         if (!(r->constrain.satisfied && r->constrain.stable)) {
             r->failed_stage = "constrain";
-            snprintf(r->why, sizeof r->why,
-                     "the geometric constraints were not met with a stable shape after %d "
-                     "round(s) (%s; worst residual %.3g of the diagonal)",
-                     r->constrain.rounds, tg_constrain_reason_name(r->constrain.reason),
-                     r->constrain.after.worst);
+            int len = snprintf(r->why, sizeof r->why,
+                               "the geometric constraints were not met with a stable shape "
+                               "after %d round(s) (%s; worst residual %.3g of the diagonal)",
+                               r->constrain.rounds, tg_constrain_reason_name(r->constrain.reason),
+                               r->constrain.after.worst);
+            if (r->distance_fallback && r->fallback_close_a >= 0 && len > 0 &&
+                (size_t)len < sizeof r->why)
+                /* the pushed distance cannot be met near two seeds closer than it */
+                snprintf(r->why + len, sizeof r->why - (size_t)len,
+                         "; the strut distance %.4g was pushed for after connect found it "
+                         "infeasible, but seeds %d and %d are only %.4g apart: try a "
+                         "--min-strut-distance below %.4g, or fewer seeds (--seeds)",
+                         r->fallback_distance, r->fallback_close_a, r->fallback_close_b,
+                         r->fallback_close_distance, r->fallback_close_distance);
             /* the last shape: the constrained attempt if it is stable, else form-finding's */
             st = tg_structure_copy(&r->structure,
                                    r->constrain.stable ? &r->constrain.shape : &fr.shape, err);

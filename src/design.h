@@ -171,8 +171,12 @@ typedef struct tg_design_result {
     int revision_formfinds; /* probes over all macro iterations */
     int cover_sizes[64];    /* |T_R| of the first 64 macro iterations */
     /* geometric constraints (when asked for) */
-    int distance_fallback;         /* connect ran again without the minimal strut distance */
-    double fallback_distance;      /* that distance (model units), enforced by constrain */
+    int distance_fallback;    /* connect ran again without the minimal strut distance */
+    double fallback_distance; /* that distance (model units), enforced by constrain */
+    /* connect's diagnosis of that first run: two seeds closer than the distance (connect.h
+     * close_seed_*), else -1, -1, 0; a failed push-apart then names them in why */
+    int fallback_close_a, fallback_close_b;
+    double fallback_close_distance;
     int constrained;               /* the stage ran */
     tg_constrain_result constrain; /* its figures (the shape is not kept: see structure) */
     double constrain_distance;     /* the minimal strut distance enforced (model units), 0 none */

@@ -635,7 +635,46 @@ static void test_infeasible_explained(void **state)
     assert_false(r.feasible);
     assert_int_equal(r.infeasible_stage, 2);
     assert_true(r.conflict_distance > 0);
+    /* seeds a unit apart, far more than d: crossing struts are the cause, not close seeds */
+    assert_int_equal(r.close_seed_a, -1);
+    if (strstr(r.why, "are only")) fail_msg("why: %s", r.why);
     tg_connect_result_free(&r);
+    {
+        /* the same box squashed to a slab 0.01 thick (diagonal 3.6, d = 0.036): the seeds
+         * above and below each other are closer than d, so no assignment keeps their struts
+         * d apart; the diagnosis names the closest two */
+        tg_mesh slab = {0};
+        assert_int_equal(tg_mesh_read(&slab, "tests/data/box3x2x1.off", TG_MESH_AUTO, NULL, &err),
+                         TG_OK);
+        for (int i = 0; i < slab.n_verts; i++)
+            slab.v[3 * i + 2] *= 0.01;
+        run(&slab, &o, &r);
+        assert_false(r.feasible);
+        assert_int_equal(r.infeasible_stage, 2);
+        assert_true(r.close_seed_a >= 0 && r.close_seed_b > r.close_seed_a);
+        const double *pa = slab.v + 3 * r.close_seed_a, *pb = slab.v + 3 * r.close_seed_b;
+        double dd = sqrt((pa[0] - pb[0]) * (pa[0] - pb[0]) + (pa[1] - pb[1]) * (pa[1] - pb[1]) +
+                         (pa[2] - pb[2]) * (pa[2] - pb[2]));
+        assert_float_equal(r.close_seed_distance, 0.01, 1e-12);
+        assert_float_equal(dd, 0.01, 1e-12);
+        assert_true(r.close_seed_distance < r.conflict_distance);
+        char want[64];
+        snprintf(want, sizeof want, "seeds %d (", r.close_seed_a);
+        if (!strstr(r.why, want) || !strstr(r.why, "are only 0.01 apart") ||
+            !strstr(r.why, "--min-strut-distance below 0.01"))
+            fail_msg("why: %s", r.why);
+        tg_connect_result_free(&r);
+        /* below that distance the seeds are no longer to blame (the slab's struts still
+         * cross exactly, like the box's) */
+        o.min_strut_distance = 0.005;
+        run(&slab, &o, &r);
+        assert_false(r.feasible);
+        assert_int_equal(r.infeasible_stage, 2);
+        assert_int_equal(r.close_seed_a, -1);
+        if (strstr(r.why, "are only")) fail_msg("why: %s", r.why);
+        tg_connect_result_free(&r);
+        tg_mesh_free(&slab);
+    }
     o.min_strut_distance = 0;
     run(&m, &o, &r);
     assert_true(r.feasible);

@@ -100,6 +100,14 @@ int cmd_connect(int argc, char **argv)
             cJSON *j = cJSON_CreateObject();
             cJSON_AddBoolToObject(j, "feasible", 0);
             cJSON_AddStringToObject(j, "why", r.why);
+            cJSON_AddNumberToObject(j, "infeasible_stage", r.infeasible_stage);
+            if (r.close_seed_a >= 0) {
+                cJSON *cs = cJSON_AddObjectToObject(j, "close_seeds");
+                cJSON_AddNumberToObject(cs, "a", r.close_seed_a);
+                cJSON_AddNumberToObject(cs, "b", r.close_seed_b);
+                cJSON_AddNumberToObject(cs, "distance", r.close_seed_distance);
+                cJSON_AddNumberToObject(cs, "min_strut_distance", r.conflict_distance);
+            }
             char *t = cJSON_Print(j);
             if (t) puts(t);
             free(t);

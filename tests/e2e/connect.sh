@@ -57,6 +57,16 @@ check "negative node limit" 2 "$TG" connect examples/arch.obj -o "$W/nl4.json" -
 expect_in "negative node limit message" "$W/err" '--ilp-node-limit >= 0'
 [ ! -e "$W/nl4.json" ] && pass "negative node limit: no output" || fail "negative node limit: no output" "written"
 
+# seeds closer than the minimal strut distance (a slab 0.01 thick, d = 0.036): exit 2, the
+# diagnosis names the closest two; --json says so too
+check "connect slab: close seeds -> 2" 2 "$TG" connect tests/data/slab3x2.off -o "$W/slab.json" -q --json
+expect_in "connect slab: names the seeds" "$W/err" "seeds 0 (0, 0, 0) and 1 are only 0.01 apart, closer than the minimal strut distance 0.03606"
+if jq -e '.feasible == false and .infeasible_stage == 2 and .close_seeds.a == 0 and .close_seeds.b == 1 and
+        (.close_seeds.distance - 0.01 | fabs) < 1e-12 and .close_seeds.min_strut_distance > .close_seeds.distance' "$W/out" >/dev/null
+then pass "connect slab: --json close_seeds"; else fail "connect slab: --json" "$(cat "$W/out")"; fi
+[ -e "$W/slab.json" ] && fail "connect slab: nothing written" "exists" || pass "connect slab: nothing written"
+check "connect slab: below the seeds' distance the diagnosis is the crossing struts" 2 "$TG" connect tests/data/slab3x2.off -o "$W/slab.json" -q --min-strut-distance 0.005
+expect_in "connect slab: no close seeds blamed at 0.005" "$W/err" "minimal strut-to-strut distance makes it infeasible; try"
 # --json summary on stdout, progress on stderr (silenced by -q)
 check "connect --json" 0 "$TG" connect examples/torus.off -o "$W/t.json" --json --ilp-solver cbc
 expect_in "json has ilp_status" "$W/out" '"ilp_status"'

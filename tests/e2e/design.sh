@@ -67,6 +67,13 @@ else fail "box: struts apart" "$(jq -c '[.meta.design.fallback_strut_distance, .
 check "box: result rigid by check" 0 "$TG" check "$W/box.json" -q
 check "box: --no-distance-fallback" 2 "$TG" design tests/data/box3x2x1.off -o "$W/box2.json" -q --no-distance-fallback
 expect_in "box: says the distance" "$W/err" "minimal strut-to-strut distance makes it infeasible"
+# The same box squashed to a slab 0.01 thick (tests/data/slab3x2.off): seeds 0.01 apart,
+# closer than the distance 0.036. A push-apart that fails (one round here; CGAL's blade.off
+# fails in all of them) names the two seeds and the distance that would do; nothing written.
+check "slab: push-apart within 1 round -> 1" 1 "$TG" design tests/data/slab3x2.off -o "$W/slab.json" -q --constrain-max-rounds 1
+expect_in "slab: names the close seeds" "$W/err" "but seeds 0 and 1 are only 0.01 apart: try a --min-strut-distance below 0.01"
+[ -e "$W/slab.json" ] && fail "slab: nothing written" "$W/slab.json exists" || pass "slab: nothing written"
+check "slab: with the rounds it needs" 0 "$TG" design tests/data/slab3x2.off -o "$W/slab.json" -q
 
 # --simplify-criterion stress inside the pipeline: recorded, and the result is rigid by
 # check's LP and by Roth-Whiteley; the ratio option needs that criterion.
