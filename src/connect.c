@@ -1714,7 +1714,6 @@ static int graph_pieces(const ctx *c, int *up, int *a, int *b)
     return pieces;
 }
 
-/* Which constraint makes the ILP infeasible: build the model stage by stage. */
 /* The closest two seeds (a < b) and their distance; brute force, as the diagnosis runs only
  * after an infeasible ILP (a few hundred seeds take microseconds, 26000 about a second). */
 static double closest_seeds(const ctx *c, int *a, int *b)
@@ -1731,6 +1730,7 @@ static double closest_seeds(const ctx *c, int *a, int *b)
     return sqrt(best);
 }
 
+/* Which constraint makes the ILP infeasible: build the model stage by stage. */
 static tg_status diagnose(ctx *c, double *proj)
 {
     tg_connect_result *res = c->res;
@@ -1817,7 +1817,7 @@ static tg_status diagnose(ctx *c, double *proj)
             if (s == 2) {
                 /* Two seeds closer than d: every seed ends a strut, so unless the two form
                  * one strut, their struts pass closer than d whatever the assignment (CGAL's
-                 * blade.off at 30 seeds: seeds on both faces of the thin edge 0.07 apart,
+                 * blade.off at 30 seeds: seeds on both faces of its thin edge 0.19 apart,
                  * d = 1.3). Name them: the remedy is a smaller distance or fewer seeds. */
                 int a, b;
                 double dd = closest_seeds(c, &a, &b);

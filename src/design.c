@@ -593,8 +593,9 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
                 /* the pushed distance cannot be met near two seeds closer than it */
                 snprintf(r->why + len, sizeof r->why - (size_t)len,
                          "; the strut distance %.4g was pushed for after connect found it "
-                         "infeasible, but seeds %d and %d are only %.4g apart: try a "
-                         "--min-strut-distance below %.4g, or fewer seeds (--seeds)",
+                         "infeasible, but seeds %d and %d (the nodes of those numbers) are "
+                         "only %.4g apart: try a --min-strut-distance below %.4g, or fewer "
+                         "seeds (--seeds)",
                          r->fallback_distance, r->fallback_close_a, r->fallback_close_b,
                          r->fallback_close_distance, r->fallback_close_distance);
             /* the last shape: the constrained attempt if it is stable, else form-finding's */

@@ -71,7 +71,7 @@ expect_in "box: says the distance" "$W/err" "minimal strut-to-strut distance mak
 # closer than the distance 0.036. A push-apart that fails (one round here; CGAL's blade.off
 # fails in all of them) names the two seeds and the distance that would do; nothing written.
 check "slab: push-apart within 1 round -> 1" 1 "$TG" design tests/data/slab3x2.off -o "$W/slab.json" -q --constrain-max-rounds 1
-expect_in "slab: names the close seeds" "$W/err" "but seeds 0 and 1 are only 0.01 apart: try a --min-strut-distance below 0.01"
+expect_in "slab: names the close seeds" "$W/err" "but seeds 0 and 1 (the nodes of those numbers) are only 0.01 apart: try a --min-strut-distance below 0.01"
 [ -e "$W/slab.json" ] && fail "slab: nothing written" "$W/slab.json exists" || pass "slab: nothing written"
 check "slab: with the rounds it needs" 0 "$TG" design tests/data/slab3x2.off -o "$W/slab.json" -q
 
