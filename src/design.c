@@ -369,7 +369,6 @@ done:
     return st;
 }
 
-/* The pipeline on a prepared input. */
 /* The graph is too sparse for rigidity (form-finding's count verdicts, or revision's bare
  * graph flexible) and connect's density cap took hops away (tg_connect_options
  * .max_edges_per_node): the graph at the hops asked for is tried first, from the start
@@ -391,6 +390,7 @@ static int full_hops(ctx *c, tg_connect_options *co0, const tg_connect_result *c
     return 1;
 }
 
+/* The pipeline on a prepared input. */
 static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg_design_result *r,
                              tg_error *err)
 {
