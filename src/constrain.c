@@ -44,6 +44,11 @@ typedef struct ctx {
     double push;    /* overshoot of every projection, so that it lands inside the tolerance */
     double tol_len; /* the tolerance in model units */
     tg_error *err;
+    /* Per strut pair (k < l, index k * ns + l): how much farther than D the projection
+     * pushes them, the sum of what form-finding gave back in earlier rounds (see
+     * strut_overshoot). NULL: none. */
+    double *pair_extra;
+    int ns;
 } ctx;
 
 static double dot3(const double *a, const double *b)
@@ -216,14 +221,20 @@ static void perpendicular(const double *d1, const double *d2, double u[3])
         u[k] /= l;
 }
 
-/* Struts closer than D: their closest points pushed apart to D (+ the overshoot). worst is
- * the largest shortfall; *min_dist the smallest distance seen. */
+/* The struts the distance applies to (strut_count limits it to the first ones). */
+static int constrained_struts(const ctx *cx)
+{
+    int n = cx->s->n_struts, c = cx->c->strut_count;
+    return c > 0 && c < n ? c : n;
+}
+
+/* Struts closer than D: their closest points pushed apart to D (+ the overshoot; when
+ * projecting, t != NULL, also + the pair's extra). worst is the largest shortfall (against
+ * D + extra when projecting, against D when measuring); *min_dist the smallest distance. */
 static void local_struts(ctx *cx, const double *p, targets *t, double *worst, double *min_dist)
 {
     const tg_structure *s = cx->s;
-    double D = cx->c->min_strut_distance;
-    int ns = cx->c->strut_count > 0 && cx->c->strut_count < s->n_struts ? cx->c->strut_count
-                                                                        : s->n_struts;
+    int ns = constrained_struts(cx);
     for (int k = 0; k < ns; k++)
         for (int l = k + 1; l < ns; l++) {
             tg_pair a = s->struts[k], b = s->struts[l];
@@ -231,7 +242,10 @@ static void local_struts(ctx *cx, const double *p, targets *t, double *worst, do
             const double *p0 = p + 3 * a.a, *p1 = p + 3 * a.b, *q0 = p + 3 * b.a, *q1 = p + 3 * b.b;
             double u, v, d = tg_segment_closest(p0, p1, q0, q1, &u, &v);
             if (d < *min_dist) *min_dist = d;
-            if (!(D > 0) || d >= D) continue;
+            double D = cx->c->min_strut_distance;
+            if (!(D > 0)) continue;
+            if (t && cx->pair_extra) D += cx->pair_extra[(size_t)k * (size_t)ns + (size_t)l];
+            if (d >= D) continue;
             if (D - d > *worst) *worst = D - d;
             double x[3], e[3];
             for (int r = 0; r < 3; r++)
@@ -362,6 +376,32 @@ static tg_status project(ctx *cx, double *p, double tol, int max_it, int *iterat
     return st;
 }
 
+/* Form-finding from a projected shape may walk back along a flex that closes a strut gap
+ * again, round after round (CGAL's blade.off: pushed 0.0099 of the diagonal apart, given
+ * back 0.0077 in 3-4 steps, 28 rounds alike until the stall rule stopped them), while a
+ * shape pushed farther comes back rigid and far enough apart (blade: pushed to 3x the
+ * distance, it keeps 1.07x). So once the plain rounds have stalled on a strut gap, every
+ * pair form-finding leaves closer than D is pushed farther by the next projection, by the
+ * sum of what it gave back so far, until the rounds stall again. Only those pairs: a
+ * larger D for all would move struts that never needed it. Not from the first round: an
+ * overshoot makes each form-finding longer (a bench arch at 56 seeds: 23 steps a round
+ * instead of 23 falling to 1) and it stalled sooner where the plain rounds converge. */
+static void strut_overshoot(ctx *cx, const double *p)
+{
+    double D = cx->c->min_strut_distance;
+    if (!cx->pair_extra || !(D > 0)) return;
+    const tg_structure *s = cx->s;
+    int ns = cx->ns;
+    for (int k = 0; k < ns; k++)
+        for (int l = k + 1; l < ns; l++) {
+            tg_pair a = s->struts[k], b = s->struts[l];
+            if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
+            double u, v,
+                d = tg_segment_closest(p + 3 * a.a, p + 3 * a.b, p + 3 * b.a, p + 3 * b.b, &u, &v);
+            if (d < D) cx->pair_extra[(size_t)k * (size_t)ns + (size_t)l] += D - d;
+        }
+}
+
 static tg_status check_groups(const tg_node_groups *g, int n, int min_size, const char *what,
                               tg_error *err)
 {
@@ -420,7 +460,7 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
                             "constrain: tolerance, rounds and iterations must be >= 0");
     tg_status st = tg_constraint_set_check(c, s->n_nodes, err);
     if (st) return st;
-    ctx cx = {s, c, NULL, NULL, tg_structure_diagonal(s), 0, 0, err};
+    ctx cx = {s, c, NULL, NULL, tg_structure_diagonal(s), 0, 0, err, NULL, 0};
     if (!(cx.l0 > 0)) return tg_error_set(err, TG_ERR_INVALID, "constrain: a structure of no size");
     cx.push = 0.25 * tol * cx.l0;
     cx.tol_len = tol * cx.l0;
@@ -428,7 +468,10 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
     double *p = malloc(sizeof(double) * (size_t)n3), *ref = malloc(sizeof(double) * (size_t)n3);
     double *stable_p = malloc(sizeof(double) * (size_t)n3);
     tg_formfind_result ff = {0};
-    if (!p || !ref || !stable_p) {
+    cx.ns = constrained_struts(&cx);
+    if (c->min_strut_distance > 0 && cx.ns > 1)
+        cx.pair_extra = calloc((size_t)cx.ns * (size_t)cx.ns, sizeof(double));
+    if (!p || !ref || !stable_p || (c->min_strut_distance > 0 && cx.ns > 1 && !cx.pair_extra)) {
         st = tg_error_set(err, TG_ERR_NOMEM, "constrain: out of memory");
         goto out;
     }
@@ -463,7 +506,7 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
         out->reason = TG_CONSTRAIN_DONE;
     } else {
         double best_after = INFINITY;
-        int best_round = 0;
+        int best_round = 0, overshoot = 0;
         for (int round = 1; round <= max_rounds; round++) {
             if (opt->interrupt && *opt->interrupt) {
                 st = tg_error_set(err, TG_ERR_INTERRUPTED, "constrain: interrupted");
@@ -504,13 +547,25 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
             have_stable = 1;
             if ((st = residuals(&cx, p, &r))) goto out;
             report(opt, round, "formfind", r.worst, 1, ff.iterations);
+            if (satisfied(&r, tol)) {
+                out->reason = TG_CONSTRAIN_DONE;
+                break;
+            }
+            if (overshoot) strut_overshoot(&cx, p);
             /* stalled: the rounds no longer close the gap form-finding reopens */
             if (r.worst < best_after * (1 - TG_CONSTRAIN_PROGRESS)) {
                 best_after = r.worst;
                 best_round = round;
             } else if (round - best_round >= TG_CONSTRAIN_STALL_ROUNDS) {
-                out->reason = TG_CONSTRAIN_STALLED;
-                break;
+                if (overshoot || !cx.pair_extra || !(r.strut_gap > tol)) {
+                    out->reason = TG_CONSTRAIN_STALLED;
+                    break;
+                }
+                overshoot = 1; /* strut_overshoot: a second chance */
+                out->overshoot_round = round + 1;
+                strut_overshoot(&cx, p);
+                best_after = r.worst;
+                best_round = round;
             }
         }
     }
@@ -537,6 +592,7 @@ out:
     out->seconds = tg_now() - t0;
     tg_formfind_result_free(&ff);
     tg_geom_tree_free(cx.zone);
+    free(cx.pair_extra);
     free(p);
     free(ref);
     free(stable_p);
@@ -549,8 +605,9 @@ tg_status tg_constraint_residuals_of(const tg_structure *s, const double *p,
                                      tg_error *err)
 {
     double l0 = tg_structure_diagonal(s);
-    ctx cx = {s,  c, c->shape_ref ? c->shape_ref : s->nodes, NULL, l0, 0, TG_TOL_CONSTRAINT * l0,
-              err};
+    ctx cx = {
+        s,    c, c->shape_ref ? c->shape_ref : s->nodes, NULL, l0, 0, TG_TOL_CONSTRAINT * l0, err,
+        NULL, 0};
     tg_status st;
     if ((st = check_groups(&c->planar, s->n_nodes, 4, "planar", err)) ||
         (st = check_groups(&c->shape, s->n_nodes, 2, "shape", err)))
@@ -610,6 +667,7 @@ char *tg_constrain_meta_json(const tg_constrain_result *r, const tg_constraint_s
     cJSON_AddNumberToObject(j, "rounds", r->rounds);
     cJSON_AddNumberToObject(j, "projection_iterations", r->projection_iterations);
     cJSON_AddNumberToObject(j, "formfind_iterations", r->formfind_iterations);
+    cJSON_AddNumberToObject(j, "overshoot_round", r->overshoot_round);
     cJSON_AddNumberToObject(j, "delta", r->delta);
     cJSON_AddNumberToObject(j, "Delta", r->Delta);
     add_residuals(j, "before", &r->before);

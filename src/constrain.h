@@ -28,14 +28,18 @@
  *     within the tolerance: done. Otherwise form-finding (formfind.h, Sec. 5.3) from the
  *     projected shape recovers stability and the next round projects its result;
  *  until done or max_rounds (the paper: fewer than 5 rounds in all its experiments; not
- *  guaranteed to converge). Not done: result.satisfied or result.stable is 0 (an answer,
- *  status TG_OK) and the shape is the last stable one found (or the input).
- * A structure that already satisfies every constraint and is rigid comes back bit for bit
- * after 0 rounds. A member's depth in the zone: the deepest of TG_CONSTRAIN_SAMPLES points
- * of every piece of it between surface crossings (tg_geom_segment_deepest), so that a
- * member clipping a corner is seen however short the clipped piece.
- * Status: TG_ERR_INVALID for bad constraints (index out of range, a group too small, a
- * negative or non-finite distance, an open mesh as zone); solver/interrupt statuses pass.
+ *  guaranteed to converge). When the rounds stall (TG_CONSTRAIN_STALL_ROUNDS without
+ *  TG_CONSTRAIN_PROGRESS) with a strut pair too close, the following rounds push each pair
+ *  that form-finding left too close farther than D (constrain.c, strut_overshoot) until
+ *  they stall again; result.overshoot_round says from when. A form-finding result that
+ *  meets every constraint ends the rounds too. Not done: result.satisfied or result.stable is 0 (an
+ * answer, status TG_OK) and the shape is the last stable one found (or the input). A structure that
+ * already satisfies every constraint and is rigid comes back bit for bit after 0 rounds. A member's
+ * depth in the zone: the deepest of TG_CONSTRAIN_SAMPLES points of every piece of it between
+ * surface crossings (tg_geom_segment_deepest), so that a member clipping a corner is seen however
+ * short the clipped piece. Status: TG_ERR_INVALID for bad constraints (index out of range, a group
+ * too small, a negative or non-finite distance, an open mesh as zone); solver/interrupt statuses
+ * pass.
  */
 #ifndef TG_CONSTRAIN_H
 #define TG_CONSTRAIN_H
@@ -119,6 +123,9 @@ typedef struct tg_constrain_result {
     tg_structure shape;
     tg_constraint_residuals before, after;
     int rounds, projection_iterations, formfind_iterations;
+    /* The round from which strut pairs left too close were pushed farther than the distance
+     * (strut_overshoot in constrain.c: after the plain rounds stalled); 0 = not needed. */
+    int overshoot_round;
     double delta, Delta; /* mean and max node displacement from the input / l_0 */
     double seconds;
 } tg_constrain_result;

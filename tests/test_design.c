@@ -5,6 +5,7 @@
 
 #include "design.h"
 #include "tg_json.h"
+#include "tg_tol.h"
 
 /* tests/data/thin_arch320.off (tools/gen_examples.py thin-arch): at 16 seeds no strut choice
  * stays inside the thin arch (connect's cutting planes cut 6 seeds off); at 4/3 as many
@@ -221,13 +222,54 @@ static void test_progress(void **state)
     tg_mesh_free(&m);
 }
 
+/* tests/data/thin3x2.off (tools/gen_examples.py thin-slab): a slab 0.01 thick whose seeds
+ * face each other across it, so the default distance (diagonal / 100 = 0.0256) makes the
+ * strut ILP infeasible and the distance fallback pushes the struts apart. The plain rounds
+ * stall there (form-finding gives the gap back: what the tree did before the overshoot
+ * existed, found on CGAL's blade.off and fold.off and on 45 of 59 such slabs); the
+ * overshoot rounds after the stall meet it with a rigid shape. */
+static void test_distance_overshoot(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_mesh_read(&m, "tests/data/thin3x2.off", TG_MESH_AUTO, NULL, &err), TG_OK);
+    tg_design_options o;
+    tg_design_options_default(&o);
+    tg_design_result r;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_true(r.stable);
+    assert_true(r.distance_fallback);
+    assert_true(r.constrained);
+    assert_true(r.constrain.satisfied && r.constrain.stable);
+    int from = r.constrain.overshoot_round;
+    assert_true(from > TG_CONSTRAIN_STALL_ROUNDS && from <= r.constrain.rounds);
+    const tg_structure *s = &r.structure;
+    double dmin = INFINITY, D = r.fallback_distance;
+    for (int k = 0; k < s->n_struts; k++)
+        for (int l = k + 1; l < s->n_struts; l++) {
+            const double *n = s->nodes;
+            dmin = fmin(dmin, tg_segment_distance(n + 3 * s->struts[k].a, n + 3 * s->struts[k].b,
+                                                  n + 3 * s->struts[l].a, n + 3 * s->struts[l].b));
+        }
+    assert_true(D > 0.02 && dmin >= D - TG_TOL_CONSTRAINT * tg_structure_diagonal(s));
+    tg_design_result_free(&r);
+    /* the plain rounds alone: stalled, no design */
+    o.constrain.max_rounds = from - 1;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_false(r.stable);
+    assert_string_equal(r.failed_stage, "constrain");
+    assert_false(r.constrain.satisfied);
+    tg_design_result_free(&r);
+    tg_mesh_free(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_seed_fallback),
-        cmocka_unit_test(test_seed_fallback_fewer),
-        cmocka_unit_test(test_prepare_in_design),
-        cmocka_unit_test(test_progress),
+        cmocka_unit_test(test_seed_fallback),      cmocka_unit_test(test_seed_fallback_fewer),
+        cmocka_unit_test(test_prepare_in_design),  cmocka_unit_test(test_progress),
+        cmocka_unit_test(test_distance_overshoot),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

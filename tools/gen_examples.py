@@ -294,6 +294,33 @@ def planes_scene(count=6, ring=1.2, rise=0.5):
                        "objects": objs}, indent=1) + "\n"
 
 
+def jittered_slab(a=3, b=2, thick=0.01, jitter=0.15, seed=1):
+    """A closed slab `thick` thick over an a x b grid of unit spacing, its top and bottom
+    vertices jittered by up to `jitter` in x and y (Python's seeded random): a thin part
+    whose seeds face each other across the thickness (tests/data/thin3x2.off)."""
+    import random
+    rnd = random.Random(seed)
+    v, idx = [], {}
+    for i in range(a):
+        for j in range(b):
+            for k in range(2):
+                idx[i, j, k] = len(v)
+                v.append((i + rnd.uniform(-jitter, jitter), j + rnd.uniform(-jitter, jitter),
+                          k * thick))
+    f = []
+    for i in range(a - 1):
+        for j in range(b - 1):
+            quad(f, idx[i, j, 1], idx[i + 1, j, 1], idx[i + 1, j + 1, 1], idx[i, j + 1, 1])
+            quad(f, idx[i, j, 0], idx[i, j + 1, 0], idx[i + 1, j + 1, 0], idx[i + 1, j, 0])
+    for i in range(a - 1):
+        quad(f, idx[i, 0, 0], idx[i + 1, 0, 0], idx[i + 1, 0, 1], idx[i, 0, 1])
+        quad(f, idx[i, b - 1, 0], idx[i, b - 1, 1], idx[i + 1, b - 1, 1], idx[i + 1, b - 1, 0])
+    for j in range(b - 1):
+        quad(f, idx[0, j, 0], idx[0, j, 1], idx[0, j + 1, 1], idx[0, j + 1, 0])
+        quad(f, idx[a - 1, j, 0], idx[a - 1, j + 1, 0], idx[a - 1, j + 1, 1], idx[a - 1, j, 1])
+    return v, _orient_outward(v, f)
+
+
 def fmt(x):
     s = "%.15g" % x
     return "0" if s == "-0" else s
@@ -335,6 +362,11 @@ def main():
         # tests/data/tri_tube42.off: at its full count connect finds no struts (stage 1), at
         # fewer seeds it does (design's seed fallback to fewer seeds)
         write_off(sys.argv[2], *tube(arch_curve(), 14, 3, 0.2, False, up=(0.0, 1.0, 0.0)))
+        return
+    if len(sys.argv) > 1 and sys.argv[1] == "thin-slab":
+        # tests/data/thin3x2.off: the distance fallback's plain push-apart rounds stall on
+        # it, the overshoot rounds (constrain.c, strut_overshoot) meet the distance
+        write_off(sys.argv[2], *jittered_slab())
         return
     if len(sys.argv) > 1 and sys.argv[1] == "bench":
         # gen_examples.py bench DIR [NAME...]: the bench shapes as DIR/NAME.off

@@ -203,10 +203,14 @@ int cmd_constrain(int argc, char **argv)
                r.satisfied ? "constraints met" : "constraints not met",
                r.stable ? "first-order rigid" : "not rigid", r.rounds, r.projection_iterations,
                r.formfind_iterations, r.seconds);
+        if (r.overshoot_round)
+            printf("  from round %d, struts form-finding left too close were pushed farther "
+                   "apart than the distance (the plain rounds had stalled)\n",
+                   r.overshoot_round);
         if (!ok && r.reason == TG_CONSTRAIN_STALLED)
-            printf("  stalled: %d rounds without progress (form-finding gives back what the "
+            printf("  stalled: %d rounds without progress%s (form-finding gives back what the "
                    "projection gains: the constraints may contradict stability)\n",
-                   TG_CONSTRAIN_STALL_ROUNDS);
+                   TG_CONSTRAIN_STALL_ROUNDS, r.overshoot_round ? ", twice" : "");
         if (!ok && r.reason == TG_CONSTRAIN_FORMFIND_FAILED)
             printf("  form-finding found no stable shape near the projected one (raise "
                    "--ff-tolerance, or loosen the constraints)\n");

@@ -345,10 +345,13 @@ int cmd_design(int argc, char **argv)
                    r.fallback_distance);
         if (r.constrained)
             printf("  geometric constraints: %s after %d round(s); worst residual %.3g -> %.3g, "
-                   "Delta %.4f from the form-found shape\n",
+                   "Delta %.4f from the form-found shape%s\n",
                    r.constrain.satisfied && r.constrain.stable ? "met" : "NOT met",
                    r.constrain.rounds, r.constrain.before.worst, r.constrain.after.worst,
-                   r.constrain.Delta);
+                   r.constrain.Delta,
+                   r.constrain.overshoot_round ? " (struts pushed past the distance once the "
+                                                 "plain rounds had stalled)"
+                                               : "");
         if (r.prebalanced)
             printf("  balanced before simplification (criterion stress): smallest cable tension "
                    "%.3g -> %.3g of the largest, nodes moved up to %.4f of the diagonal\n",

@@ -68,12 +68,21 @@ check "box: result rigid by check" 0 "$TG" check "$W/box.json" -q
 check "box: --no-distance-fallback" 2 "$TG" design tests/data/box3x2x1.off -o "$W/box2.json" -q --no-distance-fallback
 expect_in "box: says the distance" "$W/err" "minimal strut-to-strut distance makes it infeasible"
 # The same box squashed to a slab 0.01 thick (tests/data/slab3x2.off): seeds 0.01 apart,
-# closer than the distance 0.036. A push-apart that fails (one round here; CGAL's blade.off
-# fails in all of them) names the two seeds and the distance that would do; nothing written.
+# closer than the distance 0.036. A push-apart that fails (one round here) names the two
+# seeds and the distance that would do; nothing written.
 check "slab: push-apart within 1 round -> 1" 1 "$TG" design tests/data/slab3x2.off -o "$W/slab.json" -q --constrain-max-rounds 1
 expect_in "slab: names the close seeds" "$W/err" "but seeds 0 and 1 (the nodes of those numbers) are only 0.01 apart: try a --min-strut-distance below 0.01"
 [ -e "$W/slab.json" ] && fail "slab: nothing written" "$W/slab.json exists" || pass "slab: nothing written"
 check "slab: with the rounds it needs" 0 "$TG" design tests/data/slab3x2.off -o "$W/slab.json" -q
+# A jittered slab 0.01 thick (tests/data/thin3x2.off): the plain push-apart rounds stall
+# (form-finding gives the gap back), the overshoot rounds after them meet the distance.
+check "thin slab: designed" 0 "$TG" design tests/data/thin3x2.off -o "$W/thin.json"
+expect_in "thin slab: says the overshoot" "$W/out" "struts pushed past the distance once the plain rounds had stalled"
+if jq -e '.meta.constrain.overshoot_round > 5 and .meta.constrain.satisfied and
+        .meta.constrain.after.min_strut_distance >= 0.01 - 1e-4' "$W/thin.json" >/dev/null
+then pass "thin slab: overshoot recorded, struts apart"
+else fail "thin slab: meta" "$(jq -c '.meta.constrain | [.overshoot_round, .satisfied, .after]' "$W/thin.json")"; fi
+check "thin slab: rigid by check" 0 "$TG" check "$W/thin.json" -q
 
 # --simplify-criterion stress inside the pipeline: recorded, and the result is rigid by
 # check's LP and by Roth-Whiteley; the ratio option needs that criterion.
