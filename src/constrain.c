@@ -46,7 +46,7 @@ typedef struct ctx {
     tg_error *err;
     /* Per strut pair (k < l, index k * ns + l): how much farther than D the projection
      * pushes them, the sum of what form-finding gave back in earlier rounds (see
-     * strut_overshoot). NULL: none. */
+     * strut_overshoot). NULL until the overshoot rounds begin. */
     double *pair_extra;
     int ns;
 } ctx;
@@ -469,9 +469,7 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
     double *stable_p = malloc(sizeof(double) * (size_t)n3);
     tg_formfind_result ff = {0};
     cx.ns = constrained_struts(&cx);
-    if (c->min_strut_distance > 0 && cx.ns > 1)
-        cx.pair_extra = calloc((size_t)cx.ns * (size_t)cx.ns, sizeof(double));
-    if (!p || !ref || !stable_p || (c->min_strut_distance > 0 && cx.ns > 1 && !cx.pair_extra)) {
+    if (!p || !ref || !stable_p) {
         st = tg_error_set(err, TG_ERR_NOMEM, "constrain: out of memory");
         goto out;
     }
@@ -557,11 +555,17 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
                 best_after = r.worst;
                 best_round = round;
             } else if (round - best_round >= TG_CONSTRAIN_STALL_ROUNDS) {
-                if (overshoot || !cx.pair_extra || !(r.strut_gap > tol)) {
+                if (overshoot || !(r.strut_gap > tol)) {
                     out->reason = TG_CONSTRAIN_STALLED;
                     break;
                 }
-                overshoot = 1; /* strut_overshoot: a second chance */
+                /* strut_overshoot: a second chance (ns^2 doubles, only now) */
+                cx.pair_extra = calloc((size_t)cx.ns * (size_t)cx.ns, sizeof(double));
+                if (!cx.pair_extra) {
+                    st = tg_error_set(err, TG_ERR_NOMEM, "constrain: out of memory");
+                    goto out;
+                }
+                overshoot = 1;
                 out->overshoot_round = round + 1;
                 strut_overshoot(&cx, p);
                 best_after = r.worst;
