@@ -1,6 +1,7 @@
 /* linalg.c: see linalg.h. */
 #include "linalg.h"
 
+#include <dlfcn.h>
 #include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>
@@ -104,4 +105,18 @@ void tg_quat_rotation(const double q[4], double R[9])
     R[6] = 2 * (b * d - a * c);
     R[7] = 2 * (c * d + a * b);
     R[8] = a * a - b * b - c * c + d * d;
+}
+
+int tg_la_set_threads(int n)
+{
+    void *self = dlopen(NULL, RTLD_NOW);
+    if (!self) return 0;
+    void *sym = dlsym(self, "openblas_set_num_threads");
+    if (sym) {
+        void (*set)(int);
+        memcpy(&set, &sym, sizeof set); /* POSIX: a dlsym result may be a function */
+        set(n);
+    }
+    dlclose(self);
+    return sym != NULL;
 }

@@ -37,4 +37,9 @@ tg_status tg_la_solve(int n, int nrhs, double *a, double *b, tg_error *err);
  * singular values under 1e-12 of the largest count as zero. */
 tg_status tg_la_lstsq(int m, int k, double *a, double *b, tg_error *err);
 
+/* Ask the BLAS for n threads: calls OpenBLAS's openblas_set_num_threads when the process
+ * has it (looked up at run time, so another BLAS links too); returns 1 if it did. A
+ * process-wide setting: for a program's main, never for the library's stages. */
+int tg_la_set_threads(int n);
+
 #endif

@@ -1,6 +1,8 @@
 /* test_stability.c: verdicts of stability.c against known answers. */
 #include "test_util.h"
 
+#include <dlfcn.h>
+
 #include "gen.h"
 #include "linalg.h"
 #include "stability.h"
@@ -479,6 +481,27 @@ static void test_stress_certificate(void **state)
     tg_structure_free(&s);
 }
 
+/* tg_la_set_threads reaches OpenBLAS (tools/deps.sh installs it as the BLAS, behind
+ * libblas.so.3): afterwards OpenBLAS itself reports one thread, and a decomposition still
+ * gives the right answer. */
+static void test_blas_threads(void **state)
+{
+    (void)state;
+    void *self = dlopen(NULL, RTLD_NOW);
+    assert_non_null(self);
+    void *sym = dlsym(self, "openblas_get_num_threads");
+    assert_non_null(sym); /* OpenBLAS is the BLAS this build runs on */
+    int (*get)(void);
+    memcpy(&get, &sym, sizeof get);
+    assert_int_equal(tg_la_set_threads(1), 1);
+    assert_int_equal(get(), 1);
+    double a[4] = {2, 1, 1, 2}, w[2];
+    tg_error err = {0};
+    assert_int_equal(tg_la_sym_eig(2, a, 0, w, &err), TG_OK);
+    assert_true(fabs(w[0] - 1) < 1e-14 && fabs(w[1] - 3) < 1e-14);
+    dlclose(self);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -491,6 +514,7 @@ int main(void)
         cmocka_unit_test(test_icosahedron_condition),
         cmocka_unit_test(test_seed_reproducible),
         cmocka_unit_test(test_stress_certificate),
+        cmocka_unit_test(test_blas_threads),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

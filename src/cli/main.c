@@ -1,8 +1,10 @@
 /* main.c: `tensegrity COMMAND ...` - the command table. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+#include "linalg.h"
 
 int cmd_check(int argc, char **argv);
 void cmd_check_usage(void);
@@ -82,6 +84,12 @@ int main(int argc, char **argv)
         return 0;
     }
     cli_install_signals();
+    /* One BLAS thread unless the user says otherwise (OpenBLAS reads these itself): the
+     * matrices here are small (3n <= 720 at the paper's largest input), and OpenBLAS's
+     * workers spin on the other core. With that core busy (another job, a parallel build)
+     * the spinning made the design of examples/arch.obj's final check take 0.26-1.32 s
+     * instead of 0.02 s, in 3 of 5 runs; single-threaded, 0.01-0.02 s in all. */
+    if (!getenv("OPENBLAS_NUM_THREADS") && !getenv("OMP_NUM_THREADS")) tg_la_set_threads(1);
     for (size_t k = 0; k < sizeof commands / sizeof commands[0]; k++) {
         if (!strcmp(argv[1], commands[k].name)) {
             for (int i = 2; i < argc; i++)
