@@ -452,6 +452,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
             r->seeds = cr.n_seeds; /* the summary's seed count, also of a failure */
             r->edges_kept = cr.edges_kept;
             r->failed_stage = macro == 0 ? "connect" : "revise";
+            r->revisions_failed = macro > 0;
             snprintf(r->why, sizeof r->why, "%s%.700s",
                      macro == 0 ? "no admissible strut assignment: "
                                 : "after revision constraints none remains: ",
@@ -500,6 +501,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         }
         if (macro >= max_rev) {
             r->failed_stage = "revise";
+            r->revisions_failed = 1;
             snprintf(r->why, sizeof r->why,
                      "form-finding failed (%s) and %d connectivity revisions did not find a "
                      "strut choice that form-finds within the tolerance; raise --max-revisions "
@@ -855,6 +857,10 @@ static int seeds_may_help(const tg_design_result *r, int fewer)
     /* fewer seeds too: a decimated mesh has other vertex degrees and edges (CGAL's u.off,
      * 86 vertices: a node with 3 members at the full count, designs at 64) */
     if (r->sparse_graph) return 1;
+    /* no strut choice form-finds: fewer seeds give every node more room and the thin parts
+     * fewer nodes (CGAL's elephant and bunny00 at 30 seeds: 20 revisions fail, at 24 they
+     * design in 2.8 and 5.5 s; elephant at 40 fails too) */
+    if (r->revisions_failed) return fewer;
     if (strcmp(r->failed_stage, "connect")) return 0;
     int s = r->connect.infeasible_stage;
     if (s == 0 || s == 1 || s == 4) return 1;
@@ -890,7 +896,9 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
     int groups = opt->constraints.planar.n_groups > 0 || opt->constraints.shape.n_groups > 0;
     char why[sizeof r->seed_fallback_why] = "";
     double prep = 0;
-    int fewer = 0; /* the direction, fixed by the first try: fewer when it used every vertex */
+    /* the direction, fixed by the first try: fewer when it used every vertex or its
+     * revisions failed */
+    int fewer = 0;
     for (int tries = 0;; tries++) {
         double tp = tg_now();
         tg_mesh m = {0};
@@ -907,6 +915,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         st = design_once(&m, opt, r, err);
         tg_mesh_free(&m);
         if (st) return st;
+        if (tries == 0 && r->revisions_failed) fewer = 1;
         r->prepare = rep;
         r->seeds_requested = opt->prepare.seeds;
         r->seeds_used = po.seeds;
@@ -924,9 +933,10 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         char cur[sizeof why];
         snprintf(cur, sizeof cur, "%s with %d seeds (%.600s)",
                  r->sparse_graph                     ? "too few edges for a rigid structure"
+                 : r->revisions_failed               ? "no strut choice that form-finds"
                  : r->connect.infeasible_stage == -1 ? "no ILP solution within its limits"
                                                      : "no admissible struts",
-                 count, r->sparse_graph ? r->why : r->connect.why);
+                 count, r->sparse_graph || r->revisions_failed ? r->why : r->connect.why);
         if (!why[0]) memcpy(why, cur, sizeof why);
         tg_say(opt->progress, opt->progress_ctx, "connect", "seed fallback: trying %d seeds: %s",
                next, cur);

@@ -100,7 +100,10 @@ typedef struct tg_design_options {
      * u.off, 86 vertices, a node with 3 members): decimated to 3/4 as many, twice at most, never
      * below TG_DESIGN_FALLBACK_MIN_SEEDS. Fewer seeds make every hop longer, so struts reach
      * across more of the cutting planes, and the ILP is smaller (CGAL's blob and blob-closed,
-     * 138/140 vertices: stage 4 at the full count, struts found at 104). */
+     * 138/140 vertices: stage 4 at the full count, struts found at 104). When no strut
+     * choice form-finds (revisions_failed), decimated or not, the fallback goes to fewer
+     * seeds too: every node gets more room and a thin part fewer nodes (CGAL's elephant and
+     * bunny00 at 30 seeds fail all 20 revisions, design at 22-24; elephant at 40 fails). */
     tg_prepare_options prepare;
     int no_seed_fallback;
     tg_connect_options connect;
@@ -149,6 +152,9 @@ typedef struct tg_design_result {
      * seeds or a larger --hops/--knn, not more revisions, can help (the CLI's seed
      * fallback acts on it). */
     int sparse_graph;
+    /* Every strut choice revision found failed form-finding (max_revisions reached, or the
+     * revision constraints left the ILP infeasible): fewer seeds may help (seed fallback). */
+    int revisions_failed;
     /* connect's density cap (tg_connect_options.max_edges_per_node) had reduced the hops and
      * that graph was too sparse: the design was made again at the hops asked for */
     int density_cap_undone;

@@ -28,13 +28,18 @@ ok=$(python3 -c "import json; b=json.load(open('$W/b.json'))['meta']; r=json.loa
 [ "$ok" = True ] && pass "design --simplify-max-tests: recorded, stopped early" || fail "design --simplify-max-tests" "$ok"
 check "design: negative --simplify-time-limit -> 2" 2 "$TG" design examples/arch.obj -o "$W/x2.json" --simplify-time-limit -3
 # no stable design within an impossible tolerance: exit 1, nothing written; --keep-failed writes
-check "design: impossible tolerance -> 1" 1 "$TG" design examples/arch.obj -o "$W/none.json" --tolerance 0.004 --step 0.002 --max-revisions 0
+# (the seed fallback off: the summary below is of the full count's try)
+check "design: impossible tolerance -> 1" 1 "$TG" design examples/arch.obj -o "$W/none.json" --tolerance 0.004 --step 0.002 --max-revisions 0 --no-seed-fallback
 expect_in "design: failure names the stage" "$W/err" "no stable design found: stage"
 expect_in "design: no class claimed without a final check" "$W/out" "stability class: none"
 # the summary of a failure says what connect and form-finding did (it said seeds 0, struts 0)
 expect_in "design: failure summary, connect's counts" "$W/out" "seeds 32, graph edges 252, struts 16"
 expect_in "design: failure summary, no simplification" "$W/out" "cables 236 after connect (simplification not reached)"
 expect_in "design: failure summary, form-finding's" "$W/out" "form-finding: 2 iterations"
+# with the fallback, fewer seeds are tried (the tolerance defeats them too): still 1
+check "design: impossible tolerance, seed fallback tried -> 1" 1 "$TG" design examples/arch.obj -o "$W/none.json" --tolerance 0.004 --step 0.002 --max-revisions 0
+expect_in "design: the fallback to fewer seeds is said" "$W/err" "seed fallback: trying 24 seeds: no strut choice that form-finds with 32 seeds"
+[ -e "$W/none.json" ] && fail "design: impossible tolerance, nothing written" "file exists" || pass "design: impossible tolerance, nothing written"
 # connect's density cap in design: said in the summary, recorded, and the design stable
 check "design: density cap" 0 "$TG" design tests/data/cube_sphere56.off -o "$W/cap.json"
 expect_in "design: density cap in the summary" "$W/out" "graph edges 828 (3 hops: 1194 edges at 4 were over the density cap)"
@@ -186,6 +191,24 @@ check "triangular tube: --no-seed-fallback -> 2" 2 "$TG" design tests/data/tri_t
 expect_in "triangular tube: the full count's verdict names the hull edges" "$W/err" "convex-hull edge"
 [ -e "$W/tri_n.json" ] && fail "triangular tube: nothing written on failure" "file exists" ||
     pass "triangular tube: nothing written on failure"
+# Seed fallback to fewer seeds when no strut choice form-finds (revisions exhausted): the
+# bench's knot tube at 52 seeds with no revisions allowed (the ILP bounded by nodes, not
+# time, so the strut choice is the same on every machine) fails form-finding; 3/4 as many
+# seeds (38) design. CGAL's elephant and bunny00 at 30 seeds exhaust all 20 revisions and
+# design at 22.
+python3 tools/gen_examples.py bench "$W" knot240 >/dev/null 2>&1
+check "knot at 52 seeds, no revisions: falls back to fewer seeds" 0 "$TG" design "$W/knot240.off" \
+    --seeds 52 --max-revisions 0 --ilp-node-limit 200 -o "$W/knot.json" -q
+expect_in "knot: the fallback is said" "$W/err" "no strut choice that form-finds with 52 seeds"
+expect_in "knot: the seeds used are said" "$W/err" "used --seeds 38"
+if jq -e '.meta.design.seed_fallback.direction == "fewer" and .meta.design.seed_fallback.used == 38 and
+    (.nodes | length) == 38' "$W/knot.json" >/dev/null
+then pass "knot: the fallback to fewer seeds recorded"
+else fail "knot: the fallback to fewer seeds recorded" "$(jq -c .meta.design.seed_fallback "$W/knot.json" | cut -c1-300)"; fi
+check "knot: the result is rigid by check" 0 "$TG" check "$W/knot.json" -q
+check "knot: --no-seed-fallback -> 1" 1 "$TG" design "$W/knot240.off" --seeds 52 --max-revisions 0 \
+    --ilp-node-limit 200 -o "$W/knot_n.json" -q --no-seed-fallback
+expect_in "knot: without the fallback, revision's verdict" "$W/err" "stage revise: form-finding failed"
 # decimation needs a closed mesh: with --no-repair an open one is bad input, named, exit 2
 printf 'OFF\n8 10 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n3 0 2 1\n3 0 3 2\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n' > "$W/openbox.off"
 check "open box, --no-repair --seeds 6 -> 2" 2 "$TG" design "$W/openbox.off" --no-repair \
