@@ -748,10 +748,46 @@ double tg_mesh_diagonal(const tg_mesh *m)
                 (hi[2] - lo[2]) * (hi[2] - lo[2]));
 }
 
-/* Merge vertices closer than TG_TOL_MERGE * diag: sort by a grid of that cell size, then
- * compare each vertex with those of its own and the neighbouring cells' sorted runs. Cells
- * are compared exactly after quantisation, so two points closer than the tolerance but in
- * adjacent cells are found by the neighbour scan. */
+static int cmp_edge(const void *x, const void *y)
+{
+    const long long *a = x, *b = y;
+    return *a < *b ? -1 : *a > *b;
+}
+
+/* fixed[i] = 1 for a vertex the merge must leave alone: one that faces use and that lies on
+ * no open edge (an edge of exactly one triangle). Merging repairs cracks and triangle soups
+ * (STL: every vertex on open edges); a vertex inside a closed surface that merely touches
+ * another (CGAL's diplodocus.off, closed and manifold as given: two coincident vertices,
+ * merged, made 2 non-manifold edges that the repair then left open) keeps its identity. */
+static tg_status fixed_vertices(const acc *a, char *fixed, const char *name, tg_error *err)
+{
+    long long *e = malloc(sizeof(long long) * 3 * (size_t)(a->nt ? a->nt : 1));
+    if (!e) return tg_error_set(err, TG_ERR_NOMEM, "%s: out of memory", name);
+    for (int t = 0; t < a->nt; t++)
+        for (int k = 0; k < 3; k++) {
+            long long u = a->t[3 * t + k], v = a->t[3 * t + (k + 1) % 3];
+            e[3 * t + k] = u < v ? u * a->nv + v : v * a->nv + u;
+        }
+    size_t ne = 3 * (size_t)a->nt;
+    qsort(e, ne, sizeof *e, cmp_edge);
+    memset(fixed, 0, (size_t)(a->nv ? a->nv : 1));
+    for (int t = 0; t < 3 * a->nt; t++)
+        fixed[a->t[t]] = 1;
+    for (size_t s = 0; s < ne;) {
+        size_t r = s;
+        while (r < ne && e[r] == e[s])
+            r++;
+        if (r - s == 1) fixed[e[s] / a->nv] = fixed[e[s] % a->nv] = 0;
+        s = r;
+    }
+    free(e);
+    return TG_OK;
+}
+
+/* Merge vertices closer than TG_TOL_MERGE * diag (but no fixed_vertices): sort by a grid of
+ * that cell size, then compare each vertex with those of its own and the neighbouring cells'
+ * sorted runs. Cells are compared exactly after quantisation, so two points closer than the
+ * tolerance but in adjacent cells are found by the neighbour scan. */
 static tg_status clean(acc *a, tg_mesh *m, tg_mesh_report *rep, const char *name, tg_error *err)
 {
     tg_mesh tmp = {a->nv, a->v, 0, NULL};
@@ -770,10 +806,13 @@ static tg_status clean(acc *a, tg_mesh *m, tg_mesh_report *rep, const char *name
             if (i == 0 || a->v[3 * i + k] < lo[k]) lo[k] = a->v[3 * i + k];
     int *map = malloc(sizeof(int) * (size_t)(a->nv ? a->nv : 1));
     vkey *keys = malloc(sizeof(vkey) * (size_t)(a->nv ? a->nv : 1));
-    if (!map || !keys) {
+    char *fixed = malloc((size_t)(a->nv ? a->nv : 1));
+    tg_status fst = map && keys && fixed ? fixed_vertices(a, fixed, name, err) : TG_OK;
+    if (!map || !keys || !fixed || fst) {
         free(map);
         free(keys);
-        return tg_error_set(err, TG_ERR_NOMEM, "%s: out of memory", name);
+        free(fixed);
+        return fst ? fst : tg_error_set(err, TG_ERR_NOMEM, "%s: out of memory", name);
     }
     for (int i = 0; i < a->nv; i++) {
         keys[i].id = i;
@@ -790,6 +829,7 @@ static tg_status clean(acc *a, tg_mesh *m, tg_mesh_report *rep, const char *name
         int i = keys[s].id;
         if (map[i] >= 0) continue;
         map[i] = i;
+        if (fixed[i]) continue;
         for (int d0 = -1; d0 <= 1; d0++)
             for (int d1 = -1; d1 <= 1; d1++) {
                 vkey lo = {{keys[s].q[0] + d0, keys[s].q[1] + d1, keys[s].q[2] - 1}, -1};
@@ -805,7 +845,7 @@ static tg_status clean(acc *a, tg_mesh *m, tg_mesh_report *rep, const char *name
                                 keys[t].q[2] <= keys[s].q[2] + 1;
                      t++) {
                     int j = keys[t].id;
-                    if (map[j] >= 0) continue;
+                    if (map[j] >= 0 || fixed[j]) continue;
                     double d2 = 0;
                     for (int k = 0; k < 3; k++) {
                         double d = a->v[3 * i + k] - a->v[3 * j + k];
@@ -819,6 +859,7 @@ static tg_status clean(acc *a, tg_mesh *m, tg_mesh_report *rep, const char *name
             }
     }
     free(keys);
+    free(fixed);
     /* compact: representatives in order of first appearance */
     int *newid = malloc(sizeof(int) * (size_t)(a->nv ? a->nv : 1));
     int *used = calloc((size_t)(a->nv ? a->nv : 1), sizeof(int));

@@ -15,8 +15,10 @@
  *
  * Repairs (reported, never silent): vertices closer than TG_TOL_MERGE of the bounding-box
  * diagonal are merged (STL stores every triangle's corners separately, so STL input always
- * needs this); faces that become degenerate (a repeated vertex or zero area,
- * TG_TOL_DEGENERATE_AREA) are dropped; polygons are fan-triangulated.
+ * needs this), but not a vertex that faces use and that lies on no open edge (the surface
+ * is closed around it: it only touches the other); faces that become degenerate (a
+ * repeated vertex or zero area, TG_TOL_DEGENERATE_AREA) are dropped; polygons are
+ * fan-triangulated.
  * Checks (tg_mesh_check): closed (every edge in exactly two triangles) and edge-manifold.
  */
 #ifndef TG_MESH_H
