@@ -748,10 +748,36 @@ double tg_mesh_diagonal(const tg_mesh *m)
                 (hi[2] - lo[2]) * (hi[2] - lo[2]));
 }
 
-static int cmp_edge(const void *x, const void *y)
+typedef struct hedge {
+    int a, b; /* a < b */
+    int dir;  /* +1 when the triangle runs a->b */
+} hedge;
+
+static int cmp_hedge(const void *x, const void *y)
 {
-    const long long *a = x, *b = y;
-    return *a < *b ? -1 : *a > *b;
+    const hedge *p = x, *q = y;
+    if (p->a != q->a) return p->a < q->a ? -1 : 1;
+    if (p->b != q->b) return p->b < q->b ? -1 : 1;
+    return p->dir - q->dir;
+}
+
+/* The 3 nt edges of triangles tri, sorted (equal edges adjacent); malloc'd, NULL when out
+ * of memory. The merge's fixed vertices and tg_mesh_check count edges with it. */
+static hedge *sorted_edges(const int *tri, int nt)
+{
+    size_t ne = 3 * (size_t)nt;
+    hedge *h = malloc(sizeof *h * (ne ? ne : 1));
+    if (!h) return NULL;
+    for (int t = 0; t < nt; t++)
+        for (int k = 0; k < 3; k++) {
+            int u = tri[3 * t + k], v = tri[3 * t + (k + 1) % 3];
+            hedge *e = &h[3 * (size_t)t + k];
+            e->a = u < v ? u : v;
+            e->b = u < v ? v : u;
+            e->dir = u < v ? 1 : -1;
+        }
+    qsort(h, ne, sizeof *h, cmp_hedge);
+    return h;
 }
 
 /* fixed[i] = 1 for a vertex the merge must leave alone: one that faces use and that lies on
@@ -761,23 +787,17 @@ static int cmp_edge(const void *x, const void *y)
  * merged, made 2 non-manifold edges that the repair then left open) keeps its identity. */
 static tg_status fixed_vertices(const acc *a, char *fixed, const char *name, tg_error *err)
 {
-    long long *e = malloc(sizeof(long long) * 3 * (size_t)(a->nt ? a->nt : 1));
+    hedge *e = sorted_edges(a->t, a->nt);
     if (!e) return tg_error_set(err, TG_ERR_NOMEM, "%s: out of memory", name);
-    for (int t = 0; t < a->nt; t++)
-        for (int k = 0; k < 3; k++) {
-            long long u = a->t[3 * t + k], v = a->t[3 * t + (k + 1) % 3];
-            e[3 * t + k] = u < v ? u * a->nv + v : v * a->nv + u;
-        }
     size_t ne = 3 * (size_t)a->nt;
-    qsort(e, ne, sizeof *e, cmp_edge);
     memset(fixed, 0, (size_t)(a->nv ? a->nv : 1));
     for (int t = 0; t < 3 * a->nt; t++)
         fixed[a->t[t]] = 1;
     for (size_t s = 0; s < ne;) {
         size_t r = s;
-        while (r < ne && e[r] == e[s])
+        while (r < ne && e[r].a == e[s].a && e[r].b == e[s].b)
             r++;
-        if (r - s == 1) fixed[e[s] / a->nv] = fixed[e[s] % a->nv] = 0;
+        if (r - s == 1) fixed[e[s].a] = fixed[e[s].b] = 0;
         s = r;
     }
     free(e);
@@ -1061,19 +1081,6 @@ tg_status tg_mesh_read(tg_mesh *m, const char *path, tg_mesh_format fmt, tg_mesh
 
 /* ---- checks ------------------------------------------------------------------------- */
 
-typedef struct hedge {
-    int a, b; /* a < b */
-    int dir;  /* +1 when the triangle runs a->b */
-} hedge;
-
-static int cmp_hedge(const void *x, const void *y)
-{
-    const hedge *p = x, *q = y;
-    if (p->a != q->a) return p->a < q->a ? -1 : 1;
-    if (p->b != q->b) return p->b < q->b ? -1 : 1;
-    return p->dir - q->dir;
-}
-
 static int cmp_int(const void *x, const void *y)
 {
     int a = *(const int *)x, b = *(const int *)y;
@@ -1170,17 +1177,8 @@ tg_status tg_mesh_check(const tg_mesh *m, tg_mesh_report *rep, tg_error *err)
     rep->example_edge[0] = rep->example_edge[1] = -1;
     if (m->n_tris == 0) return TG_OK;
     size_t ne = 3 * (size_t)m->n_tris;
-    hedge *h = malloc(sizeof *h * ne);
+    hedge *h = sorted_edges(m->tri, m->n_tris);
     if (!h) return tg_error_set(err, TG_ERR_NOMEM, "mesh check: out of memory");
-    for (int t = 0; t < m->n_tris; t++)
-        for (int k = 0; k < 3; k++) {
-            int u = m->tri[3 * t + k], v = m->tri[3 * t + (k + 1) % 3];
-            hedge *e = &h[3 * (size_t)t + k];
-            e->a = u < v ? u : v;
-            e->b = u < v ? v : u;
-            e->dir = u < v ? 1 : -1;
-        }
-    qsort(h, ne, sizeof *h, cmp_hedge);
     for (size_t s = 0; s < ne;) {
         size_t t = s;
         int sum = 0;

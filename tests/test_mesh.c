@@ -224,6 +224,20 @@ static void test_stl(void **state)
     parse_bad(S("solid t\n"), TG_MESH_STL, "no 'endsolid'");
 }
 
+/* OFF text t reads with `merged` vertices merged into `verts`, closed, no bow tie. */
+static void merged_closed(const char *t, int merged, int verts)
+{
+    tg_mesh m = {0};
+    tg_mesh_report r, c;
+    parse_ok(S(t), TG_MESH_OFF, &m, &r);
+    assert_int_equal(r.merged_verts, merged);
+    assert_int_equal(m.n_verts, verts);
+    tg_mesh_check(&m, &c, NULL);
+    assert_true(tg_mesh_report_closed(&c));
+    assert_int_equal(c.nonmanifold_verts, 0);
+    tg_mesh_free(&m);
+}
+
 static void test_repairs_and_checks(void **state)
 {
     (void)state;
@@ -267,26 +281,14 @@ static void test_repairs_and_checks(void **state)
      * diplodocus.off did, which the repair then split and left open) */
     t = "OFF\n8 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1e-12 0 1\n1 0 2\n0 1 2\n0 0 3\n"
         "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 4 6 5\n3 4 5 7\n3 5 6 7\n3 4 7 6\n";
-    parse_ok(S(t), TG_MESH_OFF, &m, &r);
-    assert_int_equal(r.merged_verts, 0);
-    assert_int_equal(m.n_verts, 8);
-    tg_mesh_check(&m, &c, NULL);
-    assert_true(tg_mesh_report_closed(&c));
-    assert_int_equal(c.nonmanifold_verts, 0);
-    tg_mesh_free(&m);
+    merged_closed(t, 0, 8);
     /* the same with the second tetrahedron's face 4 6 5 given by separate corners 8-10 (a
      * crack): each merges with its twin (4, 6, 5: on the crack's open edges), never with
      * corner 3 of the closed first tetrahedron; the result is closed again */
     t = "OFF\n11 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1e-12 0 1\n1 0 2\n0 1 2\n0 0 3\n"
         "0 0 1\n0 1 2\n1 0 2\n"
         "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 8 9 10\n3 4 5 7\n3 5 6 7\n3 4 7 6\n";
-    parse_ok(S(t), TG_MESH_OFF, &m, &r);
-    assert_int_equal(r.merged_verts, 3);
-    assert_int_equal(m.n_verts, 8);
-    tg_mesh_check(&m, &c, NULL);
-    assert_true(tg_mesh_report_closed(&c));
-    assert_int_equal(c.nonmanifold_verts, 0);
-    tg_mesh_free(&m);
+    merged_closed(t, 3, 8);
 }
 
 /* Fuzz findings (tests/fuzz/crashes/xyz/, crashes/off/): merge cells were indexed by
