@@ -25,6 +25,7 @@ void tg_connect_options_default(tg_connect_options *o)
     o->plane_samples = 20000;
     o->planes_per_round = 16;
     o->seed = 1;
+    o->cone_weight = TG_CONNECT_CONE_WEIGHT;
 }
 
 void tg_connect_result_free(tg_connect_result *r)
@@ -194,6 +195,7 @@ typedef struct ctx {
     int E;
     int *ea, *eb;
     double *len, *s; /* length, likelihood */
+    double *cone;
     unsigned char *hull;
     /* conflicting edge pairs */
     int nconf;
@@ -601,6 +603,92 @@ static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tre
 
 /* ---- phase 3 setup: likelihood, hull, conflicts, symmetry ---------------------------- */
 
+/* Sec. 5.1's objective, extended: see connect.h (cone_weight). Facets of the cone spanned
+ * by k directions are among the planes through pairs of them: a pair plane with every other
+ * direction on one side is a facet of the cone of all; with exactly one direction d on the
+ * other side, a facet of the cone once d is the strut (and then d's margin is negative).
+ * O(k^3) for a node of degree k, all k strut choices at once. */
+void tg_cone_margins(const double *u, int k, double *margin)
+{
+    for (int a = 0; a < k; a++)
+        margin[a] = 1;
+    for (int a = 0; a < k; a++)
+        for (int b = a + 1; b < k; b++) {
+            const double *x = u + 3 * a, *y = u + 3 * b;
+            double q[3] = {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2],
+                           x[0] * y[1] - x[1] * y[0]};
+            double l = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+            if (!(l > TG_TOL_CONE_PARALLEL)) continue;
+            int npos = 0, nneg = 0, lpos = -1, lneg = -1;
+            for (int d = 0; d < k && (npos < 2 || nneg < 2); d++) {
+                if (d == a || d == b) continue;
+                double sd = (q[0] * u[3 * d] + q[1] * u[3 * d + 1] + q[2] * u[3 * d + 2]) / l;
+                if (sd > TG_TOL_CONE_SIDE)
+                    npos++, lpos = d;
+                else if (sd < -TG_TOL_CONE_SIDE)
+                    nneg++, lneg = d;
+            }
+            /* side 0: the others on the + side (inward normal q), side 1: on the - side */
+            for (int side = 0; side < 2; side++) {
+                int across = side ? npos : nneg, lone = side ? lpos : lneg;
+                if (across > 1) continue;
+                double sg = side ? -1.0 / l : 1.0 / l;
+                for (int d = 0; d < k; d++) {
+                    if (d == a || d == b || (across == 1 && d != lone)) continue;
+                    double md = sg * (q[0] * u[3 * d] + q[1] * u[3 * d + 1] + q[2] * u[3 * d + 2]);
+                    if (md < margin[d]) margin[d] = md;
+                }
+            }
+        }
+}
+
+/* Per kept edge: the smaller of its two ends' cone margins (tg_cone_margins), the other kept
+ * edges at each end taken as its cables. */
+static tg_status cone_margins(ctx *c)
+{
+    int n = c->n, E = c->E;
+    c->cone = malloc(sizeof(double) * (size_t)(E ? E : 1));
+    int *start = xcalloc((size_t)n + 1, sizeof(int));
+    int *nb = malloc(sizeof(int) * 2 * (size_t)(E ? E : 1));
+    int *fill = xcalloc((size_t)n, sizeof(int));
+    double *u = NULL, *m = NULL;
+    tg_status st = TG_OK;
+    if (!c->cone || !start || !nb || !fill) goto oom;
+    for (int e = 0; e < E; e++)
+        start[c->ea[e] + 1]++, start[c->eb[e] + 1]++;
+    int kmax = 0;
+    for (int i = 0; i < n; i++) {
+        if (start[i + 1] > kmax) kmax = start[i + 1];
+        start[i + 1] += start[i];
+    }
+    for (int e = 0; e < E; e++) {
+        nb[start[c->ea[e]] + fill[c->ea[e]]++] = e;
+        nb[start[c->eb[e]] + fill[c->eb[e]]++] = e;
+        c->cone[e] = 1;
+    }
+    u = malloc(sizeof(double) * 3 * (size_t)(kmax ? kmax : 1));
+    m = malloc(sizeof(double) * (size_t)(kmax ? kmax : 1));
+    if (!u || !m) goto oom;
+    for (int i = 0; i < n; i++) {
+        int k = start[i + 1] - start[i];
+        const int *ne = nb + start[i];
+        for (int a = 0; a < k; a++) {
+            int e = ne[a], j = c->ea[e] == i ? c->eb[e] : c->ea[e];
+            for (int t = 0; t < 3; t++)
+                u[3 * a + t] = (c->p[3 * j + t] - c->p[3 * i + t]) / c->len[e];
+        }
+        tg_cone_margins(u, k, m);
+        for (int a = 0; a < k; a++)
+            if (m[a] < c->cone[ne[a]]) c->cone[ne[a]] = m[a];
+    }
+    goto done;
+oom:
+    st = nomem(c);
+done:
+    free(start), free(nb), free(fill), free(u), free(m);
+    return st;
+}
+
 static tg_status edge_data(ctx *c)
 {
     c->len = xcalloc((size_t)c->E, sizeof(double));
@@ -654,6 +742,11 @@ static tg_status edge_data(ctx *c)
         }
     }
     free(nrm);
+    /* the equilibrium cone's penalty (connect.h, cone_weight) */
+    tg_status cst = cone_margins(c);
+    if (cst) return cst;
+    for (int e = 0; e < c->E; e++)
+        if (c->cone[e] < 0 && c->o->cone_weight > 0) c->s[e] += c->o->cone_weight * c->cone[e];
     /* (2) convex-hull edges */
     if (!c->o->no_hull) {
         double *pl = NULL;
@@ -673,6 +766,22 @@ static tg_status edge_data(ctx *c)
         }
         free(pl);
     }
+    /* nodes where no admissible strut lies inside both ends' cones (connect.h) */
+    double *best = malloc(sizeof(double) * (size_t)(c->n ? c->n : 1));
+    if (!best) return nomem(c);
+    for (int i = 0; i < c->n; i++)
+        best[i] = -INFINITY;
+    for (int e = 0; e < c->E; e++) {
+        if (c->hull[e] && !c->o->no_hull) continue;
+        if (c->cone[e] > best[c->ea[e]]) best[c->ea[e]] = c->cone[e];
+        if (c->cone[e] > best[c->eb[e]]) best[c->eb[e]] = c->cone[e];
+    }
+    for (int i = 0; i < c->n; i++)
+        if (!(best[i] > 0)) {
+            if (!c->res->cone_bare_nodes) c->res->cone_bare_node = i;
+            c->res->cone_bare_nodes++;
+        }
+    free(best);
     return TG_OK;
 }
 
@@ -2111,9 +2220,10 @@ static tg_status strut_ilp(ctx *c)
     int is = 0, ic = 0;
     for (int e = 0; e < c->E; e++) {
         tg_pair pr = {c->ea[e], c->eb[e]};
-        if (strut[e])
+        if (strut[e]) {
             res->structure.struts[is++] = pr;
-        else
+            res->struts_outside_cone += !(c->cone[e] > 0);
+        } else
             res->structure.cables[ic++] = pr;
     }
 out:
@@ -2157,6 +2267,7 @@ static tg_status connect_once(const tg_mesh *in, const tg_connect_options *opt,
     memset(res, 0, sizeof *res);
     res->infeasible_stage = -1;
     res->close_seed_a = res->close_seed_b = -1;
+    res->cone_bare_node = -1;
     tg_connect_options def;
     if (!opt) {
         tg_connect_options_default(&def);
@@ -2166,6 +2277,11 @@ static tg_status connect_once(const tg_mesh *in, const tg_connect_options *opt,
         opt->planes_per_round < 1)
         return tg_error_set(err, TG_ERR_INVALID,
                             "connect: --hops, --knn, --ilp-time-limit must be positive");
+    if (!(opt->cone_weight >= 0) || !isfinite(opt->cone_weight))
+        return tg_error_set(err, TG_ERR_INVALID,
+                            "connect: --cone-weight must be a finite number >= 0 (got %g)",
+                            opt->cone_weight);
+    res->cone_weight = opt->cone_weight;
     if (opt->symmetry.kind == TG_SYM_ROTATE && opt->symmetry.order < 2)
         return tg_error_set(err, TG_ERR_INVALID, "connect: rotate:z:K needs K >= 2");
     ctx c;
@@ -2288,6 +2404,7 @@ out:
     tg_geom_tree_free(tree);
     tg_geom_tree_free(coll);
     free(c.v), free(c.tri), free(c.p), free(c.ea), free(c.eb), free(c.len), free(c.s), free(c.hull);
+    free(c.cone);
     free(c.ca), free(c.cb), free(c.sigma), free(c.planes);
     if (st) tg_structure_free(&res->structure);
     return st;

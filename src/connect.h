@@ -46,6 +46,9 @@
 /* At most this many LP-relaxation separation rounds before the first ILP solve. */
 #define TG_CONNECT_LP_ROUNDS 200
 
+/* The default of tg_connect_options.cone_weight (measured: README "Equilibrium cone"). */
+#define TG_CONNECT_CONE_WEIGHT 1.0
+
 /* The default of tg_connect_options.max_edges_per_node: the densest of the paper's h-path
  * inputs (Table 1: twirl, 1980 edges for 124 nodes). */
 #define TG_CONNECT_MAX_EDGES_PER_NODE 16.0
@@ -83,6 +86,16 @@ typedef struct tg_connect_options {
     double max_edges_per_node;
     int knn; /* cloud graph, default 16 */
     tg_likelihood likelihood;
+    /* The equilibrium cone's weight w (>= 0; 0: Sec. 5.1's likelihood alone). A rigid
+     * tensegrity has a proper self-stress nonzero on every member (Roth-Whiteley), so at
+     * each node the strut's direction must be a strictly positive combination of its
+     * cables' directions: inside their cone. Every kept edge gets its cone margin m (the
+     * smaller of its two ends', tg_cone_margins, with the other kept edges of each end as
+     * its cables), and an edge with m < 0 has w * m added to its likelihood: struts that
+     * form-finding would have to move into their cones are chosen only when the matching,
+     * the hull and the cutting planes leave no better choice. Default
+     * TG_CONNECT_CONE_WEIGHT. */
+    double cone_weight;
     double min_strut_distance; /* absolute; < 0: diag/100 (the paper's), 0: off */
     tg_symmetry symmetry;
     tg_odd_fix odd;
@@ -134,6 +147,12 @@ typedef struct tg_connect_result {
     int close_seed_a, close_seed_b;
     double close_seed_distance;
     int distance_scaled;
+    /* The equilibrium cone (cone_weight): chosen struts outside their cone at either end in
+     * the input positions (form-finding must move them in), and nodes where every
+     * admissible strut is (a thin part: form-finding fails there unless it moves the node
+     * far; the first such node, else -1). */
+    int struts_outside_cone, cone_bare_nodes, cone_bare_node;
+    double cone_weight;                             /* the weight used (the option's) */
     int planes_used, rounds, planes_violated_final; /* violated in the last sample */
     int lp_rounds;        /* separation rounds on the LP relaxation before the first ILP solve */
     int greedy_incumbent; /* 1 when the greedy matching was complete and given */
@@ -160,6 +179,12 @@ tg_status tg_connect(const tg_mesh *in, const tg_connect_options *opt, tg_connec
 /* Of `samples` random planes that split the nodes into two non-empty sets, how many are
  * crossed by no strut. */
 int tg_connect_uncrossed_planes(const tg_structure *s, int samples, uint64_t seed);
+/* The cone margins of a node with k edges, u[3a..3a+2] the unit direction of edge a away
+ * from the node: margin[a] = the smallest n.u_a over the facets of the cone spanned by the
+ * other k - 1 directions (n the facet's inward unit normal): > 0 when u_a lies inside that
+ * cone (the sine of its angle to the nearest facet), <= 0 outside or on its boundary, 1 when
+ * the others positively span space (a cone without facets). */
+void tg_cone_margins(const double *u, int k, double *margin);
 /* Distance between segments [p0,p1] and [q0,q1]. */
 double tg_segment_distance(const double *p0, const double *p1, const double *q0, const double *q1);
 /* The same, with the closest points' parameters: p0 + s (p1 - p0) and q0 + t (q1 - q0). */

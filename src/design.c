@@ -851,6 +851,34 @@ done:
 
 /* The failure is one that more seeds (fewer = 0) or fewer seeds (fewer = 1) may mend
  * (tg_design_options, seed fallback). */
+/* design_once with the cone penalty and no revision, then the cone fallback (design.h) */
+static tg_status design_cone(const tg_mesh *in, const tg_design_options *opt, tg_design_result *r,
+                             tg_error *err)
+{
+    if (opt->no_cone_fallback || !(opt->connect.cone_weight > 0))
+        return design_once(in, opt, r, err);
+    tg_design_options o = *opt;
+    o.max_revisions = -1;
+    tg_status st = design_once(in, &o, r, err);
+    if (st || r->stable || r->sparse_graph || !r->failed_stage ||
+        !strcmp(r->failed_stage, "connect"))
+        return st;
+    char why[sizeof r->cone_fallback_why];
+    snprintf(why, sizeof why, "stage %s: %.700s", r->failed_stage, r->why);
+    tg_say(opt->progress, opt->progress_ctx, "connect",
+           "cone fallback: the cone penalty's strut choice failed (%s); the same seeds again "
+           "with the likelihood alone (cone weight 0)",
+           why);
+    o = *opt;
+    o.connect.cone_weight = 0;
+    tg_design_result_free(r);
+    st = design_once(in, &o, r, err);
+    if (st) return st;
+    r->cone_fallback = 1;
+    memcpy(r->cone_fallback_why, why, sizeof why);
+    return TG_OK;
+}
+
 static int seeds_may_help(const tg_design_result *r, int fewer)
 {
     if (r->stable || !r->failed_stage) return 0;
@@ -883,7 +911,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         tg_mesh m = {0};
         int from = 0;
         tg_status st = tg_cloud_subsample(in, opt->prepare.seeds, &m, &from, err);
-        if (!st) st = design_once(&m, opt, r, err);
+        if (!st) st = design_cone(&m, opt, r, err);
         tg_mesh_free(&m);
         if (st) return st;
         r->prepare.decimated_from = from;
@@ -912,7 +940,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
                    po.seeds);
         int count = m.n_verts;
         if (tries == 0) fewer = !rep.decimated_from;
-        st = design_once(&m, opt, r, err);
+        st = design_cone(&m, opt, r, err);
         tg_mesh_free(&m);
         if (st) return st;
         if (tries == 0 && r->revisions_failed) fewer = 1;
@@ -961,6 +989,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(p, "max_edges_per_node", co->max_edges_per_node);
     cJSON_AddNumberToObject(p, "knn", co->knn);
     cJSON_AddStringToObject(p, "likelihood", like_name(co->likelihood));
+    cJSON_AddNumberToObject(p, "cone_weight", co->cone_weight);
     cJSON_AddNumberToObject(p, "min_strut_distance", co->min_strut_distance);
     cJSON_AddStringToObject(p, "ilp_solver", tg_ilp_solver_name(co->solver));
     cJSON_AddNumberToObject(p, "ilp_time_limit", co->time_limit);
@@ -1010,6 +1039,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
         cJSON_AddBoolToObject(p, "repair", !o->prepare.no_repair);
         cJSON_AddBoolToObject(p, "seed_fallback", !o->no_seed_fallback);
     }
+    cJSON_AddBoolToObject(p, "cone_fallback", !o->no_cone_fallback);
     cJSON_AddBoolToObject(m, "stable", r->stable);
     if (r->prepare.repaired) cJSON_AddBoolToObject(m, "repaired", 1);
     if (r->prepare.decimated_from)
@@ -1021,6 +1051,12 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
         cJSON_AddNumberToObject(sf, "used", r->seeds_used);
         cJSON_AddStringToObject(sf, "direction", r->seed_fallback_fewer ? "fewer" : "more");
         cJSON_AddStringToObject(sf, "why", r->seed_fallback_why);
+    }
+    if (r->cone_fallback) {
+        /* connect.cone_weight = 0 reproduces the design without the fallback */
+        cJSON *cf = cJSON_AddObjectToObject(m, "cone_fallback");
+        cJSON_AddNumberToObject(cf, "cone_weight_tried", o->connect.cone_weight);
+        cJSON_AddStringToObject(cf, "why", r->cone_fallback_why);
     }
     if (r->failed_stage) {
         cJSON_AddStringToObject(m, "failed_stage", r->failed_stage);

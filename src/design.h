@@ -106,6 +106,18 @@ typedef struct tg_design_options {
      * bunny00 at 30 seeds fail all 20 revisions, design at 22-24; elephant at 40 fails). */
     tg_prepare_options prepare;
     int no_seed_fallback;
+    /* Cone fallback (unless no_cone_fallback; only when connect.cone_weight > 0): the
+     * cone penalty's strut choice is tried first, without revision; when it gives no stable
+     * design past connect (form-finding or the constraints fail, the graph being rich
+     * enough: not sparse_graph), the same seeds are designed again with the likelihood
+     * alone (cone_weight 0, the paper's objective) and the revisions of Sec. 5.3, before any
+     * seed fallback. The cone penalty moves struts into their cones, which on most meshes
+     * shortens form-finding; on some (thin slabs pushed apart by the distance fallback,
+     * CGAL's blade and polygon_mesh; camel, whose revisions find a choice at cone weight 0
+     * only) the paper's path is the one that works (README "Equilibrium cone").
+     * result.cone_fallback says so. With no_cone_fallback the cone weight is used
+     * throughout, revisions included. */
+    int no_cone_fallback;
     tg_connect_options connect;
     tg_formfind_options formfind;
     tg_simplify_options simplify;
@@ -166,6 +178,10 @@ typedef struct tg_design_result {
     int seeds_requested, seeds_used, seed_tries;
     int seed_fallback_fewer; /* the fallback went to fewer seeds (the full count failed) */
     char seed_fallback_why[768];
+    /* the cone fallback ran (the result is the cone_weight 0 design's); why: the failure
+     * with the cone penalty */
+    int cone_fallback;
+    char cone_fallback_why[768];
     /* connect (of the accepted strut choice) */
     int seeds, edges_kept, struts, cables_connect;
     double ilp_gap;

@@ -157,6 +157,14 @@
  * absorbs the rounding of coplanar input points (float32 meshes: ~1e-7). */
 #define TG_TOL_HULL_PLANE 1e-6
 
+/* Equilibrium cone (connect.c, tg_cone_margins): two unit directions at a node span a
+ * candidate facet plane only when the sine of their angle exceeds TG_TOL_CONE_PARALLEL
+ * (nearly parallel ones give no reliable normal), and a direction lies on a facet plane's
+ * side when its signed sine exceeds TG_TOL_CONE_SIDE (within it, it counts as on the plane:
+ * a strut on its cone's boundary is outside, as a zero-tension cable is no cable). */
+#define TG_TOL_CONE_PARALLEL 1e-9
+#define TG_TOL_CONE_SIDE 1e-12
+
 /* Segment-inside-mesh test (geom_cgal.cpp): intersections with the surface closer than
  * this fraction of the segment length to an end point count as the end point itself. */
 #define TG_TOL_SEGMENT_END 1e-6

@@ -436,6 +436,7 @@ static void test_likelihoods(void **state)
                 tg_connect_options o = opts();
                 o.no_planes = !planes;
                 o.likelihood = (tg_likelihood)l;
+                o.cone_weight = 0; /* the likelihood alone: its orderings below */
                 tg_connect_result r;
                 run(&m, &o, &r);
                 assert_true(r.feasible);
@@ -457,6 +458,157 @@ static void test_likelihoods(void **state)
             tg_mesh_free(&m);
         }
     }
+}
+
+/* tg_cone_margins on hand-computed cones, and its sign against an independent test: with
+ * three cables, the strut lies inside their cone iff its coordinates in their basis
+ * (Cramer's rule) are all positive. */
+static void cone_dirs(double *u, int k, const double (*d)[3])
+{
+    for (int a = 0; a < k; a++) {
+        double l = sqrt(d[a][0] * d[a][0] + d[a][1] * d[a][1] + d[a][2] * d[a][2]);
+        for (int t = 0; t < 3; t++)
+            u[3 * a + t] = d[a][t] / l;
+    }
+}
+
+static double det3(const double *a, const double *b, const double *c)
+{
+    return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+           a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+static void test_cone_margins(void **state)
+{
+    (void)state;
+    double u[3 * 8], m[8];
+    const double r3 = 1 / sqrt(3.0);
+    /* cables along the axes: the cone is the positive octant, facets the coordinate planes */
+    const double oct_in[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+    cone_dirs(u, 4, oct_in);
+    tg_cone_margins(u, 4, m);
+    assert_true(fabs(m[3] - r3) < 1e-12); /* (1,1,1): sin of its angle to each facet */
+    /* e1 as the strut, cables e2, e3, (1,1,1): e1 = (1,1,1) - e2 - e3 needs two negative
+     * tensions; the facets through (1,1,1) and e2 or e3 have inward normals (-1,0,1)/sqrt 2
+     * and (-1,1,0)/sqrt 2 */
+    assert_true(fabs(m[0] + 1 / sqrt(2.0)) < 1e-12);
+    const double oct_out[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 1, 1}};
+    cone_dirs(u, 4, oct_out);
+    tg_cone_margins(u, 4, m);
+    assert_true(fabs(m[3] + r3) < 1e-12); /* outside the x >= 0 facet by its sine */
+    /* six half-axes and a seventh direction: without e1 the six others ... */
+    const double star[7][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0},
+                               {0, 0, 1}, {0, 0, -1}, {1, 1, 1}};
+    cone_dirs(u, 6, star);
+    tg_cone_margins(u, 6, m);
+    assert_true(fabs(m[0] + 1) < 1e-12); /* ... span the half-space x <= 0: e1 points away */
+    cone_dirs(u, 7, star);
+    tg_cone_margins(u, 7, m);
+    /* with (1,1,1) the others span space when the strut is e1, e2, e3 or (1,1,1): no
+     * facet, margin 1; without -e1 they all have x >= 0, so -e1 points straight out */
+    for (int a = 0; a < 7; a++)
+        assert_true(m[a] == (a == 1 || a == 3 || a == 5 ? -1 : 1));
+    /* cables in one plane: a cone without interior; the strut is outside whatever it is */
+    const double flat[4][3] = {{1, 0, 0}, {0, 1, 0}, {-1, -1, 0}, {0.1, 0.2, 1}};
+    cone_dirs(u, 4, flat);
+    tg_cone_margins(u, 4, m);
+    assert_true(m[3] <= 0);
+    /* random strut and three cables: the sign agrees with the cable basis coordinates */
+    tg_rng g;
+    tg_rng_seed(&g, 7);
+    int inside = 0;
+    for (int trial = 0; trial < 2000; trial++) {
+        double d[4][3];
+        for (int a = 0; a < 4; a++)
+            for (int t = 0; t < 3; t++)
+                d[a][t] = tg_rng_normal(&g);
+        cone_dirs(u, 4, (const double(*)[3])d);
+        tg_cone_margins(u, 4, m);
+        const double *c0 = u, *c1 = u + 3, *c2 = u + 6, *s = u + 9;
+        double D = det3(c0, c1, c2);
+        if (fabs(D) < 1e-6) continue;
+        double t0 = det3(s, c1, c2) / D, t1 = det3(c0, s, c2) / D, t2 = det3(c0, c1, s) / D;
+        int in = t0 > 0 && t1 > 0 && t2 > 0;
+        if (fabs(t0) < 1e-9 || fabs(t1) < 1e-9 || fabs(t2) < 1e-9) continue;
+        if (in != (m[3] > 0))
+            fail_msg("trial %d: margin %g but basis coordinates %g %g %g", trial, m[3], t0, t1, t2);
+        inside += in;
+    }
+    assert_true(inside > 100 && inside < 1900); /* both answers were exercised */
+}
+
+/* The cone penalty (connect.h, cone_weight) on the bench's 30-seed arch
+ * (tests/data/arch30.off: `tools/gen_examples.py bench DIR arch30`): the count the result reports
+ * is recomputed from the structure (every kept edge is a strut or a cable); a large weight
+ * chooses no more struts outside their cones than the likelihood alone, and among those the
+ * worst margin is no worse. */
+static void strut_cone_stats(const tg_structure *s, int *outside, double *worst)
+{
+    int n = s->n_nodes, E = s->n_struts + s->n_cables;
+    double *u = malloc(sizeof(double) * 3 * (size_t)E), *m = malloc(sizeof(double) * (size_t)E);
+    int *id = malloc(sizeof(int) * (size_t)E);
+    double *margin = malloc(sizeof(double) * (size_t)s->n_struts);
+    for (int k = 0; k < s->n_struts; k++)
+        margin[k] = 1;
+    for (int i = 0; i < n; i++) {
+        int k = 0;
+        for (int e = 0; e < E; e++) {
+            tg_pair p = e < s->n_struts ? s->struts[e] : s->cables[e - s->n_struts];
+            if (p.a != i && p.b != i) continue;
+            int j = p.a == i ? p.b : p.a;
+            double l = 0;
+            for (int t = 0; t < 3; t++) {
+                u[3 * k + t] = s->nodes[3 * j + t] - s->nodes[3 * i + t];
+                l += u[3 * k + t] * u[3 * k + t];
+            }
+            for (int t = 0; t < 3; t++)
+                u[3 * k + t] /= sqrt(l);
+            id[k++] = e;
+        }
+        tg_cone_margins(u, k, m);
+        for (int a = 0; a < k; a++)
+            if (id[a] < s->n_struts && m[a] < margin[id[a]]) margin[id[a]] = m[a];
+    }
+    *outside = 0;
+    *worst = 1;
+    for (int k = 0; k < s->n_struts; k++) {
+        *outside += !(margin[k] > 0);
+        *worst = fmin(*worst, margin[k]);
+    }
+    free(u), free(m), free(id), free(margin);
+}
+
+static void test_cone_weight(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    load("tests/data/arch30.off", &m);
+    int out[2];
+    double worst[2];
+    for (int w = 0; w < 2; w++) {
+        tg_connect_options o = opts();
+        o.cone_weight = w ? 100 : 0;
+        tg_connect_result r;
+        run(&m, &o, &r);
+        assert_true(r.feasible);
+        assert_matching(&r.structure);
+        strut_cone_stats(&r.structure, &out[w], &worst[w]);
+        assert_int_equal(r.struts_outside_cone, out[w]);
+        assert_int_equal(r.cone_bare_nodes, 0);
+        tg_connect_result_free(&r);
+    }
+    /* measured: the likelihood alone takes one strut clearly outside (margin -0.059) */
+    assert_true(worst[0] < -0.01);
+    assert_true(out[1] <= out[0]);
+    assert_true(worst[1] > worst[0]);
+    assert_true(worst[1] > -1e-4); /* measured: -1.9e-6, struts on their cones' boundary */
+    tg_connect_options o = opts();
+    o.cone_weight = -1;
+    tg_connect_result r;
+    tg_error err = {0};
+    assert_int_equal(tg_connect(&m, &o, &r, &err), TG_ERR_INVALID);
+    assert_non_null(strstr(err.msg, "cone-weight"));
+    tg_mesh_free(&m);
 }
 
 static void test_random_seeded(void **state)
@@ -890,6 +1042,8 @@ int main(void)
         cmocka_unit_test(test_density_cap),
         cmocka_unit_test(test_symmetry),
         cmocka_unit_test(test_likelihoods),
+        cmocka_unit_test(test_cone_margins),
+        cmocka_unit_test(test_cone_weight),
         cmocka_unit_test(test_random_seeded),
         cmocka_unit_test(test_both_solvers_agree),
         cmocka_unit_test(test_odd),

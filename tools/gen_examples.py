@@ -364,9 +364,16 @@ def main():
         write_off(sys.argv[2], *tube(arch_curve(), 14, 3, 0.2, False, up=(0.0, 1.0, 0.0)))
         return
     if len(sys.argv) > 1 and sys.argv[1] == "thin-slab":
-        # tests/data/thin3x2.off: the distance fallback's plain push-apart rounds stall on
-        # it, the overshoot rounds (constrain.c, strut_overshoot) meet the distance
-        write_off(sys.argv[2], *jittered_slab())
+        # gen_examples.py thin-slab FILE [A B THICK SEED]
+        # tests/data/thin3x2.off (the defaults): the distance fallback's plain push-apart
+        # rounds stall on it, the overshoot rounds (constrain.c, strut_overshoot) meet the
+        # distance; tests/data/slab3x2_cone.off (3 2 0.02 2): the cone penalty's struts
+        # cannot be pushed apart, the likelihood's can (design.h, cone fallback)
+        if len(sys.argv) > 3:
+            a, b, thick, seed = sys.argv[3:7]
+            write_off(sys.argv[2], *jittered_slab(int(a), int(b), float(thick), 0.15, int(seed)))
+        else:
+            write_off(sys.argv[2], *jittered_slab())
         return
     if len(sys.argv) > 1 and sys.argv[1] == "bench":
         # gen_examples.py bench DIR [NAME...]: the bench shapes as DIR/NAME.off

@@ -34,6 +34,8 @@ void cmd_connect_usage(void)
          "  --units U             what the input's coordinates measure: mm, cm, m, in, ft\n"
          "                        (written to the design; fab scales by it)\n"
          "  --likelihood L        min-length (default) | max-length | normal | random\n"
+         "  --cone-weight W       penalty for a strut outside the cone of its end's cables\n"
+         "                        (W times how far; default 1; 0: the likelihood alone)\n"
          "  --min-strut-distance D  in model units (default: 1/100 of the bbox diagonal; 0 off)\n"
          "  --symmetry S          mirror:x | mirror:y | mirror:z | rotate:z:K\n"
          "  --odd drop|split      odd seed count: drop the flattest vertex or split the\n"
@@ -135,6 +137,10 @@ int cmd_connect(int argc, char **argv)
         cli_progress(quiet, "connect: wrote %s: %d nodes, %d struts, %d cables; ILP %s, gap %.3g",
                      out, r.structure.n_nodes, r.structure.n_struts, r.structure.n_cables,
                      tg_ilp_outcome_name(r.ilp_outcome), r.gap);
+        cli_progress(quiet,
+                     "connect: equilibrium cone: %d of %d struts outside their cables' cone "
+                     "(cone weight %g); %d nodes with every admissible strut outside",
+                     r.struts_outside_cone, r.structure.n_struts, r.cone_weight, r.cone_bare_nodes);
         if (json) {
             cJSON_AddBoolToObject(mc, "feasible", 1);
             cJSON_AddStringToObject(mc, "output", out);

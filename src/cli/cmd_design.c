@@ -18,7 +18,8 @@ void cmd_design_usage(void)
          "(Sec. 5.3) with connectivity revision when it fails, simplification (Sec. 5.5).\n"
          "Connectivity options (as `tensegrity connect`): --hops H, --max-edges-per-node X,\n"
          "  --knn K, --cloud,\n"
-         "  --collision MESH, --seeds N|all, --likelihood L, --min-strut-distance D,\n"
+         "  --collision MESH, --seeds N|all, --likelihood L, --cone-weight W,\n"
+         "  --min-strut-distance D,\n"
          "  --symmetry S, --odd drop|split, --ilp-solver auto|cbc|glpk, --ilp-time-limit T,\n"
          "  --ilp-node-limit N, --plane-samples N, --max-nodes N (refuse, exit 2, an input giving "
          "more nodes),\n"
@@ -28,6 +29,10 @@ void cmd_design_usage(void)
          "Seed fallback: with --seeds N, when no strut choice fits inside the mesh or the\n"
          "  graph is too sparse at N seeds, the mesh is decimated again to 4/3 as many,\n"
          "  twice at most (said and recorded); --no-seed-fallback fails instead\n"
+         "Cone fallback: the cone penalty's strut choice (--cone-weight) is form-found\n"
+         "  without revision; when that fails, the same seeds are designed again with\n"
+         "  --cone-weight 0 and the revisions (said and recorded); --no-cone-fallback keeps\n"
+         "  the penalty throughout, revisions included\n"
          "Form-finding options (as `tensegrity formfind`): --tolerance 0.2, --step 0.002,\n"
          "  --samples 4, --max-iterations N, --no-affine, --keep-objectives\n"
          "Revision: --max-revisions N (default 20), --revision-order random|flex (which\n"
@@ -79,7 +84,7 @@ int cmd_design(int argc, char **argv)
     int samples = 4, max_it = 0, max_rev = 20;
     double tol = 0.2, step = 0.002, stime = 0, smin_ratio = 0;
     int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
-    int no_seed_fallback = 0, keep_obj = 0;
+    int no_seed_fallback = 0, no_cone_fallback = 0, keep_obj = 0;
     double ctol = 0, bbudget = 0;
     const char *forbidden = NULL;
     cli_groups planar = {0}, shape = {0};
@@ -111,6 +116,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_flag(argv, &i, "--simulate", &simulate)) ||
             (r = cli_flag(argv, &i, "--no-distance-fallback", &no_fallback)) ||
             (r = cli_flag(argv, &i, "--no-seed-fallback", &no_seed_fallback)) ||
+            (r = cli_flag(argv, &i, "--no-cone-fallback", &no_cone_fallback)) ||
             (r = cli_double(argc, argv, &i, "--balance-budget", &bbudget)) ||
             (r = cli_string(argc, argv, &i, "--forbidden", &forbidden)) ||
             (r = cli_double(argc, argv, &i, "--constrain-tolerance", &ctol)) ||
@@ -229,6 +235,7 @@ int cmd_design(int argc, char **argv)
     o.prepare.seeds = a.seeds;
     o.prepare.no_repair = a.no_repair;
     o.no_seed_fallback = no_seed_fallback;
+    o.no_cone_fallback = no_cone_fallback;
     o.interrupt = &cli_interrupted;
     pctx pc = {quiet};
     o.progress = on_progress;
@@ -241,6 +248,10 @@ int cmd_design(int argc, char **argv)
         cli_warn("design: %s: %s; used --seeds %d (--no-seed-fallback fails instead)", in,
                  r.seed_fallback_why, r.seeds_used);
     if (!dst && r.seed_tries) a.seeds = r.seeds_used; /* meta.connect: what reproduces it */
+    if (!dst && r.cone_fallback && r.stable)
+        cli_warn("design: %s: the cone penalty's strut choice gave no stable design (%s); "
+                 "designed with --cone-weight 0 (--no-cone-fallback keeps the penalty)",
+                 in, r.cone_fallback_why);
     info.seed_fallback = !dst && r.seed_tries;
     info.seeds_requested = r.seeds_requested;
     info.decimated_from = r.prepare.decimated_from;
@@ -338,6 +349,11 @@ int cmd_design(int argc, char **argv)
                r.formfind_iterations, r.delta, r.Delta, tol);
         printf("  connectivity revisions: %d (%d form-finding probes)\n", r.revisions,
                r.revision_formfinds);
+        if (r.connect.structure.nodes)
+            printf("  equilibrium cone: %d of %d struts outside their cables' cone at the start "
+                   "(cone weight %g)%s\n",
+                   r.connect.struts_outside_cone, r.struts, r.connect.cone_weight,
+                   r.cone_fallback ? "; the cone penalty's design had failed (cone fallback)" : "");
         if (r.distance_fallback)
             printf("  connect: the minimal strut distance %.4g alone made the strut ILP "
                    "infeasible; struts chosen without it, then pushed apart to it by the "

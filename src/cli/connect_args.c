@@ -50,6 +50,7 @@ void cli_connect_args_init(cli_connect_args *a)
     a->knn = 16;
     a->samples = 20000;
     a->mind = -1;
+    a->cone_weight = TG_CONNECT_CONE_WEIGHT;
     a->tlim = 30;
     a->seed = 1;
     a->max_nodes = NO_LIMIT;
@@ -92,6 +93,7 @@ int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a)
         (r = cli_int(argc, argv, i, "--ilp-node-limit", &a->node_limit)) ||
         (r = cli_int(argc, argv, i, "--plane-samples", &a->samples)) ||
         (r = cli_double(argc, argv, i, "--min-strut-distance", &a->mind)) ||
+        (r = cli_double(argc, argv, i, "--cone-weight", &a->cone_weight)) ||
         (r = cli_double(argc, argv, i, "--ilp-time-limit", &a->tlim)) ||
         (r = cli_u64(argc, argv, i, "--seed", &a->seed)) ||
         (r = cli_flag(argv, i, "--cloud", &a->cloud)) ||
@@ -150,11 +152,12 @@ int cli_connect_setup(cli_connect_args *a, const char *in, int quiet, int decima
     }
     if (a->hops < 1 || a->hops > 64 || a->knn < 1 || a->knn > 1000 || a->samples < 1 ||
         a->samples > 10000000 || a->seeds < 0 || !(a->tlim > 0) || a->tlim > 1e6 ||
-        a->node_limit < 0 || !isfinite(a->mind) || !(a->max_epn >= 0) || a->max_epn > 1e6) {
+        a->node_limit < 0 || !isfinite(a->mind) || !(a->max_epn >= 0) || a->max_epn > 1e6 ||
+        !(a->cone_weight >= 0) || a->cone_weight > 1e6) {
         cli_error(
             "connect: out of range: --hops 1..64, --knn 1..1000, --plane-samples "
             "1..1e7, --seeds >= 0, --ilp-time-limit in (0, 1e6], --ilp-node-limit >= 0, finite "
-            "--min-strut-distance, --max-edges-per-node in [0, 1e6]");
+            "--min-strut-distance, --max-edges-per-node in [0, 1e6], --cone-weight in [0, 1e6]");
         return EXIT_BAD;
     }
     if (a->units && !(tg_fab_unit_metres(a->units) > 0)) {
@@ -170,6 +173,7 @@ int cli_connect_setup(cli_connect_args *a, const char *in, int quiet, int decima
     o->max_edges_per_node = a->hops_given ? 0 : a->max_epn;
     o->knn = a->knn;
     o->min_strut_distance = a->mind < 0 ? -1 : a->mind;
+    o->cone_weight = a->cone_weight;
     o->time_limit = a->tlim;
     o->node_limit = a->node_limit;
     o->plane_samples = a->samples;
@@ -342,6 +346,9 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     cJSON_AddStringToObject(mc, "symmetry", a->sym);
     cJSON_AddNumberToObject(mc, "variables", r->sym_classes);
     cJSON_AddStringToObject(mc, "likelihood", tg_likelihood_name(o->likelihood));
+    cJSON_AddNumberToObject(mc, "cone_weight", r->cone_weight); /* 0 after a cone fallback */
+    cJSON_AddNumberToObject(mc, "struts_outside_cone", r->struts_outside_cone);
+    cJSON_AddNumberToObject(mc, "cone_bare_nodes", r->cone_bare_nodes);
     cJSON_AddNumberToObject(mc, "planes_used", r->planes_used);
     cJSON_AddNumberToObject(mc, "rounds", r->rounds);
     cJSON_AddNumberToObject(mc, "lp_separation_rounds", r->lp_rounds);

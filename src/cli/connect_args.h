@@ -18,6 +18,7 @@ typedef struct cli_connect_args {
     int seeds_auto; /* set by cli_connect_setup: seeds came from tg_prepare_auto_seeds */
     int max_nodes;  /* --max-nodes, NO_LIMIT when not given */
     double mind, tlim;
+    double cone_weight;
     double max_epn; /* --max-edges-per-node (tg_connect_options.max_edges_per_node) */
     int hops_given; /* --hops was given: the density cap is off */
     int node_limit;

@@ -29,9 +29,15 @@ done
 
 # the bench's 30-seed arch: with the parity rows and the LP separation the ILP still
 # reaches the optimum the plain round loop of the first version found (-4.4291841, 8
-# rounds, 7 s then); a wrong cut would lose it. Separation rounds ran.
+# rounds, 7 s then; the likelihood alone, --cone-weight 0); a wrong cut would lose it.
+# Separation rounds ran. With the default cone weight the optimum moves to the penalised
+# -4.4696829 (one strut 0.059 outside its cone traded for longer ones inside).
 python3 tools/gen_examples.py bench "$W" arch30 >/dev/null 2>&1
-check "connect bench arch30" 0 "$TG" connect "$W/arch30.off" -o "$W/a30.json" -q
+check "connect bench arch30 cone weight 1" 0 "$TG" connect "$W/arch30.off" -o "$W/a30c.json" -q
+got=$(sed -n 's/.*"ilp_objective":[[:space:]]*\([-0-9.e]*\).*/\1/p' "$W/a30c.json")
+[ "$(printf '%.7f' "$got")" = "-4.4696829" ] && pass "bench arch30 penalised optimum" ||
+    fail "bench arch30 penalised optimum" "got $got, expected -4.4696829"
+check "connect bench arch30" 0 "$TG" connect "$W/arch30.off" -o "$W/a30.json" -q --cone-weight 0
 got=$(sed -n 's/.*"ilp_objective":[[:space:]]*\([-0-9.e]*\).*/\1/p' "$W/a30.json")
 [ "$(printf '%.7f' "$got")" = "-4.4291841" ] && pass "bench arch30 optimum" ||
     fail "bench arch30 optimum" "got $got, expected -4.4291841"

@@ -88,6 +88,48 @@ if jq -e '.meta.constrain.overshoot_round > 5 and .meta.constrain.satisfied and
 then pass "thin slab: overshoot recorded, struts apart"
 else fail "thin slab: meta" "$(jq -c '.meta.constrain | [.overshoot_round, .satisfied, .after]' "$W/thin.json")"; fi
 check "thin slab: rigid by check" 0 "$TG" check "$W/thin.json" -q
+# The cone penalty (connect.h, cone_weight) on the bench's arch30 (tests/data/arch30.off):
+# the likelihood alone takes a strut 0.059 outside its cone and form-finding walks 32
+# steps (Delta 0.062); with the penalty every strut starts inside or on its cone and
+# form-finding needs 2 (Delta 0.0025). Measured; a penalty of the wrong sign or none fails.
+check "cone: arch30 designed" 0 "$TG" design tests/data/arch30.off -o "$W/a30c.json" -q
+check "cone: arch30 at cone weight 0 designed" 0 "$TG" design tests/data/arch30.off \
+    -o "$W/a30z.json" -q --cone-weight 0
+if jq -e '.meta.design.formfind_iterations <= 5 and .meta.design.Delta < 0.01 and
+        .meta.connect.cone_weight == 1 and .meta.design.parameters.cone_weight == 1 and
+        (.meta.design.cone_fallback | not)' "$W/a30c.json" >/dev/null &&
+    jq -e '.meta.design.formfind_iterations >= 20 and .meta.design.Delta > 0.05 and
+        .meta.connect.cone_weight == 0' "$W/a30z.json" >/dev/null
+then pass "cone: fewer form-finding steps and a smaller Delta with the penalty"
+else fail "cone: fewer form-finding steps and a smaller Delta with the penalty" "$(jq -c '.meta.design | [.formfind_iterations, .Delta]' "$W/a30c.json" "$W/a30z.json" | tr '\n' ' ')"; fi
+check "cone: arch30 rigid by check" 0 "$TG" check "$W/a30c.json" -q
+# The cone fallback (design.h): on this slab 0.02 thick the cone penalty's struts are not
+# pushed apart within the constrain stage's 40 rounds; the likelihood's are
+# (tests/data/slab3x2_cone.off: `tools/gen_examples.py thin-slab F 3 2 0.02 2`).
+check "cone fallback: designed" 0 "$TG" design tests/data/slab3x2_cone.off -o "$W/cone.json"
+expect_in "cone fallback: said" "$W/err" "designed with --cone-weight 0"
+expect_in "cone fallback: summary line" "$W/out" "(cone fallback)"
+if jq -e '.meta.design.cone_fallback.cone_weight_tried == 1 and
+        (.meta.design.cone_fallback.why | startswith("stage constrain")) and
+        .meta.connect.cone_weight == 0 and .meta.design.parameters.cone_fallback and
+        .meta.constrain.satisfied' "$W/cone.json" >/dev/null
+then pass "cone fallback: recorded"
+else fail "cone fallback: recorded" "$(jq -c '[.meta.design.cone_fallback, .meta.connect.cone_weight]' "$W/cone.json")"; fi
+check "cone fallback: rigid by check" 0 "$TG" check "$W/cone.json" -q
+check "cone fallback: --cone-weight 0 alone designs the same" 0 "$TG" design \
+    tests/data/slab3x2_cone.off -o "$W/cone0.json" -q --cone-weight 0
+if [ "$(jq -c '[.nodes, .struts, .cables]' "$W/cone.json")" = "$(jq -c '[.nodes, .struts, .cables]' "$W/cone0.json")" ]
+then pass "cone fallback: the same design as --cone-weight 0"
+else fail "cone fallback: the same design as --cone-weight 0" "nodes, struts or cables differ"; fi
+rm -f "$W/cone.json"
+check "cone fallback: --no-cone-fallback -> 1" 1 "$TG" design tests/data/slab3x2_cone.off \
+    -o "$W/cone.json" -q --no-cone-fallback
+[ ! -e "$W/cone.json" ] && pass "cone fallback off: nothing written" ||
+    fail "cone fallback off: nothing written" "$W/cone.json exists"
+check "design: --cone-weight -1 -> 2" 2 "$TG" design tests/data/slab3x2_cone.off -o "$W/x.json" \
+    --cone-weight -1
+check "design: --cone-weight nan -> 2" 2 "$TG" design tests/data/slab3x2_cone.off -o "$W/x.json" \
+    --cone-weight nan
 
 # --simplify-criterion stress inside the pipeline: recorded, and the result is rigid by
 # check's LP and by Roth-Whiteley; the ratio option needs that criterion.
