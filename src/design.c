@@ -502,11 +502,17 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         if (macro >= max_rev) {
             r->failed_stage = "revise";
             r->revisions_failed = 1;
+            char bare[200] = "";
+            if (cr.cone_bare_nodes > 0)
+                snprintf(bare, sizeof bare,
+                         "; at %d node(s) (e.g. node %d) every admissible strut points out of "
+                         "the cone of the node's cables (a thin part: more seeds may help)",
+                         cr.cone_bare_nodes, cr.cone_bare_node);
             snprintf(r->why, sizeof r->why,
                      "form-finding failed (%s) and %d connectivity revisions did not find a "
                      "strut choice that form-finds within the tolerance; raise --max-revisions "
-                     "or --tolerance",
-                     tg_formfind_reason_name(fr.reason), max_rev);
+                     "or --tolerance%s",
+                     tg_formfind_reason_name(fr.reason), max_rev, bare);
             goto done;
         }
         t0 = tg_now();

@@ -37,6 +37,22 @@ check "connect bench arch30 cone weight 1" 0 "$TG" connect "$W/arch30.off" -o "$
 got=$(sed -n 's/.*"ilp_objective":[[:space:]]*\([-0-9.e]*\).*/\1/p' "$W/a30c.json")
 [ "$(printf '%.7f' "$got")" = "-4.4696829" ] && pass "bench arch30 penalised optimum" ||
     fail "bench arch30 penalised optimum" "got $got, expected -4.4696829"
+# the cone counts of meta.connect, recomputed by tests/e2e/cone_margins.py from the output
+# (every kept edge is a strut or a cable): the arch (2 struts on their cones' boundary),
+# and the bench's knot tube at 24 seeds, where a thin tube leaves nodes whose every strut
+# points out of its cables' cone (measured: 3)
+python3 tools/gen_examples.py bench "$W" knot240 >/dev/null 2>&1
+check "connect knot tube at 24 seeds" 0 "$TG" connect "$W/knot240.off" --seeds 24 -o "$W/k24.json" -q
+for f in a30c k24; do
+    got=$(python3 tests/e2e/cone_margins.py "$W/$f.json")
+    want=$(jq -r '.meta.connect | "\(.struts_outside_cone) \(.cone_bare_nodes)"' "$W/$f.json")
+    if [ "${got% *}" = "${want% *}" ] && [ "${got#* }" -le "${want#* }" ]; then
+        pass "$f: struts outside their cone as recomputed ($got, meta $want)"
+    else fail "$f: struts outside their cone as recomputed" "recomputed $got, meta $want"; fi
+done
+jq -e '.meta.connect.cone_bare_nodes > 0 and .meta.connect.cone_weight == 1' "$W/k24.json" >/dev/null &&
+    pass "knot tube at 24 seeds: nodes without a strut inside their cone" ||
+    fail "knot tube at 24 seeds: nodes without a strut inside their cone" "$(jq -c '.meta.connect.cone_bare_nodes' "$W/k24.json")"
 check "connect bench arch30" 0 "$TG" connect "$W/arch30.off" -o "$W/a30.json" -q --cone-weight 0
 got=$(sed -n 's/.*"ilp_objective":[[:space:]]*\([-0-9.e]*\).*/\1/p' "$W/a30.json")
 [ "$(printf '%.7f' "$got")" = "-4.4291841" ] && pass "bench arch30 optimum" ||
