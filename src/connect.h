@@ -12,7 +12,8 @@
  *     nearest neighbours of each point (brute force: O(n^2), fine up to ~1e4 seeds);
  *  2. pruning: mesh: edges whose segment leaves the solid (geom_cgal.h); cloud: edges whose
  *     segment goes through the collision mesh (geom_cgal.h: a seed may lie on it);
- *  3. the strut ILP (Eq. 2, Eq. 3) with the constraints of Sec. 5.1:
+ *  3. the strut ILP (Eq. 2, Eq. 3; the likelihood plus the equilibrium cone's penalty,
+ *     cone_weight) with the constraints of Sec. 5.1:
  *     (1) cutting planes, generated lazily: solve, sample plane_samples random planes that
  *         split the seeds, add up to planes_per_round violated ones, re-solve, until a
  *         sample finds none (or time runs out);

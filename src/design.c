@@ -504,10 +504,11 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
             r->revisions_failed = 1;
             char bare[200] = "";
             if (cr.cone_bare_nodes > 0)
-                snprintf(bare, sizeof bare,
-                         "; at %d node(s) (e.g. node %d) every admissible strut points out of "
-                         "the cone of the node's cables (a thin part: more seeds may help)",
-                         cr.cone_bare_nodes, cr.cone_bare_node);
+                snprintf(
+                    bare, sizeof bare,
+                    "; at %d node(s) (e.g. node %d) every admissible strut points out of "
+                    "the cone of the node's cables (a thin part: another --seeds count may help)",
+                    cr.cone_bare_nodes, cr.cone_bare_node);
             snprintf(r->why, sizeof r->why,
                      "form-finding failed (%s) and %d connectivity revisions did not find a "
                      "strut choice that form-finds within the tolerance; raise --max-revisions "

@@ -251,6 +251,12 @@ check "knot: the result is rigid by check" 0 "$TG" check "$W/knot.json" -q
 check "knot: --no-seed-fallback -> 1" 1 "$TG" design "$W/knot240.off" --seeds 52 --max-revisions 0 \
     --ilp-node-limit 200 -o "$W/knot_n.json" -q --no-seed-fallback
 expect_in "knot: without the fallback, revision's verdict" "$W/err" "stage revise: form-finding failed"
+# at 24 seeds the tube leaves 3 nodes whose every strut points out of its cables' cone
+# (e2e connect.sh recomputes the count): the failure names them
+check "knot at 24 seeds, no revisions -> 1" 1 "$TG" design "$W/knot240.off" --seeds 24 \
+    --max-revisions 0 --ilp-node-limit 200 -o "$W/knot_24.json" -q --no-seed-fallback
+expect_in "knot at 24 seeds: the nodes outside every cone named" "$W/err" \
+    "at 3 node(s) (e.g. node 0) every admissible strut points out of the cone"
 # decimation needs a closed mesh: with --no-repair an open one is bad input, named, exit 2
 printf 'OFF\n8 10 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n3 0 2 1\n3 0 3 2\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n' > "$W/openbox.off"
 check "open box, --no-repair --seeds 6 -> 2" 2 "$TG" design "$W/openbox.off" --no-repair \
