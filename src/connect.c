@@ -746,7 +746,10 @@ static tg_status edge_data(ctx *c)
     tg_status cst = cone_margins(c);
     if (cst) return cst;
     for (int e = 0; e < c->E; e++)
-        if (c->cone[e] < 0 && c->o->cone_weight > 0) c->s[e] += c->o->cone_weight * c->cone[e];
+        if (c->cone[e] < 0 && c->o->cone_weight > 0) {
+            c->s[e] += c->o->cone_weight * c->cone[e];
+            c->res->cone_penalised++;
+        }
     /* (2) convex-hull edges */
     if (!c->o->no_hull) {
         double *pl = NULL;

@@ -153,7 +153,8 @@ typedef struct tg_connect_result {
      * admissible strut is (a thin part: form-finding fails there unless it moves the node
      * far; the first such node, else -1). */
     int struts_outside_cone, cone_bare_nodes, cone_bare_node;
-    double cone_weight;                             /* the weight used (the option's) */
+    double cone_weight; /* the weight used (the option's) */
+    int cone_penalised; /* kept edges whose likelihood the penalty lowered (margin < 0) */
     int planes_used, rounds, planes_violated_final; /* violated in the last sample */
     int lp_rounds;        /* separation rounds on the LP relaxation before the first ILP solve */
     int greedy_incumbent; /* 1 when the greedy matching was complete and given */

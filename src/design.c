@@ -391,8 +391,11 @@ static int full_hops(ctx *c, tg_connect_options *co0, const tg_connect_result *c
 }
 
 /* The pipeline on a prepared input. */
+/* cone_try: the cone fallback's first try (design_cone): no revision once the penalty has
+ * changed the strut ILP's objective; while it has not, the try is the paper's design and
+ * goes on with its revisions */
 static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg_design_result *r,
-                             tg_error *err)
+                             tg_error *err, int cone_try)
 {
     memset(r, 0, sizeof *r);
     r->fallback_close_a = r->fallback_close_b = -1;
@@ -499,7 +502,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
             r->sparse_graph = 1;
             goto done;
         }
-        if (macro >= max_rev) {
+        if (macro >= (cone_try && cr.cone_penalised ? 0 : max_rev)) {
             r->failed_stage = "revise";
             r->revisions_failed = 1;
             char bare[200] = "";
@@ -513,7 +516,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
                      "form-finding failed (%s) and %d connectivity revisions did not find a "
                      "strut choice that form-finds within the tolerance; raise --max-revisions "
                      "or --tolerance%s",
-                     tg_formfind_reason_name(fr.reason), max_rev, bare);
+                     tg_formfind_reason_name(fr.reason), macro, bare);
             goto done;
         }
         t0 = tg_now();
@@ -856,19 +859,16 @@ done:
     return st;
 }
 
-/* The failure is one that more seeds (fewer = 0) or fewer seeds (fewer = 1) may mend
- * (tg_design_options, seed fallback). */
 /* design_once with the cone penalty and no revision, then the cone fallback (design.h) */
 static tg_status design_cone(const tg_mesh *in, const tg_design_options *opt, tg_design_result *r,
                              tg_error *err)
 {
     if (opt->no_cone_fallback || !(opt->connect.cone_weight > 0))
-        return design_once(in, opt, r, err);
-    tg_design_options o = *opt;
-    o.max_revisions = -1;
-    tg_status st = design_once(in, &o, r, err);
+        return design_once(in, opt, r, err, 0);
+    tg_status st = design_once(in, opt, r, err, 1);
+    /* a penalty that changed no likelihood left the paper's design, revisions included */
     if (st || r->stable || r->sparse_graph || !r->failed_stage ||
-        !strcmp(r->failed_stage, "connect"))
+        !strcmp(r->failed_stage, "connect") || !r->connect.cone_penalised)
         return st;
     char why[sizeof r->cone_fallback_why];
     snprintf(why, sizeof why, "stage %s: %.700s", r->failed_stage, r->why);
@@ -876,16 +876,18 @@ static tg_status design_cone(const tg_mesh *in, const tg_design_options *opt, tg
            "cone fallback: the cone penalty's strut choice failed (%s); the same seeds again "
            "with the likelihood alone (cone weight 0)",
            why);
-    o = *opt;
+    tg_design_options o = *opt;
     o.connect.cone_weight = 0;
     tg_design_result_free(r);
-    st = design_once(in, &o, r, err);
+    st = design_once(in, &o, r, err, 0);
     if (st) return st;
     r->cone_fallback = 1;
     memcpy(r->cone_fallback_why, why, sizeof why);
     return TG_OK;
 }
 
+/* The failure is one that more seeds (fewer = 0) or fewer seeds (fewer = 1) may mend
+ * (tg_design_options, seed fallback). */
 static int seeds_may_help(const tg_design_result *r, int fewer)
 {
     if (r->stable || !r->failed_stage) return 0;

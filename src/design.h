@@ -115,6 +115,8 @@ typedef struct tg_design_options {
      * shortens form-finding; on some (thin slabs pushed apart by the distance fallback,
      * CGAL's blade and polygon_mesh; camel, whose revisions find a choice at cone weight 0
      * only) the paper's path is the one that works (README "Equilibrium cone").
+     * A first try whose penalty lowered no likelihood (connect's cone_penalised 0) is the
+     * paper's design and goes on with its revisions instead of being made twice.
      * result.cone_fallback says so. With no_cone_fallback the cone weight is used
      * throughout, revisions included. */
     int no_cone_fallback;

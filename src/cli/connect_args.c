@@ -347,6 +347,7 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     cJSON_AddNumberToObject(mc, "variables", r->sym_classes);
     cJSON_AddStringToObject(mc, "likelihood", tg_likelihood_name(o->likelihood));
     cJSON_AddNumberToObject(mc, "cone_weight", r->cone_weight); /* 0 after a cone fallback */
+    cJSON_AddNumberToObject(mc, "cone_penalised_edges", r->cone_penalised);
     cJSON_AddNumberToObject(mc, "struts_outside_cone", r->struts_outside_cone);
     cJSON_AddNumberToObject(mc, "cone_bare_nodes", r->cone_bare_nodes);
     cJSON_AddNumberToObject(mc, "planes_used", r->planes_used);
