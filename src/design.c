@@ -390,6 +390,174 @@ static int full_hops(ctx *c, tg_connect_options *co0, const tg_connect_result *c
     return 1;
 }
 
+/* Criterion stress (simplify.h) starts from a certified strictly proper stress: *start = s
+ * when s has one at *ratio and at the balancing target (TG_DESIGN_PREBALANCE_TARGET, or 100
+ * times *ratio), else s balanced to that target (in *pb, *have_pb = 1; not when constrained:
+ * the moves would break the constraints). After balancing, *ratio may be lowered by tenths
+ * down to min_ratio until a stress is certified. No start: *start = NULL, why says why.
+ * Balancing's time counts as the balance stage's. */
+static tg_status stress_start(ctx *c, const tg_structure *s, int constrained, double *ratio,
+                              double min_ratio, tg_balance_result *pb, int *have_pb,
+                              const tg_structure **start, char *why, size_t why_len)
+{
+    const tg_design_options *opt = c->o;
+    tg_error *err = c->err;
+    *start = NULL;
+    *have_pb = 0;
+    double target = fmin(1.0, fmax(TG_DESIGN_PREBALANCE_TARGET, 100 * *ratio));
+    int v = 0;
+    tg_status st = stress_certified(s, *ratio, &v, err);
+    if (st) return st;
+    /* A stress certified at the criterion's ratio but not at the balancing target is
+     * balanced too: starting from a barely certified stress, few removals keep one (the
+     * bench's arch84 at 3 hops: 1105 -> 1003 cables unbalanced, 1105 -> 589 balanced). */
+    int barely = 0;
+    if (v == 1 && !constrained) {
+        if ((st = stress_certified(s, target, &v, err))) return st;
+        barely = v != 1;
+    }
+    if (v == 1 && !barely) {
+        *start = s;
+        return TG_OK;
+    }
+    if (constrained) {
+        snprintf(why, why_len,
+                 "criterion stress: the constrained shape has no certified strictly proper "
+                 "stress (smallest cable tension at least %g of the largest), and balancing "
+                 "it would break the geometric constraints; use --simplify-criterion rigid",
+                 *ratio);
+        return TG_OK;
+    }
+    double t0 = tg_now();
+    tg_balance_options bo = opt->balance_options;
+    bo.seed = opt->seed;
+    bo.interrupt = opt->interrupt;
+    bo.progress = NULL;
+    bo.target = target;
+    say(c, "balance",
+        "criterion stress: %s in the form-found shape; balancing to a smallest cable "
+        "tension of %.3g of the largest first",
+        barely ? "a certified stress only below the balancing target" : "no certified stress",
+        bo.target);
+    st = tg_balance(s, &bo, pb, err);
+    c->r->seconds_balance += tg_now() - t0;
+    if (st == TG_ERR_INVALID) {
+        snprintf(why, why_len,
+                 "criterion stress: no certified strictly proper stress to start from, and "
+                 "balancing could not start: %.500s",
+                 err->msg);
+        return TG_OK;
+    }
+    if (st) return st;
+    *have_pb = 1;
+    for (;;) {
+        if ((st = stress_certified(&pb->shape, *ratio, &v, err))) break;
+        if (v == 1 || !(*ratio / 10 >= min_ratio)) break;
+        *ratio /= 10;
+    }
+    if (st || v != 1) {
+        if (!st)
+            snprintf(why, why_len,
+                     "criterion stress: no certified strictly proper stress (smallest cable "
+                     "tension at least %g of the largest) even after balancing (most even "
+                     "stress: %.3g of the largest)",
+                     *ratio, pb->ratio_after);
+        tg_balance_result_free(pb);
+        *have_pb = 0;
+        return st;
+    }
+    say(c, "balance", "smallest cable tension %.3g -> %.3g of the largest, Delta %.3g",
+        pb->ratio_before, pb->ratio_after, pb->Delta);
+    *start = &pb->shape;
+    return TG_OK;
+}
+
+/* The smallest-tension ratio balancing aims at (balance.h). */
+static double balance_target(const tg_design_options *o)
+{
+    return o->balance_options.target > 0 ? o->balance_options.target : TG_BALANCE_TARGET;
+}
+
+/* Simplification of s with options *so (interrupt, progress and the check's seed set here);
+ * its time adds to the stage's. */
+static tg_status simplify_stage(ctx *c, const tg_structure *s, tg_simplify_options *so,
+                                tg_simplify_result *sr)
+{
+    tg_design_result *r = c->r;
+    double t0 = tg_now();
+    so->interrupt = c->o->interrupt;
+    so->progress = c->o->progress ? on_simplify : NULL;
+    so->progress_ctx = &c->tick;
+    tick_start(c, "simplify");
+    /* simplification verifies with the objective of the check of record too */
+    so->verify_check_seed = 1;
+    so->check_seed = c->o->seed;
+    say(c, "simplify", "removing redundant cables (%d cables)%s", s->n_cables,
+        s->n_cables >= TG_SIMPLIFY_LARGE && !so->max_tests && !so->time_limit
+            ? "; a large input: --simplify-time-limit S or --simplify-max-tests N bound "
+              "this stage"
+            : "");
+    tg_status st = tg_simplify(s, so, sr, c->err);
+    r->seconds_simplify += tg_now() - t0;
+    if (st) return st;
+    say(c, "simplify", "%d -> %d cables (%d LP solves)", sr->cables_before, sr->cables_after,
+        sr->lp_solves);
+    r->simplify_stopped = sr->stopped;
+    r->simplify_untested = sr->untested_kept;
+    if (sr->stopped)
+        say(c, "simplify", "budget (%s) reached: %d cables kept untested",
+            tg_simplify_stop_name(sr->stopped), sr->untested_kept);
+    return TG_OK;
+}
+
+/* Balancing of s (balance.h). *kept = 1: br holds the balanced shape; 0: skipped (no tension
+ * stress to start from) or not kept (it broke the geometric constraints cs, when not NULL),
+ * skipped says why. Its time adds to the stage's. */
+static tg_status balance_stage(ctx *c, const tg_structure *s, const tg_constraint_set *cs,
+                               tg_balance_result *br, int *kept, char *skipped, size_t skipped_len)
+{
+    const tg_design_options *opt = c->o;
+    tg_error *err = c->err;
+    *kept = 0;
+    tg_balance_options bo = opt->balance_options;
+    bo.seed = opt->seed;
+    bo.interrupt = opt->interrupt;
+    bo.progress = NULL;
+    say(c, "balance", "raising the smallest cable tension (budget %.3g of the diagonal)",
+        bo.budget > 0 ? bo.budget : 0.02);
+    double t0 = tg_now();
+    tg_status st = tg_balance(s, &bo, br, err);
+    c->r->seconds_balance += tg_now() - t0;
+    if (st == TG_ERR_INVALID) {
+        /* no tension stress above TG_TOL_STRESS_MARGIN to start from: the design stands as
+         * it is, unbalanced, and the summary says so */
+        snprintf(skipped, skipped_len, "%.250s", err->msg);
+        return TG_OK;
+    }
+    if (st) return st;
+    if (cs) {
+        /* balancing knows nothing of the geometric constraints: a balanced shape that
+         * breaks them is not kept */
+        tg_constraint_residuals kr;
+        double tol = opt->constrain.tolerance > 0 ? opt->constrain.tolerance : TG_TOL_CONSTRAINT;
+        if ((st = tg_constraint_residuals_of(&br->shape, br->shape.nodes, cs, &kr, err))) {
+            tg_balance_result_free(br);
+            return st;
+        }
+        if (kr.worst > tol) {
+            snprintf(skipped, skipped_len,
+                     "the balanced shape broke the geometric constraints (worst residual %.3g "
+                     "of the diagonal, tolerance %.3g; it would have raised the smallest "
+                     "cable tension from %.3g %% to %.3g %%)",
+                     kr.worst, tol, 100 * br->ratio_before, 100 * br->ratio_after);
+            tg_balance_result_free(br);
+            return TG_OK;
+        }
+    }
+    *kept = 1;
+    return TG_OK;
+}
+
 /* The pipeline on a prepared input. */
 /* cone_try: the cone fallback's first try (design_cone): no revision once the penalty has
  * changed the strut ILP's objective; while it has not, the try is the paper's design and
@@ -627,169 +795,136 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
     int have_pb = 0;
     if (!opt->no_simplify && opt->simplify.criterion == TG_SIMPLIFY_STRESS) {
         double ratio = tg_simplify_min_tension_ratio(&opt->simplify);
-        double target = fmin(1.0, fmax(TG_DESIGN_PREBALANCE_TARGET, 100 * ratio));
-        int v = 0;
-        if ((st = stress_certified(pre, ratio, &v, err))) goto done;
-        /* A stress certified at the criterion's ratio but not at the balancing target is
-         * balanced too: starting from a barely certified stress, few removals keep one (the
-         * bench's arch84 at 3 hops: 1105 -> 1003 cables unbalanced, 1105 -> 589 balanced).
-         * A constrained shape is not balanced (the moves would break the constraints). */
-        int barely = 0;
-        if (v == 1 && !r->constrained) {
-            if ((st = stress_certified(pre, target, &v, err))) goto done;
-            barely = v != 1;
-        }
-        if (v != 1 && r->constrained) {
-            r->failed_stage = "simplify";
-            snprintf(r->why, sizeof r->why,
-                     "criterion stress: the constrained shape has no certified strictly proper "
-                     "stress (smallest cable tension at least %g of the largest), and balancing "
-                     "it would break the geometric constraints; use --simplify-criterion rigid",
-                     ratio);
+        const tg_structure *start = NULL;
+        st = stress_start(&c, pre, r->constrained, &ratio, ratio, &pb, &have_pb, &start, r->why,
+                          sizeof r->why);
+        if (st || !start) {
+            if (!st) r->failed_stage = "simplify";
+            st = solver_gave_up(r, "balance", st, err);
             goto done;
         }
-        if (v != 1) {
-            double t0 = tg_now();
-            tg_balance_options bo = opt->balance_options;
-            bo.seed = opt->seed;
-            bo.interrupt = opt->interrupt;
-            bo.progress = NULL;
-            bo.target = target;
-            say(&c, "balance",
-                "criterion stress: %s in the form-found shape; balancing to a smallest cable "
-                "tension of %.3g of the largest first",
-                barely ? "a certified stress only below the balancing target"
-                       : "no certified stress",
-                bo.target);
-            st = tg_balance(pre, &bo, &pb, err);
-            if (st == TG_ERR_INVALID) {
-                r->failed_stage = "simplify";
-                snprintf(r->why, sizeof r->why,
-                         "criterion stress: no certified strictly proper stress to start from, "
-                         "and balancing could not start: %.500s",
-                         err->msg);
-                st = TG_OK;
-                goto done;
-            }
-            if (st) {
-                st = solver_gave_up(r, "balance", st, err);
-                goto done;
-            }
-            have_pb = 1;
-            r->seconds_balance += tg_now() - t0;
-            if ((st = stress_certified(&pb.shape, ratio, &v, err))) {
-                tg_balance_result_free(&pb);
-                goto done;
-            }
-            if (v != 1) {
-                r->failed_stage = "simplify";
-                snprintf(r->why, sizeof r->why,
-                         "criterion stress: no certified strictly proper stress (smallest cable "
-                         "tension at least %g of the largest) even after balancing (most even "
-                         "stress: %.3g of the largest)",
-                         ratio, pb.ratio_after);
-                tg_balance_result_free(&pb);
-                goto done;
-            }
+        if (have_pb) {
             r->prebalanced = 1;
             r->pre_ratio_before = pb.ratio_before;
             r->pre_ratio_after = pb.ratio_after;
             r->pre_Delta = pb.Delta;
-            say(&c, "balance", "smallest cable tension %.3g -> %.3g of the largest, Delta %.3g",
-                pb.ratio_before, pb.ratio_after, pb.Delta);
-            pre = &pb.shape;
         }
+        pre = (tg_structure *)start;
     }
     /* simplification */
     tg_structure *final = pre;
     tg_simplify_result sr = {0};
+    tg_simplify_options so_used = opt->simplify;
     int have_sr = 0;
     if (!opt->no_simplify) {
-        double t0 = tg_now();
-        tg_simplify_options so = opt->simplify;
-        so.interrupt = opt->interrupt;
-        so.progress = opt->progress ? on_simplify : NULL;
-        so.progress_ctx = &c.tick;
-        tick_start(&c, "simplify");
-        /* simplification verifies with the objective of the check of record too */
-        so.verify_check_seed = 1;
-        so.check_seed = opt->seed;
-        say(&c, "simplify", "removing redundant cables (%d cables)%s", pre->n_cables,
-            pre->n_cables >= TG_SIMPLIFY_LARGE && !so.max_tests && !so.time_limit
-                ? "; a large input: --simplify-time-limit S or --simplify-max-tests N bound "
-                  "this stage"
-                : "");
-        st = tg_simplify(pre, &so, &sr, err);
+        st = simplify_stage(&c, pre, &so_used, &sr);
         if (have_pb) tg_balance_result_free(&pb); /* the result holds its own copy */
+        have_pb = 0;
         if (st) {
             st = solver_gave_up(r, "simplify", st, err);
             goto done;
         }
         have_sr = 1;
         final = &sr.shape;
-        r->seconds_simplify = tg_now() - t0;
-        say(&c, "simplify", "%d -> %d cables (%d LP solves)", sr.cables_before, sr.cables_after,
-            sr.lp_solves);
-        r->simplify_stopped = sr.stopped;
-        r->simplify_untested = sr.untested_kept;
-        if (sr.stopped)
-            say(&c, "simplify", "budget (%s) reached: %d cables kept untested",
-                tg_simplify_stop_name(sr.stopped), sr.untested_kept);
     }
     r->cables_final = final->n_cables;
     /* balancing: small moves that raise the smallest cable tension */
     tg_balance_result br = {0};
     int have_br = 0;
     if (opt->balance) {
-        tg_balance_options bo = opt->balance_options;
-        bo.seed = opt->seed;
-        bo.interrupt = opt->interrupt;
-        bo.progress = NULL;
-        say(&c, "balance", "raising the smallest cable tension (budget %.3g of the diagonal)",
-            bo.budget > 0 ? bo.budget : 0.02);
-        st = tg_balance(final, &bo, &br, err);
-        if (st == TG_ERR_INVALID) {
-            /* no tension stress above TG_TOL_STRESS_MARGIN to start from: the design stands
-             * as it is, unbalanced, and the summary says so */
-            say(&c, "balance", "skipped: %s", err->msg);
-            snprintf(r->balance_skipped, sizeof r->balance_skipped, "%.250s", err->msg);
-            st = TG_OK;
-        } else if (st) {
+        st = balance_stage(&c, final, r->constrained ? &cs_used : NULL, &br, &have_br,
+                           r->balance_skipped, sizeof r->balance_skipped);
+        if (st) {
             if (have_sr) tg_simplify_result_free(&sr);
             st = solver_gave_up(r, "balance", st, err);
             goto done;
         }
+        if (!have_br) say(&c, "balance", "skipped: %s", r->balance_skipped);
     }
-    if (opt->balance && !r->balance_skipped[0] && r->constrained) {
-        /* balancing knows nothing of the geometric constraints: a balanced shape that
-         * breaks them is not kept */
-        tg_constraint_residuals kr;
-        double tol = opt->constrain.tolerance > 0 ? opt->constrain.tolerance : TG_TOL_CONSTRAINT;
-        if ((st = tg_constraint_residuals_of(&br.shape, br.shape.nodes, &cs_used, &kr, err))) {
+    if (have_br && have_sr && !r->constrained && opt->simplify.criterion == TG_SIMPLIFY_RIGID &&
+        !opt->no_balance_fallback && br.ratio_after < balance_target(opt)) {
+        /* The balance fallback (design.h): the stress route from the form-found shape. */
+        tg_simplify_result sr2 = {0};
+        tg_balance_result br2 = {0};
+        int have_sr2 = 0, have_br2 = 0;
+        r->balance_fallback = 1;
+        r->fallback_rigid_ratio = br.ratio_after;
+        r->fallback_target = balance_target(opt);
+        say(&c, "balance",
+            "fallback: the smallest cable tension stays at %.3g %% of the largest (target "
+            "%g %%); the stress route: balance the form-found shape, simplify keeping a "
+            "stress, balance again",
+            100 * br.ratio_after, 100 * balance_target(opt));
+        double ratio = TG_DESIGN_FALLBACK_STRESS_RATIO, t0 = tg_now();
+        const tg_structure *start = NULL;
+        tg_balance_result pb2 = {0};
+        int have_pb2 = 0;
+        st = stress_start(&c, pre, 0, &ratio, TG_DESIGN_FALLBACK_STRESS_RATIO_MIN, &pb2, &have_pb2,
+                          &start, r->balance_fallback_why, sizeof r->balance_fallback_why);
+        double pre_before = pb2.ratio_before, pre_after = pb2.ratio_after, pre_delta = pb2.Delta;
+        if (!st && start) {
+            tg_simplify_options so2 = opt->simplify;
+            so2.criterion = TG_SIMPLIFY_STRESS;
+            so2.min_tension_ratio = ratio;
+            st = simplify_stage(&c, start, &so2, &sr2);
+            if (!st) {
+                have_sr2 = 1;
+                st = balance_stage(&c, &sr2.shape, NULL, &br2, &have_br2, r->balance_fallback_why,
+                                   sizeof r->balance_fallback_why);
+            }
+            if (!st) so_used = so2;
+        }
+        if (have_pb2) tg_balance_result_free(&pb2);
+        if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
+            snprintf(r->balance_fallback_why, sizeof r->balance_fallback_why,
+                     "the LP solvers gave up: %.300s", err->msg);
+            st = TG_OK;
+        }
+        if (!st && have_br2 && !(br2.ratio_after > br.ratio_after))
+            snprintf(r->balance_fallback_why, sizeof r->balance_fallback_why,
+                     "the stress route reached %.3g %% only", 100 * br2.ratio_after);
+        r->fallback_ratio = have_br2 ? br2.ratio_after : 0;
+        r->fallback_min_tension_ratio = ratio;
+        if (!st && have_br2 && br2.ratio_after > br.ratio_after) {
+            r->balance_fallback = 2; /* kept */
+            r->balance_fallback_why[0] = 0;
+            tg_simplify_result_free(&sr);
             tg_balance_result_free(&br);
-            if (have_sr) tg_simplify_result_free(&sr);
+            sr = sr2;
+            br = br2;
+            have_sr2 = have_br2 = 0;
+            r->prebalanced = 1;
+            r->pre_ratio_before = pre_before;
+            r->pre_ratio_after = pre_after;
+            r->pre_Delta = pre_delta;
+            r->cables_final = sr.shape.n_cables;
+        } else {
+            so_used = opt->simplify;
+        }
+        if (have_sr2) tg_simplify_result_free(&sr2);
+        if (have_br2) tg_balance_result_free(&br2);
+        r->seconds_balance_fallback = tg_now() - t0;
+        if (st) {
+            tg_simplify_result_free(&sr);
+            tg_balance_result_free(&br);
             goto done;
         }
-        if (kr.worst > tol) {
-            snprintf(r->balance_skipped, sizeof r->balance_skipped,
-                     "the balanced shape broke the geometric constraints (worst residual %.3g "
-                     "of the diagonal, tolerance %.3g; it would have raised the smallest "
-                     "cable tension from %.3g %% to %.3g %%)",
-                     kr.worst, tol, 100 * br.ratio_before, 100 * br.ratio_after);
-            say(&c, "balance", "not kept: %s", r->balance_skipped);
-            tg_balance_result_free(&br);
-        }
+        if (r->balance_fallback == 2)
+            say(&c, "balance", "fallback kept: %.3g %% -> %.3g %% of the largest (%d cables)",
+                100 * r->fallback_rigid_ratio, 100 * br.ratio_after, sr.shape.n_cables);
+        else
+            say(&c, "balance", "fallback not kept: %s", r->balance_fallback_why);
     }
-    if (opt->balance && !r->balance_skipped[0]) {
-        have_br = 1;
+    if (have_br) {
         final = &br.shape;
         r->balanced = 1;
         r->ratio_before = br.ratio_before;
         r->ratio_after = br.ratio_after;
         r->balance_Delta = br.Delta;
-        r->seconds_balance = br.seconds;
         say(&c, "balance", "smallest cable tension %.3g %% -> %.3g %% of the largest, Delta %.3g",
             100 * br.ratio_before, 100 * br.ratio_after, br.Delta);
+    } else if (have_sr) {
+        final = &sr.shape;
     }
     /* the verdict of record */
     {
@@ -825,7 +960,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         r->structure.meta = NULL;
     }
     if (have_sr) {
-        char *m = tg_simplify_meta_json(&sr, &opt->simplify);
+        char *m = tg_simplify_meta_json(&sr, &so_used);
         if (!st && m) st = tg_structure_meta_set(&r->structure, "simplify", m, err);
         free(m);
         tg_simplify_result_free(&sr);
@@ -867,8 +1002,14 @@ static tg_status design_cone(const tg_mesh *in, const tg_design_options *opt, tg
         return design_once(in, opt, r, err, 0);
     tg_status st = design_once(in, opt, r, err, 1);
     /* a penalty that changed no likelihood left the paper's design, revisions included */
+    /* only a failure of the strut choice's shape: a simplification, balancing or check that
+     * fails (criterion stress without a certified stress, solvers giving up) is no sign
+     * that another strut choice would do (the torus at criterion stress 0.05 was designed
+     * twice to the same failure) */
     if (st || r->stable || r->sparse_graph || !r->failed_stage ||
-        !strcmp(r->failed_stage, "connect") || !r->connect.cone_penalised)
+        !(!strcmp(r->failed_stage, "formfind") || !strcmp(r->failed_stage, "revise") ||
+          !strcmp(r->failed_stage, "constrain")) ||
+        !r->connect.cone_penalised)
         return st;
     char why[sizeof r->cone_fallback_why];
     snprintf(why, sizeof why, "stage %s: %.700s", r->failed_stage, r->why);
@@ -1049,6 +1190,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
         cJSON_AddBoolToObject(p, "seed_fallback", !o->no_seed_fallback);
     }
     cJSON_AddBoolToObject(p, "cone_fallback", !o->no_cone_fallback);
+    cJSON_AddBoolToObject(p, "balance_fallback", !o->no_balance_fallback);
     cJSON_AddBoolToObject(m, "stable", r->stable);
     if (r->prepare.repaired) cJSON_AddBoolToObject(m, "repaired", 1);
     if (r->prepare.decimated_from)
@@ -1089,6 +1231,16 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
         cJSON_AddNumberToObject(pb, "ratio_before", r->pre_ratio_before);
         cJSON_AddNumberToObject(pb, "ratio_after", r->pre_ratio_after);
         cJSON_AddNumberToObject(pb, "Delta", r->pre_Delta);
+    }
+    if (r->balance_fallback) {
+        cJSON *bf = cJSON_AddObjectToObject(m, "balance_fallback");
+        cJSON_AddBoolToObject(bf, "kept", r->balance_fallback == 2);
+        cJSON_AddNumberToObject(bf, "rigid_route_ratio", r->fallback_rigid_ratio);
+        cJSON_AddNumberToObject(bf, "target", r->fallback_target);
+        cJSON_AddNumberToObject(bf, "stress_route_ratio", r->fallback_ratio);
+        cJSON_AddNumberToObject(bf, "min_tension_ratio", r->fallback_min_tension_ratio);
+        cJSON_AddNumberToObject(bf, "seconds", r->seconds_balance_fallback);
+        if (r->balance_fallback_why[0]) cJSON_AddStringToObject(bf, "why", r->balance_fallback_why);
     }
     cJSON_AddNumberToObject(m, "revisions", r->revisions);
     if (r->distance_fallback) /* connect ran without the distance; constrain enforced it */

@@ -75,6 +75,15 @@ typedef enum tg_revision_order {
  * force, less even than balance's, and measured on that arch a balanced ratio of 2.6e-4
  * (5 s) gave a certified stress at 1e-8. */
 #define TG_DESIGN_PREBALANCE_TARGET 1e-4
+/* The balance fallback (tg_design_options): the stress route simplifies keeping a
+ * certified stress with every cable tension at least this fraction of the largest, or a
+ * tenth, a hundredth... of it down to the _MIN when the balanced form-found shape has
+ * none at that ratio. Measured (CGAL's eight, fandisk, hand, mushroom at 30 seeds, the
+ * shipped hypercube): balancing the form-found shape reaches 0.2-0.6 %, where 1e-3
+ * certifies and 1e-2 does not; simplified at 1e-3 they balance to 3.6-7 %, against
+ * 3e-7 % to 2.9 % from the paper's simplification. */
+#define TG_DESIGN_FALLBACK_STRESS_RATIO 1e-3
+#define TG_DESIGN_FALLBACK_STRESS_RATIO_MIN 1e-6
 /* The seed fallback to fewer seeds (tg_design_options) stops above this count. */
 #define TG_DESIGN_FALLBACK_MIN_SEEDS 8
 
@@ -109,7 +118,8 @@ typedef struct tg_design_options {
     /* Cone fallback (unless no_cone_fallback; only when connect.cone_weight > 0): the
      * cone penalty's strut choice is tried first, without revision; when it gives no stable
      * design past connect (form-finding or the constraints fail, the graph being rich
-     * enough: not sparse_graph), the same seeds are designed again with the likelihood
+     * enough: not sparse_graph; not a failure of simplification, balancing or the check),
+     * the same seeds are designed again with the likelihood
      * alone (cone_weight 0, the paper's objective) and the revisions of Sec. 5.3, before any
      * seed fallback. The cone penalty moves struts into their cones, which on most meshes
      * shortens form-finding; on some (thin slabs pushed apart by the distance fallback,
@@ -140,7 +150,18 @@ typedef struct tg_design_options {
     tg_constrain_options constrain;
     int balance;                        /* run balance.h after simplification */
     tg_balance_options balance_options; /* its seed is replaced by seed */
-    int max_revisions;                  /* macro iterations of the revision: 0 = 20, < 0 = none */
+    /* Balance fallback (unless no_balance_fallback; only with balance, criterion rigid and
+     * no geometric constraints): the paper's simplification keeps as few cables as rigidity
+     * needs, and the one self-stress such a structure often has can leave a cable so near
+     * zero that balancing's local steps cannot raise it (the linearised stress is right only
+     * within 1e-6 of the diagonal there: CGAL's hand at 30 seeds stays at 3e-7 %). When the
+     * balanced design's smallest tension stays under balancing's target (balance_options,
+     * default TG_BALANCE_TARGET), the stress route runs: the form-found shape is balanced
+     * (its many cables leave the stress room), simplified by criterion stress at
+     * TG_DESIGN_FALLBACK_STRESS_RATIO (every removal keeps a certified stress), and balanced
+     * again; its result is kept when its smallest tension is larger. */
+    int no_balance_fallback;
+    int max_revisions; /* macro iterations of the revision: 0 = 20, < 0 = none */
     int no_simplify;
     tg_revision_order revision_order; /* which dummies go first (default random) */
     uint64_t seed; /* the revision's removal order (the stages keep their own seeds) */
@@ -215,6 +236,16 @@ typedef struct tg_design_result {
      * balance's) */
     int prebalanced;
     double pre_ratio_before, pre_ratio_after, pre_Delta;
+    /* the balance fallback (tg_design_options): 0 not run, 1 run and not kept (why says
+     * why), 2 kept (the simplification and balancing above are the stress route's, and
+     * prebalanced is set) */
+    int balance_fallback;
+    char balance_fallback_why[400];
+    double fallback_rigid_ratio;       /* the paper's simplification, balanced */
+    double fallback_target;            /* the balancing target it fell short of */
+    double fallback_ratio;             /* the stress route's, balanced (0: not reached) */
+    double fallback_min_tension_ratio; /* the criterion's ratio it used */
+    double seconds_balance_fallback;   /* the route's time (within simplify's and balance's) */
     /* simplification */
     int cables_final;
     tg_simplify_stop simplify_stopped; /* its budget fired (simplify.h) */

@@ -1,6 +1,7 @@
 # lib.sh: helpers for end-to-end scripts. Source it; $TG is the CLI, $W a scratch folder.
 # check NAME EXPECTED_EXIT CMD...   runs CMD, prints PASS/FAIL NAME on its exit code.
 # expect_in NAME FILE FRAGMENT      PASS when FILE contains FRAGMENT.
+# expect_not_in NAME FILE FRAGMENT  PASS when it does not.
 TG="${TG_BUILD:-build}/tensegrity"
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
@@ -14,6 +15,10 @@ check() {
 expect_in() {
     if grep -q -- "$3" "$2"; then echo "PASS $1"; else
         echo "FAIL $1: '$3' not in $2"; head -5 "$2"; fi
+}
+expect_not_in() {
+    if grep -q -- "$3" "$2"; then echo "FAIL $1: '$3' in $2"; grep -m 3 -- "$3" "$2"; else
+        echo "PASS $1"; fi
 }
 pass() { echo "PASS $1"; }
 # box_off FILE X0 X1 Y0 Y1 Z0 Z1: a closed, outward-oriented box as an OFF mesh

@@ -264,12 +264,67 @@ static void test_distance_overshoot(void **state)
     tg_mesh_free(&m);
 }
 
+/* The balance fallback (design.h) on the shipped hypercube (24 seeds): the paper's
+ * simplification leaves 55 cables whose one self-stress balancing raises to 2.9 % of the
+ * largest only (its local steps stall), under the 5 % target; the stress route (the
+ * form-found shape balanced, simplified keeping a certified stress at 1e-3, balanced
+ * again) reaches more, and is kept: rigid, simplified by criterion stress, its ratio the
+ * one check computes. With a target of 2 % the first balancing meets it: no fallback. */
+static void test_balance_fallback(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_mesh_read(&m, "examples/hypercube.off", TG_MESH_AUTO, NULL, &err), TG_OK);
+    tg_design_options o;
+    tg_design_options_default(&o);
+    o.balance = 1;
+    tg_design_result r;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_true(r.stable);
+    assert_int_equal(r.cls, TG_CLASS_RIGID);
+    assert_int_equal(r.balance_fallback, 2);
+    assert_true(r.fallback_rigid_ratio < TG_BALANCE_TARGET);
+    assert_true(r.ratio_after > r.fallback_rigid_ratio);
+    assert_true(r.ratio_after == r.fallback_ratio);
+    assert_true(r.prebalanced && r.pre_ratio_after > r.pre_ratio_before);
+    assert_true(r.fallback_min_tension_ratio == TG_DESIGN_FALLBACK_STRESS_RATIO);
+    char *meta = tg_structure_meta_get(&r.structure, "simplify");
+    assert_non_null(meta);
+    assert_non_null(strstr(meta, "\"stress\""));
+    free(meta);
+    tg_stability chk;
+    tg_stability_options ko = {0};
+    ko.seed = o.seed;
+    assert_int_equal(tg_stability_check(&r.structure, &ko, &chk, &err), TG_OK);
+    assert_true(chk.rigid);
+    assert_true(fabs(chk.tension_ratio - r.ratio_after) < 1e-6);
+    double kept = r.ratio_after;
+    tg_stability_free(&chk);
+    tg_design_result_free(&r);
+    /* without the fallback: the paper's simplification, balanced, under the target */
+    o.no_balance_fallback = 1;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_int_equal(r.balance_fallback, 0);
+    assert_true(r.ratio_after < TG_BALANCE_TARGET && r.ratio_after < kept);
+    double rigid_route = r.ratio_after;
+    tg_design_result_free(&r);
+    /* a target the first balancing meets: no fallback, the same design */
+    o.no_balance_fallback = 0;
+    o.balance_options.target = 0.5 * rigid_route;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_int_equal(r.balance_fallback, 0);
+    assert_true(r.ratio_after >= o.balance_options.target);
+    tg_design_result_free(&r);
+    tg_mesh_free(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_seed_fallback),      cmocka_unit_test(test_seed_fallback_fewer),
         cmocka_unit_test(test_prepare_in_design),  cmocka_unit_test(test_progress),
-        cmocka_unit_test(test_distance_overshoot),
+        cmocka_unit_test(test_distance_overshoot), cmocka_unit_test(test_balance_fallback),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -50,7 +50,11 @@ void cmd_design_usage(void)
          "  the input's vertex indices (after the odd-count repair, which is reported).\n"
          "Balancing (after simplification): --balance moves the nodes a little so that the\n"
          "  smallest cable tension rises (see `tensegrity help balance`), --balance-budget B\n"
-         "  (0.02 of the diagonal per coordinate)\n"
+         "  (0.02 of the diagonal per coordinate). Balance fallback: when the balanced\n"
+         "  design's smallest cable tension stays under balancing's target (5 % of the\n"
+         "  largest), the form-found shape is balanced, simplified keeping a certified\n"
+         "  stress (criterion stress at 0.001) and balanced again; kept when its smallest\n"
+         "  tension is larger (said and recorded); --no-balance-fallback skips it\n"
          "Validation: --simulate runs `tensegrity simulate` (Sec. 6.1: a random load and a\n"
          "  drop, defaults, the design's seed) on the result: meta.simulate and the summary\n"
          "  give the verdicts (information only: the exit code stays that of the design)\n"
@@ -84,7 +88,7 @@ int cmd_design(int argc, char **argv)
     int samples = 4, max_it = 0, max_rev = 20;
     double tol = 0.2, step = 0.002, stime = 0, smin_ratio = 0;
     int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
-    int no_seed_fallback = 0, no_cone_fallback = 0, keep_obj = 0;
+    int no_seed_fallback = 0, no_cone_fallback = 0, no_balance_fallback = 0, keep_obj = 0;
     double ctol = 0, bbudget = 0;
     const char *forbidden = NULL;
     cli_groups planar = {0}, shape = {0};
@@ -117,6 +121,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_flag(argv, &i, "--no-distance-fallback", &no_fallback)) ||
             (r = cli_flag(argv, &i, "--no-seed-fallback", &no_seed_fallback)) ||
             (r = cli_flag(argv, &i, "--no-cone-fallback", &no_cone_fallback)) ||
+            (r = cli_flag(argv, &i, "--no-balance-fallback", &no_balance_fallback)) ||
             (r = cli_double(argc, argv, &i, "--balance-budget", &bbudget)) ||
             (r = cli_string(argc, argv, &i, "--forbidden", &forbidden)) ||
             (r = cli_double(argc, argv, &i, "--constrain-tolerance", &ctol)) ||
@@ -236,6 +241,7 @@ int cmd_design(int argc, char **argv)
     o.prepare.no_repair = a.no_repair;
     o.no_seed_fallback = no_seed_fallback;
     o.no_cone_fallback = no_cone_fallback;
+    o.no_balance_fallback = no_balance_fallback;
     o.interrupt = &cli_interrupted;
     pctx pc = {quiet};
     o.progress = on_progress;
@@ -368,6 +374,16 @@ int cmd_design(int argc, char **argv)
                    r.constrain.overshoot_round ? " (struts pushed past the distance once the "
                                                  "plain rounds had stalled)"
                                                : "");
+        if (r.balance_fallback == 2)
+            printf("  balance fallback: the paper's simplification balanced to %.3g %% only "
+                   "(target %g %%); the stress route (criterion stress at %g) balanced to "
+                   "%.4g %%: kept\n",
+                   100 * r.fallback_rigid_ratio, 100 * r.fallback_target,
+                   r.fallback_min_tension_ratio, 100 * r.fallback_ratio);
+        else if (r.balance_fallback == 1)
+            printf("  balance fallback: the paper's simplification balanced to %.3g %% only "
+                   "(target %g %%); the stress route not kept: %s\n",
+                   100 * r.fallback_rigid_ratio, 100 * r.fallback_target, r.balance_fallback_why);
         if (r.prebalanced)
             printf("  balanced before simplification (criterion stress): smallest cable tension "
                    "%.3g -> %.3g of the largest, nodes moved up to %.4f of the diagonal\n",
@@ -385,8 +401,10 @@ int cmd_design(int argc, char **argv)
                    "(%.3g): %s\n",
                    tg_sim_verdict_name(sim.load.verdict), sim.load.peak,
                    tg_sim_verdict_name(sim.drop.verdict), sim.drop.peak,
-                   sim.rigid ? "behaves rigidly"
-                             : "does not behave rigidly (`tensegrity balance` may help)");
+                   sim.rigid    ? "behaves rigidly"
+                   : r.balanced ? "does not behave rigidly (balanced already: a larger "
+                                  "--balance-budget may help)"
+                                : "does not behave rigidly (--balance may help)");
         printf("  seconds: connect %.2f, formfind %.2f, revise %.2f, constrain %.2f, simplify "
                "%.2f, balance %.2f, check %.2f, total %.2f\n",
                r.seconds_connect, r.seconds_formfind, r.seconds_revise, r.seconds_constrain,

@@ -121,6 +121,33 @@ check "cone fallback: --cone-weight 0 alone designs the same" 0 "$TG" design \
 if [ "$(jq -c '[.nodes, .struts, .cables]' "$W/cone.json")" = "$(jq -c '[.nodes, .struts, .cables]' "$W/cone0.json")" ]
 then pass "cone fallback: the same design as --cone-weight 0"
 else fail "cone fallback: the same design as --cone-weight 0" "nodes, struts or cables differ"; fi
+# The balance fallback (design.h): the hypercube's 55 cables from the paper's simplification
+# balance to 2.9 % only (balancing's local steps stall on its one self-stress), under the 5 %
+# target; the stress route (form-found shape balanced, simplified keeping a certified stress,
+# balanced again) goes further and is kept.
+check "balance fallback: designed" 0 "$TG" design examples/hypercube.off -o "$W/bf.json" --balance
+expect_in "balance fallback: said" "$W/err" "design: balance  fallback kept"
+expect_in "balance fallback: summary line" "$W/out" "the stress route (criterion stress at 0.001) balanced to"
+if jq -e '.meta.design.balance_fallback.kept and .meta.design.parameters.balance_fallback and
+    .meta.design.balance_fallback.rigid_route_ratio < .meta.design.balance_fallback.target and
+    .meta.design.balance_fallback.stress_route_ratio > .meta.design.balance_fallback.rigid_route_ratio and
+    .meta.balance.tension_ratio_after == .meta.design.balance_fallback.stress_route_ratio and
+    .meta.simplify.criterion == "stress" and .meta.simplify.min_tension_ratio == 0.001 and
+    .meta.design.prebalance.ratio_after > .meta.design.prebalance.ratio_before' "$W/bf.json" > /dev/null
+then pass "balance fallback: recorded"
+else fail "balance fallback: recorded" "$(jq -c '[.meta.design.balance_fallback, .meta.simplify.criterion]' "$W/bf.json")"; fi
+check "balance fallback: rigid by check" 0 "$TG" check "$W/bf.json" --criterion rigid -q
+"$TG" check "$W/bf.json" --json -q > "$W/bfc.json"
+if jq -e --slurpfile d "$W/bf.json" '(.tension_ratio - $d[0].meta.balance.tension_ratio_after | fabs) < 1e-6' "$W/bfc.json" > /dev/null
+then pass "balance fallback: check's tension ratio is the one recorded"
+else fail "balance fallback: check's tension ratio" "$(jq -c .tension_ratio "$W/bfc.json")"; fi
+check "balance fallback: --no-balance-fallback" 0 "$TG" design examples/hypercube.off -o "$W/bfn.json" \
+    --balance --no-balance-fallback -q
+if jq -e --slurpfile d "$W/bf.json" '(.meta.design.balance_fallback == null) and
+    .meta.simplify.criterion == "rigid" and (.meta.design.parameters.balance_fallback | not) and
+    .meta.balance.tension_ratio_after == $d[0].meta.design.balance_fallback.rigid_route_ratio' "$W/bfn.json" > /dev/null
+then pass "balance fallback: off, the paper's simplification balanced as the fallback found it"
+else fail "balance fallback: off" "$(jq -c '[.meta.design.balance_fallback, .meta.balance.tension_ratio_after]' "$W/bfn.json")"; fi
 rm -f "$W/cone.json"
 check "cone fallback: --no-cone-fallback -> 1" 1 "$TG" design tests/data/slab3x2_cone.off \
     -o "$W/cone.json" -q --no-cone-fallback
@@ -144,6 +171,12 @@ then pass "design, criterion stress: recorded, rigid and RW-certified"
 else fail "design, criterion stress: recorded, rigid and RW-certified" "$(jq -c '{rigid,rigid_rw}' "$W/stc.json")"; fi
 check "design: --simplify-min-tension-ratio without criterion stress -> 2" 2 "$TG" design \
     examples/arch.obj -o "$W/x3.json" --simplify-min-tension-ratio 1e-6
+# A ratio no balancing of the torus reaches: exit 1 at stage simplify, and no cone fallback
+# (it is for failures of the strut choice's shape: the torus was designed twice to this)
+check "design, criterion stress 0.05 on the torus -> 1" 1 "$TG" design examples/torus.off \
+    -o "$W/x4.json" --simplify-criterion stress --simplify-min-tension-ratio 0.05
+expect_in "design, criterion stress 0.05: stage simplify" "$W/err" "no stable design found: stage simplify"
+expect_not_in "design, criterion stress 0.05: no cone fallback" "$W/out" "cone fallback"
 # A ratio the form-found shape does not reach: design balances first (recorded), and the
 # result's most even stress (check's tension_ratio) keeps every cable at R of the largest.
 check "design, criterion stress, ratio 1e-4 (balances first)" 0 "$TG" design examples/arch.obj \
