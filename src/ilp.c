@@ -247,6 +247,7 @@ tg_status tg_ilp_solve_glpk(const tg_ilp *p, const tg_ilp_params *par, tg_ilp_re
         mp.node_limit = par->node_limit;
         mp.interrupt = par->interrupt;
     }
+    mp.clique_cuts = TG_ILP_GLPK_CLIQUE;
     tg_mip_result mr;
     st = tg_lp_solve_mip(lp, &mp, &mr, err);
     if (st) {

@@ -32,6 +32,14 @@ typedef enum tg_ilp_solver { TG_ILP_GLPK, TG_ILP_CBC, TG_ILP_AUTO } tg_ilp_solve
 /* Cbc's cut generators (ilp_cbc.c): all off but the clique cuts (README, "ILP back-ends") */
 #define TG_ILP_CBC_CUTS "off"
 #define TG_ILP_CBC_CLIQUE "on"
+/* GLPK's clique cuts (1: on): the strut ILP's conflict rows are set-packing pairs, which
+ * the clique cuts merge into far tighter rows (as in Cbc). Measured on 36 meshes (the
+ * bench's, the examples, CGAL's at 30 seeds): the same optima everywhere, the ILP phase
+ * 0.65 -> 0.40 s on the bench's arch30, cylinder 3.6 -> 0.26 s, femur 2.6 -> 0.40 s,
+ * eight 0.88 -> 0.57 s, within noise elsewhere (handle 2.8 -> 3.2 s the worst). On the
+ * symmetric examples (torus, hypercube, sphere) another of the equally short strut
+ * choices is found. */
+#define TG_ILP_GLPK_CLIQUE 1
 
 typedef struct tg_ilp {
     int n_cols;

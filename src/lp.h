@@ -151,6 +151,7 @@ typedef struct tg_mip_params {
     const double *incumbent; /* a feasible 0/1 start (tg_lp_cols entries) or NULL */
     int node_limit;          /* branch-and-bound nodes, 0 = none: unlike the time limit, the
                                 same answer on every machine */
+    int clique_cuts;         /* GLPK's clique cuts (glp_iocp.clq_cuts) */
     tg_interrupt_flag *interrupt;
 } tg_mip_params;
 

@@ -719,6 +719,7 @@ tg_status tg_lp_solve_mip(tg_lp *lp, const tg_mip_params *params, tg_mip_result 
     if (params->time_limit > 0)
         parm.tm_lim = params->time_limit > 2e6 ? 2000000000 : (int)(params->time_limit * 1000.0);
     if (params->mip_gap > 0) parm.mip_gap = params->mip_gap;
+    parm.clq_cuts = params->clique_cuts ? GLP_ON : GLP_OFF;
     parm.cb_func = mip_callback;
     parm.cb_info = lp;
     lp->incumbent = params->incumbent;

@@ -267,22 +267,23 @@ expect_in "triangular tube: the full count's verdict names the hull edges" "$W/e
 [ -e "$W/tri_n.json" ] && fail "triangular tube: nothing written on failure" "file exists" ||
     pass "triangular tube: nothing written on failure"
 # Seed fallback to fewer seeds when no strut choice form-finds (revisions exhausted): the
-# bench's knot tube at 52 seeds with no revisions allowed (the ILP bounded by nodes, not
-# time, so the strut choice is the same on every machine) fails form-finding; 3/4 as many
-# seeds (38) design. CGAL's elephant and bunny00 at 30 seeds exhaust all 20 revisions and
-# design at 22.
+# bench's knot tube at 60 seeds with no revisions allowed (the ILP bounded by nodes, not
+# time, so the strut choice is the same on every machine; the cone fallback off, so that
+# the seed fallback is what is tested: at 60 seeds the cone weight 0 choice form-finds)
+# fails form-finding; 3/4 as many seeds (44) design. CGAL's elephant and bunny00 at 30
+# seeds exhaust all 20 revisions and design at 22.
 python3 tools/gen_examples.py bench "$W" knot240 >/dev/null 2>&1
-check "knot at 52 seeds, no revisions: falls back to fewer seeds" 0 "$TG" design "$W/knot240.off" \
-    --seeds 52 --max-revisions 0 --ilp-node-limit 200 -o "$W/knot.json" -q
-expect_in "knot: the fallback is said" "$W/err" "no strut choice that form-finds with 52 seeds"
-expect_in "knot: the seeds used are said" "$W/err" "used --seeds 38"
-if jq -e '.meta.design.seed_fallback.direction == "fewer" and .meta.design.seed_fallback.used == 38 and
-    (.nodes | length) == 38' "$W/knot.json" >/dev/null
+check "knot at 60 seeds, no revisions: falls back to fewer seeds" 0 "$TG" design "$W/knot240.off" \
+    --seeds 60 --max-revisions 0 --ilp-node-limit 200 --no-cone-fallback -o "$W/knot.json" -q
+expect_in "knot: the fallback is said" "$W/err" "no strut choice that form-finds with 60 seeds"
+expect_in "knot: the seeds used are said" "$W/err" "used --seeds 44"
+if jq -e '.meta.design.seed_fallback.direction == "fewer" and .meta.design.seed_fallback.used == 44 and
+    (.nodes | length) == 44' "$W/knot.json" >/dev/null
 then pass "knot: the fallback to fewer seeds recorded"
 else fail "knot: the fallback to fewer seeds recorded" "$(jq -c .meta.design.seed_fallback "$W/knot.json" | cut -c1-300)"; fi
 check "knot: the result is rigid by check" 0 "$TG" check "$W/knot.json" -q
-check "knot: --no-seed-fallback -> 1" 1 "$TG" design "$W/knot240.off" --seeds 52 --max-revisions 0 \
-    --ilp-node-limit 200 -o "$W/knot_n.json" -q --no-seed-fallback
+check "knot: --no-seed-fallback -> 1" 1 "$TG" design "$W/knot240.off" --seeds 60 --max-revisions 0 \
+    --ilp-node-limit 200 --no-cone-fallback -o "$W/knot_n.json" -q --no-seed-fallback
 expect_in "knot: without the fallback, revision's verdict" "$W/err" "stage revise: form-finding failed"
 # at 24 seeds the tube leaves 3 nodes whose every strut points out of its cables' cone
 # (e2e connect.sh recomputes the count): the failure names them
