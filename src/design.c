@@ -848,6 +848,9 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         tg_balance_result br2 = {0};
         int have_sr2 = 0, have_br2 = 0;
         r->balance_fallback = 1;
+        /* the stress route's simplification reports here too: put back when not kept */
+        tg_simplify_stop stop0 = r->simplify_stopped;
+        int untested0 = r->simplify_untested;
         r->fallback_rigid_ratio = br.ratio_after;
         r->fallback_target = balance_target(opt);
         say(&c, "balance",
@@ -861,6 +864,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         int have_pb2 = 0;
         st = stress_start(&c, pre, 0, &ratio, TG_DESIGN_FALLBACK_STRESS_RATIO_MIN, &pb2, &have_pb2,
                           &start, r->balance_fallback_why, sizeof r->balance_fallback_why);
+        int balanced_first = have_pb2; /* else the form-found shape was certified as it is */
         double pre_before = pb2.ratio_before, pre_after = pb2.ratio_after, pre_delta = pb2.Delta;
         if (!st && start) {
             tg_simplify_options so2 = opt->simplify;
@@ -893,13 +897,15 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
             sr = sr2;
             br = br2;
             have_sr2 = have_br2 = 0;
-            r->prebalanced = 1;
+            r->prebalanced = balanced_first;
             r->pre_ratio_before = pre_before;
             r->pre_ratio_after = pre_after;
             r->pre_Delta = pre_delta;
             r->cables_final = sr.shape.n_cables;
         } else {
             so_used = opt->simplify;
+            r->simplify_stopped = stop0;
+            r->simplify_untested = untested0;
         }
         if (have_sr2) tg_simplify_result_free(&sr2);
         if (have_br2) tg_balance_result_free(&br2);
