@@ -4,8 +4,10 @@
  * (Sec. 5.5; by criterion stress, a shape without a certified stress at the balancing
  * target is balanced first: TG_DESIGN_PREBALANCE_TARGET) -> when asked, balancing (balance.h: the
  * smallest cable tension raised by small node moves; after simplification, since removals change
- * the stresses). Constraints come before simplification, as in the paper's Fig. 10: a simplified
- * structure is barely rigid and form-finding has few cables left to work with.
+ * the stresses; when it falls short of its target, the balance fallback tries the stress route:
+ * tg_design_options.no_balance_fallback). Constraints come before simplification, as in the paper's
+ * Fig. 10: a simplified structure is barely rigid and form-finding has few cables left to work
+ * with.
  *
  * In:  a mesh or point cloud (tg_mesh, as tg_connect takes it) and tg_design_options (the
  *      options of every stage; valid when set by tg_design_options_default).
