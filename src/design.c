@@ -390,6 +390,17 @@ static int full_hops(ctx *c, tg_connect_options *co0, const tg_connect_result *c
     return 1;
 }
 
+/* Balancing's options in this run: the caller's, with the run's seed and interrupt and no
+ * display of its own (the stage lines say what it did). */
+static tg_balance_options balance_opts(const ctx *c)
+{
+    tg_balance_options bo = c->o->balance_options;
+    bo.seed = c->o->seed;
+    bo.interrupt = c->o->interrupt;
+    bo.progress = NULL;
+    return bo;
+}
+
 /* Criterion stress (simplify.h) starts from a certified strictly proper stress: *start = s
  * when s has one at *ratio and at the balancing target (TG_DESIGN_PREBALANCE_TARGET, or 100
  * times *ratio), else s balanced to that target (in *pb, *have_pb = 1; not when constrained:
@@ -400,7 +411,6 @@ static tg_status stress_start(ctx *c, const tg_structure *s, int constrained, do
                               double min_ratio, tg_balance_result *pb, int *have_pb,
                               const tg_structure **start, char *why, size_t why_len)
 {
-    const tg_design_options *opt = c->o;
     tg_error *err = c->err;
     *start = NULL;
     *have_pb = 0;
@@ -429,10 +439,7 @@ static tg_status stress_start(ctx *c, const tg_structure *s, int constrained, do
         return TG_OK;
     }
     double t0 = tg_now();
-    tg_balance_options bo = opt->balance_options;
-    bo.seed = opt->seed;
-    bo.interrupt = opt->interrupt;
-    bo.progress = NULL;
+    tg_balance_options bo = balance_opts(c);
     bo.target = target;
     say(c, "balance",
         "criterion stress: %s in the form-found shape; balancing to a smallest cable "
@@ -519,10 +526,7 @@ static tg_status balance_stage(ctx *c, const tg_structure *s, const tg_constrain
     const tg_design_options *opt = c->o;
     tg_error *err = c->err;
     *kept = 0;
-    tg_balance_options bo = opt->balance_options;
-    bo.seed = opt->seed;
-    bo.interrupt = opt->interrupt;
-    bo.progress = NULL;
+    tg_balance_options bo = balance_opts(c);
     say(c, "balance", "raising the smallest cable tension (budget %.3g of the diagonal)",
         bo.budget > 0 ? bo.budget : 0.02);
     double t0 = tg_now();
@@ -555,6 +559,93 @@ static tg_status balance_stage(ctx *c, const tg_structure *s, const tg_constrain
         }
     }
     *kept = 1;
+    return TG_OK;
+}
+
+/* The balance fallback (design.h): the stress route from the form-found shape `pre`, after
+ * the paper's route (*sr simplified, *br balanced) fell short of balancing's target. When
+ * the route's result is kept, *sr, *br and *so_used are replaced by its own (the paper's are
+ * freed); r records the route either way. On a failed call *sr and *br are the caller's to
+ * free. */
+static tg_status balance_fallback(ctx *c, const tg_structure *pre, tg_simplify_result *sr,
+                                  tg_balance_result *br, tg_simplify_options *so_used)
+{
+    const tg_design_options *opt = c->o;
+    tg_design_result *r = c->r;
+    tg_error *err = c->err;
+    tg_simplify_result sr2 = {0};
+    tg_balance_result br2 = {0};
+    int have_sr2 = 0, have_br2 = 0;
+    r->balance_fallback = 1;
+    /* the stress route's simplification reports here too: put back when not kept */
+    tg_simplify_stop stop0 = r->simplify_stopped;
+    int untested0 = r->simplify_untested;
+    r->fallback_rigid_ratio = br->ratio_after;
+    r->fallback_target = balance_target(opt);
+    say(c, "balance",
+        "fallback: the smallest cable tension stays at %.3g %% of the largest (target "
+        "%g %%); the stress route: balance the form-found shape, simplify keeping a "
+        "stress, balance again",
+        100 * br->ratio_after, 100 * balance_target(opt));
+    double ratio = TG_DESIGN_FALLBACK_STRESS_RATIO, t0 = tg_now();
+    const tg_structure *start = NULL;
+    tg_balance_result pb2 = {0};
+    int have_pb2 = 0;
+    tg_status st =
+        stress_start(c, pre, 0, &ratio, TG_DESIGN_FALLBACK_STRESS_RATIO_MIN, &pb2, &have_pb2,
+                     &start, r->balance_fallback_why, sizeof r->balance_fallback_why);
+    int balanced_first = have_pb2; /* else the form-found shape was certified as it is */
+    double pre_before = pb2.ratio_before, pre_after = pb2.ratio_after, pre_delta = pb2.Delta;
+    if (!st && start) {
+        tg_simplify_options so2 = opt->simplify;
+        so2.criterion = TG_SIMPLIFY_STRESS;
+        so2.min_tension_ratio = ratio;
+        st = simplify_stage(c, start, &so2, &sr2);
+        if (!st) {
+            have_sr2 = 1;
+            st = balance_stage(c, &sr2.shape, NULL, &br2, &have_br2, r->balance_fallback_why,
+                               sizeof r->balance_fallback_why);
+        }
+        if (!st) *so_used = so2;
+    }
+    if (have_pb2) tg_balance_result_free(&pb2);
+    if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
+        snprintf(r->balance_fallback_why, sizeof r->balance_fallback_why,
+                 "the LP solvers gave up: %.300s", err->msg);
+        st = TG_OK;
+    }
+    if (!st && have_br2 && !(br2.ratio_after > br->ratio_after))
+        snprintf(r->balance_fallback_why, sizeof r->balance_fallback_why,
+                 "the stress route reached %.3g %% only", 100 * br2.ratio_after);
+    r->fallback_ratio = have_br2 ? br2.ratio_after : 0;
+    r->fallback_min_tension_ratio = ratio;
+    if (!st && have_br2 && br2.ratio_after > br->ratio_after) {
+        r->balance_fallback = 2; /* kept */
+        r->balance_fallback_why[0] = 0;
+        tg_simplify_result_free(sr);
+        tg_balance_result_free(br);
+        *sr = sr2;
+        *br = br2;
+        have_sr2 = have_br2 = 0;
+        r->prebalanced = balanced_first;
+        r->pre_ratio_before = pre_before;
+        r->pre_ratio_after = pre_after;
+        r->pre_Delta = pre_delta;
+        r->cables_final = sr->shape.n_cables;
+    } else {
+        *so_used = opt->simplify;
+        r->simplify_stopped = stop0;
+        r->simplify_untested = untested0;
+    }
+    if (have_sr2) tg_simplify_result_free(&sr2);
+    if (have_br2) tg_balance_result_free(&br2);
+    r->seconds_balance_fallback = tg_now() - t0;
+    if (st) return st;
+    if (r->balance_fallback == 2)
+        say(c, "balance", "fallback kept: %.3g %% -> %.3g %% of the largest (%d cables)",
+            100 * r->fallback_rigid_ratio, 100 * br->ratio_after, sr->shape.n_cables);
+    else
+        say(c, "balance", "fallback not kept: %s", r->balance_fallback_why);
     return TG_OK;
 }
 
@@ -843,83 +934,11 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
     }
     if (have_br && have_sr && !r->constrained && opt->simplify.criterion == TG_SIMPLIFY_RIGID &&
         !opt->no_balance_fallback && br.ratio_after < balance_target(opt)) {
-        /* The balance fallback (design.h): the stress route from the form-found shape. */
-        tg_simplify_result sr2 = {0};
-        tg_balance_result br2 = {0};
-        int have_sr2 = 0, have_br2 = 0;
-        r->balance_fallback = 1;
-        /* the stress route's simplification reports here too: put back when not kept */
-        tg_simplify_stop stop0 = r->simplify_stopped;
-        int untested0 = r->simplify_untested;
-        r->fallback_rigid_ratio = br.ratio_after;
-        r->fallback_target = balance_target(opt);
-        say(&c, "balance",
-            "fallback: the smallest cable tension stays at %.3g %% of the largest (target "
-            "%g %%); the stress route: balance the form-found shape, simplify keeping a "
-            "stress, balance again",
-            100 * br.ratio_after, 100 * balance_target(opt));
-        double ratio = TG_DESIGN_FALLBACK_STRESS_RATIO, t0 = tg_now();
-        const tg_structure *start = NULL;
-        tg_balance_result pb2 = {0};
-        int have_pb2 = 0;
-        st = stress_start(&c, pre, 0, &ratio, TG_DESIGN_FALLBACK_STRESS_RATIO_MIN, &pb2, &have_pb2,
-                          &start, r->balance_fallback_why, sizeof r->balance_fallback_why);
-        int balanced_first = have_pb2; /* else the form-found shape was certified as it is */
-        double pre_before = pb2.ratio_before, pre_after = pb2.ratio_after, pre_delta = pb2.Delta;
-        if (!st && start) {
-            tg_simplify_options so2 = opt->simplify;
-            so2.criterion = TG_SIMPLIFY_STRESS;
-            so2.min_tension_ratio = ratio;
-            st = simplify_stage(&c, start, &so2, &sr2);
-            if (!st) {
-                have_sr2 = 1;
-                st = balance_stage(&c, &sr2.shape, NULL, &br2, &have_br2, r->balance_fallback_why,
-                                   sizeof r->balance_fallback_why);
-            }
-            if (!st) so_used = so2;
-        }
-        if (have_pb2) tg_balance_result_free(&pb2);
-        if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
-            snprintf(r->balance_fallback_why, sizeof r->balance_fallback_why,
-                     "the LP solvers gave up: %.300s", err->msg);
-            st = TG_OK;
-        }
-        if (!st && have_br2 && !(br2.ratio_after > br.ratio_after))
-            snprintf(r->balance_fallback_why, sizeof r->balance_fallback_why,
-                     "the stress route reached %.3g %% only", 100 * br2.ratio_after);
-        r->fallback_ratio = have_br2 ? br2.ratio_after : 0;
-        r->fallback_min_tension_ratio = ratio;
-        if (!st && have_br2 && br2.ratio_after > br.ratio_after) {
-            r->balance_fallback = 2; /* kept */
-            r->balance_fallback_why[0] = 0;
-            tg_simplify_result_free(&sr);
-            tg_balance_result_free(&br);
-            sr = sr2;
-            br = br2;
-            have_sr2 = have_br2 = 0;
-            r->prebalanced = balanced_first;
-            r->pre_ratio_before = pre_before;
-            r->pre_ratio_after = pre_after;
-            r->pre_Delta = pre_delta;
-            r->cables_final = sr.shape.n_cables;
-        } else {
-            so_used = opt->simplify;
-            r->simplify_stopped = stop0;
-            r->simplify_untested = untested0;
-        }
-        if (have_sr2) tg_simplify_result_free(&sr2);
-        if (have_br2) tg_balance_result_free(&br2);
-        r->seconds_balance_fallback = tg_now() - t0;
-        if (st) {
+        if ((st = balance_fallback(&c, pre, &sr, &br, &so_used))) {
             tg_simplify_result_free(&sr);
             tg_balance_result_free(&br);
             goto done;
         }
-        if (r->balance_fallback == 2)
-            say(&c, "balance", "fallback kept: %.3g %% -> %.3g %% of the largest (%d cables)",
-                100 * r->fallback_rigid_ratio, 100 * br.ratio_after, sr.shape.n_cables);
-        else
-            say(&c, "balance", "fallback not kept: %s", r->balance_fallback_why);
     }
     if (have_br) {
         final = &br.shape;
@@ -972,8 +991,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         tg_simplify_result_free(&sr);
     }
     if (have_br) {
-        tg_balance_options bo = opt->balance_options;
-        bo.seed = opt->seed;
+        tg_balance_options bo = balance_opts(&c);
         char *m = tg_balance_meta_json(&br, &bo);
         if (!st && m) st = tg_structure_meta_set(&r->structure, "balance", m, err);
         free(m);
