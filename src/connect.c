@@ -1591,19 +1591,32 @@ static void edges_of(const ctx *c, const model *m, const double *x, unsigned cha
  * violated planes in the sample (or -1 on allocation failure). */
 static int separate(ctx *c, const unsigned char *strut, int want, double *proj)
 {
+    /* the struts' ends, listed once: the sample's inner loop visits the struts only, not
+     * every candidate edge (the planes are a tenth of arch30's connect time) */
+    int ns = 0;
+    for (int e = 0; e < c->E; e++)
+        ns += strut[e] != 0;
+    int *sa = malloc(sizeof(int) * (size_t)(2 * ns + 1)), *sb = sa + ns;
+    if (!sa) return -1;
+    for (int e = 0, q = 0; e < c->E; e++)
+        if (strut[e]) sa[q] = c->ea[e], sb[q++] = c->eb[e];
     int violated = 0;
     for (int k = 0; k < c->o->plane_samples;) {
         plane pl;
         if (!random_plane(&c->rng, c->p, c->n, pl.n, &pl.off, proj)) continue;
         k++;
         int hit = 0;
-        for (int e = 0; e < c->E && !hit; e++)
-            hit = strut[e] && crosses(proj, pl.off, c->ea[e], c->eb[e]);
+        for (int q = 0; q < ns && !hit; q++)
+            hit = crosses(proj, pl.off, sa[q], sb[q]);
         if (hit) continue;
         violated++;
         if (want-- <= 0) continue;
-        if (push_plane(c, &pl)) return -1;
+        if (push_plane(c, &pl)) {
+            free(sa);
+            return -1;
+        }
     }
+    free(sa);
     return violated;
 }
 
@@ -1674,10 +1687,11 @@ static tg_status lp_separate(ctx *c, model *m, double *proj, double deadline, in
     int *cols = xcalloc((size_t)c->E, sizeof(int));
     double *vals = xcalloc((size_t)c->E, sizeof(double));
     int *at = xcalloc((size_t)nc, sizeof(int));
+    int *sup = xcalloc((size_t)c->E + 1, sizeof(int));
     int want = 2 * c->o->planes_per_round;
     cand_plane *cp = xcalloc((size_t)(c->o->plane_samples), sizeof(cand_plane));
     tg_status st = TG_OK;
-    if (!x || !xe || !up || !cnt || !in || !cols || !vals || !at || !cp) {
+    if (!x || !xe || !up || !cnt || !in || !cols || !vals || !at || !sup || !cp) {
         st = nomem(c);
         goto out;
     }
@@ -1694,8 +1708,13 @@ static tg_status lp_separate(ctx *c, model *m, double *proj, double deadline, in
         if (r.outcome != TG_ILP_OPTIMAL) break; /* infeasible or a limit: the ILP says */
         ++*rounds;
         int added = 0;
-        for (int e = 0; e < c->E; e++)
+        /* the support (x > 0) in edge order: the plane sample's sums visit it only, in the
+         * order (and with the early stop) of a pass over every edge */
+        int nsup = 0;
+        for (int e = 0; e < c->E; e++) {
             xe[e] = x[m->cls[e]];
+            if (xe[e] > 0) sup[nsup++] = e;
+        }
         /* conflict rows */
         for (int k = 0; k < m->ncp && !st; k++) {
             if (m->cp_in[k] || !(x[m->cpa[k]] + x[m->cpb[k]] > 1 + TG_TOL_LP_CUT)) continue;
@@ -1733,8 +1752,10 @@ static tg_status lp_separate(ctx *c, model *m, double *proj, double deadline, in
             if (!random_plane(&c->rng, c->p, c->n, pl.n, &pl.off, proj)) continue;
             k++;
             double rhs = plane_rhs(proj, c->n, pl.off), sum = 0;
-            for (int e = 0; e < c->E && sum < rhs; e++)
-                if (xe[e] > 0 && crosses(proj, pl.off, c->ea[e], c->eb[e])) sum += xe[e];
+            for (int q = 0; q < nsup && sum < rhs; q++) {
+                int e = sup[q];
+                if (crosses(proj, pl.off, c->ea[e], c->eb[e])) sum += xe[e];
+            }
             if (sum < rhs - TG_TOL_LP_CUT) cp[ncand++] = (cand_plane){pl, rhs - sum};
         }
         qsort(cp, (size_t)ncand, sizeof *cp, cmp_cand);
@@ -1753,7 +1774,8 @@ static tg_status lp_separate(ctx *c, model *m, double *proj, double deadline, in
         if (!added) break;
     }
 out:
-    free(x), free(xe), free(up), free(cnt), free(in), free(cols), free(vals), free(at), free(cp);
+    free(x), free(xe), free(up), free(cnt), free(in), free(cols), free(vals), free(at), free(sup);
+    free(cp);
     return st;
 }
 
