@@ -11,19 +11,23 @@
 
 void cmd_simulate_usage(void)
 {
-    puts("usage: tensegrity simulate IN.json [--scenario load|drop|both] [--load F]\n"
-         "         [--height H] [--duration T] [--dt S] [--iterations K] [--damping D]\n"
-         "         [--rigid-tol X] [--seed N] [--allow-impure] [--json] [-q]\n"
-         "The physical simulation of paper Sec. 6.1, by Position-Based Dynamics: cables may\n"
-         "not grow longer, struts not shorter than in IN.json; everything else may move.\n"
-         "load: a random self-equilibrated load (--seed), its largest nodal force F node\n"
-         "weights (default 1), for T (default 4, in units of sqrt(diagonal / g)). drop: IN.json\n"
-         "turned at random (--seed) falls from H diagonals (default 0.5) onto the ground and\n"
-         "settles. Deformation: the largest node distance from IN.json's shape after the best\n"
-         "rigid alignment, in diagonals. Verdict per scenario: rigid (peak at most X, default\n"
-         "0.01), deforms, or collapses (final above 0.1). Steps of S (0.005), K constraint\n"
-         "sweeps each (50), a fraction D of the velocity lost per step (0.01).\n"
-         "Exit 0 rigid in every scenario run, 1 otherwise, 2 invalid input.");
+    /* the defaults from simulate.h, so that the text cannot drift from them (it said a
+     * tolerance of 0.01 and 50 sweeps after both had changed) */
+    printf("usage: tensegrity simulate IN.json [--scenario load|drop|both] [--load F]\n"
+           "         [--height H] [--duration T] [--dt S] [--iterations K] [--damping D]\n"
+           "         [--rigid-tol X] [--seed N] [--allow-impure] [--json] [-q]\n"
+           "The physical simulation of paper Sec. 6.1, by Position-Based Dynamics: cables may\n"
+           "not grow longer, struts not shorter than in IN.json; everything else may move.\n"
+           "load: a random self-equilibrated load (--seed), its largest nodal force F node\n"
+           "weights (default %g), for T (default %g, in units of sqrt(diagonal / g)). drop:\n"
+           "IN.json turned at random (--seed) falls from H diagonals (default %g) onto the\n"
+           "ground and settles. Deformation: the largest node distance from IN.json's shape\n"
+           "after the best rigid alignment, in diagonals. Verdict per scenario: rigid (peak at\n"
+           "most X, default %g), deforms, or collapses (final above %g). Steps of S (%g), K\n"
+           "constraint sweeps each (%d), a fraction D of the velocity lost per step (%g).\n"
+           "Exit 0 rigid in every scenario run, 1 otherwise, 2 invalid input.\n",
+           TG_SIM_LOAD, TG_SIM_DURATION, TG_SIM_HEIGHT, TG_SIM_RIGID, TG_SIM_COLLAPSE, TG_SIM_DT,
+           TG_SIM_ITERATIONS, TG_SIM_DAMPING);
 }
 
 int cmd_simulate(int argc, char **argv)
