@@ -1110,8 +1110,11 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         if (st) return st;
         if (rep.decimated_from)
             tg_say(opt->progress, opt->progress_ctx, "connect",
-                   "decimated %d -> %d vertices (seeds %d)", rep.decimated_from, m.n_verts,
-                   po.seeds);
+                   "decimated %d -> %d vertices (seeds %d)%s", rep.decimated_from, m.n_verts,
+                   po.seeds,
+                   rep.decimation_short
+                       ? ": the decimation stops there, the surface's handles keep their vertices"
+                       : "");
         int count = m.n_verts;
         if (tries == 0) fewer = !rep.decimated_from;
         st = design_cone(&m, opt, r, err);
@@ -1128,7 +1131,10 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         snprintf(r->seed_fallback_why, sizeof r->seed_fallback_why, "%s", why);
         int next = fewer ? count * 3 / 4 : (po.seeds * 4 + 2) / 3;
         next += fewer ? -(next % 2) : next % 2;
+        /* a decimation that stopped short reaches no other count (it would design the
+         * same seeds again: CGAL's cheese.off, 254 vertices for 30, 40 or 53 asked) */
         if (!seeds_may_help(r, fewer) || opt->no_seed_fallback || groups || tries >= 2 ||
+            rep.decimation_short ||
             (fewer ? next < TG_DESIGN_FALLBACK_MIN_SEEDS
                    : !rep.decimated_from || next >= rep.decimated_from))
             return TG_OK;

@@ -33,6 +33,41 @@ static tg_status decimate(const tg_mesh *m, int target, tg_mesh *out, tg_error *
                             &out->tri, &out->n_tris, err);
 }
 
+static int uf_find(int *up, int a)
+{
+    while (up[a] != a)
+        a = up[a] = up[up[a]];
+    return a;
+}
+
+/* The genus of a closed triangle mesh (every edge in two triangles), summed over its
+ * components: V - E + F = 2 c - 2 g, E = 3 F / 2. -1 when out of memory. */
+static int mesh_genus(const tg_mesh *m)
+{
+    int *up = malloc(sizeof(int) * (size_t)(m->n_verts ? m->n_verts : 1));
+    char *used = calloc((size_t)m->n_verts + 1, 1);
+    if (!up || !used) {
+        free(up), free(used);
+        return -1;
+    }
+    for (int i = 0; i < m->n_verts; i++)
+        up[i] = i;
+    for (int t = 0; t < m->n_tris; t++)
+        for (int k = 0; k < 3; k++) {
+            int a = m->tri[3 * t + k], b = m->tri[3 * t + (k + 1) % 3];
+            used[a] = used[b] = 1;
+            up[uf_find(up, a)] = uf_find(up, b);
+        }
+    int comps = 0, verts = 0;
+    for (int i = 0; i < m->n_verts; i++) {
+        verts += used[i];
+        comps += used[i] && uf_find(up, i) == i;
+    }
+    free(up), free(used);
+    long chi = (long)verts - 3L * m->n_tris / 2 + m->n_tris;
+    return (int)((2L * comps - chi) / 2);
+}
+
 int tg_prepare_auto_seeds(int n_verts)
 {
     return n_verts > TG_PREPARE_AUTO_ABOVE ? TG_PREPARE_AUTO_SEEDS : 0;
@@ -99,6 +134,15 @@ tg_status tg_mesh_prepare(const tg_mesh *in, const tg_prepare_options *o, tg_mes
         }
     }
     rep->decimated_from = cur.n_verts;
+    if (d.n_verts > TG_PREPARE_SHORT * o->seeds + 3) {
+        rep->decimation_short = 1;
+        rep->genus = mesh_genus(&d);
+        if (rep->genus < 0) {
+            tg_mesh_free(&d);
+            tg_mesh_free(&cur);
+            return tg_error_set(err, TG_ERR_NOMEM, "mesh: out of memory");
+        }
+    }
     tg_mesh_free(&cur);
     *out = d;
     return TG_OK;

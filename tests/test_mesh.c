@@ -580,6 +580,7 @@ static void test_prepare(void **state)
         assert_int_equal(tg_mesh_prepare(&m, &dec, &out, &pr, &err), TG_OK);
         assert_int_equal(pr.decimated_from, 86);
         assert_int_equal(pr.repaired, 0);
+        assert_int_equal(pr.decimation_short + pr.genus, 0); /* reached: nothing said */
         assert_int_equal(out.n_verts % 2, 0);
         assert_true(out.n_verts >= target - 6 && out.n_verts <= target + 3);
         assert_int_equal(tg_mesh_check(&out, &c, NULL), TG_OK);
@@ -591,6 +592,21 @@ static void test_prepare(void **state)
     assert_int_equal(tg_mesh_prepare(&m, &big, &out, &pr, &err), TG_OK);
     assert_int_equal(pr.decimated_from, 0);
     assert_int_equal(out.n_verts, 86);
+    tg_mesh_free(&out);
+    tg_mesh_free(&m);
+    /* a plate with 4 x 4 holes (tools/gen_examples.py holed-plate 4, genus 16 by
+     * construction): edge collapse keeps a few vertices per hole, far above 10; the genus
+     * of what is left is the plate's */
+    tg_mesh_report rr;
+    if (tg_mesh_read(&m, "tests/data/holed_plate4.off", TG_MESH_AUTO, &rr, &err))
+        fail_msg("%s", err.msg);
+    assert_int_equal(m.n_verts, 200);
+    tg_prepare_options ten = {0, 10, 1, 0};
+    assert_int_equal(tg_mesh_prepare(&m, &ten, &out, &pr, &err), TG_OK);
+    assert_int_equal(pr.decimated_from, 200);
+    assert_int_equal(pr.decimation_short, 1);
+    assert_int_equal(pr.genus, 16);
+    assert_true(out.n_verts > TG_PREPARE_SHORT * 10 + 3);
     tg_mesh_free(&out);
     tg_mesh_free(&m);
 }

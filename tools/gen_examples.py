@@ -321,6 +321,40 @@ def jittered_slab(a=3, b=2, thick=0.01, jitter=0.15, seed=1):
     return v, _orient_outward(v, f)
 
 
+def holed_plate(k=4, thick=0.4):
+    """A closed plate of genus k^2: a (2k+1) x (2k+1) grid of unit cells, the cells with both
+    indices odd cut through (k^2 square holes), top at z = thick, bottom at z = 0, walls round
+    the outside and every hole. Each hole corner is shared by three solid cells, so the
+    surface is manifold. Edge collapse cannot take it below a few vertices per hole
+    (tests/e2e/connect.sh: the decimation that stops short)."""
+    n = 2 * k + 1
+    v, idx = [], {}
+    for i in range(n + 1):
+        for j in range(n + 1):
+            for z in range(2):
+                idx[i, j, z] = len(v)
+                v.append((float(i), float(j), z * thick))
+
+    def solid(i, j):
+        return 0 <= i < n and 0 <= j < n and not (i % 2 and j % 2)
+
+    f = []
+    for i in range(n):
+        for j in range(n):
+            if not solid(i, j):
+                continue
+            quad(f, idx[i, j, 1], idx[i + 1, j, 1], idx[i + 1, j + 1, 1], idx[i, j + 1, 1])
+            quad(f, idx[i, j, 0], idx[i, j + 1, 0], idx[i + 1, j + 1, 0], idx[i + 1, j, 0])
+            # a wall on each side that faces a hole or the outside
+            for di, dj, a, b in ((1, 0, (i + 1, j), (i + 1, j + 1)), (-1, 0, (i, j + 1), (i, j)),
+                                 (0, 1, (i + 1, j + 1), (i, j + 1)), (0, -1, (i, j), (i + 1, j))):
+                if not solid(i + di, j + dj):
+                    quad(f, idx[a + (0,)], idx[b + (0,)], idx[b + (1,)], idx[a + (1,)])
+    used = sorted({x for t in f for x in t})
+    ren = {o: q for q, o in enumerate(used)}
+    return [v[o] for o in used], [tuple(ren[x] for x in t) for t in f]
+
+
 def fmt(x):
     s = "%.15g" % x
     return "0" if s == "-0" else s
@@ -374,6 +408,10 @@ def main():
             write_off(sys.argv[2], *jittered_slab(int(a), int(b), float(thick), 0.15, int(seed)))
         else:
             write_off(sys.argv[2], *jittered_slab())
+        return
+    if len(sys.argv) > 1 and sys.argv[1] == "holed-plate":
+        # gen_examples.py holed-plate K FILE: a plate with K x K holes (genus K^2)
+        write_off(sys.argv[3], *holed_plate(int(sys.argv[2])))
         return
     if len(sys.argv) > 1 and sys.argv[1] == "bench":
         # gen_examples.py bench DIR [NAME...]: the bench shapes as DIR/NAME.off

@@ -261,6 +261,10 @@ int cmd_design(int argc, char **argv)
     info.seed_fallback = !dst && r.seed_tries;
     info.seeds_requested = r.seeds_requested;
     info.decimated_from = r.prepare.decimated_from;
+    info.decimation_short = r.prepare.decimation_short;
+    info.genus = r.prepare.genus;
+    if (!dst && r.prepare.decimation_short)
+        cli_decimation_short(in, r.seeds, r.seeds_used, r.prepare.genus);
     if (dst) {
         tg_mesh_free(&zone);
         cli_groups_free(&planar);

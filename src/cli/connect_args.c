@@ -39,6 +39,19 @@ static int parse_symmetry(const char *s, tg_symmetry *sy)
     return -1;
 }
 
+void cli_decimation_short(const char *in, int got, int asked, int genus)
+{
+    cli_warn("%s: the decimation stopped at %d vertices, not %d: the surface has genus %d, and "
+             "no edge collapses further without changing its topology (each handle keeps "
+             "vertices of its own); %d seeds are used%s. Fewer seeds need a mesh with fewer "
+             "handles (close its holes), or its vertices as a point cloud (--cloud: cables and "
+             "struts may then cross the holes)",
+             in, got, asked, genus, got,
+             got > TG_PREPARE_AUTO_ABOVE ? ", more than the paper's largest input: the design "
+                                           "takes many minutes"
+                                         : "");
+}
+
 void cli_connect_args_init(cli_connect_args *a)
 {
     memset(a, 0, sizeof *a);
@@ -268,6 +281,9 @@ int cli_connect_setup(cli_connect_args *a, const char *in, int quiet, int decima
             cli_progress(quiet, "connect: decimated %d -> %d vertices (--seeds %d%s)",
                          pr.decimated_from, d.n_verts, a->seeds,
                          a->seeds_auto ? ", automatic" : "");
+        if (pr.decimation_short) cli_decimation_short(in, d.n_verts, a->seeds, pr.genus);
+        info->decimation_short = pr.decimation_short;
+        info->genus = pr.genus;
         info->repaired = pr.repaired;
         info->repair = pr.repair;
         info->decimated_from = pr.decimated_from;
@@ -309,6 +325,11 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
         cJSON_AddNumberToObject(rp, "open_edges_left", rr->open_edges_after);
     }
     if (info->decimated_from) cJSON_AddNumberToObject(mc, "decimated_from", info->decimated_from);
+    if (info->decimation_short) {
+        cJSON *ds = cJSON_AddObjectToObject(mc, "decimation_stopped_short");
+        cJSON_AddNumberToObject(ds, "asked", a->seeds);
+        cJSON_AddNumberToObject(ds, "genus", info->genus);
+    }
     if (a->seeds > 0) cJSON_AddNumberToObject(mc, "seeds_option", a->seeds);
     if (a->seeds_auto) cJSON_AddBoolToObject(mc, "seeds_automatic", 1);
     if (info->seed_fallback) {

@@ -32,9 +32,13 @@ typedef struct cli_connect_input {
     int decimated_from;           /* vertices before --seeds decimated it, 0 when it did not */
     int seed_fallback;            /* design's seed fallback ran (--seeds used is a->seeds) */
     int seeds_requested;          /* then the --seeds asked for (0: every vertex) */
+    int decimation_short;         /* the decimation stopped short (prepare.h), at this genus */
+    int genus;
 } cli_connect_input;
 
 void cli_connect_args_init(cli_connect_args *a);
+/* The warning for a decimation that stopped short (prepare.h, decimation_short). */
+void cli_decimation_short(const char *in, int got, int asked, int genus);
 /* 1 matched (and consumed), -1 bad value (printed), 0 not a connect option. */
 int cli_connect_arg(int argc, char **argv, int *i, cli_connect_args *a);
 /* Validate the options into *o, read the input (and the collision mesh) into m/col,

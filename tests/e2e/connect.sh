@@ -133,6 +133,18 @@ done
 if [ -z "$bad" ]; then pass "--seeds N always gives an even count"
 else fail "--seeds N always gives an even count" "failed for$bad"; fi
 
+# a decimation that stops short (prepare.h): a plate with 4 x 4 holes (genus 16) keeps 48
+# of its 200 vertices at --seeds 10, said with the genus, recorded, and used as seeds
+python3 tools/gen_examples.py holed-plate 4 "$W/plate.off"
+check "holed plate --seeds 10" 0 "$TG" connect "$W/plate.off" --seeds 10 -o "$W/plate.json" \
+    --ilp-time-limit 5 -q
+expect_in "decimation stopped short, said" "$W/err" "the decimation stopped at 48 vertices, not 10: the surface has genus 16"
+if jq -e '.meta.connect.decimation_stopped_short == {"asked": 10, "genus": 16} and
+        (.nodes | length) == 48 and .meta.connect.decimated_from == 200' "$W/plate.json" >/dev/null 2>&1
+then pass "decimation stopped short, recorded"
+else fail "decimation stopped short, recorded" "$(jq -c '.meta.connect' "$W/plate.json" 2>&1 | head -c 300)"; fi
+check "torus --seeds 24: reached" 0 "$TG" connect examples/torus.off --seeds 24 --odd drop -o "$W/t24.json" -q
+expect_not_in "a decimation that reaches its count says nothing" "$W/err" "stopped at"
 # a mesh above the paper's sizes without --seeds is decimated to 30 seeds (prepare.h): a
 # 296-vertex sphere; --seeds all keeps every vertex (refused here by --max-nodes before the ILP)
 python3 tools/gen_examples.py sphere 7 "$W/big.off"
