@@ -31,6 +31,7 @@ void tg_connect_options_default(tg_connect_options *o)
 void tg_connect_result_free(tg_connect_result *r)
 {
     tg_structure_free(&r->structure);
+    free(r->planes);
     memset(r, 0, sizeof *r);
 }
 
@@ -2025,6 +2026,33 @@ static tg_status diagnose(ctx *c, double *proj)
     return TG_OK;
 }
 
+/* The caller's warm planes (tg_connect_options.warm_planes) as rows, before any
+ * separation: those that split the seeds (the others constrain nothing). *infeasible = 1
+ * when one has no admissible edge across it. */
+static tg_status warm_planes(ctx *c, model *m, double *proj, int *infeasible)
+{
+    for (int q = 0; q < c->o->n_warm_planes && !*infeasible; q++) {
+        const double *w = c->o->warm_planes + 4 * q;
+        plane pl = {{w[0], w[1], w[2]}, w[3]};
+        if (!(isfinite(pl.n[0]) && isfinite(pl.n[1]) && isfinite(pl.n[2]) && isfinite(pl.off)))
+            continue;
+        project(c, &pl, proj);
+        int below = 0, above = 0;
+        for (int i = 0; i < c->n; i++) {
+            below |= proj[i] < pl.off;
+            above |= proj[i] > pl.off;
+        }
+        if (!(below && above)) continue;
+        if (push_plane(c, &pl)) return nomem(c);
+        c->res->planes_warm++;
+        tg_status st = model_add_plane(c, m, &pl, proj, infeasible);
+        if (st) return st;
+    }
+    if (c->res->planes_warm)
+        progress(c, "ilp", "%d cutting planes from the previous solve", c->res->planes_warm);
+    return TG_OK;
+}
+
 static tg_status strut_ilp(ctx *c)
 {
     tg_connect_result *res = c->res;
@@ -2073,7 +2101,8 @@ static tg_status strut_ilp(ctx *c)
         res->bound = NAN;
     }
     int infeasible = 0, last_viol = -1, conflict_rounds = 0;
-    {
+    if (!c->o->no_planes && (st = warm_planes(c, &m, proj, &infeasible))) goto out;
+    if (!infeasible) {
         /* half of the budget at most for the relaxation rounds: the ILP needs the rest */
         int lp_rounds = 0;
         st = lp_separate(c, &m, proj, t0 + 0.5 * c->o->time_limit, &lp_rounds);
@@ -2081,7 +2110,7 @@ static tg_status strut_ilp(ctx *c)
         res->lp_rounds = lp_rounds;
         if (start && !model_feasible(&m, start)) start = NULL;
     }
-    for (;;) {
+    while (!infeasible) {
         if (interrupted(c)) {
             st = tg_error_set(c->err, TG_ERR_INTERRUPTED, "connect: interrupted in the ILP");
             goto out;
@@ -2253,6 +2282,14 @@ static tg_status strut_ilp(ctx *c)
     }
 out:
     res->planes_used = c->nplanes;
+    if (!st && c->nplanes > 0) {
+        res->planes = malloc(sizeof(double) * 4 * (size_t)c->nplanes);
+        if (!res->planes) st = nomem(c);
+        for (int q = 0; res->planes && q < c->nplanes; q++) {
+            memcpy(res->planes + 4 * q, c->planes[q].n, 3 * sizeof(double));
+            res->planes[4 * q + 3] = c->planes[q].off;
+        }
+    }
     for (int k = 0; k < m.ncp; k++)
         res->conflict_rows += m.cp_in[k];
     if (!res->seconds_ilp) res->seconds_ilp = tg_now() - t0;

@@ -115,6 +115,15 @@ typedef struct tg_connect_options {
     int n_covers;
     const int *cover_start;
     const tg_pair *cover_pairs;
+    /* Cutting planes to start from: n_warm_planes planes of 4 numbers each (unit normal,
+     * offset: the plane n.x = offset in the input's coordinates), as an earlier call's
+     * tg_connect_result.planes gives them. Constraint (1) holds for every plane that splits
+     * the seeds, so each is a valid row whatever call found it: the optimum is unchanged,
+     * the plane loop needs fewer rounds (design passes each macro iteration's planes to
+     * the next: Sec. 5.3's revisions solve the same seeds again). Planes that split no
+     * seeds are skipped. NULL / 0: none. */
+    int n_warm_planes;
+    const double *warm_planes;
     uint64_t seed;
     tg_interrupt_flag *interrupt;
     tg_connect_progress progress;
@@ -156,6 +165,10 @@ typedef struct tg_connect_result {
     double cone_weight; /* the weight used (the option's) */
     int cone_penalised; /* kept edges whose likelihood the penalty lowered (margin < 0) */
     int planes_used, rounds, planes_violated_final; /* violated in the last sample */
+    int planes_warm;                                /* of planes_used, taken from warm_planes */
+    /* planes_used x 4 (unit normal, offset): every plane the ILP had as a row, for a later
+     * call's warm_planes; owned by the result (tg_connect_result_free) */
+    double *planes;
     int lp_rounds;        /* separation rounds on the LP relaxation before the first ILP solve */
     int greedy_incumbent; /* 1 when the greedy matching was complete and given */
     int repaired;         /* 1 when the kept solution is a greedy repair of an ILP solution */

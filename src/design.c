@@ -653,8 +653,28 @@ static tg_status balance_fallback(ctx *c, const tg_structure *pre, tg_simplify_r
 /* cone_try: the cone fallback's first try (design_cone): no revision once the penalty has
  * changed the strut ILP's objective; while it has not, the try is the paper's design and
  * goes on with its revisions */
+/* pool: the cutting planes of the last strut ILP on these seeds (in: a warm start for the
+ * first one, out: the last one's), tg_connect_options.warm_planes */
+typedef struct plane_pool {
+    double *p;
+    int n;
+} plane_pool;
+
+/* pool takes over cr's planes (its own copy: cr is freed before the next solve) */
+static tg_status pool_keep(plane_pool *pool, const tg_connect_result *cr, tg_error *err)
+{
+    if (!cr->planes || cr->planes_used <= 0) return TG_OK;
+    double *p = malloc(sizeof(double) * 4 * (size_t)cr->planes_used);
+    if (!p) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    memcpy(p, cr->planes, sizeof(double) * 4 * (size_t)cr->planes_used);
+    free(pool->p);
+    pool->p = p;
+    pool->n = cr->planes_used;
+    return TG_OK;
+}
+
 static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg_design_result *r,
-                             tg_error *err, int cone_try)
+                             tg_error *err, int cone_try, plane_pool *pool)
 {
     memset(r, 0, sizeof *r);
     r->fallback_close_a = r->fallback_close_b = -1;
@@ -685,11 +705,13 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         co.n_covers = ncov;
         co.cover_start = cstart;
         co.cover_pairs = cpairs;
+        co.warm_planes = pool->p;
+        co.n_warm_planes = pool->n;
         double t0 = tg_now();
         tg_connect_result_free(&cr);
         say(&c, "connect", "macro iteration %d: strut ILP with %d revision constraint(s)", macro,
             ncov);
-        if ((st = tg_connect(in, &co, &cr, err))) goto done;
+        if ((st = tg_connect(in, &co, &cr, err)) || (st = pool_keep(pool, &cr, err))) goto done;
         r->seconds_connect += tg_now() - t0;
         if (!cr.feasible && macro == 0 && !r->distance_fallback && !opt->no_distance_fallback &&
             cr.infeasible_stage == 2 && cr.conflict_distance > 0) {
@@ -1022,9 +1044,14 @@ done:
 static tg_status design_cone(const tg_mesh *in, const tg_design_options *opt, tg_design_result *r,
                              tg_error *err)
 {
-    if (opt->no_cone_fallback || !(opt->connect.cone_weight > 0))
-        return design_once(in, opt, r, err, 0);
-    tg_status st = design_once(in, opt, r, err, 1);
+    plane_pool pool = {NULL, 0};
+    tg_status st;
+    if (opt->no_cone_fallback || !(opt->connect.cone_weight > 0)) {
+        st = design_once(in, opt, r, err, 0, &pool);
+        free(pool.p);
+        return st;
+    }
+    st = design_once(in, opt, r, err, 1, &pool);
     /* a penalty that changed no likelihood left the paper's design, revisions included */
     /* only a failure of the strut choice's shape: a simplification, balancing or check that
      * fails (criterion stress without a certified stress, solvers giving up) is no sign
@@ -1033,8 +1060,10 @@ static tg_status design_cone(const tg_mesh *in, const tg_design_options *opt, tg
     if (st || r->stable || r->sparse_graph || !r->failed_stage ||
         !(!strcmp(r->failed_stage, "formfind") || !strcmp(r->failed_stage, "revise") ||
           !strcmp(r->failed_stage, "constrain")) ||
-        !r->connect.cone_penalised)
+        !r->connect.cone_penalised) {
+        free(pool.p);
         return st;
+    }
     char why[sizeof r->cone_fallback_why];
     snprintf(why, sizeof why, "stage %s: %.700s", r->failed_stage, r->why);
     tg_say(opt->progress, opt->progress_ctx, "connect",
@@ -1044,7 +1073,9 @@ static tg_status design_cone(const tg_mesh *in, const tg_design_options *opt, tg
     tg_design_options o = *opt;
     o.connect.cone_weight = 0;
     tg_design_result_free(r);
-    st = design_once(in, &o, r, err, 0);
+    /* the same seeds: the first try's planes are rows of this ILP too */
+    st = design_once(in, &o, r, err, 0, &pool);
+    free(pool.p);
     if (st) return st;
     r->cone_fallback = 1;
     memcpy(r->cone_fallback_why, why, sizeof why);

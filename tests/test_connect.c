@@ -578,6 +578,62 @@ static void strut_cone_stats(const tg_structure *s, int *outside, double *worst)
     free(u), free(m), free(id), free(margin);
 }
 
+/* Warm planes (tg_connect_options.warm_planes): every plane that splits the seeds is a valid
+ * row of constraint (1), so a second solve started from the first one's planes has the same
+ * optimum, needs fewer rounds of the plane loop (arch30: 4 rounds cold), and reports the
+ * planes taken; planes that split no seed, or that are not finite, are skipped and leave the
+ * run as it was without them (same struts, same rounds: the random stream is untouched). */
+static void test_warm_planes(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    load("tests/data/arch30.off", &m);
+    tg_connect_options o = opts();
+    tg_connect_result r1, r2, r3;
+    run(&m, &o, &r1);
+    assert_true(r1.feasible);
+    assert_int_equal(r1.ilp_outcome, TG_ILP_OPTIMAL);
+    assert_int_equal(r1.planes_warm, 0);
+    assert_true(r1.rounds >= 2);
+    assert_non_null(r1.planes);
+    /* the planes are unit normals and offsets that split the seeds */
+    for (int q = 0; q < r1.planes_used; q++) {
+        const double *w = r1.planes + 4 * q;
+        assert_float_equal(w[0] * w[0] + w[1] * w[1] + w[2] * w[2], 1.0, 1e-12);
+    }
+    tg_connect_options o2 = o;
+    o2.warm_planes = r1.planes;
+    o2.n_warm_planes = r1.planes_used;
+    run(&m, &o2, &r2);
+    assert_true(r2.feasible);
+    assert_int_equal(r2.ilp_outcome, TG_ILP_OPTIMAL);
+    assert_int_equal(r2.planes_warm, r1.planes_used);
+    assert_true(r2.planes_used >= r1.planes_used);
+    assert_float_equal(r2.objective, r1.objective, 1e-9);
+    assert_true(r2.rounds < r1.rounds);
+    assert_int_equal(r2.planes_violated_final, 0);
+    assert_matching(&r2.structure);
+    assert_planes_crossed(&r2.structure, 77);
+    /* junk: a plane past every seed, one through none (zero normal), a NaN */
+    double junk[12] = {0, 0, 1, 1e9, 0, 0, 0, 0, NAN, 0, 0, 0};
+    tg_connect_options o3 = o;
+    o3.warm_planes = junk;
+    o3.n_warm_planes = 3;
+    run(&m, &o3, &r3);
+    assert_int_equal(r3.planes_warm, 0);
+    assert_int_equal(r3.rounds, r1.rounds);
+    assert_int_equal(r3.planes_used, r1.planes_used);
+    assert_int_equal(r3.structure.n_struts, r1.structure.n_struts);
+    for (int k = 0; k < r1.structure.n_struts; k++) {
+        assert_int_equal(r3.structure.struts[k].a, r1.structure.struts[k].a);
+        assert_int_equal(r3.structure.struts[k].b, r1.structure.struts[k].b);
+    }
+    tg_connect_result_free(&r1);
+    tg_connect_result_free(&r2);
+    tg_connect_result_free(&r3);
+    tg_mesh_free(&m);
+}
+
 static void test_cone_weight(void **state)
 {
     (void)state;
@@ -1055,6 +1111,7 @@ int main(void)
         cmocka_unit_test(test_time_limit_keeps_incumbent),
         cmocka_unit_test(test_decimate),
         cmocka_unit_test(test_lazy_conflicts),
+        cmocka_unit_test(test_warm_planes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -372,6 +372,7 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     cJSON_AddNumberToObject(mc, "struts_outside_cone", r->struts_outside_cone);
     cJSON_AddNumberToObject(mc, "cone_bare_nodes", r->cone_bare_nodes);
     cJSON_AddNumberToObject(mc, "planes_used", r->planes_used);
+    cJSON_AddNumberToObject(mc, "planes_warm", r->planes_warm);
     cJSON_AddNumberToObject(mc, "rounds", r->rounds);
     cJSON_AddNumberToObject(mc, "lp_separation_rounds", r->lp_rounds);
     cJSON_AddNumberToObject(mc, "planes_violated_in_final_sample", r->planes_violated_final);

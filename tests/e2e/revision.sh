@@ -19,6 +19,14 @@ if jq -e '.meta.design.stable == true and .meta.design.revisions >= 1 and
 then pass "revisions >= 1 recorded"
 else fail "revisions >= 1 recorded" "$(jq -c '.meta.design' "$W/r.json" 2>&1 | head -c 300)"; fi
 check "revised design rigid by check" 0 "$TG" check "$W/r.json" --criterion rigid -q
+# the revised strut ILP starts from the planes of the solve before it (connect.h,
+# warm_planes): every one of them is taken, and it needs fewer rounds than connect alone
+"$TG" connect $IN -o "$W/c0.json" --knn 8 --seed 1 -q
+if jq -e --slurpfile c "$W/c0.json" '.meta.connect.planes_warm > 0 and
+        .meta.connect.planes_warm <= .meta.connect.planes_used and
+        .meta.connect.rounds < $c[0].meta.connect.rounds' "$W/r.json" >/dev/null 2>&1
+then pass "revision: the ILP starts from the earlier planes"
+else fail "revision: the ILP starts from the earlier planes" "$(jq -c '.meta.connect | {planes_used, planes_warm, rounds}' "$W/r.json" 2>&1)"; fi
 # without revision the same input has no stable design: revision did the rescue
 check "no revision: no stable design" 1 "$TG" design $IN -o "$W/n.json" $OPTS -q --max-revisions 0
 if [ ! -e "$W/n.json" ]; then pass "no output without a stable design"
