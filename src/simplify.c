@@ -387,6 +387,7 @@ static tg_status verify(const tg_structure *s, const char *state, const tg_simpl
      * replaced by another, up to three times as many in all */
     while (v->answers < TG_SIMPLIFY_VERIFY_OBJECTIVES &&
            v->tries < 3 * TG_SIMPLIFY_VERIFY_OBJECTIVES) {
+        if (stop(o)) return tg_error_set(err, TG_ERR_INTERRUPTED, "simplification interrupted");
         uint64_t at = v->seed;
         st = fresh_rigid(tmp, intr, &v->seed, time_limit, TG_TOL_FLEX_MARGIN, &rigid, value, flex,
                          r, err);

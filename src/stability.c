@@ -581,11 +581,22 @@ static tg_status revive(tg_flex_lp *f, tg_error *err)
     return tg_lp_is_dead(f->lp) ? flex_build_lp(f, err) : TG_OK;
 }
 
+/* Raised flag: TG_ERR_INTERRUPTED. Polled before each fallback: a solve that ends on its
+ * iteration or time limit never reaches GLPK's slice poll, and Clp cannot be interrupted
+ * (a 104-seed verification, GLPK's limits and Clp's 5 s in turn, ran 130 s past SIGTERM). */
+static tg_status poll(const tg_flex_lp *f, tg_error *err)
+{
+    return f->interrupt && *f->interrupt
+               ? tg_error_set(err, TG_ERR_INTERRUPTED, "interrupted during an LP solve")
+               : TG_OK;
+}
+
 tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_limit,
                                     double *value, double *d, int *cold, int *loose, tg_error *err)
 {
     tg_status st = tg_flex_lp_maximise(f, g, time_limit, value, d, err);
     if (st != TG_ERR_LIMIT && st != TG_ERR_SOLVER) return st;
+    if ((st = poll(f, err))) return st;
     if (st == TG_ERR_SOLVER && f->claimed_infeasible && f->have_basis && !tg_lp_is_dead(f->lp)) {
         /* GLPK's warm primal simplex calls d = 0 infeasible now and then (at TG_TOL_LP_FEAS
          * the rounding of a degenerate basis is enough): once more from the last good
@@ -603,13 +614,14 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
             return st;
         }
     }
+    if ((st = poll(f, err))) return st;
     if (cold) (*cold)++;
     /* A second solver first: Clp, cold (a tenth of a second where a cold GLPK solve of the
      * same degenerate LP stalled for minutes). */
     if ((st = revive(f, err))) return st;
     if ((st = clp_maximise(f, g, time_limit, value, d, err)) != TG_ERR_SOLVER) return st;
     if (f->short_chain) return st;
-    if ((st = revive(f, err))) return st;
+    if ((st = poll(f, err)) || (st = revive(f, err))) return st;
     tg_flex_lp_reset_basis(f);
     f->fallback = 1;
     st = tg_flex_lp_maximise(f, g, TG_FLEX_FALLBACK_SECONDS, value, d, err);
@@ -618,7 +630,7 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
         return st;
     }
     if (loose) (*loose)++;
-    if ((st = revive(f, err))) return st;
+    if ((st = poll(f, err)) || (st = revive(f, err))) return st;
     double keep = f->feas_tol;
     tg_flex_lp_reset_basis(f);
     f->feas_tol = TG_TOL_LP_FEAS_RETRY;
@@ -629,7 +641,7 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
     if (f->no_exact) return st;
     /* Every floating-point try contradicted d = 0 being feasible (seen on the degenerate
      * LPs of 56- and 84-seed arches): GLPK's rational simplex settles it exactly. */
-    if ((st = revive(f, err))) return st;
+    if ((st = poll(f, err)) || (st = revive(f, err))) return st;
     f->exact = 1;
     st = tg_flex_lp_maximise(f, g, TG_FLEX_FALLBACK_SECONDS, value, d, err);
     f->exact = 0;

@@ -484,6 +484,42 @@ static void test_stress_certificate(void **state)
 /* tg_la_set_threads reaches OpenBLAS (tools/deps.sh installs it as the BLAS, behind
  * libblas.so.3): afterwards OpenBLAS itself reports one thread, and a decomposition still
  * gives the right answer. */
+/* An interrupt raised while the retry chain falls back (tg_flex_lp_maximise_retry): a first
+ * try that ends on its time limit never reaches GLPK's slice poll, and Clp cannot be
+ * interrupted, so the chain itself polls before each fallback. Here the time limit is spent
+ * before the first try starts (GLP_ETMLIM at once): with the flag down the chain goes on to
+ * Clp and gives its answer or a limit; with it raised, TG_ERR_INTERRUPTED and no fallback
+ * (without the poll the chain answered as with the flag down). */
+static void test_retry_chain_polls_interrupt(void **state)
+{
+    (void)state;
+    tg_error err = {0};
+    tg_structure s = {0};
+    assert_int_equal(tg_gen_random(&s, 60, 8, 5, &err), TG_OK);
+    double g[180];
+    uint64_t seed = 3;
+    tg_random_objective(&seed, 180, g);
+    for (int raised = 0; raised < 2; raised++) {
+        tg_interrupt_flag flag = raised;
+        tg_flex_lp *f = NULL;
+        assert_int_equal(tg_flex_lp_new(&f, &s, &err), TG_OK);
+        tg_flex_lp_set_interrupt(f, &flag);
+        tg_flex_lp_set_short_chain(f, 1);
+        double v = 0;
+        int cold = 0;
+        tg_status st = tg_flex_lp_maximise_retry(f, g, 1e-300, &v, NULL, &cold, NULL, &err);
+        if (raised) {
+            assert_int_equal(st, TG_ERR_INTERRUPTED);
+            assert_int_equal(cold, 0); /* no fallback was tried */
+        } else {
+            assert_int_not_equal(st, TG_ERR_INTERRUPTED);
+            assert_int_equal(cold, 1);
+        }
+        tg_flex_lp_free(f);
+    }
+    tg_structure_free(&s);
+}
+
 static void test_blas_threads(void **state)
 {
     (void)state;
@@ -515,6 +551,7 @@ int main(void)
         cmocka_unit_test(test_seed_reproducible),
         cmocka_unit_test(test_stress_certificate),
         cmocka_unit_test(test_blas_threads),
+        cmocka_unit_test(test_retry_chain_polls_interrupt),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
