@@ -678,6 +678,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
 {
     memset(r, 0, sizeof *r);
     r->fallback_close_a = r->fallback_close_b = -1;
+    r->tension_ratio = NAN;
     ctx c = {opt, r, err, {0}};
     double t_start = tg_now();
     int max_rev = opt->max_revisions < 0 ? 0 : opt->max_revisions > 0 ? opt->max_revisions : 20;
@@ -989,6 +990,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         }
         r->cls = chk.cls;
         r->checked = 1;
+        r->tension_ratio = chk.tension_ratio;
         r->stable = chk.rigid || chk.prestress_stable;
         if (!r->stable) {
             r->failed_stage = "check";
@@ -1278,6 +1280,10 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
         cJSON_AddStringToObject(m, "stability_class", tg_stability_class_name(r->cls));
     else
         cJSON_AddNullToObject(m, "stability_class");
+    if (isfinite(r->tension_ratio))
+        cJSON_AddNumberToObject(m, "tension_ratio", r->tension_ratio);
+    else
+        cJSON_AddNullToObject(m, "tension_ratio");
     cJSON_AddNumberToObject(m, "seeds", r->seeds);
     cJSON_AddNumberToObject(m, "edges", r->edges_kept);
     cJSON_AddNumberToObject(m, "struts", r->struts);

@@ -254,6 +254,11 @@ typedef struct tg_design_result {
     int simplify_untested;             /* cables it kept untested because of that */
     int checked; /* the final check ran: cls is its verdict (else cls means nothing) */
     tg_stability_class cls;
+    /* The final check's item 4 (stability.h, tension_ratio): the smallest cable tension over
+     * the largest in the fabrication self-stress; NaN without a check or such a stress. The
+     * paper's route leaves it tiny (the shipped arch 2e-4: such a structure is slack once
+     * built and collapses in simulation), balancing raises it. */
+    double tension_ratio;
     double seconds_prepare; /* repair and decimation, every try */
     double seconds_connect, seconds_formfind, seconds_revise, seconds_constrain, seconds_simplify,
         seconds_balance, seconds_check;

@@ -19,6 +19,22 @@ done
 "$TG" design examples/arch.obj -o "$W/r1.json" -q > /dev/null
 "$TG" design examples/arch.obj -o "$W/r2.json" -q > /dev/null
 if cmp -s "$W/r1.json" "$W/r2.json"; then pass "design: same seed, same bytes"; else fail "design: same seed, same bytes" "differ"; fi
+# the fabrication stress's smallest tension (the final check's): said, recorded as check
+# computes it, with the hint to balance while it is under fab's 1 %, and larger balanced
+"$TG" design examples/arch.obj -o "$W/r1.json" > "$W/sum" 2>&1
+expect_in "design: prestress line" "$W/sum" "prestress: the smallest cable tension is 0.0215 % of the largest (under 1 %: slack once built"
+expect_in "design: the hint to balance" "$W/sum" "--balance raises it"
+"$TG" check "$W/r1.json" --json -q > "$W/ck.json"
+if jq -e --slurpfile c "$W/ck.json" '.meta.design.tension_ratio == $c[0].tension_ratio and
+        .meta.design.tension_ratio > 0 and .meta.design.tension_ratio < 0.01' "$W/r1.json" >/dev/null 2>&1
+then pass "design: tension ratio recorded as check computes it"
+else fail "design: tension ratio recorded as check computes it" "$(jq -c '.meta.design.tension_ratio' "$W/r1.json") vs $(jq -c '.tension_ratio' "$W/ck.json")"; fi
+"$TG" design examples/arch.obj -o "$W/rb.json" --balance > "$W/sum" 2>&1
+expect_not_in "design --balance: no hint to balance" "$W/sum" "--balance raises it"
+if jq -e --slurpfile u "$W/r1.json" '.meta.design.tension_ratio > 0.05 and
+        .meta.design.tension_ratio > $u[0].meta.design.tension_ratio' "$W/rb.json" >/dev/null 2>&1
+then pass "design --balance: a larger tension ratio, over the target"
+else fail "design --balance: a larger tension ratio, over the target" "$(jq -c '.meta.design.tension_ratio' "$W/rb.json")"; fi
 check "design: another seed" 0 "$TG" design examples/arch.obj -o "$W/r3.json" -q --seed 7 --likelihood random
 check "design: another seed is stable" 0 "$TG" check "$W/r3.json" --criterion rigid -q
 # a simplification budget: stable, recorded, fewer removals than without it
