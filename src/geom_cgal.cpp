@@ -360,8 +360,9 @@ extern "C" tg_status tg_geom_convex_hull_planes(const double *pts, int n, double
 
 extern "C" tg_status tg_geom_decimate(const double *v, int nv, const int *tri, int nt,
                                       int target_verts, double **ov, int *onv, int **otri, int *ont,
-                                      tg_error *err)
+                                      int *genus, tg_error *err)
 {
+    if (genus) *genus = 0;
     *ov = nullptr;
     *otri = nullptr;
     *onv = *ont = 0;
@@ -377,6 +378,13 @@ extern "C" tg_status tg_geom_decimate(const double *v, int nv, const int *tri, i
         Vertex_count_stop stop{(std::size_t)std::max(4, target_verts)};
         SMS::edge_collapse(m, stop);
         m.collect_garbage();
+        if (genus) {
+            auto comp = m.add_property_map<Mesh::Face_index, std::size_t>("f:tg_comp", 0).first;
+            long c = (long)CGAL::Polygon_mesh_processing::connected_components(m, comp);
+            long chi = (long)m.number_of_vertices() - (long)m.number_of_edges() +
+                       (long)m.number_of_faces();
+            *genus = (int)((2 * c - chi) / 2);
+        }
         return mesh_arrays(m, "decimation", ov, onv, otri, ont, err);
     });
 }

@@ -64,9 +64,11 @@ tg_status tg_geom_convex_hull_planes(const double *pts, int n, double **planes, 
 
 /* Decimate a closed triangle mesh to about target_verts vertices by edge collapse
  * (CGAL::Surface_mesh_simplification, Lindstrom-Turk cost and placement). The output arrays
- * are malloc'd; the caller frees *ov and *otri. */
+ * are malloc'd; the caller frees *ov and *otri. *genus (may be NULL) gets the result's genus
+ * summed over its c components, (2 c - (V - E + F)) / 2: what keeps edge collapse from
+ * going lower (prepare.h, decimation_short). */
 tg_status tg_geom_decimate(const double *v, int nv, const int *tri, int nt, int target_verts,
-                           double **ov, int *onv, int **otri, int *ont, tg_error *err);
+                           double **ov, int *onv, int **otri, int *ont, int *genus, tg_error *err);
 
 /* Repair a triangle mesh so that it bounds a solid (CGAL Polygon Mesh Processing): a triangle
  * given twice is kept once; the orientation is made consistent (orient_polygon_soup), which

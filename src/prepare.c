@@ -26,46 +26,11 @@ static tg_status copy_mesh(const tg_mesh *in, tg_mesh *out, tg_error *err)
     return TG_OK;
 }
 
-static tg_status decimate(const tg_mesh *m, int target, tg_mesh *out, tg_error *err)
+static tg_status decimate(const tg_mesh *m, int target, tg_mesh *out, int *genus, tg_error *err)
 {
     memset(out, 0, sizeof *out);
     return tg_geom_decimate(m->v, m->n_verts, m->tri, m->n_tris, target, &out->v, &out->n_verts,
-                            &out->tri, &out->n_tris, err);
-}
-
-static int uf_find(int *up, int a)
-{
-    while (up[a] != a)
-        a = up[a] = up[up[a]];
-    return a;
-}
-
-/* The genus of a closed triangle mesh (every edge in two triangles), summed over its
- * components: V - E + F = 2 c - 2 g, E = 3 F / 2. -1 when out of memory. */
-static int mesh_genus(const tg_mesh *m)
-{
-    int *up = malloc(sizeof(int) * (size_t)(m->n_verts ? m->n_verts : 1));
-    char *used = calloc((size_t)m->n_verts + 1, 1);
-    if (!up || !used) {
-        free(up), free(used);
-        return -1;
-    }
-    for (int i = 0; i < m->n_verts; i++)
-        up[i] = i;
-    for (int t = 0; t < m->n_tris; t++)
-        for (int k = 0; k < 3; k++) {
-            int a = m->tri[3 * t + k], b = m->tri[3 * t + (k + 1) % 3];
-            used[a] = used[b] = 1;
-            up[uf_find(up, a)] = uf_find(up, b);
-        }
-    int comps = 0, verts = 0;
-    for (int i = 0; i < m->n_verts; i++) {
-        verts += used[i];
-        comps += used[i] && uf_find(up, i) == i;
-    }
-    free(up), free(used);
-    long chi = (long)verts - 3L * m->n_tris / 2 + m->n_tris;
-    return (int)((2L * comps - chi) / 2);
+                            &out->tri, &out->n_tris, genus, err);
 }
 
 int tg_prepare_auto_seeds(int n_verts)
@@ -112,7 +77,8 @@ tg_status tg_mesh_prepare(const tg_mesh *in, const tg_prepare_options *o, tg_mes
                             cr.nonmanifold_verts, o->no_repair ? ", and repair is off" : "");
     }
     tg_mesh d;
-    if ((st = decimate(&cur, o->seeds, &d, err))) {
+    int genus = 0, g2 = 0;
+    if ((st = decimate(&cur, o->seeds, &d, &genus, err))) {
         tg_mesh_free(&d);
         tg_mesh_free(&cur);
         return st;
@@ -120,7 +86,7 @@ tg_status tg_mesh_prepare(const tg_mesh *in, const tg_prepare_options *o, tg_mes
     for (int less = 1; less <= 3 && d.n_verts % 2 && o->even_count && o->seeds - less >= 4;
          less++) {
         tg_mesh e;
-        if ((st = decimate(&cur, o->seeds - less, &e, err))) {
+        if ((st = decimate(&cur, o->seeds - less, &e, &g2, err))) {
             tg_mesh_free(&e);
             tg_mesh_free(&d);
             tg_mesh_free(&cur);
@@ -129,19 +95,16 @@ tg_status tg_mesh_prepare(const tg_mesh *in, const tg_prepare_options *o, tg_mes
         if (e.n_verts % 2 == 0) {
             tg_mesh_free(&d);
             d = e;
+            genus = g2;
         } else {
             tg_mesh_free(&e);
         }
     }
     rep->decimated_from = cur.n_verts;
+    rep->decimated_to = d.n_verts;
     if (d.n_verts > TG_PREPARE_SHORT * o->seeds + 3) {
         rep->decimation_short = 1;
-        rep->genus = mesh_genus(&d);
-        if (rep->genus < 0) {
-            tg_mesh_free(&d);
-            tg_mesh_free(&cur);
-            return tg_error_set(err, TG_ERR_NOMEM, "mesh: out of memory");
-        }
+        rep->genus = genus;
     }
     tg_mesh_free(&cur);
     *out = d;

@@ -49,11 +49,12 @@ typedef struct tg_prepare_report {
     int repaired;                 /* the mesh was repaired */
     tg_geom_repair_report repair; /* what the repair did */
     int decimated_from;           /* vertices before decimation, 0 when it did not decimate */
+    int decimated_to;             /* and after it */
     /* Decimation stopped short: more than TG_PREPARE_SHORT times the seeds asked for (plus
      * the even-count slack) are left, because no edge can collapse without changing the
      * surface's topology (CGAL's cheese.off, genus 133: 254 vertices at 30 asked; every
      * handle keeps vertices of its own). genus: of the decimated surface, summed over its
-     * components, (2 c - (V - E + F)) / 2. Both 0 otherwise. */
+     * components (tg_geom_decimate). Both 0 otherwise. */
     int decimation_short;
     int genus;
 } tg_prepare_report;

@@ -1040,9 +1040,11 @@ static void test_decimate(void **state)
     load("examples/torus.off", &m);
     tg_mesh d = {0};
     tg_error err = {0};
+    int genus = -1;
     assert_int_equal(tg_geom_decimate(m.v, m.n_verts, m.tri, m.n_tris, 24, &d.v, &d.n_verts, &d.tri,
-                                      &d.n_tris, &err),
+                                      &d.n_tris, &genus, &err),
                      TG_OK);
+    assert_int_equal(genus, 1); /* a torus stays one */
     assert_true(d.n_verts < m.n_verts);
     assert_true(d.n_verts >= 20 && d.n_verts <= 28);
     tg_mesh_report c;

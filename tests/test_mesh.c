@@ -581,6 +581,7 @@ static void test_prepare(void **state)
         assert_int_equal(pr.decimated_from, 86);
         assert_int_equal(pr.repaired, 0);
         assert_int_equal(pr.decimation_short + pr.genus, 0); /* reached: nothing said */
+        assert_int_equal(pr.decimated_to, out.n_verts);
         assert_int_equal(out.n_verts % 2, 0);
         assert_true(out.n_verts >= target - 6 && out.n_verts <= target + 3);
         assert_int_equal(tg_mesh_check(&out, &c, NULL), TG_OK);

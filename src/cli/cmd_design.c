@@ -265,7 +265,7 @@ int cmd_design(int argc, char **argv)
     info.decimation_short = r.prepare.decimation_short;
     info.genus = r.prepare.genus;
     if (!dst && r.prepare.decimation_short)
-        cli_decimation_short(in, r.seeds, r.seeds_used, r.prepare.genus);
+        cli_decimation_short(in, r.prepare.decimated_to, r.seeds_used, r.prepare.genus);
     if (dst) {
         tg_mesh_free(&zone);
         cli_groups_free(&planar);
