@@ -116,6 +116,18 @@ double tg_segment_closest(const double *p0, const double *p1, const double *q0, 
     return sqrt(d2s);
 }
 
+/* 1 when the plane at offset off (projections proj of the n points) has points strictly on
+ * both sides. */
+static int splits(const double *proj, int n, double off)
+{
+    int below = 0, above = 0;
+    for (int i = 0; i < n && !(below && above); i++) {
+        below |= proj[i] < off;
+        above |= proj[i] > off;
+    }
+    return below && above;
+}
+
 /* A random plane splitting the points into two non-empty sets: a Gaussian (hence uniform)
  * direction and an offset uniform over the points' extent along it. 0 when it does not
  * split (all points on one side). proj receives the n projections. */
@@ -136,12 +148,7 @@ static int random_plane(tg_rng *g, const double *p, int n, double nrm[3], double
         hi = proj[i] > hi ? proj[i] : hi;
     }
     *off = tg_rng_range(g, lo, hi);
-    int below = 0, above = 0;
-    for (int i = 0; i < n && !(below && above); i++) {
-        below |= proj[i] < *off;
-        above |= proj[i] > *off;
-    }
-    return below && above;
+    return splits(proj, n, *off);
 }
 
 static int crosses(const double *proj, double off, int a, int b)
@@ -2037,12 +2044,7 @@ static tg_status warm_planes(ctx *c, model *m, double *proj, int *infeasible)
         if (!(isfinite(pl.n[0]) && isfinite(pl.n[1]) && isfinite(pl.n[2]) && isfinite(pl.off)))
             continue;
         project(c, &pl, proj);
-        int below = 0, above = 0;
-        for (int i = 0; i < c->n; i++) {
-            below |= proj[i] < pl.off;
-            above |= proj[i] > pl.off;
-        }
-        if (!(below && above)) continue;
+        if (!splits(proj, c->n, pl.off)) continue;
         if (push_plane(c, &pl)) return nomem(c);
         c->res->planes_warm++;
         tg_status st = model_add_plane(c, m, &pl, proj, infeasible);

@@ -596,7 +596,8 @@ tg_status tg_flex_lp_maximise_retry(tg_flex_lp *f, const double *g, double time_
 {
     tg_status st = tg_flex_lp_maximise(f, g, time_limit, value, d, err);
     if (st != TG_ERR_LIMIT && st != TG_ERR_SOLVER) return st;
-    if ((st = poll(f, err))) return st;
+    tg_status ps = poll(f, err); /* st is needed below: which way the first try failed */
+    if (ps) return ps;
     if (st == TG_ERR_SOLVER && f->claimed_infeasible && f->have_basis && !tg_lp_is_dead(f->lp)) {
         /* GLPK's warm primal simplex calls d = 0 infeasible now and then (at TG_TOL_LP_FEAS
          * the rounding of a degenerate basis is enough): once more from the last good
