@@ -209,13 +209,16 @@ static tg_status near_flex(ctx *c, uint64_t seed, int *rigid, double *value, tg_
     return st;
 }
 
-/* Sec. 5.2 on a fresh LP with the fallbacks of solve() (tg_stability_check has none). */
-static tg_status fresh_rigid(const tg_structure *s, tg_interrupt_flag *intr, uint64_t *seed,
-                             double time_limit, double thr, int *rigid, double *value, double *flex,
-                             tg_simplify_result *r, tg_error *err)
+/* Sec. 5.2 on the LP f (already built, its interrupt set) with the fallbacks of solve()
+ * (tg_stability_check has none); at TG_TOL_FLEX_MARGIN (the final verification) an
+ * objective no solver answers is *rigid = -1, or a near-flex's 0 when flex is wanted. */
+static tg_status lp_rigid(tg_flex_lp *f, const tg_structure *s, uint64_t *seed, double time_limit,
+                          double thr, int *rigid, double *value, double *flex,
+                          tg_simplify_result *r, tg_error *err)
 {
     ctx c = {0};
     c.s = s;
+    c.f = f;
     c.thr = thr;
     c.d = flex;
     c.n3 = 3 * s->n_nodes;
@@ -223,36 +226,48 @@ static tg_status fresh_rigid(const tg_structure *s, tg_interrupt_flag *intr, uin
     c.time_limit = time_limit;
     c.g = malloc(sizeof(double) * (size_t)c.n3);
     if (!c.g) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
-    tg_status st = tg_flex_lp_new(&c.f, s, err);
-    if (!st) {
-        /* polled by every solve: without it a stalled fallback ignored SIGTERM */
-        tg_flex_lp_set_interrupt(c.f, intr);
-        tg_flex_lp_set_certify(c.f, threshold(&c));
-        /* in the final verification an LP no solver answers counts as "not verified" (the
-         * removals are then undone): measured on a 56-seed arch, where GLPK and Clp both
-         * called a prefix's LP infeasible and the exact solve ran out of its 60 s */
-        if (thr == TG_TOL_FLEX_MARGIN) {
-            tg_flex_lp_set_exact_fallback(c.f, 0);
-            /* and another objective is drawn (verify) sooner than cold GLPK would answer */
-            tg_flex_lp_set_short_chain(c.f, 1);
+    tg_flex_lp_set_certify(f, threshold(&c));
+    tg_status st = pair_test(&c, rigid, value, err);
+    if (thr == TG_TOL_FLEX_MARGIN && (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER)) {
+        st = TG_OK;
+        *rigid = -1; /* no answer: verify() draws another objective */
+        *value = NAN;
+        if (flex) {
+            st = near_flex(&c, *seed, rigid, value, r, err);
+            /* near_flex let every member stretch: a kept LP is tested again without it */
+            if (!st) st = tg_flex_lp_set_slack(f, 0, err);
+            tg_flex_lp_set_certify(f, threshold(&c));
         }
-        st = pair_test(&c, rigid, value, err);
-        if (thr == TG_TOL_FLEX_MARGIN && (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER)) {
-            st = TG_OK;
-            *rigid = -1; /* no answer: verify() draws another objective */
-            *value = NAN;
-            if (flex) st = near_flex(&c, *seed, rigid, value, r, err);
-        }
-    }
-    if (c.f) {
-        r->lp_solves += tg_flex_lp_solves(c.f);
-        r->lp_seconds += tg_flex_lp_seconds(c.f);
     }
     r->cold_fallbacks += c.cold;
     r->loose_solves += c.loose;
     *seed = c.seed;
-    tg_flex_lp_free(c.f);
     free(c.g);
+    return st;
+}
+
+/* lp_rigid on a fresh LP. */
+static tg_status fresh_rigid(const tg_structure *s, tg_interrupt_flag *intr, uint64_t *seed,
+                             double time_limit, double thr, int *rigid, double *value, double *flex,
+                             tg_simplify_result *r, tg_error *err)
+{
+    tg_flex_lp *f = NULL;
+    tg_status st = tg_flex_lp_new(&f, s, err);
+    if (st) return st;
+    /* polled by every solve: without it a stalled fallback ignored SIGTERM */
+    tg_flex_lp_set_interrupt(f, intr);
+    /* in the final verification an LP no solver answers counts as "not verified" (the
+     * removals are then undone): measured on a 56-seed arch, where GLPK and Clp both
+     * called a prefix's LP infeasible and the exact solve ran out of its 60 s */
+    if (thr == TG_TOL_FLEX_MARGIN) {
+        tg_flex_lp_set_exact_fallback(f, 0);
+        /* and another objective is drawn (verify) sooner than cold GLPK would answer */
+        tg_flex_lp_set_short_chain(f, 1);
+    }
+    st = lp_rigid(f, s, seed, time_limit, thr, rigid, value, flex, r, err);
+    r->lp_solves += tg_flex_lp_solves(f);
+    r->lp_seconds += tg_flex_lp_seconds(f);
+    tg_flex_lp_free(f);
     return st;
 }
 
@@ -353,7 +368,54 @@ typedef struct verifier {
     int check_done; /* the check's objective passed (or no solver answered it) */
     int answers;    /* random objectives that passed */
     int tries;      /* random objectives drawn, answered or not */
+    /* keep: one LP for the verification and its repairs, built on the input with the
+     * removed cables' rows free (f, on: per cable, whether its row is on). A repair turns
+     * one row on again and the objective that found the flex is re-solved from that LP's
+     * basis, where a fresh LP started cold (84 seeds: 32 repairs, 27 s of the stage's 69).
+     * Without keep (the bisection's prefixes) every objective gets a fresh LP. */
+    int keep;
+    tg_flex_lp *f;
+    char *on;
 } verifier;
+
+static void verifier_free(verifier *v, tg_simplify_result *r)
+{
+    if (v->f) {
+        r->lp_solves += tg_flex_lp_solves(v->f);
+        r->lp_seconds += tg_flex_lp_seconds(v->f);
+        tg_flex_lp_free(v->f);
+    }
+    free(v->on);
+    v->f = NULL;
+    v->on = NULL;
+}
+
+/* fresh_rigid's test on the verifier's kept LP (verifier.keep), its rows first brought to
+ * `state`. */
+static tg_status kept_rigid(verifier *v, const tg_structure *s, const char *state,
+                            tg_interrupt_flag *intr, uint64_t *seed, double time_limit, int *rigid,
+                            double *value, double *flex, tg_simplify_result *r, tg_error *err)
+{
+    tg_status st = TG_OK;
+    int nc = s->n_cables;
+    if (!v->f) {
+        v->on = malloc((size_t)nc + 1);
+        if (!v->on) return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+        memset(v->on, 1, (size_t)nc + 1);
+        if ((st = tg_flex_lp_new(&v->f, s, err))) return st;
+        tg_flex_lp_set_interrupt(v->f, intr);
+        tg_flex_lp_set_exact_fallback(v->f, 0);
+        tg_flex_lp_set_short_chain(v->f, 1);
+    }
+    for (int j = 0; j < nc && !st; j++) {
+        char want = state[j] != REMOVED;
+        if (v->on[j] == want) continue;
+        st = tg_flex_lp_set_member_active(v->f, s->n_struts + j, want, err);
+        v->on[j] = want;
+    }
+    if (st) return st;
+    return lp_rigid(v->f, s, seed, time_limit, TG_TOL_FLEX_MARGIN, rigid, value, flex, r, err);
+}
 
 /* The final verification of simplify.h on s without the REMOVED cables: the pair test on
  * a fresh LP for TG_SIMPLIFY_VERIFY_OBJECTIVES objectives, all rigid, going on from *v.
@@ -374,8 +436,9 @@ static tg_status verify(const tg_structure *s, const char *state, const tg_simpl
         /* the check's objective: its seed, not the run's stream (an unanswered one is left
          * to the check itself, which then draws the next) */
         uint64_t cs = o->check_seed;
-        st = fresh_rigid(tmp, intr, &cs, time_limit, TG_TOL_FLEX_MARGIN, &rigid, value, flex, r,
-                         err);
+        st = v->keep ? kept_rigid(v, s, state, intr, &cs, time_limit, &rigid, value, flex, r, err)
+                     : fresh_rigid(tmp, intr, &cs, time_limit, TG_TOL_FLEX_MARGIN, &rigid, value,
+                                   flex, r, err);
         if (st) return st;
         if (rigid == 0) {
             *have_flex = 1;
@@ -389,8 +452,10 @@ static tg_status verify(const tg_structure *s, const char *state, const tg_simpl
            v->tries < 3 * TG_SIMPLIFY_VERIFY_OBJECTIVES) {
         if (stop(o)) return tg_error_set(err, TG_ERR_INTERRUPTED, "simplification interrupted");
         uint64_t at = v->seed;
-        st = fresh_rigid(tmp, intr, &v->seed, time_limit, TG_TOL_FLEX_MARGIN, &rigid, value, flex,
-                         r, err);
+        st = v->keep
+                 ? kept_rigid(v, s, state, intr, &v->seed, time_limit, &rigid, value, flex, r, err)
+                 : fresh_rigid(tmp, intr, &v->seed, time_limit, TG_TOL_FLEX_MARGIN, &rigid, value,
+                               flex, r, err);
         if (st) return st;
         if (rigid == 0) {
             v->seed = at;
@@ -410,7 +475,7 @@ static tg_status verify_fresh(const tg_structure *s, const char *state,
                               int *good, double *value, tg_simplify_result *r, tg_structure *tmp,
                               tg_error *err)
 {
-    verifier v = {*seed, 0, 0, 0};
+    verifier v = {*seed, 0, 0, 0, 0, NULL, NULL};
     int hf = 0;
     tg_status st = verify(s, state, o, &v, time_limit, good, value, NULL, &hf, r, tmp, err);
     *seed = v.seed;
@@ -832,7 +897,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         for (int j = 0; j < nc; j++)
             left += state[j] == UNTESTED;
         report(&o, state, nc, r->fixed_kept, left, 1, r->lp_solves, 1);
-        verifier v = {c.seed, 0, 0, 0};
+        verifier v = {c.seed, 0, 0, 0, 1, NULL, NULL};
         st = verify(s, state, &o, &v, c.time_limit, &good, &value, flex, &have_flex, r, &tmp, err);
         for (int rep = 0; !st && !good && have_flex && rep < TG_SIMPLIFY_REPAIRS; rep++) {
             int best = -1;
@@ -850,6 +915,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                         err);
         }
         c.seed = v.seed;
+        verifier_free(&v, r);
         free(flex);
         if (st) goto done;
         if (!good) {

@@ -85,6 +85,63 @@ static void expect_good(const tg_structure *in, const tg_simplify_result *r)
     }
 }
 
+/* The final verification's repairs (simplify.h): the cube with its four body diagonals as
+ * struts (they meet at the centre: a degenerate shape, rigid with every edge and face
+ * diagonal as cables) is one where the removal pass takes out 12 cables, 16 members
+ * against the 3n - 5 = 19 rigidity needs, and the verification must put cables back one by
+ * one from the flexes it finds. Each repair turns one row of the verification's kept LP
+ * on again (simplify.c, verifier.keep): a row left off would make the repairs run out and
+ * the bisection undo removals (repaired 0), one turned on that should not be would pass a
+ * flexible result. */
+static void cube_diagonals(tg_structure *s)
+{
+    static const double nodes[24] = {-1, -1, 1,  -1, 1, 1,  1, 1, 1,  1, -1, 1,
+                                     -1, -1, -1, -1, 1, -1, 1, 1, -1, 1, -1, -1};
+    static const int struts[8] = {0, 6, 1, 7, 2, 4, 3, 5};
+    tg_error err = {0};
+    assert_int_equal(tg_structure_alloc(s, 8, 4, 24, &err), TG_OK);
+    memcpy(s->nodes, nodes, sizeof nodes);
+    for (int k = 0; k < 4; k++)
+        s->struts[k] = (tg_pair){struts[2 * k], struts[2 * k + 1]};
+    int q = 0;
+    for (int a = 0; a < 8; a++)
+        for (int b = a + 1; b < 8; b++) {
+            int strut = 0;
+            for (int k = 0; k < 4; k++)
+                strut |= (s->struts[k].a == a && s->struts[k].b == b);
+            if (!strut) s->cables[q++] = (tg_pair){a, b};
+        }
+    assert_int_equal(q, 24);
+}
+
+static void test_verification_repairs(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    cube_diagonals(&s);
+    assert_true(rigid(&s));
+    tg_simplify_options o = {0};
+    o.seed = 1;
+    tg_simplify_result r;
+    tg_error err = {0};
+    assert_int_equal(tg_simplify(&s, &o, &r, &err), TG_OK);
+    assert_true(r.restored > 0);
+    assert_int_equal(r.repaired, r.restored); /* all by the flexes found, no bisection */
+    assert_true(r.cables_after + 4 >= 3 * 8 - 5);
+    assert_true(r.cables_after < 24);
+    assert_true(rigid(&r.shape));
+    /* (Not expect_good: a repair can undo what the degree rule assumed, and the result
+     * keeps a cable that is redundant once the others are back; see the README.) */
+    tg_simplify_result r2;
+    assert_int_equal(tg_simplify(&s, &o, &r2, &err), TG_OK);
+    assert_int_equal(r2.shape.n_cables, r.shape.n_cables);
+    assert_memory_equal(r2.shape.cables, r.shape.cables,
+                        sizeof(tg_pair) * (size_t)r.shape.n_cables);
+    tg_simplify_result_free(&r2);
+    tg_simplify_result_free(&r);
+    tg_structure_free(&s);
+}
+
 static void test_batch_and_plain(void **state)
 {
     (void)state;
@@ -654,6 +711,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_batch_and_plain),
+        cmocka_unit_test(test_verification_repairs),
         cmocka_unit_test(test_stress_certificate_same_cables),
         cmocka_unit_test(test_dual_same_cables),
         cmocka_unit_test(test_stress_criterion),
