@@ -10,7 +10,7 @@
 #include "tg_tol.h"
 #include "util.h"
 
-enum { UNTESTED, TENTATIVE, REMOVED, INDISPENSABLE };
+enum { UNTESTED, TENTATIVE, REMOVED, INDISPENSABLE, RETEST };
 
 void tg_simplify_result_free(tg_simplify_result *r)
 {
@@ -390,11 +390,10 @@ static void verifier_free(verifier *v, tg_simplify_result *r)
     v->on = NULL;
 }
 
-/* fresh_rigid's test on the verifier's kept LP (verifier.keep), its rows first brought to
+/* The verifier's kept LP (verifier.keep), built on first use, its rows brought to
  * `state`. */
-static tg_status kept_rigid(verifier *v, const tg_structure *s, const char *state,
-                            tg_interrupt_flag *intr, uint64_t *seed, double time_limit, int *rigid,
-                            double *value, double *flex, tg_simplify_result *r, tg_error *err)
+static tg_status kept_sync(verifier *v, const tg_structure *s, const char *state,
+                           tg_interrupt_flag *intr, tg_error *err)
 {
     tg_status st = TG_OK;
     int nc = s->n_cables;
@@ -413,6 +412,15 @@ static tg_status kept_rigid(verifier *v, const tg_structure *s, const char *stat
         st = tg_flex_lp_set_member_active(v->f, s->n_struts + j, want, err);
         v->on[j] = want;
     }
+    return st;
+}
+
+/* fresh_rigid's test on the verifier's kept LP. */
+static tg_status kept_rigid(verifier *v, const tg_structure *s, const char *state,
+                            tg_interrupt_flag *intr, uint64_t *seed, double time_limit, int *rigid,
+                            double *value, double *flex, tg_simplify_result *r, tg_error *err)
+{
+    tg_status st = kept_sync(v, s, state, intr, err);
     if (st) return st;
     return lp_rigid(v->f, s, seed, time_limit, TG_TOL_FLEX_MARGIN, rigid, value, flex, r, err);
 }
@@ -467,6 +475,145 @@ static tg_status verify(const tg_structure *s, const char *state, const tg_simpl
     }
     *good = v->answers == TG_SIMPLIFY_VERIFY_OBJECTIVES;
     return TG_OK;
+}
+
+/* After the final verification's repairs (simplify.h): a repair puts back the removed
+ * cable the flex lengthens most, which can undo what a verdict assumed. A cable found
+ * indispensable at some point by the flex d of the structure without it stays so while
+ * d moves no cable that is back the wrong way (every other cable then was there when d
+ * was found, or was removed since), and one kept by the degree rule while one of its
+ * nodes has at most 4 members; every other kept cable (put back, kept by the degree rule,
+ * undecided, or whose d lengthens a cable that is back) is tried again, in the paper's
+ * order: kept when the fast single-cable test finds a flex without it (one solve on the
+ * kept LP) or the pair test of the verification's next objective does, else removed; the
+ * removals then face the whole verification, and only the longest prefix of them that
+ * passes it stays (bisection).
+ * Measured: the cube of test_simplify kept 18 cables, 3 (then 1) of them redundant. */
+static tg_status retest(const tg_structure *s, char *state, const int *order, int nrem,
+                        double *const *wd, const tg_simplify_options *o, verifier *v,
+                        double time_limit, int *ncab, int *deg, const double *len,
+                        tg_simplify_result *r, tg_structure *tmp, tg_error *err)
+{
+    int nc = s->n_cables, n = s->n_nodes;
+    char *back = calloc((size_t)nc + 1, 1);
+    double *g = malloc(sizeof(double) * 3 * (size_t)n);
+    int *rem = malloc(sizeof(int) * ((size_t)nc + 1)), nr = 0; /* removed here, in order */
+    if (!back || !g || !rem) {
+        free(back);
+        free(g);
+        free(rem);
+        return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+    }
+    for (int q = 0; q < nrem; q++)
+        back[order[q]] = state[order[q]] == INDISPENSABLE;
+    memset(ncab, 0, sizeof(int) * (size_t)n);
+    memset(deg, 0, sizeof(int) * (size_t)n);
+    for (int k = 0; k < s->n_struts; k++) {
+        deg[s->struts[k].a]++;
+        deg[s->struts[k].b]++;
+    }
+    for (int j = 0; j < nc; j++)
+        if (state[j] != REMOVED) drop(s, j, ncab, deg, +1);
+    for (int j = 0; j < nc; j++) {
+        if (state[j] != INDISPENSABLE || (o->keep && o->keep[j])) continue;
+        int again = back[j] || !wd[j];
+        for (int p = 0; p < nc && !again; p++)
+            again = back[p] && tg_cable_strain(s, p, wd[j]) > TG_TOL_LP_FEAS;
+        if (again) state[j] = RETEST;
+    }
+    tg_stress_lp *dual = NULL;
+    tg_status st = TG_OK;
+    if (!o->no_dual) {
+        st = tg_stress_lp_new_redundancy(&dual, s, err);
+        for (int j = 0; j < nc && !st; j++)
+            if (state[j] == REMOVED)
+                st = tg_stress_lp_set_member_active(dual, s->n_struts + j, 0, err);
+        if (dual) tg_stress_lp_set_interrupt(dual, o->interrupt);
+    }
+    for (; !st;) {
+        /* the degree rule: a cable at a node with 4 members stays (pick skips it) */
+        int j = pick(s, state, RETEST, ncab, deg, len, 1);
+        if (j < 0) break;
+        state[j] = REMOVED;
+        r->retests++;
+        /* the fast single-cable test first (on the kept LP): a flex that lengthens the
+         * cable keeps it in one solve; only a cable it passes faces the whole verification */
+        int ok = 0, cold = 0, loose = 0;
+        double value = 0;
+        if (!(st = kept_sync(v, s, state, o->interrupt, err))) {
+            elongation(s, j, g);
+            tg_flex_lp_set_certify(v->f, TG_TOL_FLEX_MARGIN);
+            st = tg_flex_lp_maximise_retry(v->f, g, time_limit, &value, NULL, &cold, &loose, err);
+            r->cold_fallbacks += cold;
+            r->loose_solves += loose;
+            if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) st = TG_OK, value = 0;
+        }
+        if (!st && !(value > TG_TOL_FLEX_MARGIN) && dual) {
+            /* then the dual test (simplify.h): certified "redundant" in a few pivots, where
+             * the pair test's LPs are the degenerate ones */
+            r->dual_tests++;
+            st = tg_stress_lp_test_cable(dual, s->n_struts + j, TG_TOL_FLEX_MARGIN, time_limit, &ok,
+                                         NULL, err);
+            r->dual_redundant += ok;
+        }
+        if (!st && !ok && !(value > TG_TOL_FLEX_MARGIN)) {
+            /* and the pair test for the next objective (the verification's stream) */
+            int rigid = 0;
+            st = lp_rigid(v->f, s, &v->seed, time_limit, TG_TOL_FLEX_MARGIN, &rigid, &value, NULL,
+                          r, err);
+            ok = rigid > 0;
+        }
+        if (!st && ok) {
+            drop(s, j, ncab, deg, -1);
+            rem[nr++] = j;
+            if (dual) st = tg_stress_lp_set_member_active(dual, s->n_struts + j, 0, err);
+        } else {
+            state[j] = INDISPENSABLE;
+        }
+        if (st) break;
+    }
+    if (dual) {
+        r->dual_solves += tg_stress_lp_solves(dual);
+        r->dual_seconds += tg_stress_lp_seconds(dual);
+        tg_stress_lp_free(dual);
+    }
+    /* The removals face the whole verification together; when it fails, the longest prefix
+     * of them that passes it stays (bisection; none at worst: the state before, verified). */
+    int keep_n = nr;
+    if (!st && nr > 0) {
+        v->answers = v->tries = v->check_done = 0;
+        int ok = 0, hf = 0;
+        double value = 0;
+        st = verify(s, state, o, v, time_limit, &ok, &value, NULL, &hf, r, tmp, err);
+        if (!st && !ok) {
+            int lo = 0, hi = nr; /* prefix lo passes (0: verified before), prefix hi fails */
+            while (!st && hi - lo > 1) {
+                int mid = lo + (hi - lo) / 2;
+                for (int q = 0; q < nr; q++)
+                    state[rem[q]] = q < mid ? REMOVED : INDISPENSABLE;
+                v->answers = v->tries = v->check_done = 0;
+                st = verify(s, state, o, v, time_limit, &ok, &value, NULL, &hf, r, tmp, err);
+                if (!st && ok)
+                    lo = mid;
+                else
+                    hi = mid;
+            }
+            keep_n = lo;
+        }
+    }
+    for (int q = 0; q < nr; q++) {
+        state[rem[q]] = q < keep_n ? REMOVED : INDISPENSABLE;
+        if (q < keep_n) {
+            r->retest_removed++;
+            r->repaired -= back[rem[q]];
+        }
+    }
+    for (int j = 0; j < nc; j++)
+        if (state[j] == RETEST) state[j] = INDISPENSABLE;
+    free(back);
+    free(g);
+    free(rem);
+    return st;
 }
 
 /* A verification from the start, drawing from the run's stream *seed (advanced). */
@@ -620,8 +767,12 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
     tg_structure tmp = {0};
     witnesses wit = {0};
     double *flexd = malloc(sizeof(double) * (size_t)c.n3);
+    /* the flex that made each single-cable verdict "indispensable" (retest) */
+    double *sd = malloc(sizeof(double) * (size_t)c.n3);
+    double **wd = calloc((size_t)nc + 1, sizeof(double *));
     tg_status st = TG_OK;
-    if (!state || !ptested || !ncab || !deg || !len || !batch || !order || !c.g || !flexd) {
+    if (!state || !ptested || !ncab || !deg || !len || !batch || !order || !c.g || !flexd || !sd ||
+        !wd) {
         st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
         goto done;
     }
@@ -807,7 +958,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                     if (st) goto done;
                     r->dual_redundant += ok;
                 }
-                c.d = nb > 1 ? flexd : NULL;
+                c.d = nb > 1 ? flexd : sd;
                 if (!ok)
                     st = nb == 1 ? single_test(&c, batch[0], &ok, &value, err)
                                  : pair_test(&c, &ok, &value, err);
@@ -826,11 +977,13 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                     if (st) goto done;
                 }
             }
+            int undecided = 0;
             if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
                 /* every solver of the retry chain failed on this LP: undecided, and keeping
                  * the cables never costs stability */
                 st = TG_OK;
                 ok = 0;
+                undecided = 1;
                 r->undecided++;
             }
             if (st) goto done;
@@ -853,6 +1006,14 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                     state[batch[0]] = INDISPENSABLE;
                     r->indispensable_lp += !by_stress;
                     untested--;
+                    if (!by_stress && !undecided && value > threshold(&c)) {
+                        wd[batch[0]] = malloc(sizeof(double) * (size_t)c.n3);
+                        if (!wd[batch[0]]) {
+                            st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+                            goto done;
+                        }
+                        memcpy(wd[batch[0]], sd, sizeof(double) * (size_t)c.n3);
+                    }
                 } else {
                     r->batch_failures++;
                     /* a flex (not an undecided test): a witness */
@@ -914,6 +1075,9 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             st = verify(s, state, &o, &v, c.time_limit, &good, &value, flex, &have_flex, r, &tmp,
                         err);
         }
+        if (!st && good && r->repaired > 0 && !by_stress)
+            st = retest(s, state, order, nrem, wd, &o, &v, c.time_limit, ncab, deg, len, r, &tmp,
+                        err);
         c.seed = v.seed;
         verifier_free(&v, r);
         free(flex);
@@ -1027,6 +1191,10 @@ done:
     tg_structure_free(&c.lpshape);
     witnesses_free(&wit);
     free(flexd);
+    free(sd);
+    for (int j = 0; wd && j < nc; j++)
+        free(wd[j]);
+    free(wd);
     free(c.row);
     free(state);
     free(ptested);
@@ -1098,6 +1266,8 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "compactions", r->compactions);
     cJSON_AddNumberToObject(j, "near_flexes", r->near_flexes);
     cJSON_AddNumberToObject(j, "restored_by_flex", r->repaired);
+    cJSON_AddNumberToObject(j, "retests", r->retests);
+    cJSON_AddNumberToObject(j, "retest_removed", r->retest_removed);
     cJSON_AddNumberToObject(j, "undecided", r->undecided);
     cJSON_AddNumberToObject(j, "max_tests", o ? o->max_tests : 0);
     cJSON_AddNumberToObject(j, "time_limit", o ? o->time_limit : 0);

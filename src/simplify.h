@@ -196,6 +196,9 @@ typedef struct tg_simplify_result {
     int restored;             /* removals undone because the final verification refuted them */
     int repaired;             /* of those, put back one by one after the flex each refuting LP
                                  found (the rest by bisection) */
+    int retests;              /* after repairs: kept cables whose verdict a repair may have
+                                 undone, tried again by the whole verification */
+    int retest_removed;       /* of those, removed (a put-back one is then not in restored) */
     int undecided;            /* tests no solver of the retry chain could answer: cables kept */
     int compactions;          /* times the LP was rebuilt without the removed cables */
     int near_flexes;          /* verification objectives without a certified answer whose

@@ -128,10 +128,10 @@ static void test_verification_repairs(void **state)
     assert_true(r.restored > 0);
     assert_int_equal(r.repaired, r.restored); /* all by the flexes found, no bisection */
     assert_true(r.cables_after + 4 >= 3 * 8 - 5);
-    assert_true(r.cables_after < 24);
-    assert_true(rigid(&r.shape));
-    /* (Not expect_good: a repair can undo what the degree rule assumed, and the result
-     * keeps a cable that is redundant once the others are back; see the README.) */
+    /* the repairs' put-back cables and the verdicts they may undo are tried again: with
+     * them taken for final (before the re-test) 1-3 of the 18 kept cables were redundant */
+    assert_true(r.retests > 0);
+    expect_good(&s, &r);
     tg_simplify_result r2;
     assert_int_equal(tg_simplify(&s, &o, &r2, &err), TG_OK);
     assert_int_equal(r2.shape.n_cables, r.shape.n_cables);
