@@ -928,9 +928,17 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                  * all: the LP's margin is looser and its verdict is the one kept
                  * (measured: on a balanced 84-seed arch, trusting those refutations kept
                  * 667 cables where the LP keeps 213). */
-                for (int q = 0; q < nb && !st; q++)
+                /* A batch is certified one cable at a time: a strictly proper stress of
+                 * what is left after all of it says nothing about the rank in between (a
+                 * cable can be the only member left that carries a direction once the
+                 * earlier ones are out; the cube of test_simplify lost 6 needed cables so).
+                 * Each prefix with a strictly proper stress keeps the next cable stressed,
+                 * so removing it keeps the rank (simplify.h), and the last certifies all. */
+                verdict = 1;
+                for (int q = 0; q < nb && !st && verdict > 0; q++) {
                     st = tg_stress_lp_set_member_active(c.sp, s->n_struts + batch[q], 0, err);
-                if (!st) st = tg_stress_lp_certify(c.sp, c.time_limit, &verdict, err);
+                    if (!st) st = tg_stress_lp_certify(c.sp, c.time_limit, &verdict, err);
+                }
                 if (st) goto done;
                 r->stress_tests++;
             }

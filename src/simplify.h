@@ -33,7 +33,9 @@
  *  - The stress certificate (stability.h, tg_stress_lp) is asked first: a strictly proper
  *    self-stress of what remains, every cable tension within TG_TOL_STRESS_CERT of the
  *    largest, certifies the removal first-order rigid (Roth-Whiteley) in a few dual simplex
- *    pivots. Without a certificate a batch is rejected (split, as after any rejection) and
+ *    pivots. A batch is certified one cable at a time (each prefix of it in turn: a stress
+ *    of what is left after the whole batch says nothing about the rank in between).
+ *    Without a certificate a batch is rejected (split, as after any rejection) and
  *    a single cable goes to the fast test above, even when the certificate's LP has no
  *    solution at all: the LP's margin is looser (it passes structures whose every proper
  *    stress leaves some cable under TG_TOL_STRESS_CERT of the largest) and its verdict is
@@ -86,6 +88,14 @@
  *  the longest prefix of the removals (in the order they were made) that passes it is
  *  found by bisection and the later removals are undone (restored counts all undone); an input that
  * fails it (rigid, but not with the margin) comes back with every cable.
+ *  After repairs, every kept cable whose verdict a put-back cable may have undone (the
+ *  put-back ones, those of the degree rule, undecided ones, and those whose flex lengthens
+ *  a put-back cable) is tried again in the same order: the fast test, the dual test, the
+ *  pair test of the verification's next objective; the removals then face the whole
+ *  verification and the longest prefix of them that passes it stays (retests,
+ *  retest_removed). Without it a repair, which puts back the cable the flex lengthens most,
+ *  left cables that were redundant once the others were back (an 84-seed arch: 145 of 291
+ *  at check's tolerance; 54 of 247 with it).
  * Criterion "stress": the same order, degree rule and adaptive batches, but the stress
  * certificate alone decides: a removal is kept only when a strictly proper self-stress of
  * what remains is certified with every cable tension at least min_tension_ratio of the

@@ -85,14 +85,13 @@ static void expect_good(const tg_structure *in, const tg_simplify_result *r)
     }
 }
 
-/* The final verification's repairs (simplify.h): the cube with its four body diagonals as
+/* The stress certificate on a batch (simplify.h): the cube with its four body diagonals as
  * struts (they meet at the centre: a degenerate shape, rigid with every edge and face
- * diagonal as cables) is one where the removal pass takes out 12 cables, 16 members
- * against the 3n - 5 = 19 rigidity needs, and the verification must put cables back one by
- * one from the flexes it finds. Each repair turns one row of the verification's kept LP
- * on again (simplify.c, verifier.keep): a row left off would make the repairs run out and
- * the bisection undo removals (repaired 0), one turned on that should not be would pass a
- * flexible result. */
+ * diagonal as cables). Certified as one, two batches took out 12 cables, leaving 16
+ * members against the 3n - 5 = 19 rigidity needs: a strictly proper stress of what is left
+ * says nothing about the rank on the way there. The final verification then had to put 6
+ * back, and the result kept cables that were redundant once those were back. Certified
+ * one cable at a time, every removal holds and the result is minimal. */
 static void cube_diagonals(tg_structure *s)
 {
     static const double nodes[24] = {-1, -1, 1,  -1, 1, 1,  1, 1, 1,  1, -1, 1,
@@ -114,7 +113,7 @@ static void cube_diagonals(tg_structure *s)
     assert_int_equal(q, 24);
 }
 
-static void test_verification_repairs(void **state)
+static void test_stress_batch_certified(void **state)
 {
     (void)state;
     tg_structure s = {0};
@@ -125,12 +124,9 @@ static void test_verification_repairs(void **state)
     tg_simplify_result r;
     tg_error err = {0};
     assert_int_equal(tg_simplify(&s, &o, &r, &err), TG_OK);
-    assert_true(r.restored > 0);
-    assert_int_equal(r.repaired, r.restored); /* all by the flexes found, no bisection */
+    assert_true(r.stress_certified > 0);
+    assert_int_equal(r.restored, 0);
     assert_true(r.cables_after + 4 >= 3 * 8 - 5);
-    /* the repairs' put-back cables and the verdicts they may undo are tried again: with
-     * them taken for final (before the re-test) 1-3 of the 18 kept cables were redundant */
-    assert_true(r.retests > 0);
     expect_good(&s, &r);
     tg_simplify_result r2;
     assert_int_equal(tg_simplify(&s, &o, &r2, &err), TG_OK);
@@ -711,7 +707,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_batch_and_plain),
-        cmocka_unit_test(test_verification_repairs),
+        cmocka_unit_test(test_stress_batch_certified),
         cmocka_unit_test(test_stress_certificate_same_cables),
         cmocka_unit_test(test_dual_same_cables),
         cmocka_unit_test(test_stress_criterion),
