@@ -368,11 +368,11 @@ typedef struct verifier {
     int check_done; /* the check's objective passed (or no solver answered it) */
     int answers;    /* random objectives that passed */
     int tries;      /* random objectives drawn, answered or not */
-    /* keep: one LP for the verification and its repairs, built on the input with the
-     * removed cables' rows free (f, on: per cable, whether its row is on). A repair turns
-     * one row on again and the objective that found the flex is re-solved from that LP's
-     * basis, where a fresh LP started cold (84 seeds: 32 repairs, 27 s of the stage's 69).
-     * Without keep (the bisection's prefixes) every objective gets a fresh LP. */
+    /* keep: one LP for the repairs, built on the input with the removed cables' rows free
+     * (f, on: per cable, whether its row is on). A repair turns one row on again and the
+     * objective that found the flex is re-solved from that LP's basis, where a fresh LP
+     * started cold (84 seeds: 32 repairs, 27 s of the stage's 69). Without keep (until the
+     * first repair, and the bisection's prefixes) every objective gets a fresh LP. */
     int keep;
     tg_flex_lp *f;
     char *on;
@@ -1066,9 +1066,12 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         for (int j = 0; j < nc; j++)
             left += state[j] == UNTESTED;
         report(&o, state, nc, r->fixed_kept, left, 1, r->lp_solves, 1);
-        verifier v = {c.seed, 0, 0, 0, 1, NULL, NULL};
+        /* fresh LPs until the first repair (a verification that passes is the same as
+         * before the kept LP), the kept LP from there on */
+        verifier v = {c.seed, 0, 0, 0, 0, NULL, NULL};
         st = verify(s, state, &o, &v, c.time_limit, &good, &value, flex, &have_flex, r, &tmp, err);
         for (int rep = 0; !st && !good && have_flex && rep < TG_SIMPLIFY_REPAIRS; rep++) {
+            v.keep = 1;
             int best = -1;
             double bv = 0;
             for (int q = 0; q < nrem; q++) {

@@ -72,9 +72,9 @@
  *  found the flex (a cable back never raises an LP maximum); an objective without a
  *  certified answer gets a near-flex (TG_TOL_NEAR_FLEX_SLACK) to choose the cable
  *  (near_flexes).
- *  The result is verified at the end by the pair test on a fresh LP (not the removal
- *  pass's: one built for the verification, kept through its repairs, each of which turns
- *  one row on again and re-solves from the last basis) for
+ *  The result is verified at the end by the pair test on a fresh LP (after a repair: one
+ *  built for the repairs and kept through them, each of which turns one row on again and
+ *  re-solves from the last basis) for
  *  TG_SIMPLIFY_VERIFY_OBJECTIVES random objectives (and, with verify_check_seed, the one
  *  `check` draws for that seed): all must say rigid. The removals are
  *  decided by a threshold on one objective each, and on nearly flexible
