@@ -491,7 +491,7 @@ static tg_status verify(const tg_structure *s, const char *state, const tg_simpl
  * Measured: the cube of test_simplify kept 18 cables, 3 (then 1) of them redundant. */
 static tg_status retest(const tg_structure *s, char *state, const int *order, int nrem,
                         double *const *wd, const tg_simplify_options *o, verifier *v,
-                        double time_limit, int *ncab, int *deg, const double *len,
+                        double time_limit, int *ncab, int *deg, const double *len, double t0,
                         tg_simplify_result *r, tg_structure *tmp, tg_error *err)
 {
     int nc = s->n_cables, n = s->n_nodes;
@@ -534,6 +534,13 @@ static tg_status retest(const tg_structure *s, char *state, const int *order, in
         /* the degree rule: a cable at a node with 4 members stays (pick skips it) */
         int j = pick(s, state, RETEST, ncab, deg, len, 1);
         if (j < 0) break;
+        /* the budget bounds the re-tests too (they count as tests); the cables not tried
+         * again are kept, which never costs stability */
+        if (o->max_tests > 0 && r->tests + r->retests >= o->max_tests)
+            r->stopped = TG_SIMPLIFY_MAX_TESTS;
+        else if (o->time_limit > 0 && tg_now() - t0 >= o->time_limit)
+            r->stopped = TG_SIMPLIFY_TIME_LIMIT;
+        if (r->stopped != TG_SIMPLIFY_DONE) break;
         state[j] = REMOVED;
         r->retests++;
         /* the fast single-cable test first (on the kept LP): a flex that lengthens the
@@ -1087,8 +1094,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                         err);
         }
         if (!st && good && r->repaired > 0 && !by_stress)
-            st = retest(s, state, order, nrem, wd, &o, &v, c.time_limit, ncab, deg, len, r, &tmp,
-                        err);
+            st = retest(s, state, order, nrem, wd, &o, &v, c.time_limit, ncab, deg, len, t0, r,
+                        &tmp, err);
         c.seed = v.seed;
         verifier_free(&v, r);
         free(flex);

@@ -93,9 +93,9 @@
  *  a put-back cable) is tried again in the same order: the fast test, the dual test, the
  *  pair test of the verification's next objective; the removals then face the whole
  *  verification and the longest prefix of them that passes it stays (retests,
- *  retest_removed). Without it a repair, which puts back the cable the flex lengthens most,
- *  left cables that were redundant once the others were back (an 84-seed arch: 145 of 291
- *  at check's tolerance; 54 of 247 with it).
+ *  retest_removed; the budget below bounds them too, re-tests counting as tests). Without it a
+ * repair, which puts back the cable the flex lengthens most, left cables that were redundant once
+ * the others were back (an 84-seed arch: 145 of 291 at check's tolerance; 54 of 247 with it).
  * Criterion "stress": the same order, degree rule and adaptive batches, but the stress
  * certificate alone decides: a removal is kept only when a strictly proper self-stress of
  * what remains is certified with every cable tension at least min_tension_ratio of the
