@@ -352,7 +352,8 @@ static int stop(const tg_simplify_options *o)
 /* The removal budget of tg_simplify_options: notes in r which limit fired. */
 static int budget_spent(const tg_simplify_options *o, tg_simplify_result *r, double t0)
 {
-    if (o->max_tests > 0 && r->tests >= o->max_tests)
+    /* the re-test after repairs counts as tests (0 during the removal pass) */
+    if (o->max_tests > 0 && r->tests + r->retests >= o->max_tests)
         r->stopped = TG_SIMPLIFY_MAX_TESTS;
     else if (o->time_limit > 0 && tg_now() - t0 >= o->time_limit)
         r->stopped = TG_SIMPLIFY_TIME_LIMIT;
@@ -536,11 +537,7 @@ static tg_status retest(const tg_structure *s, char *state, const int *order, in
         if (j < 0) break;
         /* the budget bounds the re-tests too (they count as tests); the cables not tried
          * again are kept, which never costs stability */
-        if (o->max_tests > 0 && r->tests + r->retests >= o->max_tests)
-            r->stopped = TG_SIMPLIFY_MAX_TESTS;
-        else if (o->time_limit > 0 && tg_now() - t0 >= o->time_limit)
-            r->stopped = TG_SIMPLIFY_TIME_LIMIT;
-        if (r->stopped != TG_SIMPLIFY_DONE) break;
+        if (budget_spent(o, r, t0)) break;
         state[j] = REMOVED;
         r->retests++;
         /* the fast single-cable test first (on the kept LP): a flex that lengthens the
