@@ -1191,6 +1191,18 @@ static const char *like_name(tg_likelihood l)
     return tg_likelihood_name(l);
 }
 
+const char *tg_design_prestress_advice(const tg_design_result *r)
+{
+    if (!r->checked || !isfinite(r->tension_ratio) || r->tension_ratio >= TG_TOL_LOW_TENSION)
+        return NULL;
+    if (!(r->tension_ratio > 0))
+        return "no self-stress keeps every cable in tension: some stay slack once built, `fab` "
+               "warns low_tension, and --balance cannot start from it; another --seed may give "
+               "a design that can be balanced";
+    if (r->balanced) return "under 1 %: `fab` warns low_tension";
+    return "under 1 %: slack once built, `fab` warns low_tension; --balance raises it";
+}
+
 char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
 {
     cJSON *m = cJSON_CreateObject();

@@ -273,6 +273,13 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
                     tg_error *err);
 void tg_design_result_free(tg_design_result *r);
 
+/* The summary's word on the prestress (the final check's tension_ratio): NULL when there is
+ * nothing to say (no check, no such stress, or a ratio of at least TG_TOL_LOW_TENSION),
+ * else a static sentence: under 1 % fab warns low_tension and --balance raises it (unless
+ * it ran); at 0 no self-stress keeps every cable in tension and balancing cannot start
+ * (balance.h), so the advice is another seed. */
+const char *tg_design_prestress_advice(const tg_design_result *r);
+
 /* meta.design as JSON text (malloc'd): every parameter, the seeds and the figures. */
 char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *opt);
 

@@ -270,6 +270,37 @@ static void test_distance_overshoot(void **state)
  * form-found shape balanced, simplified keeping a certified stress at 1e-3, balanced
  * again) reaches more, and is kept: rigid, simplified by criterion stress, its ratio the
  * one check computes. With a target of 2 % the first balancing meets it: no fallback. */
+/* The summary's prestress advice: --balance only where balancing can start (a ratio of 0
+ * means no self-stress with every cable in tension, which balance refuses). */
+static void test_prestress_advice(void **state)
+{
+    (void)state;
+    tg_design_result r;
+    memset(&r, 0, sizeof r);
+    r.checked = 1;
+    r.tension_ratio = 0.0;
+    const char *a = tg_design_prestress_advice(&r);
+    assert_non_null(a);
+    assert_non_null(strstr(a, "cannot start"));
+    assert_null(strstr(a, "raises"));
+    r.tension_ratio = 0.5 * TG_TOL_LOW_TENSION;
+    a = tg_design_prestress_advice(&r);
+    assert_non_null(a);
+    assert_non_null(strstr(a, "--balance raises it"));
+    r.balanced = 1;
+    a = tg_design_prestress_advice(&r);
+    assert_non_null(a);
+    assert_null(strstr(a, "--balance"));
+    r.balanced = 0;
+    r.tension_ratio = TG_TOL_LOW_TENSION;
+    assert_null(tg_design_prestress_advice(&r));
+    r.tension_ratio = NAN;
+    assert_null(tg_design_prestress_advice(&r));
+    r.tension_ratio = 0.0;
+    r.checked = 0;
+    assert_null(tg_design_prestress_advice(&r));
+}
+
 static void test_balance_fallback(void **state)
 {
     (void)state;
@@ -325,6 +356,7 @@ int main(void)
         cmocka_unit_test(test_seed_fallback),      cmocka_unit_test(test_seed_fallback_fewer),
         cmocka_unit_test(test_prepare_in_design),  cmocka_unit_test(test_progress),
         cmocka_unit_test(test_distance_overshoot), cmocka_unit_test(test_balance_fallback),
+        cmocka_unit_test(test_prestress_advice),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -8,7 +8,6 @@
 #include "../design.h"
 #include "../simulate.h"
 #include "../tg_json.h"
-#include "../tg_tol.h"
 #include "cli.h"
 #include "connect_args.h"
 
@@ -401,13 +400,11 @@ int cmd_design(int argc, char **argv)
             printf("  balancing skipped: %s\n", r.balance_skipped);
         printf("  stability class: %s\n",
                r.checked ? tg_stability_class_name(r.cls) : "none (no final check)");
-        if (r.checked && isfinite(r.tension_ratio))
-            printf("  prestress: the smallest cable tension is %.3g %% of the largest%s\n",
-                   100 * r.tension_ratio,
-                   !(r.tension_ratio < TG_TOL_LOW_TENSION) ? ""
-                   : r.balanced                            ? " (under 1 %: `fab` warns low_tension)"
-                                : " (under 1 %: slack once built, `fab` warns low_tension; "
-                                  "--balance raises it)");
+        if (r.checked && isfinite(r.tension_ratio)) {
+            const char *adv = tg_design_prestress_advice(&r);
+            printf("  prestress: the smallest cable tension is %.3g %% of the largest%s%s%s\n",
+                   100 * r.tension_ratio, adv ? " (" : "", adv ? adv : "", adv ? ")" : "");
+        }
         if (smj)
             printf("  simulation (Sec. 6.1): random load %s (peak deformation %.3g), drop %s "
                    "(%.3g): %s\n",
