@@ -115,6 +115,13 @@ void tg_lp_get_row_duals(const tg_lp *lp, double *y);
  * errors of 1e-7 and more that this removes. Falls back to the plain duals when there is
  * no factorisation to use. */
 tg_status tg_lp_get_row_duals_refined(tg_lp *lp, double *y, tg_error *err);
+/* After a dual simplex solve that ended "infeasible": the row multipliers of the row of the
+ * simplex tableau where the solver found it (GLPK's glp_get_unbnd_ray, then BTRAN), a
+ * Farkas certificate when the solver was right: combined with those weights, the rows
+ * leave the infeasible basic variable no way back within its bounds. y has tg_lp_rows
+ * entries (any scale and sign: the caller checks what it certifies in its own
+ * arithmetic). Returns 0 (y untouched) when the solver names no such row. */
+int tg_lp_get_farkas_ray(tg_lp *lp, double *y);
 
 /* ---- a second LP solver for the problems GLPK gets wrong ------------------------------ */
 

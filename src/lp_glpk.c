@@ -618,6 +618,30 @@ double tg_lp_get_row_activity(const tg_lp *lp, int row)
     return glp_get_row_prim(lp->p, row + 1);
 }
 
+int tg_lp_get_farkas_ray(tg_lp *lp, double *y)
+{
+    if (dead(lp) || lp->rows == 0) return 0;
+    int m = lp->rows, k = glp_get_unbnd_ray(lp->p), p = 0;
+    /* the dual simplex names the basic variable it could not bring into its bounds (a
+     * nonbasic one would be the primal simplex's unbounded ray, not wanted here) */
+    if (k >= 1 && k <= m && glp_get_row_stat(lp->p, k) == GLP_BS)
+        p = glp_get_row_bind(lp->p, k);
+    else if (k > m && k <= m + lp->cols && glp_get_col_stat(lp->p, k - m) == GLP_BS)
+        p = glp_get_col_bind(lp->p, k - m);
+    if (p < 1 || p > m) return 0;
+    if (!glp_bf_exists(lp->p) && glp_factorize(lp->p) != 0) return 0;
+    double *rho = calloc((size_t)m + 1, sizeof(double));
+    if (!rho) return 0;
+    rho[p] = 1.0; /* e_p^T B^-1: the tableau row's weights on the rows */
+    glp_btran(lp->p, rho);
+    int ok = 1;
+    for (int i = 0; i < m && ok; i++)
+        ok = isfinite(rho[i + 1]);
+    if (ok) memcpy(y, rho + 1, sizeof(double) * (size_t)m);
+    free(rho);
+    return ok;
+}
+
 void tg_lp_get_row_duals(const tg_lp *lp, double *y)
 {
     for (int i = 0; i < lp->rows; i++)

@@ -540,28 +540,32 @@ static tg_status retest(const tg_structure *s, char *state, const int *order, in
         if (budget_spent(o, r, t0)) break;
         state[j] = REMOVED;
         r->retests++;
-        /* the fast single-cable test first (on the kept LP): a flex that lengthens the
-         * cable keeps it in one solve; only a cable it passes faces the whole verification */
-        int ok = 0, cold = 0, loose = 0;
+        /* the dual test first (simplify.h): certified "redundant" in a few pivots, or, when
+         * no self-stress frees the cable, its Farkas certificate as a flex that keeps it
+         * (stability.h); then the fast single-cable test on the kept LP (a flex keeps the
+         * cable in one solve), then the pair test of the verification's next objective */
+        int ok = 0, cold = 0, loose = 0, kept = 0;
         double value = 0;
-        if (!(st = kept_sync(v, s, state, o->interrupt, err))) {
+        if (dual) {
+            r->dual_tests++;
+            st = tg_stress_lp_test_cable(dual, s->n_struts + j, TG_TOL_FLEX_MARGIN, time_limit, &ok,
+                                         NULL, err);
+            r->dual_redundant += ok;
+            if (!st && !ok && tg_stress_lp_last_flex(dual, NULL) > TG_TOL_FLEX_MARGIN) {
+                r->dual_indispensable++;
+                kept = 1;
+            }
+        }
+        if (!st && !ok && !kept && !(st = kept_sync(v, s, state, o->interrupt, err))) {
             elongation(s, j, g);
             tg_flex_lp_set_certify(v->f, TG_TOL_FLEX_MARGIN);
             st = tg_flex_lp_maximise_retry(v->f, g, time_limit, &value, NULL, &cold, &loose, err);
             r->cold_fallbacks += cold;
             r->loose_solves += loose;
             if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) st = TG_OK, value = 0;
+            kept = value > TG_TOL_FLEX_MARGIN;
         }
-        if (!st && !(value > TG_TOL_FLEX_MARGIN) && dual) {
-            /* then the dual test (simplify.h): certified "redundant" in a few pivots, where
-             * the pair test's LPs are the degenerate ones */
-            r->dual_tests++;
-            st = tg_stress_lp_test_cable(dual, s->n_struts + j, TG_TOL_FLEX_MARGIN, time_limit, &ok,
-                                         NULL, err);
-            r->dual_redundant += ok;
-        }
-        if (!st && !ok && !(value > TG_TOL_FLEX_MARGIN)) {
-            /* and the pair test for the next objective (the verification's stream) */
+        if (!st && !ok && !kept) {
             int rigid = 0;
             st = lp_rigid(v->f, s, &v->seed, time_limit, TG_TOL_FLEX_MARGIN, &rigid, &value, NULL,
                           r, err);
@@ -921,7 +925,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             if (nb == 0) break;
             for (int q = 0; q < nb; q++)
                 if ((st = set_on(&c, batch[q], 0, err))) goto done;
-            int ok = 0, verdict = 0;
+            int ok = 0, verdict = 0, decided = 0;
             double value = 0;
             if (c.sp) {
                 /* The stress certificate first (stability.h, tg_stress_lp): a few pivots where
@@ -969,9 +973,16 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                                                  c.time_limit, &ok, NULL, err);
                     if (st) goto done;
                     r->dual_redundant += ok;
+                    /* no such stress: its Farkas certificate, checked, is a flex without the
+                     * cable that lengthens it, the fast test's "indispensable" without its
+                     * LP (stability.h) */
+                    if (!ok && (value = tg_stress_lp_last_flex(c.dual, sd)) > threshold(&c)) {
+                        r->dual_indispensable++;
+                        decided = 1;
+                    }
                 }
                 c.d = nb > 1 ? flexd : sd;
-                if (!ok)
+                if (!ok && !decided)
                     st = nb == 1 ? single_test(&c, batch[0], &ok, &value, err)
                                  : pair_test(&c, &ok, &value, err);
                 c.d = NULL;
@@ -1270,6 +1281,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "stress_seconds", r->stress_seconds);
     cJSON_AddNumberToObject(j, "dual_tests", r->dual_tests);
     cJSON_AddNumberToObject(j, "dual_redundant", r->dual_redundant);
+    cJSON_AddNumberToObject(j, "dual_indispensable", r->dual_indispensable);
     cJSON_AddNumberToObject(j, "dual_solves", r->dual_solves);
     cJSON_AddNumberToObject(j, "dual_seconds", r->dual_seconds);
     cJSON_AddNumberToObject(j, "lp_solves", r->lp_solves);

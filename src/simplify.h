@@ -222,6 +222,7 @@ typedef struct tg_simplify_result {
     double stress_seconds;
     int dual_tests;     /* single-cable tests the dual test was asked first */
     int dual_redundant; /* cables it certified redundant (no elongation LP) */
+    int dual_indispensable; /* cables its Farkas certificate showed indispensable (no LP) */
     int dual_solves;    /* its LP solves, and their time (dual_seconds) */
     double dual_seconds;
     tg_simplify_stop stopped; /* the budget of tg_simplify_options fired */

@@ -1052,7 +1052,14 @@ struct tg_stress_lp {
     int redundancy; /* built by tg_stress_lp_new_redundancy: the signs without margins */
     int tested;     /* the member whose force is fixed at -1, or -1 */
     tg_interrupt_flag *interrupt;
+    /* the redundancy LP's last "no such stress", as a flex (tg_stress_lp_last_flex) */
+    double *flex;      /* 3n */
+    double flex_value; /* the tested cable's elongation in it, 0 when there is none */
+    double *tb;        /* 3n x 6: an orthonormal basis of the trivial motions, on first use */
+    int trank;
 };
+
+static void trivial_basis(const geom *g, double *t /* 3n x 6 */);
 
 void tg_stress_lp_free(tg_stress_lp *sp)
 {
@@ -1063,6 +1070,8 @@ void tg_stress_lp_free(tg_stress_lp *sp)
     free(sp->w);
     free(sp->res);
     free(sp->active);
+    free(sp->flex);
+    free(sp->tb);
     free(sp);
 }
 
@@ -1158,6 +1167,67 @@ static void stress_residual(tg_stress_lp *sp)
     }
 }
 
+/* After the redundancy LP for cable c was found infeasible: its Farkas certificate (lp.h)
+ * is a displacement y of the nodes with every active cable's strain <= 0, every strut's
+ * >= 0 and c's > 0, i.e. a flex of the structure without c that lengthens c, the fast
+ * test's "indispensable" (its LP maximum is at least this d's value). The solver's word is
+ * not taken for it: y is made orthogonal to the trivial motions (the fast test's Eq. 4),
+ * scaled into its box |d| <= 1, and every sign is checked here, to TG_TOL_RAY_FEAS. */
+static void stress_flex(tg_stress_lp *sp, int c)
+{
+    geom *g = &sp->g;
+    size_t N = 3 * (size_t)g->n;
+    sp->flex_value = 0;
+    if (!sp->flex) sp->flex = malloc(sizeof(double) * N);
+    if (!sp->tb && (sp->tb = malloc(sizeof(double) * N * 6))) {
+        trivial_basis(g, sp->tb);
+        tg_error e = {0};
+        if (tg_la_orthonormal_basis((int)N, 6, sp->tb, 1e-9, &sp->trank, &e)) sp->trank = -1;
+    }
+    if (!sp->flex || !sp->tb || sp->trank < 0 || !tg_lp_get_farkas_ray(sp->lp, sp->flex)) return;
+    double *d = sp->flex;
+    for (int t = 0; t < sp->trank; t++) {
+        const double *tt = sp->tb + (size_t)t * N;
+        double dot = 0;
+        for (size_t i = 0; i < N; i++)
+            dot += tt[i] * d[i];
+        for (size_t i = 0; i < N; i++)
+            d[i] -= dot * tt[i];
+    }
+    double dmax = 0;
+    for (size_t i = 0; i < N; i++)
+        dmax = fmax(dmax, fabs(d[i]));
+    if (!(dmax > 0) || !isfinite(dmax)) return;
+    /* strain of member k: the fast test's row, e_k.(d_a - d_b) */
+    double sc = 0;
+    for (int pass = 0; pass < 2; pass++) {
+        for (int k = 0; k < g->m; k++) {
+            if (!sp->active[k] && k != c) continue;
+            const double *e = g->e + 3 * k, *da = d + 3 * g->mem[k].a, *db = d + 3 * g->mem[k].b;
+            double sk = (e[0] * (da[0] - db[0]) + e[1] * (da[1] - db[1]) + e[2] * (da[2] - db[2])) /
+                        dmax;
+            if (pass == 0) {
+                if (k == c) sc = sk;
+                continue;
+            }
+            if (k == c) continue;
+            if (sc < 0) sk = -sk;
+            if (k < g->n_struts ? sk < -TG_TOL_RAY_FEAS : sk > TG_TOL_RAY_FEAS) return;
+        }
+        if (pass == 0 && !(fabs(sc) > 0)) return;
+    }
+    double scale = (sc < 0 ? -1.0 : 1.0) / dmax;
+    for (size_t i = 0; i < N; i++)
+        d[i] *= scale;
+    sp->flex_value = fabs(sc);
+}
+
+double tg_stress_lp_last_flex(const tg_stress_lp *sp, double *d)
+{
+    if (sp->flex_value > 0 && d) memcpy(d, sp->flex, sizeof(double) * 3 * (size_t)sp->g.n);
+    return sp->flex_value;
+}
+
 /* The errors a stress LP passes on; any other failure of the solver is "no answer". */
 static int stress_fatal(tg_status st)
 {
@@ -1175,6 +1245,7 @@ tg_status tg_stress_lp_test_cable(tg_stress_lp *sp, int member, double bound, do
                             "redundancy LP: member %d is not a cable of a redundancy LP", member);
     if (tg_lp_is_dead(sp->lp)) return TG_OK;
     int n = sp->g.n, m = sp->g.m;
+    sp->flex_value = 0;
     sp->tested = member;
     tg_status st = stress_bounds(sp, member, err);
     if (st) {
@@ -1213,8 +1284,9 @@ tg_status tg_stress_lp_test_cable(tg_stress_lp *sp, int member, double bound, do
         if (residual) *residual = l1;
         tg_lp_get_basis(sp->lp, sp->basis);
         sp->have_basis = 1;
-    } else if (sp->have_basis && !tg_lp_is_dead(sp->lp)) {
-        tg_lp_set_basis(sp->lp, sp->basis);
+    } else {
+        if (!st && res.outcome == TG_LP_INFEASIBLE) stress_flex(sp, member);
+        if (sp->have_basis && !tg_lp_is_dead(sp->lp)) tg_lp_set_basis(sp->lp, sp->basis);
     }
     sp->tested = -1;
     if (stress_fatal(st)) {

@@ -171,6 +171,14 @@ double tg_stress_lp_seconds(const tg_stress_lp *sp);
 tg_status tg_stress_lp_new_redundancy(tg_stress_lp **out, const tg_structure *s, tg_error *err);
 tg_status tg_stress_lp_test_cable(tg_stress_lp *sp, int member, double bound, double time_limit,
                                   int *redundant, double *residual, tg_error *err);
+/* When the last tg_stress_lp_test_cable found no such stress (the LP infeasible), its
+ * Farkas certificate as a flex of the structure without the cable: d (3n, normalised
+ * coordinates, |d_j| <= 1, orthogonal to the trivial motions) moves no active cable longer
+ * and no strut shorter beyond TG_TOL_RAY_FEAS (tg_tol.h), checked here, and lengthens the cable by the
+ * value returned: a feasible point of the fast test's LP, so its maximum is at least that
+ * (the fast test's "indispensable" when the value is over its threshold, without its LP).
+ * Returns 0 (d untouched) when the last test left no such flex. d may be NULL. */
+double tg_stress_lp_last_flex(const tg_stress_lp *sp, double *d);
 
 /* ---- the first-order LP as a reusable object (form-finding, simplification) ---------- */
 

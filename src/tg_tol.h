@@ -32,6 +32,17 @@
  * TG_TOL_FLEX has room. */
 #define TG_TOL_LP_FEAS 1e-9
 
+/* Simplification's dual single-cable test (stability.h, tg_stress_lp_last_flex): the
+ * Farkas certificate of "no self-stress frees this cable" is a flex d (normalised, box
+ * |d| <= 1) that counts as the fast test's "indispensable" only when it stretches no
+ * cable and shortens no strut beyond this, which is rounding (1e4 times double precision
+ * on O(1) numbers), not TG_TOL_LP_FEAS: a d that needs more is a near-flex of a structure
+ * rigid only with enormous multipliers. Measured on a form-found 84-seed arch: of 209
+ * certificates, the 16 whose cable the fast test's certified LP calls redundant all
+ * stretched some member by 2e-11 to 9e-10 (their elongations 6e-5 to 0.16); 133 of the
+ * 193 it confirms are within 1e-12. */
+#define TG_TOL_RAY_FEAS 1e-12
+
 /* Connectivity revision (design.c): a cable counts as slackened by a flex d (normalised
  * coordinates) when |u.(d_i - d_j)| exceeds this fraction of max_k |d_k|. An LP vertex
  * leaves tight rows at 0 up to GLPK's TG_TOL_LP_FEAS (1e-9); genuine strains of a flex

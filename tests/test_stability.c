@@ -144,13 +144,11 @@ static void make_octahedron(tg_structure *s)
     assert_int_equal(tg_structure_validate(s, NULL, &err), TG_OK);
 }
 
-/* Eq. 5 and Eq. 4 hold for the flex d of r (normalised coordinates). */
-static void assert_flex_valid(const tg_structure *s, const tg_stability *r)
+/* Eq. 5 (to tol) and Eq. 4 hold for the flex d of s (normalised coordinates). */
+static void assert_d_flex(const tg_structure *s, const double *d, double tol)
 {
-    assert_non_null(r->flex);
     double b[3], l = tg_structure_diagonal(s);
     tg_structure_centroid(s, b);
-    const double *d = r->flex;
     double dmax = 0;
     for (int i = 0; i < 3 * s->n_nodes; i++)
         dmax = fmax(dmax, fabs(d[i]));
@@ -162,9 +160,9 @@ static void assert_flex_valid(const tg_structure *s, const tg_stability *r)
             dot += (s->nodes[3 * p.a + c] - s->nodes[3 * p.b + c]) / l *
                    (d[3 * p.a + c] - d[3 * p.b + c]);
         if (k < s->n_struts)
-            assert_true(dot >= -1e-7);
+            assert_true(dot >= -tol);
         else
-            assert_true(dot <= 1e-7);
+            assert_true(dot <= tol);
     }
     double tr[3] = {0, 0, 0}, rot[3] = {0, 0, 0};
     for (int i = 0; i < s->n_nodes; i++) {
@@ -181,6 +179,13 @@ static void assert_flex_valid(const tg_structure *s, const tg_stability *r)
         assert_true(fabs(tr[c]) < 1e-7);
         assert_true(fabs(rot[c]) < 1e-7);
     }
+}
+
+/* ... for the flex of a check's result r. */
+static void assert_flex_valid(const tg_structure *s, const tg_stability *r)
+{
+    assert_non_null(r->flex);
+    assert_d_flex(s, r->flex, 1e-7);
 }
 
 static void test_overbraced_rigid_and_needed_cable(void **state)
@@ -216,6 +221,59 @@ static void test_overbraced_rigid_and_needed_cable(void **state)
         tg_structure_free(&t);
     }
     assert_true(needed > 0);
+    tg_structure_free(&s);
+}
+
+/* The dual single-cable test's Farkas certificate (stability.h, tg_stress_lp_last_flex):
+ * on the overbraced octahedron, every cable whose removal leaves a flex (check's verdict,
+ * independent of the redundancy LP) gets one, a flex of the structure without it that
+ * lengthens it by the value returned, to rounding; a removable cable gets none. */
+static void test_dual_test_flex_certificate(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    make_octahedron(&s);
+    tg_stress_lp *sp = NULL;
+    tg_error err = {0};
+    assert_int_equal(tg_stress_lp_new_redundancy(&sp, &s, &err), TG_OK);
+    double *d = malloc(sizeof(double) * 3 * (size_t)s.n_nodes);
+    assert_non_null(d);
+    int needed = 0, removable = 0;
+    for (int c = 0; c < s.n_cables; c++) {
+        tg_structure t = {0};
+        assert_int_equal(tg_structure_copy(&t, &s, &err), TG_OK);
+        t.cables[c] = t.cables[t.n_cables - 1];
+        t.n_cables--;
+        tg_stability r;
+        check(&t, &r);
+        int rigid = r.rigid;
+        tg_stability_free(&r);
+        int redundant = -1;
+        assert_int_equal(tg_stress_lp_test_cable(sp, s.n_struts + c, TG_TOL_FLEX_MARGIN, 0,
+                                                 &redundant, NULL, &err),
+                         TG_OK);
+        double value = tg_stress_lp_last_flex(sp, d);
+        if (rigid) {
+            removable++;
+            assert_int_equal(redundant, 1);
+            assert_true(value == 0);
+        } else {
+            needed++;
+            assert_int_equal(redundant, 0);
+            assert_true(value > 1e-3);
+            assert_d_flex(&t, d, TG_TOL_RAY_FEAS);
+            assert_true(fabs(tg_cable_strain(&s, c, d) - value) < 1e-12);
+            double dmax = 0;
+            for (int i = 0; i < 3 * s.n_nodes; i++)
+                dmax = fmax(dmax, fabs(d[i]));
+            assert_true(fabs(dmax - 1) < 1e-12);
+        }
+        tg_structure_free(&t);
+    }
+    assert_true(needed > 0);
+    assert_true(removable > 0);
+    free(d);
+    tg_stress_lp_free(sp);
     tg_structure_free(&s);
 }
 
@@ -545,6 +603,7 @@ int main(void)
         cmocka_unit_test(test_twist_sweep_finds_stable_twist),
         cmocka_unit_test(test_overbraced_rigid_and_needed_cable),
         cmocka_unit_test(test_dual_bound_bounds_lp_value),
+        cmocka_unit_test(test_dual_test_flex_certificate),
         cmocka_unit_test(test_slack_scales_the_near_flex),
         cmocka_unit_test(test_affine_invariance),
         cmocka_unit_test(test_icosahedron_condition),

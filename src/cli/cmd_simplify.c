@@ -150,9 +150,10 @@ int cmd_simplify(int argc, char **argv)
             printf("  stress certificate: %d test(s), %d cable(s) certified removable\n",
                    r.stress_tests, r.stress_certified);
         if (r.dual_tests)
-            printf("  dual single-cable test: %d test(s), %d cable(s) certified redundant, "
-                   "%d LP solves (%.3fs)\n",
-                   r.dual_tests, r.dual_redundant, r.dual_solves, r.dual_seconds);
+            printf("  dual single-cable test: %d test(s), %d cable(s) certified redundant, %d "
+                   "shown indispensable by a flex, %d LP solves (%.3fs)\n",
+                   r.dual_tests, r.dual_redundant, r.dual_indispensable, r.dual_solves,
+                   r.dual_seconds);
         if (rc == 0) printf("  written: %s\n", out);
     }
     free(meta);
