@@ -478,6 +478,14 @@ static tg_status verify(const tg_structure *s, const char *state, const tg_simpl
     return TG_OK;
 }
 
+static tg_status verify_again(const tg_structure *s, const char *state,
+                              const tg_simplify_options *o, verifier *v, double time_limit,
+                              int *good, tg_simplify_result *r, tg_structure *tmp, tg_error *err);
+static tg_status longest_prefix(const tg_structure *s, char *state, const int *list, int n, int lo,
+                                int hi, char undo, const tg_simplify_options *o, verifier *v,
+                                double time_limit, int *keep, tg_simplify_result *r,
+                                tg_structure *tmp, tg_error *err);
+
 /* After the final verification's repairs (simplify.h): a repair puts back the removed
  * cable the flex lengthens most, which can undo what a verdict assumed. A cable found
  * indispensable at some point by the flex d of the structure without it stays so while
@@ -589,25 +597,12 @@ static tg_status retest(const tg_structure *s, char *state, const int *order, in
      * of them that passes it stays (bisection; none at worst: the state before, verified). */
     int keep_n = nr;
     if (!st && nr > 0) {
-        v->answers = v->tries = v->check_done = 0;
-        int ok = 0, hf = 0;
-        double value = 0;
-        st = verify(s, state, o, v, time_limit, &ok, &value, NULL, &hf, r, tmp, err);
-        if (!st && !ok) {
-            int lo = 0, hi = nr; /* prefix lo passes (0: verified before), prefix hi fails */
-            while (!st && hi - lo > 1) {
-                int mid = lo + (hi - lo) / 2;
-                for (int q = 0; q < nr; q++)
-                    state[rem[q]] = q < mid ? REMOVED : INDISPENSABLE;
-                v->answers = v->tries = v->check_done = 0;
-                st = verify(s, state, o, v, time_limit, &ok, &value, NULL, &hf, r, tmp, err);
-                if (!st && ok)
-                    lo = mid;
-                else
-                    hi = mid;
-            }
-            keep_n = lo;
-        }
+        int good = 0;
+        st = verify_again(s, state, o, v, time_limit, &good, r, tmp, err);
+        /* prefix 0 passes: the state before, verified */
+        if (!st && !good)
+            st = longest_prefix(s, state, rem, nr, 0, nr, INDISPENSABLE, o, v, time_limit, &keep_n,
+                                r, tmp, err);
     }
     for (int q = 0; q < nr; q++) {
         state[rem[q]] = q < keep_n ? REMOVED : INDISPENSABLE;
@@ -624,16 +619,38 @@ static tg_status retest(const tg_structure *s, char *state, const int *order, in
     return st;
 }
 
-/* A verification from the start, drawing from the run's stream *seed (advanced). */
-static tg_status verify_fresh(const tg_structure *s, const char *state,
-                              const tg_simplify_options *o, uint64_t *seed, double time_limit,
-                              int *good, double *value, tg_simplify_result *r, tg_structure *tmp,
-                              tg_error *err)
+/* The verification from its first objective again (the check's, then random ones drawn on
+ * from v's stream: new ones each time), on v's kept LP when v->keep. */
+static tg_status verify_again(const tg_structure *s, const char *state,
+                              const tg_simplify_options *o, verifier *v, double time_limit,
+                              int *good, tg_simplify_result *r, tg_structure *tmp, tg_error *err)
 {
-    verifier v = {*seed, 0, 0, 0, 0, NULL, NULL};
     int hf = 0;
-    tg_status st = verify(s, state, o, &v, time_limit, good, value, NULL, &hf, r, tmp, err);
-    *seed = v.seed;
+    double value = 0;
+    v->answers = v->tries = v->check_done = 0;
+    return verify(s, state, o, v, time_limit, good, &value, NULL, &hf, r, tmp, err);
+}
+
+/* The longest prefix of the removals list[0..n) that passes the verification, by
+ * bisection between prefix lo (passes) and prefix hi (fails): *keep gets its length, and
+ * during the search the cables after a prefix are in state `undo`. */
+static tg_status longest_prefix(const tg_structure *s, char *state, const int *list, int n, int lo,
+                                int hi, char undo, const tg_simplify_options *o, verifier *v,
+                                double time_limit, int *keep, tg_simplify_result *r,
+                                tg_structure *tmp, tg_error *err)
+{
+    tg_status st = TG_OK;
+    while (!st && hi - lo > 1) {
+        int mid = lo + (hi - lo) / 2, good = 0;
+        for (int q = 0; q < n; q++)
+            state[list[q]] = q < mid ? REMOVED : undo;
+        st = verify_again(s, state, o, v, time_limit, &good, r, tmp, err);
+        if (!st && good)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    *keep = lo;
     return st;
 }
 
@@ -1111,24 +1128,16 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         if (!good) {
             for (int q = 0; q < nrem; q++)
                 state[order[q]] = UNTESTED;
-            if ((st = verify_fresh(s, state, &o, &c.seed, c.time_limit, &good, &value, r, &tmp,
-                                   err)))
-                goto done;
+            verifier vf = {c.seed, 0, 0, 0, 0, NULL, NULL};
+            int lo = 0;
+            st = verify_again(s, state, &o, &vf, c.time_limit, &good, r, &tmp, err);
             /* An input rigid by TG_TOL_FLEX but not with the margin (nearly flexible) gets no
              * removal at all: prefix 0, the input as it came. */
-            int lo = 0, hi = good ? nrem : 1; /* prefix lo passes, prefix hi fails */
-            while (hi - lo > 1) {
-                int mid = lo + (hi - lo) / 2;
-                for (int q = 0; q < nrem; q++)
-                    state[order[q]] = q < mid ? REMOVED : UNTESTED;
-                if ((st = verify_fresh(s, state, &o, &c.seed, c.time_limit, &good, &value, r, &tmp,
-                                       err)))
-                    goto done;
-                if (good)
-                    lo = mid;
-                else
-                    hi = mid;
-            }
+            if (!st && good)
+                st = longest_prefix(s, state, order, nrem, 0, nrem, UNTESTED, &o, &vf, c.time_limit,
+                                    &lo, r, &tmp, err);
+            c.seed = vf.seed;
+            if (st) goto done;
             for (int q = 0; q < nrem; q++)
                 state[order[q]] = q < lo ? REMOVED : INDISPENSABLE;
             r->repaired = 0;

@@ -1204,8 +1204,8 @@ static void stress_flex(tg_stress_lp *sp, int c)
         for (int k = 0; k < g->m; k++) {
             if (!sp->active[k] && k != c) continue;
             const double *e = g->e + 3 * k, *da = d + 3 * g->mem[k].a, *db = d + 3 * g->mem[k].b;
-            double sk = (e[0] * (da[0] - db[0]) + e[1] * (da[1] - db[1]) + e[2] * (da[2] - db[2])) /
-                        dmax;
+            double sk =
+                (e[0] * (da[0] - db[0]) + e[1] * (da[1] - db[1]) + e[2] * (da[2] - db[2])) / dmax;
             if (pass == 0) {
                 if (k == c) sc = sk;
                 continue;
