@@ -77,7 +77,15 @@ static void on_formfind(void *p, const tg_formfind_progress *f)
 static void on_simplify(void *p, const tg_simplify_progress *s)
 {
     ticker *t = p;
-    if (s->verifying)
+    if (s->verifying && s->retest_total > 0) {
+        if (tick_due(t))
+            say(t->c, t->stage,
+                "re-testing after %d repair(s): %d of up to %d kept cables tried, %d removed again",
+                s->repaired, s->retest_done, s->retest_total, s->retest_removed);
+    } else if (s->verifying && s->repaired > 0) {
+        if (tick_due(t))
+            say(t->c, t->stage, "verifying: %d removal(s) undone by repairs so far", s->repaired);
+    } else if (s->verifying)
         say(t->c, t->stage, "verifying the result (%d cables removed)", s->removed);
     else if (tick_due(t))
         say(t->c, t->stage, "%d cables tried: %d removed, %d indispensable, %d left; %d LP solves",

@@ -344,6 +344,22 @@ static void report(const tg_simplify_options *o, const char *state, int nc, int 
     o->progress(o->progress_ctx, &p);
 }
 
+/* Progress of the verification: its repairs, then the re-test (retest_total > 0). */
+static void report_verify(const tg_simplify_options *o, const tg_simplify_result *r, int removed,
+                          int done, int total, int removed_here)
+{
+    if (!o->progress) return;
+    tg_simplify_progress p = {0};
+    p.removed = removed;
+    p.verifying = 1;
+    p.repaired = r->repaired;
+    p.retest_done = done;
+    p.retest_total = total;
+    p.retest_removed = removed_here;
+    p.lp_solves = r->lp_solves;
+    o->progress(o->progress_ctx, &p);
+}
+
 static int stop(const tg_simplify_options *o)
 {
     return o->interrupt && *o->interrupt;
@@ -530,6 +546,11 @@ static tg_status retest(const tg_structure *s, char *state, const int *order, in
             again = back[p] && tg_cable_strain(s, p, wd[j]) > TG_TOL_LP_FEAS;
         if (again) state[j] = RETEST;
     }
+    int total = 0, done = 0, removed = 0;
+    for (int j = 0; j < nc; j++) {
+        total += state[j] == RETEST;
+        removed += state[j] == REMOVED;
+    }
     tg_stress_lp *dual = NULL;
     tg_status st = TG_OK;
     if (!o->no_dual) {
@@ -548,6 +569,7 @@ static tg_status retest(const tg_structure *s, char *state, const int *order, in
         if (budget_spent(o, r, t0)) break;
         state[j] = REMOVED;
         r->retests++;
+        report_verify(o, r, removed, done++, total, nr);
         /* the dual test first (simplify.h): certified "redundant" in a few pivots, or, when
          * no self-stress frees the cable, its Farkas certificate as a flex that keeps it
          * (stability.h); then the fast single-cable test on the kept LP (a flex keeps the
@@ -1115,6 +1137,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             if (best < 0) break; /* no removed cable would block it: bisect below */
             state[best] = INDISPENSABLE;
             r->repaired++;
+            report_verify(&o, r, nrem - r->repaired, 0, 0, 0);
             st = verify(s, state, &o, &v, c.time_limit, &good, &value, flex, &have_flex, r, &tmp,
                         err);
         }

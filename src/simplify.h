@@ -143,7 +143,10 @@ typedef struct tg_simplify_progress {
     int removed, indispensable, untested;
     int batch; /* k of the test just done */
     int lp_solves;
-    int verifying; /* 1 once: the final verification of the result starts (the counts stand) */
+    int verifying; /* 1: the final verification of the result runs (the counts stand) */
+    int repaired;  /* while verifying: cables its repairs put back so far */
+    /* while verifying, after repairs: the re-test (retest_total > 0), cables tried so far */
+    int retest_done, retest_total, retest_removed;
 } tg_simplify_progress;
 
 typedef struct tg_simplify_options {

@@ -275,8 +275,23 @@ int cli_write_design(tg_structure *s, const char *path, tg_error *err)
 void cli_on_simplify(void *ctx, const tg_simplify_progress *p)
 {
     cli_simplify_ctx *c = ctx;
+    if (p->verifying && p->retest_total > 0) {
+        /* the re-test after repairs: one line per 25 cables, as above */
+        if (p->retest_done % 25 != 0) return;
+        cli_progress(
+            c->quiet,
+            "%sre-testing after %d repair(s): %d of up to %d kept cables tried, %d removed "
+            "again",
+            c->prefix, p->repaired, p->retest_done, p->retest_total, p->retest_removed);
+        return;
+    }
     if (p->verifying) {
-        cli_progress(c->quiet, "%sverifying the result (%d cables removed)", c->prefix, p->removed);
+        if (p->repaired > 0)
+            cli_progress(c->quiet, "%sverifying: %d removal(s) undone by repairs so far", c->prefix,
+                         p->repaired);
+        else
+            cli_progress(c->quiet, "%sverifying the result (%d cables removed)", c->prefix,
+                         p->removed);
         return;
     }
     /* One line per 25 verdicts keeps the log readable at thousands of cables. */
