@@ -1124,20 +1124,37 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
          * before the kept LP), the kept LP from there on */
         verifier v = {c.seed, 0, 0, 0, 0, NULL, NULL};
         st = verify(s, state, &o, &v, c.time_limit, &good, &value, flex, &have_flex, r, &tmp, err);
-        for (int rep = 0; !st && !good && have_flex && rep < TG_SIMPLIFY_REPAIRS; rep++) {
+        for (int rep = 0; !st && !good && have_flex && rep < TG_SIMPLIFY_REPAIRS;) {
             v.keep = 1;
             int best = -1;
-            double bv = 0;
+            double bv = TG_TOL_LP_FEAS;
             for (int q = 0; q < nrem; q++) {
                 int j = order[q];
                 if (state[j] != REMOVED) continue;
                 double el = tg_cable_strain(s, j, flex);
                 if (el > bv) bv = el, best = j;
             }
-            if (best < 0) break; /* no removed cable would block it: bisect below */
-            state[best] = INDISPENSABLE;
-            r->repaired++;
-            report_verify(&o, r, nrem - r->repaired, 0, 0, 0);
+            if (best < 0) {
+                /* The flex moves no removed cable the wrong way, so it is one of the input's
+                 * own (every cable present now is in the input): the input's LP maximum for
+                 * this objective is the same, and no put-back could lower it. The removals
+                 * are not what fails it, so the objective is passed over and the next one
+                 * drawn (bounded by verify's tries). Found on a form-found 240-seed knot,
+                 * rigid only to the LP's tolerance: the first objective failed so, and the
+                 * bisection that followed undid 1696 of 1712 removals (190 s). */
+                r->input_flexes++;
+                if (o.verify_check_seed && !v.check_done) {
+                    v.check_done = 1;
+                } else {
+                    tg_random_objective(&v.seed, c.n3, c.g);
+                    v.tries++;
+                }
+            } else {
+                state[best] = INDISPENSABLE;
+                r->repaired++;
+                rep++;
+                report_verify(&o, r, nrem - r->repaired, 0, 0, 0);
+            }
             st = verify(s, state, &o, &v, c.time_limit, &good, &value, flex, &have_flex, r, &tmp,
                         err);
         }
@@ -1314,6 +1331,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "dual_tests", r->dual_tests);
     cJSON_AddNumberToObject(j, "dual_redundant", r->dual_redundant);
     cJSON_AddNumberToObject(j, "dual_indispensable", r->dual_indispensable);
+    cJSON_AddNumberToObject(j, "input_flexes", r->input_flexes);
     cJSON_AddNumberToObject(j, "dual_solves", r->dual_solves);
     cJSON_AddNumberToObject(j, "dual_seconds", r->dual_seconds);
     cJSON_AddNumberToObject(j, "lp_solves", r->lp_solves);

@@ -149,6 +149,10 @@ int cmd_simplify(int argc, char **argv)
         if (r.stress_tests)
             printf("  stress certificate: %d test(s), %d cable(s) certified removable\n",
                    r.stress_tests, r.stress_certified);
+        if (r.input_flexes)
+            printf("  verification: %d objective(s) passed over, the input's own flex (no removed "
+                   "cable would block it)\n",
+                   r.input_flexes);
         if (r.dual_tests)
             printf("  dual single-cable test: %d test(s), %d cable(s) certified redundant, %d "
                    "shown indispensable by a flex, %d LP solves (%.3fs)\n",
