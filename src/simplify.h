@@ -84,7 +84,9 @@
  *  TG_TOL_STRESS_MARGIN after 3 of 340 removals there, so it undid nearly all.) When the
  *  verification fails, the removed cable its flex lengthens most is put back (a flex of
  *  the structure without it that lengthens it is blocked by it) and the verification
- *  runs again, up to TG_SIMPLIFY_REPAIRS times (repaired counts them); if it still fails,
+ *  runs again, up to TG_SIMPLIFY_REPAIRS times (repaired counts them; a flex that lengthens
+ *  no removed cable is the input's own, the input's LP value for that objective, and the
+ *  objective is passed over instead: input_flexes); if it still fails,
  *  the longest prefix of the removals (in the order they were made) that passes it is
  *  found by bisection and the later removals are undone (restored counts all undone); an input that
  * fails it (rigid, but not with the margin) comes back with every cable.
