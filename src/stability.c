@@ -1061,6 +1061,20 @@ struct tg_stress_lp {
 
 static void trivial_basis(const geom *g, double *t /* 3n x 6 */);
 
+/* v minus its projection on the k orthonormal columns of t (N x k): the part of v
+ * orthogonal to them (here: to the trivial motions). */
+static void project_out(const double *t, int k, size_t N, double *v)
+{
+    for (int c = 0; c < k; c++) {
+        const double *tt = t + (size_t)c * N;
+        double dot = 0;
+        for (size_t i = 0; i < N; i++)
+            dot += tt[i] * v[i];
+        for (size_t i = 0; i < N; i++)
+            v[i] -= dot * tt[i];
+    }
+}
+
 void tg_stress_lp_free(tg_stress_lp *sp)
 {
     if (!sp) return;
@@ -1186,14 +1200,7 @@ static void stress_flex(tg_stress_lp *sp, int c)
     }
     if (!sp->flex || !sp->tb || sp->trank < 0 || !tg_lp_get_farkas_ray(sp->lp, sp->flex)) return;
     double *d = sp->flex;
-    for (int t = 0; t < sp->trank; t++) {
-        const double *tt = sp->tb + (size_t)t * N;
-        double dot = 0;
-        for (size_t i = 0; i < N; i++)
-            dot += tt[i] * d[i];
-        for (size_t i = 0; i < N; i++)
-            d[i] -= dot * tt[i];
-    }
+    project_out(sp->tb, sp->trank, N, d);
     double dmax = 0;
     for (size_t i = 0; i < N; i++)
         dmax = fmax(dmax, fabs(d[i]));
@@ -1493,17 +1500,8 @@ static tg_status certify(const geom *g, const double *w, cert *c, tg_stability *
         free(fd);
         goto done;
     }
-    for (int j = 0; j < dim; j++) {
-        double *zj = z + (size_t)j * N;
-        for (int t = 0; t < trank; t++) {
-            const double *tt = tb + (size_t)t * N;
-            double dot = 0;
-            for (size_t i = 0; i < N; i++)
-                dot += tt[i] * zj[i];
-            for (size_t i = 0; i < N; i++)
-                zj[i] -= dot * tt[i];
-        }
-    }
+    for (int j = 0; j < dim; j++)
+        project_out(tb, trank, N, z + (size_t)j * N);
     int k2 = 0;
     if (dim > 0 && (st = tg_la_orthonormal_basis((int)N, dim, z, 1e-6, &k2, err))) {
         free(fd);

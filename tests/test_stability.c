@@ -144,6 +144,15 @@ static void make_octahedron(tg_structure *s)
     assert_int_equal(tg_structure_validate(s, NULL, &err), TG_OK);
 }
 
+/* t = a copy of s without cable c (the last cable takes its place). */
+static void copy_without_cable(tg_structure *t, const tg_structure *s, int c)
+{
+    tg_error err = {0};
+    assert_int_equal(tg_structure_copy(t, s, &err), TG_OK);
+    t->cables[c] = t->cables[t->n_cables - 1];
+    t->n_cables--;
+}
+
 /* Eq. 5 (to tol) and Eq. 4 hold for the flex d of s (normalised coordinates). */
 static void assert_d_flex(const tg_structure *s, const double *d, double tol)
 {
@@ -207,10 +216,7 @@ static void test_overbraced_rigid_and_needed_cable(void **state)
     int needed = 0;
     for (int drop = 0; drop < s.n_cables; drop++) {
         tg_structure t = {0};
-        tg_error err = {0};
-        assert_int_equal(tg_structure_copy(&t, &s, &err), TG_OK);
-        t.cables[drop] = t.cables[t.n_cables - 1];
-        t.n_cables--;
+        copy_without_cable(&t, &s, drop);
         check(&t, &r);
         assert_int_equal(r.rigid, r.rigid_rw);
         if (!r.rigid) {
@@ -241,9 +247,7 @@ static void test_dual_test_flex_certificate(void **state)
     int needed = 0, removable = 0;
     for (int c = 0; c < s.n_cables; c++) {
         tg_structure t = {0};
-        assert_int_equal(tg_structure_copy(&t, &s, &err), TG_OK);
-        t.cables[c] = t.cables[t.n_cables - 1];
-        t.n_cables--;
+        copy_without_cable(&t, &s, c);
         tg_stability r;
         check(&t, &r);
         int rigid = r.rigid;
@@ -305,9 +309,7 @@ static void test_dual_bound_bounds_lp_value(void **state)
     double v = 0;
     for (int drop = 0; drop < s.n_cables && !(v > 1e-3); drop++) {
         tg_structure_free(&t);
-        assert_int_equal(tg_structure_copy(&t, &s, &err), TG_OK);
-        t.cables[drop] = t.cables[t.n_cables - 1];
-        t.n_cables--;
+        copy_without_cable(&t, &s, drop);
         assert_int_equal(tg_flex_lp_new(&f, &t, &err), TG_OK);
         for (int q = 0; q < 4 && !(v > 1e-3); q++) {
             tg_random_objective(&seed, n3, g);
@@ -513,9 +515,7 @@ static void test_stress_certificate(void **state)
     assert_int_equal(v, 1);
     for (int drop = 0; drop < s.n_cables; drop++) {
         tg_structure t = {0};
-        assert_int_equal(tg_structure_copy(&t, &s, &err), TG_OK);
-        t.cables[drop] = t.cables[t.n_cables - 1];
-        t.n_cables--;
+        copy_without_cable(&t, &s, drop);
         tg_stability r;
         check(&t, &r);
         assert_int_equal(tg_stress_lp_set_member_active(sp, s.n_struts + drop, 0, &err), TG_OK);
