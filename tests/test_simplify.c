@@ -581,7 +581,8 @@ static void test_stress_certificate_same_cables(void **state)
 
 /* The dual single-cable test (simplify.h) gives the elongation LP's verdicts: the same
  * cables kept with and without it, batched or not, each result good; it is used (most
- * single-cable removals certified by it) and saves elongation LP solves. The certificate
+ * single-cable removals certified by it, some cables kept by its certificate's flex) and
+ * saves elongation LP solves. The certificate
  * is off (no_stress) so that single cables reach it. */
 static void test_dual_same_cables(void **state)
 {
@@ -602,10 +603,14 @@ static void test_dual_same_cables(void **state)
             assert_int_equal(b.dual_tests, 0);
             assert_int_equal(b.dual_redundant, 0);
             assert_true(a.dual_tests > 0 && a.dual_tests == a.single_tests);
-            if (!(a.dual_redundant > 0 && a.lp_solves < b.lp_solves))
-                fail_msg("seed %d batch %d: %d of %d single tests certified by the dual, %d LP "
-                         "solves with it, %d without",
-                         (int)seed, !nb, a.dual_redundant, a.dual_tests, a.lp_solves, b.lp_solves);
+            /* both of its answers are used: "redundant" certified, and "indispensable" by
+             * the Farkas certificate's flex (stability.h), each without an elongation LP */
+            assert_int_equal(b.dual_indispensable, 0);
+            if (!(a.dual_redundant > 0 && a.dual_indispensable > 0 && a.lp_solves < b.lp_solves))
+                fail_msg("seed %d batch %d: %d of %d single tests certified redundant by the "
+                         "dual, %d shown indispensable, %d LP solves with it, %d without",
+                         (int)seed, !nb, a.dual_redundant, a.dual_tests, a.dual_indispensable,
+                         a.lp_solves, b.lp_solves);
             tg_simplify_result_free(&a);
             tg_simplify_result_free(&b);
         }
