@@ -225,14 +225,14 @@ typedef struct tg_simplify_result {
                                  remains without them */
     int stress_solves;        /* its LP solves, and their time (stress_seconds) */
     double stress_seconds;
-    int dual_tests;     /* single-cable tests the dual test was asked first */
-    int dual_redundant; /* cables it certified redundant (no elongation LP) */
+    int dual_tests;         /* single-cable tests the dual test was asked first */
+    int dual_redundant;     /* cables it certified redundant (no elongation LP) */
     int dual_indispensable; /* cables its Farkas certificate showed indispensable (no LP) */
+    int dual_solves;        /* its LP solves, and their time (dual_seconds) */
+    double dual_seconds;
     /* verification objectives passed over: their flex moved no removed cable the wrong
      * way, so the input itself has it (the input's own LP value for them) */
     int input_flexes;
-    int dual_solves;    /* its LP solves, and their time (dual_seconds) */
-    double dual_seconds;
     tg_simplify_stop stopped; /* the budget of tg_simplify_options fired */
     int untested_kept;        /* cables kept untested because it did */
     int fixed_kept;           /* cables options.keep flagged (never tested) */
