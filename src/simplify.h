@@ -52,10 +52,13 @@
  *    keeps its sign bounds the elongation LP's maximum by its equilibrium residual, so a
  *    residual <= TG_TOL_FLEX_MARGIN is the fast test's "redundant", certified, in a few
  *    warm pivots of an LP that is not degenerate (on the bench's 84-seed arch the
- *    elongation LP took 70 ms a solve and left a third to Clp). Anything else goes on to
+ *    elongation LP took 70 ms a solve and left a third to Clp). When there is no such
+ *    stress, the LP's Farkas certificate is a flex of the structure without the cable that
+ *    lengthens it (tg_stress_lp_last_flex, checked to TG_TOL_RAY_FEAS): over the margin,
+ *    the fast test's "indispensable", a feasible point of its LP. Anything else goes on to
  *    the elongation LP, whose verdict is kept: the verdicts are the fast test's (the dual
- *    only answers "redundant", and only where the fast test must). dual_tests,
- *    dual_redundant count it; no_dual turns it off. While it is on and the stress
+ *    answers only where the fast test must agree). dual_tests, dual_redundant,
+ *    dual_indispensable count it; no_dual turns it off. While it is on and the stress
  *    certificate is not, k stays 1: a batch would go to the pair of LPs, which cost more
  *    than the dual's single tests (measured, form-found bench shapes: arch56 4.2 s single
  *    against 6.9 s batched, arch84 84 s against 126 s, about the same cables).
