@@ -57,6 +57,28 @@ static void dual_drop(ctx *c, tg_simplify_result *r)
     lp_drop(&c->dual, &r->dual_solves, &r->dual_seconds);
 }
 
+/* The dual single-cable test of cable j (simplify.h): *redundant when certified; else
+ * *kept when its Farkas certificate's flex (stability.h, tg_stress_lp_last_flex; into d,
+ * which may be NULL) lengthens the cable by more than thr, *value then its elongation. */
+static tg_status dual_single(tg_stress_lp *dual, const tg_structure *s, int j, double thr,
+                             double time_limit, int *redundant, int *kept, double *value, double *d,
+                             tg_simplify_result *r, tg_error *err)
+{
+    *kept = 0;
+    r->dual_tests++;
+    tg_status st =
+        tg_stress_lp_test_cable(dual, s->n_struts + j, thr, time_limit, redundant, NULL, err);
+    if (st) return st;
+    r->dual_redundant += *redundant;
+    double v = *redundant ? 0 : tg_stress_lp_last_flex(dual, d);
+    if (v > thr) {
+        *kept = 1;
+        *value = v;
+        r->dual_indispensable++;
+    }
+    return TG_OK;
+}
+
 /* One warm solve with the fallbacks of tg_flex_lp_maximise_retry (stability.h). */
 static tg_status solve(ctx *c, double *value, tg_error *err)
 {
@@ -502,6 +524,19 @@ static tg_status longest_prefix(const tg_structure *s, char *state, const int *l
                                 double time_limit, int *keep, tg_simplify_result *r,
                                 tg_structure *tmp, tg_error *err);
 
+/* Pass over the objective verify() stopped at (the check's, or the random one v->seed
+ * points at again: one draw of n3 numbers, as lp_rigid's pair test makes), counted as a
+ * try without an answer; g is scratch of n3 entries. */
+static void verifier_skip(verifier *v, const tg_simplify_options *o, int n3, double *g)
+{
+    if (o->verify_check_seed && !v->check_done) {
+        v->check_done = 1;
+    } else {
+        tg_random_objective(&v->seed, n3, g);
+        v->tries++;
+    }
+}
+
 /* After the final verification's repairs (simplify.h): a repair puts back the removed
  * cable the flex lengthens most, which can undo what a verdict assumed. A cable found
  * indispensable at some point by the flex d of the structure without it stays so while
@@ -576,16 +611,9 @@ static tg_status retest(const tg_structure *s, char *state, const int *order, in
          * cable in one solve), then the pair test of the verification's next objective */
         int ok = 0, cold = 0, loose = 0, kept = 0;
         double value = 0;
-        if (dual) {
-            r->dual_tests++;
-            st = tg_stress_lp_test_cable(dual, s->n_struts + j, TG_TOL_FLEX_MARGIN, time_limit, &ok,
-                                         NULL, err);
-            r->dual_redundant += ok;
-            if (!st && !ok && tg_stress_lp_last_flex(dual, NULL) > TG_TOL_FLEX_MARGIN) {
-                r->dual_indispensable++;
-                kept = 1;
-            }
-        }
+        if (dual)
+            st = dual_single(dual, s, j, TG_TOL_FLEX_MARGIN, time_limit, &ok, &kept, &value, NULL,
+                             r, err);
         if (!st && !ok && !kept && !(st = kept_sync(v, s, state, o->interrupt, err))) {
             elongation(s, j, g);
             tg_flex_lp_set_certify(v->f, TG_TOL_FLEX_MARGIN);
@@ -1007,18 +1035,12 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                     /* the dual test first: it only ever says "redundant", certified (not
                      * after the stress certificate refused: measured on the bench's arch30,
                      * the dual then found none of 66 cables redundant) */
-                    r->dual_tests++;
-                    st = tg_stress_lp_test_cable(c.dual, s->n_struts + batch[0], threshold(&c),
-                                                 c.time_limit, &ok, NULL, err);
+                    /* and when there is no such stress, its Farkas certificate, checked, is a
+                     * flex without the cable that lengthens it: the fast test's
+                     * "indispensable" without its LP (stability.h) */
+                    st = dual_single(c.dual, s, batch[0], threshold(&c), c.time_limit, &ok,
+                                     &decided, &value, sd, r, err);
                     if (st) goto done;
-                    r->dual_redundant += ok;
-                    /* no such stress: its Farkas certificate, checked, is a flex without the
-                     * cable that lengthens it, the fast test's "indispensable" without its
-                     * LP (stability.h) */
-                    if (!ok && (value = tg_stress_lp_last_flex(c.dual, sd)) > threshold(&c)) {
-                        r->dual_indispensable++;
-                        decided = 1;
-                    }
                 }
                 c.d = nb > 1 ? flexd : sd;
                 if (!ok && !decided)
@@ -1143,12 +1165,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                  * rigid only to the LP's tolerance: the first objective failed so, and the
                  * bisection that followed undid 1696 of 1712 removals (190 s). */
                 r->input_flexes++;
-                if (o.verify_check_seed && !v.check_done) {
-                    v.check_done = 1;
-                } else {
-                    tg_random_objective(&v.seed, c.n3, c.g);
-                    v.tries++;
-                }
+                verifier_skip(&v, &o, c.n3, c.g);
             } else {
                 state[best] = INDISPENSABLE;
                 r->repaired++;

@@ -1061,6 +1061,13 @@ struct tg_stress_lp {
 
 static void trivial_basis(const geom *g, double *t /* 3n x 6 */);
 
+/* Member k's strain under displacement d: the first-order LP's row, e_k.(d_a - d_b). */
+static double geom_strain(const geom *g, int k, const double *d)
+{
+    const double *e = g->e + 3 * k, *da = d + 3 * g->mem[k].a, *db = d + 3 * g->mem[k].b;
+    return e[0] * (da[0] - db[0]) + e[1] * (da[1] - db[1]) + e[2] * (da[2] - db[2]);
+}
+
 /* v minus its projection on the k orthonormal columns of t (N x k): the part of v
  * orthogonal to them (here: to the trivial motions). */
 static void project_out(const double *t, int k, size_t N, double *v)
@@ -1205,25 +1212,14 @@ static void stress_flex(tg_stress_lp *sp, int c)
     for (size_t i = 0; i < N; i++)
         dmax = fmax(dmax, fabs(d[i]));
     if (!(dmax > 0) || !isfinite(dmax)) return;
-    /* strain of member k: the fast test's row, e_k.(d_a - d_b) */
-    double sc = 0;
-    for (int pass = 0; pass < 2; pass++) {
-        for (int k = 0; k < g->m; k++) {
-            if (!sp->active[k] && k != c) continue;
-            const double *e = g->e + 3 * k, *da = d + 3 * g->mem[k].a, *db = d + 3 * g->mem[k].b;
-            double sk =
-                (e[0] * (da[0] - db[0]) + e[1] * (da[1] - db[1]) + e[2] * (da[2] - db[2])) / dmax;
-            if (pass == 0) {
-                if (k == c) sc = sk;
-                continue;
-            }
-            if (k == c) continue;
-            if (sc < 0) sk = -sk;
-            if (k < g->n_struts ? sk < -TG_TOL_RAY_FEAS : sk > TG_TOL_RAY_FEAS) return;
-        }
-        if (pass == 0 && !(fabs(sc) > 0)) return;
+    double sc = geom_strain(g, c, d) / dmax, sign = sc < 0 ? -1.0 : 1.0; /* lengthens c */
+    if (!(fabs(sc) > 0)) return;
+    for (int k = 0; k < g->m; k++) {
+        if (!sp->active[k] || k == c) continue;
+        double sk = sign * geom_strain(g, k, d) / dmax;
+        if (k < g->n_struts ? sk < -TG_TOL_RAY_FEAS : sk > TG_TOL_RAY_FEAS) return;
     }
-    double scale = (sc < 0 ? -1.0 : 1.0) / dmax;
+    double scale = sign / dmax;
     for (size_t i = 0; i < N; i++)
         d[i] *= scale;
     sp->flex_value = fabs(sc);
