@@ -1061,6 +1061,7 @@ static tg_status design_cone(const tg_mesh *in, const tg_design_options *opt, tg
         free(pool.p);
         return st;
     }
+    double t_first = tg_now();
     st = design_once(in, opt, r, err, 1, &pool);
     /* a penalty that changed no likelihood left the paper's design, revisions included */
     /* only a failure of the strut choice's shape: a simplification, balancing or check that
@@ -1083,10 +1084,12 @@ static tg_status design_cone(const tg_mesh *in, const tg_design_options *opt, tg
     tg_design_options o = *opt;
     o.connect.cone_weight = 0;
     tg_design_result_free(r);
+    double set_aside = tg_now() - t_first;
     /* the same seeds: the first try's planes are rows of this ILP too */
     st = design_once(in, &o, r, err, 0, &pool);
     free(pool.p);
     if (st) return st;
+    r->seconds_set_aside = set_aside;
     r->cone_fallback = 1;
     memcpy(r->cone_fallback_why, why, sizeof why);
     return TG_OK;
@@ -1138,7 +1141,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
     po.even_count = opt->connect.odd == TG_ODD_REFUSE;
     int groups = opt->constraints.planar.n_groups > 0 || opt->constraints.shape.n_groups > 0;
     char why[sizeof r->seed_fallback_why] = "";
-    double prep = 0;
+    double prep = 0, set_aside = 0;
     /* the direction, fixed by the first try: fewer when it used every vertex or its
      * revisions failed */
     int fewer = 0;
@@ -1158,9 +1161,12 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
                        : "");
         int count = m.n_verts;
         if (tries == 0) fewer = !rep.decimated_from;
+        double t_try = tg_now();
         st = design_cone(&m, opt, r, err);
         tg_mesh_free(&m);
         if (st) return st;
+        double this_try = tg_now() - t_try;
+        r->seconds_set_aside += set_aside;
         if (tries == 0 && r->revisions_failed) fewer = 1;
         r->prepare = rep;
         r->seeds_requested = opt->prepare.seeds;
@@ -1189,6 +1195,7 @@ tg_status tg_design(const tg_mesh *in, const tg_design_options *opt, tg_design_r
         if (!why[0]) memcpy(why, cur, sizeof why);
         tg_say(opt->progress, opt->progress_ctx, "connect", "seed fallback: trying %d seeds: %s",
                next, cur);
+        set_aside += this_try;
         tg_design_result_free(r);
         po.seeds = next;
     }
@@ -1346,6 +1353,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(sec, "balance", r->seconds_balance);
     cJSON_AddNumberToObject(sec, "simplify", r->seconds_simplify);
     cJSON_AddNumberToObject(sec, "check", r->seconds_check);
+    cJSON_AddNumberToObject(sec, "set_aside", r->seconds_set_aside);
     cJSON_AddNumberToObject(sec, "total", r->seconds_total);
     char *t = tg_json_print(m);
     cJSON_Delete(m);

@@ -262,6 +262,11 @@ typedef struct tg_design_result {
     double seconds_prepare; /* repair and decimation, every try */
     double seconds_connect, seconds_formfind, seconds_revise, seconds_constrain, seconds_simplify,
         seconds_balance, seconds_check;
+    /* Tries the seed and cone fallbacks set aside (their connect, form-finding and
+     * revisions; not their repair and decimation, which are in seconds_prepare): the stage
+     * seconds above are the kept try's alone, so without this a total of 66 s could show
+     * stages summing to 0.3 s (CGAL's elephant: 20 failed revisions at 30 seeds). */
+    double seconds_set_aside;
     double seconds_total;
     /* the connectivity result of the accepted (or last) strut choice, owned */
     tg_connect_result connect;

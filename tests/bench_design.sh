@@ -32,7 +32,7 @@ paper() {
     knot240) echo "4920 knot" ;; *) echo "- -" ;;
     esac
 }
-fmt='%-12s %5s %6s %12s %15s %4s %8s %8s %8s %8s %8s %8s %8s | %-11s %7s %8s\n'
+fmt='%-12s %5s %6s %12s %15s %4s %8s %8s %8s %8s %8s %8s %8s %8s | %-11s %7s %8s\n'
 # run_model MODEL [extra design options]: one row
 run_model() {
     m=$1; shift
@@ -50,19 +50,19 @@ run_model() {
         [$m, .seeds, .struts, "\(.cables_connect)->\(.cables_final)",
          "\(d(.delta))/\(d(.Delta))", .revisions,
          r(.seconds.connect), r(.seconds.formfind), r(.seconds.revise), r(.seconds.balance),
-         r(.seconds.simplify), r(.seconds.check), r(.seconds.total), $pr, $ps,
+         r(.seconds.simplify), r(.seconds.check), r(.seconds.set_aside), r(.seconds.total), $pr, $ps,
          (if .stable then "\(($ps|tonumber) / .seconds.total * 10 | round / 10)x"
           else "FAILED" end)] | @tsv' "$W/j" 2>/dev/null)
     if [ -n "$row" ]; then
         printf '%s\n' "$row" | awk -F'\t' -v f="$fmt" \
-            '{printf f,$1,$2,$3,$4,$5,$6,$7,$8,$9,$10,$11,$12,$13,$14,$15,$16}'
+            '{printf f,$1,$2,$3,$4,$5,$6,$7,$8,$9,$10,$11,$12,$13,$14,$15,$16,$17}'
     fi
     if [ $rc -ne 0 ] || [ -z "$row" ]; then
         echo "  $m: no stable design (exit $rc): $(grep -v '^\[' "$W/e" | tail -1 | cut -c1-160)"
     fi
 }
 header() {
-    printf "$fmt" model seeds struts "cables c->s" "delta/Delta" rev connect formfind revise balance simplify check total "paper row" paper_s speedup
+    printf "$fmt" model seeds struts "cables c->s" "delta/Delta" rev connect formfind revise balance simplify check aside total "paper row" paper_s speedup
 }
 echo "design (tensegrity design --json -q, defaults, seed 1; seconds per stage)"
 header

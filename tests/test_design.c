@@ -32,6 +32,17 @@ static void assert_same_design(const tg_design_result *a, const tg_design_result
                         sizeof(double) * 3 * (size_t)b->structure.n_nodes);
 }
 
+/* The summary's seconds: the kept try's stages, the repair and decimation of every try, and
+ * the tries a fallback set aside are parts of the total, none counted twice. */
+static void assert_seconds_add_up(const tg_design_result *r)
+{
+    double parts = r->seconds_prepare + r->seconds_connect + r->seconds_formfind +
+                   r->seconds_revise + r->seconds_constrain + r->seconds_simplify +
+                   r->seconds_balance + r->seconds_check + r->seconds_set_aside;
+    assert_true(r->seconds_set_aside >= 0);
+    assert_true(parts <= r->seconds_total + 1e-9);
+}
+
 static void test_seed_fallback(void **state)
 {
     (void)state;
@@ -52,6 +63,9 @@ static void test_seed_fallback(void **state)
     assert_int_equal(r.prepare.decimated_from, 320);
     assert_non_null(strstr(r.seed_fallback_why, "no admissible struts with 16 seeds"));
     assert_int_equal(m.n_verts, 320); /* the caller's mesh is not touched */
+    /* the 16-seed try's connect is not in the stages (they are the 22-seed try's) */
+    assert_true(r.seconds_set_aside > 0);
+    assert_seconds_add_up(&r);
     /* the same design from 22 seeds asked for at once */
     tg_design_result r22;
     o.prepare.seeds = 22;
@@ -60,6 +74,8 @@ static void test_seed_fallback(void **state)
     assert_int_equal(r22.seed_tries, 0);
     assert_int_equal(r22.seed_fallback_why[0], 0);
     assert_same_design(&r22, &r);
+    if (!r22.cone_fallback) assert_true(r22.seconds_set_aside == 0);
+    assert_seconds_add_up(&r22);
     tg_design_result_free(&r22);
     tg_design_result_free(&r);
     /* without the fallback: connect's verdict stands (an answer, not a failure) */
@@ -107,6 +123,8 @@ static void test_seed_fallback_fewer(void **state)
     assert_int_equal(r.prepare.decimated_from, 42);
     assert_non_null(strstr(r.seed_fallback_why, "no admissible struts with 42 seeds"));
     assert_non_null(strstr(r.seed_fallback_why, "convex-hull edge"));
+    assert_true(r.seconds_set_aside > 0);
+    assert_seconds_add_up(&r);
     char *meta = tg_design_meta_json(&r, &o);
     assert_non_null(meta);
     cJSON *mj = cJSON_Parse(meta);

@@ -415,9 +415,17 @@ int cmd_design(int argc, char **argv)
                                   "--balance-budget may help)"
                                 : "does not behave rigidly (--balance may help)");
         printf("  seconds: connect %.2f, formfind %.2f, revise %.2f, constrain %.2f, simplify "
-               "%.2f, balance %.2f, check %.2f, total %.2f\n",
+               "%.2f, balance %.2f, check %.2f, ",
                r.seconds_connect, r.seconds_formfind, r.seconds_revise, r.seconds_constrain,
-               r.seconds_simplify, r.seconds_balance, r.seconds_check, r.seconds_total);
+               r.seconds_simplify, r.seconds_balance, r.seconds_check);
+        /* the stages above are the kept try's: say where the rest of the total went */
+        if (r.seconds_set_aside > 0)
+            printf("tries set aside by the %s fallback %.2f, ",
+                   r.seed_tries && r.cone_fallback ? "seed and cone"
+                   : r.seed_tries                  ? "seed"
+                                                   : "cone",
+                   r.seconds_set_aside);
+        printf("total %.2f\n", r.seconds_total);
         if (written)
             printf("  written: %s%s\n", out, r.stable ? "" : " (meta.design.stable = false)");
     }

@@ -125,6 +125,7 @@ check "cone: arch30 rigid by check" 0 "$TG" check "$W/a30c.json" -q
 check "cone fallback: designed" 0 "$TG" design tests/data/slab3x2_cone.off -o "$W/cone.json"
 expect_in "cone fallback: said" "$W/err" "designed with --cone-weight 0"
 expect_in "cone fallback: summary line" "$W/out" "(cone fallback)"
+expect_in "cone fallback: the first try's seconds in the summary" "$W/out" "tries set aside by the cone fallback"
 if jq -e '.meta.design.cone_fallback.cone_weight_tried == 1 and
         (.meta.design.cone_fallback.why | startswith("stage constrain")) and
         .meta.connect.cone_weight == 0 and .meta.design.parameters.cone_fallback and
