@@ -205,6 +205,10 @@ typedef struct ctx {
     double *len, *s; /* length, likelihood */
     double *cone;
     unsigned char *hull;
+    /* mesh graph: the candidate edges pruned for leaving the mesh (seed numbers), for the
+     * nodes left with fewer than TG_CONNECT_MIN_DEGREE kept ones (connect.h) */
+    int nout;
+    int *oa, *ob;
     /* conflicting edge pairs */
     int nconf;
     int *ca, *cb;
@@ -527,7 +531,10 @@ static tg_status build_graph_at(ctx *c, const tg_geom_tree *tree, const tg_geom_
     c->p = malloc(sizeof(double) * 3 * (size_t)c->n);
     c->ea = malloc(sizeof(int) * (m ? m : 1));
     c->eb = malloc(sizeof(int) * (m ? m : 1));
-    if (!c->p || !c->ea || !c->eb) {
+    c->nout = 0;
+    c->oa = tree ? malloc(sizeof(int) * (m ? m : 1)) : NULL;
+    c->ob = tree ? malloc(sizeof(int) * (m ? m : 1)) : NULL;
+    if (!c->p || !c->ea || !c->eb || (tree && (!c->oa || !c->ob))) {
         free(k);
         free(map);
         return nomem(c);
@@ -557,6 +564,10 @@ static tg_status build_graph_at(ctx *c, const tg_geom_tree *tree, const tg_geom_
             c->ea[c->E] = map[a];
             c->eb[c->E] = map[b];
             c->E++;
+        } else if (tree) {
+            c->oa[c->nout] = map[a];
+            c->ob[c->nout] = map[b];
+            c->nout++;
         }
         if (interrupted(c)) {
             st = tg_error_set(c->err, TG_ERR_INTERRUPTED, "connect: interrupted while pruning");
@@ -602,9 +613,10 @@ static tg_status build_graph(ctx *c, const tg_geom_tree *tree, const tg_geom_tre
                  "%.1f candidate edges per node at %d hops, more than %g: %d hops (--hops "
                  "keeps them)",
                  (double)c->E / c->n, c->hops, cap, c->hops - 1);
-        free(c->p), free(c->ea), free(c->eb);
-        c->p = NULL, c->ea = NULL, c->eb = NULL;
+        free(c->p), free(c->ea), free(c->eb), free(c->oa), free(c->ob);
+        c->p = NULL, c->ea = NULL, c->eb = NULL, c->oa = NULL, c->ob = NULL;
         c->E = 0;
+        c->nout = 0;
         c->hops--;
     }
 }
@@ -1595,6 +1607,70 @@ static void edges_of(const ctx *c, const model *m, const double *x, unsigned cha
         strut[e] = x[m->cls[e]] > 0.5;
 }
 
+static double seed_distance(const ctx *c, int a, int b)
+{
+    const double *p = c->p + 3 * a, *q = c->p + 3 * b;
+    return sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                (p[2] - q[2]) * (p[2] - q[2]));
+}
+
+/* The pruned edges (indices into c->oa/ob, *n of them, shortest first) that bring every
+ * node to TG_CONNECT_MIN_DEGREE candidate edges where the kept ones leave it short: a
+ * node at a thin tip sees few seeds without leaving the mesh (CGAL's ChineseDragon at 30
+ * seeds: a node with 3, and form-finding cannot start: it needs 4 members at every node).
+ * They become cables, never struts: the ILP does not see them. Counted and said
+ * (res->outside_cables, outside_nodes). */
+static tg_status outside_cables(ctx *c, int **out, int *n)
+{
+    *out = NULL;
+    *n = 0;
+    if (!c->nout) return TG_OK;
+    int *deg = xcalloc((size_t)c->n, sizeof(int));
+    int *ord = malloc(sizeof(int) * (size_t)c->nout);
+    scored *by = malloc(sizeof *by * (size_t)c->nout);
+    if (!deg || !ord || !by) {
+        free(deg), free(ord), free(by);
+        return nomem(c);
+    }
+    for (int e = 0; e < c->E; e++)
+        deg[c->ea[e]]++, deg[c->eb[e]]++;
+    int short_nodes = 0, first = -1;
+    for (int i = 0; i < c->n; i++)
+        if (deg[i] < TG_CONNECT_MIN_DEGREE) {
+            if (first < 0) first = i;
+            short_nodes++;
+        }
+    if (!short_nodes) {
+        free(deg), free(ord), free(by);
+        return TG_OK;
+    }
+    /* shortest first, ties by index: the same cables on every machine */
+    for (int q = 0; q < c->nout; q++)
+        by[q] = (scored){-seed_distance(c, c->oa[q], c->ob[q]), q};
+    qsort(by, (size_t)c->nout, sizeof *by, cmp_scored);
+    int k = 0;
+    for (int t = 0; t < c->nout; t++) {
+        int q = by[t].k, a = c->oa[q], b = c->ob[q];
+        if (deg[a] >= TG_CONNECT_MIN_DEGREE && deg[b] >= TG_CONNECT_MIN_DEGREE) continue;
+        deg[a]++, deg[b]++;
+        ord[k++] = q;
+    }
+    int still = 0;
+    for (int i = 0; i < c->n; i++)
+        still += deg[i] < TG_CONNECT_MIN_DEGREE;
+    c->res->outside_cables = k;
+    c->res->outside_nodes = short_nodes;
+    note(c->res,
+         "%d node(s) (e.g. node %d) had fewer than %d candidate edges inside the mesh: %d "
+         "cable(s) that leave the mesh were admitted (the shortest; never struts)%s.",
+         short_nodes, first, TG_CONNECT_MIN_DEGREE, k,
+         still ? ", not enough for every node (a larger --hops gives more)" : "");
+    free(deg), free(by);
+    *out = ord;
+    *n = k;
+    return TG_OK;
+}
+
 /* Sample planes; append up to `want` violated ones to c->planes. Returns the number of
  * violated planes in the sample (or -1 on allocation failure). */
 static int separate(ctx *c, const unsigned char *strut, int want, double *proj)
@@ -2266,12 +2342,18 @@ static tg_status strut_ilp(ctx *c)
                  res->node_limit_hit ? "--ilp-node-limit" : "time limit", viol,
                  c->o->plane_samples);
     }
-    /* the structure: struts first, then every other kept edge as a cable */
+    /* the structure: struts first, then every other kept edge as a cable, then the cables
+     * outside the mesh that nodes with too few edges inside it need (connect.h) */
     int ns = 0;
     for (int e = 0; e < c->E; e++)
         ns += strut[e];
-    st = tg_structure_alloc(&res->structure, c->n, ns, c->E - ns, c->err);
-    if (st) goto out;
+    int *outside = NULL, nadd = 0;
+    if ((st = outside_cables(c, &outside, &nadd))) goto out;
+    st = tg_structure_alloc(&res->structure, c->n, ns, c->E - ns + nadd, c->err);
+    if (st) {
+        free(outside);
+        goto out;
+    }
     memcpy(res->structure.nodes, c->p, sizeof(double) * 3 * (size_t)c->n);
     int is = 0, ic = 0;
     for (int e = 0; e < c->E; e++) {
@@ -2282,6 +2364,9 @@ static tg_status strut_ilp(ctx *c)
         } else
             res->structure.cables[ic++] = pr;
     }
+    for (int q = 0; q < nadd; q++)
+        res->structure.cables[ic++] = (tg_pair){c->oa[outside[q]], c->ob[outside[q]]};
+    free(outside);
 out:
     res->planes_used = c->nplanes;
     if (!st && c->nplanes > 0) {
@@ -2468,6 +2553,7 @@ out:
     tg_geom_tree_free(tree);
     tg_geom_tree_free(coll);
     free(c.v), free(c.tri), free(c.p), free(c.ea), free(c.eb), free(c.len), free(c.s), free(c.hull);
+    free(c.oa), free(c.ob);
     free(c.cone);
     free(c.ca), free(c.cb), free(c.sigma), free(c.planes);
     if (st) tg_structure_free(&res->structure);

@@ -1101,7 +1101,9 @@ static int seeds_may_help(const tg_design_result *r, int fewer)
 {
     if (r->stable || !r->failed_stage) return 0;
     /* fewer seeds too: a decimated mesh has other vertex degrees and edges (CGAL's u.off,
-     * 86 vertices: a node with 3 members at the full count, designs at 64) */
+     * 86 vertices: a node with 3 members at the full count designed at 64, before connect
+     * admitted cables outside the mesh for such nodes; a graph short of edges now comes
+     * from the hops or the cloud's neighbours) */
     if (r->sparse_graph) return 1;
     /* no strut choice form-finds: fewer seeds give every node more room and the thin parts
      * fewer nodes (CGAL's elephant and bunny00 at 30 seeds: 20 revisions fail, at 24 they

@@ -1091,6 +1091,60 @@ static void test_lazy_conflicts(void **state)
     tg_mesh_free(&m);
 }
 
+/* tests/data/hooked_tube20.off (tools/gen_examples.py hooked-tube): a thin arch tube whose
+ * feet end in apexes pointing inwards. Each apex sees only its own ring's 3 seeds without
+ * leaving the tube: 3 candidate edges, one short of what form-finding needs. Connect admits the
+ * shortest pruned edge at each as a cable: checked here against the mesh (it leaves it), the
+ * structure (every node 4 members, never a strut) and the count said. Planes, hull edges and strut
+ * distance off: the tube is too thin for them, and none of them touches cables. */
+static void test_outside_cables(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    load("tests/data/hooked_tube20.off", &m);
+    tg_connect_options o = opts();
+    o.no_planes = 1;
+    o.no_hull = 1;
+    o.min_strut_distance = 0;
+    tg_connect_result r;
+    run(&m, &o, &r);
+    assert_true(r.feasible);
+    assert_int_equal(r.outside_nodes, 2);
+    assert_int_equal(r.outside_cables, 2);
+    assert_non_null(strstr(r.notes, "leave the mesh were admitted"));
+    const tg_structure *s = &r.structure;
+    assert_int_equal(s->n_cables, r.edges_kept - s->n_struts + r.outside_cables);
+    int *deg = calloc((size_t)s->n_nodes, sizeof(int));
+    assert_non_null(deg);
+    for (int k = 0; k < s->n_struts; k++)
+        deg[s->struts[k].a]++, deg[s->struts[k].b]++;
+    for (int k = 0; k < s->n_cables; k++)
+        deg[s->cables[k].a]++, deg[s->cables[k].b]++;
+    for (int i = 0; i < s->n_nodes; i++)
+        if (deg[i] < TG_CONNECT_MIN_DEGREE) fail_msg("node %d has %d members", i, deg[i]);
+    /* the admitted ones: the last cables, each at an apex (the mesh's last two vertices),
+     * outside the mesh, and no strut joins the same pair */
+    tg_geom_tree *tree = NULL;
+    tg_error err = {0};
+    assert_int_equal(tg_geom_tree_new(m.v, m.n_verts, m.tri, m.n_tris, &tree, &err), TG_OK);
+    for (int q = s->n_cables - r.outside_cables; q < s->n_cables; q++) {
+        tg_pair c = s->cables[q];
+        assert_true(c.a >= 18 || c.b >= 18);
+        int inside = 1;
+        assert_int_equal(
+            tg_geom_segment_inside(tree, s->nodes + 3 * c.a, s->nodes + 3 * c.b, &inside, &err),
+            TG_OK);
+        assert_false(inside);
+        for (int k = 0; k < s->n_struts; k++)
+            assert_false((s->struts[k].a == c.a && s->struts[k].b == c.b) ||
+                         (s->struts[k].a == c.b && s->struts[k].b == c.a));
+    }
+    tg_geom_tree_free(tree);
+    free(deg);
+    tg_connect_result_free(&r);
+    tg_mesh_free(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1114,6 +1168,7 @@ int main(void)
         cmocka_unit_test(test_decimate),
         cmocka_unit_test(test_lazy_conflicts),
         cmocka_unit_test(test_warm_planes),
+        cmocka_unit_test(test_outside_cables),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

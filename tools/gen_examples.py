@@ -224,6 +224,38 @@ def tube(curve, stations, sides, radius, closed, up=(0.0, 0.0, 1.0), twist=0.0, 
     return v, _orient_outward(v, f)
 
 
+def hooked_tube(stations=6, sides=3, radius=0.07, hook=0.3):
+    """A thin arch tube whose feet end in apexes pointing inwards and up, `hook` from the last
+    ring towards the arch's middle. An apex sees the seeds of its own ring only: a segment to any
+    other leaves the tube on the arch's inner side (connect: fewer than 4 candidate edges
+    inside the mesh at the two apexes); inside the hull, so its edges are no hull edges."""
+    curve = arch_curve()
+    v, f = [], []
+    for s in range(stations):
+        t = s / (stations - 1)
+        c = curve(t)
+        # the section in the plane normal to the arch: radial (in x-z) and y
+        n1 = _unit([c[0], 0.0, c[2]])
+        for k in range(sides):
+            a = 2 * math.pi * k / sides + math.pi / sides
+            v.append(tuple(c[q] + radius * (math.cos(a) * n1[q] + (math.sin(a) if q == 1 else 0.0))
+                           for q in range(3)))
+    for s in range(stations - 1):
+        for k in range(sides):
+            k2 = (k + 1) % sides
+            quad(f, sides * s + k, sides * s + k2, sides * (s + 1) + k2, sides * (s + 1) + k)
+    for ring in (0, stations - 1):
+        c = curve(ring / (stations - 1))
+        apex = len(v)
+        v.append((c[0] - math.copysign(hook, c[0]), 0.0, c[2] + 0.5 * hook))
+        for k in range(sides):
+            k2 = (k + 1) % sides
+            # each ring edge the other way round from the quad beside it: one orientation
+            a, b = (sides * ring + k2, sides * ring + k) if ring == 0 else (sides * ring + k, sides * ring + k2)
+            f.append((a, b, apex))
+    return v, _orient_outward(v, f)
+
+
 def arch_curve(span=1.0, rise=1.0):
     # a half ellipse in the x-z plane standing on z = 0
     return lambda t: [span * math.cos(math.pi * t), 0.0, rise * math.sin(math.pi * t)]
@@ -396,6 +428,11 @@ def main():
         # tests/data/tri_tube42.off: at its full count connect finds no struts (stage 1), at
         # fewer seeds it does (design's seed fallback to fewer seeds)
         write_off(sys.argv[2], *tube(arch_curve(), 14, 3, 0.2, False, up=(0.0, 1.0, 0.0)))
+        return
+    if len(sys.argv) > 1 and sys.argv[1] == "hooked-tube":
+        # tests/data/hooked_tube20.off: two apexes with 3 candidate edges inside the mesh
+        # (connect admits a cable outside it for each: tg_connect_result.outside_cables)
+        write_off(sys.argv[2], *hooked_tube())
         return
     if len(sys.argv) > 1 and sys.argv[1] == "thin-slab":
         # gen_examples.py thin-slab FILE [A B THICK SEED]

@@ -359,6 +359,8 @@ cJSON *cli_connect_meta(const cli_connect_args *a, const char *in, const tg_mesh
     cJSON_AddNumberToObject(mc, "edges_before_pruning", r->edges_graph);
     cJSON_AddNumberToObject(mc, "edges_pruned", r->edges_pruned);
     cJSON_AddNumberToObject(mc, "edges_after_pruning", r->edges_kept);
+    cJSON_AddNumberToObject(mc, "outside_cables", r->outside_cables);
+    cJSON_AddNumberToObject(mc, "outside_nodes", r->outside_nodes);
     cJSON_AddNumberToObject(mc, "hull_edges", r->hull_edges);
     cJSON_AddNumberToObject(mc, "conflict_pairs", r->conflict_pairs);
     cJSON_AddNumberToObject(mc, "conflict_rows_added", r->conflict_rows);
