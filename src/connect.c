@@ -206,7 +206,7 @@ typedef struct ctx {
     double *cone;
     unsigned char *hull;
     /* mesh graph: the candidate edges pruned for leaving the mesh (seed numbers), for the
-     * nodes left with fewer than TG_CONNECT_MIN_DEGREE kept ones (connect.h) */
+     * nodes left with fewer than TG_MIN_NODE_DEGREE kept ones (structure.h) */
     int nout;
     int *oa, *ob;
     /* conflicting edge pairs */
@@ -1607,15 +1607,8 @@ static void edges_of(const ctx *c, const model *m, const double *x, unsigned cha
         strut[e] = x[m->cls[e]] > 0.5;
 }
 
-static double seed_distance(const ctx *c, int a, int b)
-{
-    const double *p = c->p + 3 * a, *q = c->p + 3 * b;
-    return sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-                (p[2] - q[2]) * (p[2] - q[2]));
-}
-
 /* The pruned edges (indices into c->oa/ob, *n of them, shortest first) that bring every
- * node to TG_CONNECT_MIN_DEGREE candidate edges where the kept ones leave it short: a
+ * node to TG_MIN_NODE_DEGREE candidate edges where the kept ones leave it short: a
  * node at a thin tip sees few seeds without leaving the mesh (CGAL's ChineseDragon at 30
  * seeds: a node with 3, and form-finding cannot start: it needs 4 members at every node).
  * They become cables, never struts: the ILP does not see them. Counted and said
@@ -1636,7 +1629,7 @@ static tg_status outside_cables(ctx *c, int **out, int *n)
         deg[c->ea[e]]++, deg[c->eb[e]]++;
     int short_nodes = 0, first = -1;
     for (int i = 0; i < c->n; i++)
-        if (deg[i] < TG_CONNECT_MIN_DEGREE) {
+        if (deg[i] < TG_MIN_NODE_DEGREE) {
             if (first < 0) first = i;
             short_nodes++;
         }
@@ -1646,24 +1639,24 @@ static tg_status outside_cables(ctx *c, int **out, int *n)
     }
     /* shortest first, ties by index: the same cables on every machine */
     for (int q = 0; q < c->nout; q++)
-        by[q] = (scored){-seed_distance(c, c->oa[q], c->ob[q]), q};
+        by[q] = (scored){-dist3(c->p + 3 * c->oa[q], c->p + 3 * c->ob[q]), q};
     qsort(by, (size_t)c->nout, sizeof *by, cmp_scored);
     int k = 0;
     for (int t = 0; t < c->nout; t++) {
         int q = by[t].k, a = c->oa[q], b = c->ob[q];
-        if (deg[a] >= TG_CONNECT_MIN_DEGREE && deg[b] >= TG_CONNECT_MIN_DEGREE) continue;
+        if (deg[a] >= TG_MIN_NODE_DEGREE && deg[b] >= TG_MIN_NODE_DEGREE) continue;
         deg[a]++, deg[b]++;
         ord[k++] = q;
     }
     int still = 0;
     for (int i = 0; i < c->n; i++)
-        still += deg[i] < TG_CONNECT_MIN_DEGREE;
+        still += deg[i] < TG_MIN_NODE_DEGREE;
     c->res->outside_cables = k;
     c->res->outside_nodes = short_nodes;
     note(c->res,
          "%d node(s) (e.g. node %d) had fewer than %d candidate edges inside the mesh: %d "
          "cable(s) that leave the mesh were admitted (the shortest; never struts)%s.",
-         short_nodes, first, TG_CONNECT_MIN_DEGREE, k,
+         short_nodes, first, TG_MIN_NODE_DEGREE, k,
          still ? ", not enough for every node (a larger --hops gives more)" : "");
     free(deg), free(by);
     *out = ord;

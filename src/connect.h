@@ -53,10 +53,6 @@
 /* The default of tg_connect_options.max_edges_per_node: the densest of the paper's h-path
  * inputs (Table 1: twirl, 1980 edges for 124 nodes). */
 #define TG_CONNECT_MAX_EDGES_PER_NODE 16.0
-/* Members a node needs for form-finding to start (formfind.h, low-degree): one strut and
- * three cables. A node of a mesh graph with fewer candidate edges inside the mesh gets the
- * shortest pruned ones as cables (tg_connect_result.outside_cables). */
-#define TG_CONNECT_MIN_DEGREE 4
 
 typedef enum tg_likelihood {
     TG_LIKE_MIN_LENGTH, /* s = -|p_i - p_j| (lighter designs) */
@@ -151,9 +147,9 @@ typedef struct tg_connect_result {
     int odd_action; /* 0 none, 1 dropped odd_vertex, 2 split an edge (new seed odd_vertex) */
     int odd_vertex;
     int edges_graph, edges_pruned, edges_kept;
-    /* Cables outside the mesh admitted for nodes with fewer than TG_CONNECT_MIN_DEGREE
-     * candidate edges inside it (the shortest pruned ones, never struts), and how many
-     * nodes were short; 0, 0 when none was. */
+    /* Cables outside the mesh admitted for nodes with fewer than TG_MIN_NODE_DEGREE
+     * (structure.h) candidate edges inside it (the shortest pruned ones, never struts), and
+     * how many nodes were short; 0, 0 when none was. */
     int outside_cables, outside_nodes;
     int hops_used; /* mesh graph: the hops of the graph used (< hops after the density cap) */
     int hops_density_edges; /* the density cap acted: the pruned edges at hops, else 0 */

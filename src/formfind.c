@@ -194,7 +194,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
             deg[p.b]++;
         }
         for (int i = 0; i < n; i++)
-            if (deg[i] < 4) {
+            if (deg[i] < TG_MIN_NODE_DEGREE) {
                 r->reason = TG_FF_LOW_DEGREE;
                 r->low_degree_node = i;
                 r->low_degree = deg[i];

@@ -318,7 +318,8 @@ static tg_status build_shape(const tg_structure *s, const char *state, tg_struct
 }
 
 /* The paper's order: most surviving adjacent cables, then longer, then lower index.
- * need_degree: skip cables whose removal would leave a node with fewer than 4 members. */
+ * need_degree: skip cables whose removal would leave a node with fewer than
+ * TG_MIN_NODE_DEGREE members. */
 static int pick(const tg_structure *s, const char *state, int want, const int *ncab, const int *deg,
                 const double *len, int need_degree)
 {
@@ -326,7 +327,7 @@ static int pick(const tg_structure *s, const char *state, int want, const int *n
     for (int j = 0; j < s->n_cables; j++) {
         if (state[j] != want) continue;
         int a = s->cables[j].a, b = s->cables[j].b;
-        if (need_degree && (deg[a] <= 4 || deg[b] <= 4)) continue;
+        if (need_degree && (deg[a] <= TG_MIN_NODE_DEGREE || deg[b] <= TG_MIN_NODE_DEGREE)) continue;
         int score = ncab[a] + ncab[b] - 2;
         if (best < 0 || score > bs || (score == bs && len[j] > len[best])) {
             best = j;
@@ -973,7 +974,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             /* Degree rule: no LP needed for these. */
             for (int j = 0; j < nc; j++) {
                 if (state[j] != UNTESTED) continue;
-                if (deg[s->cables[j].a] <= 4 || deg[s->cables[j].b] <= 4) {
+                if (deg[s->cables[j].a] <= TG_MIN_NODE_DEGREE ||
+                    deg[s->cables[j].b] <= TG_MIN_NODE_DEGREE) {
                     state[j] = INDISPENSABLE;
                     r->indispensable_degree++;
                     untested--;

@@ -16,6 +16,12 @@
 
 #include "tg_status.h"
 
+/* Members a node of a first-order rigid tensegrity in 3D needs at least: one strut and
+ * three cables (three members at a node are coplanar in equilibrium or leave it free).
+ * Form-finding refuses a graph with a node under it (low-degree), simplification keeps the
+ * cables that would leave one under it, connect admits cables outside the mesh up to it. */
+#define TG_MIN_NODE_DEGREE 4
+
 typedef struct tg_pair {
     int a, b;
 } tg_pair;

@@ -1121,7 +1121,7 @@ static void test_outside_cables(void **state)
     for (int k = 0; k < s->n_cables; k++)
         deg[s->cables[k].a]++, deg[s->cables[k].b]++;
     for (int i = 0; i < s->n_nodes; i++)
-        if (deg[i] < TG_CONNECT_MIN_DEGREE) fail_msg("node %d has %d members", i, deg[i]);
+        if (deg[i] < TG_MIN_NODE_DEGREE) fail_msg("node %d has %d members", i, deg[i]);
     /* the admitted ones: the last cables, each at an apex (the mesh's last two vertices),
      * outside the mesh, and no strut joins the same pair */
     tg_geom_tree *tree = NULL;
