@@ -344,18 +344,7 @@ tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_ba
     if ((st = tg_first_order_rigid_at(s, out->shape.nodes, opt->seed, opt->lp_time_limit,
                                       opt->interrupt, &out->rigid, err)))
         goto done;
-    {
-        double sum = 0, mx = 0;
-        for (int i = 0; i < c.n; i++) {
-            double dd = 0;
-            for (int a = 0; a < 3; a++)
-                dd += pow(out->shape.nodes[3 * i + a] - s->nodes[3 * i + a], 2);
-            sum += sqrt(dd);
-            mx = fmax(mx, sqrt(dd));
-        }
-        out->delta = sum / c.n / c.l;
-        out->Delta = mx / c.l;
-    }
+    tg_node_displacement(c.n, out->shape.nodes, s->nodes, c.l, &out->delta, &out->Delta);
 done:
     out->seconds = tg_now() - t0;
     if (st) tg_structure_free(&out->shape);

@@ -580,18 +580,7 @@ tg_status tg_constrain(const tg_structure *s, const tg_constraint_set *c,
     out->satisfied = satisfied(&out->after, tol);
     if (out->reason == TG_CONSTRAIN_DONE && !(out->satisfied && out->stable))
         out->reason = TG_CONSTRAIN_MAX_ROUNDS;
-    {
-        double sum = 0, mx = 0;
-        for (int i = 0; i < s->n_nodes; i++) {
-            double d[3] = {out->shape.nodes[3 * i] - ref[3 * i],
-                           out->shape.nodes[3 * i + 1] - ref[3 * i + 1],
-                           out->shape.nodes[3 * i + 2] - ref[3 * i + 2]};
-            sum += norm3(d);
-            if (norm3(d) > mx) mx = norm3(d);
-        }
-        out->delta = sum / s->n_nodes / cx.l0;
-        out->Delta = mx / cx.l0;
-    }
+    tg_node_displacement(s->n_nodes, out->shape.nodes, ref, cx.l0, &out->delta, &out->Delta);
 out:
     out->seconds = tg_now() - t0;
     tg_formfind_result_free(&ff);

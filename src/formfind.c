@@ -36,22 +36,6 @@ void tg_formfind_result_free(tg_formfind_result *r)
     memset(r, 0, sizeof *r);
 }
 
-/* delta and Delta of p against p0, per node Euclidean distance over l0. */
-static void displacement(int n, const double *p, const double *p0, double l0, double *mean,
-                         double *max)
-{
-    double sum = 0, mx = 0;
-    for (int i = 0; i < n; i++) {
-        double dx = p[3 * i] - p0[3 * i], dy = p[3 * i + 1] - p0[3 * i + 1],
-               dz = p[3 * i + 2] - p0[3 * i + 2];
-        double a = sqrt(dx * dx + dy * dy + dz * dz);
-        sum += a;
-        if (a > mx) mx = a;
-    }
-    *mean = n > 0 ? sum / n / l0 : 0.0;
-    *max = mx / l0;
-}
-
 static void centroid(int n, const double *p, double b[3])
 {
     b[0] = b[1] = b[2] = 0;
@@ -341,7 +325,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         r->lp_value_last = test_value;
         if (o.progress) {
             tg_formfind_progress pr = {it, 0, o.tolerance, test_value, 0, 0};
-            displacement(n, r->shape.nodes, p0, l0, &(double){0}, &pr.displacement);
+            tg_node_displacement(n, r->shape.nodes, p0, l0, &(double){0}, &pr.displacement);
             pr.lp_solves = tg_flex_lp_solves(f) - solves0;
             pr.lp_seconds = tg_flex_lp_seconds(f) - secs0;
             o.progress(o.progress_ctx, &pr);
@@ -375,14 +359,14 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         for (int k = 0; k < n3; k++)
             cand[k] = r->shape.nodes[k] + scale * sum[k];
         double dm, dM;
-        displacement(n, cand, p0, l0, &dm, &dM);
+        tg_node_displacement(n, cand, p0, l0, &dm, &dM);
         if (dM > o.tolerance) {
             r->reason = TG_FF_TOLERANCE;
             break;
         }
         memcpy(r->shape.nodes, cand, sizeof(double) * (size_t)n3);
     }
-    displacement(n, r->shape.nodes, p0, l0, &r->delta_raw, &r->Delta_raw);
+    tg_node_displacement(n, r->shape.nodes, p0, l0, &r->delta_raw, &r->Delta_raw);
     r->delta = r->delta_raw;
     r->Delta = r->Delta_raw;
     if (r->stable && r->iterations > 0) {
@@ -396,7 +380,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
                 r->affine_reason = "not applied: the shape is flat (singular normal equations)";
             } else {
                 double dm, dM;
-                displacement(n, cand, p0, l0, &dm, &dM);
+                tg_node_displacement(n, cand, p0, l0, &dm, &dM);
                 /* Re-test: affine invariance holds exactly, the LP's tolerances do not. */
                 if ((st = tg_flex_lp_set_positions(f, cand, err))) goto done;
                 tg_random_objective(&seed, n3, g);

@@ -82,6 +82,21 @@ double tg_cable_strain(const tg_structure *s, int q, const double *d)
                : 0;
 }
 
+void tg_node_displacement(int n, const double *p, const double *p0, double l0, double *delta,
+                          double *Delta)
+{
+    double sum = 0, mx = 0;
+    for (int i = 0; i < n; i++) {
+        double dx = p[3 * i] - p0[3 * i], dy = p[3 * i + 1] - p0[3 * i + 1],
+               dz = p[3 * i + 2] - p0[3 * i + 2];
+        double a = sqrt(dx * dx + dy * dy + dz * dz);
+        sum += a;
+        if (a > mx) mx = a;
+    }
+    *delta = n > 0 ? sum / n / l0 : 0.0;
+    *Delta = mx / l0;
+}
+
 double tg_structure_diagonal(const tg_structure *s)
 {
     if (s->n_nodes == 0) return 0.0;

@@ -71,6 +71,11 @@ int tg_structure_is_pure(const tg_structure *s);
  * shift and scale). 0 for a zero-length cable. */
 double tg_cable_strain(const tg_structure *s, int q, const double *d);
 
+/* The paper's shape metrics (Sec. 5.3) of node positions p against p0 (3n each): delta the
+ * mean, Delta the largest per-node Euclidean distance, both over l0 (0 for n = 0). */
+void tg_node_displacement(int n, const double *p, const double *p0, double l0, double *delta,
+                          double *Delta);
+
 /* Bounding-box diagonal l and node centroid b. */
 double tg_structure_diagonal(const tg_structure *s);
 void tg_structure_centroid(const tg_structure *s, double b[3]);

@@ -154,6 +154,22 @@ static void test_stable_prism_survives_round_trip(void **state)
     tg_structure_free(&t);
 }
 
+/* The paper's delta / Delta (Sec. 5.3), by hand: node 0 moves by (0, 3, 4) (length 5),
+ * node 1 stays; over l0 = 10 the mean is 0.25 and the largest 0.5. */
+static void test_node_displacement(void **state)
+{
+    (void)state;
+    const double p0[6] = {0, 0, 0, 1, 0, 0}, p[6] = {0, 3, 4, 1, 0, 0};
+    double delta = -1, Delta = -1;
+    tg_node_displacement(2, p, p0, 10.0, &delta, &Delta);
+    assert_true(fabs(delta - 0.25) < 1e-15);
+    assert_true(fabs(Delta - 0.5) < 1e-15);
+    tg_node_displacement(2, p0, p0, 10.0, &delta, &Delta);
+    assert_true(delta == 0 && Delta == 0);
+    tg_node_displacement(0, p, p0, 10.0, &delta, &Delta);
+    assert_true(delta == 0 && Delta == 0);
+}
+
 static void test_atomic_write_keeps_old_file(void **state)
 {
     (void)state;
@@ -174,6 +190,7 @@ int main(void)
         cmocka_unit_test(test_round_trip),
         cmocka_unit_test(test_stable_prism_survives_round_trip),
         cmocka_unit_test(test_atomic_write_keeps_old_file),
+        cmocka_unit_test(test_node_displacement),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
