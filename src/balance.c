@@ -24,6 +24,13 @@ typedef struct ctx {
     double *e, *len; /* unit directions and lengths at the current positions (normalised) */
     int *ri, *ci;    /* triplets of the linearised LP */
     double *v;
+    /* The linearised LP, kept from one iteration to the next: its rows and columns stay
+     * the same and the step moves the shape a little, so the last optimal basis is a warm
+     * start (measured: a 24-node form-found shape, 276 members, 119 steps, cold with the
+     * presolver 553 simplex iterations and 53 ms a step) */
+    tg_lp *lp;
+    int warm;   /* lp holds the last step's optimal basis */
+    tg_lp *tlp; /* the exact tension LP's (stability.h, tg_tension_lp), likewise kept */
     tg_error *err;
 } ctx;
 
@@ -58,9 +65,14 @@ static tg_status linear_step(ctx *c, const double *q, const double *w, const dou
     int n = c->n, m = c->m, nc = m - c->ns, n3 = 3 * n;
     *ok = 0;
     directions(c, q);
-    tg_lp *lp = NULL;
-    tg_status st = tg_lp_new(&lp, n3 + nc, m + 1 + n3, 1, c->err);
-    if (st) return st;
+    tg_status st = TG_OK;
+    if (c->lp && tg_lp_is_dead(c->lp)) { /* a GLPK error elsewhere took every problem with it */
+        tg_lp_free(c->lp);
+        c->lp = NULL;
+        c->warm = 0;
+    }
+    if (!c->lp && (st = tg_lp_new(&c->lp, n3 + nc, m + 1 + n3, 1, c->err))) return st;
+    tg_lp *lp = c->lp;
     double *diag = calloc(9 * (size_t)n, sizeof(double)), *x = NULL;
     if (!diag) {
         st = nomem(c);
@@ -115,7 +127,6 @@ static tg_status linear_step(ctx *c, const double *q, const double *w, const dou
         (st = tg_lp_load_matrix(lp, nz, c->ri, c->ci, c->v, c->err)))
         goto done;
     tg_lp_params prm = {0};
-    prm.presolve = 1;
     prm.time_limit = time_limit;
     /* GLPK's primal simplex was seen cycling on this LP (a 24-node structure, minutes):
      * an iteration limit sends such a solve to Clp */
@@ -128,7 +139,35 @@ static tg_status linear_step(ctx *c, const double *q, const double *w, const dou
         st = nomem(c);
         goto done;
     }
-    tg_status s1 = tg_lp_solve(lp, &prm, &res, &e1);
+    tg_status s1 = TG_ERR_SOLVER;
+    if (c->warm) {
+        /* from the last step's basis: the dual simplex (the objective is the same, the
+         * bounds moved with the trust region) */
+        prm.use_dual = 1;
+        s1 = tg_lp_solve(lp, &prm, &res, &e1);
+        if (s1 == TG_ERR_INTERRUPTED || s1 == TG_ERR_NOMEM) {
+            *c->err = e1;
+            st = s1;
+            goto done;
+        }
+        if ((s1 || res.outcome != TG_LP_OPTIMAL) && tg_lp_is_dead(lp)) {
+            /* GLPK gave up on the problem object: a new one, cold */
+            free(x);
+            free(diag);
+            tg_lp_free(lp);
+            c->lp = NULL;
+            c->warm = 0;
+            return linear_step(c, q, w, lo, hi, time_limit, intr, d, w_lin, t_lin, ok);
+        }
+        prm.use_dual = 0;
+    }
+    if (s1 || res.outcome != TG_LP_OPTIMAL) {
+        /* cold, as before the warm start: the presolver from the standard basis */
+        tg_lp_reset_basis(lp);
+        prm.presolve = 1;
+        s1 = tg_lp_solve(lp, &prm, &res, &e1);
+    }
+    c->warm = !s1 && res.outcome == TG_LP_OPTIMAL;
     if (s1 == TG_ERR_INTERRUPTED || s1 == TG_ERR_NOMEM) {
         *c->err = e1;
         st = s1;
@@ -155,7 +194,11 @@ static tg_status linear_step(ctx *c, const double *q, const double *w, const dou
 done:
     free(x);
     free(diag);
-    tg_lp_free(lp);
+    if (st || tg_lp_is_dead(lp)) {
+        tg_lp_free(lp);
+        c->lp = NULL;
+        c->warm = 0;
+    }
     return st;
 }
 
@@ -213,7 +256,8 @@ tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_ba
     memcpy(q, q0, sizeof(double) * (size_t)n3);
     int feasible = 0;
     double t = 0;
-    if ((st = tg_tension_lp(s, NULL, opt->lp_time_limit, opt->interrupt, &t, w, &feasible, err)))
+    if ((st = tg_tension_lp(s, NULL, opt->lp_time_limit, opt->interrupt, &c.tlp, &t, w, &feasible,
+                            err)))
         goto done;
     if (!feasible) {
         st = tg_error_set(err, TG_ERR_INVALID,
@@ -265,7 +309,8 @@ tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_ba
             int f0 = 0;
             for (int i = 0; i < n3; i++)
                 p[i] = q[i] * c.l + c.b[i % 3];
-            if ((st = tg_tension_lp(s, p, opt->lp_time_limit, opt->interrupt, &t, w, &f0, err)))
+            if ((st = tg_tension_lp(s, p, opt->lp_time_limit, opt->interrupt, &c.tlp, &t, w, &f0,
+                                    err)))
                 goto done;
         }
         for (int i = 0; i < n3; i++) {
@@ -286,7 +331,8 @@ tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_ba
                 d[i] = fmin(fmax(d[i], lo[i]), hi[i]);
             for (int i = 0; i < n3; i++)
                 p[i] = (q[i] + d[i]) * c.l + c.b[i % 3];
-            if ((st = tg_tension_lp(s, p, opt->lp_time_limit, opt->interrupt, &t2, w2, &f2, err)))
+            if ((st = tg_tension_lp(s, p, opt->lp_time_limit, opt->interrupt, &c.tlp, &t2, w2, &f2,
+                                    err)))
                 goto done;
         }
         if (ok && f2 && t2 > t) {
@@ -335,7 +381,8 @@ tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_ba
     if ((st = tg_structure_copy(&out->shape, s, err))) goto done;
     if (good >= 0) {
         memcpy(out->shape.nodes, hist + (size_t)good * n3, sizeof(double) * (size_t)n3);
-        if ((st = tg_tension_lp(s, out->shape.nodes, opt->lp_time_limit, opt->interrupt,
+        /* the ratio of record cold, as check computes it */
+        if ((st = tg_tension_lp(s, out->shape.nodes, opt->lp_time_limit, opt->interrupt, NULL,
                                 &out->ratio_after, NULL, &feasible, err)))
             goto done;
     } else {
@@ -348,6 +395,8 @@ tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_ba
 done:
     out->seconds = tg_now() - t0;
     if (st) tg_structure_free(&out->shape);
+    tg_lp_free(c.lp);
+    tg_lp_free(c.tlp);
     free(c.e);
     free(c.len);
     free(c.ri);

@@ -932,13 +932,19 @@ done:
  * [t, 1] and struts compressed (<= 0). Tensions are forces, on the unit-direction rows.
  * *feasible: optimal with t > min_t. */
 static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag *intr, double min_t,
-                            double *w, int *feasible, tg_stability *r, tg_error *err)
+                            tg_lp **warm, double *w, int *feasible, tg_stability *r, tg_error *err)
 {
     int n = g->n, m = g->m;
     int nc = m - g->n_struts;
-    tg_lp *lp = NULL;
-    tg_status st = tg_lp_new(&lp, 3 * n + nc, m + 1, 1, err);
-    if (st) return st;
+    tg_lp *lp = warm ? *warm : NULL;
+    if (lp && tg_lp_is_dead(lp)) { /* a GLPK error elsewhere took every problem with it */
+        tg_lp_free(lp);
+        lp = NULL;
+    }
+    int reuse = lp != NULL;
+    tg_status st = TG_OK;
+    if (warm) *warm = NULL; /* back in *warm at the end, unless something failed */
+    if (!lp && (st = tg_lp_new(&lp, 3 * n + nc, m + 1, 1, err))) return st;
     size_t nnz_max = (size_t)6 * m + 2 * (size_t)nc + 1;
     int *ri = malloc(sizeof(int) * nnz_max), *ci = malloc(sizeof(int) * nnz_max);
     double *v = malloc(sizeof(double) * nnz_max);
@@ -967,7 +973,6 @@ static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag 
         goto done;
     tg_lp_params prm = {0};
     prm.time_limit = time_limit;
-    prm.presolve = 1;
     prm.interrupt = intr;
     tg_lp_result res;
     double *x = malloc(sizeof(double) * (size_t)(m + 1));
@@ -975,7 +980,40 @@ static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag 
         st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
         goto done;
     }
-    st = stress_solve(lp, &prm, &res, x, r, err);
+    int answered = 0;
+    if (reuse) {
+        /* the last call's optimal basis, for the same members at moved positions: the dual
+         * simplex from it (the objective is the same); anything but an optimum is asked
+         * again cold, as without a warm start */
+        prm.use_dual = 1;
+        tg_error e1 = {0};
+        st = tg_lp_solve(lp, &prm, &res, &e1);
+        r->lp_solves++;
+        r->lp_seconds += res.seconds;
+        if (st == TG_ERR_NOMEM || st == TG_ERR_INTERRUPTED) {
+            if (err) *err = e1;
+            free(x);
+            goto done;
+        }
+        answered = !st && res.outcome == TG_LP_OPTIMAL;
+        if (answered) tg_lp_get_primal(lp, x);
+        if (!answered && tg_lp_is_dead(lp)) {
+            /* GLPK gave up on the problem object: a new one, cold (*warm is NULL) */
+            free(x);
+            free(ri);
+            free(ci);
+            free(v);
+            tg_lp_free(lp);
+            return tension_lp(g, time_limit, intr, min_t, warm, w, feasible, r, err);
+        }
+        prm.use_dual = 0;
+        st = TG_OK;
+    }
+    if (!answered) {
+        tg_lp_reset_basis(lp);
+        prm.presolve = 1;
+        st = stress_solve(lp, &prm, &res, x, r, err);
+    }
     if (!st && res.outcome == TG_LP_HIT_LIMIT)
         st = tg_error_set(err, TG_ERR_LIMIT, "tension LP: time or iteration limit reached");
     *feasible = !st && res.outcome == TG_LP_OPTIMAL && res.objective > min_t;
@@ -985,7 +1023,10 @@ done:
     free(ri);
     free(ci);
     free(v);
-    tg_lp_free(lp);
+    if (warm && !st && !tg_lp_is_dead(lp))
+        *warm = lp;
+    else
+        tg_lp_free(lp);
     return st;
 }
 
@@ -1009,8 +1050,8 @@ tg_status tg_first_order_rigid_at(const tg_structure *s, const double *pos, uint
 }
 
 tg_status tg_tension_lp(const tg_structure *s, const double *pos, double time_limit,
-                        tg_interrupt_flag *interrupt, double *t, double *w, int *feasible,
-                        tg_error *err)
+                        tg_interrupt_flag *interrupt, tg_lp **warm, double *t, double *w,
+                        int *feasible, tg_error *err)
 {
     geom g;
     *t = 0;
@@ -1023,7 +1064,7 @@ tg_status tg_tension_lp(const tg_structure *s, const double *pos, double time_li
         geom_free(&g);
         return tg_error_set(err, TG_ERR_NOMEM, "out of memory");
     }
-    st = tension_lp(&g, time_limit, interrupt, -1.0, x, feasible, &count, err);
+    st = tension_lp(&g, time_limit, interrupt, -1.0, warm, x, feasible, &count, err);
     if (!st && *feasible) {
         double lo = INFINITY;
         for (int k = g.n_struts; k < g.m; k++)
@@ -1667,8 +1708,8 @@ tg_status tg_stability_check(const tg_structure *s, const tg_stability_options *
         r->flex_dim = best.flex_dim;
         /* Item 4: fabrication's stress when cables can all be kept taut. */
         int f3 = 0;
-        if ((st = tension_lp(&g, opt->lp_time_limit, opt->interrupt, TG_TOL_STRESS_MARGIN, w, &f3,
-                             r, err)))
+        if ((st = tension_lp(&g, opt->lp_time_limit, opt->interrupt, TG_TOL_STRESS_MARGIN, NULL, w,
+                             &f3, r, err)))
             goto fail;
         const double *src = f3 ? w : best_w;
         r->stress = malloc(sizeof(double) * (size_t)(m + 1));

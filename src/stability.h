@@ -30,6 +30,7 @@
 #define TG_STABILITY_H
 
 #include <stdint.h>
+#include "lp.h"
 #include "structure.h"
 
 typedef enum tg_stability_class {
@@ -107,10 +108,15 @@ tg_status tg_first_order_rigid_at(const tg_structure *s, const double *pos, uint
  * unit directions; the ratio check reports as tension_ratio). w (m entries, may be NULL)
  * gets those forces. *feasible = 0 (and *t = 0) when the LP has no solution (no
  * self-stress with struts compressed and cables in [0, 1] but 0); unlike item 4, a t of 0
- * or just above it is returned as it is. Balancing (balance.h) starts from it. */
+ * or just above it is returned as it is. Balancing (balance.h) starts from it.
+ * warm: NULL, or where the LP is kept between calls on the same structure at other
+ * positions (*warm NULL at first; the caller tg_lp_free()s it, lp.h): each solve then
+ * starts from the last optimal basis (the dual simplex) and goes cold, as without it, when
+ * that gives no optimum. Measured on balancing a 24-node form-found shape (276 members):
+ * 20 ms a solve cold. */
 tg_status tg_tension_lp(const tg_structure *s, const double *pos, double time_limit,
-                        tg_interrupt_flag *interrupt, double *t, double *w, int *feasible,
-                        tg_error *err);
+                        tg_interrupt_flag *interrupt, tg_lp **warm, double *t, double *w,
+                        int *feasible, tg_error *err);
 
 /* ---- item 2's stress LP as a reusable object (simplification's fast certificate) ----- */
 
@@ -174,10 +180,10 @@ tg_status tg_stress_lp_test_cable(tg_stress_lp *sp, int member, double bound, do
 /* When the last tg_stress_lp_test_cable found no such stress (the LP infeasible), its
  * Farkas certificate as a flex of the structure without the cable: d (3n, normalised
  * coordinates, |d_j| <= 1, orthogonal to the trivial motions) moves no active cable longer
- * and no strut shorter beyond TG_TOL_RAY_FEAS (tg_tol.h), checked here, and lengthens the cable by the
- * value returned: a feasible point of the fast test's LP, so its maximum is at least that
- * (the fast test's "indispensable" when the value is over its threshold, without its LP).
- * Returns 0 (d untouched) when the last test left no such flex. d may be NULL. */
+ * and no strut shorter beyond TG_TOL_RAY_FEAS (tg_tol.h), checked here, and lengthens the cable by
+ * the value returned: a feasible point of the fast test's LP, so its maximum is at least that (the
+ * fast test's "indispensable" when the value is over its threshold, without its LP). Returns 0 (d
+ * untouched) when the last test left no such flex. d may be NULL. */
 double tg_stress_lp_last_flex(const tg_stress_lp *sp, double *d);
 
 /* ---- the first-order LP as a reusable object (form-finding, simplification) ---------- */

@@ -10,6 +10,7 @@
 #include "simplify.h"
 #include "stability.h"
 #include "structure.h"
+#include "util.h"
 
 /* A simplified design: random kNN structure, form-found, simplified (barely rigid). */
 static void simplified(tg_structure *out, uint64_t seed)
@@ -43,6 +44,51 @@ static double check_ratio(const tg_structure *s)
     double t = r.tension_ratio;
     tg_stability_free(&r);
     return t;
+}
+
+/* The tension LP kept from one call to the next (stability.h, tg_tension_lp's warm) answers
+ * as a fresh one: the unsimplified form-found shape (many stresses, a degenerate LP) moved
+ * a little at a time, as balancing moves it, the same ratio warm and cold at every step. */
+static void test_warm_tension_lp(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_gen_random(&s, 24, 10, 5, &err), TG_OK);
+    tg_formfind_result f;
+    tg_formfind_options fo = {0};
+    fo.seed = 5;
+    assert_int_equal(tg_formfind(&s, &fo, &f, &err), TG_OK);
+    assert_true(f.stable);
+    int n3 = 3 * f.shape.n_nodes, m = tg_structure_n_members(&f.shape);
+    double *p = malloc(sizeof(double) * (size_t)n3), *w = malloc(sizeof(double) * (size_t)m);
+    assert_non_null(p);
+    assert_non_null(w);
+    memcpy(p, f.shape.nodes, sizeof(double) * (size_t)n3);
+    double l0 = tg_structure_diagonal(&f.shape);
+    tg_rng rng;
+    tg_rng_seed(&rng, 11);
+    tg_lp *warm = NULL;
+    int positive = 0;
+    for (int k = 0; k < 12; k++) {
+        double tw = -1, tc = -1;
+        int fw = 0, fc = 0;
+        assert_int_equal(tg_tension_lp(&f.shape, p, 0, NULL, &warm, &tw, w, &fw, &err), TG_OK);
+        assert_non_null(warm); /* kept for the next call */
+        assert_int_equal(tg_tension_lp(&f.shape, p, 0, NULL, NULL, &tc, w, &fc, &err), TG_OK);
+        assert_int_equal(fw, fc);
+        assert_true(fabs(tw - tc) <= 1e-9);
+        positive += tc > 0;
+        /* the next shape: every coordinate moved by up to 1e-3 of the diagonal */
+        for (int i = 0; i < n3; i++)
+            p[i] += tg_rng_range(&rng, -1e-3, 1e-3) * l0;
+    }
+    assert_true(positive > 0); /* the comparison is of real optima, not of zeros */
+    tg_lp_free(warm);
+    free(p);
+    free(w);
+    tg_formfind_result_free(&f);
+    tg_structure_free(&s);
 }
 
 static void test_raises_the_ratio(void **state)
@@ -123,6 +169,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_raises_the_ratio),
+        cmocka_unit_test(test_warm_tension_lp),
         cmocka_unit_test(test_refuses),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
