@@ -16,6 +16,10 @@ void tg_design_options_default(tg_design_options *o)
     tg_connect_options_default(&o->connect);
     o->max_revisions = 20;
     o->seed = 1;
+    /* A design straight out of simplification is rigid by the LP but barely: on CGAL's
+     * sample meshes 73 of 85 kept a cable under 1 % of the largest tension and most of them
+     * collapsed under simulate's load (Sec. 6.1); balanced, most stand (README) */
+    o->balance = 1;
 }
 
 void tg_design_result_free(tg_design_result *r)
@@ -982,6 +986,8 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
     } else if (have_sr) {
         final = &sr.shape;
     }
+    tg_node_displacement(final->n_nodes, final->nodes, cr.structure.nodes,
+                         tg_structure_diagonal(&cr.structure), &r->delta_final, &r->Delta_final);
     /* the verdict of record */
     {
         double t0 = tg_now();
@@ -1214,10 +1220,14 @@ const char *tg_design_prestress_advice(const tg_design_result *r)
         return NULL;
     if (!(r->tension_ratio > 0))
         return "no self-stress keeps every cable in tension: some stay slack once built, `fab` "
-               "warns low_tension, and --balance cannot start from it; another --seed may give "
+               "warns low_tension, and balancing cannot start from it; another --seed may give "
                "a design that can be balanced";
     if (r->balanced) return "under 1 %: `fab` warns low_tension";
-    return "under 1 %: slack once built, `fab` warns low_tension; --balance raises it";
+    if (r->balance_skipped[0])
+        return "under 1 %: slack once built, `fab` warns low_tension; balancing was not kept "
+               "(above)";
+    return "under 1 %: slack once built, `fab` warns low_tension; balancing (design without "
+           "--no-balance, or `tensegrity balance`) raises it";
 }
 
 char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
@@ -1322,6 +1332,8 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(m, "formfind_iterations", r->formfind_iterations);
     cJSON_AddNumberToObject(m, "delta", r->delta);
     cJSON_AddNumberToObject(m, "Delta", r->Delta);
+    cJSON_AddNumberToObject(m, "delta_final", r->delta_final);
+    cJSON_AddNumberToObject(m, "Delta_final", r->Delta_final);
     if (r->prebalanced) {
         cJSON *pb = cJSON_AddObjectToObject(m, "prebalance");
         cJSON_AddNumberToObject(pb, "ratio_before", r->pre_ratio_before);

@@ -2,10 +2,13 @@
  * form-finding (Sec. 5.3), with connectivity revision when it fails (Sec. 5.3) ->
  * geometric constraints when any are given (Sec. 5.4, constrain.h) -> simplification
  * (Sec. 5.5; by criterion stress, a shape without a certified stress at the balancing
- * target is balanced first: TG_DESIGN_PREBALANCE_TARGET) -> when asked, balancing (balance.h: the
- * smallest cable tension raised by small node moves; after simplification, since removals change
- * the stresses; when it falls short of its target, the balance fallback tries the stress route:
- * tg_design_options.no_balance_fallback). Constraints come before simplification, as in the paper's
+ * target is balanced first: TG_DESIGN_PREBALANCE_TARGET) -> balancing (balance.h, on by
+ * default, balance = 0 turns it off: the smallest cable tension raised by small node moves;
+ * after simplification, since removals change the stresses; when it falls short of its
+ * target, the balance fallback tries the stress route: tg_design_options.no_balance_fallback).
+ * Balancing is not the paper's (its Sec. 6.1 validates prestress after the fact), but a
+ * simplified design is barely rigid: most of them collapse under simulate's load unbalanced
+ * and stand balanced (README). Constraints come before simplification, as in the paper's
  * Fig. 10: a simplified structure is barely rigid and form-finding has few cables left to work
  * with.
  *
@@ -150,7 +153,7 @@ typedef struct tg_design_options {
      * constrain stage with that distance (result.distance_fallback says so). */
     int no_distance_fallback;
     tg_constrain_options constrain;
-    int balance;                        /* run balance.h after simplification */
+    int balance; /* run balance.h after simplification (tg_design_options_default: 1) */
     tg_balance_options balance_options; /* its seed is replaced by seed */
     /* Balance fallback (unless no_balance_fallback; only with balance, criterion rigid and
      * no geometric constraints): the paper's simplification keeps as few cables as rigidity
@@ -213,6 +216,9 @@ typedef struct tg_design_result {
     /* form-finding of the accepted choice */
     int formfind_iterations;
     double delta, Delta;
+    /* the same metrics of the design's final nodes against form-finding's P_0 (the seeds),
+     * over its l_0: form-finding's plus the geometric constraints' and balancing's moves */
+    double delta_final, Delta_final;
     /* revision */
     int revisions;          /* macro iterations done */
     int revision_formfinds; /* probes over all macro iterations */
@@ -280,9 +286,9 @@ void tg_design_result_free(tg_design_result *r);
 
 /* The summary's word on the prestress (the final check's tension_ratio): NULL when there is
  * nothing to say (no check, no such stress, or a ratio of at least TG_TOL_LOW_TENSION),
- * else a static sentence: under 1 % fab warns low_tension and --balance raises it (unless
- * it ran); at 0 no self-stress keeps every cable in tension and balancing cannot start
- * (balance.h), so the advice is another seed. */
+ * else a static sentence: under 1 % fab warns low_tension and balancing raises it (unless
+ * it ran, or ran and was not kept: balance_skipped); at 0 no self-stress keeps every cable
+ * in tension and balancing cannot start (balance.h), so the advice is another seed. */
 const char *tg_design_prestress_advice(const tg_design_result *r);
 
 /* meta.design as JSON text (malloc'd): every parameter, the seeds and the figures. */

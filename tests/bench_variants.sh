@@ -17,7 +17,7 @@ candidates $(j .truss.cables_tested) -> cables $(j .simplify.cables_after) \
 seconds $(j .truss.seconds) (simplify $(j .simplify.seconds))"
 done
 echo "== constrain (Sec. 5.4): hyper-cube design before simplification, seed 1"
-"$TG" design examples/hypercube.off -o "$W/h.json" --no-simplify -q >/dev/null 2>&1
+"$TG" design examples/hypercube.off -o "$W/h.json" --no-simplify --no-balance -q >/dev/null 2>&1
 for d in 0.1 0.2 0.3; do
     t0=$(date +%s.%N)
     "$TG" constrain "$W/h.json" -o "$W/c.json" --min-strut-distance $d -q --json > "$W/j"
@@ -26,9 +26,9 @@ for d in 0.1 0.2 0.3; do
     echo "bench constrain hypercube --min-strut-distance $d: exit $rc rounds $(j .rounds) \
 Delta $(j .Delta) wall $(awk "BEGIN{print $t1 - $t0}") s"
 done
-echo "== balance: the shipped examples' designs, budget 0.02, seed 1"
+echo "== balance: the shipped examples' designs (design --no-balance), budget 0.02, seed 1"
 for e in arch.obj hypercube.off torus.off sphere.off; do
-    "$TG" design "examples/$e" -o "$W/d.json" -q >/dev/null 2>&1
+    "$TG" design "examples/$e" -o "$W/d.json" -q --no-balance >/dev/null 2>&1
     "$TG" balance "$W/d.json" -o "$W/b.json" -q --json > "$W/j"
     echo "bench balance $e: exit $? tension ratio $(j .tension_ratio_before) -> \
 $(j .tension_ratio_after) iterations $(j .iterations) Delta $(j .Delta) seconds $(j .seconds)"
@@ -41,11 +41,15 @@ candidates $(j .support.cables_tested) -> cables $(j .support.real_cables) \
 largest move $(j '[.support.objects[].moved] | max') seconds $(j .support.seconds) \
 (simplify $(j .simplify.seconds))"
 done
-echo "== simulate (Sec. 6.1): the shipped examples' designs, defaults (load and drop), seed 1"
+echo "== simulate (Sec. 6.1): the shipped examples' designs, balanced (design's default) and"
+echo "   not (--no-balance), defaults (load and drop), seed 1"
 for e in arch.obj hypercube.off torus.off sphere.off; do
-    "$TG" design "examples/$e" -o "$W/d.json" -q >/dev/null 2>&1
-    "$TG" simulate "$W/d.json" -q --json > "$W/j"
-    echo "bench simulate $e: exit $? load $(j .load.verdict) $(j .load.peak_deformation) \
+    for how in balanced --no-balance; do
+        if [ $how = balanced ]; then "$TG" design "examples/$e" -o "$W/d.json" -q >/dev/null 2>&1
+        else "$TG" design "examples/$e" -o "$W/d.json" -q --no-balance >/dev/null 2>&1; fi
+        "$TG" simulate "$W/d.json" -q --json > "$W/j"
+        echo "bench simulate $e ($how): exit $? load $(j .load.verdict) $(j .load.peak_deformation) \
 drop $(j .drop.verdict) $(j .drop.peak_deformation) seconds $(j .seconds)"
+    done
 done
 exit 0

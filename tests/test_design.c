@@ -50,6 +50,7 @@ static void test_seed_fallback(void **state)
     read_thin(&m);
     tg_design_options o;
     tg_design_options_default(&o);
+    o.balance = 0; /* balancing (test_balance_fallback) is not what this tests */
     o.prepare.seeds = 16;
     tg_design_result r;
     tg_error err = {0};
@@ -112,6 +113,7 @@ static void test_seed_fallback_fewer(void **state)
     assert_int_equal(m.n_verts, 42);
     tg_design_options o;
     tg_design_options_default(&o);
+    o.balance = 0; /* balancing (test_balance_fallback) is not what this tests */
     tg_design_result r;
     assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
     assert_true(r.stable);
@@ -169,6 +171,7 @@ static void test_prepare_in_design(void **state)
         tg_mesh_parse(&m, open_box, strlen(open_box), TG_MESH_OFF, "open box", NULL, &err), TG_OK);
     tg_design_options o;
     tg_design_options_default(&o);
+    o.balance = 0; /* balancing (test_balance_fallback) is not what this tests */
     o.no_simplify = 1;
     tg_design_result r;
     assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
@@ -210,6 +213,7 @@ static void test_progress(void **state)
     read_thin(&m);
     tg_design_options o;
     tg_design_options_default(&o);
+    o.balance = 0; /* balancing (test_balance_fallback) is not what this tests */
     o.prepare.seeds = 22;
     lines l = {0};
     o.progress = count_lines;
@@ -254,6 +258,7 @@ static void test_distance_overshoot(void **state)
     assert_int_equal(tg_mesh_read(&m, "tests/data/thin3x2.off", TG_MESH_AUTO, NULL, &err), TG_OK);
     tg_design_options o;
     tg_design_options_default(&o);
+    o.balance = 0; /* balancing (test_balance_fallback) is not what this tests */
     tg_design_result r;
     assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
     assert_true(r.stable);
@@ -288,8 +293,8 @@ static void test_distance_overshoot(void **state)
  * form-found shape balanced, simplified keeping a certified stress at 1e-3, balanced
  * again) reaches more, and is kept: rigid, simplified by criterion stress, its ratio the
  * one check computes. With a target of 2 % the first balancing meets it: no fallback. */
-/* The summary's prestress advice: --balance only where balancing can start (a ratio of 0
- * means no self-stress with every cable in tension, which balance refuses). */
+/* The summary's prestress advice: balancing only where it can start (a ratio of 0 means no
+ * self-stress with every cable in tension, which balance refuses) and has not run. */
 static void test_prestress_advice(void **state)
 {
     (void)state;
@@ -304,11 +309,17 @@ static void test_prestress_advice(void **state)
     r.tension_ratio = 0.5 * TG_TOL_LOW_TENSION;
     a = tg_design_prestress_advice(&r);
     assert_non_null(a);
-    assert_non_null(strstr(a, "--balance raises it"));
+    assert_non_null(strstr(a, "--no-balance, or `tensegrity balance`) raises it"));
+    snprintf(r.balance_skipped, sizeof r.balance_skipped, "the constraints broke");
+    a = tg_design_prestress_advice(&r);
+    assert_non_null(a);
+    assert_non_null(strstr(a, "not kept"));
+    assert_null(strstr(a, "raises"));
+    r.balance_skipped[0] = 0;
     r.balanced = 1;
     a = tg_design_prestress_advice(&r);
     assert_non_null(a);
-    assert_null(strstr(a, "--balance"));
+    assert_null(strstr(a, "balanc"));
     r.balanced = 0;
     r.tension_ratio = TG_TOL_LOW_TENSION;
     assert_null(tg_design_prestress_advice(&r));
@@ -327,7 +338,7 @@ static void test_balance_fallback(void **state)
     assert_int_equal(tg_mesh_read(&m, "examples/hypercube.off", TG_MESH_AUTO, NULL, &err), TG_OK);
     tg_design_options o;
     tg_design_options_default(&o);
-    o.balance = 1;
+    assert_int_equal(o.balance, 1); /* design balances by default (design.h) */
     tg_design_result r;
     assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
     assert_true(r.stable);

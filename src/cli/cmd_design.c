@@ -48,9 +48,11 @@ void cmd_design_usage(void)
          "  --keep-shape I,J,... (the input's shape of those vertices), --forbidden MESH,\n"
          "  --constrain-tolerance T (1e-4), --constrain-max-rounds N (40). Node indices are\n"
          "  the input's vertex indices (after the odd-count repair, which is reported).\n"
-         "Balancing (after simplification): --balance moves the nodes a little so that the\n"
-         "  smallest cable tension rises (see `tensegrity help balance`), --balance-budget B\n"
-         "  (0.02 of the diagonal per coordinate). Balance fallback: when the balanced\n"
+         "Balancing (after simplification, on by default; --no-balance gives the paper's\n"
+         "  pipeline alone): the nodes move a little so that the smallest cable tension\n"
+         "  rises (see `tensegrity help balance`; --balance is accepted and changes nothing),\n"
+         "  --balance-budget B (0.02 of the diagonal per coordinate). Balance fallback: when the "
+         "balanced\n"
          "  design's smallest cable tension stays under balancing's target (5 % of the\n"
          "  largest), the form-found shape is balanced, simplified keeping a certified\n"
          "  stress (criterion stress at 0.001) and balanced again; kept when its smallest\n"
@@ -89,6 +91,7 @@ int cmd_design(int argc, char **argv)
     double tol = 0.2, step = 0.002, stime = 0, smin_ratio = 0;
     int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
     int no_seed_fallback = 0, no_cone_fallback = 0, no_balance_fallback = 0, keep_obj = 0;
+    int no_balance = 0;
     double ctol = 0, bbudget = 0;
     const char *forbidden = NULL;
     cli_groups planar = {0}, shape = {0};
@@ -117,6 +120,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_flag(argv, &i, "--keep-failed", &keep_failed)) ||
             (r = cli_flag(argv, &i, "--keep-strut-distance", &keep_dist)) ||
             (r = cli_flag(argv, &i, "--balance", &balance)) ||
+            (r = cli_flag(argv, &i, "--no-balance", &no_balance)) ||
             (r = cli_flag(argv, &i, "--simulate", &simulate)) ||
             (r = cli_flag(argv, &i, "--no-distance-fallback", &no_fallback)) ||
             (r = cli_flag(argv, &i, "--no-seed-fallback", &no_seed_fallback)) ||
@@ -147,6 +151,11 @@ int cmd_design(int argc, char **argv)
     }
     if (bbudget < 0 || bbudget > 1) {
         cli_error("design: --balance-budget must be in [0, 1] (a fraction of the diagonal)");
+        goto bad;
+    }
+    if (no_balance && (balance || bbudget > 0)) {
+        cli_error("design: --no-balance contradicts %s",
+                  balance ? "--balance" : "--balance-budget");
         goto bad;
     }
     if (!in || !out) {
@@ -212,7 +221,7 @@ int cmd_design(int argc, char **argv)
     o.constraints.planar = (tg_node_groups){planar.n, planar.start, planar.nodes};
     o.constraints.shape = (tg_node_groups){shape.n, shape.start, shape.nodes};
     o.keep_strut_distance = keep_dist;
-    o.balance = balance || bbudget > 0;
+    o.balance = !no_balance;
     o.no_distance_fallback = no_fallback;
     o.balance_options.budget = bbudget;
     o.constrain.tolerance = ctol;
@@ -398,6 +407,11 @@ int cmd_design(int argc, char **argv)
                    100 * r.ratio_before, 100 * r.ratio_after, r.balance_Delta);
         else if (r.balance_skipped[0])
             printf("  balancing skipped: %s\n", r.balance_skipped);
+        if (r.checked && (r.Delta_final != r.Delta || r.delta_final != r.delta))
+            printf("  final shape: delta %.4f, Delta %.4f of the diagonal from the seeds "
+                   "(form-finding%s%s)\n",
+                   r.delta_final, r.Delta_final, r.constrained ? ", constraints" : "",
+                   r.balanced || r.prebalanced ? ", balancing" : "");
         printf("  stability class: %s\n",
                r.checked ? tg_stability_class_name(r.cls) : "none (no final check)");
         if (r.checked && isfinite(r.tension_ratio)) {
@@ -413,7 +427,8 @@ int cmd_design(int argc, char **argv)
                    sim.rigid    ? "behaves rigidly"
                    : r.balanced ? "does not behave rigidly (balanced already: a larger "
                                   "--balance-budget may help)"
-                                : "does not behave rigidly (--balance may help)");
+                                : "does not behave rigidly (balancing, without --no-balance, "
+                                  "may help)");
         printf("  seconds: connect %.2f, formfind %.2f, revise %.2f, constrain %.2f, simplify "
                "%.2f, balance %.2f, check %.2f, ",
                r.seconds_connect, r.seconds_formfind, r.seconds_revise, r.seconds_constrain,

@@ -1,8 +1,10 @@
-# balance.sh: `tensegrity balance` and `design --balance` end to end: the smallest cable
-# tension rises (as `check` and `fab` see it), the result stays rigid, bad input exits 2.
+# balance.sh: `tensegrity balance` and design's balancing (its default) end to end: the
+# smallest cable tension rises (as `check` and `fab` see it), the result stays rigid, bad
+# input exits 2.
 . tests/e2e_lib.sh
 
-"$TG" design examples/arch.obj -o "$W/a.json" -q >/dev/null 2>&1
+# the paper's pipeline alone: the design balancing starts from
+"$TG" design examples/arch.obj -o "$W/a.json" -q --no-balance >/dev/null 2>&1
 check "balance" 0 "$TG" balance "$W/a.json" -o "$W/b.json" -q
 check "balanced design rigid (another seed)" 0 "$TG" check "$W/b.json" --criterion rigid -q --seed 5
 "$TG" check "$W/a.json" --json -q > "$W/ca.json" 2>/dev/null
@@ -29,10 +31,21 @@ check "a small budget" 0 "$TG" balance "$W/a.json" -o "$W/s.json" --budget 0.004
 if jq -e '.Delta <= 0.004 * 1.7321 and .tension_ratio_after >= .tension_ratio_before' "$W/out" >/dev/null
 then pass "budget respected"; else fail "budget respected" "$(head -c 300 "$W/out")"; fi
 
-check "design --balance" 0 "$TG" design examples/arch.obj -o "$W/d.json" --balance -q
+check "design balances by default" 0 "$TG" design examples/arch.obj -o "$W/d.json" -q
 if jq -e '.meta.balance.tension_ratio_after > 0.05 and .meta.design.parameters.balance' "$W/d.json" >/dev/null
 then pass "design records meta.balance"; else fail "design records meta.balance" "$(jq -c .meta.balance "$W/d.json")"; fi
-check "design --balance result rigid" 0 "$TG" check "$W/d.json" --criterion rigid -q --seed 2
+check "design's balanced result rigid" 0 "$TG" check "$W/d.json" --criterion rigid -q --seed 2
+# the same nodes as balancing the unbalanced design by hand: one pipeline, not two
+if jq -e --slurpfile b "$W/b.json" '.nodes == $b[0].nodes and .cables == $b[0].cables' "$W/d.json" >/dev/null
+then pass "design = design --no-balance, then balance"; else fail "design = design --no-balance, then balance" "nodes or cables differ"; fi
+check "design --balance is the default" 0 "$TG" design examples/arch.obj -o "$W/d2.json" --balance -q
+if cmp -s "$W/d.json" "$W/d2.json"; then pass "--balance changes nothing"; else fail "--balance changes nothing" "outputs differ"; fi
+if jq -e '(.meta | has("balance") | not) and (.meta.design.parameters.balance == false)' "$W/a.json" >/dev/null
+then pass "--no-balance: no meta.balance, parameters.balance false"
+else fail "--no-balance: no meta.balance, parameters.balance false" "$(jq -c '.meta.design.parameters.balance, (.meta | keys)' "$W/a.json")"; fi
+check "--no-balance --balance refused" 2 "$TG" design examples/arch.obj -o "$W/x.json" --no-balance --balance -q
+expect_in "says which options contradict" "$W/err" "--no-balance contradicts --balance"
+check "--no-balance --balance-budget refused" 2 "$TG" design examples/arch.obj -o "$W/x.json" --no-balance --balance-budget 0.01 -q
 
 # refused: not first-order rigid, bad options, missing file; nothing written
 "$TG" gen prism --struts 3 -o "$W/p.json"

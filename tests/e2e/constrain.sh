@@ -2,7 +2,7 @@
 # its results checked by `tensegrity check` and by recomputing the constraints in jq.
 . tests/e2e_lib.sh
 
-"$TG" design examples/hypercube.off -o "$W/h.json" --no-simplify -q >/dev/null 2>&1
+"$TG" design examples/hypercube.off -o "$W/h.json" --no-simplify --no-balance -q >/dev/null 2>&1
 check "min strut distance" 0 "$TG" constrain "$W/h.json" -o "$W/d.json" --min-strut-distance 0.15 -q
 check "result rigid by check (another seed)" 0 "$TG" check "$W/d.json" --criterion rigid -q --seed 4
 if jq -e --slurpfile h "$W/h.json" '.meta.constrain as $c | .struts == $h[0].struts and

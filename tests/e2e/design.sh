@@ -20,21 +20,40 @@ done
 "$TG" design examples/arch.obj -o "$W/r2.json" -q > /dev/null
 if cmp -s "$W/r1.json" "$W/r2.json"; then pass "design: same seed, same bytes"; else fail "design: same seed, same bytes" "differ"; fi
 # the fabrication stress's smallest tension (the final check's): said, recorded as check
-# computes it, with the hint to balance while it is under fab's 1 %, and larger balanced
-"$TG" design examples/arch.obj -o "$W/r1.json" > "$W/sum" 2>&1
-expect_in "design: prestress line" "$W/sum" "prestress: the smallest cable tension is 0.0215 % of the largest (under 1 %: slack once built"
-expect_in "design: the hint to balance" "$W/sum" "--balance raises it"
+# computes it, with the hint to balance while it is under fab's 1 % (the paper's pipeline
+# alone, --no-balance), and larger balanced (the default)
+"$TG" design examples/arch.obj -o "$W/r1.json" --no-balance > "$W/sum" 2>&1
+expect_in "design --no-balance: prestress line" "$W/sum" "prestress: the smallest cable tension is 0.0215 % of the largest (under 1 %: slack once built"
+expect_in "design --no-balance: the hint to balance" "$W/sum" "--no-balance, or \`tensegrity balance\`) raises it"
 "$TG" check "$W/r1.json" --json -q > "$W/ck.json"
 if jq -e --slurpfile c "$W/ck.json" '.meta.design.tension_ratio == $c[0].tension_ratio and
         .meta.design.tension_ratio > 0 and .meta.design.tension_ratio < 0.01' "$W/r1.json" >/dev/null 2>&1
 then pass "design: tension ratio recorded as check computes it"
 else fail "design: tension ratio recorded as check computes it" "$(jq -c '.meta.design.tension_ratio' "$W/r1.json") vs $(jq -c '.tension_ratio' "$W/ck.json")"; fi
-"$TG" design examples/arch.obj -o "$W/rb.json" --balance > "$W/sum" 2>&1
-expect_not_in "design --balance: no hint to balance" "$W/sum" "--balance raises it"
+"$TG" design examples/arch.obj -o "$W/rb.json" > "$W/sum" 2>&1
+expect_not_in "design (balanced): no hint to balance" "$W/sum" "raises it"
 if jq -e --slurpfile u "$W/r1.json" '.meta.design.tension_ratio > 0.05 and
         .meta.design.tension_ratio > $u[0].meta.design.tension_ratio' "$W/rb.json" >/dev/null 2>&1
-then pass "design --balance: a larger tension ratio, over the target"
-else fail "design --balance: a larger tension ratio, over the target" "$(jq -c '.meta.design.tension_ratio' "$W/rb.json")"; fi
+then pass "design (balanced): a larger tension ratio, over the target"
+else fail "design (balanced): a larger tension ratio, over the target" "$(jq -c '.meta.design.tension_ratio' "$W/rb.json")"; fi
+# the final shape against the seeds (the mesh's 32 vertices), computed here from the files:
+# form-finding's moves and balancing's, within the tolerance
+python3 - "$W/rb.json" examples/arch.obj > "$W/disp" <<'PY'
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+v = [list(map(float, l.split()[1:4])) for l in open(sys.argv[2]) if l.startswith('v ')]
+lo = [min(p[k] for p in v) for k in range(3)]; hi = [max(p[k] for p in v) for k in range(3)]
+l0 = math.dist(lo, hi)
+dist = [math.dist(p, q) for p, q in zip(d['nodes'], v)]
+m = d['meta']['design']
+ok = (len(v) == len(d['nodes']) and abs(max(dist) / l0 - m['Delta_final']) < 1e-9 and
+      abs(sum(dist) / len(dist) / l0 - m['delta_final']) < 1e-9 and
+      m['Delta'] < m['Delta_final'] <= m['parameters']['tolerance'])
+print(ok, max(dist) / l0, m['Delta_final'], m['Delta'])
+PY
+if grep -q '^True' "$W/disp"; then pass "design: Delta_final is the final nodes' largest move from the seeds"
+else fail "design: Delta_final" "$(cat "$W/disp")"; fi
+expect_in "design: the final shape line" "$W/sum" "final shape: delta"
 check "design: another seed" 0 "$TG" design examples/arch.obj -o "$W/r3.json" -q --seed 7 --likelihood random
 check "design: another seed is stable" 0 "$TG" check "$W/r3.json" --criterion rigid -q
 # a simplification budget: stable, recorded, fewer removals than without it
