@@ -7,10 +7,12 @@
 #   make format   clang-format every source file
 #   make fuzz     every libFuzzer harness tests/fuzz/fuzz_*.c, FUZZ_SECONDS each (clang-14)
 #   make valgrind memcheck on the unit tests and one end-to-end run (slow; not in make test)
-# Variables: BUILD (output folder), SAN=1 (sanitizer build), OPT (optimisation flags).
+# Variables: BUILD (output folder), SAN=1 (sanitizer build), OPT (optimisation flags),
+# JOBS (make test's parallel jobs; default: the number of processors).
 
 BUILD ?= build
 OPT ?= -O2
+JOBS ?= $(shell nproc 2>/dev/null || echo 1)
 CC ?= gcc
 CXX ?= g++
 
@@ -56,7 +58,7 @@ LIBFAB := $(BUILD)/libtgfab.a
 CLI := $(BUILD)/tensegrity
 ALL_LIBS := $(if $(FAB_OBJ),$(LIBFAB)) $(LIBTG)
 
-.PHONY: all deps test test-one bench demo format clean tests-bin fuzz fuzz-build fuzz-libs valgrind
+.PHONY: all deps test test-builds test-build-plain test-build-asan test-one bench demo format clean tests-bin fuzz fuzz-build fuzz-libs valgrind
 .DEFAULT_GOAL := all
 
 all: deps
@@ -95,10 +97,17 @@ $(BUILD)/tests/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(wildcard test
 	$(CC) $(CFLAGS_ALL) -o $@ tests/fuzz/replay.c $< $(ALL_LIBS) $(LDLIBS_ALL)
 
 # The whole suite twice: a normal build and an ASan+UBSan build. One closing line.
+# Both builds side by side, then both suites (tests/run.sh runs TEST_JOBS at a time), so
+# that make test uses every core (2 here).
 test: deps
-	@$(MAKE) --no-print-directory build-all
-	@$(MAKE) --no-print-directory BUILD=build/asan SAN=1 OPT=-O1 build-all
+	@$(MAKE) --no-print-directory -j$(JOBS) test-builds
 	@sh tests/run.sh build build/asan
+
+test-builds: test-build-plain test-build-asan
+test-build-plain:
+	@$(MAKE) --no-print-directory build-all
+test-build-asan:
+	@$(MAKE) --no-print-directory BUILD=build/asan SAN=1 OPT=-O1 build-all
 
 # One build only (quicker while developing): make test-one [BUILD=...]
 test-one: build-all
