@@ -47,6 +47,11 @@ struct ctx {
     tg_design_result *r;
     tg_error *err;
     ticker tick;
+    /* form-finding's P_0 (the seeds) and l_0, once form-finding succeeded: balancing's
+     * budget is capped so that no node ends farther than the tolerance from its seed */
+    const double *p0;
+    double l0;
+    double budget_used; /* the last balancing's budget (meta.balance.budget) */
 };
 
 #define say(c, stage, ...) tg_say((c)->o->progress, (c)->o->progress_ctx, (stage), __VA_ARGS__)
@@ -404,12 +409,28 @@ static int full_hops(ctx *c, tg_connect_options *co0, const tg_connect_result *c
 
 /* Balancing's options in this run: the caller's, with the run's seed and interrupt and no
  * display of its own (the stage lines say what it did). */
-static tg_balance_options balance_opts(const ctx *c)
+/* Balancing's options for the shape s. Form-finding's tolerance bounds every node's move
+ * from its seed (Sec. 5.3); balancing moves nodes further (each coordinate by up to the
+ * budget, a fraction of s's diagonal), so the budget is capped at what the node that has
+ * moved most still has left: sqrt(3) budget l_s <= tau l_0 - max_i |s_i - p0_i| (measured
+ * without the cap: 5 of 82 CGAL meshes ended at 0.21-0.24 of the diagonal from the
+ * seeds). *room = 0 when nothing is left (balancing would be a no-op). */
+static tg_balance_options balance_opts(const ctx *c, const tg_structure *s, int *room)
 {
     tg_balance_options bo = c->o->balance_options;
     bo.seed = c->o->seed;
     bo.interrupt = c->o->interrupt;
     bo.progress = NULL;
+    if (!bo.budget) bo.budget = 0.02;
+    if (room) *room = 1;
+    if (s && c->p0) {
+        double tau = c->o->formfind.tolerance > 0 ? c->o->formfind.tolerance : 0.2;
+        double delta, Delta, ls = tg_structure_diagonal(s);
+        tg_node_displacement(s->n_nodes, s->nodes, c->p0, c->l0, &delta, &Delta);
+        double cap = (tau - Delta) * c->l0 / (sqrt(3.0) * ls);
+        if (cap < bo.budget) bo.budget = cap;
+        if (room && !(bo.budget > TG_BALANCE_MIN_STEP)) *room = 0;
+    }
     return bo;
 }
 
@@ -451,8 +472,20 @@ static tg_status stress_start(ctx *c, const tg_structure *s, int constrained, do
         return TG_OK;
     }
     double t0 = tg_now();
-    tg_balance_options bo = balance_opts(c);
+    int room = 1;
+    tg_balance_options bo = balance_opts(c, s, &room);
     bo.target = target;
+    if (!room) {
+        if (barely) { /* certified at the ratio, only not at the target: start from it */
+            *start = s;
+            return TG_OK;
+        }
+        snprintf(why, why_len,
+                 "criterion stress: the form-found shape has no certified stress at %g and "
+                 "form-finding used the whole tolerance, which leaves balancing no room",
+                 *ratio);
+        return TG_OK;
+    }
     say(c, "balance",
         "criterion stress: %s in the form-found shape; balancing to a smallest cable "
         "tension of %.3g of the largest first",
@@ -538,9 +571,16 @@ static tg_status balance_stage(ctx *c, const tg_structure *s, const tg_constrain
     const tg_design_options *opt = c->o;
     tg_error *err = c->err;
     *kept = 0;
-    tg_balance_options bo = balance_opts(c);
+    int room = 1;
+    tg_balance_options bo = balance_opts(c, s, &room);
+    if (!room) {
+        snprintf(skipped, skipped_len,
+                 "no room: the nodes are already the tolerance from their seeds");
+        return TG_OK;
+    }
+    c->budget_used = bo.budget;
     say(c, "balance", "raising the smallest cable tension (budget %.3g of the diagonal)",
-        bo.budget > 0 ? bo.budget : 0.02);
+        bo.budget);
     double t0 = tg_now();
     tg_status st = tg_balance(s, &bo, br, err);
     c->r->seconds_balance += tg_now() - t0;
@@ -592,6 +632,7 @@ static tg_status balance_fallback(ctx *c, const tg_structure *pre, tg_simplify_r
     /* the stress route's simplification reports here too: put back when not kept */
     tg_simplify_stop stop0 = r->simplify_stopped;
     int untested0 = r->simplify_untested;
+    double budget0 = c->budget_used; /* the paper's route's balancing, meta.balance.budget */
     r->fallback_rigid_ratio = br->ratio_after;
     r->fallback_target = balance_target(opt);
     say(c, "balance",
@@ -648,6 +689,7 @@ static tg_status balance_fallback(ctx *c, const tg_structure *pre, tg_simplify_r
         *so_used = opt->simplify;
         r->simplify_stopped = stop0;
         r->simplify_untested = untested0;
+        c->budget_used = budget0;
     }
     if (have_sr2) tg_simplify_result_free(&sr2);
     if (have_br2) tg_balance_result_free(&br2);
@@ -691,7 +733,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
     memset(r, 0, sizeof *r);
     r->fallback_close_a = r->fallback_close_b = -1;
     r->tension_ratio = NAN;
-    ctx c = {opt, r, err, {0}};
+    ctx c = {opt, r, err, {0}, NULL, 0, 0};
     double t_start = tg_now();
     int max_rev = opt->max_revisions < 0 ? 0 : opt->max_revisions > 0 ? opt->max_revisions : 20;
     int *cstart = malloc(sizeof(int) * (size_t)(max_rev + 2));
@@ -780,7 +822,11 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         say(&c, "formfind", "%s after %d iterations (Delta %.4f of the diagonal, %s)",
             fr.stable ? "stable" : "failed", fr.iterations, fr.Delta,
             tg_formfind_reason_name(fr.reason));
-        if (fr.stable) break;
+        if (fr.stable) {
+            c.p0 = cr.structure.nodes;
+            c.l0 = tg_structure_diagonal(&cr.structure);
+            break;
+        }
         if (fr.reason == TG_FF_TOO_FEW_MEMBERS || fr.reason == TG_FF_LOW_DEGREE) {
             if (full_hops(&c, &co0, &cr, &ncov, &npairs, r)) {
                 macro = -1;
@@ -1029,7 +1075,8 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         tg_simplify_result_free(&sr);
     }
     if (have_br) {
-        tg_balance_options bo = balance_opts(&c);
+        tg_balance_options bo = balance_opts(&c, NULL, NULL);
+        bo.budget = c.budget_used;
         char *m = tg_balance_meta_json(&br, &bo);
         if (!st && m) st = tg_structure_meta_set(&r->structure, "balance", m, err);
         free(m);

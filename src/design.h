@@ -8,7 +8,10 @@
  * target, the balance fallback tries the stress route: tg_design_options.no_balance_fallback).
  * Balancing is not the paper's (its Sec. 6.1 validates prestress after the fact), but a
  * simplified design is barely rigid: most of them collapse under simulate's load unbalanced
- * and stand balanced (README). Constraints come before simplification, as in the paper's
+ * and stand balanced (README). Each balancing's budget is capped so that no node ends
+ * farther than form-finding's tolerance from its seed (balancing never takes
+ * result.Delta_final beyond tau).
+ * Constraints come before simplification, as in the paper's
  * Fig. 10: a simplified structure is barely rigid and form-finding has few cables left to work
  * with.
  *

@@ -54,6 +54,14 @@ PY
 if grep -q '^True' "$W/disp"; then pass "design: Delta_final is the final nodes' largest move from the seeds"
 else fail "design: Delta_final" "$(cat "$W/disp")"; fi
 expect_in "design: the final shape line" "$W/sum" "final shape: delta"
+# form-finding's tolerance bounds the final shape too: balancing's budget is capped at the
+# room the farthest node has left (the arch form-finds to Delta 0.027; uncapped, balancing
+# alone may move a node by 0.035)
+check "design --tolerance 0.03" 0 "$TG" design examples/arch.obj -o "$W/tol.json" -q --tolerance 0.03
+if jq -e '.meta.design as $d | $d.Delta_final <= 0.03 and $d.Delta_final > $d.Delta and
+        .meta.balance.budget < 0.02 and .meta.balance.budget > 0' "$W/tol.json" >/dev/null
+then pass "design --tolerance 0.03: balanced within the tolerance (a capped budget)"
+else fail "design --tolerance 0.03: within the tolerance" "$(jq -c '[.meta.design.Delta, .meta.design.Delta_final, .meta.balance.budget]' "$W/tol.json")"; fi
 check "design: another seed" 0 "$TG" design examples/arch.obj -o "$W/r3.json" -q --seed 7 --likelihood random
 check "design: another seed is stable" 0 "$TG" check "$W/r3.json" --criterion rigid -q
 # a simplification budget: stable, recorded, fewer removals than without it
