@@ -4,8 +4,9 @@
 # Each cmocka test counts once; each end-to-end check counts once. A binary that crashes
 # counts its unfinished tests (at least one) as failed.
 # The runs are independent (each test makes its own temporary folder), so they run
-# TEST_JOBS at a time (default: the number of processors): one line per run as it ends,
-# then the output of every failed run, in the listing's order, then the closing line.
+# TEST_JOBS at a time (default: the number of processors): one line per run as it ends
+# (its count and seconds), then the output of every failed run, in the listing's order,
+# then the closing line.
 here=$(cd "$(dirname "$0")/.." && pwd)
 
 # run.sh --one W I: run job I of the listing in W (the worker of the parallel run)
@@ -15,6 +16,7 @@ if [ "${1:-}" = --one ]; then
     read -r kind b bdir path < "$W/job.$i"
     name=$(basename "$path")
     log="$W/log.$i"
+    t0=$(date +%s)
     if [ "$kind" = unit ]; then
         (cd "$here" && TG_BUILD="$bdir" "$path") > "$log" 2>&1
         rc=$?
@@ -32,11 +34,12 @@ if [ "${1:-}" = --one ]; then
         noise='^PASS '
     fi
     [ $rc -ne 0 ] && [ $bad -eq 0 ] && bad=1
+    secs=$(($(date +%s) - t0))
     if [ $bad -ne 0 ]; then
         { echo "FAIL $label ($bad failed, exit $rc):"; grep -v "$noise" "$log" | tail -40; } > "$W/fail.$i"
-        echo "FAIL $label ($bad failed, exit $rc)"
+        echo "FAIL $label ($bad failed, exit $rc, $secs s)"
     else
-        echo "ok   $label ($ok)"
+        echo "ok   $label ($ok, $secs s)"
     fi
     echo "$ok $bad" > "$W/count.$i"
     exit 0
