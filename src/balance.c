@@ -207,7 +207,7 @@ tg_status tg_balance(const tg_structure *s, const tg_balance_options *opt, tg_ba
 {
     memset(out, 0, sizeof *out);
     double t0 = tg_now();
-    double budget = opt->budget > 0 ? opt->budget : 0.02;
+    double budget = opt->budget > 0 ? opt->budget : TG_BALANCE_BUDGET;
     int max_it = opt->max_iterations > 0 ? opt->max_iterations : TG_BALANCE_ITERATIONS;
     double target = opt->target > 0 ? opt->target : TG_BALANCE_TARGET;
     if (!(opt->budget >= 0) || !isfinite(opt->budget) || !(opt->target >= 0) ||
@@ -419,7 +419,7 @@ char *tg_balance_meta_json(const tg_balance_result *r, const tg_balance_options 
 {
     cJSON *j = cJSON_CreateObject();
     if (!j) return NULL;
-    cJSON_AddNumberToObject(j, "budget", o->budget > 0 ? o->budget : 0.02);
+    cJSON_AddNumberToObject(j, "budget", o->budget > 0 ? o->budget : TG_BALANCE_BUDGET);
     cJSON_AddNumberToObject(j, "target", o->target > 0 ? o->target : TG_BALANCE_TARGET);
     cJSON_AddNumberToObject(j, "max_iterations",
                             o->max_iterations > 0 ? o->max_iterations : TG_BALANCE_ITERATIONS);

@@ -24,7 +24,9 @@
  * falls under TG_BALANCE_MIN_STEP (or a window brings no gain) the iteration restarts with
  * the other choice of linearisation forces (balance.c), at most TG_BALANCE_RESTARTS times;
  * it stops at max_iterations, at `target`, or when a restart brought nothing. A local
- * method on a non-smooth function: it finds a better shape, not the best one.
+ * method on a non-smooth function: it finds a better shape, not the best one. Both LPs keep
+ * their problem objects from one iteration to the next and start from the last optimal
+ * basis (balance.c; cold, with the presolver, when that gives no optimum).
  * The result is tested by the first-order LP (Sec. 5.2, options.seed); if it is not rigid,
  * the latest accepted iterate that is rigid is found by bisection (the input is).
  * Every choice is deterministic (no random draw but the test's objective).
@@ -37,6 +39,9 @@
 #include <stdint.h>
 #include "structure.h"
 
+/* Default budget: the largest move of a coordinate, a fraction of the diagonal (the node's
+ * Euclidean move up to sqrt(3) times it). */
+#define TG_BALANCE_BUDGET 0.02
 /* Trust radius below which the iteration stops (fraction of the diagonal). */
 #define TG_BALANCE_MIN_STEP 1e-6
 /* First trust radius (fraction of the diagonal): form-finding's default step. */
@@ -66,7 +71,8 @@ typedef struct tg_balance_progress {
 } tg_balance_progress;
 
 typedef struct tg_balance_options {
-    double budget;      /* max move of a coordinate, fraction of the diagonal; 0 = 0.02 */
+    double budget;      /* max move of a coordinate, fraction of the diagonal; 0 =
+                           TG_BALANCE_BUDGET */
     double target;      /* stop once the ratio reaches it; 0 = TG_BALANCE_TARGET, 1 = as high
                            as it goes */
     int max_iterations; /* 0 = TG_BALANCE_ITERATIONS */

@@ -407,9 +407,9 @@ static int full_hops(ctx *c, tg_connect_options *co0, const tg_connect_result *c
     return 1;
 }
 
-/* Balancing's options in this run: the caller's, with the run's seed and interrupt and no
- * display of its own (the stage lines say what it did). */
-/* Balancing's options for the shape s. Form-finding's tolerance bounds every node's move
+/* Balancing's options in this run for the shape s: the caller's, with the run's seed and
+ * interrupt and no display of its own (the stage lines say what it did), and the budget
+ * capped (s NULL: not capped). Form-finding's tolerance bounds every node's move
  * from its seed (Sec. 5.3); balancing moves nodes further (each coordinate by up to the
  * budget, a fraction of s's diagonal), so the budget is capped at what the node that has
  * moved most still has left: sqrt(3) budget l_s <= tau l_0 - max_i |s_i - p0_i| (measured
@@ -421,7 +421,7 @@ static tg_balance_options balance_opts(const ctx *c, const tg_structure *s, int 
     bo.seed = c->o->seed;
     bo.interrupt = c->o->interrupt;
     bo.progress = NULL;
-    if (!bo.budget) bo.budget = 0.02;
+    if (!(bo.budget > 0)) bo.budget = TG_BALANCE_BUDGET;
     if (room) *room = 1;
     if (s && c->p0) {
         double tau = c->o->formfind.tolerance > 0 ? c->o->formfind.tolerance : 0.2;
@@ -1319,7 +1319,8 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     /* Sec. 5.4: the groups themselves are in meta.constrain */
     cJSON_AddBoolToObject(p, "balance", o->balance);
     cJSON_AddNumberToObject(p, "balance_budget",
-                            o->balance_options.budget > 0 ? o->balance_options.budget : 0.02);
+                            o->balance_options.budget > 0 ? o->balance_options.budget
+                                                          : TG_BALANCE_BUDGET);
     cJSON_AddBoolToObject(p, "keep_strut_distance", o->keep_strut_distance);
     cJSON_AddBoolToObject(p, "distance_fallback", !o->no_distance_fallback);
     cJSON_AddNumberToObject(p, "constraint_min_strut_distance", o->constraints.min_strut_distance);
