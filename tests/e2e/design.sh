@@ -84,7 +84,8 @@ check "design: impossible tolerance, seed fallback tried -> 1" 1 "$TG" design ex
 expect_in "design: the fallback to fewer seeds is said" "$W/err" "seed fallback: trying 24 seeds: no strut choice that form-finds with 32 seeds"
 [ -e "$W/none.json" ] && fail "design: impossible tolerance, nothing written" "file exists" || pass "design: impossible tolerance, nothing written"
 # connect's density cap in design: said in the summary, recorded, and the design stable
-check "design: density cap" 0 "$TG" design tests/data/cube_sphere56.off -o "$W/cap.json"
+# (balancing, half of this design's time, is not what it tests)
+check "design: density cap" 0 "$TG" design tests/data/cube_sphere56.off -o "$W/cap.json" --no-balance
 expect_in "design: density cap in the summary" "$W/out" "graph edges 828 (3 hops: 1194 edges at 4 were over the density cap)"
 ok=$(jget "$W/cap.json" "d['meta']['connect']['hops'] == 3 and d['meta']['design']['parameters']['max_edges_per_node'] == 16 and d['meta']['design']['stable']")
 [ "$ok" = True ] && pass "design: density cap recorded" || fail "design: density cap recorded" "$ok"
@@ -318,7 +319,8 @@ expect_in "triangular tube: the full count's verdict names the hull edges" "$W/e
 # seeds exhaust all 20 revisions and design at 22.
 python3 tools/gen_examples.py bench "$W" knot240 >/dev/null 2>&1
 check "knot at 60 seeds, no revisions: falls back to fewer seeds" 0 "$TG" design "$W/knot240.off" \
-    --seeds 60 --max-revisions 0 --ilp-node-limit 200 --no-cone-fallback -o "$W/knot.json" -q
+    --seeds 60 --max-revisions 0 --ilp-node-limit 200 --no-cone-fallback -o "$W/knot.json" -q \
+    --no-balance
 expect_in "knot: the fallback is said" "$W/err" "no strut choice that form-finds with 60 seeds"
 expect_in "knot: the seeds used are said" "$W/err" "used --seeds 44"
 if jq -e '.meta.design.seed_fallback.direction == "fewer" and .meta.design.seed_fallback.used == 44 and
