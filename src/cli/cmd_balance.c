@@ -18,7 +18,7 @@ void cmd_balance_usage(void)
          "stops at ratio R (default 0.05, five times fab's low_tension threshold; 1: as high\n"
          "as it goes) or after N iterations (default 300).\n"
          "Members never change; the result is first-order rigid (tested, seed N).\n"
-         "Run it after simplification (`design` does with --balance).\n"
+         "Run it after simplification (`design` does by default; --no-balance skips it).\n"
          "Exit 0 written, 2 invalid input (including an input that is not rigid).");
 }
 
