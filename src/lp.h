@@ -95,6 +95,15 @@ tg_status tg_lp_load_matrix(tg_lp *lp, int nnz, const int *rows, const int *cols
 
 /* Solve. A NULL params means defaults. On TG_OK, res says what the answer is. */
 tg_status tg_lp_solve(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, tg_error *err);
+/* The warm half of a re-solve of a problem kept from one call to the next (balance.c,
+ * stability.c): the dual simplex from the basis lp holds (params as given but use_dual and
+ * no presolve). *answered = 1 on an optimum (res and the primal filled); otherwise the basis
+ * is reset to the standard one, for the caller's cold solve, and *answered = 0 (then, when
+ * tg_lp_is_dead(lp), GLPK gave up on the object: the caller builds it again). Only an
+ * interrupt and running out of memory are failed calls; any other failure of the warm solve
+ * just leaves the answer to the cold one. */
+tg_status tg_lp_solve_warm(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, int *answered,
+                           tg_error *err);
 /* Forget the basis: the next solve starts from the standard (slack) basis. */
 void tg_lp_reset_basis(tg_lp *lp);
 /* Copy the basis out (stat has rows + cols entries, opaque values) and install it again

@@ -323,6 +323,24 @@ done:
     return st;
 }
 
+tg_status tg_lp_solve_warm(tg_lp *lp, const tg_lp_params *params, tg_lp_result *res, int *answered,
+                           tg_error *err)
+{
+    tg_lp_params prm = {0};
+    if (params) prm = *params;
+    prm.use_dual = 1;
+    prm.presolve = 0; /* the presolver would drop the basis */
+    tg_error e1 = {0};
+    tg_status st = tg_lp_solve(lp, &prm, res, &e1);
+    *answered = !st && res->outcome == TG_LP_OPTIMAL;
+    if (st == TG_ERR_INTERRUPTED || st == TG_ERR_NOMEM) {
+        if (err) *err = e1;
+        return st;
+    }
+    if (!*answered && !dead(lp)) tg_lp_reset_basis(lp);
+    return TG_OK;
+}
+
 void tg_lp_reset_basis(tg_lp *lp)
 {
     if (!dead(lp)) glp_std_basis(lp->p);

@@ -982,20 +982,16 @@ static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag 
     }
     int answered = 0;
     if (reuse) {
-        /* the last call's optimal basis, for the same members at moved positions: the dual
-         * simplex from it (the objective is the same); anything but an optimum is asked
-         * again cold, as without a warm start */
-        prm.use_dual = 1;
-        tg_error e1 = {0};
-        st = tg_lp_solve(lp, &prm, &res, &e1);
+        /* the last call's optimal basis, for the same members at moved positions (the
+         * objective is the same); anything but an optimum is asked again cold, as without a
+         * warm start */
+        st = tg_lp_solve_warm(lp, &prm, &res, &answered, err);
         r->lp_solves++;
         r->lp_seconds += res.seconds;
-        if (st == TG_ERR_NOMEM || st == TG_ERR_INTERRUPTED) {
-            if (err) *err = e1;
+        if (st) {
             free(x);
             goto done;
         }
-        answered = !st && res.outcome == TG_LP_OPTIMAL;
         if (answered) tg_lp_get_primal(lp, x);
         if (!answered && tg_lp_is_dead(lp)) {
             /* GLPK gave up on the problem object: a new one, cold (*warm is NULL) */
@@ -1006,12 +1002,9 @@ static tg_status tension_lp(const geom *g, double time_limit, tg_interrupt_flag 
             tg_lp_free(lp);
             return tension_lp(g, time_limit, intr, min_t, warm, w, feasible, r, err);
         }
-        prm.use_dual = 0;
-        st = TG_OK;
     }
     if (!answered) {
-        tg_lp_reset_basis(lp);
-        prm.presolve = 1;
+        prm.presolve = 1; /* from the standard basis */
         st = stress_solve(lp, &prm, &res, x, r, err);
     }
     if (!st && res.outcome == TG_LP_HIT_LIMIT)
