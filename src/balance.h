@@ -29,6 +29,21 @@
  * basis (balance.c; cold, with the presolver, when that gives no optimum).
  * The result is tested by the first-order LP (Sec. 5.2, options.seed); if it is not rigid,
  * the latest accepted iterate that is rigid is found by bisection (the input is).
+ * Struts stay apart: moving nodes to even out tensions knows nothing of tube diameters and
+ * brought two struts of the demo's arch from 0.044 to 0.030 of its units, closer than its
+ * 60 mm tubes allow. So each pair of struts (without a common node) at least D apart at the
+ * input (options.min_strut_distance) that the step could bring closer than D gets a row of
+ * the step LP, its distance linearised: dist + grad . d >= D; a step whose exact distances
+ * still fall under D (by more than TG_TOL_STRUT_GAP: the rows are exact to second order)
+ * is rejected like one that lowers the ratio. Insertion angles alike (the demo's arch: two
+ * cables from 20.3-21 to 19.2-19.7 degrees to their strut's axis, fab's low_insertion),
+ * when asked (options.min_insertion_deg = A): every (strut end, cable) pair at or above A
+ * at the input that a step could take under A gets a row |cos| + grad . d <= cos A, and a
+ * step ending more than TG_TOL_INSERTION under is rejected. Measured on 53 of CGAL's sample
+ * meshes (design's defaults): watching distances at 0.01 of the diagonal, 43 balanced to
+ * 1 % or more and 43 behave rigidly under simulate's load (51 and 44 unwatched); watching
+ * 20 degrees too, 32 and 34 (11 collapse, 3 unwatched): so distances are watched by default
+ * and angles on request.
  * Every choice is deterministic (no random draw but the test's objective).
  * Status: TG_ERR_INVALID for bad options, an input that is not first-order rigid or has
  * no self-stress with every cable in tension; solver and interrupt statuses pass through.
@@ -64,6 +79,11 @@
 #define TG_BALANCE_RESTARTS 3
 #define TG_BALANCE_GAIN 1e-3
 #define TG_BALANCE_WINDOW 50
+/* Default strut distance kept (fraction of the diagonal): connect's (the paper's) minimal
+ * distance between struts. */
+#ifndef TG_BALANCE_STRUT_DISTANCE
+#define TG_BALANCE_STRUT_DISTANCE 0.01
+#endif
 
 typedef struct tg_balance_progress {
     int iteration, accepted;
@@ -77,6 +97,15 @@ typedef struct tg_balance_options {
                            as it goes */
     int max_iterations; /* 0 = TG_BALANCE_ITERATIONS */
     uint64_t seed;      /* the final first-order test's objective */
+    /* Struts kept apart (model units): no two struts at least this far apart at the input
+     * end closer (0 = TG_BALANCE_STRUT_DISTANCE of the diagonal; pairs already closer are
+     * not watched); < 0 = distances are not watched. */
+    double min_strut_distance;
+    /* Insertion angle kept (degrees, in [0, 90); fab.h: the acute angle between a cable and
+     * the axis of a strut at its node): no cable at or above it at the input ends under it
+     * (one already under it is not watched); 0 = not watched (the default: watching fab's
+     * 20 degrees cost more designs their balance than the holes were worth, balance.c). */
+    double min_insertion_deg;
     double lp_time_limit;
     tg_interrupt_flag *interrupt;
     void (*progress)(void *ctx, const tg_balance_progress *p); /* may be NULL */
@@ -90,6 +119,15 @@ typedef struct tg_balance_result {
     int rigid;           /* the returned shape is first-order rigid (the input must be) */
     int backtracked;     /* the last iterate was not rigid: an earlier one was returned */
     double delta, Delta; /* mean / max node displacement from the input, fraction of diag */
+    /* smallest distance between two struts without a common node, model units, of the
+     * input and the result (NaN when there is no such pair), and the one kept (0: none) */
+    double strut_distance_before, strut_distance_after, strut_distance_kept;
+    int strut_distance_unwatched; /* pairs closer than the kept distance at the input */
+    /* smallest insertion angle (degrees; NaN: no cable at a strut) of the input and the
+     * result, the limit kept (0: none), and how many (strut end, cable) pairs were under it
+     * at the input (not watched) */
+    double insertion_before, insertion_after, insertion_kept;
+    int insertion_unwatched;
     double seconds;
 } tg_balance_result;
 

@@ -422,6 +422,12 @@ static tg_balance_options balance_opts(const ctx *c, const tg_structure *s, int 
     bo.interrupt = c->o->interrupt;
     bo.progress = NULL;
     if (!(bo.budget > 0)) bo.budget = TG_BALANCE_BUDGET;
+    /* balancing keeps struts as far apart as the constraints enforce, or connect's distance
+     * when one was given (the default of both: 0.01 of the diagonal) */
+    if (bo.min_strut_distance == 0 && c->r->constrain_distance > 0)
+        bo.min_strut_distance = c->r->constrain_distance;
+    else if (bo.min_strut_distance == 0 && c->o->connect.min_strut_distance > 0)
+        bo.min_strut_distance = c->o->connect.min_strut_distance;
     if (room) *room = 1;
     if (s && c->p0) {
         double tau = c->o->formfind.tolerance > 0 ? c->o->formfind.tolerance : 0.2;
@@ -1027,13 +1033,17 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         r->ratio_before = br.ratio_before;
         r->ratio_after = br.ratio_after;
         r->balance_Delta = br.Delta;
+        r->balance_strut_distance = br.strut_distance_kept;
+        r->balance_insertion = br.insertion_kept;
+        r->balance_insertion_under = br.insertion_unwatched;
+        r->balance_distance_under = br.strut_distance_unwatched;
         say(&c, "balance", "smallest cable tension %.3g %% -> %.3g %% of the largest, Delta %.3g",
             100 * br.ratio_before, 100 * br.ratio_after, br.Delta);
     } else if (have_sr) {
         final = &sr.shape;
     }
-    tg_node_displacement(final->n_nodes, final->nodes, cr.structure.nodes,
-                         tg_structure_diagonal(&cr.structure), &r->delta_final, &r->Delta_final);
+    tg_node_displacement(final->n_nodes, final->nodes, c.p0, c.l0, &r->delta_final,
+                         &r->Delta_final);
     /* the verdict of record */
     {
         double t0 = tg_now();
@@ -1321,6 +1331,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(p, "balance_budget",
                             o->balance_options.budget > 0 ? o->balance_options.budget
                                                           : TG_BALANCE_BUDGET);
+    cJSON_AddNumberToObject(p, "balance_min_insertion", o->balance_options.min_insertion_deg);
     cJSON_AddBoolToObject(p, "keep_strut_distance", o->keep_strut_distance);
     cJSON_AddBoolToObject(p, "distance_fallback", !o->no_distance_fallback);
     cJSON_AddNumberToObject(p, "constraint_min_strut_distance", o->constraints.min_strut_distance);

@@ -241,6 +241,11 @@ typedef struct tg_design_result {
     char balance_skipped[320]; /* why balancing was skipped or not kept (no tension stress to
                                   start from; the balanced shape broke the constraints) */
     double ratio_before, ratio_after, balance_Delta;
+    /* what balancing kept (balance.h): the strut distance (model units, 0 none), the
+     * insertion angle (degrees, 0 none) and how many pairs of struts, and of (strut end,
+     * cable), were under them before balancing (not watched) */
+    double balance_strut_distance, balance_insertion;
+    int balance_distance_under, balance_insertion_under;
     /* criterion stress (simplify.h) without a certified stress in the form-found shape, or
      * with one only below the balancing target (TG_DESIGN_PREBALANCE_TARGET, or 100 times
      * the criterion's ratio): balanced first, to that target (its time counts as

@@ -201,4 +201,12 @@
  * ~1e-17 (rounding); the thinnest solid worth a tensegrity, a 1000:1 plate, ~1e-4. */
 #define TG_TOL_REPAIR_VOLUME 1e-9
 
+/* Balancing (balance.c) keeps struts at least the kept distance D apart through linearised
+ * rows, exact to second order in the step: an accepted step may end this fraction of the
+ * diagonal under D (rounding and the last trust radii's curvature), never more. 1e-9 of a
+ * 10 m structure is 10 nm. */
+#define TG_TOL_STRUT_GAP 1e-9
+/* The same for the insertion angles balancing keeps (radians: 1e-9 is 6e-8 degrees). */
+#define TG_TOL_INSERTION 1e-9
+
 #endif

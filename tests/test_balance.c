@@ -5,11 +5,13 @@
 #include "test_rigid.h"
 
 #include "balance.h"
+#include "connect.h"
 #include "formfind.h"
 #include "gen.h"
 #include "simplify.h"
 #include "stability.h"
 #include "structure.h"
+#include "tg_tol.h"
 #include "util.h"
 
 /* A simplified design: random kNN structure, form-found, simplified (barely rigid). */
@@ -142,6 +144,169 @@ static void test_raises_the_ratio(void **state)
     tg_structure_free(&s);
 }
 
+/* The smallest distance between two struts without a common node, computed here. */
+static double closest_struts(const tg_structure *s)
+{
+    double best = INFINITY;
+    for (int k = 0; k < s->n_struts; k++)
+        for (int l = k + 1; l < s->n_struts; l++) {
+            tg_pair a = s->struts[k], b = s->struts[l];
+            if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
+            best = fmin(best, tg_segment_distance(s->nodes + 3 * a.a, s->nodes + 3 * a.b,
+                                                  s->nodes + 3 * b.a, s->nodes + 3 * b.b));
+        }
+    return best;
+}
+
+/* Of the pairs of struts (without a common node) at least D apart in a, how many are
+ * closer than D in b (distances computed here); *under counts those closer in a. */
+static int distance_broken(const tg_structure *a, const tg_structure *b, double D, int *under)
+{
+    int n = 0;
+    *under = 0;
+    for (int k = 0; k < a->n_struts; k++)
+        for (int l = k + 1; l < a->n_struts; l++) {
+            tg_pair p = a->struts[k], q = a->struts[l];
+            if (p.a == q.a || p.a == q.b || p.b == q.a || p.b == q.b) continue;
+            double da = tg_segment_distance(a->nodes + 3 * p.a, a->nodes + 3 * p.b,
+                                            a->nodes + 3 * q.a, a->nodes + 3 * q.b);
+            double db = tg_segment_distance(b->nodes + 3 * p.a, b->nodes + 3 * p.b,
+                                            b->nodes + 3 * q.a, b->nodes + 3 * q.b);
+            if (da < D)
+                ++*under;
+            else if (db < D - TG_TOL_STRUT_GAP * tg_structure_diagonal(a))
+                n++;
+        }
+    return n;
+}
+
+/* Balancing keeps struts apart: unwatched, it brings the closest two of this design from
+ * 0.011 to 0.0059 of the diagonal (measured); by default no two at least
+ * TG_BALANCE_STRUT_DISTANCE of the diagonal apart end closer, and with a distance asked for,
+ * none at least that far apart; pairs closer at the input are counted, not held. */
+static void test_keeps_struts_apart(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    simplified(&s, 7);
+    double l0 = tg_structure_diagonal(&s), d0 = closest_struts(&s), D = TG_BALANCE_STRUT_DISTANCE;
+    tg_error err = {0};
+    tg_balance_options o = {0};
+    o.seed = 1;
+    o.min_strut_distance = -1; /* not watched */
+    o.min_insertion_deg = 0;   /* nor angles (the default) */
+    int under = 0;
+    assert_true(d0 >= D * l0);
+    tg_balance_result r;
+    assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
+    assert_true(closest_struts(&r.shape) < 0.8 * d0);
+    assert_true(distance_broken(&s, &r.shape, D * l0, &under) > 0);
+    assert_true(r.strut_distance_kept == 0);
+    tg_balance_result_free(&r);
+    o.min_strut_distance = 0; /* the default */
+    assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
+    assert_true(fabs(r.strut_distance_before - d0) <= 1e-12 * l0);
+    assert_true(fabs(r.strut_distance_kept - D * l0) <= 1e-12 * l0);
+    assert_int_equal(distance_broken(&s, &r.shape, D * l0, &under), 0);
+    assert_int_equal(r.strut_distance_unwatched, 0);
+    assert_true(fabs(closest_struts(&r.shape) - r.strut_distance_after) <= 1e-12 * l0);
+    assert_true(r.ratio_after > 100 * r.ratio_before); /* it still balances */
+    assert_true(r.rigid);
+    tg_balance_result_free(&r);
+    o.min_strut_distance = 0.7 * d0; /* less: the room is used */
+    assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
+    assert_true(fabs(r.strut_distance_kept - 0.7 * d0) <= 1e-12 * l0);
+    assert_int_equal(distance_broken(&s, &r.shape, 0.7 * d0, &under), 0);
+    assert_true(closest_struts(&r.shape) < d0);
+    tg_balance_result_free(&r);
+    o.min_strut_distance = 2 * d0; /* more than the closest have: they are left alone */
+    assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
+    assert_int_equal(distance_broken(&s, &r.shape, 2 * d0, &under), 0);
+    assert_true(under > 0);
+    assert_int_equal(r.strut_distance_unwatched, under);
+    tg_balance_result_free(&r);
+    o.min_strut_distance = NAN;
+    assert_int_equal(tg_balance(&s, &o, &r, &err), TG_ERR_INVALID);
+    tg_structure_free(&s);
+}
+
+/* Of the (strut end, cable) pairs at or above lim degrees in a, how many are under it in b
+ * (angles computed here, fab's way: the acute angle between the cable and the axis); *under
+ * counts those under it in a. */
+static int insertion_broken(const tg_structure *a, const tg_structure *b, double lim, int *under)
+{
+    int n = 0;
+    *under = 0;
+    for (int k = 0; k < a->n_cables; k++)
+        for (int e = 0; e < 2; e++) {
+            int i = e ? a->cables[k].b : a->cables[k].a, o = e ? a->cables[k].a : a->cables[k].b;
+            for (int l = 0; l < a->n_struts; l++) {
+                tg_pair st = a->struts[l];
+                if (st.a != i && st.b != i) continue;
+                int j = st.a == i ? st.b : st.a;
+                if (j == o) continue;
+                double ang[2];
+                for (int t = 0; t < 2; t++) {
+                    const double *p = t ? b->nodes : a->nodes;
+                    double u[3], v[3];
+                    for (int r = 0; r < 3; r++) {
+                        u[r] = p[3 * j + r] - p[3 * i + r];
+                        v[r] = p[3 * o + r] - p[3 * i + r];
+                    }
+                    double c = fabs(u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) /
+                               sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) *
+                                    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+                    ang[t] = acos(fmin(1, c)) * 180 / M_PI;
+                }
+                if (ang[0] < lim)
+                    ++*under;
+                else if (ang[1] < lim - 1e-6)
+                    n++;
+            }
+        }
+    return n;
+}
+
+/* Balancing keeps cables off their struts' axes when asked: unwatched (the default), it
+ * takes one cable of this design from above 20 degrees (fab's minimum insertion angle) to
+ * under it (measured); with 20 asked for none that was at or above it ends under it, and
+ * those already under are counted and left alone; likewise at 30. */
+static void test_keeps_insertion_angles(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    simplified(&s, 8);
+    tg_error err = {0};
+    tg_balance_options o = {0};
+    o.seed = 1;
+    o.min_strut_distance = -1;
+    tg_balance_result r;
+    int under = 0;
+    assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
+    assert_true(insertion_broken(&s, &r.shape, 20, &under) > 0);
+    assert_true(r.insertion_kept == 0);
+    tg_balance_result_free(&r);
+    o.min_insertion_deg = 20;
+    assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
+    assert_int_equal(insertion_broken(&s, &r.shape, 20, &under), 0);
+    assert_true(under > 0);
+    assert_int_equal(r.insertion_unwatched, under);
+    assert_true(r.insertion_kept == 20);
+    assert_true(r.ratio_after > 100 * r.ratio_before); /* it still balances */
+    assert_true(r.rigid);
+    tg_balance_result_free(&r);
+    o.min_insertion_deg = 30;
+    assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
+    assert_int_equal(insertion_broken(&s, &r.shape, 30, &under), 0);
+    assert_int_equal(r.insertion_unwatched, under);
+    tg_balance_result_free(&r);
+    o.min_insertion_deg = 90;
+    assert_int_equal(tg_balance(&s, &o, &r, &err), TG_ERR_INVALID);
+    o.min_insertion_deg = -1;
+    assert_int_equal(tg_balance(&s, &o, &r, &err), TG_ERR_INVALID);
+    tg_structure_free(&s);
+}
+
 static void test_refuses(void **state)
 {
     (void)state;
@@ -170,6 +335,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_raises_the_ratio),
         cmocka_unit_test(test_warm_tension_lp),
+        cmocka_unit_test(test_keeps_struts_apart),
+        cmocka_unit_test(test_keeps_insertion_angles),
         cmocka_unit_test(test_refuses),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

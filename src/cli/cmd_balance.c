@@ -1,5 +1,6 @@
 /* cmd_balance.c: `tensegrity balance IN.json -o OUT.json` - raise the smallest cable
  * tension by moving the nodes a little (balance.h). */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,7 +11,8 @@
 void cmd_balance_usage(void)
 {
     puts("usage: tensegrity balance IN.json -o OUT.json [--budget B] [--target R]\n"
-         "         [--max-iterations N] [--seed N] [--json] [-q]\n"
+         "         [--max-iterations N] [--min-strut-distance D] [--min-insertion A]\n"
+         "         [--seed N] [--json] [-q]\n"
          "Moves the nodes of a stable structure a little so that the smallest cable tension\n"
          "of its most even self-stress (check's tension_ratio, what fab uses) rises: a cable\n"
          "with a tiny share of the load stays slack when the structure is tensioned by hand.\n"
@@ -18,6 +20,11 @@ void cmd_balance_usage(void)
          "stops at ratio R (default 0.05, five times fab's low_tension threshold; 1: as high\n"
          "as it goes) or after N iterations (default 300).\n"
          "Members never change; the result is first-order rigid (tested, seed N).\n"
+         "No two struts at least D apart (model units; default 0.01 of the diagonal,\n"
+         "connect's) end closer; pairs already closer are not watched, nor any with\n"
+         "--min-strut-distance 0.\n"
+         "With --min-insertion A (degrees; fab's minimum is 20), no cable at or above A to\n"
+         "the axis of a strut at its node ends under it (default 0: not watched).\n"
          "Run it after simplification (`design` does by default; --no-balance skips it).\n"
          "Exit 0 written, 2 invalid input (including an input that is not rigid).");
 }
@@ -34,6 +41,7 @@ int cmd_balance(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL;
     int json = 0, quiet = 0;
+    double dist = NAN, ins = NAN;
     tg_balance_options o = {0};
     o.seed = 1;
     for (int i = 1; i < argc; i++) {
@@ -42,6 +50,8 @@ int cmd_balance(int argc, char **argv)
             (r = cli_double(argc, argv, &i, "--budget", &o.budget)) ||
             (r = cli_double(argc, argv, &i, "--target", &o.target)) ||
             (r = cli_int(argc, argv, &i, "--max-iterations", &o.max_iterations)) ||
+            (r = cli_double(argc, argv, &i, "--min-strut-distance", &dist)) ||
+            (r = cli_double(argc, argv, &i, "--min-insertion", &ins)) ||
             (r = cli_u64(argc, argv, &i, "--seed", &o.seed)) ||
             (r = cli_flag(argv, &i, "--json", &json)) || (r = cli_flag(argv, &i, "-q", &quiet))) {
             if (r < 0) return EXIT_BAD;
@@ -53,6 +63,20 @@ int cmd_balance(int argc, char **argv)
     if (o.budget < 0 || o.budget > 1 || o.target < 0 || o.target > 1 || o.max_iterations < 0) {
         cli_error("balance: --budget and --target must be in [0, 1], --max-iterations >= 0");
         return EXIT_BAD;
+    }
+    if (!isnan(dist)) {
+        if (!(dist >= 0) || !isfinite(dist)) {
+            cli_error("balance: --min-strut-distance must be >= 0 (model units; 0: not watched)");
+            return EXIT_BAD;
+        }
+        o.min_strut_distance = dist > 0 ? dist : -1;
+    }
+    if (!isnan(ins)) {
+        if (!(ins >= 0 && ins < 90)) {
+            cli_error("balance: --min-insertion must be in [0, 90) degrees (0: not watched)");
+            return EXIT_BAD;
+        }
+        o.min_insertion_deg = ins;
     }
     o.interrupt = &cli_interrupted;
     o.progress = on_progress;
@@ -88,6 +112,15 @@ int cmd_balance(int argc, char **argv)
                r.iterations, r.accepted,
                r.backtracked ? "; the last ones were not rigid and were undone" : "", r.delta,
                r.Delta, r.rigid ? "yes" : "NO", r.seconds);
+        if (r.strut_distance_kept > 0)
+            printf("  closest struts: %.4g -> %.4g apart (kept >= %.4g)\n", r.strut_distance_before,
+                   r.strut_distance_after, r.strut_distance_kept);
+        else if (isfinite(r.strut_distance_before))
+            printf("  closest struts: %.4g -> %.4g apart (not watched)\n", r.strut_distance_before,
+                   r.strut_distance_after);
+        if (isfinite(r.insertion_before))
+            printf("  smallest insertion angle: %.2f -> %.2f deg (%s)\n", r.insertion_before,
+                   r.insertion_after, r.insertion_kept > 0 ? "watched" : "not watched");
         if (rc == 0) printf("  written: %s\n", out);
     }
     free(meta);

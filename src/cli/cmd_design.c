@@ -52,7 +52,10 @@ void cmd_design_usage(void)
          "  pipeline alone): the nodes move a little so that the smallest cable tension\n"
          "  rises (see `tensegrity help balance`; --balance is accepted and changes nothing),\n"
          "  --balance-budget B (0.02 of the diagonal per coordinate; capped so that no\n"
-         "  node ends farther than --tolerance from its seed). Balance fallback:\n"
+         "  node ends farther than --tolerance from its seed); it brings no two struts\n"
+         "  under connect's --min-strut-distance (0.01 of the diagonal) that were not\n"
+         "  already, and with --balance-min-insertion A (degrees; fab's minimum is 20) no\n"
+         "  cable under A to its strut's axis that was not already. Balance fallback:\n"
          "  when the balanced design's smallest cable tension stays under balancing's\n"
          "  target (5 % of the largest), the form-found shape is balanced, simplified\n"
          "  keeping a certified stress (criterion stress at 0.001) and balanced again;\n"
@@ -93,7 +96,7 @@ int cmd_design(int argc, char **argv)
     int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
     int no_seed_fallback = 0, no_cone_fallback = 0, no_balance_fallback = 0, keep_obj = 0;
     int no_balance = 0;
-    double ctol = 0, bbudget = 0;
+    double ctol = 0, bbudget = 0, bins = 0;
     const char *forbidden = NULL;
     cli_groups planar = {0}, shape = {0};
     cli_connect_args a;
@@ -128,6 +131,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_flag(argv, &i, "--no-cone-fallback", &no_cone_fallback)) ||
             (r = cli_flag(argv, &i, "--no-balance-fallback", &no_balance_fallback)) ||
             (r = cli_double(argc, argv, &i, "--balance-budget", &bbudget)) ||
+            (r = cli_double(argc, argv, &i, "--balance-min-insertion", &bins)) ||
             (r = cli_string(argc, argv, &i, "--forbidden", &forbidden)) ||
             (r = cli_double(argc, argv, &i, "--constrain-tolerance", &ctol)) ||
             (r = cli_int(argc, argv, &i, "--constrain-max-rounds", &crounds)) ||
@@ -154,9 +158,14 @@ int cmd_design(int argc, char **argv)
         cli_error("design: --balance-budget must be in [0, 1] (a fraction of the diagonal)");
         goto bad;
     }
-    if (no_balance && (balance || bbudget > 0)) {
-        cli_error("design: --no-balance contradicts %s",
-                  balance ? "--balance" : "--balance-budget");
+    if (!(bins >= 0 && bins < 90)) {
+        cli_error("design: --balance-min-insertion must be in [0, 90) degrees");
+        goto bad;
+    }
+    if (no_balance && (balance || bbudget > 0 || bins > 0)) {
+        cli_error("design: --no-balance contradicts %s", balance       ? "--balance"
+                                                         : bbudget > 0 ? "--balance-budget"
+                                                                       : "--balance-min-insertion");
         goto bad;
     }
     if (!in || !out) {
@@ -225,6 +234,7 @@ int cmd_design(int argc, char **argv)
     o.balance = !no_balance;
     o.no_distance_fallback = no_fallback;
     o.balance_options.budget = bbudget;
+    o.balance_options.min_insertion_deg = bins;
     o.constrain.tolerance = ctol;
     o.constrain.max_rounds = crounds;
     o.formfind.tolerance = tol;
@@ -406,7 +416,18 @@ int cmd_design(int argc, char **argv)
             printf("  balanced: smallest cable tension %.4g %% -> %.4g %% of the largest, nodes "
                    "moved up to %.4f of the diagonal\n",
                    100 * r.ratio_before, 100 * r.ratio_after, r.balance_Delta);
-        else if (r.balance_skipped[0])
+        if (r.balanced && (r.balance_strut_distance > 0 || r.balance_insertion > 0)) {
+            printf("  balancing kept");
+            if (r.balance_strut_distance > 0)
+                printf(" struts >= %.4g apart (%d pairs already closer)", r.balance_strut_distance,
+                       r.balance_distance_under);
+            if (r.balance_insertion > 0)
+                printf("%s cables >= %g deg off their struts' axes (%d already under it)",
+                       r.balance_strut_distance > 0 ? "," : "", r.balance_insertion,
+                       r.balance_insertion_under);
+            printf("\n");
+        }
+        if (!r.balanced && r.balance_skipped[0])
             printf("  balancing skipped: %s\n", r.balance_skipped);
         if (r.checked && (r.Delta_final != r.Delta || r.delta_final != r.delta))
             printf("  final shape: delta %.4f, Delta %.4f of the diagonal from the seeds "

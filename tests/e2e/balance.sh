@@ -31,6 +31,44 @@ check "a small budget" 0 "$TG" balance "$W/a.json" -o "$W/s.json" --budget 0.004
 if jq -e '.Delta <= 0.004 * 1.7321 and .tension_ratio_after >= .tension_ratio_before' "$W/out" >/dev/null
 then pass "budget respected"; else fail "budget respected" "$(head -c 300 "$W/out")"; fi
 
+# struts kept apart: unwatched, balancing brings two of the arch's struts closer than 60 mm
+# tubes at 2.5 m allow (fab's tube_tube); by default none at least 0.01 of the diagonal
+# apart ends closer
+check "balance, strut distance not watched" 0 "$TG" balance "$W/a.json" -o "$W/u.json" --min-strut-distance 0 -q
+"$TG" fab "$W/a.json" -o "$W/ta" --height 2.5m --force -q >/dev/null 2>&1
+"$TG" fab "$W/u.json" -o "$W/tu" --height 2.5m --force -q >/dev/null 2>&1
+"$TG" fab "$W/b.json" -o "$W/tb" --height 2.5m --force -q >/dev/null 2>&1
+ta=$(grep -cE 'error +tube_tube' "$W/ta/report.txt"); tu=$(grep -cE 'error +tube_tube' "$W/tu/report.txt")
+tb=$(grep -cE 'error +tube_tube' "$W/tb/report.txt")
+if [ "$ta" -eq 0 ] && [ "$tu" -gt 0 ] && [ "$tb" -eq 0 ]; then pass "tube_tube errors: $ta unbalanced, $tu unwatched, $tb kept apart"
+else fail "tube_tube errors" "$ta unbalanced, $tu unwatched, $tb kept apart (want 0, > 0, 0)"; fi
+if jq -e '.meta.balance as $b | $b.strut_distance_kept > 0 and
+        $b.strut_distance_kept < $b.strut_distance_before and
+        $b.strut_distance_after >= $b.strut_distance_kept * (1 - 1e-6)' "$W/b.json" >/dev/null &&
+   jq -e '.meta.balance as $b | $b.strut_distance_kept == 0 and
+        $b.strut_distance_after < $b.strut_distance_before' "$W/u.json" >/dev/null
+then pass "meta.balance: strut distances before, kept, after"
+else fail "meta.balance: strut distances" "$(jq -c '.meta.balance' "$W/b.json" "$W/u.json")"; fi
+check "--min-strut-distance -1" 2 "$TG" balance "$W/a.json" -o "$W/x.json" --min-strut-distance -1 -q
+# insertion angles, when asked: by default cables end under fab's 20 degrees (low_insertion)
+check "balance, --min-insertion 20" 0 "$TG" balance "$W/a.json" -o "$W/i.json" --min-insertion 20 -q
+"$TG" fab "$W/i.json" -o "$W/ti" --height 2.5m --force -q >/dev/null 2>&1
+la=$(grep -cE 'error +low_insertion' "$W/ta/report.txt"); li=$(grep -cE 'error +low_insertion' "$W/ti/report.txt")
+lb=$(grep -cE 'error +low_insertion' "$W/tb/report.txt")
+if [ "$la" -eq 0 ] && [ "$lb" -gt 0 ] && [ "$li" -eq 0 ]; then pass "low_insertion errors: $la unbalanced, $lb unwatched, $li watched"
+else fail "low_insertion errors" "$la unbalanced, $lb unwatched, $li watched (want 0, > 0, 0)"; fi
+if jq -e '.meta.balance as $b | $b.insertion_kept_deg == 20 and $b.insertion_after_deg >= 20 and
+        $b.insertion_before_deg >= 20' "$W/i.json" >/dev/null &&
+   jq -e '.meta.balance as $b | $b.insertion_kept_deg == 0 and $b.insertion_after_deg < 20' "$W/b.json" >/dev/null
+then pass "meta.balance: insertion angles before, kept, after"
+else fail "meta.balance: insertion angles" "$(jq -c '.meta.balance' "$W/b.json" "$W/i.json")"; fi
+check "--min-insertion 90" 2 "$TG" balance "$W/a.json" -o "$W/x.json" --min-insertion 90 -q
+check "--min-insertion -1" 2 "$TG" balance "$W/a.json" -o "$W/x.json" --min-insertion -1 -q
+check "design --balance-min-insertion 20" 0 "$TG" design examples/arch.obj -o "$W/di.json" --balance-min-insertion 20 -q
+if jq -e --slurpfile i "$W/i.json" '.nodes == $i[0].nodes and .meta.design.parameters.balance_min_insertion == 20' "$W/di.json" >/dev/null
+then pass "design --balance-min-insertion = balance --min-insertion"; else fail "design --balance-min-insertion" "nodes or parameters differ"; fi
+check "--no-balance --balance-min-insertion refused" 2 "$TG" design examples/arch.obj -o "$W/x.json" --no-balance --balance-min-insertion 20 -q
+
 check "design balances by default" 0 "$TG" design examples/arch.obj -o "$W/d.json" -q
 if jq -e '.meta.balance.tension_ratio_after > 0.05 and .meta.design.parameters.balance' "$W/d.json" >/dev/null
 then pass "design records meta.balance"; else fail "design records meta.balance" "$(jq -c .meta.balance "$W/d.json")"; fi

@@ -222,13 +222,15 @@ check "design, criterion stress 0.05 on the torus -> 1" 1 "$TG" design examples/
     -o "$W/x4.json" --simplify-criterion stress --simplify-min-tension-ratio 0.05
 expect_in "design, criterion stress 0.05: stage simplify" "$W/err" "no stable design found: stage simplify"
 expect_not_in "design, criterion stress 0.05: no cone fallback" "$W/out" "cone fallback"
-# A ratio the form-found shape does not reach: design balances first (recorded), and the
+# A ratio the form-found shape does not reach: design balances first (recorded; towards
+# 100 R, reached before strut distances were watched, 0.72 % since: at least R), and the
 # result's most even stress (check's tension_ratio) keeps every cable at R of the largest.
 check "design, criterion stress, ratio 1e-4 (balances first)" 0 "$TG" design examples/arch.obj \
     -o "$W/st4.json" -q --simplify-criterion stress --simplify-min-tension-ratio 1e-4
 "$TG" check "$W/st4.json" --json -q > "$W/st4c.json" 2>/dev/null
 if jq -e '.rigid and .rigid_rw and .tension_ratio >= 1e-4' "$W/st4c.json" >/dev/null &&
-    jq -e '.meta.design.prebalance.ratio_after >= 0.01 and
+    jq -e '.meta.design.prebalance.ratio_after >= 1e-4 and
+        .meta.design.prebalance.ratio_after > 10 * .meta.design.prebalance.ratio_before and
         .meta.design.prebalance.Delta > 0' \
         "$W/st4.json" >/dev/null
 then pass "design, criterion stress 1e-4: balanced first, every cable at 1e-4 or more"
