@@ -17,13 +17,27 @@ CC ?= gcc
 CXX ?= g++
 
 WARN := -Wall -Wextra -Werror
+# The C++ shims (CGAL, tinygltf) are our code around a mountain of the libraries' templates.
+# Under the sanitizers much of their compile is debug information (geom_cgal.cpp: 159 s
+# at -g, 115 s at -g1 side by side, the same machine code), so there they get -g1: the
+# line tables, which is what a sanitizer's report prints (function, file:line); only a
+# debugger's view of their locals is lost. The normal build keeps -g.
+ifeq ($(SAN),1)
+CXXDEBUG := -g1
+else
+CXXDEBUG := -g
+endif
 CFLAGS_ALL := -std=c11 $(WARN) -D_DEFAULT_SOURCE -Isrc -Ifabrication -g $(OPT) -MMD -MP
-CXXFLAGS_ALL := -std=c++17 $(WARN) -Isrc -Ifabrication -g $(OPT) -MMD -MP -Wno-deprecated-declarations
+CXXFLAGS_ALL := -std=c++17 $(WARN) -Isrc -Ifabrication $(CXXDEBUG) $(OPT) -MMD -MP -Wno-deprecated-declarations
 ifeq ($(SAN),1)
 SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 CFLAGS_ALL += $(SANFLAGS)
 CXXFLAGS_ALL += $(SANFLAGS)
 LDSAN := $(SANFLAGS)
+# tinygltf (nlohmann's JSON inside) compiles at -O0 in about 20 s against 45 at -O1, still
+# sanitized, and runs milliseconds per glTF written. Not the CGAL shim: at -O0 its tree
+# queries run twice as slow (asan test_connect 47 -> 93 s), more than the compile saves.
+$(BUILD)/obj/fabrication/gltf_tiny.o: SHIMOPT := -O0
 endif
 CFLAGS_ALL += $(CFLAGS)
 CXXFLAGS_ALL += $(CXXFLAGS)
@@ -41,8 +55,11 @@ FAB_CXX := $(sort $(wildcard fabrication/*.cpp))
 CLI_C := $(sort $(wildcard src/cli/*.c))
 TEST_C := $(sort $(wildcard tests/test_*.c))
 
-LIB_OBJ := $(LIB_C:%.c=$(BUILD)/obj/%.o) $(LIB_CXX:%.cpp=$(BUILD)/obj/%.o)
-FAB_OBJ := $(FAB_C:%.c=$(BUILD)/obj/%.o) $(FAB_CXX:%.cpp=$(BUILD)/obj/%.o)
+# The C++ shims first: make builds prerequisites in this order, and they are the longest
+# compiles by far (geom_cgal.cpp alone is most of a build), so started first they overlap
+# the C files instead of running alone at the end (longest first).
+LIB_OBJ := $(LIB_CXX:%.cpp=$(BUILD)/obj/%.o) $(LIB_C:%.c=$(BUILD)/obj/%.o)
+FAB_OBJ := $(FAB_CXX:%.cpp=$(BUILD)/obj/%.o) $(FAB_C:%.c=$(BUILD)/obj/%.o)
 CLI_OBJ := $(CLI_C:%.c=$(BUILD)/obj/%.o)
 TEST_BIN := $(TEST_C:tests/%.c=$(BUILD)/tests/%)
 # Fuzz harnesses: tests/fuzz/fuzz_NAME.c with its seed corpus tests/fuzz/corpus/NAME/ and
@@ -64,7 +81,8 @@ ALL_LIBS := $(if $(FAB_OBJ),$(LIBFAB)) $(LIBTG)
 all: deps
 	@$(MAKE) --no-print-directory build-all
 
-build-all: $(CLI) $(ALL_LIBS) $(TEST_BIN) $(REPLAY_BIN)
+# The libraries first, geom_cgal.cpp's first, for the order above (the CLI's files are small).
+build-all: $(LIBTG) $(ALL_LIBS) $(CLI) $(TEST_BIN) $(REPLAY_BIN)
 
 deps:
 	@sh tools/deps.sh
@@ -75,7 +93,7 @@ $(BUILD)/obj/%.o: %.c
 
 $(BUILD)/obj/%.o: %.cpp
 	@mkdir -p $(dir $@)
-	$(CXX) $(CXXFLAGS_ALL) -c $< -o $@
+	$(CXX) $(CXXFLAGS_ALL) $(SHIMOPT) -c $< -o $@
 
 $(LIBTG): $(LIB_OBJ)
 	@mkdir -p $(dir $@)
