@@ -113,14 +113,20 @@ int cmd_balance(int argc, char **argv)
                r.backtracked ? "; the last ones were not rigid and were undone" : "", r.delta,
                r.Delta, r.rigid ? "yes" : "NO", r.seconds);
         if (r.strut_distance_kept > 0)
-            printf("  closest struts: %.4g -> %.4g apart (kept >= %.4g)\n", r.strut_distance_before,
-                   r.strut_distance_after, r.strut_distance_kept);
+            printf("  closest struts: %.4g -> %.4g apart (pairs at least %.4g apart stay so; %d "
+                   "closer at the input not watched)\n",
+                   r.strut_distance_before, r.strut_distance_after, r.strut_distance_kept,
+                   r.strut_distance_unwatched);
         else if (isfinite(r.strut_distance_before))
             printf("  closest struts: %.4g -> %.4g apart (not watched)\n", r.strut_distance_before,
                    r.strut_distance_after);
-        if (isfinite(r.insertion_before))
-            printf("  smallest insertion angle: %.2f -> %.2f deg (%s)\n", r.insertion_before,
-                   r.insertion_after, r.insertion_kept > 0 ? "watched" : "not watched");
+        if (isfinite(r.insertion_before) && r.insertion_kept > 0)
+            printf("  smallest insertion angle: %.2f -> %.2f deg (cables at %g deg or more stay "
+                   "so; %d under it at the input not watched)\n",
+                   r.insertion_before, r.insertion_after, r.insertion_kept, r.insertion_unwatched);
+        else if (isfinite(r.insertion_before))
+            printf("  smallest insertion angle: %.2f -> %.2f deg (not watched)\n",
+                   r.insertion_before, r.insertion_after);
         if (rc == 0) printf("  written: %s\n", out);
     }
     free(meta);
