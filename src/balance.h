@@ -81,9 +81,7 @@
 #define TG_BALANCE_WINDOW 50
 /* Default strut distance kept (fraction of the diagonal): connect's (the paper's) minimal
  * distance between struts. */
-#ifndef TG_BALANCE_STRUT_DISTANCE
 #define TG_BALANCE_STRUT_DISTANCE 0.01
-#endif
 
 typedef struct tg_balance_progress {
     int iteration, accepted;
@@ -104,7 +102,7 @@ typedef struct tg_balance_options {
     /* Insertion angle kept (degrees, in [0, 90); fab.h: the acute angle between a cable and
      * the axis of a strut at its node): no cable at or above it at the input ends under it
      * (one already under it is not watched); 0 = not watched (the default: watching fab's
-     * 20 degrees cost more designs their balance than the holes were worth, balance.c). */
+     * 20 degrees cost more designs their balance than the holes were worth, above). */
     double min_insertion_deg;
     double lp_time_limit;
     tg_interrupt_flag *interrupt;
