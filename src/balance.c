@@ -746,21 +746,11 @@ char *tg_balance_meta_json(const tg_balance_result *r, const tg_balance_options 
     cJSON_AddNumberToObject(j, "Delta", r->Delta);
     cJSON_AddNumberToObject(j, "min_strut_distance", o->min_strut_distance);
     cJSON_AddNumberToObject(j, "strut_distance_kept", r->strut_distance_kept);
-    if (isfinite(r->strut_distance_before)) {
-        cJSON_AddNumberToObject(j, "strut_distance_before", r->strut_distance_before);
-        cJSON_AddNumberToObject(j, "strut_distance_after", r->strut_distance_after);
-    } else {
-        cJSON_AddNullToObject(j, "strut_distance_before");
-        cJSON_AddNullToObject(j, "strut_distance_after");
-    }
+    tg_json_add_finite(j, "strut_distance_before", r->strut_distance_before);
+    tg_json_add_finite(j, "strut_distance_after", r->strut_distance_after);
     cJSON_AddNumberToObject(j, "insertion_kept_deg", r->insertion_kept);
-    if (isfinite(r->insertion_before)) {
-        cJSON_AddNumberToObject(j, "insertion_before_deg", r->insertion_before);
-        cJSON_AddNumberToObject(j, "insertion_after_deg", r->insertion_after);
-    } else {
-        cJSON_AddNullToObject(j, "insertion_before_deg");
-        cJSON_AddNullToObject(j, "insertion_after_deg");
-    }
+    tg_json_add_finite(j, "insertion_before_deg", r->insertion_before);
+    tg_json_add_finite(j, "insertion_after_deg", r->insertion_after);
     cJSON_AddNumberToObject(j, "seconds", r->seconds);
     char *t = cJSON_PrintUnformatted(j);
     cJSON_Delete(j);

@@ -619,10 +619,7 @@ static void add_residuals(cJSON *j, const char *key, const tg_constraint_residua
     cJSON *o = cJSON_AddObjectToObject(j, key);
     if (!o) return;
     cJSON_AddNumberToObject(o, "strut_gap", r->strut_gap);
-    if (isfinite(r->min_strut_distance))
-        cJSON_AddNumberToObject(o, "min_strut_distance", r->min_strut_distance);
-    else
-        cJSON_AddNullToObject(o, "min_strut_distance");
+    tg_json_add_finite(o, "min_strut_distance", r->min_strut_distance);
     cJSON_AddNumberToObject(o, "planarity", r->planarity);
     cJSON_AddNumberToObject(o, "shape", r->shape);
     cJSON_AddNumberToObject(o, "zone_depth", r->zone_depth);

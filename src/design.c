@@ -1378,10 +1378,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
         cJSON_AddStringToObject(m, "stability_class", tg_stability_class_name(r->cls));
     else
         cJSON_AddNullToObject(m, "stability_class");
-    if (isfinite(r->tension_ratio))
-        cJSON_AddNumberToObject(m, "tension_ratio", r->tension_ratio);
-    else
-        cJSON_AddNullToObject(m, "tension_ratio");
+    tg_json_add_finite(m, "tension_ratio", r->tension_ratio);
     cJSON_AddNumberToObject(m, "seeds", r->seeds);
     cJSON_AddNumberToObject(m, "edges", r->edges_kept);
     cJSON_AddNumberToObject(m, "struts", r->struts);

@@ -58,6 +58,14 @@ void tg_json_fmt_double(char *buf, double v)
     }
 }
 
+void tg_json_add_finite(cJSON *o, const char *name, double v)
+{
+    if (isfinite(v))
+        cJSON_AddNumberToObject(o, name, v);
+    else
+        cJSON_AddNullToObject(o, name);
+}
+
 char *tg_json_print(const cJSON *v)
 {
     return cJSON_PrintUnformatted(v);

@@ -22,6 +22,10 @@ void tg_json_fmt_double(char *buf, double v);
  * "<what>[i][c]: non-finite coordinate y (overflows a double)") into p. */
 tg_status tg_json_point(const cJSON *e, const char *what, int i, double p[3], tg_error *err);
 
+/* Add v to object o as `name`: a number when finite, null otherwise (NaN: "none", which
+ * JSON cannot write as a number). */
+void tg_json_add_finite(cJSON *o, const char *name, double v);
+
 /* Print a tree as compact JSON (malloc'd, caller frees) or NULL on allocation failure. */
 char *tg_json_print(const cJSON *v);
 
