@@ -748,9 +748,11 @@ char *tg_balance_meta_json(const tg_balance_result *r, const tg_balance_options 
     cJSON_AddNumberToObject(j, "strut_distance_kept", r->strut_distance_kept);
     tg_json_add_finite(j, "strut_distance_before", r->strut_distance_before);
     tg_json_add_finite(j, "strut_distance_after", r->strut_distance_after);
+    cJSON_AddNumberToObject(j, "strut_pairs_unwatched", r->strut_distance_unwatched);
     cJSON_AddNumberToObject(j, "insertion_kept_deg", r->insertion_kept);
     tg_json_add_finite(j, "insertion_before_deg", r->insertion_before);
     tg_json_add_finite(j, "insertion_after_deg", r->insertion_after);
+    cJSON_AddNumberToObject(j, "insertion_pairs_unwatched", r->insertion_unwatched);
     cJSON_AddNumberToObject(j, "seconds", r->seconds);
     char *t = cJSON_PrintUnformatted(j);
     cJSON_Delete(j);

@@ -45,7 +45,7 @@ else fail "tube_tube errors" "$ta unbalanced, $tu unwatched, $tb kept apart (wan
 if jq -e '.meta.balance as $b | $b.strut_distance_kept > 0 and
         $b.strut_distance_kept < $b.strut_distance_before and
         $b.strut_distance_after >= $b.strut_distance_kept * (1 - 1e-6)' "$W/b.json" >/dev/null &&
-   jq -e '.meta.balance as $b | $b.strut_distance_kept == 0 and
+   jq -e '.meta.balance as $b | $b.strut_distance_kept == 0 and $b.strut_pairs_unwatched == 0 and
         $b.strut_distance_after < $b.strut_distance_before' "$W/u.json" >/dev/null
 then pass "meta.balance: strut distances before, kept, after"
 else fail "meta.balance: strut distances" "$(jq -c '.meta.balance' "$W/b.json" "$W/u.json")"; fi
