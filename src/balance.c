@@ -385,7 +385,8 @@ done:
     return st;
 }
 
-/* The pairs of struts at least c->gap apart at q0 (watched; the others are counted). */
+/* The pairs of struts at least c->gap apart at q0, to TG_TOL_STRUT_GAP (watched; the others
+ * are counted). */
 static tg_status watch_pairs(ctx *c, const double *q0, tg_balance_result *out)
 {
     const tg_structure *s = c->s;
@@ -398,7 +399,10 @@ static tg_status watch_pairs(ctx *c, const double *q0, tg_balance_result *out)
             if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
             double dist =
                 tg_segment_distance(q0 + 3 * a.a, q0 + 3 * a.b, q0 + 3 * b.a, q0 + 3 * b.b);
-            if (dist >= c->gap)
+            /* within TG_TOL_STRUT_GAP of D counts as at D: an accepted step may end there,
+             * and balancing a balanced shape again must hold those pairs still (design's
+             * stress route balances twice under a strut distance constraint) */
+            if (dist >= c->gap - TG_TOL_STRUT_GAP)
                 c->pair_watch[(size_t)k * ns + (size_t)l] = 1;
             else
                 out->strut_distance_unwatched++;
@@ -452,7 +456,7 @@ static tg_status insertion_setup(ctx *c, const double *q0, const tg_balance_opti
     for (int k = 0; k < c->n_ins; k++) {
         double u[3], v[3], lu, lv, uv, a = insertion(c, q0, k, u, v, &lu, &lv, &uv);
         mn = fmin(mn, a);
-        under[k] = a < c->ins_lim;
+        under[k] = a < c->ins_lim - TG_TOL_INSERTION; /* as watch_pairs' slack */
         low += under[k];
     }
     for (int k = 0, i0 = 0, i1 = low; k < c->n_ins; k++)

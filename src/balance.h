@@ -35,7 +35,9 @@
  * input (options.min_strut_distance) that the step could bring closer than D gets a row of
  * the step LP, its distance linearised: dist + grad . d >= D; a step whose exact distances
  * still fall under D (by more than TG_TOL_STRUT_GAP: the rows are exact to second order)
- * is rejected like one that lowers the ratio. Insertion angles alike (the demo's arch: two
+ * is rejected like one that lowers the ratio. "At least D at the input" is to that same
+ * slack, so that balancing a balanced shape again holds what the first run held. Insertion
+ * angles alike (the demo's arch: two
  * cables from 20.3-21 to 19.2-19.7 degrees to their strut's axis, fab's low_insertion),
  * when asked (options.min_insertion_deg = A): every (strut end, cable) pair at or above A
  * at the input that a step could take under A gets a row |cos| + grad . d <= cos A, and a

@@ -218,6 +218,17 @@ static void test_keeps_struts_apart(void **state)
     assert_true(fabs(r.strut_distance_kept - 0.7 * d0) <= 1e-12 * l0);
     assert_int_equal(distance_broken(&s, &r.shape, 0.7 * d0, &under), 0);
     assert_true(closest_struts(&r.shape) < d0);
+    /* balancing the balanced shape again holds what the first run held: with the distance
+     * asked for just above the closest pair (within TG_TOL_STRUT_GAP, the slack of an
+     * accepted step), that pair counts as at the distance and is watched */
+    double l1 = tg_structure_diagonal(&r.shape), d1 = closest_struts(&r.shape);
+    tg_balance_options o2 = o;
+    o2.min_strut_distance = d1 + 0.5 * TG_TOL_STRUT_GAP * l1;
+    tg_balance_result r2;
+    assert_int_equal(tg_balance(&r.shape, &o2, &r2, &err), TG_OK);
+    assert_int_equal(r2.strut_distance_unwatched, 0);
+    assert_int_equal(distance_broken(&r.shape, &r2.shape, d1, &under), 0);
+    tg_balance_result_free(&r2);
     tg_balance_result_free(&r);
     o.min_strut_distance = 2 * d0; /* more than the closest have: they are left alone */
     assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
@@ -232,11 +243,13 @@ static void test_keeps_struts_apart(void **state)
 
 /* Of the (strut end, cable) pairs at or above lim degrees in a, how many are under it in b
  * (angles computed here, fab's way: the acute angle between the cable and the axis); *under
- * counts those under it in a. */
-static int insertion_broken(const tg_structure *a, const tg_structure *b, double lim, int *under)
+ * counts those under it in a, *least is the smallest angle in a at or above it. */
+static int insertion_broken(const tg_structure *a, const tg_structure *b, double lim, int *under,
+                            double *least)
 {
     int n = 0;
     *under = 0;
+    *least = INFINITY;
     for (int k = 0; k < a->n_cables; k++)
         for (int e = 0; e < 2; e++) {
             int i = e ? a->cables[k].b : a->cables[k].a, o = e ? a->cables[k].a : a->cables[k].b;
@@ -262,6 +275,7 @@ static int insertion_broken(const tg_structure *a, const tg_structure *b, double
                     ++*under;
                 else if (ang[1] < lim - 1e-6)
                     n++;
+                if (ang[0] >= lim) *least = fmin(*least, ang[0]);
             }
         }
     return n;
@@ -282,13 +296,14 @@ static void test_keeps_insertion_angles(void **state)
     o.min_strut_distance = -1;
     tg_balance_result r;
     int under = 0;
+    double least;
     assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
-    assert_true(insertion_broken(&s, &r.shape, 20, &under) > 0);
+    assert_true(insertion_broken(&s, &r.shape, 20, &under, &least) > 0);
     assert_true(r.insertion_kept == 0);
     tg_balance_result_free(&r);
     o.min_insertion_deg = 20;
     assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
-    assert_int_equal(insertion_broken(&s, &r.shape, 20, &under), 0);
+    assert_int_equal(insertion_broken(&s, &r.shape, 20, &under, &least), 0);
     assert_true(under > 0);
     assert_int_equal(r.insertion_unwatched, under);
     assert_true(r.insertion_kept == 20);
@@ -297,8 +312,20 @@ static void test_keeps_insertion_angles(void **state)
     tg_balance_result_free(&r);
     o.min_insertion_deg = 30;
     assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
-    assert_int_equal(insertion_broken(&s, &r.shape, 30, &under), 0);
+    assert_int_equal(insertion_broken(&s, &r.shape, 30, &under, &least), 0);
     assert_int_equal(r.insertion_unwatched, under);
+    /* balancing the balanced shape again holds what the first run held: with the angle
+     * asked for just above the smallest one kept (within TG_TOL_INSERTION, the slack of
+     * an accepted step), that cable counts as at the angle and is watched */
+    insertion_broken(&r.shape, &r.shape, 30, &under, &least);
+    double slack = TG_TOL_INSERTION * 180 / M_PI, a2 = least + 0.5 * slack;
+    tg_balance_options o2 = o;
+    o2.min_insertion_deg = a2;
+    tg_balance_result r2;
+    assert_int_equal(tg_balance(&r.shape, &o2, &r2, &err), TG_OK);
+    assert_int_equal(insertion_broken(&r.shape, &r2.shape, a2 - slack, &under, &least), 0);
+    assert_int_equal(r2.insertion_unwatched, under);
+    tg_balance_result_free(&r2);
     tg_balance_result_free(&r);
     o.min_insertion_deg = 90;
     assert_int_equal(tg_balance(&s, &o, &r, &err), TG_ERR_INVALID);
