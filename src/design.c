@@ -52,6 +52,13 @@ struct ctx {
     const double *p0;
     double l0;
     double budget_used; /* the last balancing's budget (meta.balance.budget) */
+    /* the geometric constraints the shape meets (NULL: none), their residuals' reference
+     * (constrain's input, whose diagonal they are fractions of), and whether balancing
+     * keeps them itself (the strut distance only: balance.h's watch rows; it knows nothing
+     * of planar, shape and forbidden constraints) */
+    const tg_constraint_set *cs;
+    const tg_structure *cs_ref;
+    int cs_balance_keeps;
 };
 
 #define say(c, stage, ...) tg_say((c)->o->progress, (c)->o->progress_ctx, (stage), __VA_ARGS__)
@@ -407,6 +414,12 @@ static int full_hops(ctx *c, tg_connect_options *co0, const tg_connect_result *c
     return 1;
 }
 
+/* The geometric constraints' tolerance (a fraction of the diagonal, constrain.h) */
+static double constraint_tol(const tg_design_options *o)
+{
+    return o->constrain.tolerance > 0 ? o->constrain.tolerance : TG_TOL_CONSTRAINT;
+}
+
 /* Balancing's options in this run for the shape s: the caller's, with the run's seed and
  * interrupt and no display of its own (the stage lines say what it did), and the budget
  * capped (s NULL: not capped). Form-finding's tolerance bounds every node's move
@@ -424,9 +437,15 @@ static tg_balance_options balance_opts(const ctx *c, const tg_structure *s, int 
     if (!(bo.budget > 0)) bo.budget = TG_BALANCE_BUDGET;
     /* balancing keeps struts as far apart as the constraints enforce, or connect's distance
      * when one was given (the default of both: 0.01 of the diagonal) */
-    if (bo.min_strut_distance == 0 && c->r->constrain_distance > 0)
-        bo.min_strut_distance = c->r->constrain_distance;
-    else if (bo.min_strut_distance == 0 && c->o->connect.min_strut_distance > 0)
+    if (bo.min_strut_distance == 0 && c->cs && c->r->constrain_distance > 0) {
+        /* a constrained shape meets D to the constraint tolerance (a fraction of the
+         * reference's diagonal): pairs that close are watched too (else they would count
+         * as already closer and be free to close in), and the balanced shape, which keeps
+         * them to TG_TOL_STRUT_GAP, still meets D to the tolerance (balance_stage) */
+        double tol = constraint_tol(c->o);
+        bo.min_strut_distance = c->r->constrain_distance -
+                                (tol - 10 * TG_TOL_STRUT_GAP) * tg_structure_diagonal(c->cs_ref);
+    } else if (bo.min_strut_distance == 0 && c->o->connect.min_strut_distance > 0)
         bo.min_strut_distance = c->o->connect.min_strut_distance;
     if (room) *room = 1;
     if (s && c->p0) {
@@ -440,17 +459,30 @@ static tg_balance_options balance_opts(const ctx *c, const tg_structure *s, int 
     return bo;
 }
 
+/* The worst residual of the geometric constraints in force (c->cs) at nodes p, as the
+ * constrain stage measures them (0 when there are none). */
+static tg_status constraint_worst(const ctx *c, const double *p, double *worst)
+{
+    *worst = 0;
+    if (!c->cs) return TG_OK;
+    tg_constraint_residuals kr;
+    tg_status st = tg_constraint_residuals_of(c->cs_ref, p, c->cs, &kr, c->err);
+    if (!st) *worst = kr.worst;
+    return st;
+}
+
 /* Criterion stress (simplify.h) starts from a certified strictly proper stress: *start = s
  * when s has one at *ratio and at the balancing target (TG_DESIGN_PREBALANCE_TARGET, or 100
- * times *ratio), else s balanced to that target (in *pb, *have_pb = 1; not when constrained:
- * the moves would break the constraints). After balancing, *ratio may be lowered by tenths
- * down to min_ratio until a stress is certified. No start: *start = NULL, why says why.
- * Balancing's time counts as the balance stage's. */
-static tg_status stress_start(ctx *c, const tg_structure *s, int constrained, double *ratio,
-                              double min_ratio, tg_balance_result *pb, int *have_pb,
-                              const tg_structure **start, char *why, size_t why_len)
+ * times *ratio), else s balanced to that target (in *pb, *have_pb = 1; not under constraints
+ * balancing does not keep: its moves would break them). After balancing, *ratio may be
+ * lowered by tenths down to min_ratio until a stress is certified. No start: *start = NULL,
+ * why says why. Balancing's time counts as the balance stage's. */
+static tg_status stress_start(ctx *c, const tg_structure *s, double *ratio, double min_ratio,
+                              tg_balance_result *pb, int *have_pb, const tg_structure **start,
+                              char *why, size_t why_len)
 {
     tg_error *err = c->err;
+    int constrained = c->cs && !c->cs_balance_keeps;
     *start = NULL;
     *have_pb = 0;
     double target = fmin(1.0, fmax(TG_DESIGN_PREBALANCE_TARGET, 100 * *ratio));
@@ -507,6 +539,20 @@ static tg_status stress_start(ctx *c, const tg_structure *s, int constrained, do
         return TG_OK;
     }
     if (st) return st;
+    double worst, tol = constraint_tol(c->o);
+    if ((st = constraint_worst(c, pb->shape.nodes, &worst))) {
+        tg_balance_result_free(pb);
+        return st;
+    }
+    if (worst > tol) {
+        snprintf(why, why_len,
+                 "criterion stress: no certified strictly proper stress in the constrained "
+                 "shape, and the balanced one broke the geometric constraints (worst "
+                 "residual %.3g of the diagonal, tolerance %.3g)",
+                 worst, tol);
+        tg_balance_result_free(pb);
+        return TG_OK;
+    }
     *have_pb = 1;
     for (;;) {
         if ((st = stress_certified(&pb->shape, *ratio, &v, err))) break;
@@ -569,12 +615,11 @@ static tg_status simplify_stage(ctx *c, const tg_structure *s, tg_simplify_optio
 }
 
 /* Balancing of s (balance.h). *kept = 1: br holds the balanced shape; 0: skipped (no tension
- * stress to start from) or not kept (it broke the geometric constraints cs, when not NULL),
- * skipped says why. Its time adds to the stage's. */
-static tg_status balance_stage(ctx *c, const tg_structure *s, const tg_constraint_set *cs,
-                               tg_balance_result *br, int *kept, char *skipped, size_t skipped_len)
+ * stress to start from) or not kept (it broke the geometric constraints in force), skipped
+ * says why. Its time adds to the stage's. */
+static tg_status balance_stage(ctx *c, const tg_structure *s, tg_balance_result *br, int *kept,
+                               char *skipped, size_t skipped_len)
 {
-    const tg_design_options *opt = c->o;
     tg_error *err = c->err;
     *kept = 0;
     int room = 1;
@@ -597,24 +642,21 @@ static tg_status balance_stage(ctx *c, const tg_structure *s, const tg_constrain
         return TG_OK;
     }
     if (st) return st;
-    if (cs) {
-        /* balancing knows nothing of the geometric constraints: a balanced shape that
-         * breaks them is not kept */
-        tg_constraint_residuals kr;
-        double tol = opt->constrain.tolerance > 0 ? opt->constrain.tolerance : TG_TOL_CONSTRAINT;
-        if ((st = tg_constraint_residuals_of(&br->shape, br->shape.nodes, cs, &kr, err))) {
-            tg_balance_result_free(br);
-            return st;
-        }
-        if (kr.worst > tol) {
-            snprintf(skipped, skipped_len,
-                     "the balanced shape broke the geometric constraints (worst residual %.3g "
-                     "of the diagonal, tolerance %.3g; it would have raised the smallest "
-                     "cable tension from %.3g %% to %.3g %%)",
-                     kr.worst, tol, 100 * br->ratio_before, 100 * br->ratio_after);
-            tg_balance_result_free(br);
-            return TG_OK;
-        }
+    /* balancing keeps the strut distance only: a balanced shape that breaks any constraint
+     * is not kept */
+    double worst, tol = constraint_tol(c->o);
+    if ((st = constraint_worst(c, br->shape.nodes, &worst))) {
+        tg_balance_result_free(br);
+        return st;
+    }
+    if (worst > tol) {
+        snprintf(skipped, skipped_len,
+                 "the balanced shape broke the geometric constraints (worst residual %.3g "
+                 "of the diagonal, tolerance %.3g; it would have raised the smallest "
+                 "cable tension from %.3g %% to %.3g %%)",
+                 worst, tol, 100 * br->ratio_before, 100 * br->ratio_after);
+        tg_balance_result_free(br);
+        return TG_OK;
     }
     *kept = 1;
     return TG_OK;
@@ -651,8 +693,8 @@ static tg_status balance_fallback(ctx *c, const tg_structure *pre, tg_simplify_r
     tg_balance_result pb2 = {0};
     int have_pb2 = 0;
     tg_status st =
-        stress_start(c, pre, 0, &ratio, TG_DESIGN_FALLBACK_STRESS_RATIO_MIN, &pb2, &have_pb2,
-                     &start, r->balance_fallback_why, sizeof r->balance_fallback_why);
+        stress_start(c, pre, &ratio, TG_DESIGN_FALLBACK_STRESS_RATIO_MIN, &pb2, &have_pb2, &start,
+                     r->balance_fallback_why, sizeof r->balance_fallback_why);
     int balanced_first = have_pb2; /* else the form-found shape was certified as it is */
     double pre_before = pb2.ratio_before, pre_after = pb2.ratio_after, pre_delta = pb2.Delta;
     if (!st && start) {
@@ -662,7 +704,7 @@ static tg_status balance_fallback(ctx *c, const tg_structure *pre, tg_simplify_r
         st = simplify_stage(c, start, &so2, &sr2);
         if (!st) {
             have_sr2 = 1;
-            st = balance_stage(c, &sr2.shape, NULL, &br2, &have_br2, r->balance_fallback_why,
+            st = balance_stage(c, &sr2.shape, &br2, &have_br2, r->balance_fallback_why,
                                sizeof r->balance_fallback_why);
         }
         if (!st) *so_used = so2;
@@ -739,7 +781,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
     memset(r, 0, sizeof *r);
     r->fallback_close_a = r->fallback_close_b = -1;
     r->tension_ratio = NAN;
-    ctx c = {opt, r, err, {0}, NULL, 0, 0};
+    ctx c = {opt, r, err, {0}, NULL, 0, 0, NULL, NULL, 0};
     double t_start = tg_now();
     int max_rev = opt->max_revisions < 0 ? 0 : opt->max_revisions > 0 ? opt->max_revisions : 20;
     int *cstart = malloc(sizeof(int) * (size_t)(max_rev + 2));
@@ -934,6 +976,9 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
             goto done;
         }
         r->constrained = 1;
+        c.cs = &cs_used;
+        c.cs_ref = &fr.shape;
+        c.cs_balance_keeps = !cs.planar.n_groups && !cs.shape.n_groups && !cs.forbidden;
         r->seconds_constrain = tg_now() - t0;
         say(&c, "constrain",
             "%s after %d round(s): worst residual %.3g of the diagonal, Delta %.3g",
@@ -974,8 +1019,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
     if (!opt->no_simplify && opt->simplify.criterion == TG_SIMPLIFY_STRESS) {
         double ratio = tg_simplify_min_tension_ratio(&opt->simplify);
         const tg_structure *start = NULL;
-        st = stress_start(&c, pre, r->constrained, &ratio, ratio, &pb, &have_pb, &start, r->why,
-                          sizeof r->why);
+        st = stress_start(&c, pre, &ratio, ratio, &pb, &have_pb, &start, r->why, sizeof r->why);
         if (st || !start) {
             if (!st) r->failed_stage = "simplify";
             st = solver_gave_up(r, "balance", st, err);
@@ -1010,8 +1054,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
     tg_balance_result br = {0};
     int have_br = 0;
     if (opt->balance) {
-        st = balance_stage(&c, final, r->constrained ? &cs_used : NULL, &br, &have_br,
-                           r->balance_skipped, sizeof r->balance_skipped);
+        st = balance_stage(&c, final, &br, &have_br, r->balance_skipped, sizeof r->balance_skipped);
         if (st) {
             if (have_sr) tg_simplify_result_free(&sr);
             st = solver_gave_up(r, "balance", st, err);
@@ -1019,8 +1062,9 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         }
         if (!have_br) say(&c, "balance", "skipped: %s", r->balance_skipped);
     }
-    if (have_br && have_sr && !r->constrained && opt->simplify.criterion == TG_SIMPLIFY_RIGID &&
-        !opt->no_balance_fallback && br.ratio_after < balance_target(opt)) {
+    if (have_br && have_sr && (!c.cs || c.cs_balance_keeps) &&
+        opt->simplify.criterion == TG_SIMPLIFY_RIGID && !opt->no_balance_fallback &&
+        br.ratio_after < balance_target(opt)) {
         if ((st = balance_fallback(&c, pre, &sr, &br, &so_used))) {
             tg_simplify_result_free(&sr);
             tg_balance_result_free(&br);

@@ -159,7 +159,8 @@ typedef struct tg_design_options {
     int balance; /* run balance.h after simplification (tg_design_options_default: 1) */
     tg_balance_options balance_options; /* its seed is replaced by seed */
     /* Balance fallback (unless no_balance_fallback; only with balance, criterion rigid and
-     * no geometric constraints): the paper's simplification keeps as few cables as rigidity
+     * no geometric constraint but the strut distance, which balancing keeps itself,
+     * balance.h; it knows nothing of the others): the paper's simplification keeps as few cables as rigidity
      * needs, and the one self-stress such a structure often has can leave a cable so near
      * zero that balancing's local steps cannot raise it (the linearised stress is right only
      * within 1e-6 of the diagonal there: CGAL's hand at 30 seeds stays at 3e-7 %). When the

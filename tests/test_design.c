@@ -379,12 +379,68 @@ static void test_balance_fallback(void **state)
     tg_mesh_free(&m);
 }
 
+/* The smallest distance between two struts without a common node (tg_segment_distance). */
+static double closest_struts(const tg_structure *s)
+{
+    double best = INFINITY;
+    for (int k = 0; k < s->n_struts; k++)
+        for (int l = k + 1; l < s->n_struts; l++) {
+            tg_pair a = s->struts[k], b = s->struts[l];
+            if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
+            best = fmin(best, tg_segment_distance(s->nodes + 3 * a.a, s->nodes + 3 * a.b,
+                                                  s->nodes + 3 * b.a, s->nodes + 3 * b.b));
+        }
+    return best;
+}
+
+/* Under a strut distance constraint alone (--keep-strut-distance) the balance fallback runs
+ * too, since balancing keeps that distance itself: the hypercube's paper route balances to
+ * 2.5 %, the stress route to 6.4 % (measured), and the result still meets the distance to
+ * the constraint tolerance. A planar constraint, which balancing does not know, still
+ * keeps the fallback out. */
+static void test_balance_fallback_strut_distance(void **state)
+{
+    (void)state;
+    tg_mesh m = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_mesh_read(&m, "examples/hypercube.off", TG_MESH_AUTO, NULL, &err), TG_OK);
+    tg_design_options o;
+    tg_design_options_default(&o);
+    o.keep_strut_distance = 1;
+    tg_design_result r;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_true(r.stable);
+    assert_true(r.constrained && r.constrain_distance > 0);
+    assert_int_equal(r.balance_fallback, 2);
+    assert_true(r.fallback_rigid_ratio < TG_BALANCE_TARGET);
+    assert_true(r.ratio_after > TG_BALANCE_TARGET);
+    double D = r.constrain_distance, l = tg_structure_diagonal(&r.structure);
+    assert_true(closest_struts(&r.structure) >= D - 1.1 * TG_TOL_CONSTRAINT * l);
+    assert_true(r.balance_strut_distance >= D - TG_TOL_CONSTRAINT * l);
+    assert_int_equal(r.balance_distance_under, 0);
+    tg_design_result_free(&r);
+    /* and with one face planar (its 4 vertices at x = -1.207): no fallback */
+    int g[4] = {0, 1, 3, 2}, start[2] = {0, 4};
+    o.constraints.planar.n_groups = 1;
+    o.constraints.planar.start = start;
+    o.constraints.planar.nodes = g;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_true(r.constrained);
+    assert_int_equal(r.balance_fallback, 0);
+    tg_design_result_free(&r);
+    tg_mesh_free(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_seed_fallback),      cmocka_unit_test(test_seed_fallback_fewer),
-        cmocka_unit_test(test_prepare_in_design),  cmocka_unit_test(test_progress),
-        cmocka_unit_test(test_distance_overshoot), cmocka_unit_test(test_balance_fallback),
+        cmocka_unit_test(test_seed_fallback),
+        cmocka_unit_test(test_seed_fallback_fewer),
+        cmocka_unit_test(test_prepare_in_design),
+        cmocka_unit_test(test_progress),
+        cmocka_unit_test(test_distance_overshoot),
+        cmocka_unit_test(test_balance_fallback),
+        cmocka_unit_test(test_balance_fallback_strut_distance),
         cmocka_unit_test(test_prestress_advice),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
