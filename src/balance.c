@@ -108,7 +108,7 @@ static tg_status strut_gaps(ctx *c, const double *q, double reach, double *min_g
     for (int k = 0; k < c->ns; k++)
         for (int l = k + 1; l < c->ns; l++) {
             tg_pair a = s->struts[k], b = s->struts[l];
-            if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
+            if (tg_pair_shares_node(a, b)) continue;
             const double *a0 = q + 3 * a.a, *a1 = q + 3 * a.b, *b0 = q + 3 * b.a, *b1 = q + 3 * b.b;
             double u, v, dist = tg_segment_closest(a0, a1, b0, b1, &u, &v);
             if (dist < mg) mg = dist;
@@ -396,7 +396,7 @@ static tg_status watch_pairs(ctx *c, const double *q0, tg_balance_result *out)
     for (int k = 0; k < c->ns; k++)
         for (int l = k + 1; l < c->ns; l++) {
             tg_pair a = s->struts[k], b = s->struts[l];
-            if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
+            if (tg_pair_shares_node(a, b)) continue;
             double dist =
                 tg_segment_distance(q0 + 3 * a.a, q0 + 3 * a.b, q0 + 3 * b.a, q0 + 3 * b.b);
             /* within TG_TOL_STRUT_GAP of D counts as at D: an accepted step may end there,

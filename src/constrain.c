@@ -238,7 +238,7 @@ static void local_struts(ctx *cx, const double *p, targets *t, double *worst, do
     for (int k = 0; k < ns; k++)
         for (int l = k + 1; l < ns; l++) {
             tg_pair a = s->struts[k], b = s->struts[l];
-            if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
+            if (tg_pair_shares_node(a, b)) continue;
             const double *p0 = p + 3 * a.a, *p1 = p + 3 * a.b, *q0 = p + 3 * b.a, *q1 = p + 3 * b.b;
             double u, v, d = tg_segment_closest(p0, p1, q0, q1, &u, &v);
             if (d < *min_dist) *min_dist = d;
@@ -395,7 +395,7 @@ static void strut_overshoot(ctx *cx, const double *p)
     for (int k = 0; k < ns; k++)
         for (int l = k + 1; l < ns; l++) {
             tg_pair a = s->struts[k], b = s->struts[l];
-            if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
+            if (tg_pair_shares_node(a, b)) continue;
             double u, v,
                 d = tg_segment_closest(p + 3 * a.a, p + 3 * a.b, p + 3 * b.a, p + 3 * b.b, &u, &v);
             if (d < D) cx->pair_extra[(size_t)k * (size_t)ns + (size_t)l] += D - d;

@@ -26,6 +26,13 @@ typedef struct tg_pair {
     int a, b;
 } tg_pair;
 
+/* 1 when the two members have a node in common (their distance is 0 there: the strut
+ * distance rules of connect, constrain and balance skip such pairs) */
+static inline int tg_pair_shares_node(tg_pair p, tg_pair q)
+{
+    return p.a == q.a || p.a == q.b || p.b == q.a || p.b == q.b;
+}
+
 typedef struct tg_structure {
     int n_nodes;
     double *nodes; /* 3 * n_nodes */

@@ -170,7 +170,7 @@ int tg_cable_too_close(const tg_structure *s, int n_struts, tg_pair e, double r,
     if (len < r || len <= min_len) return 1;
     for (int k = 0; k < n_struts; k++) {
         tg_pair t = s->struts[k];
-        if (t.a == e.a || t.a == e.b || t.b == e.a || t.b == e.b) continue;
+        if (tg_pair_shares_node(t, e)) continue;
         if (tg_segment_distance(p, q, s->nodes + 3 * t.a, s->nodes + 3 * t.b) < r) return 1;
     }
     for (int i = 0; i < s->n_nodes; i++) {

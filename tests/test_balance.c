@@ -2,6 +2,7 @@
  * moves no coordinate beyond its budget, keeps the structure first-order rigid and its
  * members, and refuses what it cannot start from. */
 #include "test_util.h"
+#include "test_struts.h"
 #include "test_rigid.h"
 
 #include "balance.h"
@@ -144,20 +145,6 @@ static void test_raises_the_ratio(void **state)
     tg_structure_free(&s);
 }
 
-/* The smallest distance between two struts without a common node, computed here. */
-static double closest_struts(const tg_structure *s)
-{
-    double best = INFINITY;
-    for (int k = 0; k < s->n_struts; k++)
-        for (int l = k + 1; l < s->n_struts; l++) {
-            tg_pair a = s->struts[k], b = s->struts[l];
-            if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
-            best = fmin(best, tg_segment_distance(s->nodes + 3 * a.a, s->nodes + 3 * a.b,
-                                                  s->nodes + 3 * b.a, s->nodes + 3 * b.b));
-        }
-    return best;
-}
-
 /* Of the pairs of struts (without a common node) at least D apart in a, how many are
  * closer than D in b (distances computed here); *under counts those closer in a. */
 static int distance_broken(const tg_structure *a, const tg_structure *b, double D, int *under)
@@ -189,7 +176,8 @@ static void test_keeps_struts_apart(void **state)
     (void)state;
     tg_structure s = {0};
     simplified(&s, 7);
-    double l0 = tg_structure_diagonal(&s), d0 = closest_struts(&s), D = TG_BALANCE_STRUT_DISTANCE;
+    double l0 = tg_structure_diagonal(&s), d0 = tu_closest_struts(&s),
+           D = TG_BALANCE_STRUT_DISTANCE;
     tg_error err = {0};
     tg_balance_options o = {0};
     o.seed = 1;
@@ -199,7 +187,7 @@ static void test_keeps_struts_apart(void **state)
     assert_true(d0 >= D * l0);
     tg_balance_result r;
     assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
-    assert_true(closest_struts(&r.shape) < 0.8 * d0);
+    assert_true(tu_closest_struts(&r.shape) < 0.8 * d0);
     assert_true(distance_broken(&s, &r.shape, D * l0, &under) > 0);
     assert_true(r.strut_distance_kept == 0);
     tg_balance_result_free(&r);
@@ -209,7 +197,7 @@ static void test_keeps_struts_apart(void **state)
     assert_true(fabs(r.strut_distance_kept - D * l0) <= 1e-12 * l0);
     assert_int_equal(distance_broken(&s, &r.shape, D * l0, &under), 0);
     assert_int_equal(r.strut_distance_unwatched, 0);
-    assert_true(fabs(closest_struts(&r.shape) - r.strut_distance_after) <= 1e-12 * l0);
+    assert_true(fabs(tu_closest_struts(&r.shape) - r.strut_distance_after) <= 1e-12 * l0);
     assert_true(r.ratio_after > 100 * r.ratio_before); /* it still balances */
     assert_true(r.rigid);
     tg_balance_result_free(&r);
@@ -217,11 +205,11 @@ static void test_keeps_struts_apart(void **state)
     assert_int_equal(tg_balance(&s, &o, &r, &err), TG_OK);
     assert_true(fabs(r.strut_distance_kept - 0.7 * d0) <= 1e-12 * l0);
     assert_int_equal(distance_broken(&s, &r.shape, 0.7 * d0, &under), 0);
-    assert_true(closest_struts(&r.shape) < d0);
+    assert_true(tu_closest_struts(&r.shape) < d0);
     /* balancing the balanced shape again holds what the first run held: with the distance
      * asked for just above the closest pair (within TG_TOL_STRUT_GAP, the slack of an
      * accepted step), that pair counts as at the distance and is watched */
-    double l1 = tg_structure_diagonal(&r.shape), d1 = closest_struts(&r.shape);
+    double l1 = tg_structure_diagonal(&r.shape), d1 = tu_closest_struts(&r.shape);
     tg_balance_options o2 = o;
     o2.min_strut_distance = d1 + 0.5 * TG_TOL_STRUT_GAP * l1;
     tg_balance_result r2;

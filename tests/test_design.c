@@ -2,6 +2,7 @@
  * and seed fallback, which the CLI only sets up. The stages themselves have their own tests;
  * the pipeline's end-to-end runs are tests/e2e/design.sh. */
 #include "test_util.h"
+#include "test_struts.h"
 
 #include "design.h"
 #include "tg_json.h"
@@ -379,20 +380,6 @@ static void test_balance_fallback(void **state)
     tg_mesh_free(&m);
 }
 
-/* The smallest distance between two struts without a common node (tg_segment_distance). */
-static double closest_struts(const tg_structure *s)
-{
-    double best = INFINITY;
-    for (int k = 0; k < s->n_struts; k++)
-        for (int l = k + 1; l < s->n_struts; l++) {
-            tg_pair a = s->struts[k], b = s->struts[l];
-            if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
-            best = fmin(best, tg_segment_distance(s->nodes + 3 * a.a, s->nodes + 3 * a.b,
-                                                  s->nodes + 3 * b.a, s->nodes + 3 * b.b));
-        }
-    return best;
-}
-
 /* Under a strut distance constraint alone (--keep-strut-distance) the balance fallback runs
  * too, since balancing keeps that distance itself: the hypercube's paper route balances to
  * 2.5 %, the stress route to 6.4 % (measured), and the result still meets the distance to
@@ -415,7 +402,7 @@ static void test_balance_fallback_strut_distance(void **state)
     assert_true(r.fallback_rigid_ratio < TG_BALANCE_TARGET);
     assert_true(r.ratio_after > TG_BALANCE_TARGET);
     double D = r.constrain_distance, l = tg_structure_diagonal(&r.structure);
-    assert_true(closest_struts(&r.structure) >= D - 1.1 * TG_TOL_CONSTRAINT * l);
+    assert_true(tu_closest_struts(&r.structure) >= D - 1.1 * TG_TOL_CONSTRAINT * l);
     assert_true(r.balance_strut_distance >= D - TG_TOL_CONSTRAINT * l);
     assert_int_equal(r.balance_distance_under, 0);
     tg_design_result_free(&r);
