@@ -158,17 +158,17 @@ typedef struct tg_design_options {
     tg_constrain_options constrain;
     int balance; /* run balance.h after simplification (tg_design_options_default: 1) */
     tg_balance_options balance_options; /* its seed is replaced by seed */
-    /* Balance fallback (unless no_balance_fallback; only with balance, criterion rigid and
-     * no geometric constraint but the strut distance, which balancing keeps itself,
-     * balance.h; it knows nothing of the others): the paper's simplification keeps as few cables as rigidity
-     * needs, and the one self-stress such a structure often has can leave a cable so near
-     * zero that balancing's local steps cannot raise it (the linearised stress is right only
-     * within 1e-6 of the diagonal there: CGAL's hand at 30 seeds stays at 3e-7 %). When the
-     * balanced design's smallest tension stays under balancing's target (balance_options,
-     * default TG_BALANCE_TARGET), the stress route runs: the form-found shape is balanced
-     * (its many cables leave the stress room), simplified by criterion stress at
-     * TG_DESIGN_FALLBACK_STRESS_RATIO (every removal keeps a certified stress), and balanced
-     * again; its result is kept when its smallest tension is larger. */
+    /* Balance fallback (unless no_balance_fallback; only with balance, criterion rigid and no
+     * geometric constraint but the strut distance, which balancing keeps itself, balance.h; it
+     * knows nothing of the others): the paper's simplification keeps as few cables as rigidity
+     * needs, and the one self-stress such a structure often has can leave a cable so near zero that
+     * balancing's local steps cannot raise it (the linearised stress is right only within 1e-6 of
+     * the diagonal there: CGAL's hand at 30 seeds stays at 3e-7 %). When the balanced design's
+     * smallest tension stays under balancing's target (balance_options, default TG_BALANCE_TARGET),
+     * the stress route runs: the form-found shape is balanced (its many cables leave the stress
+     * room), simplified by criterion stress at TG_DESIGN_FALLBACK_STRESS_RATIO (every removal keeps
+     * a certified stress), and balanced again; its result is kept when its smallest tension is
+     * larger. */
     int no_balance_fallback;
     int max_revisions; /* macro iterations of the revision: 0 = 20, < 0 = none */
     int no_simplify;

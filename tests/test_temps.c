@@ -33,8 +33,8 @@ static void test_stale_temps(void **state)
     /* the parent process is alive: its temporary is in use */
     snprintf(live, sizeof live, "out.json.tmp.%ld.abcdef", (long)getppid());
     touch(dir, live);
-    touch(dir, "out.json.tmp.999999999.abcdef"); /* no such process: stale */
-    touch(dir, "out.json.tmp.notes");            /* not a temporary of ours */
+    touch(dir, "out.json.tmp.999999999.abcdef");   /* no such process: stale */
+    touch(dir, "out.json.tmp.notes");              /* not a temporary of ours */
     touch(dir, "other.json.tmp.999999999.abcdef"); /* another output's */
     snprintf(p, sizeof p, "%s/out.json.old.999999999.qwerty", dir);
     assert_int_equal(mkdir(p, 0777), 0);
