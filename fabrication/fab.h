@@ -210,6 +210,31 @@ typedef struct tg_fab_bom {
     double longest_tube_m, longest_cable_m, max_tension_n, max_compression_n;
 } tg_fab_bom;
 
+/* What would clear the plan's contact errors (tube_tube, cable_tube), tg_fab_find_fixes
+ * (fixes.c): each remedy was planned again and found free of them. */
+#define TG_FAB_FIX_SCALE_STEP 0.01 /* the build factor's resolution */
+#define TG_FAB_FIX_MAX_SCALE 10.0  /* no larger build is searched */
+#define TG_FAB_FIX_OD_STEP 1e-4    /* m, the tube diameter's resolution (0.1 mm) */
+#define TG_FAB_FIX_TEXT 96
+typedef struct tg_fab_fixes {
+    int searched;              /* tg_fab_find_fixes ran on this plan */
+    int tube_tube, cable_tube; /* the plan's contact errors */
+    /* the smallest build factor (a multiple of TG_FAB_FIX_SCALE_STEP) with none, the scale
+     * and z extent (m) it means; 0: none up to TG_FAB_FIX_MAX_SCALE (or a contact at 0) */
+    double scale_factor, scale, height;
+    int scale_other_errors;            /* errors of other kinds in that plan */
+    char scale_other[TG_FAB_FIX_TEXT]; /* "kind N, ..." */
+    /* the largest tube OD (m; the plan's minus a multiple of TG_FAB_FIX_OD_STEP) with none
+     * at this scale; 0: none the parts allow */
+    double tube_od;
+    int od_other_errors;
+    char od_other[TG_FAB_FIX_TEXT];
+    /* design units: 2r + clearance over the scale, the strut axis distance a redesign should
+     * keep (not checked) */
+    double strut_distance;
+    int plans; /* plans built by the search */
+} tg_fab_fixes;
+
 typedef struct tg_fab_plan {
     tg_fab_parts parts;
     int certified; /* the caller's verdict */
@@ -222,6 +247,7 @@ typedef struct tg_fab_plan {
     tg_fab_hazard *hazards; /* sorted: errors first, then by kind, then by index */
     tg_fab_bom bom;
     double tension_scale; /* N per (force density x metre) */
+    tg_fab_fixes fixes;   /* zero until tg_fab_find_fixes */
 } tg_fab_plan;
 
 /* Build the plan and run every check. s must be valid and pure; stress has
@@ -239,6 +265,13 @@ tg_status tg_fab_plan_build_anchored(const tg_structure *s, const double *stress
                                      const tg_fab_parts *parts, const char *const *anchors,
                                      tg_fab_plan *out, tg_error *err);
 void tg_fab_plan_free(tg_fab_plan *p);
+
+/* Fill plan->fixes for the plan built from s, stress, certified, anchors and plan->parts
+ * (the same arguments as its tg_fab_plan_build_anchored): a larger build and thinner tubes,
+ * each the least change on its grid that a new plan finds free of contact errors. Nothing
+ * is searched when there are none. Status: allocation failures of the plans built. */
+tg_status tg_fab_find_fixes(const tg_structure *s, const double *stress, int certified,
+                            const char *const *anchors, tg_fab_plan *plan, tg_error *err);
 
 /* Number of hazards of severity error. */
 int tg_fab_plan_errors(const tg_fab_plan *p);
@@ -270,6 +303,12 @@ tg_status tg_fab_render_holes_csv(const tg_fab_plan *p, char **out, tg_error *er
 tg_status tg_fab_render_bom_csv(const tg_fab_plan *p, char **out, tg_error *err);
 tg_status tg_fab_render_report(const tg_fab_plan *p, const tg_fab_source *src, char **out,
                                tg_error *err);
+/* The plan's fixes (tg_fab_find_fixes) as text lines, each started with lead ("" when
+ * nothing was searched or there were no contact errors). */
+tg_status tg_fab_render_fixes(const tg_fab_plan *p, const char *lead, char **out, tg_error *err);
+/* The same as fabrication.json's "fixes" object (malloc'd JSON text; NULL when there is
+ * none, or out of memory). */
+char *tg_fab_fixes_json(const tg_fab_plan *p);
 
 struct tg_fab_print_options; /* print.h */
 

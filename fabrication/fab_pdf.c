@@ -215,8 +215,40 @@ static void cover(pdfctx *c, const tg_fab_plan *p, const tg_fab_source *src, dou
     text_at(c, 12, y, 12, 1, "Hazards: %d (%d errors, %d warnings)%s", p->n_hazards, ne,
             p->n_hazards - ne, p->n_hazards ? " - read before drilling" : "");
     y += 6;
+    /* what clears the contacts first (report.txt has the whole text): checked remedies */
+    const tg_fab_fixes *f = &p->fixes;
+    if (tg_fab_cover_fix_lines(p)) {
+        char h[48] = "", o[40] = "";
+        if (f->height > 0) snprintf(h, sizeof h, ", --height %.4fm", f->height);
+        if (f->scale_other_errors)
+            snprintf(o, sizeof o, "; %d other errors remain", f->scale_other_errors);
+        if (f->scale_factor > 0)
+            text_at(c, 14, y, 7, 1, "fix (checked): built %.2f times larger (--scale %.2fmm%s)%s",
+                    f->scale_factor, f->scale * 1000, h, o);
+        else
+            text_at(c, 14, y, 7, 1, "fix: no build up to %g times larger clears the %d contacts",
+                    TG_FAB_FIX_MAX_SCALE, f->tube_tube + f->cable_tube);
+        y += 4.5;
+        o[0] = 0;
+        if (f->od_other_errors)
+            snprintf(o, sizeof o, "; %d other errors remain", f->od_other_errors);
+        if (f->tube_od > 0)
+            text_at(c, 14, y, 7, 1,
+                    "fix (checked): tubes of %.1f mm OD or thinner (--tube-od %.1fmm)%s",
+                    f->tube_od * 1000, f->tube_od * 1000, o);
+        else
+            text_at(c, 14, y, 7, 1, "fix: no thinner tube the parts allow clears the contacts");
+        y += 4.5;
+        if (f->tube_tube) {
+            text_at(c, 14, y, 7, 1,
+                    "fix (not checked): a redesign keeping strut axes %.4g design units apart "
+                    "(design --min-strut-distance %.4g --keep-strut-distance)",
+                    f->strut_distance, f->strut_distance);
+            y += 4.5;
+        }
+    }
     int k = 0;
-    for (; k < p->n_hazards && k < TG_FAB_COVER_HAZARDS; k++, y += 4.5)
+    for (; k < p->n_hazards && k < tg_fab_cover_hazards(p); k++, y += 4.5)
         text_at(c, 14, y, 7, 0, "%s %s: %.140s", tg_fab_severity_name(p->hazards[k].severity),
                 tg_fab_hazard_name(p->hazards[k].kind), p->hazards[k].message);
     while (k < p->n_hazards) {

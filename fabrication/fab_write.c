@@ -67,6 +67,45 @@ static const char *end_name(int e)
     return e ? "B" : "A";
 }
 
+/* The fixes (fab.h) as a JSON object: lengths in mm, the redesign distance in design
+ * units, a remedy not found as null. */
+static cJSON *fixes_json(const tg_fab_fixes *fx)
+{
+    cJSON *x = cJSON_CreateObject();
+    cJSON_AddNumberToObject(x, "tube_tube", fx->tube_tube);
+    cJSON_AddNumberToObject(x, "cable_tube", fx->cable_tube);
+    if (fx->scale_factor > 0) {
+        cJSON *b = cJSON_AddObjectToObject(x, "larger_build");
+        cJSON_AddNumberToObject(b, "factor", fx->scale_factor);
+        cJSON_AddNumberToObject(b, "scale_mm_per_unit", MM(fx->scale));
+        cJSON_AddNumberToObject(b, "height_mm", MM(fx->height));
+        cJSON_AddNumberToObject(b, "other_errors", fx->scale_other_errors);
+        cJSON_AddStringToObject(b, "other", fx->scale_other);
+    } else {
+        cJSON_AddNullToObject(x, "larger_build");
+    }
+    if (fx->tube_od > 0) {
+        cJSON *b = cJSON_AddObjectToObject(x, "thinner_tubes");
+        cJSON_AddNumberToObject(b, "tube_od_mm", MM(fx->tube_od));
+        cJSON_AddNumberToObject(b, "other_errors", fx->od_other_errors);
+        cJSON_AddStringToObject(b, "other", fx->od_other);
+    } else {
+        cJSON_AddNullToObject(x, "thinner_tubes");
+    }
+    cJSON_AddNumberToObject(x, "redesign_strut_distance", fx->strut_distance);
+    cJSON_AddNumberToObject(x, "plans", fx->plans);
+    return x;
+}
+
+char *tg_fab_fixes_json(const tg_fab_plan *p)
+{
+    if (!p->fixes.searched || !(p->fixes.tube_tube || p->fixes.cable_tube)) return NULL;
+    cJSON *x = fixes_json(&p->fixes);
+    char *t = x ? cJSON_PrintUnformatted(x) : NULL;
+    cJSON_Delete(x);
+    return t;
+}
+
 tg_status tg_fab_render_json(const tg_fab_plan *p, const tg_fab_source *src, char **out,
                              tg_error *err)
 {
@@ -124,6 +163,9 @@ tg_status tg_fab_render_json(const tg_fab_plan *p, const tg_fab_source *src, cha
         cJSON_AddNumberToObject(x, "limit", h->limit * f);
         cJSON_AddItemToArray(hz, x);
     }
+
+    if (p->fixes.searched && (p->fixes.tube_tube || p->fixes.cable_tube))
+        cJSON_AddItemToObject(o, "fixes", fixes_json(&p->fixes));
 
     cJSON *ss = cJSON_AddArrayToObject(o, "struts");
     for (int k = 0; k < p->n_struts; k++) {
@@ -307,6 +349,51 @@ tg_status tg_fab_render_bom_csv(const tg_fab_plan *p, char **out, tg_error *err)
     return buf_done(&b, out, err, "bom.csv");
 }
 
+/* The fixes of p (fab.h) as lines, each started with lead. */
+static void fixes_lines(tg_buf *b, const tg_fab_plan *p, const char *lead)
+{
+    const tg_fab_fixes *f = &p->fixes;
+    if (!f->searched || !(f->tube_tube + f->cable_tube)) return;
+    tg_buf_printf(b,
+                  "%s%d tube/cable contact error(s); what clears them (each remedy checked by "
+                  "planning again):\n",
+                  lead, f->tube_tube + f->cable_tube);
+    if (f->scale_factor > 0) {
+        char h[48] = "";
+        if (f->height > 0) snprintf(h, sizeof h, ", i.e. --height %.4fm", f->height);
+        tg_buf_printf(
+            b, "%s  - built %.2f times larger: --scale %.2fmm (per design unit)%s%s%s%s\n", lead,
+            f->scale_factor, MM(f->scale), h, f->scale_other_errors ? "; that plan still has " : "",
+            f->scale_other_errors ? f->scale_other : "", f->scale_other_errors ? " error(s)" : "");
+    } else
+        tg_buf_printf(b, "%s  - no build up to %g times larger clears them\n", lead,
+                      TG_FAB_FIX_MAX_SCALE);
+    if (f->tube_od > 0)
+        tg_buf_printf(b, "%s  - with tubes of %.1f mm OD or thinner: --tube-od %.1fmm%s%s%s\n",
+                      lead, MM(f->tube_od), MM(f->tube_od),
+                      f->od_other_errors ? "; that plan still has " : "",
+                      f->od_other_errors ? f->od_other : "", f->od_other_errors ? " error(s)" : "");
+    else
+        tg_buf_printf(b,
+                      "%s  - no thinner tube the parts allow (wider than its holes) clears "
+                      "them\n",
+                      lead);
+    if (f->tube_tube)
+        tg_buf_printf(b,
+                      "%s  - or a redesign keeping strut axes %.4g design units apart (2r + "
+                      "clearance): design --min-strut-distance %.4g --keep-strut-distance "
+                      "(not checked here)\n",
+                      lead, f->strut_distance, f->strut_distance);
+}
+
+tg_status tg_fab_render_fixes(const tg_fab_plan *p, const char *lead, char **out, tg_error *err)
+{
+    tg_buf b = {0};
+    fixes_lines(&b, p, lead ? lead : "");
+    if (!b.data) tg_buf_printf(&b, "%s", "");
+    return buf_done(&b, out, err, "the fixes");
+}
+
 tg_status tg_fab_render_report(const tg_fab_plan *p, const tg_fab_source *src, char **out,
                                tg_error *err)
 {
@@ -328,6 +415,10 @@ tg_status tg_fab_render_report(const tg_fab_plan *p, const tg_fab_source *src, c
             tg_buf_printf(&b, "  %-7s %-16s %s\n", tg_fab_severity_name(p->hazards[k].severity),
                           tg_fab_hazard_name(p->hazards[k].kind), p->hazards[k].message);
         tg_buf_printf(&b, "\n");
+        if (p->fixes.searched && p->fixes.tube_tube + p->fixes.cable_tube) {
+            fixes_lines(&b, p, "");
+            tg_buf_printf(&b, "\n");
+        }
     }
     tg_buf_printf(&b, "Totals\n");
     tg_buf_printf(&b, "  tubes:     %d, %.3f m in total, %.2f kg, longest %.1f mm\n", m->tubes,

@@ -32,10 +32,23 @@ int tg_fab_template_pieces(const tg_fab_parts *parts, tg_fab_paper paper)
     return n < 1 ? 1 : n;
 }
 
+int tg_fab_cover_fix_lines(const tg_fab_plan *p)
+{
+    const tg_fab_fixes *f = &p->fixes;
+    if (!f->searched || !(f->tube_tube + f->cable_tube)) return 0;
+    return 2 + (f->tube_tube > 0); /* larger build, thinner tubes (found or not), redesign */
+}
+
+int tg_fab_cover_hazards(const tg_fab_plan *p)
+{
+    return TG_FAB_COVER_HAZARDS - tg_fab_cover_fix_lines(p);
+}
+
 void tg_fab_page_plan_of(const tg_fab_plan *p, tg_fab_paper paper, tg_fab_page_plan *out)
 {
     memset(out, 0, sizeof *out);
-    int extra = p->n_hazards > TG_FAB_COVER_HAZARDS ? p->n_hazards - TG_FAB_COVER_HAZARDS : 0;
+    int cover = tg_fab_cover_hazards(p);
+    int extra = p->n_hazards > cover ? p->n_hazards - cover : 0;
     out->cover = 1 + (extra + TG_FAB_MORE_HAZARDS - 1) / TG_FAB_MORE_HAZARDS;
     out->strut_pages = p->n_struts;
     out->template_pieces = tg_fab_template_pieces(&p->parts, paper);

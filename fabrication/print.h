@@ -83,6 +83,11 @@ int tg_fab_template_pieces(const tg_fab_parts *parts, tg_fab_paper paper);
 #define TG_FAB_COVER_HAZARDS 14
 #define TG_FAB_MORE_HAZARDS 48
 
+/* The cover's fix lines (the checked remedies of tg_fab_find_fixes, one per line: 0-3) and
+ * the hazard lines left on it beside them. */
+int tg_fab_cover_fix_lines(const tg_fab_plan *p);
+int tg_fab_cover_hazards(const tg_fab_plan *p);
+
 void tg_fab_page_plan_of(const tg_fab_plan *p, tg_fab_paper paper, tg_fab_page_plan *out);
 
 /* The 100 mm scale bar of a template page, in PDF points (origin bottom-left of the

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include "fab.h"
+#include "print.h"
 #include "gen.h"
 #include "stability.h"
 #include "structure.h"
@@ -478,6 +479,88 @@ static void check_classic(tg_structure *s, int expect_clean)
     tg_stability_free(&r);
 }
 
+/* What clears the contact errors, by hand: the ladder's struts are 1 design unit apart, so
+ * at 40.37 mm per unit their axes are 40.37 mm apart against 60 + 5 mm. A build 1.62 times
+ * larger puts them 65.40 mm apart (1.61: 64.996 mm, still a contact); tubes of 35.3 mm
+ * leave 40.3 mm against 40.37 (35.4: 40.4, a contact). The ladder's cables (1 unit) stay
+ * shorter than their two 40 mm terminals at 1.62 times: 2 cable_too_short errors remain. */
+static void test_fixes(void **state)
+{
+    (void)state;
+    tg_fab_parts parts;
+    tg_fab_parts_default(&parts);
+    parts.scale = 0.04037;
+    tg_structure s = {0};
+    ladder(&s);
+    double w[4] = {-1, -1, 1, 1};
+    tg_error err = {0};
+    tg_fab_plan p = plan_of(&s, w, 1, &parts);
+    assert_int_equal(count_kind(&p, TG_FAB_TUBE_TUBE), 1);
+    assert_int_equal(tg_fab_find_fixes(&s, w, 1, NULL, &p, &err), TG_OK);
+    const tg_fab_fixes *f = &p.fixes;
+    assert_true(f->searched);
+    assert_int_equal(f->tube_tube, 1);
+    assert_int_equal(f->cable_tube, 0);
+    assert_true(fabs(f->scale_factor - 1.62) < 1e-12);
+    assert_true(fabs(f->scale - 0.0654) < 1e-12);  /* 65.3994 mm rounded up to 65.40 */
+    assert_true(fabs(f->height - 0.0654) < 1e-12); /* the z extent is 1 unit */
+    assert_int_equal(f->scale_other_errors, 2);
+    assert_string_equal(f->scale_other, "cable_too_short 2");
+    assert_true(fabs(f->tube_od - 0.0353) < 1e-12);
+    assert_true(fabs(f->strut_distance - 0.065 / 0.04037) < 1e-12);
+    /* the remedies as the user types them, and one grid step short of each */
+    double scales[2] = {f->scale, 0.04037 * 1.61}, ods[2] = {f->tube_od, 0.0354};
+    for (int k = 0; k < 2; k++) {
+        tg_fab_parts q = parts;
+        q.scale = scales[k];
+        tg_fab_plan t = plan_of(&s, w, 1, &q);
+        assert_int_equal(count_kind(&t, TG_FAB_TUBE_TUBE), k);
+        tg_fab_plan_free(&t);
+        q = parts;
+        q.tube_od = ods[k];
+        t = plan_of(&s, w, 1, &q);
+        assert_int_equal(count_kind(&t, TG_FAB_TUBE_TUBE), k);
+        tg_fab_plan_free(&t);
+    }
+    /* the cover shows the three remedies, and three hazard lines fewer */
+    assert_int_equal(tg_fab_cover_fix_lines(&p), 3);
+    assert_int_equal(tg_fab_cover_hazards(&p), TG_FAB_COVER_HAZARDS - 3);
+    char *rep = NULL, *js = tg_fab_fixes_json(&p);
+    assert_int_equal(tg_fab_render_report(&p, NULL, &rep, &err), TG_OK);
+    assert_non_null(strstr(rep, "--scale 65.40mm"));
+    assert_non_null(strstr(rep, "--height 0.0654m"));
+    assert_non_null(strstr(rep, "--tube-od 35.3mm"));
+    assert_non_null(strstr(rep, "--min-strut-distance 1.61"));
+    assert_non_null(js);
+    assert_non_null(strstr(js, "\"factor\":1.62"));
+    free(rep);
+    free(js);
+    tg_fab_plan_free(&p);
+    /* no contact: nothing to search, nothing written */
+    parts.scale = 1;
+    p = plan_of(&s, w, 1, &parts);
+    assert_int_equal(tg_fab_find_fixes(&s, w, 1, NULL, &p, &err), TG_OK);
+    assert_int_equal(p.fixes.tube_tube + p.fixes.cable_tube, 0);
+    assert_true(p.fixes.scale_factor == 0 && p.fixes.tube_od == 0);
+    assert_null(tg_fab_fixes_json(&p));
+    tg_fab_plan_free(&p);
+    tg_structure_free(&s);
+    /* crossing struts (axes at distance 0): neither a larger build nor thinner tubes */
+    const double xyz[12] = {0, 0, 0, 1, 0, 0, 0.5, -0.5, 0, 0.5, 0.5, 0};
+    const int cables[4] = {0, 2, 1, 3};
+    build(&s, 2, xyz, 2, cables);
+    p = plan_of(&s, w, 1, &parts);
+    assert_int_equal(count_kind(&p, TG_FAB_TUBE_TUBE), 1);
+    assert_int_equal(tg_fab_find_fixes(&s, w, 1, NULL, &p, &err), TG_OK);
+    assert_true(p.fixes.scale_factor == 0 && p.fixes.tube_od == 0);
+    assert_int_equal(tg_fab_render_report(&p, NULL, &rep, &err), TG_OK);
+    assert_non_null(strstr(rep, "no build up to 10 times larger clears them"));
+    assert_non_null(strstr(rep, "no thinner tube"));
+    free(rep);
+    tg_fab_plan_free(&p);
+    tg_structure_free(&s);
+}
+
 static void test_classics(void **state)
 {
     (void)state;
@@ -762,11 +845,17 @@ static void test_anchors(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_hand_holes),    cmocka_unit_test(test_rotation_invariance),
-        cmocka_unit_test(test_cut_length),    cmocka_unit_test(test_hazards),
-        cmocka_unit_test(test_anchors),       cmocka_unit_test(test_classics),
-        cmocka_unit_test(test_labels_width),  cmocka_unit_test(test_units),
-        cmocka_unit_test(test_parts_invalid), cmocka_unit_test(test_segment_distance),
+        cmocka_unit_test(test_hand_holes),
+        cmocka_unit_test(test_rotation_invariance),
+        cmocka_unit_test(test_cut_length),
+        cmocka_unit_test(test_hazards),
+        cmocka_unit_test(test_fixes),
+        cmocka_unit_test(test_anchors),
+        cmocka_unit_test(test_classics),
+        cmocka_unit_test(test_labels_width),
+        cmocka_unit_test(test_units),
+        cmocka_unit_test(test_parts_invalid),
+        cmocka_unit_test(test_segment_distance),
         cmocka_unit_test(test_write_dir),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -53,6 +53,9 @@ void cmd_fab_usage(void)
         "  --force              fabricate a design that is not certified stable\n"
         "  --seed N             seed of the stability check (1)\n"
         "  --max-nodes N        refuse (exit 2) a design with more than N nodes\n"
+        "Tube-tube and cable-tube contacts get \"fix:\" lines: the smallest larger build\n"
+        "(--scale, --height) and the largest thinner tube (--tube-od) that clear them, each\n"
+        "checked by planning again, and the strut distance a redesign should keep.\n"
         "Exit 0 no hazard, 1 hazards (outputs written, hazards listed first), 2 invalid\n"
         "input or a design not certified stable without --force (nothing written).\n",
         d.tube_od * 1e3, d.tube_wall * 1e3, d.tube_density, d.tube_modulus, d.buckling_factor,
@@ -384,6 +387,12 @@ int cmd_fab(int argc, char **argv)
         rc = cli_fail(&err);
         goto out;
     }
+    /* what would clear the contact errors, each remedy planned again (fab.h) */
+    if (tg_fab_find_fixes(is_support ? &view : &s, is_support ? vstress : r.stress, certified,
+                          is_support ? anchors : NULL, &plan, &err)) {
+        rc = cli_fail(&err);
+        goto out;
+    }
     double t_plan = tg_now() - t0;
     tg_fab_source src = {path, name, tg_stability_class_name(r.cls), force};
     t0 = tg_now();
@@ -433,6 +442,13 @@ int cmd_fab(int argc, char **argv)
             cJSON_AddStringToObject(x, "message", plan.hazards[k].message);
             cJSON_AddItemToArray(hz, x);
         }
+        char *fx = tg_fab_fixes_json(&plan);
+        cJSON *fj = fx ? cJSON_Parse(fx) : NULL;
+        if (fj)
+            cJSON_AddItemToObject(o, "fixes", fj);
+        else
+            cJSON_AddNullToObject(o, "fixes");
+        free(fx);
         cJSON_AddNumberToObject(o, "tube_total_mm", plan.bom.tube_m * 1e3);
         cJSON_AddNumberToObject(o, "tube_mass_kg", plan.bom.tube_kg);
         cJSON_AddNumberToObject(o, "cable_total_mm", plan.bom.cable_m * 1e3);
@@ -448,6 +464,9 @@ int cmd_fab(int argc, char **argv)
         for (int k = 0; k < plan.n_hazards; k++)
             printf("%s %s: %s\n", tg_fab_severity_name(plan.hazards[k].severity),
                    tg_fab_hazard_name(plan.hazards[k].kind), plan.hazards[k].message);
+        char *fx = NULL;
+        if (!tg_fab_render_fixes(&plan, "fix: ", &fx, &err)) fputs(fx, stdout);
+        free(fx);
         printf("%s: %d tubes (%.3f m, %.2f kg), %d cables (%.3f m cut, %d length groups), %d "
                "holes; %d hazard(s)\nwrote %s (read %s/report.txt first)\n",
                path, plan.n_struts, plan.bom.tube_m, plan.bom.tube_kg, plan.n_cables,

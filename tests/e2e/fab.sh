@@ -56,6 +56,34 @@ check fab_hazard_exit 1 "$TG" fab "$W/p3.json" -o "$W/hz" -q --tube-od 900mm --h
 expect_in fab_hazard_json "$W/hz/fabrication.json" '"kind":	"tube_tube"'
 if head -5 "$W/hz/report.txt" | grep -q "^HAZARDS: [1-9]"; then pass fab_hazards_first; else fail fab_hazards_first "not at the top"; fi
 
+# Fixes: the prism built 0.15 m tall puts its tubes 48.4 mm apart against 65 mm; fab says
+# what clears that, and each printed remedy, typed back, leaves no tube/cable contact.
+"$TG" fab "$W/p3.json" -o "$W/small" -q --height 0.15m > "$W/fx" 2>/dev/null
+expect_in fab_fix_scale "$W/fx" "fix:   - built 1.35 times larger: --scale 202.50mm (per design unit), i.e. --height 0.2025m"
+expect_in fab_fix_report "$W/small/report.txt" "what clears them (each remedy checked by planning again)"
+if jq -e '.fixes.tube_tube == 3 and .fixes.larger_build.factor == 1.35 and
+        .fixes.thinner_tubes.tube_od_mm == 43.3' "$W/small/fabrication.json" >/dev/null
+then pass fab_fix_json; else fail fab_fix_json "$(jq -c .fixes "$W/small/fabrication.json")"; fi
+pdftotext -f 1 -l 1 "$W/small/cut-sheets.pdf" "$W/cover.txt"
+expect_in fab_fix_cover "$W/cover.txt" "fix (checked): built 1.35 times larger (--scale 202.50mm, --height 0.2025m)"
+pages=$(qpdf --show-npages "$W/small/cut-sheets.pdf")
+"$TG" fab "$W/p3.json" -o "$W/small" -q --height 0.15m --json > "$W/fxj" 2>/dev/null
+if [ "$(jq .cut_sheet_pages "$W/fxj")" = "$pages" ]; then pass fab_fix_pages; else fail fab_fix_pages "$pages pages"; fi
+for fx in "--scale 202.50mm" "--height 0.2025m" "--height 0.15m --tube-od 43.3mm"; do
+    # shellcheck disable=SC2086
+    "$TG" fab "$W/p3.json" -o "$W/fixed" -q $fx > "$W/fx2" 2>/dev/null
+    if grep -qE '^error (tube_tube|cable_tube)' "$W/fx2"; then fail "fab_fix_clears $fx" "$(head -2 "$W/fx2")"
+    else pass "fab_fix_clears $fx"; fi
+done
+for fx in "--scale 201.00mm" "--height 0.15m --tube-od 43.4mm"; do # one grid step short (1.34x)
+    # shellcheck disable=SC2086
+    "$TG" fab "$W/p3.json" -o "$W/fixed" -q $fx > "$W/fx2" 2>/dev/null
+    if grep -qE '^error tube_tube' "$W/fx2"; then pass "fab_fix_least $fx"; else fail "fab_fix_least $fx" "no contact"; fi
+done
+"$TG" fab "$W/p3.json" -o "$W/fab" -q --json > "$W/j" 2>/dev/null
+if jq -e '.fixes == null' "$W/j" >/dev/null && ! grep -q '"fixes"' "$W/fab/fabrication.json"
+then pass fab_no_fixes_when_clean; else fail fab_no_fixes_when_clean "fixes written"; fi
+
 # Not certified: refused (exit 2, nothing written) unless --force (exit 1, hazard).
 check fab_refuse 2 "$TG" fab "$W/bad.json" -o "$W/bad" -q
 if [ -e "$W/bad" ]; then fail fab_refuse_nothing "output written"; else pass fab_refuse_nothing; fi
