@@ -471,6 +471,16 @@ static tg_status constraint_worst(const ctx *c, const double *p, double *worst)
     return st;
 }
 
+/* *broke = 1 when the balanced shape b breaks the geometric constraints in force (*worst:
+ * the worst residual). A failed call frees b. */
+static tg_status balanced_breaks(const ctx *c, tg_balance_result *b, int *broke, double *worst)
+{
+    tg_status st = constraint_worst(c, b->shape.nodes, worst);
+    if (st) tg_balance_result_free(b);
+    *broke = !st && *worst > constraint_tol(c->o);
+    return st;
+}
+
 /* Criterion stress (simplify.h) starts from a certified strictly proper stress: *start = s
  * when s has one at *ratio and at the balancing target (TG_DESIGN_PREBALANCE_TARGET, or 100
  * times *ratio), else s balanced to that target (in *pb, *have_pb = 1; not under constraints
@@ -540,11 +550,9 @@ static tg_status stress_start(ctx *c, const tg_structure *s, double *ratio, doub
     }
     if (st) return st;
     double worst, tol = constraint_tol(c->o);
-    if ((st = constraint_worst(c, pb->shape.nodes, &worst))) {
-        tg_balance_result_free(pb);
-        return st;
-    }
-    if (worst > tol) {
+    int broke;
+    if ((st = balanced_breaks(c, pb, &broke, &worst))) return st;
+    if (broke) {
         snprintf(why, why_len,
                  "criterion stress: no certified strictly proper stress in the constrained "
                  "shape, and the balanced one broke the geometric constraints (worst "
@@ -645,11 +653,9 @@ static tg_status balance_stage(ctx *c, const tg_structure *s, tg_balance_result 
     /* balancing keeps the strut distance only: a balanced shape that breaks any constraint
      * is not kept */
     double worst, tol = constraint_tol(c->o);
-    if ((st = constraint_worst(c, br->shape.nodes, &worst))) {
-        tg_balance_result_free(br);
-        return st;
-    }
-    if (worst > tol) {
+    int broke;
+    if ((st = balanced_breaks(c, br, &broke, &worst))) return st;
+    if (broke) {
         snprintf(skipped, skipped_len,
                  "the balanced shape broke the geometric constraints (worst residual %.3g "
                  "of the diagonal, tolerance %.3g; it would have raised the smallest "
