@@ -757,6 +757,25 @@ static tg_status balance_fallback(ctx *c, const tg_structure *pre, tg_simplify_r
     return TG_OK;
 }
 
+/* r->closest_struts, closest_a, closest_b of s (design.h) */
+static void closest_struts(const tg_structure *s, tg_design_result *r)
+{
+    r->closest_struts = INFINITY;
+    r->closest_a = r->closest_b = -1;
+    for (int k = 0; k < s->n_struts; k++)
+        for (int l = k + 1; l < s->n_struts; l++) {
+            tg_pair a = s->struts[k], b = s->struts[l];
+            if (tg_pair_shares_node(a, b)) continue;
+            double d = tg_segment_distance(s->nodes + 3 * a.a, s->nodes + 3 * a.b,
+                                           s->nodes + 3 * b.a, s->nodes + 3 * b.b);
+            if (d < r->closest_struts) {
+                r->closest_struts = d;
+                r->closest_a = k;
+                r->closest_b = l;
+            }
+        }
+}
+
 /* The pipeline on a prepared input. */
 /* cone_try: the cone fallback's first try (design_cone): no revision once the penalty has
  * changed the strut ILP's objective; while it has not, the try is the paper's design and
@@ -786,6 +805,8 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
 {
     memset(r, 0, sizeof *r);
     r->fallback_close_a = r->fallback_close_b = -1;
+    r->closest_a = r->closest_b = -1;
+    r->closest_struts = INFINITY;
     r->tension_ratio = NAN;
     ctx c = {opt, r, err, {0}, NULL, 0, 0, NULL, NULL, 0};
     double t_start = tg_now();
@@ -1094,6 +1115,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
     }
     tg_node_displacement(final->n_nodes, final->nodes, c.p0, c.l0, &r->delta_final,
                          &r->Delta_final);
+    closest_struts(final, r);
     /* the verdict of record */
     {
         double t0 = tg_now();
@@ -1440,6 +1462,15 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddNumberToObject(m, "Delta", r->Delta);
     cJSON_AddNumberToObject(m, "delta_final", r->delta_final);
     cJSON_AddNumberToObject(m, "Delta_final", r->Delta_final);
+    if (r->closest_a >= 0) {
+        cJSON *cs = cJSON_AddObjectToObject(m, "closest_struts");
+        cJSON_AddNumberToObject(cs, "distance", r->closest_struts);
+        cJSON_AddNumberToObject(cs, "of_diagonal",
+                                r->closest_struts / tg_structure_diagonal(&r->structure));
+        cJSON *ix = cJSON_AddArrayToObject(cs, "struts");
+        cJSON_AddItemToArray(ix, cJSON_CreateNumber(r->closest_a));
+        cJSON_AddItemToArray(ix, cJSON_CreateNumber(r->closest_b));
+    }
     if (r->prebalanced) {
         cJSON *pb = cJSON_AddObjectToObject(m, "prebalance");
         cJSON_AddNumberToObject(pb, "ratio_before", r->pre_ratio_before);

@@ -223,6 +223,12 @@ typedef struct tg_design_result {
     /* the same metrics of the design's final nodes against form-finding's P_0 (the seeds),
      * over its l_0: form-finding's plus the geometric constraints' and balancing's moves */
     double delta_final, Delta_final;
+    /* the final design's two closest struts without a common node: their axis distance
+     * (model units; INFINITY when there is no such pair) and indices. The paper's pipeline
+     * holds connect's strut distance at the seeds only: form-finding moves struts freely
+     * (measured: under 0.001 of the diagonal on 30 of 82 CGAL meshes at the defaults) */
+    double closest_struts;
+    int closest_a, closest_b;
     /* revision */
     int revisions;          /* macro iterations done */
     int revision_formfinds; /* probes over all macro iterations */

@@ -403,6 +403,17 @@ static void test_balance_fallback_strut_distance(void **state)
     assert_true(r.ratio_after > TG_BALANCE_TARGET);
     double D = r.constrain_distance, l = tg_structure_diagonal(&r.structure);
     assert_true(tu_closest_struts(&r.structure) >= D - 1.1 * TG_TOL_CONSTRAINT * l);
+    /* the result's closest pair, as the test measures it, and the pair it names */
+    assert_true(r.closest_struts == tu_closest_struts(&r.structure));
+    tg_pair a = r.structure.struts[r.closest_a], b = r.structure.struts[r.closest_b];
+    assert_true(r.closest_a < r.closest_b && !tg_pair_shares_node(a, b));
+    assert_true(tg_segment_distance(r.structure.nodes + 3 * a.a, r.structure.nodes + 3 * a.b,
+                                    r.structure.nodes + 3 * b.a,
+                                    r.structure.nodes + 3 * b.b) == r.closest_struts);
+    char *dm = tg_design_meta_json(&r, &o);
+    assert_non_null(dm);
+    assert_non_null(strstr(dm, "\"closest_struts\""));
+    free(dm);
     assert_true(r.balance_strut_distance >= D - TG_TOL_CONSTRAINT * l);
     assert_int_equal(r.balance_distance_under, 0);
     tg_design_result_free(&r);

@@ -434,6 +434,19 @@ int cmd_design(int argc, char **argv)
                    "(form-finding%s%s)\n",
                    r.delta_final, r.Delta_final, r.constrained ? ", constraints" : "",
                    r.balanced || r.prebalanced ? ", balancing" : "");
+        if (r.checked && r.closest_a >= 0) {
+            double l = tg_structure_diagonal(&r.structure), D = r.connect.conflict_distance;
+            printf("  closest struts: %d and %d, %.4g apart axis to axis (%.3g of the diagonal)",
+                   r.closest_a, r.closest_b, r.closest_struts, r.closest_struts / l);
+            if (r.constrain_distance > 0)
+                printf("; the constraint holds %.4g\n", r.constrain_distance);
+            else if (D > 0 && r.closest_struts < D)
+                printf(", under connect's %.4g, which holds at the seeds only: fab's tube_tube "
+                       "checks the real tubes, --keep-strut-distance keeps it (README)\n",
+                       D);
+            else
+                printf("\n");
+        }
         printf("  stability class: %s\n",
                r.checked ? tg_stability_class_name(r.cls) : "none (no final check)");
         if (r.checked && isfinite(r.tension_ratio)) {

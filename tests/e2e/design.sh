@@ -25,6 +25,14 @@ if cmp -s "$W/r1.json" "$W/r2.json"; then pass "design: same seed, same bytes"; 
 "$TG" design examples/arch.obj -o "$W/r1.json" --no-balance > "$W/sum" 2>&1
 expect_in "design --no-balance: prestress line" "$W/sum" "prestress: the smallest cable tension is 0.0215 % of the largest (under 1 %: slack once built"
 expect_in "design --no-balance: the hint to balance" "$W/sum" "--no-balance, or \`tensegrity balance\`) raises it"
+# the closest struts, said and recorded: the torus's paper pipeline brings two struts to
+# 0.0095 against connect's 0.036 (measured), which the summary says with the remedy
+"$TG" design examples/torus.off -o "$W/tc.json" --no-balance > "$W/sum2" 2>&1
+expect_in "design: closest struts under connect's distance said" "$W/sum2" "closest struts: 0 and 1, 0.009463 apart axis to axis (0.00271 of the diagonal), under connect's 0.03563"
+if jq -e '.meta.design.closest_struts.struts == [0, 1] and
+        (.meta.design.closest_struts.distance - 0.009463 | fabs) < 1e-6 and
+        .meta.design.closest_struts.distance < .meta.connect.min_strut_distance' "$W/tc.json" >/dev/null
+then pass "design: closest struts recorded"; else fail "design: closest struts recorded" "$(jq -c .meta.design.closest_struts "$W/tc.json")"; fi
 "$TG" check "$W/r1.json" --json -q > "$W/ck.json"
 if jq -e --slurpfile c "$W/ck.json" '.meta.design.tension_ratio == $c[0].tension_ratio and
         .meta.design.tension_ratio > 0 and .meta.design.tension_ratio < 0.01' "$W/r1.json" >/dev/null 2>&1
