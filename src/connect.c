@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "geom_cgal.h"
+#include "linalg.h"
 #include "tg_tol.h"
 #include "util.h"
 
@@ -247,6 +248,31 @@ static void note(tg_connect_result *r, const char *fmt, ...)
 static int interrupted(ctx *c)
 {
     return c->o->interrupt && *c->o->interrupt;
+}
+
+/* The seeds' thickness t[0]: their largest distance from their least-squares plane
+ * (through the centroid, normal to the covariance's eigenvector of the smallest eigenvalue),
+ * and t[1] their largest extent along the next eigenvector (both small: on one line). */
+static tg_status seed_thickness(const double *v, int n, double t[2], tg_error *err)
+{
+    double c[3] = {0, 0, 0}, a[9] = {0}, w[3];
+    for (int i = 0; i < n; i++)
+        for (int r = 0; r < 3; r++)
+            c[r] += v[3 * i + r] / n;
+    for (int i = 0; i < n; i++)
+        for (int r = 0; r < 3; r++)
+            for (int q = 0; q < 3; q++)
+                a[3 * q + r] += (v[3 * i + r] - c[r]) * (v[3 * i + q] - c[q]);
+    tg_status st = tg_la_sym_eig(3, a, 1, w, err);
+    if (st) return st;
+    for (int e = 0; e < 2; e++) { /* a[3e..3e+2]: eigenvector e (ascending eigenvalues) */
+        const double *u = a + 3 * e;
+        t[e] = 0;
+        for (int i = 0; i < n; i++)
+            t[e] = fmax(t[e], fabs((v[3 * i] - c[0]) * u[0] + (v[3 * i + 1] - c[1]) * u[1] +
+                                   (v[3 * i + 2] - c[2]) * u[2]));
+    }
+    return TG_OK;
 }
 
 static tg_status nomem(ctx *c)
@@ -2453,6 +2479,21 @@ static tg_status connect_once(const tg_mesh *in, const tg_connect_options *opt,
     if (!(c.diag > 0)) {
         st = tg_error_set(err, TG_ERR_INVALID, "connect: all seeds coincide");
         goto out;
+    }
+    {
+        /* seeds on one plane (to the hull's own tolerance) make every edge a hull edge, or
+         * leave a mesh no inside: no strut anywhere, said plainly rather than by the ILP */
+        double thick[2];
+        if ((st = seed_thickness(c.v, c.nv, thick, err))) goto out;
+        int line = thick[1] <= TG_TOL_HULL_PLANE * c.diag;
+        if (thick[0] <= TG_TOL_HULL_PLANE * c.diag) {
+            st = tg_error_set(err, TG_ERR_INVALID,
+                              "connect: the %d seeds lie on one %s (all within %.3g of it, "
+                              "%.2g of the diagonal): a tensegrity needs seeds spread in three "
+                              "dimensions (a flat mesh has no inside for struts)",
+                              c.nv, line ? "line" : "plane", thick[line], thick[line] / c.diag);
+            goto out;
+        }
     }
     if (!opt->cloud) {
         if (in->n_tris == 0) {

@@ -981,7 +981,9 @@ tg_mesh_format tg_mesh_format_from_path(const char *path)
     if (!strcmp(e, "off")) return TG_MESH_OFF;
     if (!strcmp(e, "ply")) return TG_MESH_PLY;
     if (!strcmp(e, "stl")) return TG_MESH_STL;
-    if (!strcmp(e, "xyz") || !strcmp(e, "txt") || !strcmp(e, "pts")) return TG_MESH_XYZ;
+    /* .pwn: CGAL's points with normals, the same x y z nx ny nz lines */
+    if (!strcmp(e, "xyz") || !strcmp(e, "txt") || !strcmp(e, "pts") || !strcmp(e, "pwn"))
+        return TG_MESH_XYZ;
     return TG_MESH_AUTO;
 }
 

@@ -962,6 +962,37 @@ static void test_cloud_collision(void **state)
     tg_mesh_free(&box);
 }
 
+/* Seeds on one plane have no strut anywhere (every edge a hull edge): refused up front
+ * with that said, not as an infeasible ILP; every third lifted by 3e-3 (7e-4 of the grid's
+ * diagonal), the same seeds get past the check (the thin slabs of test_design design). */
+static void test_flat_seeds(void **state)
+{
+    (void)state;
+    char text[2048];
+    for (int lift = 0; lift < 2; lift++) {
+        int at = 0;
+        for (int i = 0; i < 16; i++)
+            at += snprintf(text + at, sizeof text - (size_t)at, "%d %d %g\n", i % 4, i / 4,
+                           lift && i % 3 == 0 ? 3e-3 : 0.0);
+        tg_mesh m = {0};
+        tg_error err = {0};
+        assert_int_equal(tg_mesh_parse(&m, text, strlen(text), TG_MESH_XYZ, "flat.xyz", NULL, &err),
+                         TG_OK);
+        tg_connect_options o = opts();
+        o.cloud = 1;
+        tg_connect_result r;
+        tg_status st = tg_connect(&m, &o, &r, &err);
+        if (!lift) {
+            assert_int_equal(st, TG_ERR_INVALID);
+            assert_non_null(strstr(err.msg, "the 16 seeds lie on one plane"));
+        } else {
+            assert_int_equal(st, TG_OK); /* feasible or not, no longer refused as flat */
+            tg_connect_result_free(&r);
+        }
+        tg_mesh_free(&m);
+    }
+}
+
 /* The collision test is "goes through the obstacle": for the closed unit cube a segment
  * from a seed on a face outwards, or along a face, is no hit, a chord through the cube or a
  * segment crossing it is; for the same cube without its top (open: no solid) a crossing
@@ -1163,6 +1194,7 @@ int main(void)
         cmocka_unit_test(test_infeasible_explained),
         cmocka_unit_test(test_bow_tie_and_pieces),
         cmocka_unit_test(test_cloud_collision),
+        cmocka_unit_test(test_flat_seeds),
         cmocka_unit_test(test_collision_semantics),
         cmocka_unit_test(test_time_limit_keeps_incumbent),
         cmocka_unit_test(test_decimate),

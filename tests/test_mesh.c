@@ -330,6 +330,7 @@ static void test_read_files(void **state)
                      TG_ERR_INVALID);
     assert_non_null(strstr(err.msg, "unknown mesh format"));
     assert_int_equal(tg_mesh_format_from_path("A.STL"), TG_MESH_STL);
+    assert_int_equal(tg_mesh_format_from_path("cloud.pwn"), TG_MESH_XYZ); /* CGAL's */
 }
 
 static const char *BOWTIE = "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
