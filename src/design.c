@@ -51,7 +51,8 @@ struct ctx {
      * budget is capped so that no node ends farther than the tolerance from its seed */
     const double *p0;
     double l0;
-    double budget_used; /* the last balancing's budget (meta.balance.budget) */
+    double budget_used;  /* the last balancing's budget (meta.balance.budget) */
+    int balance_refused; /* the last balancing found no stress to start from (balance.h) */
     /* the geometric constraints the shape meets (NULL: none), their residuals' reference
      * (constrain's input, whose diagonal they are fractions of), and whether balancing
      * keeps them itself (the strut distance only: balance.h's watch rows; it knows nothing
@@ -643,9 +644,11 @@ static tg_status balance_stage(ctx *c, const tg_structure *s, tg_balance_result 
     double t0 = tg_now();
     tg_status st = tg_balance(s, &bo, br, err);
     c->r->seconds_balance += tg_now() - t0;
+    c->balance_refused = st == TG_ERR_INVALID;
     if (st == TG_ERR_INVALID) {
-        /* no tension stress above TG_TOL_STRESS_MARGIN to start from: the design stands as
-         * it is, unbalanced, and the summary says so */
+        /* no tension stress above TG_TOL_STRESS_MARGIN to start from (or not first-order
+         * rigid by balancing's own check): the design stands as it is, unbalanced, and the
+         * summary says so; the balance fallback may still find one */
         snprintf(skipped, skipped_len, "%.250s", err->msg);
         return TG_OK;
     }
@@ -689,11 +692,16 @@ static tg_status balance_fallback(ctx *c, const tg_structure *pre, tg_simplify_r
     double budget0 = c->budget_used; /* the paper's route's balancing, meta.balance.budget */
     r->fallback_rigid_ratio = br->ratio_after;
     r->fallback_target = balance_target(opt);
-    say(c, "balance",
-        "fallback: the smallest cable tension stays at %.3g %% of the largest (target "
-        "%g %%); the stress route: balance the form-found shape, simplify keeping a "
-        "stress, balance again",
-        100 * br->ratio_after, 100 * balance_target(opt));
+    if (br->ratio_after > 0)
+        say(c, "balance",
+            "fallback: the smallest cable tension stays at %.3g %% of the largest (target "
+            "%g %%); the stress route: balance the form-found shape, simplify keeping a "
+            "stress, balance again",
+            100 * br->ratio_after, 100 * balance_target(opt));
+    else
+        say(c, "balance",
+            "fallback: the simplified design could not be balanced; the stress route: "
+            "balance the form-found shape, simplify keeping a stress, balance again");
     double ratio = TG_DESIGN_FALLBACK_STRESS_RATIO, t0 = tg_now();
     const tg_structure *start = NULL;
     tg_balance_result pb2 = {0};
@@ -808,7 +816,7 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
     r->closest_a = r->closest_b = -1;
     r->closest_struts = INFINITY;
     r->tension_ratio = NAN;
-    ctx c = {opt, r, err, {0}, NULL, 0, 0, NULL, NULL, 0};
+    ctx c = {opt, r, err, {0}, NULL, 0, 0, 0, NULL, NULL, 0};
     double t_start = tg_now();
     int max_rev = opt->max_revisions < 0 ? 0 : opt->max_revisions > 0 ? opt->max_revisions : 20;
     int *cstart = malloc(sizeof(int) * (size_t)(max_rev + 2));
@@ -1089,13 +1097,21 @@ static tg_status design_once(const tg_mesh *in, const tg_design_options *opt, tg
         }
         if (!have_br) say(&c, "balance", "skipped: %s", r->balance_skipped);
     }
-    if (have_br && have_sr && (!c.cs || c.cs_balance_keeps) &&
-        opt->simplify.criterion == TG_SIMPLIFY_RIGID && !opt->no_balance_fallback &&
-        br.ratio_after < balance_target(opt)) {
+    /* the balance fallback: when balancing fell short of its target, or could not start
+     * because the paper's simplification left no stress with every cable in tension (br is
+     * then empty: ratio 0; measured on CGAL's points.xyz: a stress margin of 1e-9, which
+     * the final check does not certify) */
+    if ((have_br || (opt->balance && c.balance_refused)) && have_sr &&
+        (!c.cs || c.cs_balance_keeps) && opt->simplify.criterion == TG_SIMPLIFY_RIGID &&
+        !opt->no_balance_fallback && br.ratio_after < balance_target(opt)) {
         if ((st = balance_fallback(&c, pre, &sr, &br, &so_used))) {
             tg_simplify_result_free(&sr);
             tg_balance_result_free(&br);
             goto done;
+        }
+        if (r->balance_fallback == 2 && !have_br) {
+            have_br = 1;
+            r->balance_skipped[0] = 0;
         }
     }
     if (have_br) {

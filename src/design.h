@@ -165,10 +165,12 @@ typedef struct tg_design_options {
      * balancing's local steps cannot raise it (the linearised stress is right only within 1e-6 of
      * the diagonal there: CGAL's hand at 30 seeds stays at 3e-7 %). When the balanced design's
      * smallest tension stays under balancing's target (balance_options, default TG_BALANCE_TARGET),
-     * the stress route runs: the form-found shape is balanced (its many cables leave the stress
-     * room), simplified by criterion stress at TG_DESIGN_FALLBACK_STRESS_RATIO (every removal keeps
-     * a certified stress), and balanced again; its result is kept when its smallest tension is
-     * larger. */
+     * or balancing cannot start (the simplified design has no self-stress with every cable in
+     * tension, or is not first-order rigid by balancing's check: CGAL's points.xyz, a margin of
+     * 1e-9 that the final check does not certify), the stress route runs: the form-found shape is
+     * balanced (its many cables leave the stress room), simplified by criterion stress at
+     * TG_DESIGN_FALLBACK_STRESS_RATIO (every removal keeps a certified stress), and balanced again;
+     * its result is kept when its smallest tension is larger. */
     int no_balance_fallback;
     int max_revisions; /* macro iterations of the revision: 0 = 20, < 0 = none */
     int no_simplify;

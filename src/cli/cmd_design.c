@@ -398,16 +398,22 @@ int cmd_design(int argc, char **argv)
                    r.constrain.overshoot_round ? " (struts pushed past the distance once the "
                                                  "plain rounds had stalled)"
                                                : "");
+        char rigid_route[160];
+        if (r.fallback_rigid_ratio > 0)
+            snprintf(rigid_route, sizeof rigid_route,
+                     "the paper's simplification balanced to %.3g %% only (target %g %%)",
+                     100 * r.fallback_rigid_ratio, 100 * r.fallback_target);
+        else
+            snprintf(rigid_route, sizeof rigid_route,
+                     "the paper's simplification could not be balanced (no self-stress with "
+                     "every cable in tension)");
         if (r.balance_fallback == 2)
-            printf("  balance fallback: the paper's simplification balanced to %.3g %% only "
-                   "(target %g %%); the stress route (criterion stress at %g) balanced to "
-                   "%.4g %%: kept\n",
-                   100 * r.fallback_rigid_ratio, 100 * r.fallback_target,
-                   r.fallback_min_tension_ratio, 100 * r.fallback_ratio);
+            printf("  balance fallback: %s; the stress route (criterion stress at %g) balanced "
+                   "to %.4g %%: kept\n",
+                   rigid_route, r.fallback_min_tension_ratio, 100 * r.fallback_ratio);
         else if (r.balance_fallback == 1)
-            printf("  balance fallback: the paper's simplification balanced to %.3g %% only "
-                   "(target %g %%); the stress route not kept: %s\n",
-                   100 * r.fallback_rigid_ratio, 100 * r.fallback_target, r.balance_fallback_why);
+            printf("  balance fallback: %s; the stress route not kept: %s\n", rigid_route,
+                   r.balance_fallback_why);
         if (r.prebalanced)
             printf("  balanced before simplification (criterion stress): smallest cable tension "
                    "%.3g -> %.3g of the largest, nodes moved up to %.4f of the diagonal\n",
