@@ -691,8 +691,9 @@ static tg_status balance_fallback(ctx *c, const tg_structure *pre, tg_simplify_r
     int untested0 = r->simplify_untested;
     double budget0 = c->budget_used; /* the paper's route's balancing, meta.balance.budget */
     r->fallback_rigid_ratio = br->ratio_after;
+    r->fallback_unbalanced = c->balance_refused;
     r->fallback_target = balance_target(opt);
-    if (br->ratio_after > 0)
+    if (!c->balance_refused)
         say(c, "balance",
             "fallback: the smallest cable tension stays at %.3g %% of the largest (target "
             "%g %%); the stress route: balance the form-found shape, simplify keeping a "
@@ -1497,6 +1498,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
         cJSON *bf = cJSON_AddObjectToObject(m, "balance_fallback");
         cJSON_AddBoolToObject(bf, "kept", r->balance_fallback == 2);
         cJSON_AddNumberToObject(bf, "rigid_route_ratio", r->fallback_rigid_ratio);
+        cJSON_AddBoolToObject(bf, "rigid_route_unbalanced", r->fallback_unbalanced);
         cJSON_AddNumberToObject(bf, "target", r->fallback_target);
         cJSON_AddNumberToObject(bf, "stress_route_ratio", r->fallback_ratio);
         cJSON_AddNumberToObject(bf, "min_tension_ratio", r->fallback_min_tension_ratio);

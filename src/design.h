@@ -267,6 +267,7 @@ typedef struct tg_design_result {
     int balance_fallback;
     char balance_fallback_why[400];
     double fallback_rigid_ratio;       /* the paper's simplification, balanced */
+    int fallback_unbalanced;           /* ... could not be balanced at all (ratio 0): why it ran */
     double fallback_target;            /* the balancing target it fell short of */
     double fallback_ratio;             /* the stress route's, balanced (0: not reached) */
     double fallback_min_tension_ratio; /* the criterion's ratio it used */

@@ -399,14 +399,14 @@ int cmd_design(int argc, char **argv)
                                                  "plain rounds had stalled)"
                                                : "");
         char rigid_route[160];
-        if (r.fallback_rigid_ratio > 0)
+        if (!r.fallback_unbalanced)
             snprintf(rigid_route, sizeof rigid_route,
                      "the paper's simplification balanced to %.3g %% only (target %g %%)",
                      100 * r.fallback_rigid_ratio, 100 * r.fallback_target);
         else
             snprintf(rigid_route, sizeof rigid_route,
-                     "the paper's simplification could not be balanced (no self-stress with "
-                     "every cable in tension)");
+                     "the paper's simplification could not be balanced (no first-order rigid "
+                     "start with every cable in tension)");
         if (r.balance_fallback == 2)
             printf("  balance fallback: %s; the stress route (criterion stress at %g) balanced "
                    "to %.4g %%: kept\n",
