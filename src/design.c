@@ -631,6 +631,7 @@ static tg_status balance_stage(ctx *c, const tg_structure *s, tg_balance_result 
 {
     tg_error *err = c->err;
     *kept = 0;
+    c->balance_refused = 0;
     int room = 1;
     tg_balance_options bo = balance_opts(c, s, &room);
     if (!room) {
