@@ -217,7 +217,22 @@ static void cover(pdfctx *c, const tg_fab_plan *p, const tg_fab_source *src, dou
     y += 6;
     /* what clears the contacts first (report.txt has the whole text): checked remedies */
     const tg_fab_fixes *f = &p->fixes;
-    if (tg_fab_cover_fix_lines(p)) {
+    if (tg_fab_cover_fix_lines(p) && f->hole_clash) {
+        char o[40] = "";
+        if (f->up_other_errors)
+            snprintf(o, sizeof o, "; %d other errors remain", f->up_other_errors);
+        if (f->tube_od_up > 0)
+            text_at(c, 14, y, 7, 1,
+                    "fix (checked): hole clashes clear with tubes of %.1f mm OD or thicker "
+                    "(--tube-od %.1fmm)%s",
+                    f->tube_od_up * 1000, f->tube_od_up * 1000, o);
+        else
+            text_at(c, 14, y, 7, 1,
+                    "fix: no tube up to %g times as thick clears the %d hole clashes",
+                    TG_FAB_FIX_MAX_OD, f->hole_clash);
+        y += 4.5;
+    }
+    if (tg_fab_cover_fix_lines(p) && (f->tube_tube || f->cable_tube)) {
         char h[48] = "", o[40] = "";
         if (f->height > 0) snprintf(h, sizeof h, ", --height %.4fm", f->height);
         if (f->scale_other_errors)

@@ -74,6 +74,19 @@ static cJSON *fixes_json(const tg_fab_fixes *fx)
     cJSON *x = cJSON_CreateObject();
     cJSON_AddNumberToObject(x, "tube_tube", fx->tube_tube);
     cJSON_AddNumberToObject(x, "cable_tube", fx->cable_tube);
+    cJSON_AddNumberToObject(x, "hole_clash", fx->hole_clash);
+    if (fx->tube_od_up > 0) {
+        cJSON *b = cJSON_AddObjectToObject(x, "thicker_tubes");
+        cJSON_AddNumberToObject(b, "tube_od_mm", MM(fx->tube_od_up));
+        cJSON_AddNumberToObject(b, "other_errors", fx->up_other_errors);
+        cJSON_AddStringToObject(b, "other", fx->up_other);
+    } else {
+        cJSON_AddNullToObject(x, "thicker_tubes");
+    }
+    if (!fx->tube_tube && !fx->cable_tube) {
+        cJSON_AddNumberToObject(x, "plans", fx->plans);
+        return x;
+    }
     if (fx->scale_factor > 0) {
         cJSON *b = cJSON_AddObjectToObject(x, "larger_build");
         cJSON_AddNumberToObject(b, "factor", fx->scale_factor);
@@ -99,7 +112,7 @@ static cJSON *fixes_json(const tg_fab_fixes *fx)
 
 char *tg_fab_fixes_json(const tg_fab_plan *p)
 {
-    if (!p->fixes.searched || !(p->fixes.tube_tube || p->fixes.cable_tube)) return NULL;
+    if (!tg_fab_fixes_any(&p->fixes)) return NULL;
     cJSON *x = fixes_json(&p->fixes);
     char *t = x ? cJSON_PrintUnformatted(x) : NULL;
     cJSON_Delete(x);
@@ -164,8 +177,7 @@ tg_status tg_fab_render_json(const tg_fab_plan *p, const tg_fab_source *src, cha
         cJSON_AddItemToArray(hz, x);
     }
 
-    if (p->fixes.searched && (p->fixes.tube_tube || p->fixes.cable_tube))
-        cJSON_AddItemToObject(o, "fixes", fixes_json(&p->fixes));
+    if (tg_fab_fixes_any(&p->fixes)) cJSON_AddItemToObject(o, "fixes", fixes_json(&p->fixes));
 
     cJSON *ss = cJSON_AddArrayToObject(o, "struts");
     for (int k = 0; k < p->n_struts; k++) {
@@ -353,7 +365,22 @@ tg_status tg_fab_render_bom_csv(const tg_fab_plan *p, char **out, tg_error *err)
 static void fixes_lines(tg_buf *b, const tg_fab_plan *p, const char *lead)
 {
     const tg_fab_fixes *f = &p->fixes;
-    if (!f->searched || !(f->tube_tube + f->cable_tube)) return;
+    if (!tg_fab_fixes_any(f)) return;
+    if (f->hole_clash) {
+        tg_buf_printf(b,
+                      "%s%d hole clash error(s); what clears them (checked by planning again):\n",
+                      lead, f->hole_clash);
+        if (f->tube_od_up > 0)
+            tg_buf_printf(b, "%s  - with tubes of %.1f mm OD or thicker: --tube-od %.1fmm%s%s%s\n",
+                          lead, MM(f->tube_od_up), MM(f->tube_od_up),
+                          f->up_other_errors ? "; that plan still has " : "",
+                          f->up_other_errors ? f->up_other : "",
+                          f->up_other_errors ? " error(s)" : "");
+        else
+            tg_buf_printf(b, "%s  - no tube up to %g times as thick clears them\n", lead,
+                          TG_FAB_FIX_MAX_OD);
+    }
+    if (!f->tube_tube && !f->cable_tube) return;
     tg_buf_printf(b,
                   "%s%d tube/cable contact error(s); what clears them (each remedy checked by "
                   "planning again):\n",
@@ -415,7 +442,7 @@ tg_status tg_fab_render_report(const tg_fab_plan *p, const tg_fab_source *src, c
             tg_buf_printf(&b, "  %-7s %-16s %s\n", tg_fab_severity_name(p->hazards[k].severity),
                           tg_fab_hazard_name(p->hazards[k].kind), p->hazards[k].message);
         tg_buf_printf(&b, "\n");
-        if (p->fixes.searched && p->fixes.tube_tube + p->fixes.cable_tube) {
+        if (tg_fab_fixes_any(&p->fixes)) {
             fixes_lines(&b, p, "");
             tg_buf_printf(&b, "\n");
         }

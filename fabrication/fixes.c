@@ -1,5 +1,6 @@
-/* fixes.c: what would clear a plan's contact errors (tube_tube, cable_tube: fab.h), each
- * answer checked by building the plan again with it, never estimated alone.
+/* fixes.c: what would clear a plan's contact errors (tube_tube, cable_tube: fab.h) and its
+ * hole clashes, each answer checked by building the plan again with it, never estimated
+ * alone.
  *
  * Two remedies keep the design and change the build:
  *  - a larger build: every node distance grows with the scale while the contact limits
@@ -11,7 +12,9 @@
  *    guess is the diameter at which the closest pair would just clear, then the same search
  *    on multiples of TG_FAB_FIX_OD_STEP (down to what the parts allow: a tube wider than
  *    its holes and twice its wall).
- * Both searches assume contact-free is monotone in the factor (it is, to the extensions'
+ * Hole clashes get a third: thicker tubes (the holes of one end share more circumference),
+ * the smallest outer diameter on the same grid, up to TG_FAB_FIX_MAX_OD times the plan's.
+ * The searches assume "free of them" is monotone in the factor (it is, to the extensions'
  * few millimetres); whatever they answer was planned and found free. Other errors of the
  * checked plan (longer tubes buckle sooner, thinner ones hold fewer holes) are counted so
  * that the remedy is not presented as free. The third remedy, a redesign keeping struts
@@ -31,23 +34,24 @@ typedef struct search {
     int certified;
     const char *const *anchors;
     tg_error *err;
-    int plans; /* plans built so far */
+    int plans;      /* plans built so far */
+    int hole_clash; /* the kinds to clear: hole clashes (1) or the contacts (0) */
 } search;
 
-static int is_contact(tg_fab_hazard_kind k)
+static int is_target(const search *x, tg_fab_hazard_kind k)
 {
-    return k == TG_FAB_TUBE_TUBE || k == TG_FAB_CABLE_TUBE;
+    return x->hole_clash ? k == TG_FAB_HOLE_CLASH : k == TG_FAB_TUBE_TUBE || k == TG_FAB_CABLE_TUBE;
 }
 
-/* The contact errors of p and the largest limit / value among them (INFINITY when one is
- * at distance 0: no factor helps it). */
-static int contacts(const tg_fab_plan *p, double *need)
+/* The errors of p of the kinds to clear and the largest limit / value among them (INFINITY
+ * when one is at 0: no factor helps it; contacts only). */
+static int contacts(const search *x, const tg_fab_plan *p, double *need)
 {
     int n = 0;
     *need = 1;
     for (int k = 0; k < p->n_hazards; k++) {
         const tg_fab_hazard *h = &p->hazards[k];
-        if (!is_contact(h->kind) || h->severity != TG_FAB_ERROR) continue;
+        if (!is_target(x, h->kind) || h->severity != TG_FAB_ERROR) continue;
         n++;
         double r = h->value > 0 ? h->limit / h->value : INFINITY;
         if (r > *need) *need = r;
@@ -55,12 +59,12 @@ static int contacts(const tg_fab_plan *p, double *need)
     return n;
 }
 
-/* The errors of p other than contacts: their count, and "kind N, kind N" into txt. */
-static int other_errors(const tg_fab_plan *p, char *txt, size_t len)
+/* The errors of p of the other kinds: their count, and "kind N, kind N" into txt. */
+static int other_errors(const search *x, const tg_fab_plan *p, char *txt, size_t len)
 {
     int count[TG_FAB_N_HAZARD_KINDS] = {0}, n = 0;
     for (int k = 0; k < p->n_hazards; k++)
-        if (p->hazards[k].severity == TG_FAB_ERROR && !is_contact(p->hazards[k].kind)) {
+        if (p->hazards[k].severity == TG_FAB_ERROR && !is_target(x, p->hazards[k].kind)) {
             count[p->hazards[k].kind]++;
             n++;
         }
@@ -92,8 +96,8 @@ static tg_status try_parts(search *x, const tg_fab_parts *q, int *valid, int *n,
     tg_status st =
         tg_fab_plan_build_anchored(x->s, x->stress, x->certified, q, x->anchors, &p, x->err);
     if (!st) {
-        *n = contacts(&p, need);
-        if (!*n) *other = other_errors(&p, txt, len);
+        *n = contacts(x, &p, need);
+        if (!*n) *other = other_errors(x, &p, txt, len);
     }
     tg_fab_plan_free(&p);
     return st;
@@ -145,9 +149,16 @@ static void set_od(tg_fab_parts *q, const tg_fab_parts *base, long k)
     q->tube_od = base->tube_od - (double)k * TG_FAB_FIX_OD_STEP;
 }
 
-/* The smallest grid index k > lo_k (set(k): the parts there; lo_k known to have contacts)
- * whose plan has none, from the guess first_k, up to max_k (or the first invalid parts);
- * *found = 0 when there is none. *other / txt: that plan's other errors. */
+/* Diameter index k the other way: base + k * TG_FAB_FIX_OD_STEP (the wall as it is). */
+static void set_od_up(tg_fab_parts *q, const tg_fab_parts *base, long k)
+{
+    *q = *base;
+    q->tube_od = base->tube_od + (double)k * TG_FAB_FIX_OD_STEP;
+}
+
+/* The smallest grid index k > lo_k (set(k): the parts there; lo_k known to have errors of
+ * the kinds to clear) whose plan has none, from the guess first_k, up to max_k (or the last
+ * valid parts); *found = 0 when there is none. *other / txt: that plan's other errors. */
 static tg_status grid_search(search *x, const tg_fab_parts *base, set_fn set, long lo_k,
                              long first_k, long max_k, long *best_k, int *found, int *other,
                              char *txt, size_t len)
@@ -158,16 +169,26 @@ static tg_status grid_search(search *x, const tg_fab_parts *base, set_fn set, lo
     char t[TG_FAB_FIX_TEXT];
     tg_status st;
     *found = 0;
-    long hi = first_k > lo_k ? first_k : lo_k + 1;
-    /* grow until free of contacts: each miss takes its own remaining need into account */
+    long hi = first_k > lo_k ? first_k : lo_k + 1, start = lo_k;
+    /* grow until free of them: each miss at least doubles the distance from the start (the
+     * bisection comes back), a larger build as far as the remaining need says; past the
+     * grid's end, or into invalid parts, the end is tried last */
     for (;;) {
-        if (hi > max_k) return TG_OK;
+        if (hi > max_k) {
+            if (lo_k >= max_k) return TG_OK;
+            hi = max_k;
+        }
         set(&q, base, hi);
         if ((st = try_parts(x, &q, &valid, &n, &need, &o, t, sizeof t))) return st;
-        if (!valid) return TG_OK;
+        if (!valid) {
+            max_k = hi - 1;
+            if (max_k <= lo_k) return TG_OK;
+            hi = max_k;
+            continue;
+        }
         if (!n) break;
-        /* at least twice as far from the start as the miss (the bisection comes back) */
-        long next = hi + (hi - lo_k);
+        if (hi == max_k) return TG_OK;
+        long next = hi + (hi - start);
         if (set == set_scale && isfinite(need))
             next = (long)fmax((double)next, ceil((double)hi * need * (1 + 1e-9)));
         lo_k = hi;
@@ -193,28 +214,18 @@ static tg_status grid_search(search *x, const tg_fab_parts *base, set_fn set, lo
     return TG_OK;
 }
 
-tg_status tg_fab_find_fixes(const tg_structure *s, const double *stress, int certified,
-                            const char *const *anchors, tg_fab_plan *plan, tg_error *err)
+/* The remedies of the contact errors (fab.h) into f. */
+static tg_status contact_fixes(search *x, const tg_fab_plan *plan, tg_fab_fixes *f)
 {
-    tg_fab_fixes *f = &plan->fixes;
-    memset(f, 0, sizeof *f);
-    f->searched = 1;
     const tg_fab_parts *q = &plan->parts;
-    for (int k = 0; k < plan->n_hazards; k++)
-        if (plan->hazards[k].severity == TG_FAB_ERROR) {
-            f->tube_tube += plan->hazards[k].kind == TG_FAB_TUBE_TUBE;
-            f->cable_tube += plan->hazards[k].kind == TG_FAB_CABLE_TUBE;
-        }
-    f->strut_distance = (q->tube_od + q->clearance) / q->scale;
-    if (!f->tube_tube && !f->cable_tube) return TG_OK;
+    const tg_structure *s = x->s;
     double zmin = INFINITY, zmax = -INFINITY;
     for (int i = 0; i < s->n_nodes; i++) {
         zmin = fmin(zmin, s->nodes[3 * i + 2]);
         zmax = fmax(zmax, s->nodes[3 * i + 2]);
     }
-    search x = {s, stress, certified, anchors, err, 0};
     double need;
-    contacts(plan, &need);
+    contacts(x, plan, &need);
     tg_status st;
     /* a larger build: index 1/step is the plan itself (factor 1) */
     long one = lround(1 / TG_FAB_FIX_SCALE_STEP),
@@ -222,7 +233,7 @@ tg_status tg_fab_find_fixes(const tg_structure *s, const double *stress, int cer
     long first = isfinite(need) ? (long)ceil((double)one * need * (1 + 1e-9)) : max_k + 1;
     long k;
     int found;
-    if ((st = grid_search(&x, q, set_scale, one, first, max_k, &k, &found, &f->scale_other_errors,
+    if ((st = grid_search(x, q, set_scale, one, first, max_k, &k, &found, &f->scale_other_errors,
                           f->scale_other, sizeof f->scale_other)))
         return st;
     /* what is printed (the scale to 0.01 mm, the height to 0.1 mm, both rounded up) is
@@ -235,9 +246,9 @@ tg_status tg_fab_find_fixes(const tg_structure *s, const double *stress, int cer
         b.scale = ext > 0 ? h / ext : a.scale;
         int ok = 0, ok2 = 0, o2;
         char t2[TG_FAB_FIX_TEXT];
-        if ((st = confirm(&x, &a, &ok, &f->scale_other_errors, f->scale_other,
+        if ((st = confirm(x, &a, &ok, &f->scale_other_errors, f->scale_other,
                           sizeof f->scale_other)) ||
-            (st = confirm(&x, &b, &ok2, &o2, t2, sizeof t2)))
+            (st = confirm(x, &b, &ok2, &o2, t2, sizeof t2)))
             return st;
         if (ok && ok2) {
             f->scale_factor = fac;
@@ -257,20 +268,64 @@ tg_status tg_fab_find_fixes(const tg_structure *s, const double *stress, int cer
     }
     long max_od_k = (long)floor(q->tube_od / TG_FAB_FIX_OD_STEP) - 1;
     first = (long)ceil((q->tube_od - od) / TG_FAB_FIX_OD_STEP * (1 - 1e-9));
-    if ((st = grid_search(&x, q, set_od, 0, first, max_od_k, &k, &found, &f->od_other_errors,
+    if ((st = grid_search(x, q, set_od, 0, first, max_od_k, &k, &found, &f->od_other_errors,
                           f->od_other, sizeof f->od_other)))
         return st;
     for (int tries = 0; found && tries < TG_FAB_FIX_CONFIRM; tries++, k++) {
         tg_fab_parts a = *q;
         a.tube_od = as_printed(MM(q->tube_od - (double)k * TG_FAB_FIX_OD_STEP), "%.1f") / 1000;
         int ok = 0;
-        if ((st = confirm(&x, &a, &ok, &f->od_other_errors, f->od_other, sizeof f->od_other)))
+        if ((st = confirm(x, &a, &ok, &f->od_other_errors, f->od_other, sizeof f->od_other)))
             return st;
         if (ok) {
             f->tube_od = a.tube_od;
             break;
         }
     }
-    f->plans = x.plans;
     return TG_OK;
+}
+
+/* The remedy of the hole clashes: thicker tubes, more circumference between the holes of
+ * one end (the grid grows from the plan's diameter up to TG_FAB_FIX_MAX_OD times it). */
+static tg_status hole_fixes(search *x, const tg_fab_plan *plan, tg_fab_fixes *f)
+{
+    const tg_fab_parts *q = &plan->parts;
+    long k, max_k = lround((TG_FAB_FIX_MAX_OD - 1) * q->tube_od / TG_FAB_FIX_OD_STEP);
+    int found;
+    tg_status st = grid_search(x, q, set_od_up, 0, 1, max_k, &k, &found, &f->up_other_errors,
+                               f->up_other, sizeof f->up_other);
+    for (int tries = 0; !st && found && tries < TG_FAB_FIX_CONFIRM; tries++, k++) {
+        tg_fab_parts a = *q;
+        a.tube_od = as_printed(MM(q->tube_od + (double)k * TG_FAB_FIX_OD_STEP), "%.1f") / 1000;
+        int ok = 0;
+        if ((st = confirm(x, &a, &ok, &f->up_other_errors, f->up_other, sizeof f->up_other))) break;
+        if (ok) {
+            f->tube_od_up = a.tube_od;
+            break;
+        }
+    }
+    return st;
+}
+
+tg_status tg_fab_find_fixes(const tg_structure *s, const double *stress, int certified,
+                            const char *const *anchors, tg_fab_plan *plan, tg_error *err)
+{
+    tg_fab_fixes *f = &plan->fixes;
+    memset(f, 0, sizeof *f);
+    f->searched = 1;
+    const tg_fab_parts *q = &plan->parts;
+    for (int k = 0; k < plan->n_hazards; k++)
+        if (plan->hazards[k].severity == TG_FAB_ERROR) {
+            f->tube_tube += plan->hazards[k].kind == TG_FAB_TUBE_TUBE;
+            f->cable_tube += plan->hazards[k].kind == TG_FAB_CABLE_TUBE;
+            f->hole_clash += plan->hazards[k].kind == TG_FAB_HOLE_CLASH;
+        }
+    f->strut_distance = (q->tube_od + q->clearance) / q->scale;
+    search x = {s, stress, certified, anchors, err, 0, 0};
+    tg_status st = TG_OK;
+    if (f->tube_tube || f->cable_tube) st = contact_fixes(&x, plan, f);
+    x.hole_clash = 1;
+    if (!st && f->hole_clash) st = hole_fixes(&x, plan, f);
+    f->plans = x.plans;
+    return st;
 }

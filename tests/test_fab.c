@@ -536,12 +536,42 @@ static void test_fixes(void **state)
     free(rep);
     free(js);
     tg_fab_plan_free(&p);
+    /* hole clash by hand: two perpendicular cables 10 degrees apart leave R 10 deg - 6.5 mm
+     * between their holes, 6 mm needed: R >= 12.5 mm / 0.17453 = 71.62 mm, so tubes of
+     * 143.3 mm clear it (143.2: 12.4966 mm, a clash) */
+    {
+        tg_structure t = {0};
+        double wt[7] = {-1, -1, -1, -1, 1, 1, 1};
+        fan(&t, 10, 60);
+        tg_fab_parts q = parts;
+        q.scale = 1;
+        tg_fab_plan h = plan_of(&t, wt, 1, &q);
+        assert_int_equal(count_kind(&h, TG_FAB_HOLE_CLASH), 1);
+        assert_int_equal(tg_fab_find_fixes(&t, wt, 1, NULL, &h, &err), TG_OK);
+        assert_int_equal(h.fixes.hole_clash, 1);
+        /* (the two far struts cross: a tube_tube too, with its own three remedy lines) */
+        assert_int_equal(h.fixes.tube_tube, 1);
+        assert_true(fabs(h.fixes.tube_od_up - 0.1433) < 1e-12);
+        assert_int_equal(tg_fab_cover_fix_lines(&h), 1 + 3);
+        double od[2] = {0.1433, 0.1432};
+        for (int k = 0; k < 2; k++) {
+            q.tube_od = od[k];
+            tg_fab_plan u = plan_of(&t, wt, 1, &q);
+            assert_int_equal(count_kind(&u, TG_FAB_HOLE_CLASH), k);
+            tg_fab_plan_free(&u);
+        }
+        assert_int_equal(tg_fab_render_report(&h, NULL, &rep, &err), TG_OK);
+        assert_non_null(strstr(rep, "--tube-od 143.3mm"));
+        free(rep);
+        tg_fab_plan_free(&h);
+        tg_structure_free(&t);
+    }
     /* no contact: nothing to search, nothing written */
     parts.scale = 1;
     p = plan_of(&s, w, 1, &parts);
     assert_int_equal(tg_fab_find_fixes(&s, w, 1, NULL, &p, &err), TG_OK);
-    assert_int_equal(p.fixes.tube_tube + p.fixes.cable_tube, 0);
-    assert_true(p.fixes.scale_factor == 0 && p.fixes.tube_od == 0);
+    assert_int_equal(p.fixes.tube_tube + p.fixes.cable_tube + p.fixes.hole_clash, 0);
+    assert_true(p.fixes.scale_factor == 0 && p.fixes.tube_od == 0 && p.fixes.tube_od_up == 0);
     assert_null(tg_fab_fixes_json(&p));
     tg_fab_plan_free(&p);
     tg_structure_free(&s);
