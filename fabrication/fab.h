@@ -279,9 +279,10 @@ tg_status tg_fab_plan_build_anchored(const tg_structure *s, const double *stress
 void tg_fab_plan_free(tg_fab_plan *p);
 
 /* Fill plan->fixes for the plan built from s, stress, certified, anchors and plan->parts
- * (the same arguments as its tg_fab_plan_build_anchored): a larger build and thinner tubes,
- * each the least change on its grid that a new plan finds free of contact errors. Nothing
- * is searched when there are none. Status: allocation failures of the plans built. */
+ * (the same arguments as its tg_fab_plan_build_anchored): for contact errors a larger build
+ * and thinner tubes, for hole clashes thicker tubes, each the least change on its grid that
+ * a new plan finds free of them. Nothing is searched for kinds the plan does not have.
+ * Status: allocation failures of the plans built. */
 tg_status tg_fab_find_fixes(const tg_structure *s, const double *stress, int certified,
                             const char *const *anchors, tg_fab_plan *plan, tg_error *err);
 
@@ -316,7 +317,7 @@ tg_status tg_fab_render_bom_csv(const tg_fab_plan *p, char **out, tg_error *err)
 tg_status tg_fab_render_report(const tg_fab_plan *p, const tg_fab_source *src, char **out,
                                tg_error *err);
 /* The plan's fixes (tg_fab_find_fixes) as text lines, each started with lead ("" when
- * nothing was searched or there were no contact errors). */
+ * nothing was searched or there was nothing to clear). */
 tg_status tg_fab_render_fixes(const tg_fab_plan *p, const char *lead, char **out, tg_error *err);
 /* The same as fabrication.json's "fixes" object (malloc'd JSON text; NULL when there is
  * none, or out of memory). */

@@ -17,8 +17,8 @@
  * The searches assume "free of them" is monotone in the factor (it is, to the extensions'
  * few millimetres); whatever they answer was planned and found free. Other errors of the
  * checked plan (longer tubes buckle sooner, thinner ones hold fewer holes) are counted so
- * that the remedy is not presented as free. The third remedy, a redesign keeping struts
- * (2r + clearance) / scale apart (design --min-strut-distance, --keep-strut-distance), is a
+ * that the remedy is not presented as free. The last remedy of contacts, a redesign keeping
+ * struts (2r + clearance) / scale apart (design --min-strut-distance, --keep-strut-distance), is a
  * number to ask for, not checked here.
  */
 #include <math.h>
