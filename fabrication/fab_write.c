@@ -67,6 +67,19 @@ static const char *end_name(int e)
     return e ? "B" : "A";
 }
 
+/* A tube-diameter remedy as x[key]: {tube_od_mm, other_errors, other}, null when none */
+static void od_remedy(cJSON *x, const char *key, double od, int n_other, const char *other)
+{
+    if (!(od > 0)) {
+        cJSON_AddNullToObject(x, key);
+        return;
+    }
+    cJSON *b = cJSON_AddObjectToObject(x, key);
+    cJSON_AddNumberToObject(b, "tube_od_mm", MM(od));
+    cJSON_AddNumberToObject(b, "other_errors", n_other);
+    cJSON_AddStringToObject(b, "other", other);
+}
+
 /* The fixes (fab.h) as a JSON object: lengths in mm, the redesign distance in design
  * units, a remedy not found as null. */
 static cJSON *fixes_json(const tg_fab_fixes *fx)
@@ -75,14 +88,7 @@ static cJSON *fixes_json(const tg_fab_fixes *fx)
     cJSON_AddNumberToObject(x, "tube_tube", fx->tube_tube);
     cJSON_AddNumberToObject(x, "cable_tube", fx->cable_tube);
     cJSON_AddNumberToObject(x, "hole_clash", fx->hole_clash);
-    if (fx->tube_od_up > 0) {
-        cJSON *b = cJSON_AddObjectToObject(x, "thicker_tubes");
-        cJSON_AddNumberToObject(b, "tube_od_mm", MM(fx->tube_od_up));
-        cJSON_AddNumberToObject(b, "other_errors", fx->up_other_errors);
-        cJSON_AddStringToObject(b, "other", fx->up_other);
-    } else {
-        cJSON_AddNullToObject(x, "thicker_tubes");
-    }
+    od_remedy(x, "thicker_tubes", fx->tube_od_up, fx->up_other_errors, fx->up_other);
     if (!fx->tube_tube && !fx->cable_tube) {
         cJSON_AddNumberToObject(x, "plans", fx->plans);
         return x;
@@ -97,14 +103,7 @@ static cJSON *fixes_json(const tg_fab_fixes *fx)
     } else {
         cJSON_AddNullToObject(x, "larger_build");
     }
-    if (fx->tube_od > 0) {
-        cJSON *b = cJSON_AddObjectToObject(x, "thinner_tubes");
-        cJSON_AddNumberToObject(b, "tube_od_mm", MM(fx->tube_od));
-        cJSON_AddNumberToObject(b, "other_errors", fx->od_other_errors);
-        cJSON_AddStringToObject(b, "other", fx->od_other);
-    } else {
-        cJSON_AddNullToObject(x, "thinner_tubes");
-    }
+    od_remedy(x, "thinner_tubes", fx->tube_od, fx->od_other_errors, fx->od_other);
     cJSON_AddNumberToObject(x, "redesign_strut_distance", fx->strut_distance);
     cJSON_AddNumberToObject(x, "plans", fx->plans);
     return x;
