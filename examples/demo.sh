@@ -24,6 +24,7 @@ rc=0
 "$TG" fab "$OUT/arch.json" -o "$OUT/arch-fab" --height 2.5m -q > "$OUT/fab.log" 2>&1 || rc=$?
 if [ $rc -gt 1 ]; then cat "$OUT/fab.log"; exit $rc; fi
 tail -2 "$OUT/fab.log"
+grep '^fix' "$OUT/fab.log" || true # what clears the errors, each remedy checked by fab
 [ $rc -eq 1 ] && echo "hazards were found ($(grep -c '^error\|^warning' "$OUT/fab.log") listed in $OUT/arch-fab/report.txt): read it before drilling"
 echo
 echo "demo outputs are in $OUT/: the design $OUT/arch.json (unbalanced: $OUT/arch-unbalanced.json)"
