@@ -210,16 +210,17 @@ typedef struct tg_fab_bom {
     double longest_tube_m, longest_cable_m, max_tension_n, max_compression_n;
 } tg_fab_bom;
 
-/* What would clear the plan's contact errors (tube_tube, cable_tube) and hole clashes,
- * tg_fab_find_fixes (fixes.c): each remedy was planned again and found free of them. */
+/* What would clear the plan's contact errors (tube_tube, cable_tube), hole clashes and
+ * buckling tubes, tg_fab_find_fixes (fixes.c): each remedy was planned again and found
+ * free of them. */
 #define TG_FAB_FIX_SCALE_STEP 0.01 /* the build factor's resolution */
 #define TG_FAB_FIX_MAX_SCALE 10.0  /* no larger build is searched */
 #define TG_FAB_FIX_OD_STEP 1e-4    /* m, the tube diameter's resolution (0.1 mm) */
 #define TG_FAB_FIX_MAX_OD 3.0      /* no tube thicker than this times the plan's is searched */
 #define TG_FAB_FIX_TEXT 96
 typedef struct tg_fab_fixes {
-    int searched;                          /* tg_fab_find_fixes ran on this plan */
-    int tube_tube, cable_tube, hole_clash; /* the plan's errors of those kinds */
+    int searched;                                    /* tg_fab_find_fixes ran on this plan */
+    int tube_tube, cable_tube, hole_clash, buckling; /* the plan's errors of those kinds */
     /* the smallest build factor (a multiple of TG_FAB_FIX_SCALE_STEP) with none, the scale
      * and z extent (m) it means; 0: none up to TG_FAB_FIX_MAX_SCALE (or a contact at 0) */
     double scale_factor, scale, height;
@@ -235,6 +236,11 @@ typedef struct tg_fab_fixes {
     double tube_od_up;
     int up_other_errors;
     char up_other[TG_FAB_FIX_TEXT];
+    /* buckling: the thinnest tube wall (m; the plan's plus a multiple of TG_FAB_FIX_OD_STEP,
+     * the diameter as it is) with none, up to a solid tube; 0: none */
+    double tube_wall;
+    int wall_other_errors;
+    char wall_other[TG_FAB_FIX_TEXT];
     /* design units: 2r + clearance over the scale, the strut axis distance a redesign should
      * keep (not checked) */
     double strut_distance;
@@ -244,7 +250,7 @@ typedef struct tg_fab_fixes {
 /* 1 when the search ran and found something to clear */
 static inline int tg_fab_fixes_any(const tg_fab_fixes *f)
 {
-    return f->searched && (f->tube_tube || f->cable_tube || f->hole_clash);
+    return f->searched && (f->tube_tube || f->cable_tube || f->hole_clash || f->buckling);
 }
 
 typedef struct tg_fab_plan {
@@ -280,9 +286,9 @@ void tg_fab_plan_free(tg_fab_plan *p);
 
 /* Fill plan->fixes for the plan built from s, stress, certified, anchors and plan->parts
  * (the same arguments as its tg_fab_plan_build_anchored): for contact errors a larger build
- * and thinner tubes, for hole clashes thicker tubes, each the least change on its grid that
- * a new plan finds free of them. Nothing is searched for kinds the plan does not have.
- * Status: allocation failures of the plans built. */
+ * and thinner tubes, for hole clashes thicker tubes, for buckling a thicker wall, each the
+ * least change on its grid that a new plan finds free of them. Nothing is searched for kinds the
+ * plan does not have. Status: allocation failures of the plans built. */
 tg_status tg_fab_find_fixes(const tg_structure *s, const double *stress, int certified,
                             const char *const *anchors, tg_fab_plan *plan, tg_error *err);
 

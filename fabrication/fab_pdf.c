@@ -178,6 +178,21 @@ static void structure_view(pdfctx *c, const tg_fab_plan *p, int drop, double bx,
 
 /* ---- pages --------------------------------------------------------------------------- */
 
+/* One cover line of a checked length remedy (fab.h fixes): "what V mm tail (--option
+ * Vmm)", the other errors it leaves, or `none` when there is none (value 0). The next y. */
+static double cover_remedy(pdfctx *c, double y, const char *what, const char *tail,
+                           const char *option, double value, int n_other, const char *none)
+{
+    char o[40] = "";
+    if (n_other) snprintf(o, sizeof o, "; %d other errors remain", n_other);
+    if (value > 0)
+        text_at(c, 14, y, 7, 1, "fix (checked): %s %.1f mm %s (--%s %.1fmm)%s", what, value * 1000,
+                tail, option, value * 1000, o);
+    else
+        text_at(c, 14, y, 7, 1, "fix: %s", none);
+    return y + 4.5;
+}
+
 static void cover(pdfctx *c, const tg_fab_plan *p, const tg_fab_source *src, double pw, double ph)
 {
     new_page(c, pw, ph);
@@ -218,19 +233,19 @@ static void cover(pdfctx *c, const tg_fab_plan *p, const tg_fab_source *src, dou
     /* what clears the contacts first (report.txt has the whole text): checked remedies */
     const tg_fab_fixes *f = &p->fixes;
     if (tg_fab_cover_fix_lines(p) && f->hole_clash) {
-        char o[40] = "";
-        if (f->up_other_errors)
-            snprintf(o, sizeof o, "; %d other errors remain", f->up_other_errors);
-        if (f->tube_od_up > 0)
-            text_at(c, 14, y, 7, 1,
-                    "fix (checked): hole clashes clear with tubes of %.1f mm OD or thicker "
-                    "(--tube-od %.1fmm)%s",
-                    f->tube_od_up * 1000, f->tube_od_up * 1000, o);
-        else
-            text_at(c, 14, y, 7, 1,
-                    "fix: no tube up to %g times as thick clears the %d hole clashes",
-                    TG_FAB_FIX_MAX_OD, f->hole_clash);
-        y += 4.5;
+        char none[96];
+        snprintf(none, sizeof none, "no tube up to %g times as thick clears the %d hole clashes",
+                 TG_FAB_FIX_MAX_OD, f->hole_clash);
+        y = cover_remedy(c, y, "hole clashes clear with tubes of", "OD or thicker", "tube-od",
+                         f->tube_od_up, f->up_other_errors, none);
+    }
+    if (tg_fab_cover_fix_lines(p) && f->buckling) {
+        char none[96];
+        snprintf(none, sizeof none,
+                 "no wall up to a solid tube clears the %d buckling tubes: a larger OD",
+                 f->buckling);
+        y = cover_remedy(c, y, "buckling clears with a wall of", "or thicker", "tube-wall",
+                         f->tube_wall, f->wall_other_errors, none);
     }
     if (tg_fab_cover_fix_lines(p) && (f->tube_tube || f->cable_tube)) {
         char h[48] = "", o[40] = "";

@@ -89,6 +89,15 @@ static cJSON *fixes_json(const tg_fab_fixes *fx)
     cJSON_AddNumberToObject(x, "cable_tube", fx->cable_tube);
     cJSON_AddNumberToObject(x, "hole_clash", fx->hole_clash);
     od_remedy(x, "thicker_tubes", fx->tube_od_up, fx->up_other_errors, fx->up_other);
+    cJSON_AddNumberToObject(x, "strut_buckling", fx->buckling);
+    if (fx->tube_wall > 0) {
+        cJSON *b = cJSON_AddObjectToObject(x, "thicker_wall");
+        cJSON_AddNumberToObject(b, "tube_wall_mm", MM(fx->tube_wall));
+        cJSON_AddNumberToObject(b, "other_errors", fx->wall_other_errors);
+        cJSON_AddStringToObject(b, "other", fx->wall_other);
+    } else {
+        cJSON_AddNullToObject(x, "thicker_wall");
+    }
     if (!fx->tube_tube && !fx->cable_tube) {
         cJSON_AddNumberToObject(x, "plans", fx->plans);
         return x;
@@ -378,6 +387,19 @@ static void fixes_lines(tg_buf *b, const tg_fab_plan *p, const char *lead)
         else
             tg_buf_printf(b, "%s  - no tube up to %g times as thick clears them\n", lead,
                           TG_FAB_FIX_MAX_OD);
+    }
+    if (f->buckling) {
+        tg_buf_printf(b, "%s%d buckling tube(s); what clears them (checked by planning again):\n",
+                      lead, f->buckling);
+        if (f->tube_wall > 0)
+            tg_buf_printf(b, "%s  - a wall of %.1f mm or thicker: --tube-wall %.1fmm%s%s%s\n", lead,
+                          MM(f->tube_wall), MM(f->tube_wall),
+                          f->wall_other_errors ? "; that plan still has " : "",
+                          f->wall_other_errors ? f->wall_other : "",
+                          f->wall_other_errors ? " error(s)" : "");
+        else
+            tg_buf_printf(
+                b, "%s  - no wall up to a solid tube of this diameter: a larger --tube-od\n", lead);
     }
     if (!f->tube_tube && !f->cable_tube) return;
     tg_buf_printf(b,

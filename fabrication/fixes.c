@@ -13,7 +13,9 @@
  *    on multiples of TG_FAB_FIX_OD_STEP (down to what the parts allow: a tube wider than
  *    its holes and twice its wall).
  * Hole clashes get a third: thicker tubes (the holes of one end share more circumference),
- * the smallest outer diameter on the same grid, up to TG_FAB_FIX_MAX_OD times the plan's.
+ * the smallest outer diameter on the same grid, up to TG_FAB_FIX_MAX_OD times the plan's;
+ * buckling tubes a fourth: the thinnest wall on that grid that holds, the diameter kept
+ * (holes and contacts unchanged), up to a solid tube.
  * The searches assume "free of them" is monotone in the factor (it is, to the extensions'
  * few millimetres); whatever they answer was planned and found free. Other errors of the
  * checked plan (longer tubes buckle sooner, thinner ones hold fewer holes) are counted so
@@ -22,6 +24,7 @@
  * number to ask for, not checked here.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,13 +37,15 @@ typedef struct search {
     int certified;
     const char *const *anchors;
     tg_error *err;
-    int plans;      /* plans built so far */
-    int hole_clash; /* the kinds to clear: hole clashes (1) or the contacts (0) */
+    int plans;  /* plans built so far */
+    int target; /* the kinds to clear: TG_FAB_TUBE_TUBE (the contacts, with cable_tube),
+                   TG_FAB_HOLE_CLASH or TG_FAB_STRUT_BUCKLING */
 } search;
 
 static int is_target(const search *x, tg_fab_hazard_kind k)
 {
-    return x->hole_clash ? k == TG_FAB_HOLE_CLASH : k == TG_FAB_TUBE_TUBE || k == TG_FAB_CABLE_TUBE;
+    if (x->target == TG_FAB_TUBE_TUBE) return k == TG_FAB_TUBE_TUBE || k == TG_FAB_CABLE_TUBE;
+    return (int)k == x->target;
 }
 
 /* The errors of p of the kinds to clear and the largest limit / value among them (INFINITY
@@ -149,6 +154,13 @@ static void set_od(tg_fab_parts *q, const tg_fab_parts *base, long k)
     q->tube_od = base->tube_od - (double)k * TG_FAB_FIX_OD_STEP;
 }
 
+/* Wall index k: base + k * TG_FAB_FIX_OD_STEP (past half the diameter: invalid parts). */
+static void set_wall(tg_fab_parts *q, const tg_fab_parts *base, long k)
+{
+    *q = *base;
+    q->tube_wall = base->tube_wall + (double)k * TG_FAB_FIX_OD_STEP;
+}
+
 /* Diameter index k the other way: base + k * TG_FAB_FIX_OD_STEP (the wall as it is). */
 static void set_od_up(tg_fab_parts *q, const tg_fab_parts *base, long k)
 {
@@ -214,6 +226,31 @@ static tg_status grid_search(search *x, const tg_fab_parts *base, set_fn set, lo
     return TG_OK;
 }
 
+/* A remedy on the TG_FAB_FIX_OD_STEP grid of one length of the parts (field: its offset in
+ * tg_fab_parts): grid_search from the guess first, then the value as printed (0.1 mm)
+ * checked, a step further while rounding breaks it. *answer = 0 when there is none. */
+static tg_status grid_remedy(search *x, const tg_fab_parts *q, set_fn set, size_t field, long first,
+                             long max_k, double *answer, int *other, char *txt, size_t len)
+{
+    long k;
+    int found;
+    *answer = 0;
+    tg_status st = grid_search(x, q, set, 0, first, max_k, &k, &found, other, txt, len);
+    for (int tries = 0; !st && found && tries < TG_FAB_FIX_CONFIRM; tries++, k++) {
+        tg_fab_parts a;
+        set(&a, q, k);
+        double *v = (double *)((char *)&a + field);
+        *v = as_printed(MM(*v), "%.1f") / 1000;
+        int ok = 0;
+        if ((st = confirm(x, &a, &ok, other, txt, len))) break;
+        if (ok) {
+            *answer = *v;
+            break;
+        }
+    }
+    return st;
+}
+
 /* The remedies of the contact errors (fab.h) into f. */
 static tg_status contact_fixes(search *x, const tg_fab_plan *plan, tg_fab_fixes *f)
 {
@@ -268,21 +305,8 @@ static tg_status contact_fixes(search *x, const tg_fab_plan *plan, tg_fab_fixes 
     }
     long max_od_k = (long)floor(q->tube_od / TG_FAB_FIX_OD_STEP) - 1;
     first = (long)ceil((q->tube_od - od) / TG_FAB_FIX_OD_STEP * (1 - 1e-9));
-    if ((st = grid_search(x, q, set_od, 0, first, max_od_k, &k, &found, &f->od_other_errors,
-                          f->od_other, sizeof f->od_other)))
-        return st;
-    for (int tries = 0; found && tries < TG_FAB_FIX_CONFIRM; tries++, k++) {
-        tg_fab_parts a = *q;
-        a.tube_od = as_printed(MM(q->tube_od - (double)k * TG_FAB_FIX_OD_STEP), "%.1f") / 1000;
-        int ok = 0;
-        if ((st = confirm(x, &a, &ok, &f->od_other_errors, f->od_other, sizeof f->od_other)))
-            return st;
-        if (ok) {
-            f->tube_od = a.tube_od;
-            break;
-        }
-    }
-    return TG_OK;
+    return grid_remedy(x, q, set_od, offsetof(tg_fab_parts, tube_od), first, max_od_k, &f->tube_od,
+                       &f->od_other_errors, f->od_other, sizeof f->od_other);
 }
 
 /* The remedy of the hole clashes: thicker tubes, more circumference between the holes of
@@ -290,21 +314,19 @@ static tg_status contact_fixes(search *x, const tg_fab_plan *plan, tg_fab_fixes 
 static tg_status hole_fixes(search *x, const tg_fab_plan *plan, tg_fab_fixes *f)
 {
     const tg_fab_parts *q = &plan->parts;
-    long k, max_k = lround((TG_FAB_FIX_MAX_OD - 1) * q->tube_od / TG_FAB_FIX_OD_STEP);
-    int found;
-    tg_status st = grid_search(x, q, set_od_up, 0, 1, max_k, &k, &found, &f->up_other_errors,
-                               f->up_other, sizeof f->up_other);
-    for (int tries = 0; !st && found && tries < TG_FAB_FIX_CONFIRM; tries++, k++) {
-        tg_fab_parts a = *q;
-        a.tube_od = as_printed(MM(q->tube_od + (double)k * TG_FAB_FIX_OD_STEP), "%.1f") / 1000;
-        int ok = 0;
-        if ((st = confirm(x, &a, &ok, &f->up_other_errors, f->up_other, sizeof f->up_other))) break;
-        if (ok) {
-            f->tube_od_up = a.tube_od;
-            break;
-        }
-    }
-    return st;
+    long max_k = lround((TG_FAB_FIX_MAX_OD - 1) * q->tube_od / TG_FAB_FIX_OD_STEP);
+    return grid_remedy(x, q, set_od_up, offsetof(tg_fab_parts, tube_od), 1, max_k, &f->tube_od_up,
+                       &f->up_other_errors, f->up_other, sizeof f->up_other);
+}
+
+/* The remedy of buckling tubes: a thicker wall, the same diameter (so the holes and
+ * contacts stay as they are), up to a solid tube. */
+static tg_status buckling_fixes(search *x, const tg_fab_plan *plan, tg_fab_fixes *f)
+{
+    const tg_fab_parts *q = &plan->parts;
+    long max_k = (long)floor((q->tube_od / 2 - q->tube_wall) / TG_FAB_FIX_OD_STEP + 1e-9);
+    return grid_remedy(x, q, set_wall, offsetof(tg_fab_parts, tube_wall), 1, max_k, &f->tube_wall,
+                       &f->wall_other_errors, f->wall_other, sizeof f->wall_other);
 }
 
 tg_status tg_fab_find_fixes(const tg_structure *s, const double *stress, int certified,
@@ -319,13 +341,16 @@ tg_status tg_fab_find_fixes(const tg_structure *s, const double *stress, int cer
             f->tube_tube += plan->hazards[k].kind == TG_FAB_TUBE_TUBE;
             f->cable_tube += plan->hazards[k].kind == TG_FAB_CABLE_TUBE;
             f->hole_clash += plan->hazards[k].kind == TG_FAB_HOLE_CLASH;
+            f->buckling += plan->hazards[k].kind == TG_FAB_STRUT_BUCKLING;
         }
     f->strut_distance = (q->tube_od + q->clearance) / q->scale;
-    search x = {s, stress, certified, anchors, err, 0, 0};
+    search x = {s, stress, certified, anchors, err, 0, TG_FAB_TUBE_TUBE};
     tg_status st = TG_OK;
     if (f->tube_tube || f->cable_tube) st = contact_fixes(&x, plan, f);
-    x.hole_clash = 1;
+    x.target = TG_FAB_HOLE_CLASH;
     if (!st && f->hole_clash) st = hole_fixes(&x, plan, f);
+    x.target = TG_FAB_STRUT_BUCKLING;
+    if (!st && f->buckling) st = buckling_fixes(&x, plan, f);
     f->plans = x.plans;
     return st;
 }

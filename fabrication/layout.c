@@ -36,8 +36,9 @@ int tg_fab_cover_fix_lines(const tg_fab_plan *p)
 {
     const tg_fab_fixes *f = &p->fixes;
     if (!tg_fab_fixes_any(f)) return 0;
-    /* larger build and thinner tubes (found or not), redesign; thicker tubes */
-    return (f->tube_tube || f->cable_tube ? 2 + (f->tube_tube > 0) : 0) + (f->hole_clash > 0);
+    /* larger build and thinner tubes (found or not), redesign; thicker tubes; thicker wall */
+    return (f->tube_tube || f->cable_tube ? 2 + (f->tube_tube > 0) : 0) + (f->hole_clash > 0) +
+           (f->buckling > 0);
 }
 
 int tg_fab_cover_hazards(const tg_fab_plan *p)

@@ -566,11 +566,42 @@ static void test_fixes(void **state)
         tg_fab_plan_free(&h);
         tg_structure_free(&t);
     }
+    /* buckling by hand: the ladder's struts carry 1000 N (the pretension); 20 x 0.5 mm tubes
+     * buckle (Euler, factor 3); the wall that holds is the least t on the 0.1 mm grid with
+     * pi^2 E I(t) / l^2 >= 3000 N, I(t) = pi/64 (D^4 - (D - 2t)^4), l the cut length */
+    {
+        tg_fab_parts q = parts;
+        q.scale = 1;
+        q.tube_od = 0.02;
+        q.tube_wall = 0.0005;
+        tg_fab_plan b = plan_of(&s, w, 1, &q);
+        assert_int_equal(count_kind(&b, TG_FAB_STRUT_BUCKLING), 2);
+        assert_int_equal(tg_fab_find_fixes(&s, w, 1, NULL, &b, &err), TG_OK);
+        assert_int_equal(b.fixes.buckling, 2);
+        double l = b.struts[0].cut, D = q.tube_od, want = 0;
+        for (int k = 5; k <= 100 && !want; k++) {
+            double t = k * 1e-4, in = D - 2 * t;
+            double I = M_PI / 64 * (D * D * D * D - in * in * in * in);
+            if (M_PI * M_PI * q.tube_modulus * I / (l * l) >= q.buckling_factor * 1000) want = t;
+        }
+        assert_true(want > q.tube_wall);
+        assert_true(fabs(b.fixes.tube_wall - want) < 1e-12);
+        q.tube_wall = want;
+        tg_fab_plan u = plan_of(&s, w, 1, &q);
+        assert_int_equal(count_kind(&u, TG_FAB_STRUT_BUCKLING), 0);
+        tg_fab_plan_free(&u);
+        q.tube_wall = want - 1e-4;
+        u = plan_of(&s, w, 1, &q);
+        assert_int_equal(count_kind(&u, TG_FAB_STRUT_BUCKLING), 2);
+        tg_fab_plan_free(&u);
+        tg_fab_plan_free(&b);
+    }
     /* no contact: nothing to search, nothing written */
     parts.scale = 1;
     p = plan_of(&s, w, 1, &parts);
     assert_int_equal(tg_fab_find_fixes(&s, w, 1, NULL, &p, &err), TG_OK);
-    assert_int_equal(p.fixes.tube_tube + p.fixes.cable_tube + p.fixes.hole_clash, 0);
+    assert_int_equal(p.fixes.tube_tube + p.fixes.cable_tube + p.fixes.hole_clash + p.fixes.buckling,
+                     0);
     assert_true(p.fixes.scale_factor == 0 && p.fixes.tube_od == 0 && p.fixes.tube_od_up == 0);
     assert_null(tg_fab_fixes_json(&p));
     tg_fab_plan_free(&p);

@@ -32,6 +32,18 @@ if jq -e '[.hazards[] | select(.kind == "strut_buckling")] | length == 3' \
 then pass "fab_buckling_hazards"; else fail "fab_buckling_hazards" "$(jq -c '[.hazards[].kind]' "$W/buck/fabrication.json")"; fi
 if jq -e '[.struts[] | .buckling_load_n > 3 * .compression_n] | all' "$W/fab/fabrication.json" >/dev/null
 then pass "fab_default_tubes_do_not_buckle"; else fail "fab_default_tubes_do_not_buckle" "they would"; fi
+# the fix: a 12 mm tube cannot hold 2.9 kN over 2.2 m whatever its wall; a 30 mm one can,
+# and the wall fab names holds when typed back (one 0.1 mm step less does not)
+"$TG" fab "$W/p3.json" -o "$W/buck" -q --pretension 2500 --tube-od 12mm --tube-wall 1mm \
+    --hole-d 6.5mm > "$W/bk" 2>/dev/null
+expect_in fab_buckling_no_wall "$W/bk" "fix:   - no wall up to a solid tube of this diameter"
+"$TG" fab "$W/p3.json" -o "$W/buck" -q --pretension 2500 --tube-od 30mm --tube-wall 0.3mm > "$W/bk" 2>/dev/null
+wall=$(sed -n 's/^fix:   - a wall of \([0-9.]*\) mm or thicker.*/\1/p' "$W/bk")
+less=$(awk -v w="$wall" 'BEGIN { printf "%.1f", w - 0.1 }')
+n1=$("$TG" fab "$W/p3.json" -o "$W/buck" -q --pretension 2500 --tube-od 30mm --tube-wall "${wall}mm" | grep -c '^error strut_buckling')
+n2=$("$TG" fab "$W/p3.json" -o "$W/buck" -q --pretension 2500 --tube-od 30mm --tube-wall "${less}mm" | grep -c '^error strut_buckling')
+if [ -n "$wall" ] && [ "$n1" = 0 ] && [ "$n2" = 3 ]; then pass "fab_buckling_wall_fix ${wall} mm"
+else fail fab_buckling_wall_fix "wall '$wall': $n1 at it, $n2 at $less"; fi
 check fab_bad_buckling_factor 2 "$TG" fab "$W/p3.json" -o "$W/x" -q --buckling-factor 0.9
 expect_in fab_bad_buckling_factor_says "$W/err" "buckling-factor"
 
