@@ -255,15 +255,8 @@ static int interrupted(ctx *c)
  * and t[1] their largest extent along the next eigenvector (both small: on one line). */
 static tg_status seed_thickness(const double *v, int n, double t[2], tg_error *err)
 {
-    double c[3] = {0, 0, 0}, a[9] = {0}, w[3];
-    for (int i = 0; i < n; i++)
-        for (int r = 0; r < 3; r++)
-            c[r] += v[3 * i + r] / n;
-    for (int i = 0; i < n; i++)
-        for (int r = 0; r < 3; r++)
-            for (int q = 0; q < 3; q++)
-                a[3 * q + r] += (v[3 * i + r] - c[r]) * (v[3 * i + q] - c[q]);
-    tg_status st = tg_la_sym_eig(3, a, 1, w, err);
+    double c[3], a[9], w[3];
+    tg_status st = tg_la_point_axes(v, NULL, n, c, a, w, err);
     if (st) return st;
     for (int e = 0; e < 2; e++) { /* a[3e..3e+2]: eigenvector e (ascending eigenvalues) */
         const double *u = a + 3 * e;

@@ -94,21 +94,11 @@ static void add_member_push(targets *t, const double *p, int i0, int i1, double 
 static tg_status group_plane(ctx *cx, const double *p, const int *nodes, int m, double c[3],
                              double n[3])
 {
-    c[0] = c[1] = c[2] = 0;
-    for (int a = 0; a < m; a++)
-        for (int k = 0; k < 3; k++)
-            c[k] += p[3 * nodes[a] + k] / m;
-    double cov[9] = {0}, w[3];
-    for (int a = 0; a < m; a++) {
-        const double *x = p + 3 * nodes[a];
-        for (int r = 0; r < 3; r++)
-            for (int q = 0; q < 3; q++)
-                cov[3 * q + r] += (x[r] - c[r]) * (x[q] - c[q]);
-    }
-    tg_status st = tg_la_sym_eig(3, cov, 1, w, cx->err);
+    double axes[9], w[3];
+    tg_status st = tg_la_point_axes(p, nodes, m, c, axes, w, cx->err);
     if (st) return st;
     for (int k = 0; k < 3; k++)
-        n[k] = cov[k]; /* column 0: smallest eigenvalue */
+        n[k] = axes[k]; /* column 0: smallest eigenvalue */
     return TG_OK;
 }
 

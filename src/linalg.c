@@ -120,3 +120,20 @@ int tg_la_set_threads(int n)
     dlclose(self);
     return sym != NULL;
 }
+
+tg_status tg_la_point_axes(const double *p, const int *idx, int m, double c[3], double axes[9],
+                           double w[3], tg_error *err)
+{
+    c[0] = c[1] = c[2] = 0;
+    for (int j = 0; j < m; j++)
+        for (int k = 0; k < 3; k++)
+            c[k] += p[3 * (idx ? idx[j] : j) + k] / m;
+    memset(axes, 0, sizeof(double) * 9);
+    for (int j = 0; j < m; j++) {
+        const double *x = p + 3 * (idx ? idx[j] : j);
+        for (int r = 0; r < 3; r++)
+            for (int q = 0; q < 3; q++)
+                axes[3 * q + r] += (x[r] - c[r]) * (x[q] - c[q]);
+    }
+    return tg_la_sym_eig(3, axes, 1, w, err);
+}

@@ -14,6 +14,13 @@
  * want_vectors the columns of a become the orthonormal eigenvectors). dsyevd. */
 tg_status tg_la_sym_eig(int n, double *a, int want_vectors, double *w, tg_error *err);
 
+/* Principal axes of the points p[3 idx[j]] (idx NULL: p[3 j]), j < m: their centroid c, the
+ * eigenvalues w (ascending) of their scatter matrix sum (x - c)(x - c)^T and its
+ * orthonormal eigenvectors as the columns of axes (column 0: the least-squares plane's
+ * normal). */
+tg_status tg_la_point_axes(const double *p, const int *idx, int m, double c[3], double axes[9],
+                           double w[3], tg_error *err);
+
 /* The rotation matrix R (row-major) of the unit quaternion q = (w, x, y, z). */
 void tg_quat_rotation(const double q[4], double R[9]);
 

@@ -320,16 +320,9 @@ typedef struct ctx {
  * spread (standard deviation) under TG_TOL_SUPPORT_FLAT of their largest. */
 static tg_status flat_object(const tg_support_object *ob, int *flat, double apex[3], tg_error *err)
 {
-    double m[3] = {0}, C[9] = {0}, w[3];
+    double m[3], C[9], w[3];
     int n = ob->n_attach;
-    for (int j = 0; j < n; j++)
-        for (int k = 0; k < 3; k++)
-            m[k] += ob->attach[3 * j + k] / n;
-    for (int j = 0; j < n; j++)
-        for (int a = 0; a < 3; a++)
-            for (int b = 0; b < 3; b++)
-                C[3 * a + b] += (ob->attach[3 * j + a] - m[a]) * (ob->attach[3 * j + b] - m[b]) / n;
-    tg_status st = tg_la_sym_eig(3, C, 1, w, err);
+    tg_status st = tg_la_point_axes(ob->attach, NULL, n, m, C, w, err);
     if (st) return st;
     /* ascending eigenvalues; column 0 of C (column-major) the normal */
     *flat = !(sqrt(fmax(w[0], 0)) > TG_TOL_SUPPORT_FLAT * sqrt(fmax(w[2], 0)));
