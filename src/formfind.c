@@ -7,10 +7,12 @@
 #include <string.h>
 
 #include "linalg.h"
+#include "lp.h"
 #include "stability.h"
 #include "tg_json.h"
 #include "tg_tol.h"
 #include "util.h"
+#include "worker.h"
 
 const char *tg_formfind_reason_name(tg_formfind_reason r)
 {
@@ -125,6 +127,70 @@ static tg_status test_pair(tg_flex_lp *f, double *g, int n3, double time_limit, 
     return TG_OK;
 }
 
+/* The second lane (formfind.h, "Two lanes"): its own first-order LP, made, used and freed on
+ * the worker's thread (GLPK keeps one environment per thread), solving the next sample's
+ * pair of LPs while the calling thread solves this one. */
+typedef struct lane {
+    tg_structure shape0; /* the input, to build the LP from */
+    tg_interrupt_flag *interrupt;
+    int threaded;
+    tg_flex_lp *f; /* NULL: it could not be made (the calling thread solves alone) */
+    int at;        /* the iteration whose positions f holds */
+    /* the job */
+    const double *nodes; /* the shape of iteration it (not written while the job runs) */
+    int it, n3, exact;
+    double time_limit;
+    double *g;
+    /* its result */
+    int ok; /* 1: solved on this lane (st, v, d, err); 0: the caller solves it */
+    tg_status st;
+    double v;
+    double *d;
+    tg_error err;
+    /* the lane's LP counts so far, taken after each job */
+    int solves;
+    double seconds;
+    long iterations;
+} lane;
+
+static void lane_init(void *ctx, void *arg)
+{
+    (void)arg;
+    lane *l = ctx;
+    tg_error e = {0};
+    if (tg_flex_lp_new(&l->f, &l->shape0, &e)) l->f = NULL;
+    if (l->f) tg_flex_lp_set_interrupt(l->f, l->interrupt);
+    l->at = 0;
+}
+
+static void lane_job(void *ctx, void *arg)
+{
+    (void)arg;
+    lane *l = ctx;
+    l->ok = 0;
+    if (!l->f) return;
+    memset(&l->err, 0, sizeof l->err);
+    if (l->at != l->it) {
+        if (tg_flex_lp_set_positions(l->f, l->nodes, &l->err)) return;
+        l->at = l->it;
+    }
+    tg_flex_lp_set_exact_fallback(l->f, l->exact);
+    l->st = test_pair(l->f, l->g, l->n3, l->time_limit, &l->v, l->d, NULL, &l->err);
+    l->ok = 1;
+    l->solves = tg_flex_lp_solves(l->f);
+    l->seconds = tg_flex_lp_seconds(l->f);
+    l->iterations = tg_flex_lp_iterations(l->f);
+}
+
+static void lane_fini(void *ctx, void *arg)
+{
+    (void)arg;
+    lane *l = ctx;
+    tg_flex_lp_free(l->f); /* its counts were taken after its last job */
+    l->f = NULL;
+    if (l->threaded) tg_lp_thread_done(); /* only on its own thread, never the caller's */
+}
+
 static int interrupted(const tg_formfind_options *o)
 {
     return o->interrupt && *o->interrupt;
@@ -197,8 +263,12 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
     double *sum = malloc(sizeof(double) * (size_t)n3);
     double *cand = malloc(sizeof(double) * (size_t)n3);
     tg_flex_lp *f = NULL;
-    double *objs = NULL;     /* step 2's objectives, samples x n3 */
-    obj_basis *bases = NULL; /* their kept bases */
+    lane ln = {0};
+    tg_worker wk = {0};
+    int use_lane = 0, spec = 0, spec_j = -1; /* a sample handed to the lane, not yet taken */
+    uint64_t spec_seed = 0;                  /* the objective state it was drawn from */
+    double *objs = NULL;                     /* step 2's objectives, samples x n3 */
+    obj_basis *bases = NULL;                 /* their kept bases */
     if (!g || !d || !sum || !cand) {
         st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
         goto done;
@@ -224,6 +294,23 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
                 goto done;
             }
         }
+    /* the second lane (formfind.h, "Two lanes"): fresh objectives only (a kept objective's
+     * basis lives in the calling thread's LP) */
+    use_lane = !keep && !o.rebuild_lp && o.samples >= 2;
+    if (use_lane) {
+        ln.n3 = n3;
+        ln.interrupt = o.interrupt;
+        ln.threaded = o.threads != 1;
+        ln.g = malloc(sizeof(double) * (size_t)n3);
+        ln.d = malloc(sizeof(double) * (size_t)n3);
+        if (!ln.g || !ln.d) {
+            st = tg_error_set(err, TG_ERR_NOMEM, "out of memory");
+            goto done;
+        }
+        if ((st = tg_structure_copy(&ln.shape0, &r->shape, err))) goto done;
+        tg_worker_start(&wk, ln.threaded, lane_init, lane_fini, &ln);
+        ln.threaded = tg_worker_threaded(&wk);
+    }
     for (int it = 0;; it++) {
         if (interrupted(&o)) {
             st = tg_error_set(err, TG_ERR_INTERRUPTED, "form-finding interrupted at iteration %d",
@@ -251,6 +338,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         int attempt = 0;
         char undecided[256] = ""; /* the test objective's solver failure, when it had one */
         tg_flex_lp_set_exact_fallback(f, 0);
+        int exact_on = 0; /* f's setting, which a sample handed to the lane gets too */
         /* the objectives drawn anew in this iteration: all at first (and always with
          * without keep_objectives), later one every TG_FORMFIND_REDRAW iterations in turn; a
          * replaced one (below) is drawn anew too */
@@ -260,6 +348,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         int replace = -1;
         for (int j = 0; j < o.samples; j++) {
             double *gj = objs + (size_t)j * n3;
+            uint64_t drawn_from = seed;
             if (redraw == -1 || redraw == j || replace == j) {
                 tg_random_objective(&seed, n3, gj);
                 bases[j].have[0] = bases[j].have[1] = 0;
@@ -267,7 +356,37 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
             }
             memcpy(g, gj, sizeof(double) * (size_t)n3);
             double v;
-            st = test_pair(f, g, n3, o.lp_time_limit, &v, d, keep ? &bases[j] : NULL, err);
+            int taken = 0;
+            if (spec) {
+                /* the lane's answer is this sample's when it had this objective (no
+                 * replacement drew another in between) */
+                tg_worker_wait(&wk);
+                spec = 0;
+                if (spec_j == j && spec_seed == drawn_from && ln.ok) {
+                    st = ln.st;
+                    v = ln.v;
+                    memcpy(d, ln.d, sizeof(double) * (size_t)n3);
+                    if (st && err) *err = ln.err;
+                    taken = 1;
+                }
+            }
+            if (!taken) {
+                if (use_lane && j % 2 == 0 && j + 1 < o.samples) {
+                    /* the next sample, with the objective it draws unless this one is
+                     * replaced, on the lane while this one is solved here */
+                    uint64_t s2 = seed;
+                    tg_random_objective(&s2, n3, ln.g);
+                    ln.nodes = r->shape.nodes;
+                    ln.it = it;
+                    ln.exact = exact_on;
+                    ln.time_limit = o.lp_time_limit;
+                    spec_j = j + 1;
+                    spec_seed = seed;
+                    spec = 1;
+                    tg_worker_post(&wk, lane_job, &ln);
+                }
+                st = test_pair(f, g, n3, o.lp_time_limit, &v, d, keep ? &bases[j] : NULL, err);
+            }
             if ((st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) &&
                 attempt + 1 < TG_FIRST_ORDER_OBJECTIVES) {
                 /* As check does (stability.c): an objective whose LP no solver of the retry
@@ -277,7 +396,10 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
                  * Exact arithmetic is kept for the last attempt. */
                 attempt++;
                 r->objectives_replaced++;
-                if (attempt + 1 == TG_FIRST_ORDER_OBJECTIVES) tg_flex_lp_set_exact_fallback(f, 1);
+                if (attempt + 1 == TG_FIRST_ORDER_OBJECTIVES) {
+                    tg_flex_lp_set_exact_fallback(f, 1);
+                    exact_on = 1;
+                }
                 replace = j; /* drawn anew, and kept from now on */
                 j--;
                 continue;
@@ -290,6 +412,7 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
                 snprintf(undecided, sizeof undecided, "%.200s", err ? err->msg : "");
                 st = TG_OK;
                 tg_flex_lp_set_exact_fallback(f, 0);
+                exact_on = 0;
                 continue;
             }
             if (st == TG_ERR_LIMIT || st == TG_ERR_SOLVER) {
@@ -312,6 +435,10 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
             nsol++;
             if (interrupted(&o)) break;
         }
+        if (spec) { /* a sample the loop did not reach (the test said rigid): not used */
+            tg_worker_wait(&wk);
+            spec = 0;
+        }
         if (undecided[0] && !nsol && !interrupted(&o)) {
             st = tg_error_set(err, TG_ERR_LIMIT,
                               "form-finding, iteration %d: no LP solver decided the first-order "
@@ -326,12 +453,12 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         if (o.progress) {
             tg_formfind_progress pr = {it, 0, o.tolerance, test_value, 0, 0};
             tg_node_displacement(n, r->shape.nodes, p0, l0, &(double){0}, &pr.displacement);
-            pr.lp_solves = tg_flex_lp_solves(f) - solves0;
-            pr.lp_seconds = tg_flex_lp_seconds(f) - secs0;
+            pr.lp_solves = tg_flex_lp_solves(f) + ln.solves - solves0;
+            pr.lp_seconds = tg_flex_lp_seconds(f) + ln.seconds - secs0;
             o.progress(o.progress_ctx, &pr);
         }
-        solves0 = tg_flex_lp_solves(f);
-        secs0 = tg_flex_lp_seconds(f);
+        solves0 = tg_flex_lp_solves(f) + ln.solves;
+        secs0 = tg_flex_lp_seconds(f) + ln.seconds;
         r->iterations = it;
         if (rigid) {
             r->stable = 1;
@@ -413,11 +540,18 @@ tg_status tg_formfind(const tg_structure *s, const tg_formfind_options *opt_in,
         r->affine_reason = "not applied: no stable shape";
     }
 done:
+    tg_worker_stop(&wk); /* waits for a sample still on the lane (it reads r->shape) */
     if (f) {
         r->lp_solves += tg_flex_lp_solves(f);
         r->lp_seconds += tg_flex_lp_seconds(f);
         r->lp_iterations += tg_flex_lp_iterations(f);
     }
+    r->lp_solves += ln.solves;
+    r->lp_seconds += ln.seconds;
+    r->lp_iterations += ln.iterations;
+    free(ln.g);
+    free(ln.d);
+    tg_structure_free(&ln.shape0);
     for (int j = 0; bases && j < o.samples; j++)
         free(bases[j].stat[0]), free(bases[j].stat[1]);
     free(bases);

@@ -44,6 +44,15 @@
  * alone has a motion that no member resists to first order). Failing it is reported at
  * once (reason TG_FF_TOO_FEW_MEMBERS / TG_FF_LOW_DEGREE) without any LP.
  *
+ * Two lanes: with fresh objectives (the default) the samples of step 2 are independent LPs on
+ * the same shape, so a second first-order LP (its own tg_flex_lp, moved to each step's shape)
+ * solves sample j + 1 on a helper thread (worker.h) while the calling thread solves sample j
+ * (j even), with the objective j + 1 draws next; the answer is taken when the loop reaches
+ * j + 1 with that objective (not after a replacement drew another, nor when the test said
+ * rigid first). Which lane solves which sample is fixed, so options.threads = 1 (both lanes
+ * on the calling thread) gives the same bytes as the default; against one LP for everything
+ * the shapes agree to the LP's rounding (a generic objective has one optimal vertex), not
+ * bit for bit. Measured (README, "Form-finding"): 1.4-2x faster on 2 cores.
  * Metrics: delta = mean_j |p_j - p0_j|_2 / l_0, Delta = max_j |p_j - p0_j|_2 / l_0, before
  * and after the affine correction. An already rigid input returns after 0 iterations with
  * its coordinates copied bit for bit (no affine correction is applied to it).
@@ -96,6 +105,8 @@ typedef struct tg_formfind_options {
     int no_affine;        /* skip Eq. 8 */
     int rebuild_lp;       /* 1: a fresh LP per iteration instead of moving one (benchmark) */
     int keep_objectives;  /* 1: objectives kept with their bases (step 2) */
+    int threads;          /* two lanes (below): 1 = both on the calling thread, otherwise (0, the
+                             default, or 2) the second on a helper thread; the same results */
     double lp_time_limit; /* seconds per LP solve, 0 = none */
     tg_interrupt_flag *interrupt;
     /* Called after each test of P_i (may be NULL); the library never prints. */

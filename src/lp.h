@@ -64,6 +64,9 @@ typedef struct tg_lp_result {
 
 tg_status tg_lp_new(tg_lp **out, int n_rows, int n_cols, int maximise, tg_error *err);
 void tg_lp_free(tg_lp *lp);
+/* Release the solver's per-thread state of the calling thread (GLPK's environment), for a
+ * helper thread about to end after freeing every tg_lp it made (worker.h). */
+void tg_lp_thread_done(void);
 
 int tg_lp_rows(const tg_lp *lp);
 /* 1 after a GLPK internal error: the object can only be freed (and rebuilt by its owner). */

@@ -32,7 +32,7 @@ struct tg_lp {
     int incumbent_given;
 };
 
-static jmp_buf *g_jump; /* set only around a guarded GLPK call */
+static _Thread_local jmp_buf *g_jump; /* set only around a guarded GLPK call */
 /* GLPK keeps one environment per thread, and glp_free_env (after an internal error) frees
  * every problem object in it, not only the one that failed: every tg_lp made before is
  * dead from then on (a simplification's flex LP failing took its stress LPs with it,
@@ -128,6 +128,12 @@ void tg_lp_free(tg_lp *lp)
     free(lp->ind);
     free(lp->val);
     free(lp);
+}
+
+void tg_lp_thread_done(void)
+{
+    g_env_gen++; /* any object still alive on this thread is dead from now on */
+    glp_free_env();
 }
 
 int tg_lp_is_dead(const tg_lp *lp)

@@ -5,6 +5,9 @@
 # 4 samples), then simplified. Prints, per size: iterations, LP solves, seconds, the time
 # per iteration against the LP time of that iteration (target: <= LP + 10 %), the same
 # with a fresh LP per iteration (--rebuild-lp, sizes <= 84) and the simplification counts.
+# The LP time sums both lanes of formfind.h (the second on its own thread), so where they
+# overlap it exceeds the wall-clock time and the overhead is negative: how much the second
+# lane saved. --rebuild-lp and --keep-objectives run on one lane.
 # BENCH_SIZES overrides the sizes (default "30 84 240"). Simplification runs on sizes <= 84
 # only (240 nodes takes ~5 min with --no-batch, longer batched) unless BENCH_SIMPLIFY_ALL=1.
 B=${1:-build}

@@ -373,11 +373,39 @@ static void test_kept_objectives(void **state)
     tg_structure_free(&s);
 }
 
+/* The two lanes (formfind.h): the second lane on its helper thread (the default) or on the
+ * calling thread (threads = 1) solves the same LPs from the same bases, so the shapes agree
+ * to the last bit and so do the pivot counts (the lanes against no second lane at all:
+ * test_kept_objectives, the fresh run against the rebuilt one). */
+static void test_two_lanes(void **state)
+{
+    (void)state;
+    tg_structure s = {0};
+    tg_error err = {0};
+    assert_int_equal(tg_gen_random(&s, 60, 8, 2, &err), TG_OK);
+    tg_formfind_options o = {0};
+    o.seed = 3;
+    tg_formfind_result two, one;
+    assert_int_equal(tg_formfind(&s, &o, &two, &err), TG_OK);
+    o.threads = 1;
+    assert_int_equal(tg_formfind(&s, &o, &one, &err), TG_OK);
+    assert_true(two.stable && one.stable && two.iterations > 2);
+    assert_int_equal(two.iterations, one.iterations);
+    assert_int_equal(two.lp_solves, one.lp_solves);
+    assert_true(two.lp_iterations == one.lp_iterations);
+    assert_memory_equal(two.shape.nodes, one.shape.nodes, sizeof(double) * 3 * (size_t)s.n_nodes);
+    assert_true(rigid(&two.shape, 11));
+    tg_formfind_result_free(&two);
+    tg_formfind_result_free(&one);
+    tg_structure_free(&s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_random_30),
         cmocka_unit_test(test_kept_objectives),
+        cmocka_unit_test(test_two_lanes),
         cmocka_unit_test(test_prism_extra_cables),
         cmocka_unit_test(test_icosahedron_extra_cables),
         cmocka_unit_test(test_stable_input_untouched),

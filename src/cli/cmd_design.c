@@ -34,7 +34,8 @@ void cmd_design_usage(void)
          "  --cone-weight 0 and the revisions (said and recorded); --no-cone-fallback keeps\n"
          "  the penalty throughout, revisions included\n"
          "Form-finding options (as `tensegrity formfind`): --tolerance 0.2, --step 0.002,\n"
-         "  --samples 4, --max-iterations N, --no-affine, --keep-objectives\n"
+         "  --samples 4, --max-iterations N, --no-affine, --keep-objectives, --threads 2\n"
+         "  (1: every LP on one thread; the same design either way)\n"
          "Revision: --max-revisions N (default 20), --revision-order random|flex (which\n"
          "  dummy struts are removed first; default random; flex: those on the cables a\n"
          "  flex of the failed choice slackens)\n"
@@ -91,7 +92,7 @@ int cmd_design(int argc, char **argv)
     const char *in = NULL, *out = NULL, *crit = "rigid", *rorder = "random";
     int json = 0, quiet = 0, keep_failed = 0, no_affine = 0, no_batch = 0, no_stress = 0,
         no_dual = 0, no_simplify = 0;
-    int samples = 4, max_it = 0, max_rev = 20;
+    int samples = 4, max_it = 0, max_rev = 20, threads = 2;
     double tol = 0.2, step = 0.002, stime = 0, smin_ratio = 0;
     int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
     int no_seed_fallback = 0, no_cone_fallback = 0, no_balance_fallback = 0, keep_obj = 0;
@@ -110,6 +111,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_int(argc, argv, &i, "--samples", &samples)) ||
             (r = cli_int(argc, argv, &i, "--max-iterations", &max_it)) ||
             (r = cli_int(argc, argv, &i, "--max-revisions", &max_rev)) ||
+            (r = cli_int(argc, argv, &i, "--threads", &threads)) ||
             (r = cli_string(argc, argv, &i, "--simplify-criterion", &crit)) ||
             (r = cli_int(argc, argv, &i, "--simplify-max-tests", &smax)) ||
             (r = cli_double(argc, argv, &i, "--simplify-time-limit", &stime)) ||
@@ -149,6 +151,10 @@ int cmd_design(int argc, char **argv)
             continue;
         }
         if (cli_positional("design", argv[i], &in)) goto bad;
+    }
+    if (threads < 1 || threads > 2) {
+        cli_error("design: --threads must be 1 or 2 (got %d)", threads);
+        goto bad;
     }
     if (ctol < 0 || crounds < 0) {
         cli_error("design: --constrain-tolerance and --constrain-max-rounds must be >= 0");
@@ -241,6 +247,7 @@ int cmd_design(int argc, char **argv)
     o.formfind.step = step;
     o.formfind.samples = samples;
     o.formfind.max_iterations = max_it;
+    o.formfind.threads = threads;
     o.formfind.no_affine = no_affine;
     o.formfind.keep_objectives = keep_obj;
     o.formfind.seed = a.seed;

@@ -11,7 +11,7 @@ void cmd_formfind_usage(void)
 {
     puts("usage: tensegrity formfind IN.json -o OUT.json [--tolerance 0.2] [--step 0.002]\n"
          "         [--samples 4] [--max-iterations N] [--seed N] [--no-affine] [--keep-failed]\n"
-         "         [--json] [-q] [--rebuild-lp] [--keep-objectives]\n"
+         "         [--json] [-q] [--rebuild-lp] [--keep-objectives] [--threads 2]\n"
          "Moves the nodes (connectivity fixed) until the structure is first-order rigid\n"
          "(paper Sec. 5.3): each step follows the mean of --samples LP flexes, scaled so the\n"
          "node that moves most moves --step times the bounding-box diagonal l; it fails when\n"
@@ -23,6 +23,8 @@ void cmd_formfind_usage(void)
          "instead of moving one and keeping its simplex basis. --keep-objectives keeps the\n"
          "LP objectives from step to step (each with its simplex basis), one drawn anew\n"
          "every 2 steps in turn (faster on sparse structures, slower on dense ones).\n"
+         "--threads 1 solves every LP on one thread; 2 (the default) solves the next\n"
+         "sample's LPs on a second thread meanwhile: the same result either way.\n"
          "Exit 0 stable shape written; 1 no stable shape within the tolerance (nothing is\n"
          "written unless --keep-failed, which writes the last shape with\n"
          "meta.formfind.stable = false); 2 invalid input.");
@@ -51,6 +53,7 @@ int cmd_formfind(int argc, char **argv)
     o.step = 0.002;
     o.samples = 4;
     o.seed = 1;
+    o.threads = 2;
     for (int i = 1; i < argc; i++) {
         int r;
         if ((r = cli_string(argc, argv, &i, "-o", &out)) ||
@@ -58,6 +61,7 @@ int cmd_formfind(int argc, char **argv)
             (r = cli_double(argc, argv, &i, "--step", &o.step)) ||
             (r = cli_int(argc, argv, &i, "--samples", &o.samples)) ||
             (r = cli_int(argc, argv, &i, "--max-iterations", &o.max_iterations)) ||
+            (r = cli_int(argc, argv, &i, "--threads", &o.threads)) ||
             (r = cli_u64(argc, argv, &i, "--seed", &o.seed)) ||
             (r = cli_flag(argv, &i, "--no-affine", &no_affine)) ||
             (r = cli_flag(argv, &i, "--keep-failed", &keep_failed)) ||
@@ -77,6 +81,10 @@ int cmd_formfind(int argc, char **argv)
     }
     if (o.samples < 1 || o.samples > 1000) {
         cli_error("formfind: --samples must be in 1..1000 (got %d)", o.samples);
+        return EXIT_BAD;
+    }
+    if (o.threads < 1 || o.threads > 2) {
+        cli_error("formfind: --threads must be 1 or 2 (got %d)", o.threads);
         return EXIT_BAD;
     }
     if (o.max_iterations < 0) {

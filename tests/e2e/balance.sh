@@ -31,22 +31,26 @@ check "a small budget" 0 "$TG" balance "$W/a.json" -o "$W/s.json" --budget 0.004
 if jq -e '.Delta <= 0.004 * 1.7321 and .tension_ratio_after >= .tension_ratio_before' "$W/out" >/dev/null
 then pass "budget respected"; else fail "budget respected" "$(head -c 300 "$W/out")"; fi
 
-# struts kept apart: unwatched, balancing brings two of the arch's struts closer than 60 mm
-# tubes at 2.5 m allow (fab's tube_tube); by default none at least 0.01 of the diagonal
-# apart ends closer
+# struts kept apart: by default no pair at least 0.01 of the diagonal apart ends closer, so
+# 60 mm tubes at 2.5 m (fab's tube_tube) meet no contact the unbalanced design does not have.
+# Unwatched, balancing may bring struts into contact; whether it does on this design is not a
+# property of the code but of the path balancing takes, which is chaotic (measured: moving
+# the input's nodes by 4e-14 of the diagonal took the unwatched closest pair from 0.029 to
+# 0.042 apart, against 0.033 for the tubes): its count is reported, not asserted (the watch
+# itself is checked in tests/test_balance.c).
 check "balance, strut distance not watched" 0 "$TG" balance "$W/a.json" -o "$W/u.json" --min-strut-distance 0 -q
 "$TG" fab "$W/a.json" -o "$W/ta" --height 2.5m --force -q >/dev/null 2>&1
 "$TG" fab "$W/u.json" -o "$W/tu" --height 2.5m --force -q >/dev/null 2>&1
 "$TG" fab "$W/b.json" -o "$W/tb" --height 2.5m --force -q >/dev/null 2>&1
 ta=$(grep -cE 'error +tube_tube' "$W/ta/report.txt"); tu=$(grep -cE 'error +tube_tube' "$W/tu/report.txt")
 tb=$(grep -cE 'error +tube_tube' "$W/tb/report.txt")
-if [ "$ta" -eq 0 ] && [ "$tu" -gt 0 ] && [ "$tb" -eq 0 ]; then pass "tube_tube errors: $ta unbalanced, $tu unwatched, $tb kept apart"
-else fail "tube_tube errors" "$ta unbalanced, $tu unwatched, $tb kept apart (want 0, > 0, 0)"; fi
+if [ "$ta" -eq 0 ] && [ "$tb" -eq 0 ]; then pass "tube_tube errors: $ta unbalanced, $tb kept apart ($tu unwatched)"
+else fail "tube_tube errors" "$ta unbalanced, $tb kept apart (want 0, 0; $tu unwatched)"; fi
 if jq -e '.meta.balance as $b | $b.strut_distance_kept > 0 and
         $b.strut_distance_kept < $b.strut_distance_before and
         $b.strut_distance_after >= $b.strut_distance_kept * (1 - 1e-6)' "$W/b.json" >/dev/null &&
    jq -e '.meta.balance as $b | $b.strut_distance_kept == 0 and $b.strut_pairs_unwatched == 0 and
-        $b.strut_distance_after < $b.strut_distance_before' "$W/u.json" >/dev/null
+        $b.strut_distance_after > 0 and $b.strut_distance_before > 0' "$W/u.json" >/dev/null
 then pass "meta.balance: strut distances before, kept, after"
 else fail "meta.balance: strut distances" "$(jq -c '.meta.balance' "$W/b.json" "$W/u.json")"; fi
 check "--min-strut-distance -1" 2 "$TG" balance "$W/a.json" -o "$W/x.json" --min-strut-distance -1 -q
