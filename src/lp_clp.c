@@ -7,6 +7,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
+#include <threads.h>
 
 #include <coin/Clp_C_Interface.h>
 
@@ -27,8 +28,8 @@ static void no_result(tg_lp_result *res)
     res->seconds = 0;
 }
 
-tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *res, double *x,
-                          double *y, tg_error *err)
+static tg_status solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *res, double *x,
+                           double *y, tg_error *err)
 {
     no_result(res);
     if (d->rows < 0 || d->cols < 0)
@@ -98,6 +99,31 @@ tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *
     }
     Clp_deleteModel(model);
     free(cl), free(cu), free(rl), free(ru), free(start);
+    return st;
+}
+
+/* Form-finding's two lanes (formfind.h) may both fall back to Clp at once; COIN-OR does not
+ * promise that two models can be solved on two threads at the same time, so one solve at a
+ * time (the fallback is rare: no cost on the usual path). */
+static mtx_t g_clp_mu;
+static once_flag g_clp_once = ONCE_FLAG_INIT;
+static int g_clp_mu_ok;
+static void clp_mu_init(void)
+{
+    g_clp_mu_ok = mtx_init(&g_clp_mu, mtx_plain) == thrd_success;
+}
+
+tg_status tg_lp_solve_clp(const tg_lp_data *d, double time_limit, tg_lp_result *res, double *x,
+                          double *y, tg_error *err)
+{
+    call_once(&g_clp_once, clp_mu_init);
+    if (!g_clp_mu_ok) {
+        no_result(res);
+        return tg_error_set(err, TG_ERR_SOLVER, "Clp: no lock for the solve");
+    }
+    mtx_lock(&g_clp_mu);
+    tg_status st = solve_clp(d, time_limit, res, x, y, err);
+    mtx_unlock(&g_clp_mu);
     return st;
 }
 
