@@ -105,7 +105,7 @@ typedef struct tg_formfind_options {
     int no_affine;        /* skip Eq. 8 */
     int rebuild_lp;       /* 1: a fresh LP per iteration instead of moving one (benchmark) */
     int keep_objectives;  /* 1: objectives kept with their bases (step 2) */
-    int threads;          /* two lanes (below): 1 = both on the calling thread, otherwise (0, the
+    int threads;          /* two lanes (above): 1 = both on the calling thread, otherwise (0, the
                              default, or 2) the second on a helper thread; the same results */
     double lp_time_limit; /* seconds per LP solve, 0 = none */
     tg_interrupt_flag *interrupt;
