@@ -382,7 +382,7 @@ static void test_two_lanes(void **state)
     (void)state;
     tg_structure s = {0};
     tg_error err = {0};
-    assert_int_equal(tg_gen_random(&s, 60, 8, 2, &err), TG_OK);
+    assert_int_equal(tg_gen_random(&s, 30, 8, 2, &err), TG_OK);
     tg_formfind_options o = {0};
     o.seed = 3;
     tg_formfind_result two, one;

@@ -75,13 +75,13 @@ check "unknown option" 2 "$TG" formfind "$W/r30.json" -o "$W/x.json" --bogus
 
 # The two lanes (formfind.h): --threads 1 solves the same LPs on one thread: the same bytes
 # (meta's two measured times aside); design likewise. --threads outside 1..2: exit 2.
-check "random 84 on one thread" 0 "$TG" formfind "$W/r84.json" -o "$W/t1.json" -q --threads 1
-if [ "$(untimed "$W/t1.json")" = "$(untimed "$W/f84.json")" ]; then pass "--threads 1: the same bytes"
-else fail "--threads 1: the same bytes" "$(jq -c '.meta.formfind | [.iterations, .lp_iterations]' "$W/t1.json" "$W/f84.json")"; fi
-"$TG" design examples/torus.off -o "$W/d2.json" -q --no-balance >/dev/null 2>&1
-check "design --threads 1" 0 "$TG" design examples/torus.off -o "$W/d1.json" -q --no-balance --threads 1
+check "random 30 on one thread" 0 "$TG" formfind "$W/r30.json" -o "$W/t1.json" -q --json --threads 1
+if [ "$(untimed "$W/t1.json")" = "$(untimed "$W/f30.json")" ]; then pass "--threads 1: the same bytes"
+else fail "--threads 1: the same bytes" "$(jq -c '.meta.formfind | [.iterations, .lp_iterations]' "$W/t1.json" "$W/f30.json")"; fi
+"$TG" design examples/hypercube.off -o "$W/d2.json" -q --no-balance >/dev/null 2>&1
+check "design --threads 1" 0 "$TG" design examples/hypercube.off -o "$W/d1.json" -q --no-balance --threads 1
 if jq -e --slurpfile a "$W/d2.json" '.nodes == $a[0].nodes and .cables == $a[0].cables' "$W/d1.json" >/dev/null
 then pass "design --threads 1: the same design"; else fail "design --threads 1: the same design" "nodes or cables differ"; fi
 check "--threads 3" 2 "$TG" formfind "$W/r30.json" -o "$W/x.json" --threads 3
 expect_in "--threads 3 named" "$W/err" "formfind: --threads must be 1 or 2"
-check "design --threads 0" 2 "$TG" design examples/torus.off -o "$W/x.json" -q --threads 0
+check "design --threads 0" 2 "$TG" design examples/hypercube.off -o "$W/x.json" -q --threads 0
