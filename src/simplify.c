@@ -553,7 +553,7 @@ static void verifier_skip(verifier *v, const tg_simplify_options *o, int n3, dou
 static tg_status retest(const tg_structure *s, char *state, const int *order, int nrem,
                         double *const *wd, const tg_simplify_options *o, verifier *v,
                         double time_limit, int *ncab, int *deg, const double *len, double t0,
-                        tg_simplify_result *r, tg_structure *tmp, tg_error *err)
+                        int *put_back, tg_simplify_result *r, tg_structure *tmp, tg_error *err)
 {
     int nc = s->n_cables, n = s->n_nodes;
     char *back = calloc((size_t)nc + 1, 1);
@@ -659,7 +659,7 @@ static tg_status retest(const tg_structure *s, char *state, const int *order, in
         state[rem[q]] = q < keep_n ? REMOVED : INDISPENSABLE;
         if (q < keep_n) {
             r->retest_removed++;
-            r->repaired -= back[rem[q]];
+            if (put_back) *put_back -= back[rem[q]];
         }
     }
     for (int j = 0; j < nc; j++)
@@ -1148,7 +1148,10 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
          * before the kept LP), the kept LP from there on */
         verifier v = {c.seed, 0, 0, 0, 0, NULL, NULL};
         st = verify(s, state, &o, &v, c.time_limit, &good, &value, flex, &have_flex, r, &tmp, err);
-        for (int rep = 0; !st && !good && have_flex && rep < TG_SIMPLIFY_REPAIRS;) {
+        int max_rep = o.max_repairs > 0   ? o.max_repairs
+                      : o.max_repairs < 0 ? 0
+                                          : TG_SIMPLIFY_REPAIRS;
+        for (int rep = 0; !st && !good && have_flex && rep < max_rep;) {
             v.keep = 1;
             int best = -1;
             double bv = TG_TOL_LP_FEAS;
@@ -1178,8 +1181,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                         err);
         }
         if (!st && good && r->repaired > 0 && !by_stress)
-            st = retest(s, state, order, nrem, wd, &o, &v, c.time_limit, ncab, deg, len, t0, r,
-                        &tmp, err);
+            st = retest(s, state, order, nrem, wd, &o, &v, c.time_limit, ncab, deg, len, t0,
+                        &r->repaired, r, &tmp, err);
         c.seed = v.seed;
         verifier_free(&v, r);
         free(flex);
@@ -1195,11 +1198,27 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             if (!st && good)
                 st = longest_prefix(s, state, order, nrem, 0, nrem, UNTESTED, &o, &vf, c.time_limit,
                                     &lo, r, &tmp, err);
-            c.seed = vf.seed;
-            if (st) goto done;
+            if (st) {
+                verifier_free(&vf, r);
+                goto done;
+            }
             for (int q = 0; q < nrem; q++)
                 state[order[q]] = q < lo ? REMOVED : INDISPENSABLE;
             r->repaired = 0;
+            /* The removals after the prefix were undone together, not found indispensable:
+             * each is tried again alone, as after repairs (retest: the LP's verdicts, then
+             * the whole verification and its bisection). Measured on the bench's 84-seed
+             * arch (seed 1): the batched, stress-certified removals left flexes that 64
+             * repairs did not close, the bisection kept 295 of 824 removals and the
+             * result 810 cables where --no-batch keeps 282. */
+            if (!st && good && lo < nrem && !by_stress) {
+                vf.keep = 1;
+                st = retest(s, state, order, nrem, wd, &o, &vf, c.time_limit, ncab, deg, len, t0,
+                            NULL, r, &tmp, err);
+            }
+            c.seed = vf.seed;
+            verifier_free(&vf, r);
+            if (st) goto done;
         }
         for (int q = 0; q < nrem; q++)
             r->restored += state[order[q]] != REMOVED;
@@ -1366,6 +1385,10 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "retest_removed", r->retest_removed);
     cJSON_AddNumberToObject(j, "undecided", r->undecided);
     cJSON_AddNumberToObject(j, "max_tests", o ? o->max_tests : 0);
+    cJSON_AddNumberToObject(j, "max_repairs",
+                            !o || !o->max_repairs ? TG_SIMPLIFY_REPAIRS
+                            : o->max_repairs < 0  ? 0
+                                                  : o->max_repairs);
     cJSON_AddNumberToObject(j, "time_limit", o ? o->time_limit : 0);
     cJSON_AddStringToObject(j, "stopped", tg_simplify_stop_name(r->stopped));
     cJSON_AddNumberToObject(j, "untested_kept", r->untested_kept);

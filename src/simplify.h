@@ -87,15 +87,15 @@
  *  TG_TOL_STRESS_MARGIN after 3 of 340 removals there, so it undid nearly all.) When the
  *  verification fails, the removed cable its flex lengthens most is put back (a flex of
  *  the structure without it that lengthens it is blocked by it) and the verification
- *  runs again, up to TG_SIMPLIFY_REPAIRS times (repaired counts them; a flex that lengthens
- *  no removed cable is the input's own, the input's LP value for that objective, and the
- *  objective is passed over instead: input_flexes); if it still fails,
- *  the longest prefix of the removals (in the order they were made) that passes it is
- *  found by bisection and the later removals are undone (restored counts all undone); an input that
- * fails it (rigid, but not with the margin) comes back with every cable.
- *  After repairs, every kept cable whose verdict a put-back cable may have undone (the
- *  put-back ones, those of the degree rule, undecided ones, and those whose flex lengthens
- *  a put-back cable) is tried again in the same order: the fast test, the dual test, the
+ *  runs again, up to TG_SIMPLIFY_REPAIRS times (options.max_repairs; repaired counts them; a flex
+ * that lengthens no removed cable is the input's own, the input's LP value for that objective, and
+ * the objective is passed over instead: input_flexes); if it still fails, the longest prefix of the
+ * removals (in the order they were made) that passes it is found by bisection and the later
+ * removals are undone (restored counts all undone); an input that fails it (rigid, but not with the
+ * margin) comes back with every cable. After repairs, and after a bisection (whose undone cables
+ * were never found indispensable one by one), every kept cable whose verdict a put-back cable may
+ * have undone (the put-back ones, those of the degree rule, undecided ones, and those whose flex
+ * lengthens a put-back cable) is tried again in the same order: the fast test, the dual test, the
  *  pair test of the verification's next objective; the removals then face the whole
  *  verification and the longest prefix of them that passes it stays (retests,
  *  retest_removed; the budget below bounds them too, re-tests counting as tests). Without it a
@@ -177,6 +177,9 @@ typedef struct tg_simplify_options {
      * does not. stopped says whether either fired. */
     int max_tests;
     double time_limit;
+    /* the final verification's one-cable repairs before its bisection: 0 =
+     * TG_SIMPLIFY_REPAIRS, < 0 = none (the bisection at once) */
+    int max_repairs;
     /* keep: NULL, or one flag per input cable; a flagged cable is never tested nor removed
      * (the virtual cables that make an object rigid, support.h). Counted in fixed_kept. */
     const unsigned char *keep;

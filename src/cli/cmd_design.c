@@ -1,5 +1,6 @@
 /* cmd_design.c: `tensegrity design INPUT -o OUT.json` - the whole pipeline of Sec. 4:
  * connect -> form-find (-> connectivity revision) -> constrain (when asked) -> simplify. */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -70,7 +71,8 @@ void cmd_design_usage(void)
          "  --no-stress (no stress certificate: the LP decides every removal), --no-dual\n"
          "  (no dual single-cable test: the LP decides every single cable),\n"
          "  --no-simplify, --simplify-max-tests N, --simplify-time-limit S (a budget: the\n"
-         "  cables not tested by then are kept; see `tensegrity help simplify`)\n"
+         "  cables not tested by then are kept; see `tensegrity help simplify`),\n"
+         "  --simplify-max-repairs N (the final verification's repairs, default 64)\n"
          "--seed N seeds every stage (default 1); --keep-failed writes the last shape when no\n"
          "stable design is found (meta.design.stable = false).\n"
          "Exit 0 stable design written, 1 no stable design found (the stage and why are\n"
@@ -94,6 +96,7 @@ int cmd_design(int argc, char **argv)
         no_dual = 0, no_simplify = 0;
     int samples = 4, max_it = 0, max_rev = 20, threads = 2;
     double tol = 0.2, step = 0.002, stime = 0, smin_ratio = 0;
+    int srep = INT_MIN; /* unset: the default */
     int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
     int no_seed_fallback = 0, no_cone_fallback = 0, no_balance_fallback = 0, keep_obj = 0;
     int no_balance = 0;
@@ -114,6 +117,7 @@ int cmd_design(int argc, char **argv)
             (r = cli_int(argc, argv, &i, "--threads", &threads)) ||
             (r = cli_string(argc, argv, &i, "--simplify-criterion", &crit)) ||
             (r = cli_int(argc, argv, &i, "--simplify-max-tests", &smax)) ||
+            (r = cli_int(argc, argv, &i, "--simplify-max-repairs", &srep)) ||
             (r = cli_double(argc, argv, &i, "--simplify-time-limit", &stime)) ||
             (r = cli_double(argc, argv, &i, "--simplify-min-tension-ratio", &smin_ratio)) ||
             (r = cli_string(argc, argv, &i, "--revision-order", &rorder)) ||
@@ -189,8 +193,9 @@ int cmd_design(int argc, char **argv)
                   "--max-revisions 0..1000");
         goto bad;
     }
-    if (smax < 0 || stime < 0) {
-        cli_error("design: --simplify-max-tests and --simplify-time-limit must be >= 0");
+    if (smax < 0 || stime < 0 || (srep < 0 && srep != INT_MIN)) {
+        cli_error("design: --simplify-max-tests, --simplify-max-repairs and "
+                  "--simplify-time-limit must be >= 0");
         goto bad;
     }
     if (smin_ratio != 0 && strcmp(crit, "stress")) {
@@ -259,6 +264,7 @@ int cmd_design(int argc, char **argv)
     o.simplify.no_stress = no_stress;
     o.simplify.no_dual = no_dual;
     o.simplify.max_tests = smax;
+    o.simplify.max_repairs = srep == INT_MIN ? 0 : srep > 0 ? srep : -1;
     o.simplify.time_limit = stime;
     o.simplify.seed = a.seed;
     o.no_simplify = no_simplify;

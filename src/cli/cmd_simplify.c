@@ -1,5 +1,6 @@
 /* cmd_simplify.c: `tensegrity simplify IN.json -o OUT.json` - remove redundant cables
  * (simplify.h). */
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,7 +13,8 @@ void cmd_simplify_usage(void)
 {
     puts("usage: tensegrity simplify IN.json -o OUT.json [--criterion rigid|prestress|stress]\n"
          "         [--no-batch] [--no-stress] [--no-dual] [--seed N] [--lp-time-limit S]\n"
-         "         [--max-tests N] [--min-tension-ratio R] [--time-limit S] [--json] [-q]\n"
+         "         [--max-tests N] [--min-tension-ratio R] [--time-limit S]\n"
+         "         [--max-repairs N] [--json] [-q]\n"
          "Removes every redundant cable of a stable structure, keeping it stable (paper\n"
          "Sec. 5.5): cables are tried in order of most surviving adjacent cables (ties: the\n"
          "longer), a cable found indispensable is never tried again. Removals are tested in\n"
@@ -35,6 +37,10 @@ void cmd_simplify_usage(void)
          "the final verification still runs (not counted in S: ~20 s at 124 seeds), so the\n"
          "result is stable, only less simplified. --max-tests stops at the same point on\n"
          "every machine, --time-limit does not.\n"
+         "The final verification (8 random objectives on a fresh LP) puts back, when it finds\n"
+         "a flex, the removed cable that flex lengthens most, up to --max-repairs N times\n"
+         "(default 64; 0: none), then keeps the longest prefix of the removals that passes\n"
+         "it and tries each undone cable again alone.\n"
          "Nodes and struts are copied unchanged. Exit 0 written, 2 invalid input (including\n"
          "an input that is not stable by the criterion).");
 }
@@ -42,7 +48,7 @@ void cmd_simplify_usage(void)
 int cmd_simplify(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL, *criterion = "rigid";
-    int json = 0, quiet = 0, no_batch = 0, no_stress = 0, no_dual = 0;
+    int json = 0, quiet = 0, no_batch = 0, no_stress = 0, no_dual = 0, reps = INT_MIN;
     tg_simplify_options o = {0};
     o.seed = 1;
     for (int i = 1; i < argc; i++) {
@@ -52,6 +58,7 @@ int cmd_simplify(int argc, char **argv)
             (r = cli_u64(argc, argv, &i, "--seed", &o.seed)) ||
             (r = cli_double(argc, argv, &i, "--lp-time-limit", &o.lp_time_limit)) ||
             (r = cli_int(argc, argv, &i, "--max-tests", &o.max_tests)) ||
+            (r = cli_int(argc, argv, &i, "--max-repairs", &reps)) ||
             (r = cli_double(argc, argv, &i, "--time-limit", &o.time_limit)) ||
             (r = cli_double(argc, argv, &i, "--min-tension-ratio", &o.min_tension_ratio)) ||
             (r = cli_flag(argv, &i, "--no-batch", &no_batch)) ||
@@ -82,6 +89,11 @@ int cmd_simplify(int argc, char **argv)
         cli_error("simplify: --lp-time-limit must be >= 0 (got %g)", o.lp_time_limit);
         return EXIT_BAD;
     }
+    if (reps < 0 && reps != INT_MIN) {
+        cli_error("simplify: --max-repairs must be >= 0 (got %d)", reps);
+        return EXIT_BAD;
+    }
+    o.max_repairs = reps == INT_MIN ? 0 : reps > 0 ? reps : -1;
     if (o.max_tests < 0 || o.time_limit < 0) {
         cli_error("simplify: --%s must be >= 0 (got %g)",
                   o.max_tests < 0 ? "max-tests" : "time-limit",

@@ -92,8 +92,9 @@ check "design: impossible tolerance, seed fallback tried -> 1" 1 "$TG" design ex
 expect_in "design: the fallback to fewer seeds is said" "$W/err" "seed fallback: trying 24 seeds: no strut choice that form-finds with 32 seeds"
 [ -e "$W/none.json" ] && fail "design: impossible tolerance, nothing written" "file exists" || pass "design: impossible tolerance, nothing written"
 # connect's density cap in design: said in the summary, recorded, and the design stable
-# (balancing, half of this design's time, is not what it tests)
-check "design: density cap" 0 "$TG" design tests/data/cube_sphere56.off -o "$W/cap.json" --no-balance
+# (balancing and simplification, 90 % of this design's time, are not what it tests)
+check "design: density cap" 0 "$TG" design tests/data/cube_sphere56.off -o "$W/cap.json" --no-balance \
+    --no-simplify
 expect_in "design: density cap in the summary" "$W/out" "graph edges 828 (3 hops: 1194 edges at 4 were over the density cap)"
 ok=$(jget "$W/cap.json" "d['meta']['connect']['hops'] == 3 and d['meta']['design']['parameters']['max_edges_per_node'] == 16 and d['meta']['design']['stable']")
 [ "$ok" = True ] && pass "design: density cap recorded" || fail "design: density cap recorded" "$ok"

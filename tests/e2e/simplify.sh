@@ -93,6 +93,18 @@ rbf=$(jq '.meta.simplify.restored_by_flex' "$W/a56.json")
 ca=$(jq '.meta.simplify.cables_after' "$W/a56.json")
 if [ "${rbf:-0}" -gt 0 ] && [ "${ca:-999}" -lt 200 ]; then pass "arch56 flex repair ($rbf put back, $ca cables)"
 else fail "arch56 flex repair" "restored_by_flex $rbf, cables_after $ca"; fi
+# With no repairs (--max-repairs 0) the verification's failure goes to the bisection at
+# once: it keeps the longest prefix of the removals that passes (about 290 cables here),
+# then every undone cable is tried again alone (simplify.h), so most of them go again.
+check "simplify arch56 --max-repairs 0" 0 "$TG" simplify tests/data/arch56_formfound.json \
+    -o "$W/b56.json" -q --max-repairs 0
+check "arch56 after bisection rigid" 0 "$TG" check "$W/b56.json" --criterion rigid -q
+if jq -e '.meta.simplify | .max_repairs == 0 and .restored_by_flex == 0 and .retest_removed >= 50
+          and .cables_after < 200' "$W/b56.json" >/dev/null
+then pass "arch56 bisection, then the undone cables tried again ($(jq .meta.simplify.cables_after "$W/b56.json") cables)"
+else fail "arch56 bisection, then the undone cables tried again" "$(jq -c '.meta.simplify | {max_repairs, restored_by_flex, retest_removed, cables_after}' "$W/b56.json")"; fi
+check "negative --max-repairs" 2 "$TG" simplify tests/data/arch56_formfound.json -o "$W/x.json" --max-repairs -3
+expect_in "--max-repairs message" "$W/err" "--max-repairs must be >= 0"
 # the LP was rebuilt without the removed cables once they were half its rows (478 >= 200)
 cp=$(jq '.meta.simplify.compactions' "$W/a56.json")
 if [ "${cp:-0}" -ge 1 ]; then pass "arch56 LP compacted ($cp)"; else fail "arch56 LP compacted" "compactions $cp"; fi
