@@ -1412,6 +1412,7 @@ char *tg_design_meta_json(const tg_design_result *r, const tg_design_options *o)
     cJSON_AddBoolToObject(p, "simplify_stress", !o->simplify.no_stress);
     cJSON_AddBoolToObject(p, "simplify_dual", !o->simplify.no_dual);
     cJSON_AddNumberToObject(p, "simplify_max_tests", o->simplify.max_tests);
+    cJSON_AddNumberToObject(p, "simplify_max_repairs", tg_simplify_max_repairs(&o->simplify));
     cJSON_AddNumberToObject(p, "simplify_time_limit", o->simplify.time_limit);
     cJSON_AddStringToObject(p, "revision_order",
                             o->revision_order == TG_REVISION_RANDOM ? "random" : "flex");

@@ -915,8 +915,12 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
         if (!o.no_stress || by_stress) {
             int proper = 0;
             if ((st = tg_stress_lp_new(&c.sp, s, err))) goto done;
-            if (by_stress) tg_stress_lp_set_min_ratio(c.sp, o.min_tension_ratio);
+            /* criterion rigid: the input must be certified with room (tg_tol.h), its
+             * removals then at the certificate's own bound */
+            tg_stress_lp_set_min_ratio(c.sp,
+                                       by_stress ? o.min_tension_ratio : TG_TOL_STRESS_CERT_INPUT);
             if ((st = tg_stress_lp_certify(c.sp, c.time_limit, &proper, err))) goto done;
+            if (!by_stress) tg_stress_lp_set_min_ratio(c.sp, TG_TOL_STRESS_CERT);
             if (proper <= 0 && by_stress) {
                 st = tg_error_set(
                     err, TG_ERR_INVALID,
@@ -928,9 +932,9 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 goto done;
             }
             if (proper <= 0) {
-                /* the input itself has no certified stress (a cable at 1e-9 of the largest
-                 * tension, as after form-finding on the bench's 56- and 84-seed arches):
-                 * the LP decides every removal, as without the certificate */
+                /* the input itself has no certified stress (a cable at 2e-8 of the largest
+                 * tension, as after form-finding on the bench's 84-seed arch): the LP
+                 * decides every removal, as without the certificate */
                 stress_drop(&c, r);
             }
         }
@@ -1148,9 +1152,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
          * before the kept LP), the kept LP from there on */
         verifier v = {c.seed, 0, 0, 0, 0, NULL, NULL};
         st = verify(s, state, &o, &v, c.time_limit, &good, &value, flex, &have_flex, r, &tmp, err);
-        int max_rep = o.max_repairs > 0   ? o.max_repairs
-                      : o.max_repairs < 0 ? 0
-                                          : TG_SIMPLIFY_REPAIRS;
+        int max_rep = tg_simplify_max_repairs(&o);
         for (int rep = 0; !st && !good && have_flex && rep < max_rep;) {
             v.keep = 1;
             int best = -1;
@@ -1322,6 +1324,11 @@ done:
     return st;
 }
 
+int tg_simplify_max_repairs(const tg_simplify_options *o)
+{
+    return o->max_repairs > 0 ? o->max_repairs : o->max_repairs < 0 ? 0 : TG_SIMPLIFY_REPAIRS;
+}
+
 double tg_simplify_min_tension_ratio(const tg_simplify_options *o)
 {
     return o->min_tension_ratio > 0 ? o->min_tension_ratio : TG_TOL_STRESS_CERT;
@@ -1385,10 +1392,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "retest_removed", r->retest_removed);
     cJSON_AddNumberToObject(j, "undecided", r->undecided);
     cJSON_AddNumberToObject(j, "max_tests", o ? o->max_tests : 0);
-    cJSON_AddNumberToObject(j, "max_repairs",
-                            !o || !o->max_repairs ? TG_SIMPLIFY_REPAIRS
-                            : o->max_repairs < 0  ? 0
-                                                  : o->max_repairs);
+    cJSON_AddNumberToObject(j, "max_repairs", o ? tg_simplify_max_repairs(o) : TG_SIMPLIFY_REPAIRS);
     cJSON_AddNumberToObject(j, "time_limit", o ? o->time_limit : 0);
     cJSON_AddStringToObject(j, "stopped", tg_simplify_stop_name(r->stopped));
     cJSON_AddNumberToObject(j, "untested_kept", r->untested_kept);

@@ -249,6 +249,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt,
                       tg_simplify_result *out, tg_error *err);
 void tg_simplify_result_free(tg_simplify_result *r);
 
+/* o->max_repairs as a count: TG_SIMPLIFY_REPAIRS for 0, 0 for none. */
+int tg_simplify_max_repairs(const tg_simplify_options *o);
 /* o->min_tension_ratio with its default (TG_TOL_STRESS_CERT) filled in. */
 double tg_simplify_min_tension_ratio(const tg_simplify_options *o);
 /* "rigid", "prestress", "stress" (meta.simplify.criterion). */

@@ -91,6 +91,14 @@
  * verdict to the first-order LP. */
 #define TG_TOL_STRESS_CERT 1e-8
 #define TG_TOL_STRESS_CERT_RESIDUAL 1e-6
+/* Simplification by the first-order LP (simplify.h) asks the certificate first only when
+ * the input's own certified stress has every cable force at least this fraction of the
+ * largest. An input certified only between TG_TOL_STRESS_CERT and this is rigid, but
+ * barely so for the LP's margin (TG_TOL_FLEX_MARGIN, the same figure): measured on the
+ * bench's form-found 84-seed arch (input ratio 2e-8), the certified batches removed 824 of
+ * 1105 cables, the LP's final verification refuted them and 64 repairs did not mend it:
+ * 530-810 cables kept, 71 s; the LP alone keeps 285 in 37 s. */
+#define TG_TOL_STRESS_CERT_INPUT 1e-6
 
 /* Stress matrix and prestress form: an eigenvalue counts as zero when its magnitude is
  * below this fraction of the largest magnitude; PSD allows -TOL too. */

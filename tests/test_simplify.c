@@ -7,6 +7,7 @@
 #include "simplify.h"
 #include "stability.h"
 #include "structure.h"
+#include "tg_tol.h"
 
 /* First-order rigid by a fresh LP: the two objectives of Sec. 5.2 for three seeds (any
  * flex is found by each pair with probability 1). Independent of simplify.c. */
@@ -579,6 +580,45 @@ static void test_stress_certificate_same_cables(void **state)
     }
 }
 
+/* An input certified only barely (tg_tol.h, TG_TOL_STRESS_CERT_INPUT: a certified stress
+ * with a cable between TG_TOL_STRESS_CERT and it of the largest force) is simplified by the
+ * LP alone: no certificate asked, the result good and the same as with no_stress. One with
+ * room is certified as before. The random 16-node structures of seeds 3 and 1 after
+ * form-finding (found by a scan of seeds 1-40: seed 3's smallest ratio is between 3e-8 and
+ * 1e-7, checked here, so the test says which kind of input each is). */
+static void test_barely_certified_input(void **state)
+{
+    (void)state;
+    for (uint64_t seed = 1; seed <= 3; seed += 2) {
+        tg_structure s = {0};
+        tg_error err = {0};
+        stable_input(&s, 16, seed);
+        tg_stress_lp *sp = NULL;
+        int loose = 0, room = 0;
+        assert_int_equal(tg_stress_lp_new(&sp, &s, &err), TG_OK);
+        assert_int_equal(tg_stress_lp_certify(sp, 0, &loose, &err), TG_OK);
+        tg_stress_lp_set_min_ratio(sp, TG_TOL_STRESS_CERT_INPUT);
+        assert_int_equal(tg_stress_lp_certify(sp, 0, &room, &err), TG_OK);
+        tg_stress_lp_free(sp);
+        assert_int_equal(loose, 1);
+        assert_int_equal(room, seed == 1);
+        tg_simplify_result a, b;
+        tg_simplify_options oa = {0};
+        oa.seed = 5;
+        tg_simplify_options ob = oa;
+        ob.no_stress = 1;
+        run_pair(&s, &oa, &ob, &a, &b);
+        if (seed == 3) {
+            assert_int_equal(a.stress_tests, 0);
+        } else {
+            assert_true(a.stress_certified > 0);
+        }
+        tg_simplify_result_free(&a);
+        tg_simplify_result_free(&b);
+        tg_structure_free(&s);
+    }
+}
+
 /* The dual single-cable test (simplify.h) gives the elongation LP's verdicts: the same
  * cables kept with and without it, batched or not, each result good; it is used (most
  * single-cable removals certified by it, some cables kept by its certificate's flex) and
@@ -715,6 +755,7 @@ int main(void)
         cmocka_unit_test(test_stress_batch_certified),
         cmocka_unit_test(test_stress_certificate_same_cables),
         cmocka_unit_test(test_dual_same_cables),
+        cmocka_unit_test(test_barely_certified_input),
         cmocka_unit_test(test_stress_criterion),
         cmocka_unit_test(test_same_seed_same_result),
         cmocka_unit_test(test_budget),

@@ -77,6 +77,9 @@ check "design --simplify-max-tests 4" 0 "$TG" design examples/arch.obj -o "$W/b.
 check "design --simplify-max-tests: rigid by check" 0 "$TG" check "$W/b.json" --criterion rigid -q
 ok=$(python3 -c "import json; b=json.load(open('$W/b.json'))['meta']; r=json.load(open('$W/r1.json'))['meta']; print(b['design']['parameters']['simplify_max_tests'] == 4 and b['simplify']['stopped'] == 'max_tests' and b['simplify']['tests'] == 4 and b['design']['cables_final'] > r['design']['cables_final'])")
 [ "$ok" = True ] && pass "design --simplify-max-tests: recorded, stopped early" || fail "design --simplify-max-tests" "$ok"
+if jq -e '.meta.design.parameters.simplify_max_repairs == 64 and .meta.simplify.max_repairs == 64' "$W/r1.json" >/dev/null
+then pass "design: the verification's repairs recorded (64)"; else fail "design: repairs recorded" "$(jq -c .meta.design.parameters.simplify_max_repairs "$W/r1.json")"; fi
+check "design: negative --simplify-max-repairs -> 2" 2 "$TG" design examples/arch.obj -o "$W/x2.json" --simplify-max-repairs -1
 check "design: negative --simplify-time-limit -> 2" 2 "$TG" design examples/arch.obj -o "$W/x2.json" --simplify-time-limit -3
 # no stable design within an impossible tolerance: exit 1, nothing written; --keep-failed writes
 # (the seed fallback off: the summary below is of the full count's try)
