@@ -277,7 +277,9 @@ static void test_density_cap(void **state)
     assert_matching(&r.structure);
     assert_inside(&r.structure, &m);
     tg_connect_result_free(&r);
-    /* off: the 4-hop graph */
+    /* off: the 4-hop graph. What follows asserts the graph each cap gives, not the ILP's
+     * answer on it: a node limit bounds the ILP (the 2-hop graph's took 9 s) */
+    o.node_limit = 1;
     o.max_edges_per_node = 0;
     run(&m, &o, &r);
     assert_int_equal(r.hops_used, 4);
