@@ -72,8 +72,10 @@ then pass "design --tolerance 0.03: balanced within the tolerance (a capped budg
 else fail "design --tolerance 0.03: within the tolerance" "$(jq -c '[.meta.design.Delta, .meta.design.Delta_final, .meta.balance.budget]' "$W/tol.json")"; fi
 check "design: another seed" 0 "$TG" design examples/arch.obj -o "$W/r3.json" -q --seed 7 --likelihood random
 check "design: another seed is stable" 0 "$TG" check "$W/r3.json" --criterion rigid -q
-# a simplification budget: stable, recorded, fewer removals than without it
-check "design --simplify-max-tests 4" 0 "$TG" design examples/arch.obj -o "$W/b.json" -q --simplify-max-tests 4
+# a simplification budget: stable, recorded, fewer removals than without it (not balanced:
+# balancing 235 cables is 90 % of the run and not what this tests)
+check "design --simplify-max-tests 4" 0 "$TG" design examples/arch.obj -o "$W/b.json" -q --simplify-max-tests 4 \
+    --no-balance
 check "design --simplify-max-tests: rigid by check" 0 "$TG" check "$W/b.json" --criterion rigid -q
 ok=$(python3 -c "import json; b=json.load(open('$W/b.json'))['meta']; r=json.load(open('$W/r1.json'))['meta']; print(b['design']['parameters']['simplify_max_tests'] == 4 and b['simplify']['stopped'] == 'max_tests' and b['simplify']['tests'] == 4 and b['design']['cables_final'] > r['design']['cables_final'])")
 [ "$ok" = True ] && pass "design --simplify-max-tests: recorded, stopped early" || fail "design --simplify-max-tests" "$ok"
