@@ -1207,6 +1207,7 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             for (int q = 0; q < nrem; q++)
                 state[order[q]] = q < lo ? REMOVED : INDISPENSABLE;
             r->repaired = 0;
+            r->bisected = 1;
             /* The removals after the prefix were undone together, not found indispensable:
              * each is tried again alone, as after repairs (retest: the LP's verdicts, then
              * the whole verification and its bisection). Measured on the bench's 84-seed
@@ -1390,6 +1391,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "restored_by_flex", r->repaired);
     cJSON_AddNumberToObject(j, "retests", r->retests);
     cJSON_AddNumberToObject(j, "retest_removed", r->retest_removed);
+    cJSON_AddBoolToObject(j, "bisected", r->bisected);
     cJSON_AddNumberToObject(j, "undecided", r->undecided);
     cJSON_AddNumberToObject(j, "max_tests", o ? o->max_tests : 0);
     cJSON_AddNumberToObject(j, "max_repairs", o ? tg_simplify_max_repairs(o) : TG_SIMPLIFY_REPAIRS);

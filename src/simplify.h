@@ -220,6 +220,8 @@ typedef struct tg_simplify_result {
     int retests;              /* after repairs: kept cables whose verdict a repair may have
                                  undone, tried again by the whole verification */
     int retest_removed;       /* of those, removed (a put-back one is then not in restored) */
+    int bisected;             /* the verification's repairs did not settle it: the bisection
+                                 kept a prefix of the removals and the re-test followed */
     int undecided;            /* tests no solver of the retry chain could answer: cables kept */
     int compactions;          /* times the LP was rebuilt without the removed cables */
     int near_flexes;          /* verification objectives without a certified answer whose

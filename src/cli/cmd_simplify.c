@@ -144,9 +144,9 @@ int cmd_simplify(int argc, char **argv)
                    "(its own first-order LP; %d put back by the flex found)\n",
                    r.restored, r.repaired);
         if (r.retests)
-            printf("  re-tested after the repairs: %d kept cable(s) whose verdict a cable put back "
+            printf("  re-tested after the %s: %d kept cable(s) whose verdict a cable put back "
                    "may have undone, %d of them removed\n",
-                   r.retests, r.retest_removed);
+                   r.bisected ? "bisection" : "repairs", r.retests, r.retest_removed);
         if (r.stopped)
             printf("  stopped by --%s: %d cable(s) kept untested (the result is verified stable)\n",
                    r.stopped == TG_SIMPLIFY_MAX_TESTS ? "max-tests" : "time-limit",

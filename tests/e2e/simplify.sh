@@ -87,7 +87,10 @@ check "missing output" 2 "$TG" simplify "$W/f.json"
 # fresh verification LPs refute; putting back the cables their flexes lengthen settles it
 # with a handful (bisection on the removal order alone kept about 240 cables). The result
 # is rigid by check, the nodes and struts are the input's.
-check "simplify arch56" 0 "$TG" simplify tests/data/arch56_formfound.json -o "$W/a56.json" -q
+check "simplify arch56" 0 "$TG" simplify tests/data/arch56_formfound.json -o "$W/a56.json"
+expect_in "arch56: the re-test after the repairs said" "$W/out" "re-tested after the repairs:"
+if jq -e '.meta.simplify.bisected == false' "$W/a56.json" >/dev/null; then pass "arch56: no bisection"
+else fail "arch56: no bisection" "$(jq -c .meta.simplify.bisected "$W/a56.json")"; fi
 check "arch56 result rigid" 0 "$TG" check "$W/a56.json" --criterion rigid -q
 rbf=$(jq '.meta.simplify.restored_by_flex' "$W/a56.json")
 ca=$(jq '.meta.simplify.cables_after' "$W/a56.json")
@@ -97,9 +100,11 @@ else fail "arch56 flex repair" "restored_by_flex $rbf, cables_after $ca"; fi
 # once: it keeps the longest prefix of the removals that passes (about 290 cables here),
 # then every undone cable is tried again alone (simplify.h), so most of them go again.
 check "simplify arch56 --max-repairs 0" 0 "$TG" simplify tests/data/arch56_formfound.json \
-    -o "$W/b56.json" -q --max-repairs 0
+    -o "$W/b56.json" --max-repairs 0
+expect_in "arch56 --max-repairs 0: the re-test after the bisection said" "$W/out" "re-tested after the bisection:"
+
 check "arch56 after bisection rigid" 0 "$TG" check "$W/b56.json" --criterion rigid -q
-if jq -e '.meta.simplify | .max_repairs == 0 and .restored_by_flex == 0 and .retest_removed >= 50
+if jq -e '.meta.simplify | .max_repairs == 0 and .restored_by_flex == 0 and .retest_removed >= 50 and .bisected
           and .cables_after < 200' "$W/b56.json" >/dev/null
 then pass "arch56 bisection, then the undone cables tried again ($(jq .meta.simplify.cables_after "$W/b56.json") cables)"
 else fail "arch56 bisection, then the undone cables tried again" "$(jq -c '.meta.simplify | {max_repairs, restored_by_flex, retest_removed, cables_after}' "$W/b56.json")"; fi
