@@ -91,14 +91,41 @@ static void on_formfind(void *p, const tg_formfind_progress *f)
             f->displacement, f->tolerance, f->lp_value);
 }
 
+static void on_balance(void *p, const tg_balance_progress *b)
+{
+    ticker *t = p;
+    if (tick_due(t))
+        say(t->c, t->stage,
+            "iteration %d: smallest cable tension %.3g of the largest (%d steps accepted, "
+            "trust radius %.3g of the diagonal)",
+            b->iteration, b->ratio, b->accepted, b->radius);
+}
+
+/* balancing's iterations on design's display (balance_opts leaves them off) */
+static void balance_watch(ctx *c, tg_balance_options *bo)
+{
+    if (!c->o->progress) return;
+    bo->progress = on_balance;
+    bo->progress_ctx = &c->tick;
+    tick_start(c, "balance");
+}
+
 static void on_simplify(void *p, const tg_simplify_progress *s)
 {
     ticker *t = p;
     if (s->verifying && s->retest_total > 0) {
-        if (tick_due(t))
-            say(t->c, t->stage,
-                "re-testing after %d repair(s): %d of up to %d kept cables tried, %d removed again",
-                s->repaired, s->retest_done, s->retest_total, s->retest_removed);
+        if (tick_due(t)) {
+            if (s->repaired > 0)
+                say(t->c, t->stage,
+                    "re-testing after %d repair(s): %d of up to %d kept cables tried, %d removed "
+                    "again",
+                    s->repaired, s->retest_done, s->retest_total, s->retest_removed);
+            else
+                say(t->c, t->stage,
+                    "re-testing after the bisection: %d of up to %d kept cables tried, %d "
+                    "removed again",
+                    s->retest_done, s->retest_total, s->retest_removed);
+        }
     } else if (s->verifying && s->repaired > 0) {
         if (tick_due(t))
             say(t->c, t->stage, "verifying: %d removal(s) undone by repairs so far", s->repaired);
@@ -422,13 +449,13 @@ static double constraint_tol(const tg_design_options *o)
 }
 
 /* Balancing's options in this run for the shape s: the caller's, with the run's seed and
- * interrupt and no display of its own (the stage lines say what it did), and the budget
- * capped (s NULL: not capped). Form-finding's tolerance bounds every node's move
- * from its seed (Sec. 5.3); balancing moves nodes further (each coordinate by up to the
- * budget, a fraction of s's diagonal), so the budget is capped at what the node that has
- * moved most still has left: sqrt(3) budget l_s <= tau l_0 - max_i |s_i - p0_i| (measured
- * without the cap: 5 of 82 CGAL meshes ended at 0.21-0.24 of the diagonal from the
- * seeds). *room = 0 when nothing is left (balancing would be a no-op). */
+ * interrupt and no display of its own (balance_watch adds design's), and the budget
+ * capped (s NULL: not capped).
+ * Form-finding's tolerance bounds every node's move from its seed (Sec. 5.3); balancing moves nodes
+ * further (each coordinate by up to the budget, a fraction of s's diagonal), so the budget is
+ * capped at what the node that has moved most still has left: sqrt(3) budget l_s <= tau l_0 - max_i
+ * |s_i - p0_i| (measured without the cap: 5 of 82 CGAL meshes ended at 0.21-0.24 of the diagonal
+ * from the seeds). *room = 0 when nothing is left (balancing would be a no-op). */
 static tg_balance_options balance_opts(const ctx *c, const tg_structure *s, int *room)
 {
     tg_balance_options bo = c->o->balance_options;
@@ -540,6 +567,7 @@ static tg_status stress_start(ctx *c, const tg_structure *s, double *ratio, doub
         "tension of %.3g of the largest first",
         barely ? "a certified stress only below the balancing target" : "no certified stress",
         bo.target);
+    balance_watch(c, &bo);
     st = tg_balance(s, &bo, pb, err);
     c->r->seconds_balance += tg_now() - t0;
     if (st == TG_ERR_INVALID) {
@@ -643,6 +671,7 @@ static tg_status balance_stage(ctx *c, const tg_structure *s, tg_balance_result 
     say(c, "balance", "raising the smallest cable tension (budget %.3g of the diagonal)",
         bo.budget);
     double t0 = tg_now();
+    balance_watch(c, &bo);
     tg_status st = tg_balance(s, &bo, br, err);
     c->r->seconds_balance += tg_now() - t0;
     c->balance_refused = st == TG_ERR_INVALID;

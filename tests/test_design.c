@@ -189,13 +189,14 @@ static void test_prepare_in_design(void **state)
 }
 
 typedef struct lines {
-    int iterations, simplify, last_left, verifying;
+    int iterations, simplify, last_left, verifying, balance;
 } lines;
 
 static void count_lines(void *ctx, const char *stage, const char *msg)
 {
     lines *l = ctx;
     if (!strcmp(stage, "formfind") && !strncmp(msg, "iteration ", 10)) l->iterations++;
+    if (!strcmp(stage, "balance") && !strncmp(msg, "iteration ", 10)) l->balance++;
     if (!strcmp(stage, "simplify") && !strncmp(msg, "verifying the result", 20)) l->verifying++;
     const char *t = strstr(msg, " indispensable, ");
     if (!strcmp(stage, "simplify") && t) {
@@ -240,7 +241,17 @@ static void test_progress(void **state)
     assert_int_equal(quiet.iterations, 0);
     assert_int_equal(quiet.simplify, 0);
     assert_int_equal(quiet.verifying, 1);
+    assert_int_equal(quiet.balance, 0);
     assert_int_equal(r.structure.n_cables, n_cables); /* progress changes nothing else */
+    tg_design_result_free(&r);
+    /* balancing's iterations too (minutes at 240 seeds): one line each at a tiny interval */
+    lines bal = {0};
+    o.balance = 1;
+    o.progress_ctx = &bal;
+    o.progress_seconds = 1e-12;
+    assert_int_equal(tg_design(&m, &o, &r, &err), TG_OK);
+    assert_true(r.stable);
+    assert_true(bal.balance >= 1);
     tg_design_result_free(&r);
     tg_mesh_free(&m);
 }

@@ -278,11 +278,17 @@ void cli_on_simplify(void *ctx, const tg_simplify_progress *p)
     if (p->verifying && p->retest_total > 0) {
         /* the re-test after repairs: one line per 25 cables, as above */
         if (p->retest_done % 25 != 0) return;
-        cli_progress(
-            c->quiet,
-            "%sre-testing after %d repair(s): %d of up to %d kept cables tried, %d removed "
-            "again",
-            c->prefix, p->repaired, p->retest_done, p->retest_total, p->retest_removed);
+        if (p->repaired > 0)
+            cli_progress(c->quiet,
+                         "%sre-testing after %d repair(s): %d of up to %d kept cables tried, %d "
+                         "removed again",
+                         c->prefix, p->repaired, p->retest_done, p->retest_total,
+                         p->retest_removed);
+        else
+            cli_progress(c->quiet,
+                         "%sre-testing after the bisection: %d of up to %d kept cables tried, %d "
+                         "removed again",
+                         c->prefix, p->retest_done, p->retest_total, p->retest_removed);
         return;
     }
     if (p->verifying) {
