@@ -449,13 +449,13 @@ static double constraint_tol(const tg_design_options *o)
 }
 
 /* Balancing's options in this run for the shape s: the caller's, with the run's seed and
- * interrupt and no display of its own (balance_watch adds design's), and the budget
- * capped (s NULL: not capped).
- * Form-finding's tolerance bounds every node's move from its seed (Sec. 5.3); balancing moves nodes
- * further (each coordinate by up to the budget, a fraction of s's diagonal), so the budget is
- * capped at what the node that has moved most still has left: sqrt(3) budget l_s <= tau l_0 - max_i
- * |s_i - p0_i| (measured without the cap: 5 of 82 CGAL meshes ended at 0.21-0.24 of the diagonal
- * from the seeds). *room = 0 when nothing is left (balancing would be a no-op). */
+ * interrupt and no display of its own (balance_watch adds design's), and the budget capped
+ * (s NULL: not capped). Form-finding's tolerance bounds every node's move from its seed
+ * (Sec. 5.3); balancing moves nodes further (each coordinate by up to the budget, a
+ * fraction of s's diagonal), so the budget is capped at what the node that has moved most
+ * still has left: sqrt(3) budget l_s <= tau l_0 - max_i |s_i - p0_i| (measured without the
+ * cap: 5 of 82 CGAL meshes ended at 0.21-0.24 of the diagonal from the seeds). *room = 0
+ * when nothing is left (balancing would be a no-op). */
 static tg_balance_options balance_opts(const ctx *c, const tg_structure *s, int *room)
 {
     tg_balance_options bo = c->o->balance_options;

@@ -932,9 +932,9 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                 goto done;
             }
             if (proper <= 0) {
-                /* the input itself has no certified stress (a cable at 2e-8 of the largest
-                 * tension, as after form-finding on the bench's 84-seed arch): the LP
-                 * decides every removal, as without the certificate */
+                /* the input itself has no stress certified with room (a cable at 2e-8 of
+                 * the largest tension, as after form-finding on the bench's 84-seed arch):
+                 * the LP decides every removal, as without the certificate */
                 stress_drop(&c, r);
             }
         }

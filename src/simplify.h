@@ -42,7 +42,8 @@
  *    the one kept (trusting the certificate's "none" kept 667 cables of a balanced 84-seed
  *    arch where the LP keeps 213). Once a removal passes the LP alone, the certificate is
  *    dropped for the rest of the run (removing members only takes stresses away), and when
- *    the input itself has no certified stress it is never used. So every verdict is the
+ *    the input itself has no stress certified with every cable at TG_TOL_STRESS_CERT_INPUT
+ *    of the largest force or more it is never used (tg_tol.h). So every verdict is the
  *    LP's, or a certificate the LP could only confirm: on the bench's arch30, hypercube24
  *    and torus32 after form-finding the same cables are kept as by the LP alone (tested),
  *    1.3-2x faster (stress_tests, stress_certified, stress_refuted count it). The final
