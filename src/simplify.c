@@ -1016,12 +1016,30 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
                  * Each prefix with a strictly proper stress keeps the next cable stressed,
                  * so removing it keeps the rank (simplify.h), and the last certifies all. */
                 verdict = 1;
+                int certified = 0;
                 for (int q = 0; q < nb && !st && verdict > 0; q++) {
                     st = tg_stress_lp_set_member_active(c.sp, s->n_struts + batch[q], 0, err);
                     if (!st) st = tg_stress_lp_certify(c.sp, c.time_limit, &verdict, err);
+                    if (!st && verdict > 0) certified = q + 1;
                 }
                 if (st) goto done;
                 r->stress_tests++;
+                if (verdict <= 0 && certified > 0) {
+                    /* The prefix certified before the refusal stays removed: each of its
+                     * cables was certified after the ones before it, as single tests in
+                     * the same order would have been (a retry with k/4 picked and
+                     * certified them again). The rest of the batch is what was refused. */
+                    for (int q = 0; q < certified; q++) {
+                        state[batch[q]] = REMOVED;
+                        order[nrem++] = batch[q];
+                    }
+                    freed += certified;
+                    untested -= certified;
+                    r->stress_certified += certified;
+                    r->prefix_kept += certified;
+                    nb -= certified;
+                    memmove(batch, batch + certified, sizeof(int) * (size_t)nb);
+                }
             }
             if (nb > 1)
                 r->batch_tests++;
@@ -1371,6 +1389,7 @@ char *tg_simplify_meta_json(const tg_simplify_result *r, const tg_simplify_optio
     cJSON_AddNumberToObject(j, "stress_tests", r->stress_tests);
     cJSON_AddNumberToObject(j, "stress_certified", r->stress_certified);
     cJSON_AddNumberToObject(j, "stress_refuted", r->stress_refuted);
+    cJSON_AddNumberToObject(j, "prefix_kept", r->prefix_kept);
     cJSON_AddNumberToObject(j, "indispensable_stress", r->indispensable_stress);
     cJSON_AddNumberToObject(j, "stress_solves", r->stress_solves);
     cJSON_AddNumberToObject(j, "stress_seconds", r->stress_seconds);

@@ -34,7 +34,9 @@
  *    self-stress of what remains, every cable tension within TG_TOL_STRESS_CERT of the
  *    largest, certifies the removal first-order rigid (Roth-Whiteley) in a few dual simplex
  *    pivots. A batch is certified one cable at a time (each prefix of it in turn: a stress
- *    of what is left after the whole batch says nothing about the rank in between).
+ *    of what is left after the whole batch says nothing about the rank in between); when
+ *    one is refused, the prefix certified before it stays removed (as single tests in the
+ *    same order would have removed it: prefix_kept) and the rest is the rejected batch.
  *    Without a certificate a batch is rejected (split, as after any rejection) and
  *    a single cable goes to the fast test above, even when the certificate's LP has no
  *    solution at all: the LP's margin is looser (it passes structures whose every proper
@@ -230,6 +232,8 @@ typedef struct tg_simplify_result {
     int stress_tests;         /* removal tests the stress certificate was asked first */
     int stress_certified;     /* cables whose removal it certified (no first-order LP) */
     int stress_refuted;       /* tests it rejected (no strictly proper stress left) */
+    int prefix_kept;          /* of stress_certified: cables of a refused batch certified before
+                                 the refusal, kept removed */
     int indispensable_stress; /* criterion stress: cables kept because no certified stress
                                  remains without them */
     int stress_solves;        /* its LP solves, and their time (stress_seconds) */

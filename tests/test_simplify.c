@@ -570,6 +570,11 @@ static void test_stress_certificate_same_cables(void **state)
                 fail_msg("seed %d: %d of %d removals certified", (int)seed, a.stress_certified,
                          s.n_cables - a.cables_after);
             assert_true(a.stress_refuted > 0);
+            /* batched: the certified prefixes of refused batches stay removed (and the same
+             * cables are kept as by the LP alone, run_pair) */
+            if (!nb && !(a.prefix_kept > 0))
+                fail_msg("seed %d: no refused batch kept its certified prefix", (int)seed);
+            if (nb) assert_int_equal(a.prefix_kept, 0);
             if (!(a.lp_solves < b.lp_solves))
                 fail_msg("seed %d batch %d: %d LP solves with the certificate, %d without",
                          (int)seed, !nb, a.lp_solves, b.lp_solves);
