@@ -115,16 +115,11 @@ static void on_simplify(void *p, const tg_simplify_progress *s)
     ticker *t = p;
     if (s->verifying && s->retest_total > 0) {
         if (tick_due(t)) {
-            if (s->repaired > 0)
-                say(t->c, t->stage,
-                    "re-testing after %d repair(s): %d of up to %d kept cables tried, %d removed "
-                    "again",
-                    s->repaired, s->retest_done, s->retest_total, s->retest_removed);
-            else
-                say(t->c, t->stage,
-                    "re-testing after the bisection: %d of up to %d kept cables tried, %d "
-                    "removed again",
-                    s->retest_done, s->retest_total, s->retest_removed);
+            char after[32];
+            tg_simplify_retest_after(s, after, sizeof after);
+            say(t->c, t->stage,
+                "re-testing after %s: %d of up to %d kept cables tried, %d removed again", after,
+                s->retest_done, s->retest_total, s->retest_removed);
         }
     } else if (s->verifying && s->repaired > 0) {
         if (tick_due(t))

@@ -2,6 +2,7 @@
 #include "simplify.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -376,6 +377,7 @@ static void report_verify(const tg_simplify_options *o, const tg_simplify_result
     p.removed = removed;
     p.verifying = 1;
     p.repaired = r->repaired;
+    p.bisected = r->bisected;
     p.retest_done = done;
     p.retest_total = total;
     p.retest_removed = removed_here;
@@ -1228,10 +1230,9 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt_in,
             r->bisected = 1;
             /* The removals after the prefix were undone together, not found indispensable:
              * each is tried again alone, as after repairs (retest: the LP's verdicts, then
-             * the whole verification and its bisection). Measured on the bench's 84-seed
-             * arch (seed 1): the batched, stress-certified removals left flexes that 64
-             * repairs did not close, the bisection kept 295 of 824 removals and the
-             * result 810 cables where --no-batch keeps 282. */
+             * the whole verification and its bisection). Measured: the bench's form-found
+             * arch56 with no repairs 286 -> 146 cables (e2e simplify.sh); its 84-seed arch
+             * (before TG_TOL_STRESS_CERT_INPUT) 810 -> 530. */
             if (!st && good && lo < nrem && !by_stress) {
                 vf.keep = 1;
                 st = retest(s, state, order, nrem, wd, &o, &vf, c.time_limit, ncab, deg, len, t0,
@@ -1341,6 +1342,14 @@ done:
     r->seconds = tg_now() - t0;
     if (st) tg_simplify_result_free(r);
     return st;
+}
+
+void tg_simplify_retest_after(const tg_simplify_progress *p, char *buf, size_t len)
+{
+    if (p->bisected)
+        snprintf(buf, len, "the bisection");
+    else
+        snprintf(buf, len, "%d repair(s)", p->repaired);
 }
 
 int tg_simplify_max_repairs(const tg_simplify_options *o)

@@ -90,16 +90,18 @@
  *  TG_TOL_STRESS_MARGIN after 3 of 340 removals there, so it undid nearly all.) When the
  *  verification fails, the removed cable its flex lengthens most is put back (a flex of
  *  the structure without it that lengthens it is blocked by it) and the verification
- *  runs again, up to TG_SIMPLIFY_REPAIRS times (options.max_repairs; repaired counts them; a flex
- * that lengthens no removed cable is the input's own, the input's LP value for that objective, and
- * the objective is passed over instead: input_flexes); if it still fails, the longest prefix of the
- * removals (in the order they were made) that passes it is found by bisection and the later
- * removals are undone (restored counts all undone); an input that fails it (rigid, but not with the
- * margin) comes back with every cable. After repairs, and after a bisection (whose undone cables
- * were never found indispensable one by one), every kept cable whose verdict a put-back cable may
- * have undone (the put-back ones, those of the degree rule, undecided ones, and those whose flex
- * lengthens a put-back cable) is tried again in the same order: the fast test, the dual test, the
- *  pair test of the verification's next objective; the removals then face the whole
+ *  runs again, up to TG_SIMPLIFY_REPAIRS times (options.max_repairs; repaired counts
+ *  them; a flex that lengthens no removed cable is the input's own, the input's LP value
+ *  for that objective, and the objective is passed over instead: input_flexes); if it
+ *  still fails, the longest prefix of the removals (in the order they were made) that
+ *  passes it is found by bisection and the later removals are undone (restored counts all
+ *  undone; bisected); an input that fails it (rigid, but not with the margin) comes back
+ *  with every cable.
+ *  After repairs, and after a bisection (whose undone cables were never found
+ *  indispensable one by one), every kept cable whose verdict a put-back cable may have
+ *  undone (the put-back ones, those of the degree rule, undecided ones, and those whose
+ *  flex lengthens a put-back cable) is tried again in the same order: the fast test, the
+ *  dual test, the pair test of the verification's next objective; the removals then face the whole
  *  verification and the longest prefix of them that passes it stays (retests,
  *  retest_removed; the budget below bounds them too, re-tests counting as tests). Without it a
  * repair, which puts back the cable the flex lengthens most, left cables that were redundant once
@@ -131,6 +133,7 @@
 #ifndef TG_SIMPLIFY_H
 #define TG_SIMPLIFY_H
 
+#include <stddef.h>
 #include <stdint.h>
 #include "structure.h"
 
@@ -155,6 +158,7 @@ typedef struct tg_simplify_progress {
     int repaired;  /* while verifying: cables its repairs put back so far */
     /* while verifying, after repairs: the re-test (retest_total > 0), cables tried so far */
     int retest_done, retest_total, retest_removed;
+    int bisected; /* the re-test follows the bisection, not repairs (result.bisected) */
 } tg_simplify_progress;
 
 typedef struct tg_simplify_options {
@@ -256,6 +260,8 @@ tg_status tg_simplify(const tg_structure *s, const tg_simplify_options *opt,
                       tg_simplify_result *out, tg_error *err);
 void tg_simplify_result_free(tg_simplify_result *r);
 
+/* What a re-test in progress follows, for a display: "the bisection" or "N repair(s)". */
+void tg_simplify_retest_after(const tg_simplify_progress *p, char *buf, size_t len);
 /* o->max_repairs as a count: TG_SIMPLIFY_REPAIRS for 0, 0 for none. */
 int tg_simplify_max_repairs(const tg_simplify_options *o);
 /* o->min_tension_ratio with its default (TG_TOL_STRESS_CERT) filled in. */

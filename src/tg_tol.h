@@ -97,7 +97,7 @@
  * barely so for the LP's margin (TG_TOL_FLEX_MARGIN, the same figure): measured on the
  * bench's form-found 84-seed arch (input ratio 2e-8), the certified batches removed 824 of
  * 1105 cables, the LP's final verification refuted them and 64 repairs did not mend it:
- * 530-810 cables kept, 71 s; the LP alone keeps 285 in 37 s. */
+ * 530-810 cables kept, 71 s; the LP alone keeps 285 in 38 s. */
 #define TG_TOL_STRESS_CERT_INPUT 1e-6
 
 /* Stress matrix and prestress form: an eigenvalue counts as zero when its magnitude is

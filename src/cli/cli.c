@@ -212,6 +212,11 @@ void cli_groups_free(cli_groups *g)
     memset(g, 0, sizeof *g);
 }
 
+int cli_max_repairs(int parsed)
+{
+    return parsed == CLI_UNSET ? 0 : parsed > 0 ? parsed : -1;
+}
+
 int cli_need_in_out(const char *cmd, const char *in, const char *out)
 {
     if (in && out) return 0;
@@ -278,17 +283,11 @@ void cli_on_simplify(void *ctx, const tg_simplify_progress *p)
     if (p->verifying && p->retest_total > 0) {
         /* the re-test after repairs: one line per 25 cables, as above */
         if (p->retest_done % 25 != 0) return;
-        if (p->repaired > 0)
-            cli_progress(c->quiet,
-                         "%sre-testing after %d repair(s): %d of up to %d kept cables tried, %d "
-                         "removed again",
-                         c->prefix, p->repaired, p->retest_done, p->retest_total,
-                         p->retest_removed);
-        else
-            cli_progress(c->quiet,
-                         "%sre-testing after the bisection: %d of up to %d kept cables tried, %d "
-                         "removed again",
-                         c->prefix, p->retest_done, p->retest_total, p->retest_removed);
+        char after[32];
+        tg_simplify_retest_after(p, after, sizeof after);
+        cli_progress(c->quiet,
+                     "%sre-testing after %s: %d of up to %d kept cables tried, %d removed again",
+                     c->prefix, after, p->retest_done, p->retest_total, p->retest_removed);
         return;
     }
     if (p->verifying) {

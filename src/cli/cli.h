@@ -5,6 +5,7 @@
 #ifndef TG_CLI_H
 #define TG_CLI_H
 
+#include <limits.h>
 #include <stdint.h>
 #include "../simplify.h"
 #include "../structure.h"
@@ -49,6 +50,10 @@ int cli_positional(const char *cmd, const char *arg, const char **in);
 
 /* 1 (after printing which is missing) when a command was given no input or no -o. */
 int cli_need_in_out(const char *cmd, const char *in, const char *out);
+/* A repairs count as parsed (CLI_UNSET: not given; validated >= 0) as
+ * tg_simplify_options.max_repairs (0 = the default, < 0 = none). */
+#define CLI_UNSET INT_MIN
+int cli_max_repairs(int parsed);
 /* --json output of a command whose result is one meta object (JSON text): that object
  * with "input", "output" (null when nothing was written) and, when seconds >= 0,
  * "seconds", printed on stdout. */

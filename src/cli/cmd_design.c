@@ -1,6 +1,5 @@
 /* cmd_design.c: `tensegrity design INPUT -o OUT.json` - the whole pipeline of Sec. 4:
  * connect -> form-find (-> connectivity revision) -> constrain (when asked) -> simplify. */
-#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -96,7 +95,7 @@ int cmd_design(int argc, char **argv)
         no_dual = 0, no_simplify = 0;
     int samples = 4, max_it = 0, max_rev = 20, threads = 2;
     double tol = 0.2, step = 0.002, stime = 0, smin_ratio = 0;
-    int srep = INT_MIN; /* unset: the default */
+    int srep = CLI_UNSET;
     int smax = 0, keep_dist = 0, crounds = 0, balance = 0, simulate = 0, no_fallback = 0;
     int no_seed_fallback = 0, no_cone_fallback = 0, no_balance_fallback = 0, keep_obj = 0;
     int no_balance = 0;
@@ -193,7 +192,7 @@ int cmd_design(int argc, char **argv)
                   "--max-revisions 0..1000");
         goto bad;
     }
-    if (smax < 0 || stime < 0 || (srep < 0 && srep != INT_MIN)) {
+    if (smax < 0 || stime < 0 || (srep < 0 && srep != CLI_UNSET)) {
         cli_error("design: --simplify-max-tests, --simplify-max-repairs and "
                   "--simplify-time-limit must be >= 0");
         goto bad;
@@ -264,7 +263,7 @@ int cmd_design(int argc, char **argv)
     o.simplify.no_stress = no_stress;
     o.simplify.no_dual = no_dual;
     o.simplify.max_tests = smax;
-    o.simplify.max_repairs = srep == INT_MIN ? 0 : srep > 0 ? srep : -1;
+    o.simplify.max_repairs = cli_max_repairs(srep);
     o.simplify.time_limit = stime;
     o.simplify.seed = a.seed;
     o.no_simplify = no_simplify;

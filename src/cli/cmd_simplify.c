@@ -1,6 +1,5 @@
 /* cmd_simplify.c: `tensegrity simplify IN.json -o OUT.json` - remove redundant cables
  * (simplify.h). */
-#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -48,7 +47,7 @@ void cmd_simplify_usage(void)
 int cmd_simplify(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL, *criterion = "rigid";
-    int json = 0, quiet = 0, no_batch = 0, no_stress = 0, no_dual = 0, reps = INT_MIN;
+    int json = 0, quiet = 0, no_batch = 0, no_stress = 0, no_dual = 0, reps = CLI_UNSET;
     tg_simplify_options o = {0};
     o.seed = 1;
     for (int i = 1; i < argc; i++) {
@@ -89,11 +88,11 @@ int cmd_simplify(int argc, char **argv)
         cli_error("simplify: --lp-time-limit must be >= 0 (got %g)", o.lp_time_limit);
         return EXIT_BAD;
     }
-    if (reps < 0 && reps != INT_MIN) {
+    if (reps < 0 && reps != CLI_UNSET) {
         cli_error("simplify: --max-repairs must be >= 0 (got %d)", reps);
         return EXIT_BAD;
     }
-    o.max_repairs = reps == INT_MIN ? 0 : reps > 0 ? reps : -1;
+    o.max_repairs = cli_max_repairs(reps);
     if (o.max_tests < 0 || o.time_limit < 0) {
         cli_error("simplify: --%s must be >= 0 (got %g)",
                   o.max_tests < 0 ? "max-tests" : "time-limit",

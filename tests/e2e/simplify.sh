@@ -102,6 +102,7 @@ else fail "arch56 flex repair" "restored_by_flex $rbf, cables_after $ca"; fi
 check "simplify arch56 --max-repairs 0" 0 "$TG" simplify tests/data/arch56_formfound.json \
     -o "$W/b56.json" --max-repairs 0
 expect_in "arch56 --max-repairs 0: the re-test after the bisection said" "$W/out" "re-tested after the bisection:"
+expect_in "arch56 --max-repairs 0: its progress says so" "$W/err" "re-testing after the bisection: "
 
 check "arch56 after bisection rigid" 0 "$TG" check "$W/b56.json" --criterion rigid -q
 if jq -e '.meta.simplify | .max_repairs == 0 and .restored_by_flex == 0 and .retest_removed >= 50 and .bisected
